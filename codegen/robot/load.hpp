@@ -1,0 +1,26 @@
+// Reading robot descriptions: the tauguard YAML format (modified or standard DH) and URDF
+// serial chains of revolute joints. Both validate before returning (see validate()).
+#pragma once
+
+#include <string>
+
+#include "robot/description.hpp"
+
+namespace tauguard::robot {
+
+RobotDescription load_yaml(const std::string& path);
+RobotDescription load_yaml_string(const std::string& text, const std::string& name_for_errors);
+
+// URDF: the chain from the root link to its single leaf; fixed joints are merged into the
+// next link, rotations within 1e-12 of axis-aligned are snapped to exact values. URDF has
+// no acceleration limits and no friction in tauguard's sense, so `limits_yaml` (optional,
+// empty for none) may give per-joint acceleration limits and friction in the YAML format's
+// 'joints' layout, matched by joint name.
+RobotDescription load_urdf(const std::string& path, const std::string& overrides_yaml_path = "");
+RobotDescription load_urdf_string(const std::string& xml, const std::string& name_for_errors,
+                                  const std::string& overrides_yaml_path = "");
+
+// By file extension: .urdf -> load_urdf, otherwise load_yaml.
+RobotDescription load(const std::string& path);
+
+}  // namespace tauguard::robot
