@@ -1,0 +1,43 @@
+// Everything tauguard derives from one robot description, in one expression graph: the
+// base parameters and the model functions the emitters print.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "dynamics/base_parameters.hpp"
+#include "dynamics/regressor_pieces.hpp"
+#include "dynamics/symbolic_model.hpp"
+#include "expr/graph.hpp"
+#include "robot/description.hpp"
+
+namespace tauguard::dynamics {
+
+struct ModelFunction {
+  std::string name;
+  std::string summary;          // one line for comments and reports
+  bool takes_qd = false;
+  bool takes_qdd = false;
+  std::vector<Ex> outputs;
+};
+
+struct DerivedModel {
+  robot::RobotDescription robot;
+  BaseParameterSet base;
+  std::unique_ptr<Graph> graph;
+  std::vector<ModelFunction> functions;  // momentum, coriolis_transpose_qd, gravity, ...
+  // The pieces Y_k as one compact output: nonzero entries only, with their positions.
+  struct PieceEntry {
+    int piece, row, col;
+  };
+  std::vector<PieceEntry> piece_entries;
+  std::vector<PieceFactor> piece_factors;
+  double derivation_seconds = 0;
+
+  const ModelFunction& function(const std::string& name) const;
+};
+
+DerivedModel derive(const robot::RobotDescription& robot, const BaseParameterOptions& opt = {});
+
+}  // namespace tauguard::dynamics
