@@ -1,0 +1,120 @@
+#include "emit/model_files.hpp"
+
+#include <cstdio>
+#include <sstream>
+
+#include "dynamics/closed_form.hpp"
+#include "emit/cpp_function.hpp"
+
+namespace tauguard::emit {
+namespace {
+
+constexpr const char* kGeneratorVersion = "tauguard-gen 1";
+
+std::string banner(const dynamics::DerivedModel& m, const Provenance& p) {
+  std::ostringstream os;
+  os << "// GENERATED FILE - DO NOT EDIT.\n"
+     << "// Generator: " << kGeneratorVersion << " (codegen/)\n"
+     << "// Input: " << p.input_label << " (FNV-1a 64: " << p.input_digest << ")\n"
+     << "// Regenerate: " << p.command << "\n"
+     << "// Robot '" << m.robot.name << "': " << m.robot.dof() << " revolute joints, " << m.robot.convention
+     << " kinematics, " << m.base.independent.size() << " base parameters.\n";
+  return os.str();
+}
+
+std::string base_table(const dynamics::DerivedModel& m) {
+  std::ostringstream os;
+  const dynamics::ClosedForm cf(m.base, m.robot);
+  os << "// Base parameters (theta_b), regrouped from the classical parameters of each link\n"
+     << "// (inertia about the link frame origin XX..ZZ, first moments MX..MZ, mass M, rotor IA)"
+     << (m.base.closed_form_exact ? ",\n// with the coefficients in closed form in the kinematic lengths:\n"
+                                  : ";\n// numeric coefficients (no closed form in the lengths was verified):\n");
+  for (std::size_t k = 0; k < cf.size(); ++k) {
+    os << "//   " << m.base.names[k] << " = " << cf.text(k) << "\n";
+  }
+  return os.str();
+}
+
+}  // namespace
+
+std::string fnv1a64_hex(const std::string& bytes) {
+  std::uint64_t h = 1469598103934665603ull;
+  for (unsigned char c : bytes) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  char buf[19];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+ModelFiles emit_model_files(const dynamics::DerivedModel& m, const Provenance& p) {
+  const int n = m.robot.dof();
+  const std::string ns = "tauguard::generated::" + m.robot.name;
+  ModelFiles files;
+  files.header_name = m.robot.name + "_model.hpp";
+  files.source_name = m.robot.name + "_model.cpp";
+
+  std::vector<FunctionSpec> specs;
+  for (const auto& f : m.functions) {
+    FunctionSpec s;
+    s.name = f.name;
+    s.takes_qd = f.takes_qd;
+    s.takes_qdd = f.takes_qdd;
+    s.out_name = "out";
+    s.outputs = f.outputs;
+    s.doc.push_back(f.summary + ".");
+    s.doc.push_back("Operations: " + count_ops(*m.graph, f.outputs).text() + ".");
+    specs.push_back(s);
+  }
+
+  std::ostringstream h;
+  h << banner(m, p) << "//\n" << base_table(m)
+    << "//\n// Inputs: q in rad, qd in rad/s, qdd in rad/s^2; outputs in N m, N m s, kg m^2.\n"
+    << "#pragma once\n\n#include <cstdint>\n\nnamespace " << ns << " {\n\n"
+    << "inline constexpr int kDof = " << n << ";\n"
+    << "inline constexpr int kNumBaseParameters = " << m.base.independent.size() << ";\n"
+    << "inline constexpr int kNumPieces = " << m.piece_factors.size() << ";  // l = (n^2 + 3n + 2) / 2\n"
+    << "inline constexpr int kNumPieceEntries = " << m.piece_entries.size() << ";\n\n";
+  h << "// theta_b for the description's parameters (known zeros applied).\n"
+    << "inline constexpr double kBaseParameters[kNumBaseParameters] = {\n";
+  for (Eigen::Index k = 0; k < m.base.values.size(); ++k) {
+    h << "    " << literal(m.base.values(k)) << ",  // " << m.base.names[static_cast<std::size_t>(k)] << "\n";
+  }
+  h << "};\n\ninline constexpr const char* kBaseParameterNames[kNumBaseParameters] = {";
+  for (std::size_t k = 0; k < m.base.names.size(); ++k) h << (k % 8 == 0 ? "\n    " : " ") << '"' << m.base.names[k] << "\",";
+  h << "\n};\n\n"
+    << "// Q_k of eq. 3.11: kind 0 qdd[i], 1 qd[i]*qd[j], 2 qd[i]^2, 3 the constant 1.\n"
+    << "struct PieceFactor {\n  std::uint8_t kind, i, j;\n};\n"
+    << "inline constexpr PieceFactor kPieceFactors[kNumPieces] = {";
+  for (std::size_t k = 0; k < m.piece_factors.size(); ++k) {
+    const auto& f = m.piece_factors[k];
+    h << (k % 6 == 0 ? "\n    " : " ") << "{" << f.kind << ", " << (f.i < 0 ? 0 : f.i) << ", " << (f.j < 0 ? 0 : f.j)
+      << "},";
+  }
+  h << "\n};\n\n"
+    << "// Position of regressor_pieces' output e: entry (row, col) of Y_piece.\n"
+    << "struct PieceEntry {\n  std::uint8_t piece, row;\n  std::uint16_t col;\n};\n"
+    << "inline constexpr PieceEntry kPieceEntries[kNumPieceEntries] = {";
+  for (std::size_t e = 0; e < m.piece_entries.size(); ++e) {
+    const auto& pe = m.piece_entries[e];
+    h << (e % 6 == 0 ? "\n    " : " ") << "{" << pe.piece << ", " << pe.row << ", " << pe.col << "},";
+  }
+  h << "\n};\n\n";
+  for (const auto& s : specs) {
+    for (const auto& line : s.doc) h << "// " << line << "\n";
+    h << signature(s, n) << ";\n\n";
+  }
+  h << "}  // namespace " << ns << "\n";
+
+  std::ostringstream c;
+  c << banner(m, p) << "\n#include \"" << files.header_name << "\"\n\n#include <cmath>\n\nnamespace " << ns << " {\n\n";
+  for (const auto& s : specs) c << definition(*m.graph, s, n) << "\n";
+  c << "}  // namespace " << ns << "\n";
+
+  files.header = h.str();
+  files.source = c.str();
+  return files;
+}
+
+}  // namespace tauguard::emit

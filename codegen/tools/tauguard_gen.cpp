@@ -1,0 +1,134 @@
+// tauguard-gen: robot description -> base parameters, model summary and generated C++.
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "dynamics/derived_model.hpp"
+#include "emit/model_files.hpp"
+#include "emit/summary.hpp"
+#include "robot/load.hpp"
+
+namespace fs = std::filesystem;
+using namespace tauguard;
+
+namespace {
+
+const char* kUsage = R"(usage: tauguard-gen --robot FILE [options]
+
+Derives the rigid-body model of a serial revolute robot (forward kinematics, M(q),
+C(q,qd), C'qd, g(q), inverse dynamics, the base parameters and the base regressor with
+its pieces Y_k of the thesis's eq. 3.12), prints a model summary and writes straight-line
+C++ for it.
+
+options:
+  --robot FILE           robot description: tauguard YAML (tauguard-robot-1) or URDF (.urdf)
+  --urdf-overrides FILE  for URDF input: acceleration limits, friction, rotor inertia
+                         (format tauguard-urdf-overrides-1)
+  --out DIR              write DIR/<robot>/<robot>_model.{hpp,cpp}
+  --check                with --out: write nothing, exit 1 if the files in DIR differ
+                         from what would be generated (drift check)
+  --source-root DIR      record input paths relative to DIR in the banner (default: .)
+  --quiet                no summary
+  --help                 this text
+
+exit status: 0 success, 1 generated files out of date (--check), 2 bad input or usage.
+)";
+
+std::string read_file(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string robot_path, overrides, out_dir, source_root = ".";
+  bool check = false, quiet = false;
+  std::vector<std::string> args(argv + 1, argv + argc);
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= args.size()) {
+        std::cerr << "tauguard-gen: " << a << " needs a value\n" << kUsage;
+        std::exit(2);
+      }
+      return args[++i];
+    };
+    if (a == "--help" || a == "-h") {
+      std::cout << kUsage;
+      return 0;
+    } else if (a == "--robot") {
+      robot_path = value();
+    } else if (a == "--urdf-overrides") {
+      overrides = value();
+    } else if (a == "--out") {
+      out_dir = value();
+    } else if (a == "--source-root") {
+      source_root = value();
+    } else if (a == "--check") {
+      check = true;
+    } else if (a == "--quiet") {
+      quiet = true;
+    } else {
+      std::cerr << "tauguard-gen: unknown option '" << a << "'\n" << kUsage;
+      return 2;
+    }
+  }
+  if (robot_path.empty()) {
+    std::cerr << "tauguard-gen: --robot is required\n" << kUsage;
+    return 2;
+  }
+  if (check && out_dir.empty()) {
+    std::cerr << "tauguard-gen: --check needs --out\n";
+    return 2;
+  }
+  try {
+    const bool urdf = robot_path.size() > 5 && robot_path.substr(robot_path.size() - 5) == ".urdf";
+    const robot::RobotDescription robot = urdf ? robot::load_urdf(robot_path, overrides) : robot::load_yaml(robot_path);
+    const dynamics::DerivedModel model = dynamics::derive(robot);
+    if (!quiet) emit::print_summary(std::cout, model);
+    if (out_dir.empty()) return 0;
+
+    emit::Provenance prov;
+    prov.input_label = fs::relative(fs::absolute(robot_path), fs::absolute(source_root)).generic_string();
+    prov.input_digest = emit::fnv1a64_hex(read_file(robot_path));
+    std::string out_label = fs::relative(fs::absolute(out_dir), fs::absolute(source_root)).generic_string();
+    prov.command = "tauguard-gen --robot " + prov.input_label + " --out " + out_label +
+                   " (all robots: cmake --build --preset release --target regenerate)";
+    const emit::ModelFiles files = emit::emit_model_files(model, prov);
+    const fs::path dir = fs::path(out_dir) / robot.name;
+    const std::pair<std::string, const std::string*> outputs[] = {{files.header_name, &files.header},
+                                                                 {files.source_name, &files.source}};
+    if (check) {
+      int stale = 0;
+      for (const auto& [name, text] : outputs) {
+        const fs::path p = dir / name;
+        if (!fs::exists(p) || read_file(p) != *text) {
+          std::cerr << "tauguard-gen: " << p.generic_string() << " is out of date with " << robot_path
+                    << "; regenerate with: cmake --build --preset release --target regenerate\n";
+          ++stale;
+        }
+      }
+      if (stale == 0 && !quiet) std::cout << "generated files in " << dir.generic_string() << " are up to date\n";
+      return stale == 0 ? 0 : 1;
+    }
+    fs::create_directories(dir);
+    for (const auto& [name, text] : outputs) {
+      std::ofstream(dir / name, std::ios::binary) << *text;
+      if (!quiet) std::cout << "wrote " << (dir / name).generic_string() << "\n";
+    }
+  } catch (const robot::DescriptionError& e) {
+    std::cerr << "tauguard-gen: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "tauguard-gen: internal error: " << e.what() << "\n";
+    return 3;
+  }
+  return 0;
+}
