@@ -1,0 +1,175 @@
+// The compiled generated code of the shipped robots (firmware/generated/) against KDL and
+// against the expression graphs it was printed from.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <random>
+#include <regex>
+#include <sstream>
+
+#include "dynamics/derived_model.hpp"
+#include "lwr4/lwr4_model.hpp"
+#include "lwr4_zero_pattern/lwr4_zero_pattern_model.hpp"
+#include "puma560/puma560_model.hpp"
+#include "support/kdl_reference.hpp"
+#include "support/model_eval.hpp"
+#include "support/robots.hpp"
+
+using namespace tauguard;
+
+namespace {
+
+// One robot's generated functions behind one interface, for typed tests.
+#define TAUGUARD_GENERATED_API(NS)                                                                      \
+  struct NS##_api {                                                                                     \
+    static constexpr const char* name = #NS;                                                            \
+    static constexpr int n = generated::NS::kDof;                                                       \
+    static constexpr int nb = generated::NS::kNumBaseParameters;                                        \
+    static constexpr int nnz = generated::NS::kNumPieceEntries;                                         \
+    using V = double[n];                                                                                \
+    static void momentum(const V& q, const V& qd, double (&o)[n]) { generated::NS::momentum(q, qd, o); } \
+    static void ctqd(const V& q, const V& qd, double (&o)[n]) { generated::NS::coriolis_transpose_qd(q, qd, o); } \
+    static void gravity(const V& q, double (&o)[n]) { generated::NS::gravity(q, o); }                   \
+    static void mass(const V& q, double (&o)[n * n]) { generated::NS::mass_matrix(q, o); }              \
+    static void coriolis(const V& q, const V& qd, double (&o)[n * n]) { generated::NS::coriolis_matrix(q, qd, o); } \
+    static void tau(const V& q, const V& qd, const V& qdd, double (&o)[n]) {                            \
+      generated::NS::inverse_dynamics(q, qd, qdd, o);                                                   \
+    }                                                                                                   \
+    static void yb(const V& q, const V& qd, const V& qdd, double (&o)[n * nb]) {                        \
+      generated::NS::base_regressor(q, qd, qdd, o);                                                     \
+    }                                                                                                   \
+    static void pieces(const V& q, double (&o)[nnz]) { generated::NS::regressor_pieces(q, o); }         \
+    static constexpr const auto& theta_b = generated::NS::kBaseParameters;                              \
+    static constexpr const auto& entries = generated::NS::kPieceEntries;                                \
+    static constexpr const auto& factors = generated::NS::kPieceFactors;                                \
+  };
+TAUGUARD_GENERATED_API(lwr4)
+TAUGUARD_GENERATED_API(lwr4_zero_pattern)
+TAUGUARD_GENERATED_API(puma560)
+
+template <class Api>
+class GeneratedModel : public ::testing::Test {
+ protected:
+  static constexpr int n = Api::n;
+  using Vec = Eigen::Matrix<double, Api::n, 1>;
+  static robot::RobotDescription robot() { return test::shipped_robot(Api::name); }
+
+  struct State {
+    double q[n], qd[n], qdd[n];
+    Eigen::VectorXd Q() const { return Eigen::Map<const Eigen::VectorXd>(q, n); }
+    Eigen::VectorXd Qd() const { return Eigen::Map<const Eigen::VectorXd>(qd, n); }
+    Eigen::VectorXd Qdd() const { return Eigen::Map<const Eigen::VectorXd>(qdd, n); }
+  };
+  static std::vector<State> states(int count, unsigned seed) {
+    const auto r = robot();
+    std::mt19937_64 rng(seed);
+    std::vector<State> out(static_cast<std::size_t>(count));
+    for (auto& s : out) {
+      for (int i = 0; i < n; ++i) {
+        const auto& l = r.joints[static_cast<std::size_t>(i)].limits;
+        s.q[i] = std::uniform_real_distribution<double>(l.position_min, l.position_max)(rng);
+        s.qd[i] = std::uniform_real_distribution<double>(-l.velocity, l.velocity)(rng);
+        s.qdd[i] = std::uniform_real_distribution<double>(-l.acceleration, l.acceleration)(rng);
+      }
+    }
+    return out;
+  }
+  template <int N>
+  static Eigen::VectorXd vec(const double (&a)[N]) {
+    return Eigen::Map<const Eigen::VectorXd>(a, N);
+  }
+  template <int N>
+  static Eigen::MatrixXd mat(const double (&a)[N], int rows) {
+    return Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(a, rows, N / rows);
+  }
+};
+
+using Apis = ::testing::Types<lwr4_api, lwr4_zero_pattern_api, puma560_api>;
+TYPED_TEST_SUITE(GeneratedModel, Apis);
+
+constexpr double kTol = 1e-9;
+
+}  // namespace
+
+TYPED_TEST(GeneratedModel, AgreesWithKdl) {
+  using A = TypeParam;
+  constexpr int n = A::n;
+  const test::KdlReference kdl(test::without_known_zeros(this->robot()));
+  for (const auto& s : this->states(50, 11)) {
+    double p[n], ctqd[n], g[n], M[n * n], C[n * n], tau[n];
+    A::momentum(s.q, s.qd, p);
+    A::ctqd(s.q, s.qd, ctqd);
+    A::gravity(s.q, g);
+    A::mass(s.q, M);
+    A::coriolis(s.q, s.qd, C);
+    A::tau(s.q, s.qd, s.qdd, tau);
+    const Eigen::MatrixXd Mk = kdl.mass_matrix(s.Q());
+    EXPECT_LT(test::relative_error(this->mat(M, n), Mk, 1e-12), kTol);
+    EXPECT_LT(test::relative_error(this->vec(p), Mk * s.Qd(), 1e-12), kTol);
+    EXPECT_LT(test::relative_error(this->vec(g), kdl.gravity(s.Q()), 1e-12), kTol);
+    EXPECT_LT(test::relative_error(this->mat(C, n) * s.Qd(), kdl.coriolis(s.Q(), s.Qd()), 1e-12), kTol);
+    EXPECT_LT(test::relative_error(this->vec(ctqd), this->mat(C, n).transpose() * s.Qd(), 1e-12), kTol);
+    EXPECT_LT(test::relative_error(this->vec(tau), kdl.inverse_dynamics(s.Q(), s.Qd(), s.Qdd()), 1e-12), kTol);
+  }
+}
+
+TYPED_TEST(GeneratedModel, BaseRegressorAndPiecesReproduceTau) {
+  using A = TypeParam;
+  constexpr int n = A::n;
+  const Eigen::VectorXd theta_b = Eigen::Map<const Eigen::VectorXd>(A::theta_b, A::nb);
+  for (const auto& s : this->states(50, 12)) {
+    double Y[n * A::nb], tau[n], pieces[A::nnz];
+    A::yb(s.q, s.qd, s.qdd, Y);
+    A::tau(s.q, s.qd, s.qdd, tau);
+    A::pieces(s.q, pieces);
+    const Eigen::MatrixXd Yb = this->mat(Y, n);
+    EXPECT_LT(test::relative_error(Yb * theta_b, this->vec(tau), 1e-12), kTol);
+    Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(n, A::nb);
+    for (int e = 0; e < A::nnz; ++e) {
+      const auto& pe = A::entries[e];
+      const auto& f = A::factors[pe.piece];
+      const double Q = f.kind == 0 ? s.qdd[f.i] : f.kind == 1 ? s.qd[f.i] * s.qd[f.j] : f.kind == 2 ? s.qd[f.i] * s.qd[f.i] : 1.0;
+      sum(pe.row, pe.col) += pieces[e] * Q;
+    }
+    EXPECT_LT(test::relative_error(sum, Yb, 1e-12), kTol);
+  }
+}
+
+TYPED_TEST(GeneratedModel, MatchesTheGraphItWasPrintedFrom) {
+  using A = TypeParam;
+  constexpr int n = A::n;
+  const auto model = dynamics::derive(this->robot());
+  test::ModelEval e(model);
+  ASSERT_EQ(static_cast<int>(model.base.independent.size()), A::nb);
+  ASSERT_EQ(static_cast<int>(model.piece_entries.size()), A::nnz);
+  for (const auto& s : this->states(10, 13)) {
+    double p[n], pieces[A::nnz];
+    A::momentum(s.q, s.qd, p);
+    A::pieces(s.q, pieces);
+    EXPECT_LT(test::relative_error(this->vec(p), e("momentum", s.Q(), s.Qd()), 1e-12), 1e-13);
+    EXPECT_LT(test::relative_error(this->vec(pieces), e("regressor_pieces", s.Q()), 1e-12), 1e-13);
+  }
+}
+
+TYPED_TEST(GeneratedModel, HasNoNearZeroConstants) {
+  // Exact folding: a 90-degree twist must leave 0 and 1, never 6e-17, in the code.
+  std::ifstream in(test::source_path(std::string("firmware/generated/") + TypeParam::name + "/" + TypeParam::name +
+                                     "_model.cpp"));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const std::string code = ss.str();
+  ASSERT_GT(code.size(), 1000u);
+  const std::regex literal(R"(\b\d+\.\d*(e-?\d+)?\b)");
+  int checked = 0;
+  for (auto it = std::sregex_iterator(code.begin(), code.end(), literal); it != std::sregex_iterator(); ++it) {
+    const double v = std::stod(it->str());
+    ++checked;
+    EXPECT_FALSE(v != 0.0 && v < 1e-14) << "suspicious constant " << it->str();
+  }
+  EXPECT_GT(checked, 10);
+}
+
+TEST(GeneratedModel, LwrWithZeroPatternHas25BaseParameters) {
+  EXPECT_EQ(generated::lwr4_zero_pattern::kNumBaseParameters, 25);
+  EXPECT_EQ(generated::lwr4_zero_pattern::kNumPieces, 36);
+}

@@ -1,0 +1,155 @@
+// Robot descriptions: the shipped files load, and every kind of bad input gets an error
+// that names the file, the field and the link, never a crash or a silently wrong model.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "robot/load.hpp"
+#include "support/robots.hpp"
+
+using namespace tauguard::robot;
+
+namespace {
+
+// A valid two-joint arm; tests break one thing at a time.
+const std::string kArm = R"(format: tauguard-robot-1
+name: arm2
+gravity: [0, 0, -9.81]
+convention: modified_dh
+joints:
+  - name: shoulder
+    dh: {alpha_deg: 0, a: 0, d: 0}
+    limits: {position_deg: [-170, 170], velocity_rad_s: 2, acceleration_rad_s2: 10, torque: 50}
+    friction: {coulomb_pos: 0.5, coulomb_neg: -0.5, viscous: 0.1}
+    link:
+      name: upper
+      mass: 2.0
+      com: [0, 0.1, 0]
+      inertia_com: {xx: 0.02, yy: 0.01, zz: 0.02, xy: 0, xz: 0, yz: 0}
+  - name: elbow
+    dh: {alpha_deg: 90, a: 0.3, d: 0}
+    limits: {position_deg: [-120, 120], velocity_rad_s: 2, acceleration_rad_s2: 10, torque: 30}
+    link:
+      name: forearm
+      mass: 1.5
+      com: [0.15, 0, 0]
+      inertia_com: {xx: 0.005, yy: 0.01, zz: 0.01, xy: 0, xz: 0, yz: 0}
+)";
+
+std::string with(const std::string& from, const std::string& to, std::string s = kArm) {
+  const auto pos = s.find(from);
+  EXPECT_NE(pos, std::string::npos) << from;
+  if (pos == std::string::npos) return s;
+  return s.replace(pos, from.size(), to);
+}
+
+// The error message of loading `text` (fails the test if it loads).
+std::string error_of(const std::string& text) {
+  try {
+    load_yaml_string(text, "arm2.yaml");
+  } catch (const DescriptionError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "loaded without error";
+  return {};
+}
+
+void expect_all(const std::string& message, std::initializer_list<const char*> parts) {
+  for (const char* p : parts) EXPECT_NE(message.find(p), std::string::npos) << "'" << p << "' not in: " << message;
+}
+
+}  // namespace
+
+TEST(RobotDescription, ValidArmLoadsWithExactRightAngles) {
+  const RobotDescription r = load_yaml_string(kArm, "arm2.yaml");
+  ASSERT_EQ(r.dof(), 2);
+  EXPECT_EQ(r.joints[1].pre.R(1, 1), 0.0);  // cos 90 deg, exactly
+  EXPECT_EQ(r.joints[1].pre.R(2, 1), 1.0);  // sin 90 deg, exactly
+  EXPECT_EQ(r.joints[1].pre.p.x(), 0.3);
+  EXPECT_NEAR(r.joints[0].limits.position_max, 170 * std::numbers::pi / 180, 1e-15);
+  EXPECT_EQ(r.joints[0].friction.coulomb_neg, -0.5);
+  ASSERT_EQ(r.lengths.size(), 1u);
+  EXPECT_EQ(r.lengths[0].name, "a1");
+}
+
+TEST(RobotDescription, ShippedRobotsLoad) {
+  for (const char* name : {"lwr4", "lwr4_zero_pattern", "puma560"}) {
+    const RobotDescription r = tauguard::test::shipped_robot(name);
+    EXPECT_EQ(r.name, name);
+    EXPECT_EQ(r.dof(), std::string(name) == "puma560" ? 6 : 7);
+  }
+}
+
+TEST(RobotDescription, MissingFieldNamesFileLineJointAndField) {
+  const std::string m = error_of(with("      mass: 1.5\n", ""));
+  expect_all(m, {"arm2.yaml:", "joints[1] 'elbow'.link", "missing field 'mass'"});
+}
+
+TEST(RobotDescription, WrongLengthIsReported) {
+  expect_all(error_of(with("com: [0.15, 0, 0]", "com: [0.15, 0]")),
+             {"arm2.yaml:", "joints[1] 'elbow'.link.com", "expected 3 numbers, got 2"});
+  expect_all(error_of(with("position_deg: [-120, 120]", "position_deg: [-120]")),
+             {"joints[1] 'elbow'.limits.position_deg", "expected 2 numbers, got 1"});
+}
+
+TEST(RobotDescription, NegativeMassIsRejected) {
+  expect_all(error_of(with("mass: 1.5", "mass: -1.5")), {"arm2.yaml", "link 'forearm'", ".mass", "negative", "-1.5"});
+}
+
+TEST(RobotDescription, ZeroMassNeedsALumpedDeclaration) {
+  expect_all(error_of(with("mass: 1.5", "mass: 0")), {"link 'forearm'", "zero mass", "lumped"});
+}
+
+TEST(RobotDescription, InertiaNotPositiveDefiniteIsRejected) {
+  expect_all(error_of(with("{xx: 0.005, yy: 0.01, zz: 0.01, xy: 0, xz: 0, yz: 0}",
+                           "{xx: 0.005, yy: 0.01, zz: 0.01, xy: 0.02, xz: 0, yz: 0}")),
+             {"link 'forearm'", "inertia_com", "not positive-definite", "principal moments"});
+}
+
+TEST(RobotDescription, TriangleInequalityIsEnforced) {
+  expect_all(error_of(with("{xx: 0.005, yy: 0.01, zz: 0.01, xy: 0, xz: 0, yz: 0}",
+                           "{xx: 0.001, yy: 0.002, zz: 0.01, xy: 0, xz: 0, yz: 0}")),
+             {"link 'forearm'", "triangle inequality", "0.001 + 0.002 < 0.01"});
+}
+
+TEST(RobotDescription, LumpedLinkSkipsTheTriangleTestButNotSemiDefiniteness) {
+  const std::string lumped = with("      mass: 1.5\n", "      mass: 1.5\n      lumped: \"published that way\"\n");
+  const std::string triangle = with("xx: 0.005, yy: 0.01, zz: 0.01", "xx: 0.001, yy: 0.002, zz: 0.01", lumped);
+  EXPECT_NO_THROW(load_yaml_string(triangle, "arm2.yaml"));
+  const std::string indefinite = with("xx: 0.005", "xx: -0.01", lumped);
+  expect_all(error_of(indefinite), {"link 'forearm'", "not positive semi-definite"});
+}
+
+TEST(RobotDescription, UnknownJointTypeIsRejected) {
+  expect_all(error_of(with("  - name: elbow\n", "  - name: elbow\n    type: prismatic\n")),
+             {"arm2.yaml", "joints[1] 'elbow'.type", "unknown joint type 'prismatic'", "revolute"});
+}
+
+TEST(RobotDescription, MisspeltFieldIsRejected) {
+  expect_all(error_of(with("viscous: 0.1", "viscus: 0.1")), {"joints[0] 'shoulder'.friction", "unknown field 'viscus'"});
+}
+
+TEST(RobotDescription, BadValuesNameTheirField) {
+  expect_all(error_of(with("mass: 1.5", "mass: heavy")), {"link.mass", "expected a number, got 'heavy'"});
+  expect_all(error_of(with("position_deg: [-120, 120]", "position_deg: [120, -120]")),
+             {"joint 'elbow'", "limits.position", "is not below"});
+  expect_all(error_of(with("coulomb_neg: -0.5", "coulomb_neg: 0.5")), {"joint 'shoulder'", "coulomb_neg", "<= 0"});
+  expect_all(error_of(with("velocity_rad_s: 2, acceleration_rad_s2: 10, torque: 30",
+                           "velocity_rad_s: 2, velocity_deg_s: 100, acceleration_rad_s2: 10, torque: 30")),
+             {"joints[1] 'elbow'.limits", "either 'velocity_deg_s' or 'velocity_rad_s'"});
+  expect_all(error_of(with("convention: modified_dh", "convention: craig")), {"convention", "unknown convention 'craig'"});
+  expect_all(error_of(with("format: tauguard-robot-1", "format: tauguard-robot-9")), {"unsupported format"});
+  expect_all(error_of(kArm + "known_zero:\n  - {links: [3], parameters: [XY]}\n"), {"known_zero", "link number must be 1 to 2"});
+  expect_all(error_of(kArm + "known_zero:\n  - {links: [2], parameters: [QQ]}\n"), {"unknown parameter 'QQ'"});
+}
+
+TEST(RobotDescription, SyntaxErrorsAndMissingFilesAreReported) {
+  expect_all(error_of("joints: [\n"), {"arm2.yaml:", "not valid YAML"});
+  try {
+    load_yaml("/nonexistent/robot.yaml");
+    ADD_FAILURE() << "loaded a missing file";
+  } catch (const DescriptionError& e) {
+    expect_all(e.what(), {"/nonexistent/robot.yaml", "cannot open"});
+  }
+}

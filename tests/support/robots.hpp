@@ -1,0 +1,15 @@
+// The shipped robot descriptions, by name, and a pattern-free twin of a description with
+// known zeros (its links rebuilt from the zeroed classical parameters) for KDL.
+#pragma once
+
+#include <string>
+
+#include "robot/description.hpp"
+
+namespace tauguard::test {
+
+std::string source_path(const std::string& relative);  // inside the source tree
+robot::RobotDescription shipped_robot(const std::string& name);  // robots/<name>.yaml
+robot::RobotDescription without_known_zeros(const robot::RobotDescription& robot);
+
+}  // namespace tauguard::test
