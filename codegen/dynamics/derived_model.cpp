@@ -23,6 +23,15 @@ DerivedModel derive(const robot::RobotDescription& robot, const BaseParameterOpt
   d.functions.push_back({"coriolis_transpose_qd", "C(q, qd)' qd (Christoffel C), the observer's term", true, false,
                          model.coriolis_transpose_qd()});
   d.functions.push_back({"gravity", "gravity torques g(q)", false, false, model.gravity()});
+  {
+    // What the momentum observer needs every cycle, in one function so that the sines,
+    // cosines and link rotations are computed once: [p; C' qd; g].
+    std::vector<Ex> terms = d.functions[0].outputs;
+    for (int f = 1; f <= 2; ++f) terms.insert(terms.end(), d.functions[static_cast<std::size_t>(f)].outputs.begin(),
+                                             d.functions[static_cast<std::size_t>(f)].outputs.end());
+    d.functions.push_back({"observer_terms", "[p; C(q, qd)' qd; g(q)] in one pass, for the momentum observer", true,
+                           false, terms});
+  }
   d.functions.push_back({"mass_matrix", "joint-space inertia M(q), row-major", false, false, model.mass_matrix()});
   d.functions.push_back({"coriolis_matrix", "Christoffel C(q, qd), row-major: M' - 2C is skew", true, false,
                          model.coriolis_matrix()});

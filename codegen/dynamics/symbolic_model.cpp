@@ -210,11 +210,12 @@ std::vector<std::vector<Ex>> SymbolicModel::regressor(const Motion& m, const std
 }
 
 std::vector<Ex> SymbolicModel::momentum() {
+  // p = M(q) qd as a Newton-Euler pass with qdd := qd, no velocity and no gravity: fewer
+  // operations than dT/dqd by reverse mode (362 against 472 for the LWR).
   Motion m = zero_motion(false);
-  for (int i = 0; i < n_; ++i) m.qdd[static_cast<std::size_t>(i)] = g_.var(qd_var(i));  // M(q) qdd with qdd := qd
+  for (int i = 0; i < n_; ++i) m.qdd[static_cast<std::size_t>(i)] = g_.var(qd_var(i));
   return newton_euler(m);
 }
-
 std::vector<Ex> SymbolicModel::gravity() { return newton_euler(zero_motion(true)); }
 
 std::vector<Ex> SymbolicModel::mass_matrix() {
@@ -228,12 +229,41 @@ std::vector<Ex> SymbolicModel::mass_matrix() {
   return M;
 }
 
+Ex SymbolicModel::kinetic_energy() {
+  // Link origin velocities and angular velocities in link coordinates; with the
+  // parameters about the origin, 2T_i = m v'v + 2 v'(w x h) + w' I w, plus rotors Ia qd^2.
+  V3 w = zero_v3(g_), v = zero_v3(g_);
+  Ex twice_T = g_.zero();
+  for (int i = 0; i < n_; ++i) {
+    const robot::Joint& j = robot_.joints[static_cast<std::size_t>(i)];
+    const M3 Rq = mul(m3_const(g_, j.pre.R), joint_rotation(i));
+    const M3 R = mul(Rq, m3_const(g_, j.post.R));
+    const V3 v_joint = v + cross(w, v3_const(g_, j.pre.p));
+    const Ex qd = g_.var(qd_var(i));
+    const V3 wi = mul_t(R, w) + scale(qd, axis_body_[static_cast<std::size_t>(i)]);
+    const V3 vi = mul_t(R, v_joint) + cross(wi, r_body_[static_cast<std::size_t>(i)]);
+    const robot::Link& link = robot_.links[static_cast<std::size_t>(i)];
+    const auto th = link.classical();
+    auto param = [&](int p) {
+      const bool zero = !robot_.known_zero.empty() && robot_.known_zero[static_cast<std::size_t>(i)][static_cast<std::size_t>(p)];
+      return g_.constant(zero ? 0.0 : th[static_cast<std::size_t>(p)]);
+    };
+    M3 I;
+    I(0, 0) = param(robot::XX); I(0, 1) = param(robot::XY); I(0, 2) = param(robot::XZ);
+    I(1, 0) = I(0, 1);          I(1, 1) = param(robot::YY); I(1, 2) = param(robot::YZ);
+    I(2, 0) = I(0, 2);          I(2, 1) = I(1, 2);          I(2, 2) = param(robot::ZZ);
+    const V3 h{{param(robot::MX), param(robot::MY), param(robot::MZ)}};
+    twice_T = twice_T + param(robot::M) * dot(vi, vi) + g_.constant(2.0) * dot(vi, cross(wi, h)) + dot(wi, mul(I, wi)) +
+              param(robot::IA) * qd * qd;
+    w = wi;
+    v = vi;
+  }
+  return g_.constant(0.5) * twice_T;
+}
+
 std::vector<Ex> SymbolicModel::coriolis_transpose_qd() {
   // M' = C + C' (Christoffel) and Lagrange's equations give C' qd = dT/dq, T = qd' M qd / 2.
-  const auto p = momentum();
-  Ex T = g_.zero();
-  for (int i = 0; i < n_; ++i) T = T + g_.var(qd_var(i)) * p[static_cast<std::size_t>(i)];
-  T = g_.constant(0.5) * T;
+  const Ex T = kinetic_energy();
   std::vector<int> qs;
   for (int i = 0; i < n_; ++i) qs.push_back(q_var(i));
   return expr::gradient(g_, T, qs);

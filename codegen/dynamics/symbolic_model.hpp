@@ -55,9 +55,10 @@ class SymbolicModel {
   std::vector<std::vector<Ex>> regressor(const Motion& m, const std::vector<int>& columns);
 
   std::vector<Ex> momentum();                 // p = M(q) qd
+  Ex kinetic_energy();                        // T = qd' M(q) qd / 2, from the link velocities
   std::vector<Ex> gravity();                  // g(q)
   std::vector<Ex> mass_matrix();              // row-major n x n
-  std::vector<Ex> coriolis_transpose_qd();    // C(q, qd)' qd = d/dq (qd' M qd / 2)
+  std::vector<Ex> coriolis_transpose_qd();    // C(q, qd)' qd = dT/dq, by reverse mode on T
   std::vector<Ex> coriolis_matrix();          // Christoffel C(q, qd), row-major n x n
   std::vector<Ex> inverse_dynamics();         // tau(q, qd, qdd)
 

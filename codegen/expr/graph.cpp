@@ -91,6 +91,21 @@ Ex Graph::add(Ex a, Ex b) {
   const Node& nb = node(b.id());
   if (nb.op == Op::Neg) return sub(a, Ex(this, nb.a));
   if (na.op == Op::Neg) return sub(b, Ex(this, na.a));
+  // c1*x + c2*x -> (c1 + c2)*x, and x + c*x -> (1 + c)*x
+  {
+    auto scaled = [this](Ex e, double& c) -> int {
+      const Node& m = node(e.id());
+      if (m.op == Op::Mul && node(m.a).op == Op::Const) {
+        c = node(m.a).value;
+        return m.b;
+      }
+      c = 1.0;
+      return e.id();
+    };
+    double ca = 0, cb = 0;
+    const int xa = scaled(a, ca), xb = scaled(b, cb);
+    if (xa == xb) return mul(constant(ca + cb), Ex(this, xa));
+  }
   if (a.id() > b.id()) std::swap(a, b);  // commutative: canonical operand order
   Node n{Op::Add};
   n.a = a.id();
@@ -107,6 +122,21 @@ Ex Graph::sub(Ex a, Ex b) {
   if (nb.op == Op::Neg) return add(a, Ex(this, nb.a));
   const Node& na = node(a.id());
   if (na.op == Op::Neg) return neg(add(Ex(this, na.a), b));
+  {
+    // c1*x - c2*x -> (c1 - c2)*x
+    auto scaled = [this](Ex e, double& c) -> int {
+      const Node& m = node(e.id());
+      if (m.op == Op::Mul && node(m.a).op == Op::Const) {
+        c = node(m.a).value;
+        return m.b;
+      }
+      c = 1.0;
+      return e.id();
+    };
+    double ca = 0, cb = 0;
+    const int xa = scaled(a, ca), xb = scaled(b, cb);
+    if (xa == xb) return mul(constant(ca - cb), Ex(this, xa));
+  }
   Node n{Op::Sub};
   n.a = a.id();
   n.b = b.id();

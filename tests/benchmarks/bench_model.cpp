@@ -62,7 +62,16 @@ void Generated_Gravity(benchmark::State& st) {
     benchmark::ClobberMemory();
   }
 }
-void Generated_ObserverTerms(benchmark::State& st) {  // p, C'qd and g: what the observer needs per cycle
+void Generated_ObserverTerms(benchmark::State& st) {  // [p; C'qd; g] in one generated function
+  Inputs in;
+  double out[21];
+  for (auto _ : st) {
+    gen::observer_terms(in.q, in.qd, out);
+    benchmark::DoNotOptimize(out);
+    benchmark::ClobberMemory();
+  }
+}
+void Generated_ThreeCalls(benchmark::State& st) {  // p, C'qd and g by their own functions
   Inputs in;
   double p[7], c[7], g[7];
   for (auto _ : st) {
@@ -104,6 +113,21 @@ void Kdl_JntToCoriolis(benchmark::State& st) {
     benchmark::ClobberMemory();
   }
 }
+void Kdl_ThreeCalls(benchmark::State& st) {  // KDL's mass matrix, Coriolis and gravity, as an observer needs
+  Inputs in;
+  KDL::ChainDynParam dyn(chain(), KDL::Vector(0, 0, -9.81));
+  KDL::JntSpaceInertiaMatrix H(7);
+  KDL::JntArray c(7), g(7);
+  for (auto _ : st) {
+    dyn.JntToMass(in.kq, H);
+    dyn.JntToCoriolis(in.kq, in.kqd, c);
+    dyn.JntToGravity(in.kq, g);
+    benchmark::DoNotOptimize(H.data.data());
+    benchmark::DoNotOptimize(c.data.data());
+    benchmark::DoNotOptimize(g.data.data());
+    benchmark::ClobberMemory();
+  }
+}
 void Kdl_JntToGravity(benchmark::State& st) {
   Inputs in;
   KDL::ChainDynParam dyn(chain(), KDL::Vector(0, 0, -9.81));
@@ -121,8 +145,10 @@ BENCHMARK(Generated_Momentum);
 BENCHMARK(Generated_CoriolisTransposeQd);
 BENCHMARK(Generated_Gravity);
 BENCHMARK(Generated_ObserverTerms);
+BENCHMARK(Generated_ThreeCalls);
 BENCHMARK(Generated_MassMatrix);
 BENCHMARK(Kdl_JntToMass);
 BENCHMARK(Kdl_JntToCoriolis);
 BENCHMARK(Kdl_JntToGravity);
+BENCHMARK(Kdl_ThreeCalls);
 BENCHMARK_MAIN();

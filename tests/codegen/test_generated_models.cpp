@@ -30,6 +30,7 @@ namespace {
     static void momentum(const V& q, const V& qd, double (&o)[n]) { generated::NS::momentum(q, qd, o); } \
     static void ctqd(const V& q, const V& qd, double (&o)[n]) { generated::NS::coriolis_transpose_qd(q, qd, o); } \
     static void gravity(const V& q, double (&o)[n]) { generated::NS::gravity(q, o); }                   \
+    static void observer(const V& q, const V& qd, double (&o)[3 * n]) { generated::NS::observer_terms(q, qd, o); } \
     static void mass(const V& q, double (&o)[n * n]) { generated::NS::mass_matrix(q, o); }              \
     static void coriolis(const V& q, const V& qd, double (&o)[n * n]) { generated::NS::coriolis_matrix(q, qd, o); } \
     static void tau(const V& q, const V& qd, const V& qdd, double (&o)[n]) {                            \
@@ -110,6 +111,13 @@ TYPED_TEST(GeneratedModel, AgreesWithKdl) {
     EXPECT_LT(test::relative_error(this->mat(C, n) * s.Qd(), kdl.coriolis(s.Q(), s.Qd()), 1e-12), kTol);
     EXPECT_LT(test::relative_error(this->vec(ctqd), this->mat(C, n).transpose() * s.Qd(), 1e-12), kTol);
     EXPECT_LT(test::relative_error(this->vec(tau), kdl.inverse_dynamics(s.Q(), s.Qd(), s.Qdd()), 1e-12), kTol);
+    double terms[3 * n];
+    A::observer(s.q, s.qd, terms);
+    for (int i = 0; i < n; ++i) {
+      EXPECT_EQ(terms[i], p[i]);  // the same graph nodes, so the same rounding
+      EXPECT_EQ(terms[n + i], ctqd[i]);
+      EXPECT_EQ(terms[2 * n + i], g[i]);
+    }
   }
 }
 

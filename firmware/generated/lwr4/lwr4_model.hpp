@@ -737,19 +737,23 @@ inline constexpr PieceEntry kPieceEntries[kNumPieceEntries] = {
 void momentum(const double (&q)[7], const double (&qd)[7], double (&out)[7]);
 
 // C(q, qd)' qd (Christoffel C), the observer's term.
-// Operations: 376 add, 466 mul, 0 neg, 6 sin, 6 cos.
+// Operations: 223 add, 284 mul, 0 neg, 6 sin, 6 cos.
 void coriolis_transpose_qd(const double (&q)[7], const double (&qd)[7], double (&out)[7]);
 
 // gravity torques g(q).
-// Operations: 71 add, 108 mul, 0 neg, 6 sin, 6 cos.
+// Operations: 70 add, 107 mul, 0 neg, 6 sin, 6 cos.
 void gravity(const double (&q)[7], double (&out)[7]);
 
+// [p; C(q, qd)' qd; g(q)] in one pass, for the momentum observer.
+// Operations: 380 add, 445 mul, 0 neg, 6 sin, 6 cos.
+void observer_terms(const double (&q)[7], const double (&qd)[7], double (&out)[21]);
+
 // joint-space inertia M(q), row-major.
-// Operations: 518 add, 714 mul, 8 neg, 6 sin, 6 cos.
+// Operations: 514 add, 710 mul, 8 neg, 6 sin, 6 cos.
 void mass_matrix(const double (&q)[7], double (&out)[49]);
 
 // Christoffel C(q, qd), row-major: M' - 2C is skew.
-// Operations: 2067 add, 2616 mul, 8 neg, 6 sin, 6 cos.
+// Operations: 2057 add, 2610 mul, 8 neg, 6 sin, 6 cos.
 void coriolis_matrix(const double (&q)[7], const double (&qd)[7], double (&out)[49]);
 
 // tau = M(q) qdd + C(q, qd) qd + g(q), rigid body and rotors.
@@ -761,7 +765,7 @@ void inverse_dynamics(const double (&q)[7], const double (&qd)[7], const double 
 void base_regressor(const double (&q)[7], const double (&qd)[7], const double (&qdd)[7], double (&out)[336]);
 
 // nonzero entries of the Y_k(q) of eq. 3.12, positions in kPieceEntries.
-// Operations: 6343 add, 10881 mul, 1010 neg, 6 sin, 6 cos.
+// Operations: 6195 add, 11029 mul, 1010 neg, 6 sin, 6 cos.
 void regressor_pieces(const double (&q)[7], double (&out)[3490]);
 
 }  // namespace tauguard::generated::lwr4

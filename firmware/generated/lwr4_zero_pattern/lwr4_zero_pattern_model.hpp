@@ -433,23 +433,27 @@ inline constexpr PieceEntry kPieceEntries[kNumPieceEntries] = {
 };
 
 // generalized momentum p = M(q) qd.
-// Operations: 121 add, 161 mul, 0 neg, 6 sin, 6 cos.
+// Operations: 119 add, 159 mul, 0 neg, 6 sin, 6 cos.
 void momentum(const double (&q)[7], const double (&qd)[7], double (&out)[7]);
 
 // C(q, qd)' qd (Christoffel C), the observer's term.
-// Operations: 309 add, 400 mul, 0 neg, 6 sin, 6 cos.
+// Operations: 165 add, 221 mul, 0 neg, 6 sin, 6 cos.
 void coriolis_transpose_qd(const double (&q)[7], const double (&qd)[7], double (&out)[7]);
 
 // gravity torques g(q).
-// Operations: 63 add, 99 mul, 1 neg, 6 sin, 6 cos.
+// Operations: 62 add, 98 mul, 1 neg, 6 sin, 6 cos.
 void gravity(const double (&q)[7], double (&out)[7]);
 
+// [p; C(q, qd)' qd; g(q)] in one pass, for the momentum observer.
+// Operations: 302 add, 371 mul, 1 neg, 6 sin, 6 cos.
+void observer_terms(const double (&q)[7], const double (&qd)[7], double (&out)[21]);
+
 // joint-space inertia M(q), row-major.
-// Operations: 411 add, 616 mul, 8 neg, 6 sin, 6 cos.
+// Operations: 397 add, 602 mul, 9 neg, 6 sin, 6 cos.
 void mass_matrix(const double (&q)[7], double (&out)[49]);
 
 // Christoffel C(q, qd), row-major: M' - 2C is skew.
-// Operations: 1724 add, 2298 mul, 8 neg, 6 sin, 6 cos.
+// Operations: 1686 add, 2266 mul, 8 neg, 6 sin, 6 cos.
 void coriolis_matrix(const double (&q)[7], const double (&qd)[7], double (&out)[49]);
 
 // tau = M(q) qdd + C(q, qd) qd + g(q), rigid body and rotors.
@@ -461,7 +465,7 @@ void inverse_dynamics(const double (&q)[7], const double (&qd)[7], const double 
 void base_regressor(const double (&q)[7], const double (&qd)[7], const double (&qdd)[7], double (&out)[175]);
 
 // nonzero entries of the Y_k(q) of eq. 3.12, positions in kPieceEntries.
-// Operations: 3670 add, 6679 mul, 614 neg, 6 sin, 6 cos.
+// Operations: 3559 add, 6790 mul, 614 neg, 6 sin, 6 cos.
 void regressor_pieces(const double (&q)[7], double (&out)[1978]);
 
 }  // namespace tauguard::generated::lwr4_zero_pattern

@@ -464,23 +464,27 @@ inline constexpr PieceEntry kPieceEntries[kNumPieceEntries] = {
 };
 
 // generalized momentum p = M(q) qd.
-// Operations: 122 add, 164 mul, 0 neg, 5 sin, 5 cos.
+// Operations: 121 add, 163 mul, 0 neg, 5 sin, 5 cos.
 void momentum(const double (&q)[6], const double (&qd)[6], double (&out)[6]);
 
 // C(q, qd)' qd (Christoffel C), the observer's term.
-// Operations: 266 add, 359 mul, 0 neg, 5 sin, 5 cos.
+// Operations: 133 add, 184 mul, 0 neg, 5 sin, 5 cos.
 void coriolis_transpose_qd(const double (&q)[6], const double (&qd)[6], double (&out)[6]);
 
 // gravity torques g(q).
-// Operations: 52 add, 86 mul, 1 neg, 5 sin, 5 cos.
+// Operations: 51 add, 85 mul, 1 neg, 5 sin, 5 cos.
 void gravity(const double (&q)[6], double (&out)[6]);
 
+// [p; C(q, qd)' qd; g(q)] in one pass, for the momentum observer.
+// Operations: 261 add, 330 mul, 1 neg, 5 sin, 5 cos.
+void observer_terms(const double (&q)[6], const double (&qd)[6], double (&out)[18]);
+
 // joint-space inertia M(q), row-major.
-// Operations: 284 add, 401 mul, 1 neg, 5 sin, 5 cos.
+// Operations: 272 add, 396 mul, 1 neg, 5 sin, 5 cos.
 void mass_matrix(const double (&q)[6], double (&out)[36]);
 
 // Christoffel C(q, qd), row-major: M' - 2C is skew.
-// Operations: 1154 add, 1497 mul, 4 neg, 5 sin, 5 cos.
+// Operations: 1120 add, 1481 mul, 4 neg, 5 sin, 5 cos.
 void coriolis_matrix(const double (&q)[6], const double (&qd)[6], double (&out)[36]);
 
 // tau = M(q) qdd + C(q, qd) qd + g(q), rigid body and rotors.
@@ -492,7 +496,7 @@ void inverse_dynamics(const double (&q)[6], const double (&qd)[6], const double 
 void base_regressor(const double (&q)[6], const double (&qd)[6], const double (&qdd)[6], double (&out)[240]);
 
 // nonzero entries of the Y_k(q) of eq. 3.12, positions in kPieceEntries.
-// Operations: 3374 add, 5098 mul, 288 neg, 5 sin, 5 cos.
+// Operations: 3295 add, 5174 mul, 288 neg, 5 sin, 5 cos.
 void regressor_pieces(const double (&q)[6], double (&out)[1981]);
 
 }  // namespace tauguard::generated::puma560
