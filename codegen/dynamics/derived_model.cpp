@@ -39,6 +39,9 @@ DerivedModel derive(const robot::RobotDescription& robot, const BaseParameterOpt
                          model.inverse_dynamics()});
   d.functions.push_back({"base_regressor", "base regressor Y_b(q, qd, qdd), row-major n x nb: tau = Y_b theta_b",
                          true, true, base_regressor(model, d.base)});
+  d.functions.push_back({"coriolis_transpose_regressor",
+                         "Y_C'(q, qd), row-major n x nb: C(q, qd)' qd = Y_C' theta_b", true, false,
+                         model.coriolis_transpose_regressor(d.base.independent)});
   const auto pieces = regressor_pieces(model, d.base);
   d.piece_factors = piece_factors(robot.dof());
   const int nb = static_cast<int>(d.base.independent.size());

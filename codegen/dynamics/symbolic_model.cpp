@@ -229,36 +229,73 @@ std::vector<Ex> SymbolicModel::mass_matrix() {
   return M;
 }
 
-Ex SymbolicModel::kinetic_energy() {
-  // Link origin velocities and angular velocities in link coordinates; with the
-  // parameters about the origin, 2T_i = m v'v + 2 v'(w x h) + w' I w, plus rotors Ia qd^2.
+void SymbolicModel::link_velocities(std::vector<V3>& vs, std::vector<V3>& ws) {
   V3 w = zero_v3(g_), v = zero_v3(g_);
-  Ex twice_T = g_.zero();
   for (int i = 0; i < n_; ++i) {
     const robot::Joint& j = robot_.joints[static_cast<std::size_t>(i)];
-    const M3 Rq = mul(m3_const(g_, j.pre.R), joint_rotation(i));
-    const M3 R = mul(Rq, m3_const(g_, j.post.R));
+    const M3 R = mul(mul(m3_const(g_, j.pre.R), joint_rotation(i)), m3_const(g_, j.post.R));
     const V3 v_joint = v + cross(w, v3_const(g_, j.pre.p));
-    const Ex qd = g_.var(qd_var(i));
-    const V3 wi = mul_t(R, w) + scale(qd, axis_body_[static_cast<std::size_t>(i)]);
+    const V3 wi = mul_t(R, w) + scale(g_.var(qd_var(i)), axis_body_[static_cast<std::size_t>(i)]);
     const V3 vi = mul_t(R, v_joint) + cross(wi, r_body_[static_cast<std::size_t>(i)]);
-    const robot::Link& link = robot_.links[static_cast<std::size_t>(i)];
-    const auto th = link.classical();
-    auto param = [&](int p) {
-      const bool zero = !robot_.known_zero.empty() && robot_.known_zero[static_cast<std::size_t>(i)][static_cast<std::size_t>(p)];
-      return g_.constant(zero ? 0.0 : th[static_cast<std::size_t>(p)]);
-    };
-    M3 I;
-    I(0, 0) = param(robot::XX); I(0, 1) = param(robot::XY); I(0, 2) = param(robot::XZ);
-    I(1, 0) = I(0, 1);          I(1, 1) = param(robot::YY); I(1, 2) = param(robot::YZ);
-    I(2, 0) = I(0, 2);          I(2, 1) = I(1, 2);          I(2, 2) = param(robot::ZZ);
-    const V3 h{{param(robot::MX), param(robot::MY), param(robot::MZ)}};
-    twice_T = twice_T + param(robot::M) * dot(vi, vi) + g_.constant(2.0) * dot(vi, cross(wi, h)) + dot(wi, mul(I, wi)) +
-              param(robot::IA) * qd * qd;
+    vs.push_back(vi);
+    ws.push_back(wi);
     w = wi;
     v = vi;
   }
-  return g_.constant(0.5) * twice_T;
+}
+
+std::vector<Ex> SymbolicModel::kinetic_energy_regressor(const std::vector<int>& columns) {
+  // With the parameters about the link origin, 2T_i = m v'v + 2 v'(w x h) + w' I w, and the
+  // rotors add Ia qd^2: each coefficient is one of these terms for a unit parameter.
+  std::vector<V3> vs, ws;
+  link_velocities(vs, ws);
+  const Ex half = g_.constant(0.5);
+  std::vector<Ex> out;
+  for (int col : columns) {
+    const int i = col / kParamsPerLink, p = col % kParamsPerLink;
+    const V3& v = vs[static_cast<std::size_t>(i)];
+    const V3& w = ws[static_cast<std::size_t>(i)];
+    Ex t;
+    if (p == robot::M) {
+      t = half * dot(v, v);
+    } else if (p == robot::MX || p == robot::MY || p == robot::MZ) {
+      V3 e = zero_v3(g_);
+      e[p - robot::MX] = g_.one();
+      t = dot(v, cross(w, e));
+    } else if (p == robot::IA) {
+      const Ex qd = g_.var(qd_var(i));
+      t = half * qd * qd;
+    } else {
+      static constexpr int rc[6][2] = {{0, 0}, {0, 1}, {0, 2}, {1, 1}, {1, 2}, {2, 2}};  // XX XY XZ YY YZ ZZ
+      const int a = rc[p][0], b = rc[p][1];
+      t = a == b ? half * w[a] * w[a] : w[a] * w[b];
+    }
+    out.push_back(t);
+  }
+  return out;
+}
+
+Ex SymbolicModel::kinetic_energy() {
+  const int P = kParamsPerLink * n_;
+  std::vector<int> all(static_cast<std::size_t>(P));
+  for (int c = 0; c < P; ++c) all[static_cast<std::size_t>(c)] = c;
+  const auto Tc = kinetic_energy_regressor(all);
+  const Eigen::VectorXd theta = robot_.classical_parameters();
+  Ex T = g_.zero();
+  for (int c = 0; c < P; ++c) T = T + g_.constant(theta(c)) * Tc[static_cast<std::size_t>(c)];
+  return T;
+}
+
+std::vector<Ex> SymbolicModel::coriolis_transpose_regressor(const std::vector<int>& columns) {
+  const auto Tc = kinetic_energy_regressor(columns);
+  std::vector<int> qs;
+  for (int i = 0; i < n_; ++i) qs.push_back(q_var(i));
+  std::vector<Ex> out(static_cast<std::size_t>(n_) * columns.size());
+  for (std::size_t c = 0; c < columns.size(); ++c) {
+    const auto grad = expr::gradient(g_, Tc[c], qs);
+    for (int i = 0; i < n_; ++i) out[static_cast<std::size_t>(i) * columns.size() + c] = grad[static_cast<std::size_t>(i)];
+  }
+  return out;
 }
 
 std::vector<Ex> SymbolicModel::coriolis_transpose_qd() {

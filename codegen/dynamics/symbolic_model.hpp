@@ -54,6 +54,10 @@ class SymbolicModel {
   // result[c][i] is dtau_i / dtheta_columns[c].
   std::vector<std::vector<Ex>> regressor(const Motion& m, const std::vector<int>& columns);
 
+  // Coefficients of the classical parameters `columns` in T (T = sum_c T_c theta_c).
+  std::vector<Ex> kinetic_energy_regressor(const std::vector<int>& columns);
+  // Y_C'(q, qd): C(q, qd)' qd = Y_C' theta, one column per entry of `columns`, row-major.
+  std::vector<Ex> coriolis_transpose_regressor(const std::vector<int>& columns);
   std::vector<Ex> momentum();                 // p = M(q) qd
   Ex kinetic_energy();                        // T = qd' M(q) qd / 2, from the link velocities
   std::vector<Ex> gravity();                  // g(q)
@@ -70,6 +74,8 @@ class SymbolicModel {
     V3 a;       // origin acceleration (gravity as -g), own coordinates
   };
   M3 joint_rotation(int i);
+  // Link origin velocity and angular velocity in link coordinates, for the kinetic energy.
+  void link_velocities(std::vector<V3>& v, std::vector<V3>& w);
   std::vector<LinkKinematics> kinematics(const Motion& m);
 
   Graph& g_;

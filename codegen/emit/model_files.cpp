@@ -84,7 +84,8 @@ ModelFiles emit_model_files(const dynamics::DerivedModel& m, const Provenance& p
   h << "};\n\ninline constexpr const char* kBaseParameterNames[kNumBaseParameters] = {";
   for (std::size_t k = 0; k < m.base.names.size(); ++k) h << (k % 8 == 0 ? "\n    " : " ") << '"' << m.base.names[k] << "\",";
   h << "\n};\n\n"
-    << "// Q_k of eq. 3.11: kind 0 qdd[i], 1 qd[i]*qd[j], 2 qd[i]^2, 3 the constant 1.\n"
+    << "// Q_k of eq. 3.11: kind 0 qdd[i] (that piece is Y_Mi, column i of M), 1 qd[i]*qd[j],\n"
+    << "// 2 qd[i]^2, 3 the constant 1 (that piece is Y_g).\n"
     << "struct PieceFactor {\n  std::uint8_t kind, i, j;\n};\n"
     << "inline constexpr PieceFactor kPieceFactors[kNumPieces] = {";
   for (std::size_t k = 0; k < m.piece_factors.size(); ++k) {

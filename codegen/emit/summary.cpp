@@ -50,7 +50,7 @@ void print_summary(std::ostream& os, const dynamics::DerivedModel& m) {
   os << "\ngenerated functions (operation counts):\n";
   for (const auto& f : m.functions) {
     const OpCount c = count_ops(*m.graph, f.outputs);
-    os << "  " << std::left << std::setw(22) << f.name << std::right << std::setw(7) << c.total() << " ops  ("
+    os << "  " << std::left << std::setw(29) << f.name << std::right << std::setw(7) << c.total() << " ops  ("
        << c.text() << "), " << f.outputs.size() << " outputs\n";
   }
   os << "derivation: " << std::setprecision(3) << m.derivation_seconds << " s\n";

@@ -40,6 +40,7 @@ namespace {
       generated::NS::base_regressor(q, qd, qdd, o);                                                     \
     }                                                                                                   \
     static void pieces(const V& q, double (&o)[nnz]) { generated::NS::regressor_pieces(q, o); }         \
+    static void yct(const V& q, const V& qd, double (&o)[n * nb]) { generated::NS::coriolis_transpose_regressor(q, qd, o); } \
     static constexpr const auto& theta_b = generated::NS::kBaseParameters;                              \
     static constexpr const auto& entries = generated::NS::kPieceEntries;                                \
     static constexpr const auto& factors = generated::NS::kPieceFactors;                                \
@@ -111,6 +112,10 @@ TYPED_TEST(GeneratedModel, AgreesWithKdl) {
     EXPECT_LT(test::relative_error(this->mat(C, n) * s.Qd(), kdl.coriolis(s.Q(), s.Qd()), 1e-12), kTol);
     EXPECT_LT(test::relative_error(this->vec(ctqd), this->mat(C, n).transpose() * s.Qd(), 1e-12), kTol);
     EXPECT_LT(test::relative_error(this->vec(tau), kdl.inverse_dynamics(s.Q(), s.Qd(), s.Qdd()), 1e-12), kTol);
+    double Yct[n * A::nb];
+    A::yct(s.q, s.qd, Yct);
+    const Eigen::VectorXd theta_b = Eigen::Map<const Eigen::VectorXd>(A::theta_b, A::nb);
+    EXPECT_LT(test::relative_error(this->mat(Yct, n) * theta_b, this->vec(ctqd), 1e-12), kTol);
     double terms[3 * n];
     A::observer(s.q, s.qd, terms);
     for (int i = 0; i < n; ++i) {

@@ -161,6 +161,16 @@ TEST_P(ModelVsKdl, BaseRegressorTimesBaseParametersIsTau) {
   }
 }
 
+TEST_P(ModelVsKdl, CoriolisTransposeRegressorTimesBaseParametersIsCTransposeQd) {
+  // Y_C' comes from the kinetic energy's regressor by reverse mode; C from M by forward
+  // mode (Christoffel): two derivation paths that must agree.
+  for (const State& x : random_states(d().model.robot, 10, 8)) {
+    const Eigen::MatrixXd Y = d().eval->matrix("coriolis_transpose_regressor", n(), x.q, x.qd);
+    const Eigen::MatrixXd C = d().eval->matrix("coriolis_matrix", n(), x.q, x.qd);
+    EXPECT_LT(relative_error(Y * d().model.base.values, C.transpose() * x.qd, 1e-12), kTol);
+  }
+}
+
 TEST_P(ModelVsKdl, RegroupedRandomParametersReproduceTau) {
   // The base regressor does not depend on the inertia: for any other classical parameters,
   // Y_b(q, qd, qdd) regroup(theta) must equal KDL's torque for the robot with that inertia.

@@ -129,7 +129,8 @@ inline constexpr const char* kBaseParameterNames[kNumBaseParameters] = {
     "XX7R", "XY7", "XZ7", "YZ7", "ZZ7", "MX7", "MY7", "IA7",
 };
 
-// Q_k of eq. 3.11: kind 0 qdd[i], 1 qd[i]*qd[j], 2 qd[i]^2, 3 the constant 1.
+// Q_k of eq. 3.11: kind 0 qdd[i] (that piece is Y_Mi, column i of M), 1 qd[i]*qd[j],
+// 2 qd[i]^2, 3 the constant 1 (that piece is Y_g).
 struct PieceFactor {
   std::uint8_t kind, i, j;
 };
@@ -737,7 +738,7 @@ inline constexpr PieceEntry kPieceEntries[kNumPieceEntries] = {
 void momentum(const double (&q)[7], const double (&qd)[7], double (&out)[7]);
 
 // C(q, qd)' qd (Christoffel C), the observer's term.
-// Operations: 223 add, 284 mul, 0 neg, 6 sin, 6 cos.
+// Operations: 201 add, 227 mul, 0 neg, 6 sin, 6 cos.
 void coriolis_transpose_qd(const double (&q)[7], const double (&qd)[7], double (&out)[7]);
 
 // gravity torques g(q).
@@ -745,7 +746,7 @@ void coriolis_transpose_qd(const double (&q)[7], const double (&qd)[7], double (
 void gravity(const double (&q)[7], double (&out)[7]);
 
 // [p; C(q, qd)' qd; g(q)] in one pass, for the momentum observer.
-// Operations: 380 add, 445 mul, 0 neg, 6 sin, 6 cos.
+// Operations: 394 add, 408 mul, 0 neg, 6 sin, 6 cos.
 void observer_terms(const double (&q)[7], const double (&qd)[7], double (&out)[21]);
 
 // joint-space inertia M(q), row-major.
@@ -763,6 +764,10 @@ void inverse_dynamics(const double (&q)[7], const double (&qd)[7], const double 
 // base regressor Y_b(q, qd, qdd), row-major n x nb: tau = Y_b theta_b.
 // Operations: 466 add, 726 mul, 52 neg, 6 sin, 6 cos.
 void base_regressor(const double (&q)[7], const double (&qd)[7], const double (&qdd)[7], double (&out)[336]);
+
+// Y_C'(q, qd), row-major n x nb: C(q, qd)' qd = Y_C' theta_b.
+// Operations: 490 add, 1001 mul, 17 neg, 6 sin, 6 cos.
+void coriolis_transpose_regressor(const double (&q)[7], const double (&qd)[7], double (&out)[336]);
 
 // nonzero entries of the Y_k(q) of eq. 3.12, positions in kPieceEntries.
 // Operations: 6195 add, 11029 mul, 1010 neg, 6 sin, 6 cos.

@@ -81,7 +81,8 @@ inline constexpr const char* kBaseParameterNames[kNumBaseParameters] = {
     "MY7",
 };
 
-// Q_k of eq. 3.11: kind 0 qdd[i], 1 qd[i]*qd[j], 2 qd[i]^2, 3 the constant 1.
+// Q_k of eq. 3.11: kind 0 qdd[i] (that piece is Y_Mi, column i of M), 1 qd[i]*qd[j],
+// 2 qd[i]^2, 3 the constant 1 (that piece is Y_g).
 struct PieceFactor {
   std::uint8_t kind, i, j;
 };
@@ -437,7 +438,7 @@ inline constexpr PieceEntry kPieceEntries[kNumPieceEntries] = {
 void momentum(const double (&q)[7], const double (&qd)[7], double (&out)[7]);
 
 // C(q, qd)' qd (Christoffel C), the observer's term.
-// Operations: 165 add, 221 mul, 0 neg, 6 sin, 6 cos.
+// Operations: 163 add, 194 mul, 0 neg, 6 sin, 6 cos.
 void coriolis_transpose_qd(const double (&q)[7], const double (&qd)[7], double (&out)[7]);
 
 // gravity torques g(q).
@@ -445,7 +446,7 @@ void coriolis_transpose_qd(const double (&q)[7], const double (&qd)[7], double (
 void gravity(const double (&q)[7], double (&out)[7]);
 
 // [p; C(q, qd)' qd; g(q)] in one pass, for the momentum observer.
-// Operations: 302 add, 371 mul, 1 neg, 6 sin, 6 cos.
+// Operations: 312 add, 360 mul, 1 neg, 6 sin, 6 cos.
 void observer_terms(const double (&q)[7], const double (&qd)[7], double (&out)[21]);
 
 // joint-space inertia M(q), row-major.
@@ -463,6 +464,10 @@ void inverse_dynamics(const double (&q)[7], const double (&qd)[7], const double 
 // base regressor Y_b(q, qd, qdd), row-major n x nb: tau = Y_b theta_b.
 // Operations: 272 add, 454 mul, 33 neg, 6 sin, 6 cos.
 void base_regressor(const double (&q)[7], const double (&qd)[7], const double (&qdd)[7], double (&out)[175]);
+
+// Y_C'(q, qd), row-major n x nb: C(q, qd)' qd = Y_C' theta_b.
+// Operations: 266 add, 592 mul, 11 neg, 6 sin, 6 cos.
+void coriolis_transpose_regressor(const double (&q)[7], const double (&qd)[7], double (&out)[175]);
 
 // nonzero entries of the Y_k(q) of eq. 3.12, positions in kPieceEntries.
 // Operations: 3559 add, 6790 mul, 614 neg, 6 sin, 6 cos.

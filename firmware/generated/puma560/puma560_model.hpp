@@ -112,7 +112,8 @@ inline constexpr const char* kBaseParameterNames[kNumBaseParameters] = {
     "XX6R", "XY6", "XZ6", "YZ6", "ZZ6", "MX6", "MY6", "IA6",
 };
 
-// Q_k of eq. 3.11: kind 0 qdd[i], 1 qd[i]*qd[j], 2 qd[i]^2, 3 the constant 1.
+// Q_k of eq. 3.11: kind 0 qdd[i] (that piece is Y_Mi, column i of M), 1 qd[i]*qd[j],
+// 2 qd[i]^2, 3 the constant 1 (that piece is Y_g).
 struct PieceFactor {
   std::uint8_t kind, i, j;
 };
@@ -468,7 +469,7 @@ inline constexpr PieceEntry kPieceEntries[kNumPieceEntries] = {
 void momentum(const double (&q)[6], const double (&qd)[6], double (&out)[6]);
 
 // C(q, qd)' qd (Christoffel C), the observer's term.
-// Operations: 133 add, 184 mul, 0 neg, 5 sin, 5 cos.
+// Operations: 128 add, 168 mul, 0 neg, 5 sin, 5 cos.
 void coriolis_transpose_qd(const double (&q)[6], const double (&qd)[6], double (&out)[6]);
 
 // gravity torques g(q).
@@ -476,7 +477,7 @@ void coriolis_transpose_qd(const double (&q)[6], const double (&qd)[6], double (
 void gravity(const double (&q)[6], double (&out)[6]);
 
 // [p; C(q, qd)' qd; g(q)] in one pass, for the momentum observer.
-// Operations: 261 add, 330 mul, 1 neg, 5 sin, 5 cos.
+// Operations: 270 add, 323 mul, 1 neg, 5 sin, 5 cos.
 void observer_terms(const double (&q)[6], const double (&qd)[6], double (&out)[18]);
 
 // joint-space inertia M(q), row-major.
@@ -494,6 +495,10 @@ void inverse_dynamics(const double (&q)[6], const double (&qd)[6], const double 
 // base regressor Y_b(q, qd, qdd), row-major n x nb: tau = Y_b theta_b.
 // Operations: 435 add, 630 mul, 23 neg, 5 sin, 5 cos.
 void base_regressor(const double (&q)[6], const double (&qd)[6], const double (&qdd)[6], double (&out)[240]);
+
+// Y_C'(q, qd), row-major n x nb: C(q, qd)' qd = Y_C' theta_b.
+// Operations: 405 add, 801 mul, 12 neg, 5 sin, 5 cos.
+void coriolis_transpose_regressor(const double (&q)[6], const double (&qd)[6], double (&out)[240]);
 
 // nonzero entries of the Y_k(q) of eq. 3.12, positions in kPieceEntries.
 // Operations: 3295 add, 5174 mul, 288 neg, 5 sin, 5 cos.

@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# The main job: installs what is missing, builds the generator and runs it on the KUKA
+# LWR IV+ (with the thesis's zero pattern, then with the full CAD inertia), printing the
+# model summary: base parameters with their closed forms, operation counts, and where the
+# generated code went. (Until host_sim exists, this is tauguard's main job.)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash toolchain/install-deps.sh
+cmake --preset release >/dev/null
+cmake --build --preset release --target tauguard-gen
+out=build/release/generated
+for robot in lwr4_zero_pattern lwr4; do
+  echo
+  echo "==== tauguard-gen --robot robots/$robot.yaml --out $out"
+  ./build/release/codegen/tauguard-gen --robot "robots/$robot.yaml" --out "$out"
+  ./build/release/codegen/tauguard-gen --quiet --robot "robots/$robot.yaml" --out firmware/generated --check &&
+    echo "the checked-in copy in firmware/generated/$robot is up to date"
+done
