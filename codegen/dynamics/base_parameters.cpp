@@ -214,6 +214,16 @@ BaseParameterSet find_base_parameters(const robot::RobotDescription& robot, cons
     }
   }
   set.closed_form_exact = exact;
+  if (exact) {
+    // The verified closed form is the better beta: its coefficients are exact integers
+    // times the lengths, where least squares leaves -0.9999999999999998.
+    for (Eigen::Index e = 0; e < coeff.rows(); ++e) {
+      double b = 0;
+      for (int m = 0; m < nM; ++m) b += coeff(e, m) * monomial_value(monos[static_cast<std::size_t>(m)], L0);
+      set.beta(e / static_cast<Eigen::Index>(set.dropped.size()), e % static_cast<Eigen::Index>(set.dropped.size())) = b;
+    }
+    set.values = set.regroup(robot.classical_parameters());
+  }
 
   for (std::size_t k = 0; k < set.independent.size(); ++k) {
     std::vector<ClosedFormTerm> terms;

@@ -48,6 +48,16 @@ Ex Graph::intern(const Node& n) {
   return Ex(this, id);
 }
 
+int Graph::scaled_term(Ex e, double& c) const {
+  const Node& m = node(e.id());
+  if (m.op == Op::Mul && node(m.a).op == Op::Const) {
+    c = node(m.a).value;
+    return m.b;
+  }
+  c = 1.0;
+  return e.id();
+}
+
 Ex Graph::constant(double v) {
   assert(std::isfinite(v));
   Node n{Op::Const};
@@ -93,17 +103,8 @@ Ex Graph::add(Ex a, Ex b) {
   if (na.op == Op::Neg) return sub(b, Ex(this, na.a));
   // c1*x + c2*x -> (c1 + c2)*x, and x + c*x -> (1 + c)*x
   {
-    auto scaled = [this](Ex e, double& c) -> int {
-      const Node& m = node(e.id());
-      if (m.op == Op::Mul && node(m.a).op == Op::Const) {
-        c = node(m.a).value;
-        return m.b;
-      }
-      c = 1.0;
-      return e.id();
-    };
     double ca = 0, cb = 0;
-    const int xa = scaled(a, ca), xb = scaled(b, cb);
+    const int xa = scaled_term(a, ca), xb = scaled_term(b, cb);
     if (xa == xb) return mul(constant(ca + cb), Ex(this, xa));
   }
   if (a.id() > b.id()) std::swap(a, b);  // commutative: canonical operand order
@@ -124,17 +125,8 @@ Ex Graph::sub(Ex a, Ex b) {
   if (na.op == Op::Neg) return neg(add(Ex(this, na.a), b));
   {
     // c1*x - c2*x -> (c1 - c2)*x
-    auto scaled = [this](Ex e, double& c) -> int {
-      const Node& m = node(e.id());
-      if (m.op == Op::Mul && node(m.a).op == Op::Const) {
-        c = node(m.a).value;
-        return m.b;
-      }
-      c = 1.0;
-      return e.id();
-    };
     double ca = 0, cb = 0;
-    const int xa = scaled(a, ca), xb = scaled(b, cb);
+    const int xa = scaled_term(a, ca), xb = scaled_term(b, cb);
     if (xa == xb) return mul(constant(ca - cb), Ex(this, xa));
   }
   Node n{Op::Sub};

@@ -87,6 +87,8 @@ class Graph {
     std::size_t operator()(const Key& k) const;
   };
   Ex intern(const Node& n);
+  // e as c * x: returns x's id and sets c (c = 1 when e is not a constant multiple).
+  int scaled_term(Ex e, double& c) const;
 
   std::vector<Node> nodes_;
   std::unordered_map<Key, int, KeyHash> index_;

@@ -1,6 +1,6 @@
 // Host time per call of the generated double model functions of the LWR beside orocos
 // KDL's ChainDynParam on the same inputs in the same run. A benchmark, not a test: run
-//   build/release/tests/bench_model
+//   build/release/tests/bench_model      (or toolchain/print-model-figures.sh)
 #include <benchmark/benchmark.h>
 
 #include <kdl/chaindynparam.hpp>
@@ -15,7 +15,7 @@ namespace gen = tauguard::generated::lwr4;
 namespace {
 
 struct Inputs {
-  double q[7], qd[7], qdd[7];
+  double q[7], qd[7];
   KDL::JntArray kq{7}, kqd{7};
   Inputs() {
     std::mt19937_64 rng(5);
@@ -23,54 +23,40 @@ struct Inputs {
     for (int i = 0; i < 7; ++i) {
       q[i] = u(rng);
       qd[i] = u(rng);
-      qdd[i] = u(rng);
       kq(static_cast<unsigned>(i)) = q[i];
       kqd(static_cast<unsigned>(i)) = qd[i];
     }
   }
 };
 
-const KDL::Chain& chain() {
-  static const KDL::Chain c = tauguard::test::to_kdl_chain(tauguard::test::shipped_robot("lwr4"));
-  return c;
+KDL::ChainDynParam kdl_dynamics() {
+  static const KDL::Chain chain = tauguard::test::to_kdl_chain(tauguard::test::shipped_robot("lwr4"));
+  return KDL::ChainDynParam(chain, KDL::Vector(0, 0, -9.81));
 }
 
-void Generated_Momentum(benchmark::State& st) {
+// One generated function of (q, qd) or of q, writing N outputs.
+template <int N, void (*F)(const double (&)[7], const double (&)[7], double (&)[N])>
+void generated_q_qd(benchmark::State& st) {
   Inputs in;
-  double out[7];
+  double out[N];
   for (auto _ : st) {
-    gen::momentum(in.q, in.qd, out);
+    F(in.q, in.qd, out);
     benchmark::DoNotOptimize(out);
     benchmark::ClobberMemory();
   }
 }
-void Generated_CoriolisTransposeQd(benchmark::State& st) {
+
+template <int N, void (*F)(const double (&)[7], double (&)[N])>
+void generated_q(benchmark::State& st) {
   Inputs in;
-  double out[7];
+  double out[N];
   for (auto _ : st) {
-    gen::coriolis_transpose_qd(in.q, in.qd, out);
+    F(in.q, out);
     benchmark::DoNotOptimize(out);
     benchmark::ClobberMemory();
   }
 }
-void Generated_Gravity(benchmark::State& st) {
-  Inputs in;
-  double out[7];
-  for (auto _ : st) {
-    gen::gravity(in.q, out);
-    benchmark::DoNotOptimize(out);
-    benchmark::ClobberMemory();
-  }
-}
-void Generated_ObserverTerms(benchmark::State& st) {  // [p; C'qd; g] in one generated function
-  Inputs in;
-  double out[21];
-  for (auto _ : st) {
-    gen::observer_terms(in.q, in.qd, out);
-    benchmark::DoNotOptimize(out);
-    benchmark::ClobberMemory();
-  }
-}
+
 void Generated_ThreeCalls(benchmark::State& st) {  // p, C'qd and g by their own functions
   Inputs in;
   double p[7], c[7], g[7];
@@ -84,56 +70,20 @@ void Generated_ThreeCalls(benchmark::State& st) {  // p, C'qd and g by their own
     benchmark::ClobberMemory();
   }
 }
-void Generated_MassMatrix(benchmark::State& st) {
+
+// KDL's calls; `which` bit 0 mass matrix, bit 1 Coriolis, bit 2 gravity.
+template <int which>
+void kdl(benchmark::State& st) {
   Inputs in;
-  double out[49];
-  for (auto _ : st) {
-    gen::mass_matrix(in.q, out);
-    benchmark::DoNotOptimize(out);
-    benchmark::ClobberMemory();
-  }
-}
-void Kdl_JntToMass(benchmark::State& st) {
-  Inputs in;
-  KDL::ChainDynParam dyn(chain(), KDL::Vector(0, 0, -9.81));
-  KDL::JntSpaceInertiaMatrix H(7);
-  for (auto _ : st) {
-    dyn.JntToMass(in.kq, H);
-    benchmark::DoNotOptimize(H.data.data());
-    benchmark::ClobberMemory();
-  }
-}
-void Kdl_JntToCoriolis(benchmark::State& st) {
-  Inputs in;
-  KDL::ChainDynParam dyn(chain(), KDL::Vector(0, 0, -9.81));
-  KDL::JntArray c(7);
-  for (auto _ : st) {
-    dyn.JntToCoriolis(in.kq, in.kqd, c);
-    benchmark::DoNotOptimize(c.data.data());
-    benchmark::ClobberMemory();
-  }
-}
-void Kdl_ThreeCalls(benchmark::State& st) {  // KDL's mass matrix, Coriolis and gravity, as an observer needs
-  Inputs in;
-  KDL::ChainDynParam dyn(chain(), KDL::Vector(0, 0, -9.81));
+  KDL::ChainDynParam dyn = kdl_dynamics();
   KDL::JntSpaceInertiaMatrix H(7);
   KDL::JntArray c(7), g(7);
   for (auto _ : st) {
-    dyn.JntToMass(in.kq, H);
-    dyn.JntToCoriolis(in.kq, in.kqd, c);
-    dyn.JntToGravity(in.kq, g);
+    if (which & 1) dyn.JntToMass(in.kq, H);
+    if (which & 2) dyn.JntToCoriolis(in.kq, in.kqd, c);
+    if (which & 4) dyn.JntToGravity(in.kq, g);
     benchmark::DoNotOptimize(H.data.data());
     benchmark::DoNotOptimize(c.data.data());
-    benchmark::DoNotOptimize(g.data.data());
-    benchmark::ClobberMemory();
-  }
-}
-void Kdl_JntToGravity(benchmark::State& st) {
-  Inputs in;
-  KDL::ChainDynParam dyn(chain(), KDL::Vector(0, 0, -9.81));
-  KDL::JntArray g(7);
-  for (auto _ : st) {
-    dyn.JntToGravity(in.kq, g);
     benchmark::DoNotOptimize(g.data.data());
     benchmark::ClobberMemory();
   }
@@ -141,14 +91,14 @@ void Kdl_JntToGravity(benchmark::State& st) {
 
 }  // namespace
 
-BENCHMARK(Generated_Momentum);
-BENCHMARK(Generated_CoriolisTransposeQd);
-BENCHMARK(Generated_Gravity);
-BENCHMARK(Generated_ObserverTerms);
+BENCHMARK(generated_q_qd<7, gen::momentum>)->Name("Generated_Momentum");
+BENCHMARK(generated_q_qd<7, gen::coriolis_transpose_qd>)->Name("Generated_CoriolisTransposeQd");
+BENCHMARK(generated_q<7, gen::gravity>)->Name("Generated_Gravity");
+BENCHMARK(generated_q_qd<21, gen::observer_terms>)->Name("Generated_ObserverTerms");
 BENCHMARK(Generated_ThreeCalls);
-BENCHMARK(Generated_MassMatrix);
-BENCHMARK(Kdl_JntToMass);
-BENCHMARK(Kdl_JntToCoriolis);
-BENCHMARK(Kdl_JntToGravity);
-BENCHMARK(Kdl_ThreeCalls);
+BENCHMARK(generated_q<49, gen::mass_matrix>)->Name("Generated_MassMatrix");
+BENCHMARK(kdl<1>)->Name("Kdl_JntToMass");
+BENCHMARK(kdl<2>)->Name("Kdl_JntToCoriolis");
+BENCHMARK(kdl<4>)->Name("Kdl_JntToGravity");
+BENCHMARK(kdl<7>)->Name("Kdl_ThreeCalls");
 BENCHMARK_MAIN();
