@@ -13,6 +13,11 @@ if(TAUGUARD_SANITIZE)
 endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  # GCC 12 warns -Wrestrict inside libstdc++'s std::string operator+ at -O2 and above, a
+  # false positive of the compiler (GCC bug 105651), not of our code.
+  add_compile_options(-Wno-restrict)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/toolchain/cmake)
 include(TauguardDependencies)

@@ -1,4 +1,10 @@
-# The detector firmware. For now: the generated double-precision model functions of every
+# The detector firmware.
+
+# The fixed-point runtime (header-only, integer-only): fixed/.
+add_library(tauguard_fixed INTERFACE)
+target_include_directories(tauguard_fixed INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+
+# For now: the generated double-precision model functions of every
 # shipped robot (firmware/generated/<robot>/), checked in so that MCU builds need no CAS.
 set(model_sources)
 foreach(robot IN LISTS TAUGUARD_ROBOTS)

@@ -17,6 +17,22 @@ tauguard_test(test_robot_description codegen/test_robot_description.cpp)
 tauguard_test(test_urdf codegen/test_urdf.cpp)
 tauguard_test(test_model_vs_kdl codegen/test_model_vs_kdl.cpp)
 tauguard_test(test_base_parameters codegen/test_base_parameters.cpp)
+tauguard_test(test_fixed_point firmware/test_fixed_point.cpp)
+target_link_libraries(test_fixed_point PRIVATE tauguard_fixed)
+tauguard_test(test_trig firmware/test_trig.cpp)
+target_link_libraries(test_trig PRIVATE tauguard_fixed)
+
+# No floating point in the fixed-point runtime: this object fails to build if it uses any.
+add_library(integer_only_check OBJECT firmware/integer_only_check.cpp)
+target_link_libraries(integer_only_check PRIVATE tauguard_fixed)
+target_compile_options(integer_only_check PRIVATE -mgeneral-regs-only)
+add_dependencies(test_fixed_point integer_only_check)
+# ... and the flag really rejects floating point.
+add_test(NAME integer_only_flag_rejects_floating_point
+         COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -mgeneral-regs-only -c
+                 ${CMAKE_CURRENT_SOURCE_DIR}/firmware/uses_floating_point.cpp -o /dev/null)
+set_tests_properties(integer_only_flag_rejects_floating_point PROPERTIES WILL_FAIL TRUE)
+
 if(TARGET tauguard_models_double)
   tauguard_test(test_generated_models codegen/test_generated_models.cpp)
   target_link_libraries(test_generated_models PRIVATE tauguard_models_double)

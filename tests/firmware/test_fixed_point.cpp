@@ -1,0 +1,169 @@
+// The fixed-point runtime at its edges: largest and smallest values, rounding of halves,
+// saturation in both directions with the sticky flag, and every format conversion.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cmath>
+#include <utility>
+#include <random>
+
+#include "fixed/q_format.hpp"
+
+using namespace tauguard::fx;
+
+namespace {
+
+// Exact reference: v * 2^-n rounded half away from zero, in long double (64-bit mantissa,
+// exact for the int64 values used here up to 2^63 when n >= 0).
+std::int64_t reference_round_shift(std::int64_t v, int n) {
+  const long double x = std::ldexp(static_cast<long double>(v), -n);
+  return static_cast<std::int64_t>(std::round(x));  // std::round: halves away from zero
+}
+
+// rescale<To, From> for every pair of formats 0..31, indexed [From][To].
+using RescaleFn = std::int32_t (*)(std::int32_t, Status&);
+template <int From, int... To>
+constexpr std::array<RescaleFn, 32> rescale_row(std::integer_sequence<int, To...>) {
+  return {&rescale<To, From>...};
+}
+template <int... From>
+constexpr std::array<std::array<RescaleFn, 32>, 32> rescale_table(std::integer_sequence<int, From...>) {
+  return {rescale_row<From>(std::make_integer_sequence<int, 32>{})...};
+}
+constexpr auto kRescale = rescale_table(std::make_integer_sequence<int, 32>{});
+
+}  // namespace
+
+TEST(FixedPoint, RoundShiftRoundsHalvesAwayFromZero) {
+  EXPECT_EQ(round_shift(3, 1), 2);    // 1.5 -> 2
+  EXPECT_EQ(round_shift(-3, 1), -2);  // -1.5 -> -2
+  EXPECT_EQ(round_shift(1, 1), 1);    // 0.5 -> 1
+  EXPECT_EQ(round_shift(-1, 1), -1);  // -0.5 -> -1
+  EXPECT_EQ(round_shift(5, 2), 1);    // 1.25 -> 1
+  EXPECT_EQ(round_shift(-5, 2), -1);
+  EXPECT_EQ(round_shift(6, 2), 2);    // 1.5 -> 2
+  EXPECT_EQ(round_shift(-6, 2), -2);
+  EXPECT_EQ(round_shift(7, 2), 2);    // 1.75 -> 2
+  EXPECT_EQ(round_shift(INT64_MAX, 63), 1);
+  EXPECT_EQ(round_shift(INT64_MIN, 63), -1);
+  EXPECT_EQ(round_shift(INT64_MIN, 1), INT64_MIN / 2);
+  EXPECT_EQ(round_shift(12345, 0), 12345);
+  EXPECT_EQ(round_shift(3, -2), 12);
+  EXPECT_EQ(round_shift(INT64_MAX / 2, -4), INT64_MAX);  // clamped, then saturates any store
+  EXPECT_EQ(round_shift(42, 64), 0);
+}
+
+TEST(FixedPoint, RoundShiftMatchesExactRoundingOnRandomValues) {
+  std::mt19937_64 rng(1);
+  for (int i = 0; i < 200000; ++i) {
+    const std::int64_t v = static_cast<std::int64_t>(rng()) >> (rng() % 40);
+    const int n = 1 + static_cast<int>(rng() % 40);
+    ASSERT_EQ(round_shift(v, n), reference_round_shift(v, n)) << v << " >> " << n;
+  }
+}
+
+TEST(FixedPoint, SaturationIsStickyAndGoesBothWays) {
+  Status st;
+  EXPECT_EQ(saturate(kMax, st), kMax);
+  EXPECT_EQ(saturate(kMin, st), kMin);
+  EXPECT_FALSE(st.saturated);
+  EXPECT_EQ(saturate(std::int64_t{kMax} + 1, st), kMax);
+  EXPECT_TRUE(st.saturated);
+  Status st2;
+  EXPECT_EQ(saturate(std::int64_t{kMin} - 1, st2), kMin);
+  EXPECT_TRUE(st2.saturated);
+  EXPECT_EQ(saturate(0, st2), 0);
+  EXPECT_TRUE(st2.saturated);  // sticky: a later good store does not clear it
+}
+
+TEST(FixedPoint, MultiplyRoundsAndSaturates) {
+  Status st;
+  // 1.5 (Q30) * 1.5 (Q30) = 2.25 in Q28.
+  const std::int32_t a = 3 << 29;
+  EXPECT_EQ((mul<28, 30, 30>(a, a, st)), static_cast<std::int32_t>(2.25 * (1 << 28)));
+  // Smallest values: 2^-30 * 2^-30 in Q31 rounds to 0; 2^-1 * 2^-30 = 2^-31 exactly.
+  EXPECT_EQ((mul<31, 30, 30>(1, 1, st)), 0);
+  EXPECT_EQ((mul<31, 30, 30>(1 << 29, 1, st)), 1);
+  // A half: 3 * 2^-31 * 0.5 = 1.5 * 2^-31 rounds to 2 in Q31; -1.5 to -2.
+  EXPECT_EQ((mul<31, 31, 31>(3, 1 << 30, st)), 2);
+  EXPECT_EQ((mul<31, 31, 31>(-3, 1 << 30, st)), -2);
+  EXPECT_FALSE(st.saturated);
+  // Largest values: (2^31 - 1)^2 in Q0 from Q15 x Q15 overflows int32 in both signs.
+  EXPECT_EQ((mul<0, 15, 15>(kMax, kMax, st)), kMax);
+  EXPECT_TRUE(st.saturated);
+  Status st2;
+  EXPECT_EQ((mul<0, 15, 15>(kMax, kMin, st2)), kMin);
+  EXPECT_TRUE(st2.saturated);
+  Status st3;
+  EXPECT_EQ((mul<30, 0, 0>(kMin, kMin, st3)), kMax);  // output format finer than the product
+  EXPECT_TRUE(st3.saturated);
+}
+
+TEST(FixedPoint, AddAndSubAlignFormatsExactlyAndSaturate) {
+  Status st;
+  // 1.0 (Q30) + 0.25 (Q20) = 1.25 in Q29.
+  EXPECT_EQ((add<29, 30, 20>(1 << 30, 1 << 18, st)), static_cast<std::int32_t>(1.25 * (1 << 29)));
+  // 2^-30 + 2^-30 in Q29 is exactly 2^-29.
+  EXPECT_EQ((add<29, 30, 30>(1, 1, st)), 1);
+  // 2^-30 in Q29 is a half: rounds away from zero.
+  EXPECT_EQ((add<29, 30, 30>(1, 0, st)), 1);
+  EXPECT_EQ((add<29, 30, 30>(-1, 0, st)), -1);
+  EXPECT_EQ((sub<29, 30, 30>(0, 1, st)), -1);
+  EXPECT_EQ((sub<30, 30, 30>(kMax, kMax, st)), 0);
+  EXPECT_FALSE(st.saturated);
+  EXPECT_EQ((add<30, 30, 30>(kMax, 1, st)), kMax);
+  EXPECT_TRUE(st.saturated);
+  Status st2;
+  EXPECT_EQ((sub<30, 30, 30>(kMin, 1, st2)), kMin);
+  EXPECT_TRUE(st2.saturated);
+  Status st3;
+  // Coarse to fine: 2^31 - 1 in Q0 to Q31 cannot fit, saturates even through the clamp.
+  EXPECT_EQ((add<31, 0, 0>(kMax, kMax, st3)), kMax);
+  EXPECT_TRUE(st3.saturated);
+}
+
+TEST(FixedPoint, NegationSaturatesOnlyAtTheMostNegativeValue) {
+  Status st;
+  EXPECT_EQ((neg<30, 30>(kMax, st)), -kMax);
+  EXPECT_EQ((neg<30, 30>(5, st)), -5);
+  EXPECT_FALSE(st.saturated);
+  EXPECT_EQ((neg<30, 30>(kMin, st)), kMax);
+  EXPECT_TRUE(st.saturated);
+}
+
+TEST(FixedPoint, EveryFormatConversionRoundsOrSaturates) {
+  // All pairs of formats from Q0 to Q31: converting a value to a finer format and back is
+  // exact when it fits, and rounding to a coarser format is within half a step.
+  std::mt19937_64 rng(2);
+  for (int from = 0; from <= 31; ++from) {
+    for (int to = 0; to <= 31; ++to) {
+      for (int trial = 0; trial < 200; ++trial) {
+        const std::int32_t raw = static_cast<std::int32_t>(rng());
+        Status st;
+        std::int64_t expect = 0;
+        if (to >= from) {
+          expect = static_cast<std::int64_t>(raw) * (std::int64_t{1} << (to - from));
+        } else {
+          expect = reference_round_shift(raw, from - to);
+        }
+        const bool overflow = expect > kMax || expect < kMin;
+        const std::int32_t got = kRescale[static_cast<std::size_t>(from)][static_cast<std::size_t>(to)](raw, st);
+        ASSERT_EQ(st.saturated, overflow) << from << " -> " << to << " raw " << raw;
+        ASSERT_EQ(got, overflow ? (expect > 0 ? kMax : kMin) : expect) << from << " -> " << to << " raw " << raw;
+      }
+    }
+  }
+}
+
+TEST(FixedPoint, TypedWrappersCarryTheirFormats) {
+  Status st;
+  const Q<30> half{1 << 29};
+  const Q<28> two{2 << 28};
+  const Q<29> one = operator_mul<29>(half, two, st);
+  EXPECT_EQ(one.raw, 1 << 29);
+  const Q<29> one_and_half = operator_add<29>(one, half, st);
+  EXPECT_EQ(one_and_half.raw, 3 << 28);
+  const Q<30> back = convert<30>(one_and_half, st);
+  EXPECT_EQ(back.raw, 3 << 29);
+  EXPECT_FALSE(st.saturated);
+}
