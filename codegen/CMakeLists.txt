@@ -4,7 +4,9 @@ add_library(tauguard_codegen STATIC
   robot/description.cpp robot/yaml_fields.cpp robot/load_yaml.cpp robot/load_urdf.cpp
   dynamics/vec3.cpp dynamics/symbolic_model.cpp dynamics/base_parameters.cpp
   dynamics/closed_form.cpp dynamics/regressor_pieces.cpp dynamics/derived_model.cpp
-  emit/cpp_function.cpp emit/model_files.cpp emit/summary.cpp)
+  emit/cpp_function.cpp emit/model_files.cpp emit/summary.cpp
+  emit/fixed_function.cpp emit/fixed_model_files.cpp
+  fixed/range_analysis.cpp fixed/fixed_plan.cpp)
 target_include_directories(tauguard_codegen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tauguard_codegen PUBLIC Eigen3::Eigen PkgConfig::GINAC yaml-cpp PkgConfig::URDFDOM)
 

@@ -9,12 +9,24 @@ target_include_directories(tauguard_fixed INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 set(model_sources)
 foreach(robot IN LISTS TAUGUARD_ROBOTS)
   set(src ${CMAKE_CURRENT_SOURCE_DIR}/generated/${robot}/${robot}_model.cpp)
-  if(NOT EXISTS ${src})
+  if(NOT EXISTS ${src} OR NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/generated/${robot}/${robot}_model_fx.cpp)
     # Only while bootstrapping a new robot: the generator must be built before its output.
     message(WARNING "tauguard: ${src} is missing; build the 'regenerate' target, then reconfigure")
     return()
   endif()
   list(APPEND model_sources ${src})
+  list(APPEND model_fx_sources ${CMAKE_CURRENT_SOURCE_DIR}/generated/${robot}/${robot}_model_fx.cpp)
 endforeach()
 add_library(tauguard_models_double STATIC ${model_sources})
 target_include_directories(tauguard_models_double PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/generated)
+
+# The integer-only twins (generated/<robot>/<robot>_model_fx.*). Built with
+# -mgeneral-regs-only on x86-64, so any floating point in them fails the build.
+add_library(tauguard_models_fixed STATIC ${model_fx_sources})
+target_include_directories(tauguard_models_fixed PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/generated)
+target_link_libraries(tauguard_models_fixed PUBLIC tauguard_fixed)
+# -O2: at -O3 GCC spends twice the time on these long straight-line functions for no gain.
+target_compile_options(tauguard_models_fixed PRIVATE -O2)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+  target_compile_options(tauguard_models_fixed PRIVATE -mgeneral-regs-only)
+endif()

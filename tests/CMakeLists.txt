@@ -37,6 +37,11 @@ if(TARGET tauguard_models_double)
   tauguard_test(test_generated_models codegen/test_generated_models.cpp)
   target_link_libraries(test_generated_models PRIVATE tauguard_models_double)
   tauguard_test(test_generated_drift codegen/test_generated_drift.cpp)
+  tauguard_test(test_fixed_models codegen/test_fixed_models.cpp)
+  target_link_libraries(test_fixed_models PRIVATE tauguard_models_double tauguard_models_fixed)
+  if(TAUGUARD_SANITIZE)
+    target_compile_definitions(test_fixed_models PRIVATE TAUGUARD_SANITIZED)
+  endif()
 
   # The generator's own drift check, as a user runs it.
   foreach(robot IN LISTS TAUGUARD_ROBOTS)

@@ -56,4 +56,17 @@ void print_summary(std::ostream& os, const dynamics::DerivedModel& m) {
   os << "derivation: " << std::setprecision(3) << m.derivation_seconds << " s\n";
 }
 
+void print_fixed_summary(std::ostream& os, const FixedModelFiles& files) {
+  os << "\nfixed-point functions (int32 values, int64 products; proven bound on |error| of every output):\n";
+  for (const auto& r : files.reports) {
+    os << "  " << std::left << std::setw(32) << r.name << std::right << std::setw(7) << r.total_ops << " ops  ("
+       << r.ops << "), bound " << std::setprecision(3) << r.worst_bound << "\n";
+  }
+  double yb = 0, yc = 0;
+  for (double v : files.regressor_product_bound) yb = std::max(yb, v);
+  for (double v : files.coriolis_regressor_product_bound) yc = std::max(yc, v);
+  os << "  base_regressor_fx * theta_b: bound " << yb << " N m; coriolis_transpose_regressor_fx * theta_b: bound " << yc
+     << " N m\n";
+}
+
 }  // namespace tauguard::emit

@@ -6,9 +6,12 @@
 #include <ostream>
 
 #include "dynamics/derived_model.hpp"
+#include "emit/fixed_model_files.hpp"
 
 namespace tauguard::emit {
 
 void print_summary(std::ostream& os, const dynamics::DerivedModel& model);
+// Per fixed-point function: operation counts, widest word and the proven error bound.
+void print_fixed_summary(std::ostream& os, const FixedModelFiles& files);
 
 }  // namespace tauguard::emit

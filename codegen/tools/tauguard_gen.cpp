@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "dynamics/derived_model.hpp"
+#include "emit/fixed_model_files.hpp"
 #include "emit/model_files.hpp"
 #include "emit/summary.hpp"
 #include "robot/load.hpp"
@@ -102,9 +103,12 @@ int main(int argc, char** argv) {
     prov.command = "tauguard-gen --robot " + prov.input_label + " --out " + out_label +
                    " (all robots: cmake --build --preset release --target regenerate)";
     const emit::ModelFiles files = emit::emit_model_files(model, prov);
+    const emit::FixedModelFiles fixed_files = emit::emit_fixed_model_files(model, prov);
     const fs::path dir = fs::path(out_dir) / robot.name;
-    const std::pair<std::string, const std::string*> outputs[] = {{files.header_name, &files.header},
-                                                                 {files.source_name, &files.source}};
+    std::vector<std::pair<std::string, const std::string*>> outputs = {{files.header_name, &files.header},
+                                                                      {files.source_name, &files.source}};
+    for (const auto& [name, text] : fixed_files.files) outputs.emplace_back(name, &text);
+    if (!quiet) emit::print_fixed_summary(std::cout, fixed_files);
     if (check) {
       int stale = 0;
       for (const auto& [name, text] : outputs) {

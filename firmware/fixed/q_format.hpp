@@ -27,17 +27,13 @@ struct Q {
 inline constexpr std::int32_t kMax = INT32_MAX;
 inline constexpr std::int32_t kMin = INT32_MIN;
 
-// Clamps to int32, raising the flag when it clamps.
+// Clamps to int32, raising the flag when it clamps. Written without branches (the
+// compiler makes conditional moves of it), because generated code has thousands of these
+// in one straight-line function.
 constexpr std::int32_t saturate(std::int64_t v, Status& st) {
-  if (v > kMax) {
-    st.saturated = true;
-    return kMax;
-  }
-  if (v < kMin) {
-    st.saturated = true;
-    return kMin;
-  }
-  return static_cast<std::int32_t>(v);
+  const std::int64_t c = v < kMin ? std::int64_t{kMin} : (v > kMax ? std::int64_t{kMax} : v);
+  st.saturated = st.saturated | (c != v);
+  return static_cast<std::int32_t>(c);
 }
 
 // v * 2^n for 0 <= n < 63, clamped to the int64 range (a clamped value then saturates
@@ -61,6 +57,13 @@ constexpr std::int64_t round_shift(std::int64_t v, int n) {
   return -static_cast<std::int64_t>(m);
 }
 
+// round_shift for |v| <= 2^62 and 1 <= n <= 62, without branches: floor((v + h - [v < 0])
+// / 2^n) with h = 2^(n-1) is v / 2^n rounded half away from zero (arithmetic shift).
+constexpr std::int64_t round_shift_small(std::int64_t v, int n) {
+  const std::int64_t half = std::int64_t{1} << (n - 1);
+  return (v + half - static_cast<std::int64_t>(v < 0)) >> n;
+}
+
 // raw value in format From, in format To (rounded, saturated).
 template <int To, int From>
 constexpr std::int32_t rescale(std::int32_t a, Status& st) {
@@ -75,39 +78,52 @@ constexpr std::int32_t rescale(std::int32_t a, Status& st) {
 // a (format Fa) * b (format Fb) in format Fo.
 template <int Fo, int Fa, int Fb>
 constexpr std::int32_t mul(std::int32_t a, std::int32_t b, Status& st) {
-  const std::int64_t p = static_cast<std::int64_t>(a) * b;  // format Fa + Fb, exact
+  const std::int64_t p = static_cast<std::int64_t>(a) * b;  // format Fa + Fb, exact, |p| <= 2^62
   constexpr int shift = Fa + Fb - Fo;
   static_assert(shift > -32, "mul: output format too fine for the operands");
-  return saturate(round_shift(p, shift), st);
+  if constexpr (shift >= 1 && shift <= 62) {
+    return saturate(round_shift_small(p, shift), st);
+  } else {
+    return saturate(round_shift(p, shift), st);
+  }
 }
 
 // a (format Fa) + b (format Fb) in format Fo. Both operands are aligned exactly in int64
-// at the finer of their formats (at most 31 bits apart), then rounded once.
+// at the finer of their formats (at most 30 bits apart, so |sum| <= 2^62), then rounded
+// once.
 template <int Fo, int Fa, int Fb>
 constexpr std::int32_t add(std::int32_t a, std::int32_t b, Status& st) {
   constexpr int F = Fa > Fb ? Fa : Fb;
-  static_assert(F - Fa < 32 && F - Fb < 32, "add: operand formats too far apart");
+  static_assert(F - Fa <= 30 && F - Fb <= 30, "add: operand formats too far apart");
   const std::int64_t s = static_cast<std::int64_t>(a) * (std::int64_t{1} << (F - Fa)) +
                          static_cast<std::int64_t>(b) * (std::int64_t{1} << (F - Fb));
   if constexpr (Fo >= F) {
     static_assert(Fo - F < 32, "add: output format too fine");
     return saturate(shift_left_clamped(s, Fo - F), st);
   } else {
-    return saturate(round_shift(s, F - Fo), st);
+    if constexpr (F - Fo <= 62) {
+      return saturate(round_shift_small(s, F - Fo), st);
+    } else {
+      return saturate(round_shift(s, F - Fo), st);
+    }
   }
 }
 
 template <int Fo, int Fa, int Fb>
 constexpr std::int32_t sub(std::int32_t a, std::int32_t b, Status& st) {
   constexpr int F = Fa > Fb ? Fa : Fb;
-  static_assert(F - Fa < 32 && F - Fb < 32, "sub: operand formats too far apart");
+  static_assert(F - Fa <= 30 && F - Fb <= 30, "sub: operand formats too far apart");
   const std::int64_t s = static_cast<std::int64_t>(a) * (std::int64_t{1} << (F - Fa)) -
                          static_cast<std::int64_t>(b) * (std::int64_t{1} << (F - Fb));
   if constexpr (Fo >= F) {
     static_assert(Fo - F < 32, "sub: output format too fine");
     return saturate(shift_left_clamped(s, Fo - F), st);
   } else {
-    return saturate(round_shift(s, F - Fo), st);
+    if constexpr (F - Fo <= 62) {
+      return saturate(round_shift_small(s, F - Fo), st);
+    } else {
+      return saturate(round_shift(s, F - Fo), st);
+    }
   }
 }
 
@@ -115,6 +131,20 @@ constexpr std::int32_t sub(std::int32_t a, std::int32_t b, Status& st) {
 template <int Fo, int Fa>
 constexpr std::int32_t neg(std::int32_t a, Status& st) {
   return rescale<Fo, Fa>(saturate(-static_cast<std::int64_t>(a), st), st);
+}
+
+// An input clamped to its declared raw range [lo, hi]; outside it the flag is raised, so an
+// out-of-range state is never computed with silently (and never wraps).
+constexpr std::int32_t clamp_input(std::int32_t v, std::int32_t lo, std::int32_t hi, Status& st) {
+  if (v < lo) {
+    st.saturated = true;
+    return lo;
+  }
+  if (v > hi) {
+    st.saturated = true;
+    return hi;
+  }
+  return v;
 }
 
 // Typed wrappers for hand-written firmware code.

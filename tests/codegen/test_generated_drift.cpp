@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "dynamics/derived_model.hpp"
+#include "emit/fixed_model_files.hpp"
 #include "emit/model_files.hpp"
 #include "robot/load.hpp"
 #include "support/robots.hpp"
@@ -41,6 +42,9 @@ TEST_P(GeneratedDrift, CheckedInFilesEqualFreshOutput) {
       << dir << files.header_name << " is stale: cmake --build --preset release --target regenerate";
   EXPECT_TRUE(read(dir + files.source_name) == files.source)
       << dir << files.source_name << " is stale: cmake --build --preset release --target regenerate";
+  for (const auto& [file, text] : emit::emit_fixed_model_files(model, p).files) {
+    EXPECT_TRUE(read(dir + file) == text) << dir << file << " is stale: cmake --build --preset release --target regenerate";
+  }
 }
 
 TEST(GeneratedDrift, ChangedInputChangesTheOutput) {

@@ -1,0 +1,51 @@
+// The fixed-point plan of a set of outputs: for every node its proven range, its Q format
+// (int32 with `frac` fractional bits) chosen so that it cannot overflow, and a sound bound
+// on its absolute error against exact arithmetic on the exact inputs.
+//
+// Error propagation (e = error bound, R = proven magnitude, rho = rounding of the store,
+// half a unit of the node's last place when bits are dropped, 0 when the store is exact):
+//   constant   |round(c 2^f) 2^-f - c|          input     2^-(f+1)  (quantising the real input)
+//   sin, cos   5e-9 (fx::sincos_q28) + 2^-29 (the angle quantised to Q28)
+//   a +- b     e_a + e_b + rho                   -a        e_a
+//   a * b      R_a e_b + R_b e_a + e_a e_b + rho
+// A format is 30 - ceil(log2 R) fractional bits, so the proven range uses at most half of
+// int32; the plan checks that e < R, so the computed value cannot overflow either.
+#pragma once
+
+#include <map>
+#include <stdexcept>
+#include <vector>
+
+#include "expr/graph.hpp"
+#include "fixed/range_analysis.hpp"
+
+namespace tauguard::fixed {
+
+inline constexpr double kSinCosError = 5e-9;  // fx::sincos_q28, see firmware/fixed/trig.hpp
+inline constexpr int kAngleFrac = 28;         // joint angles enter in Q28
+inline constexpr int kTrigFrac = 30;          // sin/cos come out in Q30
+inline constexpr int kMinFrac = -30;
+inline constexpr int kMaxFrac = 62;
+
+struct NodePlan {
+  Interval range;
+  int frac = 0;
+  double error = 0;
+  std::int64_t raw_constant = 0;  // for Const nodes: the stored integer
+};
+
+struct FixedPlan {
+  std::vector<NodePlan> nodes;  // by node id (reachable nodes only are meaningful)
+  std::vector<char> used;
+  std::map<int, int> input_frac;  // format of every plain input (qd, qdd)
+};
+
+int frac_for(double magnitude);
+
+// `inputs`: ranges by input number (joint angles enter only through sin/cos, in Q28);
+// `input_frac`: the format of every plain input (qd, qdd), as the function's callers
+// deliver them.
+FixedPlan plan_fixed(const expr::Graph& g, const std::vector<expr::Ex>& outputs, const std::map<int, Interval>& inputs,
+                     const std::map<int, int>& input_frac);
+
+}  // namespace tauguard::fixed

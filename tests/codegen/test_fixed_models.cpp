@@ -1,0 +1,86 @@
+// The generated integer-only model functions against the double ones they were planned
+// from: the measured error of every output stays within its proven bound, no saturation
+// occurs inside the declared ranges (random states and range corners), and a state outside
+// the ranges raises the flag. toolchain/print-fixed-figures.sh runs 10^6 states through
+// every function; this suite runs 10^6 through the observer's functions (release build).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <random>
+
+#include "lwr4/lwr4_model.hpp"
+#include "lwr4/lwr4_model_fx.hpp"
+#include "lwr4/lwr4_model_fx_bounds.hpp"
+#include "lwr4_zero_pattern/lwr4_zero_pattern_model.hpp"
+#include "lwr4_zero_pattern/lwr4_zero_pattern_model_fx.hpp"
+#include "lwr4_zero_pattern/lwr4_zero_pattern_model_fx_bounds.hpp"
+#include "puma560/puma560_model.hpp"
+#include "puma560/puma560_model_fx.hpp"
+#include "puma560/puma560_model_fx_bounds.hpp"
+#include "support/fixed_models.hpp"
+#include "support/robots.hpp"
+
+TAUGUARD_FIXED_API(lwr4)
+TAUGUARD_FIXED_API(lwr4_zero_pattern)
+TAUGUARD_FIXED_API(puma560)
+
+using namespace tauguard;
+
+namespace {
+
+#ifdef TAUGUARD_SANITIZED
+constexpr int kScale = 50;  // sanitizers are slow: 1/50 of the states
+#else
+constexpr int kScale = 1;
+#endif
+
+template <class Api>
+class FixedModel : public ::testing::Test {};
+using Apis = ::testing::Types<test::lwr4_fx_api, test::lwr4_zero_pattern_fx_api, test::puma560_fx_api>;
+TYPED_TEST_SUITE(FixedModel, Apis);
+
+}  // namespace
+
+TYPED_TEST(FixedModel, ObserverFunctionsStayWithinTheirBoundsOverAMillionStates) {
+  const int states = (std::string(TypeParam::name) == "lwr4" ? 1000000 : 100000) / kScale;
+  const auto r = test::check_fixed<TypeParam>(test::shipped_robot(TypeParam::name), states, 1, test::kObserverFunctions);
+  for (const auto& f : r) {
+    EXPECT_LE(f.worst_ratio, 1.0) << f.name << ": measured " << f.worst_error << " against bound " << f.bound_at_worst;
+    EXPECT_FALSE(f.saturated) << f.name;
+    EXPECT_GT(f.worst_error, 0.0) << f.name << ": no error measured at all (a check that cannot fail?)";
+  }
+}
+
+TYPED_TEST(FixedModel, RegressorFunctionsStayWithinTheirBounds) {
+  const auto r = test::check_fixed<TypeParam>(test::shipped_robot(TypeParam::name), 20000 / kScale, 2,
+                                              test::kRegressorFunctions);
+  for (const auto& f : r) {
+    EXPECT_LE(f.worst_ratio, 1.0) << f.name << ": measured " << f.worst_error << " against bound " << f.bound_at_worst;
+    EXPECT_FALSE(f.saturated) << f.name;
+  }
+}
+
+TYPED_TEST(FixedModel, RangeCornersStayWithinTheirBounds) {
+  const auto r = test::check_fixed_corners<TypeParam>(test::shipped_robot(TypeParam::name));
+  for (const auto& f : r) {
+    EXPECT_LE(f.worst_ratio, 1.0) << f.name << ": measured " << f.worst_error << " against bound " << f.bound_at_worst;
+    EXPECT_FALSE(f.saturated) << f.name;
+  }
+}
+
+TYPED_TEST(FixedModel, StatesOutsideTheDeclaredRangesRaiseTheFlag) {
+  const auto robot = test::shipped_robot(TypeParam::name);
+  const int n = TypeParam::n;
+  for (int i = 0; i < n; ++i) {
+    for (int which = 0; which < 3; ++which) {
+      test::State x = test::zero_state(n);
+      const auto& l = robot.joints[static_cast<std::size_t>(i)].limits;
+      if (which == 0) x.q[static_cast<std::size_t>(i)] = l.position_max + 0.01;
+      if (which == 1) x.qd[static_cast<std::size_t>(i)] = -l.velocity * 1.01;
+      if (which == 2) x.qdd[static_cast<std::size_t>(i)] = l.acceleration * 1.01;
+      EXPECT_TRUE(test::inverse_dynamics_flags<TypeParam>(x)) << "joint " << i << " input " << which;
+    }
+  }
+  EXPECT_FALSE(test::inverse_dynamics_flags<TypeParam>(test::zero_state(n)));
+}

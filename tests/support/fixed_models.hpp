@@ -1,0 +1,240 @@
+// Test and figure support for the generated fixed-point models: one table per robot that
+// pairs every fixed function with its double twin, its output formats and its proven
+// bounds, and the checks that run states through them.
+#pragma once
+
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "fixed/q_format.hpp"
+#include "robot/description.hpp"
+
+namespace tauguard::test {
+
+struct State {
+  std::vector<double> q, qd, qdd;
+};
+inline State zero_state(int n) {
+  return {std::vector<double>(static_cast<std::size_t>(n)), std::vector<double>(static_cast<std::size_t>(n)),
+          std::vector<double>(static_cast<std::size_t>(n))};
+}
+
+struct FixedEntry {
+  std::string name;
+  std::size_t outputs;
+  // Evaluate at a state: double outputs; fixed outputs as values, and the flag.
+  std::function<void(const State&, std::vector<double>&)> dbl;
+  std::function<void(const State&, std::vector<double>&, bool&)> fx;
+  const double* bound;
+};
+
+struct FixedResult {
+  std::string name;
+  double worst_error = 0;     // largest |fixed - double| over outputs and states
+  double bound_at_worst = 0;  // the proven bound of the output where worst_ratio was reached
+  double worst_ratio = 0;     // max (|fixed - double| - slack) / bound
+  double max_bound = 0;
+  bool saturated = false;
+};
+
+inline const std::vector<std::string> kObserverFunctions = {"momentum",      "coriolis_transpose_qd", "gravity",
+                                                            "observer_terms", "mass_matrix",          "inverse_dynamics"};
+inline const std::vector<std::string> kRegressorFunctions = {"base_regressor", "coriolis_transpose_regressor",
+                                                             "regressor_pieces"};
+
+// The double reference is itself rounded (about 1e-15 relative); this slack keeps its
+// rounding from being charged to the fixed-point code.
+inline double reference_slack(double v) { return 1e-12 * (1.0 + std::abs(v)); }
+
+template <class Api>
+void accumulate(const State& x, const std::vector<std::string>& names, std::vector<FixedResult>& results) {
+  static const std::vector<FixedEntry> table = Api::table();
+  std::vector<double> d, f;
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    const FixedEntry* e = nullptr;
+    for (const auto& t : table) {
+      if (t.name == names[k]) e = &t;
+    }
+    if (!e) throw std::invalid_argument("no fixed function " + names[k]);
+    FixedResult& r = results[k];
+    r.name = names[k];
+    bool sat = false;
+    e->dbl(x, d);
+    e->fx(x, f, sat);
+    r.saturated = r.saturated || sat;
+    for (std::size_t o = 0; o < e->outputs; ++o) {
+      const double err = std::abs(f[o] - d[o]);
+      const double b = e->bound[o];
+      r.max_bound = std::max(r.max_bound, b);
+      r.worst_error = std::max(r.worst_error, err);
+      const double excess = std::max(0.0, err - reference_slack(d[o]));
+      const double ratio = b > 0 ? excess / b : (excess > 0 ? std::numeric_limits<double>::infinity() : 0.0);
+      if (ratio > r.worst_ratio) {
+        r.worst_ratio = ratio;
+        r.bound_at_worst = b;
+      }
+    }
+  }
+}
+
+template <class Api>
+std::vector<FixedResult> check_fixed(const robot::RobotDescription& robot, int states, unsigned seed,
+                                     const std::vector<std::string>& names) {
+  std::vector<FixedResult> results(names.size());
+  std::mt19937_64 rng(seed);
+  const int n = robot.dof();
+  State x = zero_state(n);
+  for (int s = 0; s < states; ++s) {
+    for (int i = 0; i < n; ++i) {
+      const auto& l = robot.joints[static_cast<std::size_t>(i)].limits;
+      x.q[static_cast<std::size_t>(i)] = std::uniform_real_distribution<double>(l.position_min, l.position_max)(rng);
+      x.qd[static_cast<std::size_t>(i)] = std::uniform_real_distribution<double>(-l.velocity, l.velocity)(rng);
+      x.qdd[static_cast<std::size_t>(i)] = std::uniform_real_distribution<double>(-l.acceleration, l.acceleration)(rng);
+    }
+    accumulate<Api>(x, names, results);
+  }
+  return results;
+}
+
+// Range corners: positions all at the lower limit, all at the upper, and alternating;
+// velocities at +-limit in every sign pattern; accelerations at the limit with the
+// velocity's sign and against it.
+template <class Api>
+std::vector<FixedResult> check_fixed_corners(const robot::RobotDescription& robot) {
+  std::vector<std::string> names = kObserverFunctions;
+  names.insert(names.end(), kRegressorFunctions.begin(), kRegressorFunctions.end());
+  std::vector<FixedResult> results(names.size());
+  const int n = robot.dof();
+  State x = zero_state(n);
+  for (int pos = 0; pos < 3; ++pos) {
+    for (unsigned signs = 0; signs < (1u << n); ++signs) {
+      for (int along = 0; along < 2; ++along) {
+        for (int i = 0; i < n; ++i) {
+          const auto& l = robot.joints[static_cast<std::size_t>(i)].limits;
+          const bool hi = pos == 1 || (pos == 2 && i % 2 == 1);
+          const double sgn = (signs >> i) & 1u ? 1.0 : -1.0;
+          x.q[static_cast<std::size_t>(i)] = hi ? l.position_max : l.position_min;
+          x.qd[static_cast<std::size_t>(i)] = sgn * l.velocity;
+          x.qdd[static_cast<std::size_t>(i)] = (along ? sgn : -sgn) * l.acceleration;
+        }
+        accumulate<Api>(x, names, results);
+      }
+    }
+  }
+  return results;
+}
+
+template <class Api>
+bool inverse_dynamics_flags(const State& x) {
+  std::vector<double> f;
+  bool sat = false;
+  for (const auto& e : Api::table()) {
+    if (e.name == "inverse_dynamics") e.fx(x, f, sat);
+  }
+  return sat;
+}
+
+}  // namespace tauguard::test
+
+// One robot's table: every fixed function next to its double twin.
+#define TAUGUARD_FIXED_API(NS)                                                                                      \
+  namespace tauguard::test {                                                                                        \
+  struct NS##_fx_api {                                                                                              \
+    static constexpr const char* name = #NS;                                                                        \
+    static constexpr int n = generated::NS::kDof;                                                                   \
+    static constexpr int nb = generated::NS::kNumBaseParameters;                                                    \
+    struct In {                                                                                                     \
+      double q[n], qd[n], qdd[n];                                                                                   \
+      std::int32_t rq[n], rqd[n], rqdd[n];                                                                          \
+      explicit In(const State& x) {                                                                                 \
+        for (int i = 0; i < n; ++i) {                                                                               \
+          q[i] = x.q[static_cast<std::size_t>(i)];                                                                  \
+          qd[i] = x.qd[static_cast<std::size_t>(i)];                                                                \
+          qdd[i] = x.qdd[static_cast<std::size_t>(i)];                                                              \
+          rq[i] = static_cast<std::int32_t>(std::llround(std::ldexp(q[i], generated::NS::kAngleFrac)));             \
+          rqd[i] = static_cast<std::int32_t>(std::llround(std::ldexp(qd[i], generated::NS::kQdFrac[i])));           \
+          rqdd[i] = static_cast<std::int32_t>(std::llround(std::ldexp(qdd[i], generated::NS::kQddFrac[i])));        \
+        }                                                                                                           \
+      }                                                                                                             \
+    };                                                                                                              \
+    template <std::size_t N>                                                                                        \
+    static void values(const std::int32_t (&raw)[N], const std::int8_t (&frac)[N], std::vector<double>& out) {      \
+      out.resize(N);                                                                                                \
+      for (std::size_t k = 0; k < N; ++k) out[k] = std::ldexp(static_cast<double>(raw[k]), -frac[k]);               \
+    }                                                                                                               \
+    template <std::size_t N>                                                                                        \
+    static void copy(const double (&v)[N], std::vector<double>& out) {                                              \
+      out.assign(v, v + N);                                                                                         \
+    }                                                                                                               \
+    static std::vector<FixedEntry> table() {                                                                        \
+      namespace G = generated::NS;                                                                                  \
+      std::vector<FixedEntry> t;                                                                                    \
+      TAUGUARD_FX_ENTRY_QQD(momentum, n)                                                                            \
+      TAUGUARD_FX_ENTRY_QQD(coriolis_transpose_qd, n)                                                               \
+      TAUGUARD_FX_ENTRY_Q(gravity, n)                                                                               \
+      TAUGUARD_FX_ENTRY_QQD(observer_terms, 3 * n)                                                                  \
+      TAUGUARD_FX_ENTRY_Q(mass_matrix, n * n)                                                                       \
+      TAUGUARD_FX_ENTRY_QQDQDD(inverse_dynamics, n)                                                                 \
+      TAUGUARD_FX_ENTRY_QQDQDD(base_regressor, n * nb)                                                              \
+      TAUGUARD_FX_ENTRY_QQD(coriolis_transpose_regressor, n * nb)                                                   \
+      TAUGUARD_FX_ENTRY_Q(regressor_pieces, G::kNumPieceEntries)                                                    \
+      return t;                                                                                                     \
+    }                                                                                                               \
+  };                                                                                                                \
+  }
+
+#define TAUGUARD_FX_ENTRY_Q(F, N)                                                                                   \
+  t.push_back({#F, static_cast<std::size_t>(N),                                                                     \
+               [](const State& x, std::vector<double>& o) {                                                         \
+                 In in(x);                                                                                          \
+                 double v[N];                                                                                       \
+                 G::F(in.q, v);                                                                                     \
+                 copy(v, o);                                                                                        \
+               },                                                                                                   \
+               [](const State& x, std::vector<double>& o, bool& sat) {                                              \
+                 In in(x);                                                                                          \
+                 std::int32_t r[N];                                                                                 \
+                 fx::Status st;                                                                                     \
+                 G::F##_fx(in.rq, r, st);                                                                           \
+                 values(r, G::k_##F##_frac, o);                                                                     \
+                 sat = sat || st.saturated;                                                                         \
+               },                                                                                                   \
+               G::fx_bounds::k_##F##_bound});
+#define TAUGUARD_FX_ENTRY_QQD(F, N)                                                                                 \
+  t.push_back({#F, static_cast<std::size_t>(N),                                                                     \
+               [](const State& x, std::vector<double>& o) {                                                         \
+                 In in(x);                                                                                          \
+                 double v[N];                                                                                       \
+                 G::F(in.q, in.qd, v);                                                                              \
+                 copy(v, o);                                                                                        \
+               },                                                                                                   \
+               [](const State& x, std::vector<double>& o, bool& sat) {                                              \
+                 In in(x);                                                                                          \
+                 std::int32_t r[N];                                                                                 \
+                 fx::Status st;                                                                                     \
+                 G::F##_fx(in.rq, in.rqd, r, st);                                                                   \
+                 values(r, G::k_##F##_frac, o);                                                                     \
+                 sat = sat || st.saturated;                                                                         \
+               },                                                                                                   \
+               G::fx_bounds::k_##F##_bound});
+#define TAUGUARD_FX_ENTRY_QQDQDD(F, N)                                                                              \
+  t.push_back({#F, static_cast<std::size_t>(N),                                                                     \
+               [](const State& x, std::vector<double>& o) {                                                         \
+                 In in(x);                                                                                          \
+                 double v[N];                                                                                       \
+                 G::F(in.q, in.qd, in.qdd, v);                                                                      \
+                 copy(v, o);                                                                                        \
+               },                                                                                                   \
+               [](const State& x, std::vector<double>& o, bool& sat) {                                              \
+                 In in(x);                                                                                          \
+                 std::int32_t r[N];                                                                                 \
+                 fx::Status st;                                                                                     \
+                 G::F##_fx(in.rq, in.rqd, in.rqdd, r, st);                                                          \
+                 values(r, G::k_##F##_frac, o);                                                                     \
+                 sat = sat || st.saturated;                                                                         \
+               },                                                                                                   \
+               G::fx_bounds::k_##F##_bound});
