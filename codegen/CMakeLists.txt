@@ -6,9 +6,11 @@ add_library(tauguard_codegen STATIC
   dynamics/closed_form.cpp dynamics/regressor_pieces.cpp dynamics/derived_model.cpp
   emit/cpp_function.cpp emit/model_files.cpp emit/summary.cpp
   emit/fixed_function.cpp emit/fixed_model_files.cpp
-  fixed/range_analysis.cpp fixed/fixed_plan.cpp)
+  fixed/range_analysis.cpp fixed/fixed_plan.cpp fixed/fixed_eval.cpp)
 target_include_directories(tauguard_codegen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tauguard_codegen PUBLIC Eigen3::Eigen PkgConfig::GINAC yaml-cpp PkgConfig::URDFDOM)
+# The plan interpreter runs the firmware's own fixed-point operations.
+target_include_directories(tauguard_codegen PUBLIC ${PROJECT_SOURCE_DIR}/firmware)
 
 add_executable(tauguard-gen tools/tauguard_gen.cpp)
 target_link_libraries(tauguard-gen PRIVATE tauguard_codegen)

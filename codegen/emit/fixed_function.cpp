@@ -1,5 +1,7 @@
 #include "emit/fixed_function.hpp"
 
+#include "fixed/fixed_eval.hpp"
+
 #include <cmath>
 #include <algorithm>
 #include <set>
@@ -30,7 +32,7 @@ namespace {
 
 // The declared bound in raw units, rounded to nearest: a real input inside the range
 // never raises the flag; the analysis widens the ranges by the half unit this allows.
-std::int64_t raw_of(double v, int frac) { return std::llround(std::ldexp(v, frac)); }
+std::int64_t raw_of(double v, int frac) { return fixed::declared_raw(v, frac); }
 
 }  // namespace
 

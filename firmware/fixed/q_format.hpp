@@ -64,73 +64,70 @@ constexpr std::int64_t round_shift_small(std::int64_t v, int n) {
   return (v + half - static_cast<std::int64_t>(v < 0)) >> n;
 }
 
-// raw value in format From, in format To (rounded, saturated).
+// The operations with their formats as arguments. The templates below call these with
+// constant formats (so the compiler folds every shift); the generator's plan interpreter
+// (codegen/fixed/fixed_eval.*) calls them directly, so both compute bit for bit the same.
+
+// raw value in format from, in format to (rounded, saturated); |to - from| < 32.
+constexpr std::int32_t rescale_dyn(std::int32_t a, int from, int to, Status& st) {
+  if (to >= from) return saturate(static_cast<std::int64_t>(a) * (std::int64_t{1} << (to - from)), st);
+  return saturate(round_shift(a, from - to), st);
+}
+
+// a (format fa) * b (format fb) in format fo; fa + fb - fo > -32.
+constexpr std::int32_t mul_dyn(std::int32_t a, std::int32_t b, int fa, int fb, int fo, Status& st) {
+  const std::int64_t p = static_cast<std::int64_t>(a) * b;  // format fa + fb, exact, |p| <= 2^62
+  const int shift = fa + fb - fo;
+  if (shift >= 1 && shift <= 62) return saturate(round_shift_small(p, shift), st);
+  return saturate(round_shift(p, shift), st);
+}
+
+// a (format fa) +- b (format fb) in format fo: both aligned exactly in int64 at the finer of
+// their formats (at most 30 bits apart, so |sum| <= 2^62), then rounded once.
+constexpr std::int32_t add_dyn(std::int32_t a, std::int32_t b, int fa, int fb, int fo, bool subtract, Status& st) {
+  const int f = fa > fb ? fa : fb;
+  const std::int64_t x = static_cast<std::int64_t>(a) * (std::int64_t{1} << (f - fa));
+  const std::int64_t y = static_cast<std::int64_t>(b) * (std::int64_t{1} << (f - fb));
+  const std::int64_t s = subtract ? x - y : x + y;
+  if (fo >= f) return saturate(shift_left_clamped(s, fo - f), st);
+  if (f - fo <= 62) return saturate(round_shift_small(s, f - fo), st);
+  return saturate(round_shift(s, f - fo), st);
+}
+
+// -a in format fo (-INT32_MIN saturates).
+constexpr std::int32_t neg_dyn(std::int32_t a, int fa, int fo, Status& st) {
+  return rescale_dyn(saturate(-static_cast<std::int64_t>(a), st), fa, fo, st);
+}
+
 template <int To, int From>
 constexpr std::int32_t rescale(std::int32_t a, Status& st) {
-  if constexpr (To >= From) {
-    static_assert(To - From < 32, "rescale: shift too large");
-    return saturate(static_cast<std::int64_t>(a) * (std::int64_t{1} << (To - From)), st);
-  } else {
-    return saturate(round_shift(a, From - To), st);
-  }
+  static_assert(To - From < 32 && From - To < 64, "rescale: shift too large");
+  return rescale_dyn(a, From, To, st);
 }
 
-// a (format Fa) * b (format Fb) in format Fo.
 template <int Fo, int Fa, int Fb>
 constexpr std::int32_t mul(std::int32_t a, std::int32_t b, Status& st) {
-  const std::int64_t p = static_cast<std::int64_t>(a) * b;  // format Fa + Fb, exact, |p| <= 2^62
-  constexpr int shift = Fa + Fb - Fo;
-  static_assert(shift > -32, "mul: output format too fine for the operands");
-  if constexpr (shift >= 1 && shift <= 62) {
-    return saturate(round_shift_small(p, shift), st);
-  } else {
-    return saturate(round_shift(p, shift), st);
-  }
+  static_assert(Fa + Fb - Fo > -32, "mul: output format too fine for the operands");
+  return mul_dyn(a, b, Fa, Fb, Fo, st);
 }
 
-// a (format Fa) + b (format Fb) in format Fo. Both operands are aligned exactly in int64
-// at the finer of their formats (at most 30 bits apart, so |sum| <= 2^62), then rounded
-// once.
 template <int Fo, int Fa, int Fb>
 constexpr std::int32_t add(std::int32_t a, std::int32_t b, Status& st) {
-  constexpr int F = Fa > Fb ? Fa : Fb;
-  static_assert(F - Fa <= 30 && F - Fb <= 30, "add: operand formats too far apart");
-  const std::int64_t s = static_cast<std::int64_t>(a) * (std::int64_t{1} << (F - Fa)) +
-                         static_cast<std::int64_t>(b) * (std::int64_t{1} << (F - Fb));
-  if constexpr (Fo >= F) {
-    static_assert(Fo - F < 32, "add: output format too fine");
-    return saturate(shift_left_clamped(s, Fo - F), st);
-  } else {
-    if constexpr (F - Fo <= 62) {
-      return saturate(round_shift_small(s, F - Fo), st);
-    } else {
-      return saturate(round_shift(s, F - Fo), st);
-    }
-  }
+  static_assert(Fa - Fb <= 30 && Fb - Fa <= 30, "add: operand formats too far apart");
+  static_assert(Fo - (Fa > Fb ? Fa : Fb) < 32, "add: output format too fine");
+  return add_dyn(a, b, Fa, Fb, Fo, false, st);
 }
 
 template <int Fo, int Fa, int Fb>
 constexpr std::int32_t sub(std::int32_t a, std::int32_t b, Status& st) {
-  constexpr int F = Fa > Fb ? Fa : Fb;
-  static_assert(F - Fa <= 30 && F - Fb <= 30, "sub: operand formats too far apart");
-  const std::int64_t s = static_cast<std::int64_t>(a) * (std::int64_t{1} << (F - Fa)) -
-                         static_cast<std::int64_t>(b) * (std::int64_t{1} << (F - Fb));
-  if constexpr (Fo >= F) {
-    static_assert(Fo - F < 32, "sub: output format too fine");
-    return saturate(shift_left_clamped(s, Fo - F), st);
-  } else {
-    if constexpr (F - Fo <= 62) {
-      return saturate(round_shift_small(s, F - Fo), st);
-    } else {
-      return saturate(round_shift(s, F - Fo), st);
-    }
-  }
+  static_assert(Fa - Fb <= 30 && Fb - Fa <= 30, "sub: operand formats too far apart");
+  static_assert(Fo - (Fa > Fb ? Fa : Fb) < 32, "sub: output format too fine");
+  return add_dyn(a, b, Fa, Fb, Fo, true, st);
 }
 
-// -a in format Fo (-INT32_MIN saturates).
 template <int Fo, int Fa>
 constexpr std::int32_t neg(std::int32_t a, Status& st) {
-  return rescale<Fo, Fa>(saturate(-static_cast<std::int64_t>(a), st), st);
+  return neg_dyn(a, Fa, Fo, st);
 }
 
 // An input clamped to its declared raw range [lo, hi]; outside it the flag is raised, so an

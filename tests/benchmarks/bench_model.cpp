@@ -7,6 +7,8 @@
 #include <random>
 
 #include "lwr4/lwr4_model.hpp"
+#include "lwr4/lwr4_model_fx.hpp"
+#include <cmath>
 #include "support/kdl_reference.hpp"
 #include "support/robots.hpp"
 
@@ -71,6 +73,44 @@ void Generated_ThreeCalls(benchmark::State& st) {  // p, C'qd and g by their own
   }
 }
 
+// The integer-only twin of a (q, qd) or q function, on the same state in its Q formats.
+struct FixedInputs {
+  std::int32_t q[7], qd[7];
+  FixedInputs() {
+    Inputs in;
+    for (int i = 0; i < 7; ++i) {
+      q[i] = static_cast<std::int32_t>(std::llround(std::ldexp(in.q[i], gen::kAngleFrac)));
+      qd[i] = static_cast<std::int32_t>(std::llround(std::ldexp(in.qd[i], gen::kQdFrac[i])));
+    }
+  }
+};
+
+template <int N, void (*F)(const std::int32_t (&)[7], const std::int32_t (&)[7], std::int32_t (&)[N], tauguard::fx::Status&)>
+void fixed_q_qd(benchmark::State& st) {
+  FixedInputs in;
+  std::int32_t out[N];
+  tauguard::fx::Status status;
+  for (auto _ : st) {
+    F(in.q, in.qd, out, status);
+    benchmark::DoNotOptimize(out);
+    benchmark::ClobberMemory();
+  }
+  if (status.saturated) st.SkipWithError("saturated");
+}
+
+template <int N, void (*F)(const std::int32_t (&)[7], std::int32_t (&)[N], tauguard::fx::Status&)>
+void fixed_q(benchmark::State& st) {
+  FixedInputs in;
+  std::int32_t out[N];
+  tauguard::fx::Status status;
+  for (auto _ : st) {
+    F(in.q, out, status);
+    benchmark::DoNotOptimize(out);
+    benchmark::ClobberMemory();
+  }
+  if (status.saturated) st.SkipWithError("saturated");
+}
+
 // KDL's calls; `which` bit 0 mass matrix, bit 1 Coriolis, bit 2 gravity.
 template <int which>
 void kdl(benchmark::State& st) {
@@ -97,6 +137,11 @@ BENCHMARK(generated_q<7, gen::gravity>)->Name("Generated_Gravity");
 BENCHMARK(generated_q_qd<21, gen::observer_terms>)->Name("Generated_ObserverTerms");
 BENCHMARK(Generated_ThreeCalls);
 BENCHMARK(generated_q<49, gen::mass_matrix>)->Name("Generated_MassMatrix");
+BENCHMARK(fixed_q_qd<7, gen::momentum_fx>)->Name("Fixed_Momentum");
+BENCHMARK(fixed_q_qd<7, gen::coriolis_transpose_qd_fx>)->Name("Fixed_CoriolisTransposeQd");
+BENCHMARK(fixed_q<7, gen::gravity_fx>)->Name("Fixed_Gravity");
+BENCHMARK(fixed_q_qd<21, gen::observer_terms_fx>)->Name("Fixed_ObserverTerms");
+BENCHMARK(fixed_q<49, gen::mass_matrix_fx>)->Name("Fixed_MassMatrix");
 BENCHMARK(kdl<1>)->Name("Kdl_JntToMass");
 BENCHMARK(kdl<2>)->Name("Kdl_JntToCoriolis");
 BENCHMARK(kdl<4>)->Name("Kdl_JntToGravity");
