@@ -30,3 +30,13 @@ target_compile_options(tauguard_models_fixed PRIVATE -O2)
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
   target_compile_options(tauguard_models_fixed PRIVATE -mgeneral-regs-only)
 endif()
+
+if(TAUGUARD_SANITIZE)
+  # Generated straight-line code does no pointer arithmetic of its own (fixed-size array
+  # references only), and instrumenting its thousands of operations costs minutes of build
+  # time. The fixed-point arithmetic it calls stays covered: the runtime's tests and the
+  # plan interpreter (codegen/fixed/fixed_eval, which runs the same fx:: operations) are
+  # instrumented.
+  target_compile_options(tauguard_models_double PRIVATE -fno-sanitize=all)
+  target_compile_options(tauguard_models_fixed PRIVATE -fno-sanitize=all)
+endif()

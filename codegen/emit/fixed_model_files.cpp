@@ -104,12 +104,14 @@ FixedModelFiles emit_fixed_model_files(const dynamics::DerivedModel& m, const Pr
       rep.worst_bound = std::max(rep.worst_bound, p.error);
       rep.outputs.push_back(r);
     }
+    double max_range = 0;
+    for (const auto& o : rep.outputs) max_range = std::max(max_range, o.range.magnitude());
     // Header: formats of the outputs and the declaration with its proven bound.
     std::string upper;
     for (char ch : f.name) upper += ch == '_' ? '_' : static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
     h << "// " << f.summary << ".\n// Operations: " << ops.text() << "; int64 products.\n"
-      << "// Proven: |error| <= " << g17(rep.worst_bound) << " on every output (per output: "
-      << base << "_report.json).\n"
+      << "// Proven: outputs within +-" << g17(max_range) << ", |error| <= " << g17(rep.worst_bound)
+      << " on every output (per output: " << base << "_report.json).\n"
       << "inline constexpr std::int8_t k_" << f.name << "_frac[" << f.outputs.size() << "] = {";
     for (std::size_t k = 0; k < rep.outputs.size(); ++k) h << (k % 16 == 0 ? "\n    " : " ") << rep.outputs[k].frac << ",";
     h << "\n};\n" << fixed_signature(spec, n) << ";\n\n";

@@ -53,11 +53,38 @@ TYPED_TEST(FixedModel, ObserverFunctionsStayWithinTheirBoundsOverAMillionStates)
 }
 
 TYPED_TEST(FixedModel, RegressorFunctionsStayWithinTheirBounds) {
-  const auto r = test::check_fixed<TypeParam>(test::shipped_robot(TypeParam::name), 20000 / kScale, 2,
-                                              test::kRegressorFunctions);
+  const int states = (std::string(TypeParam::name) == "lwr4" ? 100000 : 20000) / kScale;
+  const auto r = test::check_fixed<TypeParam>(test::shipped_robot(TypeParam::name), states, 2, test::kRegressorFunctions);
   for (const auto& f : r) {
     EXPECT_LE(f.worst_ratio, 1.0) << f.name << ": measured " << f.worst_error << " against bound " << f.bound_at_worst;
     EXPECT_FALSE(f.saturated) << f.name;
+  }
+}
+
+TEST(FixedModelLwr, ProvenBoundsMeetTheRequiredAccuracy) {
+  // Issue 3: at most 1e-3 N m on every torque-like output, 1e-4 N m s on the momentum.
+  namespace B = generated::lwr4::fx_bounds;
+  namespace G = generated::lwr4;
+  auto worst = [](const auto& bounds, std::size_t from, std::size_t to) {
+    double w = 0;
+    for (std::size_t k = from; k < to; ++k) w = std::max(w, bounds[k]);
+    return w;
+  };
+  EXPECT_LE(worst(B::k_momentum_bound, 0, 7), 1e-4);
+  EXPECT_LE(worst(B::k_coriolis_transpose_qd_bound, 0, 7), 1e-3);
+  EXPECT_LE(worst(B::k_gravity_bound, 0, 7), 1e-3);
+  EXPECT_LE(worst(B::k_inverse_dynamics_bound, 0, 7), 1e-3);
+  EXPECT_LE(worst(B::k_observer_terms_bound, 0, 7), 1e-4);   // its p
+  EXPECT_LE(worst(B::k_observer_terms_bound, 7, 21), 1e-3);  // its C'qd and g
+  // Regressor-times-parameter products: sum_j bound_ij |theta_b,j| per joint.
+  for (int i = 0; i < 7; ++i) {
+    double yb = 0, yc = 0;
+    for (int k = 0; k < G::kNumBaseParameters; ++k) {
+      yb += B::k_base_regressor_bound[i * G::kNumBaseParameters + k] * std::abs(G::kBaseParameters[k]);
+      yc += B::k_coriolis_transpose_regressor_bound[i * G::kNumBaseParameters + k] * std::abs(G::kBaseParameters[k]);
+    }
+    EXPECT_LE(yb, 1e-3) << "Y_b theta_b, joint " << i;
+    EXPECT_LE(yc, 1e-3) << "Y_C' theta_b, joint " << i;
   }
 }
 
