@@ -170,71 +170,66 @@ bool inverse_dynamics_flags(const State& x) {
     static void copy(const double (&v)[N], std::vector<double>& out) {                                              \
       out.assign(v, v + N);                                                                                         \
     }                                                                                                               \
+    /* One entry: the double function and its fixed twin on the same state. */              \
+    template <std::size_t N, class D, class X>                                                                      \
+    static FixedEntry entry(const char* fname, D dbl, X fix, const std::int8_t (&frac)[N], const double* bound) {   \
+      return {fname, N,                                                                                             \
+              [dbl](const State& x, std::vector<double>& o) {                                                       \
+                In in(x);                                                                                           \
+                double v[N];                                                                                        \
+                dbl(in, v);                                                                                         \
+                copy(v, o);                                                                                         \
+              },                                                                                                    \
+              [fix, &frac](const State& x, std::vector<double>& o, bool& sat) {                                     \
+                In in(x);                                                                                           \
+                std::int32_t r[N];                                                                                  \
+                fx::Status st;                                                                                      \
+                fix(in, r, st);                                                                                     \
+                values(r, frac, o);                                                                                 \
+                sat = sat || st.saturated;                                                                          \
+              },                                                                                                    \
+              bound};                                                                                               \
+    }                                                                                                               \
     static std::vector<FixedEntry> table() {                                                                        \
       namespace G = generated::NS;                                                                                  \
-      std::vector<FixedEntry> t;                                                                                    \
-      TAUGUARD_FX_ENTRY_QQD(momentum, n)                                                                            \
-      TAUGUARD_FX_ENTRY_QQD(coriolis_transpose_qd, n)                                                               \
-      TAUGUARD_FX_ENTRY_Q(gravity, n)                                                                               \
-      TAUGUARD_FX_ENTRY_QQD(observer_terms, 3 * n)                                                                  \
-      TAUGUARD_FX_ENTRY_Q(mass_matrix, n * n)                                                                       \
-      TAUGUARD_FX_ENTRY_QQDQDD(inverse_dynamics, n)                                                                 \
-      TAUGUARD_FX_ENTRY_QQDQDD(base_regressor, n * nb)                                                              \
-      TAUGUARD_FX_ENTRY_QQD(coriolis_transpose_regressor, n * nb)                                                   \
-      TAUGUARD_FX_ENTRY_Q(regressor_pieces, G::kNumPieceEntries)                                                    \
-      return t;                                                                                                     \
+      namespace B = generated::NS::fx_bounds;                                                                       \
+      constexpr int e = G::kNumPieceEntries;                                                                        \
+      using S = fx::Status;                                                                                         \
+      return {                                                                                                      \
+          entry<n>("momentum", [](const In& i, double(&v)[n]) { G::momentum(i.q, i.qd, v); },                       \
+                   [](const In& i, std::int32_t(&r)[n], S& s) { G::momentum_fx(i.rq, i.rqd, r, s); },               \
+                   G::k_momentum_frac, B::k_momentum_bound),                                                        \
+          entry<n>("coriolis_transpose_qd", [](const In& i, double(&v)[n]) { G::coriolis_transpose_qd(i.q, i.qd, v); }, \
+                   [](const In& i, std::int32_t(&r)[n], S& s) { G::coriolis_transpose_qd_fx(i.rq, i.rqd, r, s); },  \
+                   G::k_coriolis_transpose_qd_frac, B::k_coriolis_transpose_qd_bound),                              \
+          entry<n>("gravity", [](const In& i, double(&v)[n]) { G::gravity(i.q, v); },                               \
+                   [](const In& i, std::int32_t(&r)[n], S& s) { G::gravity_fx(i.rq, r, s); }, G::k_gravity_frac,    \
+                   B::k_gravity_bound),                                                                             \
+          entry<3 * n>("observer_terms", [](const In& i, double(&v)[3 * n]) { G::observer_terms(i.q, i.qd, v); },   \
+                       [](const In& i, std::int32_t(&r)[3 * n], S& s) { G::observer_terms_fx(i.rq, i.rqd, r, s); }, \
+                       G::k_observer_terms_frac, B::k_observer_terms_bound),                                        \
+          entry<n * n>("mass_matrix", [](const In& i, double(&v)[n * n]) { G::mass_matrix(i.q, v); },               \
+                       [](const In& i, std::int32_t(&r)[n * n], S& s) { G::mass_matrix_fx(i.rq, r, s); },           \
+                       G::k_mass_matrix_frac, B::k_mass_matrix_bound),                                              \
+          entry<n>("inverse_dynamics", [](const In& i, double(&v)[n]) { G::inverse_dynamics(i.q, i.qd, i.qdd, v); }, \
+                   [](const In& i, std::int32_t(&r)[n], S& s) { G::inverse_dynamics_fx(i.rq, i.rqd, i.rqdd, r, s); }, \
+                   G::k_inverse_dynamics_frac, B::k_inverse_dynamics_bound),                                        \
+          entry<n * nb>("base_regressor",                                                                           \
+                        [](const In& i, double(&v)[n * nb]) { G::base_regressor(i.q, i.qd, i.qdd, v); },            \
+                        [](const In& i, std::int32_t(&r)[n * nb], S& s) {                                           \
+                          G::base_regressor_fx(i.rq, i.rqd, i.rqdd, r, s);                                          \
+                        },                                                                                          \
+                        G::k_base_regressor_frac, B::k_base_regressor_bound),                                       \
+          entry<n * nb>("coriolis_transpose_regressor",                                                             \
+                        [](const In& i, double(&v)[n * nb]) { G::coriolis_transpose_regressor(i.q, i.qd, v); },     \
+                        [](const In& i, std::int32_t(&r)[n * nb], S& s) {                                           \
+                          G::coriolis_transpose_regressor_fx(i.rq, i.rqd, r, s);                                    \
+                        },                                                                                          \
+                        G::k_coriolis_transpose_regressor_frac, B::k_coriolis_transpose_regressor_bound),           \
+          entry<e>("regressor_pieces", [](const In& i, double(&v)[e]) { G::regressor_pieces(i.q, v); },             \
+                   [](const In& i, std::int32_t(&r)[e], S& s) { G::regressor_pieces_fx(i.rq, r, s); },              \
+                   G::k_regressor_pieces_frac, B::k_regressor_pieces_bound),                                        \
+      };                                                                                                            \
     }                                                                                                               \
   };                                                                                                                \
   }
-
-#define TAUGUARD_FX_ENTRY_Q(F, N)                                                                                   \
-  t.push_back({#F, static_cast<std::size_t>(N),                                                                     \
-               [](const State& x, std::vector<double>& o) {                                                         \
-                 In in(x);                                                                                          \
-                 double v[N];                                                                                       \
-                 G::F(in.q, v);                                                                                     \
-                 copy(v, o);                                                                                        \
-               },                                                                                                   \
-               [](const State& x, std::vector<double>& o, bool& sat) {                                              \
-                 In in(x);                                                                                          \
-                 std::int32_t r[N];                                                                                 \
-                 fx::Status st;                                                                                     \
-                 G::F##_fx(in.rq, r, st);                                                                           \
-                 values(r, G::k_##F##_frac, o);                                                                     \
-                 sat = sat || st.saturated;                                                                         \
-               },                                                                                                   \
-               G::fx_bounds::k_##F##_bound});
-#define TAUGUARD_FX_ENTRY_QQD(F, N)                                                                                 \
-  t.push_back({#F, static_cast<std::size_t>(N),                                                                     \
-               [](const State& x, std::vector<double>& o) {                                                         \
-                 In in(x);                                                                                          \
-                 double v[N];                                                                                       \
-                 G::F(in.q, in.qd, v);                                                                              \
-                 copy(v, o);                                                                                        \
-               },                                                                                                   \
-               [](const State& x, std::vector<double>& o, bool& sat) {                                              \
-                 In in(x);                                                                                          \
-                 std::int32_t r[N];                                                                                 \
-                 fx::Status st;                                                                                     \
-                 G::F##_fx(in.rq, in.rqd, r, st);                                                                   \
-                 values(r, G::k_##F##_frac, o);                                                                     \
-                 sat = sat || st.saturated;                                                                         \
-               },                                                                                                   \
-               G::fx_bounds::k_##F##_bound});
-#define TAUGUARD_FX_ENTRY_QQDQDD(F, N)                                                                              \
-  t.push_back({#F, static_cast<std::size_t>(N),                                                                     \
-               [](const State& x, std::vector<double>& o) {                                                         \
-                 In in(x);                                                                                          \
-                 double v[N];                                                                                       \
-                 G::F(in.q, in.qd, in.qdd, v);                                                                      \
-                 copy(v, o);                                                                                        \
-               },                                                                                                   \
-               [](const State& x, std::vector<double>& o, bool& sat) {                                              \
-                 In in(x);                                                                                          \
-                 std::int32_t r[N];                                                                                 \
-                 fx::Status st;                                                                                     \
-                 G::F##_fx(in.rq, in.rqd, in.rqdd, r, st);                                                          \
-                 values(r, G::k_##F##_frac, o);                                                                     \
-                 sat = sat || st.saturated;                                                                         \
-               },                                                                                                   \
-               G::fx_bounds::k_##F##_bound});
