@@ -23,20 +23,24 @@ const char* kUsage = R"(usage: tauguard-gen --robot FILE [options]
 Derives the rigid-body model of a serial revolute robot (forward kinematics, M(q),
 C(q,qd), C'qd, g(q), inverse dynamics, the base parameters and the base regressor with
 its pieces Y_k of the thesis's eq. 3.12), prints a model summary and writes straight-line
-C++ for it.
+C++ for it: double precision, and integer-only fixed point with proven ranges, Q formats
+and error bounds over the description's joint limits.
 
 options:
   --robot FILE           robot description: tauguard YAML (tauguard-robot-1) or URDF (.urdf)
   --urdf-overrides FILE  for URDF input: acceleration limits, friction, rotor inertia
                          (format tauguard-urdf-overrides-1)
-  --out DIR              write DIR/<robot>/<robot>_model.{hpp,cpp}
+  --out DIR              write DIR/<robot>/<robot>_model.{hpp,cpp} (double),
+                         <robot>_model_fx.{hpp,cpp} (fixed point), <robot>_model_fx_report.json
+                         and <robot>_model_fx_bounds.hpp (host-only bounds)
   --check                with --out: write nothing, exit 1 if the files in DIR differ
                          from what would be generated (drift check)
   --source-root DIR      record input paths relative to DIR in the banner (default: .)
   --quiet                no summary
   --help                 this text
 
-exit status: 0 success, 1 generated files out of date (--check), 2 bad input or usage.
+exit status: 0 success, 1 generated files out of date (--check), 2 bad input or usage,
+3 internal error.
 )";
 
 std::string read_file(const fs::path& p) {
