@@ -186,8 +186,9 @@ std::string fixed_definition(const expr::Graph& g, const fixed::FixedPlan& plan,
   std::ostringstream os;
   for (std::size_t c = 0; c < chunks.size(); ++c) {
     os << "[[gnu::noinline]] static void " << f.name << "_part" << c << "(std::int32_t (&t)[" << slots_s
-       << "], std::int32_t (&out)[" << n_out << "], fx::Status& st) {\n  (void)out;\n"
-       << chunks[c] << "}\n\n";
+       << "], std::int32_t (&out)[" << n_out << "], fx::Status& status) {\n  (void)out;\n"
+       << "  fx::Status st;  // local, so the flag can stay in a register\n"
+       << chunks[c] << "  status.saturated = status.saturated | st.saturated;\n}\n\n";
   }
   os << "// Operations: " << ops.text() << "; " << slots << " live int32 values at most.\n"
      << fixed_signature(f, dof) << " {\n  (void)q_q28;\n";

@@ -34,7 +34,7 @@ int report(int states) {
   const auto robot = test::shipped_robot(Api::name);
   const auto r = test::check_fixed<Api>(robot, states, 7, names);
   const auto corners = test::check_fixed_corners<Api>(robot);
-  std::printf("%s, %d random states and %zu corner sets:\n", Api::name, states, corners.size());
+  std::printf("%s, %d random states and %d range corners:\n", Api::name, states, 3 * 2 * (1 << Api::n));
   std::printf("  %-30s %14s %14s %10s %s\n", "function", "proven bound", "max measured", "max ratio", "saturated");
   int bad = 0;
   for (std::size_t k = 0; k < r.size(); ++k) {

@@ -9,8 +9,9 @@
 
 namespace tauguard::generated::lwr4 {
 
-[[gnu::noinline]] static void momentum_fx_part0(std::int32_t (&t)[49], std::int32_t (&out)[7], fx::Status& st) {
+[[gnu::noinline]] static void momentum_fx_part0(std::int32_t (&t)[49], std::int32_t (&out)[7], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[19] = fx::mul<29, 29, 30>(t[0], t[8], st);
   t[20] = fx::mul<29, 29, 30>(t[0], t[7], st);
   t[21] = fx::mul<29, 29, 30>(t[1], t[10], st);
@@ -214,10 +215,12 @@ namespace tauguard::generated::lwr4 {
   t[40] = fx::add<25, 26, 26>(t[35], t[44], st);
   t[44] = fx::sub<26, 26, 27>(t[5], t[41], st);
   t[5] = fx::add<26, 29, 26>(t[45], t[6], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void momentum_fx_part1(std::int32_t (&t)[49], std::int32_t (&out)[7], fx::Status& st) {
+[[gnu::noinline]] static void momentum_fx_part1(std::int32_t (&t)[49], std::int32_t (&out)[7], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[6] = fx::mul<30, 32, 27>(std::int32_t{728720048}, t[25], st);
   t[45] = fx::mul<31, 33, 27>(std::int32_t{647889407}, t[28], st);
   t[41] = fx::sub<29, 30, 31>(t[6], t[45], st);
@@ -372,6 +375,7 @@ namespace tauguard::generated::lwr4 {
   t[16] = fx::add<24, 26, 24>(t[0], t[19], st);
   t[19] = fx::add<24, 36, 24>(t[39], t[16], st);
   out[0] = t[19];
+  status.saturated = status.saturated | st.saturated;
 }
 
 // Operations: 155 add, 195 mul, 0 neg, 0 rescale, 6 sincos; 49 live int32 values at most.
@@ -409,8 +413,9 @@ void momentum_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[7], st
   momentum_fx_part1(t, out, st);
 }
 
-[[gnu::noinline]] static void coriolis_transpose_qd_fx_part0(std::int32_t (&t)[124], std::int32_t (&out)[7], fx::Status& st) {
+[[gnu::noinline]] static void coriolis_transpose_qd_fx_part0(std::int32_t (&t)[124], std::int32_t (&out)[7], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[19] = fx::mul<29, 29, 30>(t[0], t[8], st);
   t[20] = fx::mul<29, 29, 30>(t[0], t[7], st);
   t[21] = fx::mul<29, 29, 30>(t[1], t[10], st);
@@ -611,10 +616,12 @@ void momentum_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[7], st
   t[42] = fx::mul<33, 36, 27>(std::int32_t{973029004}, t[37], st);
   t[37] = fx::add<30, 30, 33>(t[79], t[42], st);
   t[79] = fx::add<29, 33, 30>(t[42], t[37], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void coriolis_transpose_qd_fx_part1(std::int32_t (&t)[124], std::int32_t (&out)[7], fx::Status& st) {
+[[gnu::noinline]] static void coriolis_transpose_qd_fx_part1(std::int32_t (&t)[124], std::int32_t (&out)[7], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[37] = fx::sub<30, 30, 49>(t[84], t[86], st);
   t[86] = fx::sub<32, 32, 49>(t[87], t[90], st);
   t[87] = fx::add<30, 49, 30>(t[85], t[37], st);
@@ -818,10 +825,12 @@ void momentum_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[7], st
   t[45] = fx::add<25, 30, 25>(t[29], t[30], st);
   t[30] = fx::mul<23, 27, 25>(t[25], t[81], st);
   t[81] = fx::add<23, 25, 23>(t[98], t[30], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void coriolis_transpose_qd_fx_part2(std::int32_t (&t)[124], std::int32_t (&out)[7], fx::Status& st) {
+[[gnu::noinline]] static void coriolis_transpose_qd_fx_part2(std::int32_t (&t)[124], std::int32_t (&out)[7], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[30] = fx::mul<23, 30, 23>(t[11], t[81], st);
   t[81] = fx::mul<23, 30, 23>(t[12], t[35], st);
   t[35] = fx::sub<22, 23, 23>(t[30], t[81], st);
@@ -853,6 +862,7 @@ void momentum_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[7], st
   t[35] = fx::mul<24, 30, 24>(t[8], t[100], st);
   t[100] = fx::sub<22, 22, 24>(t[110], t[35], st);
   out[1] = t[100];
+  status.saturated = status.saturated | st.saturated;
 }
 
 // Operations: 201 add, 227 mul, 0 neg, 0 rescale, 6 sincos; 124 live int32 values at most.
@@ -892,8 +902,9 @@ void coriolis_transpose_qd_fx(const std::int32_t (&q_q28)[7], const std::int32_t
   coriolis_transpose_qd_fx_part2(t, out, st);
 }
 
-[[gnu::noinline]] static void gravity_fx_part0(std::int32_t (&t)[31], std::int32_t (&out)[7], fx::Status& st) {
+[[gnu::noinline]] static void gravity_fx_part0(std::int32_t (&t)[31], std::int32_t (&out)[7], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[12] = fx::mul<26, 26, 30>(std::int32_t{658337956}, t[1], st);
   t[13] = fx::mul<26, 26, 30>(std::int32_t{658337956}, t[0], st);
   t[14] = fx::mul<26, 30, 26>(t[2], t[12], st);
@@ -1077,6 +1088,7 @@ void coriolis_transpose_qd_fx(const std::int32_t (&q_q28)[7], const std::int32_t
   t[15] = fx::mul<22, 30, 22>(t[1], t[9], st);
   t[9] = fx::add<22, 24, 22>(t[25], t[15], st);
   out[0] = t[9];
+  status.saturated = status.saturated | st.saturated;
 }
 
 // Operations: 70 add, 107 mul, 0 neg, 0 rescale, 6 sincos; 31 live int32 values at most.
@@ -1106,8 +1118,9 @@ void gravity_fx(const std::int32_t (&q_q28)[7], std::int32_t (&out)[7], fx::Stat
   gravity_fx_part0(t, out, st);
 }
 
-[[gnu::noinline]] static void observer_terms_fx_part0(std::int32_t (&t)[134], std::int32_t (&out)[21], fx::Status& st) {
+[[gnu::noinline]] static void observer_terms_fx_part0(std::int32_t (&t)[134], std::int32_t (&out)[21], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[19] = fx::mul<29, 29, 30>(t[0], t[8], st);
   t[20] = fx::mul<29, 29, 30>(t[0], t[7], st);
   t[21] = fx::mul<29, 29, 30>(t[1], t[10], st);
@@ -1311,10 +1324,12 @@ void gravity_fx(const std::int32_t (&q_q28)[7], std::int32_t (&out)[7], fx::Stat
   t[58] = fx::add<25, 26, 26>(t[93], t[102], st);
   t[102] = fx::sub<26, 26, 27>(t[56], t[60], st);
   t[56] = fx::add<26, 29, 26>(t[87], t[75], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void observer_terms_fx_part1(std::int32_t (&t)[134], std::int32_t (&out)[21], fx::Status& st) {
+[[gnu::noinline]] static void observer_terms_fx_part1(std::int32_t (&t)[134], std::int32_t (&out)[21], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[75] = fx::mul<30, 32, 27>(std::int32_t{728720048}, t[31], st);
   t[87] = fx::mul<31, 33, 27>(std::int32_t{647889407}, t[32], st);
   t[60] = fx::sub<29, 30, 31>(t[75], t[87], st);
@@ -1519,10 +1534,12 @@ void gravity_fx(const std::int32_t (&q_q28)[7], std::int32_t (&out)[7], fx::Stat
   t[37] = fx::sub<30, 30, 49>(t[94], t[97], st);
   t[97] = fx::sub<32, 32, 49>(t[99], t[104], st);
   t[99] = fx::add<30, 49, 30>(t[96], t[37], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void observer_terms_fx_part2(std::int32_t (&t)[134], std::int32_t (&out)[21], fx::Status& st) {
+[[gnu::noinline]] static void observer_terms_fx_part2(std::int32_t (&t)[134], std::int32_t (&out)[21], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[37] = fx::add<29, 49, 29>(t[101], t[89], st);
   t[89] = fx::mul<33, 36, 27>(std::int32_t{1019885255}, t[36], st);
   t[101] = fx::add<30, 30, 33>(t[99], t[89], st);
@@ -1727,10 +1744,12 @@ void gravity_fx(const std::int32_t (&q_q28)[7], std::int32_t (&out)[7], fx::Stat
   t[91] = fx::mul<23, 30, 23>(t[12], t[59], st);
   t[59] = fx::sub<22, 23, 23>(t[30], t[91], st);
   out[10] = t[59];
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void observer_terms_fx_part3(std::int32_t (&t)[134], std::int32_t (&out)[21], fx::Status& st) {
+[[gnu::noinline]] static void observer_terms_fx_part3(std::int32_t (&t)[134], std::int32_t (&out)[21], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[59] = fx::mul<25, 31, 24>(std::int32_t{858993459}, t[36], st);
   t[36] = fx::add<24, 25, 25>(t[79], t[59], st);
   t[59] = fx::mul<25, 31, 23>(std::int32_t{858993459}, t[111], st);
@@ -1938,13 +1957,16 @@ void gravity_fx(const std::int32_t (&q_q28)[7], std::int32_t (&out)[7], fx::Stat
   t[30] = fx::sub<22, 23, 23>(t[60], t[23], st);
   out[15] = t[30];
   t[30] = fx::mul<24, 30, 24>(t[7], t[0], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void observer_terms_fx_part4(std::int32_t (&t)[134], std::int32_t (&out)[21], fx::Status& st) {
+[[gnu::noinline]] static void observer_terms_fx_part4(std::int32_t (&t)[134], std::int32_t (&out)[21], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[0] = fx::mul<22, 30, 22>(t[8], t[16], st);
   t[16] = fx::add<22, 24, 22>(t[30], t[0], st);
   out[14] = t[16];
+  status.saturated = status.saturated | st.saturated;
 }
 
 // Operations: 394 add, 408 mul, 0 neg, 0 rescale, 6 sincos; 134 live int32 values at most.
@@ -1987,8 +2009,9 @@ void observer_terms_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[
   observer_terms_fx_part4(t, out, st);
 }
 
-[[gnu::noinline]] static void mass_matrix_fx_part0(std::int32_t (&t)[41], std::int32_t (&out)[49], fx::Status& st) {
+[[gnu::noinline]] static void mass_matrix_fx_part0(std::int32_t (&t)[41], std::int32_t (&out)[49], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[12] = fx::mul<29, 30, 30>(t[1], t[2], st);
   t[13] = fx::mul<29, 30, 30>(t[1], t[3], st);
   t[14] = fx::mul<31, 31, 29>(std::int32_t{858993459}, t[13], st);
@@ -2192,10 +2215,12 @@ void observer_terms_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[
   t[20] = fx::mul<30, 28, 31>(std::int32_t{618323857}, t[17], st);
   t[37] = fx::mul<30, 30, 29>(std::int32_t{989318171}, t[12], st);
   t[21] = fx::add<29, 31, 30>(t[32], t[36], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void mass_matrix_fx_part1(std::int32_t (&t)[41], std::int32_t (&out)[49], fx::Status& st) {
+[[gnu::noinline]] static void mass_matrix_fx_part1(std::int32_t (&t)[41], std::int32_t (&out)[49], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[36] = fx::sub<29, 30, 32>(t[20], t[26], st);
   t[20] = fx::sub<29, 31, 30>(t[30], t[37], st);
   t[37] = fx::mul<35, 33, 31>(std::int32_t{647889407}, t[17], st);
@@ -2401,10 +2426,12 @@ void observer_terms_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[
   t[36] = fx::sub<36, 36, 53>(t[19], t[26], st);
   t[26] = fx::mul<53, 54, 28>(std::int32_t{711448609}, t[32], st);
   t[19] = fx::mul<36, 37, 28>(std::int32_t{606005505}, t[31], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void mass_matrix_fx_part2(std::int32_t (&t)[41], std::int32_t (&out)[49], fx::Status& st) {
+[[gnu::noinline]] static void mass_matrix_fx_part2(std::int32_t (&t)[41], std::int32_t (&out)[49], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[29] = fx::add<36, 53, 36>(t[26], t[19], st);
   t[19] = fx::mul<28, 29, 29>(std::int32_t{801561355}, t[12], st);
   t[26] = fx::mul<28, 29, 29>(std::int32_t{801561355}, t[20], st);
@@ -2608,10 +2635,12 @@ void observer_terms_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[
   t[31] = fx::sub<26, 26, 27>(t[39], t[20], st);
   t[39] = fx::mul<32, 30, 32>(t[5], t[16], st);
   t[20] = fx::mul<28, 30, 28>(t[4], t[32], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void mass_matrix_fx_part3(std::int32_t (&t)[41], std::int32_t (&out)[49], fx::Status& st) {
+[[gnu::noinline]] static void mass_matrix_fx_part3(std::int32_t (&t)[41], std::int32_t (&out)[49], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[29] = fx::sub<28, 28, 32>(t[20], t[39], st);
   t[20] = fx::mul<32, 30, 32>(t[4], t[16], st);
   t[16] = fx::mul<28, 30, 28>(t[5], t[32], st);
@@ -2818,10 +2847,12 @@ void observer_terms_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[
   t[24] = fx::sub<36, 53, 36>(t[21], t[31], st);
   t[21] = fx::mul<29, 30, 29>(t[7], t[30], st);
   t[31] = fx::mul<29, 30, 29>(t[6], t[20], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void mass_matrix_fx_part4(std::int32_t (&t)[41], std::int32_t (&out)[49], fx::Status& st) {
+[[gnu::noinline]] static void mass_matrix_fx_part4(std::int32_t (&t)[41], std::int32_t (&out)[49], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[33] = fx::sub<28, 29, 29>(t[31], t[21], st);
   t[31] = fx::mul<29, 30, 29>(t[6], t[30], st);
   t[30] = fx::mul<29, 30, 29>(t[7], t[20], st);
@@ -3029,10 +3060,12 @@ void observer_terms_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[
   t[33] = fx::mul<33, 30, 33>(t[6], t[19], st);
   t[32] = fx::sub<32, 33, 33>(t[33], t[15], st);
   t[33] = fx::mul<33, 30, 33>(t[6], t[29], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void mass_matrix_fx_part5(std::int32_t (&t)[41], std::int32_t (&out)[49], fx::Status& st) {
+[[gnu::noinline]] static void mass_matrix_fx_part5(std::int32_t (&t)[41], std::int32_t (&out)[49], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[29] = fx::mul<33, 30, 33>(t[7], t[19], st);
   t[19] = fx::add<32, 33, 33>(t[33], t[29], st);
   t[29] = fx::add<32, 53, 32>(std::int32_t{-607041480}, t[32], st);
@@ -3249,10 +3282,12 @@ void observer_terms_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[
   t[11] = fx::mul<35, 30, 35>(t[3], t[23], st);
   t[23] = fx::add<35, 35, 35>(t[8], t[11], st);
   t[11] = fx::mul<36, 31, 35>(std::int32_t{858993459}, t[23], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void mass_matrix_fx_part6(std::int32_t (&t)[41], std::int32_t (&out)[49], fx::Status& st) {
+[[gnu::noinline]] static void mass_matrix_fx_part6(std::int32_t (&t)[41], std::int32_t (&out)[49], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[23] = fx::mul<36, 31, 35>(std::int32_t{858993459}, t[18], st);
   t[18] = fx::mul<36, 30, 36>(t[3], t[15], st);
   t[8] = fx::mul<36, 30, 36>(t[2], t[20], st);
@@ -3291,6 +3326,7 @@ void observer_terms_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[
   t[9] = fx::mul<43, 30, 43>(t[1], t[5], st);
   t[5] = fx::add<42, 43, 43>(t[24], t[9], st);
   out[6] = t[5];
+  status.saturated = status.saturated | st.saturated;
 }
 
 // Operations: 514 add, 710 mul, 8 neg, 0 rescale, 6 sincos; 41 live int32 values at most.
@@ -3328,8 +3364,9 @@ void mass_matrix_fx(const std::int32_t (&q_q28)[7], std::int32_t (&out)[49], fx:
   mass_matrix_fx_part6(t, out, st);
 }
 
-[[gnu::noinline]] static void inverse_dynamics_fx_part0(std::int32_t (&t)[104], std::int32_t (&out)[7], fx::Status& st) {
+[[gnu::noinline]] static void inverse_dynamics_fx_part0(std::int32_t (&t)[104], std::int32_t (&out)[7], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[26] = fx::mul<29, 29, 30>(t[0], t[8], st);
   t[27] = fx::mul<29, 29, 30>(t[0], t[7], st);
   t[0] = fx::mul<29, 29, 30>(t[1], t[10], st);
@@ -3530,10 +3567,12 @@ void mass_matrix_fx(const std::int32_t (&q_q28)[7], std::int32_t (&out)[49], fx:
   t[83] = fx::mul<26, 28, 27>(t[3], t[34], st);
   t[3] = fx::mul<25, 30, 25>(t[12], t[2], st);
   t[81] = fx::mul<25, 30, 25>(t[11], t[21], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void inverse_dynamics_fx_part1(std::int32_t (&t)[104], std::int32_t (&out)[7], fx::Status& st) {
+[[gnu::noinline]] static void inverse_dynamics_fx_part1(std::int32_t (&t)[104], std::int32_t (&out)[7], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[78] = fx::sub<24, 25, 25>(t[81], t[3], st);
   t[81] = fx::mul<25, 30, 25>(t[11], t[2], st);
   t[3] = fx::mul<25, 30, 25>(t[12], t[21], st);
@@ -3736,10 +3775,12 @@ void mass_matrix_fx(const std::int32_t (&q_q28)[7], std::int32_t (&out)[49], fx:
   t[55] = fx::mul<29, 27, 32>(t[38], t[61], st);
   t[100] = fx::sub<26, 29, 26>(t[55], t[101], st);
   t[55] = fx::mul<29, 27, 32>(t[37], t[61], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void inverse_dynamics_fx_part2(std::int32_t (&t)[104], std::int32_t (&out)[7], fx::Status& st) {
+[[gnu::noinline]] static void inverse_dynamics_fx_part2(std::int32_t (&t)[104], std::int32_t (&out)[7], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[61] = fx::mul<26, 26, 29>(t[39], t[57], st);
   t[101] = fx::add<26, 29, 26>(t[55], t[61], st);
   t[61] = fx::mul<26, 27, 29>(t[38], t[57], st);
@@ -3942,10 +3983,12 @@ void mass_matrix_fx(const std::int32_t (&q_q28)[7], std::int32_t (&out)[49], fx:
   t[92] = fx::mul<33, 28, 34>(t[30], t[70], st);
   t[69] = fx::sub<30, 30, 33>(t[82], t[92], st);
   t[92] = fx::mul<33, 28, 34>(t[29], t[70], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void inverse_dynamics_fx_part3(std::int32_t (&t)[104], std::int32_t (&out)[7], fx::Status& st) {
+[[gnu::noinline]] static void inverse_dynamics_fx_part3(std::int32_t (&t)[104], std::int32_t (&out)[7], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[70] = fx::mul<31, 27, 33>(t[0], t[74], st);
   t[0] = fx::sub<30, 31, 33>(t[70], t[92], st);
   t[70] = fx::mul<31, 28, 33>(t[30], t[74], st);
@@ -4043,6 +4086,7 @@ void mass_matrix_fx(const std::int32_t (&q_q28)[7], std::int32_t (&out)[49], fx:
   t[65] = fx::add<20, 21, 20>(t[19], t[77], st);
   t[77] = fx::add<20, 34, 20>(t[80], t[65], st);
   out[0] = t[77];
+  status.saturated = status.saturated | st.saturated;
 }
 
 // Operations: 305 add, 389 mul, 0 neg, 0 rescale, 6 sincos; 104 live int32 values at most.
@@ -4090,8 +4134,9 @@ void inverse_dynamics_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd
   inverse_dynamics_fx_part3(t, out, st);
 }
 
-[[gnu::noinline]] static void base_regressor_fx_part0(std::int32_t (&t)[98], std::int32_t (&out)[336], fx::Status& st) {
+[[gnu::noinline]] static void base_regressor_fx_part0(std::int32_t (&t)[98], std::int32_t (&out)[336], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[26] = fx::mul<29, 29, 30>(t[0], t[8], st);
   t[27] = fx::mul<29, 29, 30>(t[0], t[7], st);
   t[0] = fx::mul<29, 29, 30>(t[1], t[10], st);
@@ -4314,10 +4359,12 @@ void inverse_dynamics_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd
   t[26] = fx::sub<26, 26, 28>(t[20], t[47], st);
   t[47] = fx::add<25, 28, 26>(t[50], t[73], st);
   out[52] = t[47];
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void base_regressor_fx_part1(std::int32_t (&t)[98], std::int32_t (&out)[336], fx::Status& st) {
+[[gnu::noinline]] static void base_regressor_fx_part1(std::int32_t (&t)[98], std::int32_t (&out)[336], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[47] = fx::mul<26, 30, 26>(t[7], t[26], st);
   t[26] = fx::mul<28, 30, 28>(t[8], t[27], st);
   t[27] = fx::add<26, 26, 28>(t[47], t[26], st);
@@ -4559,10 +4606,12 @@ void inverse_dynamics_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd
   t[30] = fx::mul<23, 30, 23>(t[10], t[78], st);
   t[78] = fx::sub<23, 23, 23>(t[30], t[21], st);
   t[30] = fx::mul<24, 31, 23>(std::int32_t{858993459}, t[78], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void base_regressor_fx_part2(std::int32_t (&t)[98], std::int32_t (&out)[336], fx::Status& st) {
+[[gnu::noinline]] static void base_regressor_fx_part2(std::int32_t (&t)[98], std::int32_t (&out)[336], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[78] = fx::mul<24, 31, 23>(std::int32_t{858993459}, t[59], st);
   t[59] = fx::mul<25, 30, 25>(t[10], t[80], st);
   t[21] = fx::mul<25, 30, 25>(t[9], t[52], st);
@@ -4794,10 +4843,12 @@ void inverse_dynamics_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd
   t[37] = fx::mul<22, 30, 22>(t[9], t[38], st);
   t[38] = fx::mul<22, 30, 22>(t[10], t[62], st);
   t[62] = fx::add<21, 22, 22>(t[37], t[38], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void base_regressor_fx_part3(std::int32_t (&t)[98], std::int32_t (&out)[336], fx::Status& st) {
+[[gnu::noinline]] static void base_regressor_fx_part3(std::int32_t (&t)[98], std::int32_t (&out)[336], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[38] = fx::mul<23, 31, 21>(std::int32_t{858993459}, t[62], st);
   t[62] = fx::mul<23, 31, 21>(std::int32_t{858993459}, t[46], st);
   t[46] = fx::mul<22, 30, 22>(t[10], t[41], st);
@@ -5030,10 +5081,12 @@ void inverse_dynamics_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd
   t[66] = fx::sub<22, 22, 22>(t[41], t[79], st);
   t[41] = fx::mul<22, 30, 22>(t[11], t[4], st);
   t[4] = fx::mul<22, 30, 22>(t[12], t[33], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void base_regressor_fx_part4(std::int32_t (&t)[98], std::int32_t (&out)[336], fx::Status& st) {
+[[gnu::noinline]] static void base_regressor_fx_part4(std::int32_t (&t)[98], std::int32_t (&out)[336], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[33] = fx::add<22, 22, 22>(t[41], t[4], st);
   t[4] = fx::neg<22, 22>(t[33], st);
   out[132] = t[4];
@@ -5260,10 +5313,12 @@ void inverse_dynamics_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd
   t[64] = fx::mul<19, 30, 19>(t[10], t[83], st);
   t[83] = fx::sub<19, 19, 20>(t[64], t[48], st);
   out[89] = t[83];
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void base_regressor_fx_part5(std::int32_t (&t)[98], std::int32_t (&out)[336], fx::Status& st) {
+[[gnu::noinline]] static void base_regressor_fx_part5(std::int32_t (&t)[98], std::int32_t (&out)[336], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[83] = fx::mul<19, 30, 19>(t[7], t[55], st);
   t[55] = fx::mul<19, 30, 19>(t[8], t[91], st);
   t[91] = fx::sub<19, 19, 19>(t[83], t[55], st);
@@ -5494,10 +5549,12 @@ void inverse_dynamics_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd
   t[81] = fx::add<22, 22, 23>(t[18], t[91], st);
   out[238] = t[81];
   t[91] = fx::mul<20, 30, 20>(t[14], t[86], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void base_regressor_fx_part6(std::int32_t (&t)[98], std::int32_t (&out)[336], fx::Status& st) {
+[[gnu::noinline]] static void base_regressor_fx_part6(std::int32_t (&t)[98], std::int32_t (&out)[336], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[18] = fx::mul<20, 30, 20>(t[13], t[93], st);
   t[16] = fx::add<20, 20, 20>(t[91], t[18], st);
   t[18] = fx::mul<20, 30, 20>(t[13], t[86], st);
@@ -5546,6 +5603,7 @@ void inverse_dynamics_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd
   t[17] = fx::mul<19, 30, 19>(t[8], t[32], st);
   t[32] = fx::add<19, 20, 19>(t[18], t[17], st);
   out[46] = t[32];
+  status.saturated = status.saturated | st.saturated;
 }
 
 // Operations: 466 add, 726 mul, 52 neg, 0 rescale, 6 sincos; 98 live int32 values at most.
@@ -5746,8 +5804,9 @@ void base_regressor_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[
   base_regressor_fx_part6(t, out, st);
 }
 
-[[gnu::noinline]] static void coriolis_transpose_regressor_fx_part0(std::int32_t (&t)[71], std::int32_t (&out)[336], fx::Status& st) {
+[[gnu::noinline]] static void coriolis_transpose_regressor_fx_part0(std::int32_t (&t)[71], std::int32_t (&out)[336], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[19] = fx::mul<29, 29, 30>(t[0], t[8], st);
   t[20] = fx::mul<29, 29, 30>(t[0], t[7], st);
   t[21] = fx::mul<29, 29, 30>(t[1], t[10], st);
@@ -5970,10 +6029,12 @@ void base_regressor_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[
   out[113] = t[20];
   t[20] = fx::mul<26, 29, 27>(t[0], t[65], st);
   t[65] = fx::mul<26, 29, 27>(t[0], t[66], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void coriolis_transpose_regressor_fx_part1(std::int32_t (&t)[71], std::int32_t (&out)[336], fx::Status& st) {
+[[gnu::noinline]] static void coriolis_transpose_regressor_fx_part1(std::int32_t (&t)[71], std::int32_t (&out)[336], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[66] = fx::mul<26, 30, 26>(t[7], t[65], st);
   t[65] = fx::mul<26, 30, 26>(t[8], t[20], st);
   t[20] = fx::sub<25, 26, 26>(t[66], t[65], st);
@@ -6198,10 +6259,12 @@ void base_regressor_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[
   t[20] = fx::sub<24, 25, 24>(t[3], t[66], st);
   t[66] = fx::mul<24, 30, 24>(t[11], t[20], st);
   t[20] = fx::mul<24, 30, 24>(t[12], t[26], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void coriolis_transpose_regressor_fx_part2(std::int32_t (&t)[71], std::int32_t (&out)[336], fx::Status& st) {
+[[gnu::noinline]] static void coriolis_transpose_regressor_fx_part2(std::int32_t (&t)[71], std::int32_t (&out)[336], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[26] = fx::sub<23, 24, 24>(t[66], t[20], st);
   out[170] = t[26];
   t[26] = fx::mul<26, 30, 26>(t[10], t[63], st);
@@ -6422,10 +6485,12 @@ void base_regressor_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[
   t[20] = fx::mul<26, 30, 26>(t[12], t[67], st);
   t[69] = fx::mul<25, 28, 26>(t[23], t[67], st);
   t[60] = fx::mul<26, 30, 26>(t[11], t[67], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void coriolis_transpose_regressor_fx_part3(std::int32_t (&t)[71], std::int32_t (&out)[336], fx::Status& st) {
+[[gnu::noinline]] static void coriolis_transpose_regressor_fx_part3(std::int32_t (&t)[71], std::int32_t (&out)[336], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[57] = fx::mul<24, 27, 26>(t[25], t[67], st);
   t[32] = fx::mul<26, 30, 26>(t[11], t[68], st);
   t[22] = fx::add<26, 26, 26>(t[20], t[32], st);
@@ -6645,10 +6710,12 @@ void base_regressor_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[
   t[37] = fx::mul<24, 27, 26>(t[25], t[26], st);
   t[26] = fx::mul<24, 30, 24>(t[11], t[37], st);
   t[37] = fx::mul<25, 30, 25>(t[12], t[67], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void coriolis_transpose_regressor_fx_part4(std::int32_t (&t)[71], std::int32_t (&out)[336], fx::Status& st) {
+[[gnu::noinline]] static void coriolis_transpose_regressor_fx_part4(std::int32_t (&t)[71], std::int32_t (&out)[336], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[67] = fx::add<24, 24, 25>(t[26], t[37], st);
   t[37] = fx::neg<24, 24>(t[67], st);
   out[180] = t[37];
@@ -6864,10 +6931,12 @@ void base_regressor_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[
   t[32] = fx::mul<23, 27, 26>(t[31], t[63], st);
   t[22] = fx::mul<26, 30, 26>(t[13], t[21], st);
   t[43] = fx::add<25, 26, 26>(t[20], t[22], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void coriolis_transpose_regressor_fx_part5(std::int32_t (&t)[71], std::int32_t (&out)[336], fx::Status& st) {
+[[gnu::noinline]] static void coriolis_transpose_regressor_fx_part5(std::int32_t (&t)[71], std::int32_t (&out)[336], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[22] = fx::mul<23, 27, 26>(t[29], t[21], st);
   t[20] = fx::sub<22, 23, 23>(t[22], t[32], st);
   t[22] = fx::mul<26, 30, 26>(t[14], t[21], st);
@@ -7086,10 +7155,12 @@ void base_regressor_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[
   out[283] = t[43];
   t[43] = fx::mul<26, 30, 26>(t[14], t[3], st);
   t[39] = fx::mul<23, 27, 26>(t[29], t[3], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void coriolis_transpose_regressor_fx_part6(std::int32_t (&t)[71], std::int32_t (&out)[336], fx::Status& st) {
+[[gnu::noinline]] static void coriolis_transpose_regressor_fx_part6(std::int32_t (&t)[71], std::int32_t (&out)[336], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[5] = fx::mul<26, 30, 26>(t[13], t[3], st);
   t[20] = fx::mul<23, 27, 26>(t[31], t[3], st);
   t[68] = fx::mul<25, 30, 25>(t[13], t[37], st);
@@ -7304,10 +7375,12 @@ void base_regressor_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[
   t[44] = fx::mul<24, 29, 25>(t[0], t[58], st);
   t[58] = fx::mul<23, 29, 24>(t[0], t[43], st);
   t[43] = fx::mul<23, 30, 23>(t[7], t[58], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void coriolis_transpose_regressor_fx_part7(std::int32_t (&t)[71], std::int32_t (&out)[336], fx::Status& st) {
+[[gnu::noinline]] static void coriolis_transpose_regressor_fx_part7(std::int32_t (&t)[71], std::int32_t (&out)[336], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[58] = fx::mul<24, 30, 24>(t[8], t[44], st);
   t[44] = fx::add<23, 23, 24>(t[43], t[58], st);
   out[93] = t[44];
@@ -7423,6 +7496,7 @@ void base_regressor_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[
   t[44] = fx::mul<24, 30, 24>(t[8], t[19], st);
   t[19] = fx::sub<23, 23, 24>(t[30], t[44], st);
   out[94] = t[19];
+  status.saturated = status.saturated | st.saturated;
 }
 
 // Operations: 490 add, 1001 mul, 17 neg, 0 rescale, 6 sincos; 71 live int32 values at most.
@@ -7663,8 +7737,9 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   coriolis_transpose_regressor_fx_part7(t, out, st);
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part0(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part0(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[12] = fx::neg<29, 30>(t[1], st);
   out[836] = t[12];
   out[2853] = t[12];
@@ -7986,10 +8061,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[121] = fx::mul<31, 30, 31>(t[10], t[107], st);
   t[122] = fx::mul<31, 30, 31>(t[11], t[112], st);
   t[123] = fx::add<30, 31, 31>(t[121], t[122], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part1(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part1(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[122] = fx::neg<30, 30>(t[123], st);
   out[587] = t[122];
   t[122] = fx::mul<29, 30, 30>(t[9], t[10], st);
@@ -8274,10 +8351,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[153] = fx::mul<29, 30, 29>(t[5], t[57], st);
   t[147] = fx::mul<30, 30, 30>(t[4], t[39], st);
   t[165] = fx::add<29, 29, 30>(t[153], t[147], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part2(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part2(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[147] = fx::mul<29, 30, 29>(t[4], t[57], st);
   t[153] = fx::mul<30, 30, 30>(t[5], t[39], st);
   t[166] = fx::sub<29, 30, 29>(t[153], t[147], st);
@@ -8522,10 +8601,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[164] = fx::mul<29, 31, 28>(std::int32_t{837518623}, t[159], st);
   t[163] = fx::mul<29, 31, 28>(std::int32_t{837518623}, t[57], st);
   t[171] = fx::mul<29, 30, 29>(t[7], t[55], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part3(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part3(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[53] = fx::mul<29, 30, 29>(t[6], t[170], st);
   t[54] = fx::add<28, 29, 29>(t[171], t[53], st);
   t[53] = fx::mul<29, 30, 29>(t[6], t[55], st);
@@ -8768,10 +8849,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[175] = fx::mul<27, 30, 27>(t[5], t[50], st);
   t[50] = fx::mul<27, 30, 27>(t[4], t[147], st);
   t[147] = fx::add<27, 27, 27>(t[175], t[50], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part4(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part4(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[50] = fx::mul<28, 30, 28>(t[5], t[173], st);
   t[175] = fx::mul<27, 30, 27>(t[4], t[174], st);
   t[172] = fx::add<27, 28, 27>(t[50], t[175], st);
@@ -9037,10 +9120,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[50] = fx::mul<28, 30, 28>(t[6], t[71], st);
   out[278] = t[50];
   t[181] = fx::add<28, 28, 28>(t[180], t[50], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part5(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part5(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[186] = fx::mul<28, 30, 28>(t[7], t[71], st);
   t[168] = fx::sub<28, 28, 28>(t[186], t[65], st);
   out[269] = t[168];
@@ -9295,10 +9380,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[206] = fx::mul<28, 30, 28>(t[3], t[195], st);
   t[201] = fx::mul<28, 30, 28>(t[2], t[205], st);
   t[207] = fx::sub<27, 28, 28>(t[201], t[206], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part6(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part6(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[201] = fx::mul<28, 30, 28>(t[2], t[195], st);
   t[195] = fx::mul<28, 30, 28>(t[3], t[205], st);
   t[205] = fx::add<27, 28, 28>(t[201], t[195], st);
@@ -9542,10 +9629,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   out[196] = t[76];
   t[76] = fx::neg<28, 28>(t[202], st);
   out[314] = t[76];
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part7(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part7(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[76] = fx::mul<28, 30, 28>(t[9], t[88], st);
   t[209] = fx::mul<28, 30, 28>(t[8], t[208], st);
   t[207] = fx::add<28, 28, 28>(t[76], t[209], st);
@@ -9790,10 +9879,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[201] = fx::mul<29, 30, 29>(t[1], t[92], st);
   t[92] = fx::add<29, 29, 29>(t[213], t[201], st);
   out[333] = t[92];
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part8(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part8(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[92] = fx::mul<29, 30, 29>(t[6], t[90], st);
   out[422] = t[92];
   t[201] = fx::add<29, 29, 29>(t[207], t[92], st);
@@ -10056,10 +10147,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[244] = fx::add<28, 28, 28>(t[243], t[240], st);
   t[240] = fx::neg<28, 28>(t[244], st);
   out[374] = t[240];
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part9(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part9(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[240] = fx::mul<28, 30, 28>(t[0], t[239], st);
   t[239] = fx::mul<28, 30, 28>(t[1], t[246], st);
   t[246] = fx::sub<27, 28, 28>(t[239], t[240], st);
@@ -10301,10 +10394,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   out[428] = t[239];
   t[254] = fx::mul<28, 30, 28>(t[5], t[242], st);
   t[255] = fx::mul<28, 30, 28>(t[4], t[252], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part10(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part10(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[256] = fx::add<27, 28, 28>(t[254], t[255], st);
   t[255] = fx::mul<28, 30, 28>(t[4], t[242], st);
   t[242] = fx::mul<28, 30, 28>(t[5], t[252], st);
@@ -10555,10 +10650,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   out[522] = t[256];
   t[256] = fx::mul<31, 31, 29>(std::int32_t{858993459}, t[233], st);
   t[233] = fx::mul<31, 31, 29>(std::int32_t{858993459}, t[238], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part11(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part11(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[238] = fx::mul<31, 30, 31>(t[2], t[239], st);
   t[254] = fx::mul<31, 30, 31>(t[3], t[239], st);
   t[252] = fx::sub<30, 31, 31>(t[256], t[238], st);
@@ -10818,10 +10915,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[267] = fx::mul<29, 30, 29>(t[3], t[260], st);
   t[251] = fx::mul<29, 30, 29>(t[2], t[269], st);
   t[244] = fx::sub<28, 29, 29>(t[251], t[267], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part12(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part12(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[251] = fx::mul<29, 30, 29>(t[2], t[260], st);
   t[260] = fx::mul<29, 30, 29>(t[3], t[269], st);
   t[269] = fx::add<28, 29, 29>(t[251], t[260], st);
@@ -11062,10 +11161,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[287] = fx::mul<29, 31, 27>(std::int32_t{858993459}, t[244], st);
   t[244] = fx::mul<29, 31, 27>(std::int32_t{858993459}, t[281], st);
   t[281] = fx::mul<29, 30, 29>(t[3], t[285], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part13(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part13(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[289] = fx::mul<29, 30, 29>(t[2], t[286], st);
   t[113] = fx::sub<28, 29, 29>(t[289], t[281], st);
   t[289] = fx::mul<29, 30, 29>(t[2], t[285], st);
@@ -11321,10 +11422,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[244] = fx::mul<31, 30, 31>(t[3], t[187], st);
   t[281] = fx::mul<31, 30, 31>(t[2], t[123], st);
   t[287] = fx::sub<30, 31, 31>(t[281], t[244], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part14(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part14(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[281] = fx::mul<31, 30, 31>(t[2], t[187], st);
   t[244] = fx::mul<31, 30, 31>(t[3], t[123], st);
   t[123] = fx::add<30, 31, 31>(t[281], t[244], st);
@@ -11573,10 +11676,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[294] = fx::sub<30, 30, 30>(t[298], t[299], st);
   t[298] = fx::mul<30, 30, 30>(t[2], t[304], st);
   t[304] = fx::mul<30, 30, 30>(t[3], t[279], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part15(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part15(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[279] = fx::add<30, 30, 30>(t[298], t[304], st);
   t[304] = fx::add<28, 29, 30>(t[278], t[294], st);
   t[294] = fx::add<28, 29, 30>(t[293], t[279], st);
@@ -11841,10 +11946,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[309] = fx::mul<31, 30, 31>(t[2], t[225], st);
   t[306] = fx::add<30, 31, 31>(t[307], t[309], st);
   t[309] = fx::mul<31, 30, 31>(t[2], t[300], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part16(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part16(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[300] = fx::mul<31, 30, 31>(t[3], t[225], st);
   t[225] = fx::sub<30, 31, 31>(t[300], t[309], st);
   t[300] = fx::add<29, 30, 30>(t[290], t[306], st);
@@ -12092,10 +12199,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   out[834] = t[332];
   t[129] = fx::mul<28, 30, 28>(t[3], t[330], st);
   t[333] = fx::mul<28, 30, 28>(t[2], t[331], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part17(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part17(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[334] = fx::add<28, 28, 28>(t[129], t[333], st);
   t[335] = fx::mul<28, 30, 28>(t[2], t[330], st);
   t[330] = fx::mul<28, 30, 28>(t[3], t[331], st);
@@ -12333,10 +12442,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   out[895] = t[332];
   t[302] = fx::mul<27, 30, 27>(t[7], t[114], st);
   t[311] = fx::mul<28, 30, 28>(t[6], t[305], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part18(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part18(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[134] = fx::add<27, 27, 28>(t[302], t[311], st);
   t[311] = fx::mul<27, 30, 27>(t[6], t[114], st);
   t[335] = fx::mul<28, 30, 28>(t[7], t[305], st);
@@ -12567,10 +12678,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[315] = fx::mul<25, 30, 25>(t[2], t[335], st);
   t[102] = fx::add<25, 26, 25>(t[330], t[315], st);
   t[315] = fx::mul<26, 30, 26>(t[2], t[328], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part19(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part19(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[328] = fx::mul<25, 30, 25>(t[3], t[335], st);
   t[335] = fx::sub<25, 26, 25>(t[315], t[328], st);
   t[328] = fx::add<24, 26, 25>(t[136], t[102], st);
@@ -12804,10 +12917,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[152] = fx::mul<25, 30, 25>(t[7], t[305], st);
   t[305] = fx::sub<25, 25, 26>(t[152], t[335], st);
   t[152] = fx::mul<26, 31, 25>(std::int32_t{837518623}, t[305], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part20(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part20(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[335] = fx::mul<26, 31, 25>(std::int32_t{837518623}, t[299], st);
   t[306] = fx::mul<26, 30, 26>(t[7], t[321], st);
   t[314] = fx::mul<27, 30, 27>(t[6], t[147], st);
@@ -13034,10 +13149,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[317] = fx::mul<24, 30, 24>(t[6], t[305], st);
   t[299] = fx::sub<23, 24, 24>(t[317], t[332], st);
   t[317] = fx::mul<24, 30, 24>(t[6], t[306], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part21(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part21(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[306] = fx::mul<24, 30, 24>(t[7], t[305], st);
   t[305] = fx::add<23, 24, 24>(t[317], t[306], st);
   out[890] = t[305];
@@ -13265,10 +13382,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[147] = fx::add<23, 24, 23>(t[318], t[322], st);
   t[322] = fx::mul<26, 30, 26>(t[5], t[297], st);
   t[318] = fx::mul<24, 30, 24>(t[4], t[315], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part22(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part22(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[320] = fx::add<24, 26, 24>(t[322], t[318], st);
   t[318] = fx::mul<26, 30, 26>(t[4], t[297], st);
   t[297] = fx::mul<24, 30, 24>(t[5], t[315], st);
@@ -13514,10 +13633,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[317] = fx::sub<27, 27, 27>(t[152], t[330], st);
   out[1011] = t[317];
   t[152] = fx::mul<27, 30, 27>(t[3], t[324], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part23(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part23(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[330] = fx::mul<27, 30, 27>(t[2], t[126], st);
   t[127] = fx::add<27, 27, 27>(t[152], t[330], st);
   t[330] = fx::mul<27, 30, 27>(t[2], t[324], st);
@@ -13749,10 +13870,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[56] = fx::neg<26, 26>(t[319], st);
   out[1079] = t[56];
   t[56] = fx::mul<27, 30, 27>(t[9], t[335], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part24(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part24(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[314] = fx::mul<29, 30, 29>(t[8], t[136], st);
   t[145] = fx::add<27, 27, 29>(t[56], t[314], st);
   t[314] = fx::mul<27, 30, 27>(t[8], t[335], st);
@@ -13984,10 +14107,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[328] = fx::add<26, 28, 26>(t[318], t[316], st);
   out[1023] = t[328];
   t[316] = fx::mul<25, 30, 25>(t[3], t[270], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part25(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part25(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[318] = fx::mul<25, 30, 25>(t[2], t[335], st);
   t[314] = fx::sub<24, 25, 25>(t[318], t[316], st);
   t[318] = fx::mul<25, 30, 25>(t[2], t[270], st);
@@ -14217,10 +14342,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[128] = fx::mul<23, 30, 23>(t[1], t[335], st);
   t[335] = fx::add<23, 24, 23>(t[314], t[128], st);
   out[967] = t[335];
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part26(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part26(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[335] = fx::sub<25, 25, 26>(t[297], t[324], st);
   t[128] = fx::add<25, 29, 25>(t[102], t[136], st);
   t[314] = fx::add<25, 28, 26>(t[326], t[56], st);
@@ -14445,10 +14572,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[136] = fx::mul<24, 31, 23>(std::int32_t{858993459}, t[306], st);
   t[306] = fx::mul<25, 30, 25>(t[3], t[316], st);
   t[321] = fx::mul<25, 30, 25>(t[2], t[312], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part27(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part27(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[335] = fx::sub<24, 25, 25>(t[321], t[306], st);
   t[321] = fx::mul<25, 30, 25>(t[2], t[316], st);
   t[316] = fx::mul<25, 30, 25>(t[3], t[312], st);
@@ -14694,10 +14823,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[322] = fx::sub<27, 27, 27>(t[314], t[305], st);
   t[305] = fx::mul<27, 30, 27>(t[6], t[139], st);
   t[139] = fx::add<27, 27, 27>(t[332], t[305], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part28(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part28(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[305] = fx::mul<28, 31, 27>(std::int32_t{837518623}, t[139], st);
   t[332] = fx::mul<28, 31, 27>(std::int32_t{837518623}, t[322], st);
   t[314] = fx::mul<28, 30, 28>(t[7], t[312], st);
@@ -14929,10 +15060,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   out[1171] = t[332];
   t[332] = fx::mul<26, 30, 26>(t[3], t[305], st);
   t[315] = fx::mul<25, 30, 25>(t[2], t[302], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part29(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part29(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[154] = fx::sub<25, 25, 26>(t[315], t[332], st);
   t[315] = fx::mul<26, 30, 26>(t[2], t[305], st);
   t[305] = fx::mul<25, 30, 25>(t[3], t[302], st);
@@ -15159,10 +15292,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[314] = fx::mul<26, 30, 26>(t[11], t[322], st);
   t[136] = fx::mul<26, 30, 26>(t[10], t[162], st);
   t[143] = fx::sub<25, 26, 26>(t[136], t[314], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part30(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part30(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[136] = fx::mul<26, 30, 26>(t[10], t[322], st);
   t[322] = fx::mul<26, 30, 26>(t[11], t[162], st);
   t[162] = fx::add<25, 26, 26>(t[136], t[322], st);
@@ -15393,10 +15528,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[140] = fx::mul<25, 30, 25>(t[2], t[144], st);
   t[328] = fx::add<24, 25, 25>(t[154], t[140], st);
   t[140] = fx::mul<25, 30, 25>(t[2], t[41], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part31(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part31(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[41] = fx::mul<25, 30, 25>(t[3], t[144], st);
   t[144] = fx::sub<24, 25, 25>(t[41], t[140], st);
   t[41] = fx::sub<24, 25, 24>(t[48], t[328], st);
@@ -15631,10 +15768,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[147] = fx::sub<28, 28, 28>(t[56], t[324], st);
   out[1328] = t[147];
   t[151] = fx::mul<27, 30, 27>(t[7], t[156], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part32(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part32(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[155] = fx::mul<28, 30, 28>(t[6], t[142], st);
   t[317] = fx::add<27, 27, 28>(t[151], t[155], st);
   t[151] = fx::sub<28, 28, 28>(t[324], t[56], st);
@@ -15870,10 +16009,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[170] = fx::mul<27, 30, 27>(t[11], t[155], st);
   t[306] = fx::mul<28, 30, 28>(t[10], t[41], st);
   t[146] = fx::add<27, 27, 28>(t[170], t[306], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part33(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part33(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[306] = fx::mul<27, 30, 27>(t[10], t[155], st);
   t[147] = fx::mul<28, 30, 28>(t[11], t[41], st);
   t[156] = fx::sub<27, 28, 27>(t[147], t[306], st);
@@ -16107,10 +16248,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[150] = fx::sub<25, 25, 26>(t[144], t[147], st);
   t[144] = fx::mul<25, 30, 25>(t[6], t[146], st);
   t[146] = fx::mul<25, 30, 25>(t[7], t[335], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part34(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part34(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[335] = fx::sub<25, 25, 25>(t[144], t[146], st);
   t[146] = fx::mul<26, 31, 25>(std::int32_t{837518623}, t[335], st);
   t[144] = fx::mul<26, 31, 25>(std::int32_t{837518623}, t[322], st);
@@ -16343,10 +16486,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[150] = fx::mul<27, 30, 27>(t[6], t[142], st);
   t[162] = fx::sub<27, 27, 27>(t[147], t[150], st);
   t[150] = fx::mul<28, 31, 27>(std::int32_t{837518623}, t[162], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part35(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part35(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[147] = fx::mul<28, 31, 27>(std::int32_t{837518623}, t[153], st);
   out[1400] = t[147];
   t[322] = fx::mul<27, 30, 27>(t[4], t[153], st);
@@ -16584,10 +16729,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[162] = fx::mul<26, 30, 26>(t[5], t[322], st);
   t[322] = fx::mul<26, 30, 26>(t[4], t[39], st);
   t[39] = fx::add<25, 26, 26>(t[162], t[322], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part36(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part36(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[322] = fx::mul<27, 30, 27>(t[4], t[46], st);
   t[162] = fx::mul<27, 30, 27>(t[5], t[46], st);
   out[1392] = t[162];
@@ -16821,10 +16968,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[153] = fx::mul<26, 30, 26>(t[2], t[39], st);
   t[39] = fx::mul<26, 30, 26>(t[3], t[40], st);
   t[40] = fx::sub<25, 26, 26>(t[39], t[153], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part37(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part37(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[39] = fx::mul<27, 31, 25>(std::int32_t{858993459}, t[40], st);
   t[40] = fx::mul<27, 31, 25>(std::int32_t{858993459}, t[163], st);
   t[163] = fx::mul<27, 30, 27>(t[3], t[150], st);
@@ -17061,10 +17210,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[166] = fx::sub<28, 28, 29>(t[191], t[155], st);
   t[155] = fx::mul<28, 28, 29>(t[71], t[89], st);
   t[191] = fx::mul<28, 28, 29>(t[69], t[90], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part38(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part38(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[62] = fx::add<27, 28, 28>(t[155], t[191], st);
   out[1577] = t[62];
   t[155] = fx::mul<28, 30, 28>(t[7], t[166], st);
@@ -17296,10 +17447,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[161] = fx::sub<27, 29, 27>(t[324], t[117], st);
   t[322] = fx::sub<27, 27, 29>(t[117], t[324], st);
   out[1536] = t[322];
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part39(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part39(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[322] = fx::mul<27, 30, 27>(t[3], t[158], st);
   t[117] = fx::mul<26, 30, 26>(t[2], t[159], st);
   t[324] = fx::sub<26, 26, 27>(t[117], t[322], st);
@@ -17533,10 +17686,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[176] = fx::mul<26, 30, 26>(t[7], t[117], st);
   t[144] = fx::mul<25, 30, 25>(t[6], t[155], st);
   t[161] = fx::sub<25, 26, 25>(t[176], t[144], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part40(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part40(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[144] = fx::sub<25, 26, 26>(t[158], t[162], st);
   t[158] = fx::mul<26, 30, 26>(t[6], t[117], st);
   t[117] = fx::mul<25, 30, 25>(t[7], t[155], st);
@@ -17763,10 +17918,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[37] = fx::sub<25, 26, 25>(t[147], t[158], st);
   out[1593] = t[37];
   t[37] = fx::mul<25, 30, 25>(t[7], t[162], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part41(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part41(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[170] = fx::mul<25, 30, 25>(t[6], t[144], st);
   t[161] = fx::add<24, 25, 25>(t[37], t[170], st);
   t[170] = fx::sub<25, 25, 26>(t[158], t[147], st);
@@ -17994,10 +18151,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   out[1576] = t[40];
   t[57] = fx::mul<25, 30, 25>(t[5], t[62], st);
   t[62] = fx::mul<24, 30, 24>(t[4], t[48], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part42(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part42(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[48] = fx::add<24, 25, 24>(t[57], t[62], st);
   t[62] = fx::mul<27, 30, 27>(t[5], t[61], st);
   t[57] = fx::mul<25, 30, 25>(t[4], t[53], st);
@@ -18239,10 +18398,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[37] = fx::mul<28, 30, 28>(t[4], t[168], st);
   t[168] = fx::mul<27, 30, 27>(t[5], t[158], st);
   t[158] = fx::add<27, 28, 27>(t[37], t[168], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part43(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part43(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[168] = fx::neg<27, 27>(t[158], st);
   out[1683] = t[168];
   t[168] = fx::mul<27, 30, 27>(t[3], t[142], st);
@@ -18477,10 +18638,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   out[1745] = t[164];
   t[164] = fx::mul<27, 30, 27>(t[9], t[163], st);
   t[190] = fx::mul<26, 30, 26>(t[8], t[170], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part44(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part44(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[175] = fx::sub<26, 26, 27>(t[190], t[164], st);
   t[190] = fx::mul<27, 30, 27>(t[8], t[163], st);
   t[163] = fx::mul<26, 30, 26>(t[9], t[170], st);
@@ -18708,10 +18871,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[55] = fx::mul<28, 29, 28>(t[111], t[83], st);
   t[39] = fx::mul<27, 28, 28>(t[118], t[204], st);
   t[174] = fx::add<27, 28, 27>(t[55], t[39], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part45(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part45(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[39] = fx::mul<27, 28, 28>(t[118], t[83], st);
   t[55] = fx::mul<26, 28, 27>(std::int32_t{536870912}, t[39], st);
   t[144] = fx::mul<27, 28, 28>(t[116], t[53], st);
@@ -18942,10 +19107,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[147] = fx::mul<27, 30, 27>(t[7], t[322], st);
   t[322] = fx::add<27, 28, 27>(t[174], t[147], st);
   t[147] = fx::sub<25, 27, 26>(t[324], t[61], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part46(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part46(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[324] = fx::add<25, 26, 27>(t[83], t[322], st);
   out[1719] = t[324];
   t[322] = fx::mul<25, 30, 25>(t[5], t[48], st);
@@ -19178,10 +19345,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[87] = fx::mul<27, 30, 27>(t[3], t[50], st);
   t[50] = fx::sub<27, 27, 28>(t[87], t[161], st);
   t[87] = fx::mul<29, 31, 27>(std::int32_t{858993459}, t[50], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part47(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part47(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[50] = fx::mul<29, 31, 27>(std::int32_t{858993459}, t[53], st);
   t[53] = fx::mul<30, 30, 30>(t[3], t[322], st);
   t[161] = fx::mul<30, 30, 30>(t[2], t[183], st);
@@ -19416,10 +19585,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[62] = fx::mul<26, 30, 26>(t[1], t[87], st);
   t[87] = fx::sub<26, 26, 28>(t[62], t[161], st);
   out[1775] = t[87];
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part48(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part48(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[87] = fx::sub<27, 27, 27>(t[74], t[164], st);
   t[74] = fx::add<27, 27, 27>(t[206], t[203], st);
   t[203] = fx::mul<27, 30, 27>(t[6], t[87], st);
@@ -19653,10 +19824,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[164] = fx::mul<27, 30, 27>(t[8], t[65], st);
   t[193] = fx::add<27, 28, 27>(t[186], t[164], st);
   t[164] = fx::mul<28, 30, 28>(t[8], t[81], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part49(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part49(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[186] = fx::mul<27, 30, 27>(t[9], t[65], st);
   t[65] = fx::sub<27, 27, 28>(t[186], t[164], st);
   out[1856] = t[65];
@@ -19888,10 +20061,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[153] = fx::sub<27, 27, 28>(t[85], t[181], st);
   t[85] = fx::mul<28, 30, 28>(t[2], t[83], st);
   t[83] = fx::mul<27, 30, 27>(t[3], t[183], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part50(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part50(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[183] = fx::add<27, 28, 27>(t[85], t[83], st);
   t[83] = fx::neg<27, 27>(t[183], st);
   out[1890] = t[83];
@@ -20129,10 +20304,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[41] = fx::mul<25, 30, 25>(t[1], t[74], st);
   t[74] = fx::sub<25, 25, 25>(t[41], t[206], st);
   out[1882] = t[74];
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part51(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part51(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[74] = fx::add<28, 28, 28>(t[197], t[81], st);
   t[81] = fx::sub<28, 28, 28>(t[66], t[53], st);
   out[1937] = t[81];
@@ -20364,10 +20541,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[178] = fx::sub<26, 26, 27>(t[197], t[206], st);
   out[1950] = t[178];
   t[178] = fx::sub<27, 28, 28>(t[195], t[82], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part52(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part52(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[195] = fx::add<27, 28, 28>(t[75], t[200], st);
   t[200] = fx::neg<27, 27>(t[195], st);
   out[1984] = t[200];
@@ -20605,10 +20784,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[218] = fx::mul<28, 30, 28>(t[7], t[153], st);
   t[75] = fx::mul<28, 30, 28>(t[6], t[202], st);
   t[200] = fx::sub<28, 28, 28>(t[75], t[218], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part53(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part53(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[85] = fx::mul<28, 30, 28>(t[6], t[153], st);
   t[153] = fx::mul<28, 30, 28>(t[7], t[202], st);
   t[202] = fx::add<28, 28, 28>(t[85], t[153], st);
@@ -20842,10 +21023,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   out[2024] = t[202];
   t[202] = fx::mul<26, 30, 26>(t[0], t[322], st);
   t[322] = fx::mul<25, 30, 25>(t[1], t[153], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part54(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part54(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[153] = fx::sub<25, 25, 26>(t[322], t[202], st);
   out[1998] = t[153];
   t[153] = fx::sub<27, 28, 27>(t[62], t[181], st);
@@ -21075,10 +21258,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[62] = fx::sub<26, 27, 26>(t[83], t[194], st);
   out[2003] = t[62];
   t[62] = fx::mul<28, 28, 29>(t[104], t[111], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part55(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part55(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[194] = fx::mul<27, 28, 28>(t[100], t[116], st);
   t[83] = fx::sub<27, 27, 28>(t[194], t[62], st);
   t[194] = fx::mul<27, 28, 28>(t[105], t[116], st);
@@ -21313,10 +21498,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[62] = fx::mul<27, 28, 28>(t[118], t[242], st);
   t[216] = fx::mul<27, 28, 28>(t[105], t[284], st);
   t[193] = fx::add<26, 27, 27>(t[62], t[216], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part56(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part56(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[216] = fx::add<26, 27, 26>(t[236], t[193], st);
   t[193] = fx::mul<27, 28, 28>(t[116], t[242], st);
   t[62] = fx::mul<27, 28, 28>(t[104], t[284], st);
@@ -21544,10 +21731,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[208] = fx::neg<29, 29>(t[85], st);
   out[2168] = t[208];
   t[208] = fx::mul<29, 30, 29>(t[3], t[92], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part57(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part57(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[161] = fx::mul<29, 30, 29>(t[2], t[213], st);
   t[193] = fx::sub<28, 29, 29>(t[161], t[208], st);
   t[161] = fx::mul<29, 30, 29>(t[2], t[92], st);
@@ -21787,10 +21976,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   out[2176] = t[203];
   t[203] = fx::mul<27, 30, 27>(t[3], t[83], st);
   t[207] = fx::mul<27, 30, 27>(t[2], t[181], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part58(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part58(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[41] = fx::sub<26, 27, 27>(t[207], t[203], st);
   t[207] = fx::mul<27, 30, 27>(t[2], t[83], st);
   t[83] = fx::mul<27, 30, 27>(t[3], t[181], st);
@@ -22023,10 +22214,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[74] = fx::mul<26, 30, 26>(t[5], t[249], st);
   t[249] = fx::sub<25, 26, 26>(t[206], t[74], st);
   out[2181] = t[249];
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part59(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part59(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[74] = fx::mul<26, 30, 26>(t[3], t[181], st);
   t[206] = fx::mul<25, 30, 25>(t[2], t[235], st);
   t[161] = fx::sub<25, 25, 26>(t[206], t[74], st);
@@ -22256,10 +22449,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   out[2261] = t[207];
   t[207] = fx::mul<28, 30, 28>(t[3], t[76], st);
   t[195] = fx::mul<28, 30, 28>(t[2], t[236], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part60(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part60(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[193] = fx::sub<28, 28, 28>(t[195], t[207], st);
   t[195] = fx::mul<28, 30, 28>(t[2], t[76], st);
   t[207] = fx::mul<28, 30, 28>(t[3], t[236], st);
@@ -22497,10 +22692,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[62] = fx::mul<27, 30, 27>(t[10], t[200], st);
   t[195] = fx::sub<27, 27, 27>(t[62], t[234], st);
   t[234] = fx::mul<27, 30, 27>(t[10], t[224], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part61(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part61(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[224] = fx::mul<27, 30, 27>(t[11], t[200], st);
   t[200] = fx::add<27, 27, 27>(t[234], t[224], st);
   t[234] = fx::neg<27, 27>(t[200], st);
@@ -22735,10 +22932,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[62] = fx::mul<27, 30, 27>(t[7], t[247], st);
   t[224] = fx::mul<27, 30, 27>(t[6], t[200], st);
   t[208] = fx::sub<27, 27, 27>(t[62], t[224], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part62(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part62(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[224] = fx::mul<27, 30, 27>(t[6], t[247], st);
   t[247] = fx::mul<27, 30, 27>(t[7], t[200], st);
   t[229] = fx::add<27, 27, 27>(t[224], t[247], st);
@@ -22974,10 +23173,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   out[2348] = t[62];
   t[62] = fx::mul<28, 28, 29>(std::int32_t{536870912}, t[109], st);
   t[99] = fx::mul<28, 28, 29>(std::int32_t{536870912}, t[256], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part63(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part63(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[221] = fx::add<28, 28, 28>(t[62], t[99], st);
   out[2424] = t[221];
   t[200] = fx::mul<28, 30, 28>(t[7], t[221], st);
@@ -23212,10 +23413,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[193] = fx::mul<27, 30, 27>(t[3], t[83], st);
   t[101] = fx::mul<26, 30, 26>(t[2], t[238], st);
   t[200] = fx::sub<26, 26, 27>(t[101], t[193], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part64(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part64(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[101] = fx::mul<27, 30, 27>(t[2], t[83], st);
   t[83] = fx::mul<26, 30, 26>(t[3], t[238], st);
   t[238] = fx::add<26, 27, 26>(t[101], t[83], st);
@@ -23447,10 +23650,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[245] = fx::mul<27, 31, 25>(std::int32_t{858993459}, t[258], st);
   t[258] = fx::mul<27, 31, 25>(std::int32_t{858993459}, t[210], st);
   t[210] = fx::mul<27, 30, 27>(t[3], t[207], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part65(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part65(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[243] = fx::mul<27, 30, 27>(t[2], t[277], st);
   t[200] = fx::add<27, 27, 27>(t[210], t[243], st);
   t[243] = fx::mul<27, 30, 27>(t[2], t[207], st);
@@ -23684,10 +23889,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[101] = fx::mul<29, 30, 29>(t[2], t[200], st);
   t[277] = fx::sub<29, 29, 29>(t[237], t[101], st);
   t[101] = fx::mul<29, 30, 29>(t[2], t[257], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part66(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part66(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[257] = fx::mul<29, 30, 29>(t[3], t[200], st);
   t[200] = fx::add<29, 29, 29>(t[101], t[257], st);
   t[257] = fx::add<28, 29, 29>(t[309], t[277], st);
@@ -23925,10 +24132,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[233] = fx::mul<28, 30, 28>(t[3], t[248], st);
   t[300] = fx::mul<28, 30, 28>(t[2], t[200], st);
   t[245] = fx::add<27, 28, 28>(t[233], t[300], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part67(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part67(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[300] = fx::mul<28, 30, 28>(t[2], t[248], st);
   t[248] = fx::mul<28, 30, 28>(t[3], t[200], st);
   t[200] = fx::sub<27, 28, 28>(t[248], t[300], st);
@@ -24164,10 +24373,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[273] = fx::mul<27, 30, 27>(t[9], t[248], st);
   t[112] = fx::add<27, 28, 27>(t[230], t[273], st);
   t[273] = fx::mul<27, 30, 27>(t[8], t[248], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part68(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part68(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[248] = fx::sub<27, 27, 28>(t[273], t[240], st);
   t[273] = fx::mul<27, 30, 27>(t[6], t[112], st);
   t[240] = fx::add<27, 28, 27>(t[274], t[273], st);
@@ -24403,10 +24614,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[62] = fx::add<28, 28, 28>(t[281], t[233], st);
   t[269] = fx::mul<28, 30, 28>(t[10], t[267], st);
   t[267] = fx::mul<28, 30, 28>(t[11], t[103], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part69(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part69(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[103] = fx::sub<28, 28, 28>(t[267], t[269], st);
   out[2607] = t[103];
   t[103] = fx::mul<28, 30, 28>(t[9], t[193], st);
@@ -24640,10 +24853,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   out[2616] = t[267];
   t[267] = fx::mul<28, 30, 28>(t[11], t[274], st);
   out[2651] = t[267];
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part70(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part70(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[292] = fx::mul<28, 30, 28>(t[10], t[274], st);
   t[274] = fx::neg<28, 28>(t[292], st);
   out[2650] = t[274];
@@ -24879,10 +25094,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   out[2665] = t[248];
   t[292] = fx::mul<29, 30, 29>(t[3], t[281], st);
   t[227] = fx::mul<28, 30, 28>(t[2], t[272], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part71(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part71(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[274] = fx::sub<28, 28, 29>(t[227], t[292], st);
   t[227] = fx::mul<29, 30, 29>(t[2], t[281], st);
   t[281] = fx::mul<28, 30, 28>(t[3], t[272], st);
@@ -25124,10 +25341,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   out[2787] = t[36];
   t[269] = fx::mul<28, 30, 28>(t[5], t[123], st);
   t[289] = fx::sub<28, 28, 28>(t[33], t[269], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part72(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part72(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[12] = fx::mul<28, 30, 28>(t[4], t[123], st);
   t[200] = fx::add<28, 28, 28>(t[230], t[12], st);
   t[124] = fx::neg<28, 28>(t[200], st);
@@ -25370,10 +25589,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[42] = fx::sub<26, 27, 27>(t[200], t[119], st);
   out[2735] = t[42];
   t[42] = fx::mul<27, 30, 27>(t[0], t[135], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part73(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part73(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[135] = fx::mul<26, 30, 26>(t[1], t[12], st);
   t[12] = fx::sub<26, 26, 27>(t[135], t[42], st);
   out[2698] = t[12];
@@ -25607,10 +25828,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   out[2741] = t[36];
   t[36] = fx::mul<25, 30, 25>(t[0], t[44], st);
   t[44] = fx::mul<25, 30, 25>(t[1], t[138], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part74(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part74(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[138] = fx::sub<25, 25, 25>(t[44], t[36], st);
   out[2704] = t[138];
   t[138] = fx::add<26, 27, 27>(t[137], t[29], st);
@@ -25844,10 +26067,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   out[2709] = t[281];
   t[281] = fx::sub<26, 26, 26>(t[45], t[12], st);
   t[119] = fx::mul<26, 30, 26>(t[11], t[281], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part75(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part75(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[272] = fx::mul<26, 30, 26>(t[10], t[248], st);
   t[59] = fx::add<25, 26, 26>(t[119], t[272], st);
   t[119] = fx::mul<26, 30, 26>(t[10], t[281], st);
@@ -26076,10 +26301,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[274] = fx::mul<25, 30, 25>(t[5], t[281], st);
   t[281] = fx::mul<24, 30, 24>(t[4], t[112], st);
   t[112] = fx::add<24, 25, 24>(t[274], t[281], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part76(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part76(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[281] = fx::mul<26, 30, 26>(t[5], t[200], st);
   t[274] = fx::mul<25, 30, 25>(t[4], t[272], st);
   t[12] = fx::add<25, 26, 25>(t[281], t[274], st);
@@ -26322,10 +26549,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   out[2899] = t[58];
   t[58] = fx::mul<27, 30, 27>(t[0], t[182], st);
   t[182] = fx::mul<27, 30, 27>(t[1], t[244], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part77(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part77(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[244] = fx::add<27, 27, 27>(t[58], t[182], st);
   out[2867] = t[244];
   t[244] = fx::mul<28, 29, 28>(t[64], t[71], st);
@@ -26562,10 +26791,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[169] = fx::mul<27, 28, 28>(t[78], t[78], st);
   t[43] = fx::sub<27, 27, 27>(t[169], t[149], st);
   out[2996] = t[43];
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part78(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part78(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[43] = fx::mul<27, 30, 27>(t[9], t[12], st);
   t[58] = fx::sub<27, 27, 27>(t[112], t[43], st);
   t[52] = fx::sub<27, 27, 27>(t[149], t[169], st);
@@ -26796,10 +27027,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[200] = fx::mul<26, 30, 26>(t[3], t[73], st);
   t[73] = fx::sub<25, 26, 26>(t[200], t[112], st);
   t[200] = fx::mul<27, 31, 25>(std::int32_t{858993459}, t[73], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part79(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part79(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[73] = fx::mul<27, 31, 25>(std::int32_t{858993459}, t[58], st);
   t[58] = fx::mul<26, 30, 26>(t[3], t[51], st);
   t[112] = fx::mul<26, 30, 26>(t[2], t[71], st);
@@ -27038,10 +27271,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[205] = fx::add<25, 27, 25>(t[79], t[281], st);
   t[281] = fx::mul<25, 30, 25>(t[9], t[149], st);
   t[149] = fx::mul<27, 30, 27>(t[9], t[103], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part80(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part80(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[79] = fx::mul<28, 30, 28>(t[8], t[58], st);
   t[172] = fx::sub<27, 27, 28>(t[149], t[79], st);
   t[79] = fx::mul<27, 30, 27>(t[8], t[103], st);
@@ -27276,10 +27511,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[86] = fx::mul<29, 30, 29>(t[4], t[214], st);
   t[214] = fx::mul<29, 30, 29>(t[5], t[84], st);
   t[84] = fx::add<29, 29, 29>(t[86], t[214], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part81(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part81(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[214] = fx::neg<29, 29>(t[84], st);
   out[3079] = t[214];
   t[214] = fx::mul<29, 30, 29>(t[3], t[204], st);
@@ -27515,10 +27752,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[149] = fx::neg<27, 27>(t[89], st);
   out[3086] = t[149];
   t[149] = fx::mul<27, 30, 27>(t[3], t[138], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part82(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part82(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[215] = fx::mul<27, 30, 27>(t[2], t[88], st);
   t[217] = fx::sub<27, 27, 27>(t[215], t[149], st);
   t[215] = fx::mul<27, 30, 27>(t[2], t[138], st);
@@ -27749,10 +27988,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[43] = fx::mul<27, 30, 27>(t[8], t[58], st);
   t[138] = fx::mul<27, 30, 27>(t[9], t[215], st);
   t[211] = fx::add<27, 27, 27>(t[43], t[138], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part83(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part83(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[138] = fx::neg<27, 27>(t[211], st);
   out[3135] = t[138];
   t[138] = fx::mul<27, 30, 27>(t[7], t[209], st);
@@ -27987,10 +28228,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[242] = fx::add<27, 27, 29>(t[97], t[209], st);
   t[209] = fx::add<27, 27, 29>(t[215], t[104], st);
   out[3120] = t[209];
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part84(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part84(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[104] = fx::mul<26, 30, 26>(t[5], t[43], st);
   t[43] = fx::mul<26, 30, 26>(t[4], t[58], st);
   t[58] = fx::add<25, 26, 26>(t[104], t[43], st);
@@ -28230,10 +28473,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[201] = fx::mul<29, 30, 29>(t[8], t[262], st);
   t[184] = fx::neg<29, 29>(t[201], st);
   out[3251] = t[184];
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part85(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part85(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[184] = fx::mul<29, 30, 29>(t[7], t[34], st);
   t[255] = fx::mul<29, 30, 29>(t[6], t[108], st);
   t[209] = fx::add<29, 29, 29>(t[184], t[255], st);
@@ -28465,10 +28710,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[209] = fx::mul<29, 30, 29>(t[3], t[34], st);
   t[107] = fx::mul<29, 30, 29>(t[2], t[184], st);
   t[106] = fx::sub<28, 29, 29>(t[107], t[209], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part86(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part86(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[107] = fx::mul<29, 30, 29>(t[2], t[34], st);
   t[34] = fx::mul<29, 30, 29>(t[3], t[184], st);
   t[184] = fx::add<28, 29, 29>(t[107], t[34], st);
@@ -28707,10 +28954,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[116] = fx::mul<30, 30, 30>(t[8], t[118], st);
   t[90] = fx::add<30, 30, 30>(t[107], t[116], st);
   t[116] = fx::mul<30, 30, 30>(t[8], t[93], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part87(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part87(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[93] = fx::mul<30, 30, 30>(t[9], t[118], st);
   t[107] = fx::sub<30, 30, 30>(t[116], t[93], st);
   out[3261] = t[107];
@@ -28941,10 +29190,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[118] = fx::sub<28, 29, 28>(t[222], t[255], st);
   t[255] = fx::mul<28, 30, 28>(t[3], t[239], st);
   t[239] = fx::add<28, 29, 28>(t[107], t[255], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part88(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part88(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[255] = fx::mul<30, 31, 28>(std::int32_t{858993459}, t[239], st);
   t[239] = fx::mul<30, 31, 28>(std::int32_t{858993459}, t[118], st);
   t[118] = fx::mul<30, 30, 30>(t[3], t[120], st);
@@ -29183,10 +29434,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[120] = fx::add<28, 29, 28>(t[107], t[113], st);
   t[113] = fx::mul<28, 30, 28>(t[8], t[67], st);
   t[239] = fx::sub<28, 28, 29>(t[113], t[284], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part89(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part89(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[113] = fx::mul<28, 30, 28>(t[9], t[67], st);
   t[67] = fx::add<28, 29, 28>(t[222], t[113], st);
   t[113] = fx::mul<28, 30, 28>(t[7], t[120], st);
@@ -29419,10 +29672,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[298] = fx::add<28, 28, 28>(t[220], t[95], st);
   t[95] = fx::mul<28, 30, 28>(t[2], t[279], st);
   t[279] = fx::mul<28, 30, 28>(t[3], t[275], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part90(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part90(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[275] = fx::sub<28, 28, 28>(t[279], t[95], st);
   t[279] = fx::mul<29, 31, 28>(std::int32_t{858993459}, t[275], st);
   t[275] = fx::mul<29, 31, 28>(std::int32_t{858993459}, t[298], st);
@@ -29669,10 +29924,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[22] = fx::neg<23, 23>(t[31], st);
   out[3458] = t[22];
   t[22] = fx::mul<24, 30, 24>(t[0], t[276], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part91(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part91(std::int32_t (&t)[339], std::int32_t (&out)[3490], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[276] = fx::mul<23, 30, 23>(t[1], t[20], st);
   t[20] = fx::sub<23, 23, 24>(t[276], t[22], st);
   out[3446] = t[20];
@@ -29715,6 +29972,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[9] = fx::mul<23, 30, 23>(t[1], t[5], st);
   t[5] = fx::add<23, 24, 23>(t[27], t[9], st);
   out[3447] = t[5];
+  status.saturated = status.saturated | st.saturated;
 }
 
 // Operations: 6195 add, 11029 mul, 1010 neg, 0 rescale, 6 sincos; 339 live int32 values at most.

@@ -9,8 +9,9 @@
 
 namespace tauguard::generated::lwr4_zero_pattern {
 
-[[gnu::noinline]] static void momentum_fx_part0(std::int32_t (&t)[48], std::int32_t (&out)[7], fx::Status& st) {
+[[gnu::noinline]] static void momentum_fx_part0(std::int32_t (&t)[48], std::int32_t (&out)[7], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[19] = fx::mul<29, 29, 30>(t[0], t[8], st);
   t[20] = fx::mul<29, 29, 30>(t[0], t[7], st);
   t[21] = fx::mul<29, 29, 30>(t[1], t[10], st);
@@ -214,10 +215,12 @@ namespace tauguard::generated::lwr4_zero_pattern {
   t[22] = fx::mul<26, 30, 26>(t[13], t[36], st);
   t[36] = fx::mul<25, 30, 25>(t[14], t[40], st);
   t[40] = fx::add<25, 26, 25>(t[22], t[36], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void momentum_fx_part1(std::int32_t (&t)[48], std::int32_t (&out)[7], fx::Status& st) {
+[[gnu::noinline]] static void momentum_fx_part1(std::int32_t (&t)[48], std::int32_t (&out)[7], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[36] = fx::mul<26, 31, 25>(std::int32_t{837518623}, t[40], st);
   t[22] = fx::mul<26, 31, 25>(std::int32_t{837518623}, t[26], st);
   t[28] = fx::mul<29, 30, 29>(t[14], t[31], st);
@@ -300,6 +303,7 @@ namespace tauguard::generated::lwr4_zero_pattern {
   t[39] = fx::add<24, 26, 24>(t[0], t[1], st);
   t[1] = fx::add<24, 36, 24>(t[32], t[39], st);
   out[0] = t[1];
+  status.saturated = status.saturated | st.saturated;
 }
 
 // Operations: 119 add, 159 mul, 0 neg, 0 rescale, 6 sincos; 48 live int32 values at most.
@@ -337,8 +341,9 @@ void momentum_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[7], st
   momentum_fx_part1(t, out, st);
 }
 
-[[gnu::noinline]] static void coriolis_transpose_qd_fx_part0(std::int32_t (&t)[93], std::int32_t (&out)[7], fx::Status& st) {
+[[gnu::noinline]] static void coriolis_transpose_qd_fx_part0(std::int32_t (&t)[93], std::int32_t (&out)[7], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[19] = fx::mul<29, 29, 30>(t[0], t[8], st);
   t[20] = fx::mul<29, 29, 30>(t[0], t[7], st);
   t[21] = fx::mul<29, 29, 30>(t[1], t[10], st);
@@ -539,10 +544,12 @@ void momentum_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[7], st
   t[26] = fx::add<27, 27, 30>(t[48], t[20], st);
   t[20] = fx::mul<28, 27, 30>(t[35], t[28], st);
   t[48] = fx::mul<30, 30, 30>(t[17], t[28], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void coriolis_transpose_qd_fx_part1(std::int32_t (&t)[93], std::int32_t (&out)[7], fx::Status& st) {
+[[gnu::noinline]] static void coriolis_transpose_qd_fx_part1(std::int32_t (&t)[93], std::int32_t (&out)[7], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[86] = fx::add<27, 27, 30>(t[58], t[48], st);
   t[48] = fx::mul<28, 27, 30>(t[4], t[28], st);
   t[28] = fx::sub<30, 33, 30>(t[6], t[46], st);
@@ -706,6 +713,7 @@ void momentum_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[7], st
   t[26] = fx::mul<24, 30, 24>(t[8], t[80], st);
   t[80] = fx::sub<22, 22, 24>(t[82], t[26], st);
   out[1] = t[80];
+  status.saturated = status.saturated | st.saturated;
 }
 
 // Operations: 163 add, 194 mul, 0 neg, 0 rescale, 6 sincos; 93 live int32 values at most.
@@ -744,8 +752,9 @@ void coriolis_transpose_qd_fx(const std::int32_t (&q_q28)[7], const std::int32_t
   coriolis_transpose_qd_fx_part1(t, out, st);
 }
 
-[[gnu::noinline]] static void gravity_fx_part0(std::int32_t (&t)[31], std::int32_t (&out)[7], fx::Status& st) {
+[[gnu::noinline]] static void gravity_fx_part0(std::int32_t (&t)[31], std::int32_t (&out)[7], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[12] = fx::mul<26, 26, 30>(std::int32_t{658337956}, t[1], st);
   t[13] = fx::mul<26, 26, 30>(std::int32_t{658337956}, t[0], st);
   t[14] = fx::mul<26, 30, 26>(t[2], t[12], st);
@@ -913,6 +922,7 @@ void coriolis_transpose_qd_fx(const std::int32_t (&q_q28)[7], const std::int32_t
   t[25] = fx::mul<22, 30, 22>(t[1], t[8], st);
   t[8] = fx::add<22, 24, 22>(t[22], t[25], st);
   out[0] = t[8];
+  status.saturated = status.saturated | st.saturated;
 }
 
 // Operations: 62 add, 98 mul, 1 neg, 0 rescale, 6 sincos; 31 live int32 values at most.
@@ -942,8 +952,9 @@ void gravity_fx(const std::int32_t (&q_q28)[7], std::int32_t (&out)[7], fx::Stat
   gravity_fx_part0(t, out, st);
 }
 
-[[gnu::noinline]] static void observer_terms_fx_part0(std::int32_t (&t)[103], std::int32_t (&out)[21], fx::Status& st) {
+[[gnu::noinline]] static void observer_terms_fx_part0(std::int32_t (&t)[103], std::int32_t (&out)[21], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[19] = fx::mul<29, 29, 30>(t[0], t[8], st);
   t[20] = fx::mul<29, 29, 30>(t[0], t[7], st);
   t[21] = fx::mul<29, 29, 30>(t[1], t[10], st);
@@ -1147,10 +1158,12 @@ void gravity_fx(const std::int32_t (&q_q28)[7], std::int32_t (&out)[7], fx::Stat
   t[93] = fx::mul<26, 30, 26>(t[13], t[88], st);
   t[88] = fx::mul<25, 30, 25>(t[14], t[55], st);
   t[55] = fx::add<25, 26, 25>(t[93], t[88], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void observer_terms_fx_part1(std::int32_t (&t)[103], std::int32_t (&out)[21], fx::Status& st) {
+[[gnu::noinline]] static void observer_terms_fx_part1(std::int32_t (&t)[103], std::int32_t (&out)[21], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[88] = fx::mul<26, 31, 25>(std::int32_t{837518623}, t[55], st);
   t[93] = fx::mul<26, 31, 25>(std::int32_t{837518623}, t[97], st);
   t[72] = fx::mul<29, 30, 29>(t[14], t[86], st);
@@ -1356,10 +1369,12 @@ void gravity_fx(const std::int32_t (&q_q28)[7], std::int32_t (&out)[7], fx::Stat
   t[60] = fx::sub<32, 34, 33>(t[49], t[28], st);
   t[28] = fx::mul<33, 30, 33>(t[16], t[26], st);
   t[49] = fx::sub<29, 29, 33>(t[67], t[28], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void observer_terms_fx_part2(std::int32_t (&t)[103], std::int32_t (&out)[21], fx::Status& st) {
+[[gnu::noinline]] static void observer_terms_fx_part2(std::int32_t (&t)[103], std::int32_t (&out)[21], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[28] = fx::mul<31, 27, 33>(t[36], t[26], st);
   t[67] = fx::sub<24, 24, 31>(t[51], t[28], st);
   t[28] = fx::mul<33, 30, 33>(t[15], t[26], st);
@@ -1567,10 +1582,12 @@ void gravity_fx(const std::int32_t (&q_q28)[7], std::int32_t (&out)[7], fx::Stat
   t[19] = fx::mul<25, 28, 26>(std::int32_t{618323857}, t[0], st);
   t[26] = fx::mul<29, 33, 26>(std::int32_t{647889407}, t[90], st);
   t[90] = fx::mul<29, 32, 26>(std::int32_t{728720048}, t[0], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void observer_terms_fx_part3(std::int32_t (&t)[103], std::int32_t (&out)[21], fx::Status& st) {
+[[gnu::noinline]] static void observer_terms_fx_part3(std::int32_t (&t)[103], std::int32_t (&out)[21], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[1] = fx::add<28, 29, 29>(t[26], t[90], st);
   t[90] = fx::mul<29, 33, 26>(std::int32_t{647889407}, t[36], st);
   t[26] = fx::mul<28, 32, 26>(std::int32_t{728720048}, t[36], st);
@@ -1648,6 +1665,7 @@ void gravity_fx(const std::int32_t (&q_q28)[7], std::int32_t (&out)[7], fx::Stat
   t[30] = fx::mul<22, 30, 22>(t[8], t[15], st);
   t[15] = fx::add<22, 24, 22>(t[80], t[30], st);
   out[14] = t[15];
+  status.saturated = status.saturated | st.saturated;
 }
 
 // Operations: 312 add, 360 mul, 1 neg, 0 rescale, 6 sincos; 103 live int32 values at most.
@@ -1689,8 +1707,9 @@ void observer_terms_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[
   observer_terms_fx_part3(t, out, st);
 }
 
-[[gnu::noinline]] static void mass_matrix_fx_part0(std::int32_t (&t)[40], std::int32_t (&out)[49], fx::Status& st) {
+[[gnu::noinline]] static void mass_matrix_fx_part0(std::int32_t (&t)[40], std::int32_t (&out)[49], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[12] = fx::mul<29, 30, 30>(t[1], t[2], st);
   t[13] = fx::mul<29, 30, 30>(t[1], t[3], st);
   t[14] = fx::mul<31, 31, 29>(std::int32_t{858993459}, t[13], st);
@@ -1895,10 +1914,12 @@ void observer_terms_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[
   t[27] = fx::sub<28, 30, 28>(t[22], t[25], st);
   t[22] = fx::add<28, 28, 30>(t[28], t[16], st);
   out[21] = t[22];
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void mass_matrix_fx_part1(std::int32_t (&t)[40], std::int32_t (&out)[49], fx::Status& st) {
+[[gnu::noinline]] static void mass_matrix_fx_part1(std::int32_t (&t)[40], std::int32_t (&out)[49], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[16] = fx::sub<26, 26, 29>(t[17], t[21], st);
   t[17] = fx::sub<27, 29, 27>(t[26], t[39], st);
   t[26] = fx::sub<26, 26, 29>(t[31], t[35], st);
@@ -2104,10 +2125,12 @@ void observer_terms_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[
   t[31] = fx::add<28, 28, 28>(t[37], t[25], st);
   t[25] = fx::mul<35, 30, 35>(t[9], t[17], st);
   t[37] = fx::mul<34, 30, 34>(t[8], t[20], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void mass_matrix_fx_part2(std::int32_t (&t)[40], std::int32_t (&out)[49], fx::Status& st) {
+[[gnu::noinline]] static void mass_matrix_fx_part2(std::int32_t (&t)[40], std::int32_t (&out)[49], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[38] = fx::sub<34, 34, 35>(t[37], t[25], st);
   t[37] = fx::mul<35, 30, 35>(t[8], t[17], st);
   t[17] = fx::mul<34, 30, 34>(t[9], t[20], st);
@@ -2315,10 +2338,12 @@ void observer_terms_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[
   t[13] = fx::sub<33, 35, 33>(t[16], t[26], st);
   t[16] = fx::sub<35, 37, 36>(t[33], t[14], st);
   t[33] = fx::mul<30, 30, 30>(t[9], t[27], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void mass_matrix_fx_part3(std::int32_t (&t)[40], std::int32_t (&out)[49], fx::Status& st) {
+[[gnu::noinline]] static void mass_matrix_fx_part3(std::int32_t (&t)[40], std::int32_t (&out)[49], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[14] = fx::mul<30, 30, 30>(t[8], t[17], st);
   t[26] = fx::add<30, 30, 30>(t[33], t[14], st);
   t[14] = fx::mul<30, 30, 30>(t[8], t[27], st);
@@ -2528,10 +2553,12 @@ void observer_terms_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[
   t[37] = fx::add<30, 30, 33>(t[14], t[16], st);
   out[24] = t[37];
   t[16] = fx::add<29, 32, 29>(std::int32_t{728720048}, t[33], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void mass_matrix_fx_part4(std::int32_t (&t)[40], std::int32_t (&out)[49], fx::Status& st) {
+[[gnu::noinline]] static void mass_matrix_fx_part4(std::int32_t (&t)[40], std::int32_t (&out)[49], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[33] = fx::mul<30, 30, 30>(t[5], t[12], st);
   t[12] = fx::mul<29, 30, 29>(t[4], t[16], st);
   t[16] = fx::add<28, 30, 29>(t[33], t[12], st);
@@ -2751,10 +2778,12 @@ void observer_terms_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[
   t[9] = fx::add<43, 43, 43>(t[7], t[13], st);
   out[20] = t[9];
   t[13] = fx::mul<43, 30, 43>(t[3], t[6], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void mass_matrix_fx_part5(std::int32_t (&t)[40], std::int32_t (&out)[49], fx::Status& st) {
+[[gnu::noinline]] static void mass_matrix_fx_part5(std::int32_t (&t)[40], std::int32_t (&out)[49], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[7] = fx::mul<43, 30, 43>(t[2], t[27], st);
   t[5] = fx::add<43, 43, 43>(t[13], t[7], st);
   t[7] = fx::mul<43, 30, 43>(t[2], t[6], st);
@@ -2765,6 +2794,7 @@ void observer_terms_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[
   t[9] = fx::mul<43, 30, 43>(t[1], t[5], st);
   t[5] = fx::add<42, 43, 43>(t[27], t[9], st);
   out[6] = t[5];
+  status.saturated = status.saturated | st.saturated;
 }
 
 // Operations: 397 add, 602 mul, 9 neg, 0 rescale, 6 sincos; 40 live int32 values at most.
@@ -2801,8 +2831,9 @@ void mass_matrix_fx(const std::int32_t (&q_q28)[7], std::int32_t (&out)[49], fx:
   mass_matrix_fx_part5(t, out, st);
 }
 
-[[gnu::noinline]] static void inverse_dynamics_fx_part0(std::int32_t (&t)[104], std::int32_t (&out)[7], fx::Status& st) {
+[[gnu::noinline]] static void inverse_dynamics_fx_part0(std::int32_t (&t)[104], std::int32_t (&out)[7], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[26] = fx::mul<29, 29, 30>(t[0], t[8], st);
   t[27] = fx::mul<29, 29, 30>(t[0], t[7], st);
   t[0] = fx::mul<29, 29, 30>(t[1], t[10], st);
@@ -3003,10 +3034,12 @@ void mass_matrix_fx(const std::int32_t (&q_q28)[7], std::int32_t (&out)[49], fx:
   t[93] = fx::mul<23, 30, 23>(t[15], t[97], st);
   t[41] = fx::add<23, 23, 23>(t[98], t[93], st);
   t[93] = fx::mul<23, 30, 23>(t[15], t[85], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void inverse_dynamics_fx_part1(std::int32_t (&t)[104], std::int32_t (&out)[7], fx::Status& st) {
+[[gnu::noinline]] static void inverse_dynamics_fx_part1(std::int32_t (&t)[104], std::int32_t (&out)[7], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[98] = fx::mul<23, 30, 23>(t[16], t[97], st);
   t[24] = fx::sub<23, 23, 23>(t[93], t[98], st);
   t[98] = fx::sub<23, 23, 25>(t[96], t[84], st);
@@ -3210,10 +3243,12 @@ void mass_matrix_fx(const std::int32_t (&q_q28)[7], std::int32_t (&out)[49], fx:
   t[61] = fx::mul<27, 27, 29>(t[35], t[65], st);
   t[65] = fx::mul<29, 27, 31>(t[34], t[62], st);
   t[62] = fx::sub<27, 27, 29>(t[61], t[65], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void inverse_dynamics_fx_part2(std::int32_t (&t)[104], std::int32_t (&out)[7], fx::Status& st) {
+[[gnu::noinline]] static void inverse_dynamics_fx_part2(std::int32_t (&t)[104], std::int32_t (&out)[7], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[65] = fx::mul<27, 32, 24>(std::int32_t{728720048}, t[3], st);
   t[61] = fx::mul<28, 33, 24>(std::int32_t{647889407}, t[80], st);
   t[84] = fx::sub<26, 27, 28>(t[65], t[61], st);
@@ -3384,6 +3419,7 @@ void mass_matrix_fx(const std::int32_t (&q_q28)[7], std::int32_t (&out)[49], fx:
   t[69] = fx::add<20, 21, 20>(t[19], t[26], st);
   t[26] = fx::add<20, 34, 20>(t[67], t[69], st);
   out[0] = t[26];
+  status.saturated = status.saturated | st.saturated;
 }
 
 // Operations: 241 add, 325 mul, 0 neg, 0 rescale, 6 sincos; 104 live int32 values at most.
@@ -3430,8 +3466,9 @@ void inverse_dynamics_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd
   inverse_dynamics_fx_part2(t, out, st);
 }
 
-[[gnu::noinline]] static void base_regressor_fx_part0(std::int32_t (&t)[83], std::int32_t (&out)[175], fx::Status& st) {
+[[gnu::noinline]] static void base_regressor_fx_part0(std::int32_t (&t)[83], std::int32_t (&out)[175], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[26] = fx::mul<29, 29, 30>(t[0], t[8], st);
   t[27] = fx::mul<29, 29, 30>(t[0], t[7], st);
   t[0] = fx::mul<29, 29, 30>(t[1], t[10], st);
@@ -3649,10 +3686,12 @@ void inverse_dynamics_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd
   t[48] = fx::sub<24, 26, 25>(t[49], t[74], st);
   out[56] = t[48];
   t[49] = fx::mul<25, 30, 25>(t[10], t[0], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void base_regressor_fx_part1(std::int32_t (&t)[83], std::int32_t (&out)[175], fx::Status& st) {
+[[gnu::noinline]] static void base_regressor_fx_part1(std::int32_t (&t)[83], std::int32_t (&out)[175], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[21] = fx::mul<25, 30, 25>(t[9], t[30], st);
   t[82] = fx::sub<24, 25, 25>(t[21], t[49], st);
   t[21] = fx::mul<25, 30, 25>(t[9], t[0], st);
@@ -3889,10 +3928,12 @@ void inverse_dynamics_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd
   t[59] = fx::mul<23, 30, 23>(t[13], t[37], st);
   t[37] = fx::mul<23, 30, 23>(t[14], t[77], st);
   t[77] = fx::sub<22, 23, 23>(t[37], t[59], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void base_regressor_fx_part2(std::int32_t (&t)[83], std::int32_t (&out)[175], fx::Status& st) {
+[[gnu::noinline]] static void base_regressor_fx_part2(std::int32_t (&t)[83], std::int32_t (&out)[175], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[37] = fx::mul<24, 31, 22>(std::int32_t{837518623}, t[77], st);
   t[59] = fx::mul<24, 31, 22>(std::int32_t{837518623}, t[57], st);
   t[23] = fx::mul<23, 30, 23>(t[13], t[80], st);
@@ -4122,10 +4163,12 @@ void inverse_dynamics_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd
   t[5] = fx::mul<21, 30, 21>(t[14], t[33], st);
   t[60] = fx::mul<21, 30, 21>(t[13], t[80], st);
   t[31] = fx::sub<21, 21, 21>(t[60], t[5], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void base_regressor_fx_part3(std::int32_t (&t)[83], std::int32_t (&out)[175], fx::Status& st) {
+[[gnu::noinline]] static void base_regressor_fx_part3(std::int32_t (&t)[83], std::int32_t (&out)[175], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[60] = fx::mul<21, 30, 21>(t[13], t[33], st);
   t[33] = fx::mul<21, 30, 21>(t[14], t[80], st);
   t[80] = fx::add<21, 21, 21>(t[60], t[33], st);
@@ -4309,6 +4352,7 @@ void inverse_dynamics_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd
   t[17] = fx::mul<19, 30, 19>(t[8], t[79], st);
   t[79] = fx::add<19, 20, 19>(t[18], t[17], st);
   out[24] = t[79];
+  status.saturated = status.saturated | st.saturated;
 }
 
 // Operations: 272 add, 454 mul, 33 neg, 0 rescale, 6 sincos; 83 live int32 values at most.
@@ -4425,8 +4469,9 @@ void base_regressor_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[
   base_regressor_fx_part3(t, out, st);
 }
 
-[[gnu::noinline]] static void coriolis_transpose_regressor_fx_part0(std::int32_t (&t)[63], std::int32_t (&out)[175], fx::Status& st) {
+[[gnu::noinline]] static void coriolis_transpose_regressor_fx_part0(std::int32_t (&t)[63], std::int32_t (&out)[175], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[19] = fx::mul<29, 29, 30>(t[0], t[8], st);
   t[20] = fx::mul<29, 29, 30>(t[0], t[7], st);
   t[21] = fx::mul<29, 29, 30>(t[1], t[10], st);
@@ -4647,10 +4692,12 @@ void base_regressor_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[
   t[42] = fx::mul<24, 27, 27>(t[28], t[35], st);
   t[38] = fx::mul<27, 30, 27>(t[14], t[35], st);
   t[61] = fx::mul<24, 27, 27>(t[30], t[35], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void coriolis_transpose_regressor_fx_part1(std::int32_t (&t)[63], std::int32_t (&out)[175], fx::Status& st) {
+[[gnu::noinline]] static void coriolis_transpose_regressor_fx_part1(std::int32_t (&t)[63], std::int32_t (&out)[175], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[60] = fx::mul<24, 30, 24>(t[13], t[61], st);
   t[61] = fx::mul<24, 30, 24>(t[14], t[42], st);
   t[42] = fx::sub<24, 24, 24>(t[60], t[61], st);
@@ -4871,10 +4918,12 @@ void base_regressor_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[
   t[61] = fx::mul<26, 30, 26>(t[16], t[33], st);
   t[56] = fx::mul<23, 27, 26>(t[35], t[33], st);
   t[36] = fx::mul<26, 30, 26>(t[15], t[33], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void coriolis_transpose_regressor_fx_part2(std::int32_t (&t)[63], std::int32_t (&out)[175], fx::Status& st) {
+[[gnu::noinline]] static void coriolis_transpose_regressor_fx_part2(std::int32_t (&t)[63], std::int32_t (&out)[175], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[42] = fx::mul<23, 26, 26>(t[37], t[33], st);
   t[22] = fx::mul<23, 30, 23>(t[15], t[56], st);
   t[56] = fx::mul<23, 30, 23>(t[16], t[42], st);
@@ -5091,10 +5140,12 @@ void base_regressor_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[
   t[36] = fx::mul<23, 27, 26>(t[30], t[27], st);
   t[27] = fx::add<22, 23, 23>(t[5], t[36], st);
   t[36] = fx::mul<22, 30, 22>(t[13], t[27], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void coriolis_transpose_regressor_fx_part3(std::int32_t (&t)[63], std::int32_t (&out)[175], fx::Status& st) {
+[[gnu::noinline]] static void coriolis_transpose_regressor_fx_part3(std::int32_t (&t)[63], std::int32_t (&out)[175], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[27] = fx::mul<22, 30, 22>(t[14], t[56], st);
   t[56] = fx::sub<22, 22, 22>(t[36], t[27], st);
   out[121] = t[56];
@@ -5312,10 +5363,12 @@ void base_regressor_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[
   t[15] = fx::sub<25, 25, 26>(t[16], t[24], st);
   t[16] = fx::mul<25, 29, 25>(t[29], t[35], st);
   t[29] = fx::add<24, 26, 25>(t[44], t[16], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void coriolis_transpose_regressor_fx_part4(std::int32_t (&t)[63], std::int32_t (&out)[175], fx::Status& st) {
+[[gnu::noinline]] static void coriolis_transpose_regressor_fx_part4(std::int32_t (&t)[63], std::int32_t (&out)[175], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[16] = fx::mul<25, 30, 25>(t[14], t[35], st);
   t[44] = fx::add<25, 26, 25>(t[41], t[16], st);
   t[16] = fx::mul<25, 29, 25>(t[2], t[35], st);
@@ -5389,6 +5442,7 @@ void base_regressor_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[
   t[46] = fx::mul<24, 30, 24>(t[8], t[19], st);
   t[19] = fx::sub<23, 23, 24>(t[29], t[46], st);
   out[49] = t[19];
+  status.saturated = status.saturated | st.saturated;
 }
 
 // Operations: 266 add, 592 mul, 11 neg, 0 rescale, 6 sincos; 63 live int32 values at most.
@@ -5527,8 +5581,9 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   coriolis_transpose_regressor_fx_part4(t, out, st);
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part0(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part0(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[12] = fx::neg<29, 30>(t[1], st);
   out[467] = t[12];
   out[1634] = t[12];
@@ -5811,10 +5866,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[124] = fx::mul<28, 30, 28>(t[5], t[33], st);
   t[126] = fx::neg<28, 28>(t[124], st);
   out[45] = t[126];
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part1(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part1(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[126] = fx::mul<28, 30, 28>(t[2], t[125], st);
   t[127] = fx::mul<28, 30, 28>(t[3], t[125], st);
   t[128] = fx::neg<28, 28>(t[127], st);
@@ -6060,10 +6117,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   out[69] = t[149];
   t[145] = fx::mul<28, 30, 28>(t[5], t[133], st);
   t[146] = fx::mul<28, 30, 28>(t[4], t[142], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part2(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part2(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[142] = fx::sub<27, 28, 28>(t[146], t[145], st);
   t[146] = fx::mul<29, 30, 29>(t[5], t[141], st);
   t[145] = fx::mul<28, 30, 28>(t[4], t[51], st);
@@ -6307,10 +6366,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[158] = fx::mul<29, 30, 29>(t[1], t[156], st);
   t[156] = fx::add<29, 29, 29>(t[55], t[158], st);
   out[98] = t[156];
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part3(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part3(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[156] = fx::mul<29, 30, 30>(t[2], t[2], st);
   out[117] = t[156];
   t[158] = fx::mul<31, 30, 31>(t[4], t[46], st);
@@ -6553,10 +6614,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[63] = fx::mul<28, 30, 28>(t[2], t[170], st);
   t[177] = fx::sub<27, 28, 28>(t[63], t[174], st);
   t[63] = fx::mul<28, 30, 28>(t[2], t[68], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part4(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part4(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[68] = fx::mul<28, 30, 28>(t[3], t[170], st);
   t[170] = fx::add<27, 28, 28>(t[63], t[68], st);
   t[68] = fx::mul<29, 31, 27>(std::int32_t{858993459}, t[170], st);
@@ -6801,10 +6864,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[186] = fx::mul<29, 30, 29>(t[3], t[84], st);
   t[192] = fx::mul<29, 30, 29>(t[2], t[189], st);
   t[193] = fx::sub<29, 29, 29>(t[192], t[186], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part5(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part5(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[192] = fx::mul<29, 30, 29>(t[2], t[84], st);
   t[194] = fx::mul<29, 30, 29>(t[3], t[189], st);
   t[189] = fx::add<29, 29, 29>(t[192], t[194], st);
@@ -7046,10 +7111,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[208] = fx::mul<28, 30, 28>(t[5], t[210], st);
   t[206] = fx::mul<28, 30, 28>(t[4], t[209], st);
   t[212] = fx::add<27, 28, 28>(t[208], t[206], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part6(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part6(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[206] = fx::mul<28, 30, 28>(t[4], t[210], st);
   t[210] = fx::mul<28, 30, 28>(t[5], t[209], st);
   t[209] = fx::sub<27, 28, 28>(t[210], t[206], st);
@@ -7303,10 +7370,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   out[315] = t[93];
   t[32] = fx::mul<31, 31, 29>(std::int32_t{837518623}, t[101], st);
   t[219] = fx::mul<31, 31, 29>(std::int32_t{837518623}, t[215], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part7(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part7(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[210] = fx::mul<29, 30, 29>(t[7], t[101], st);
   t[223] = fx::mul<29, 30, 29>(t[6], t[215], st);
   t[225] = fx::add<29, 29, 29>(t[210], t[223], st);
@@ -7540,10 +7609,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   out[351] = t[236];
   t[236] = fx::mul<29, 30, 30>(t[3], t[7], st);
   t[233] = fx::sub<29, 29, 29>(t[236], t[192], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part8(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part8(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[192] = fx::add<29, 29, 29>(t[60], t[186], st);
   out[1880] = t[192];
   t[186] = fx::mul<30, 31, 29>(std::int32_t{858993459}, t[192], st);
@@ -7790,10 +7861,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   out[412] = t[245];
   t[245] = fx::mul<29, 30, 29>(t[0], t[93], st);
   t[93] = fx::mul<29, 30, 29>(t[1], t[251], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part9(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part9(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[251] = fx::add<28, 29, 29>(t[245], t[93], st);
   out[378] = t[251];
   out[409] = t[251];
@@ -8036,10 +8109,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[154] = fx::mul<29, 28, 30>(t[35], t[105], st);
   t[257] = fx::sub<28, 29, 30>(t[154], t[218], st);
   t[154] = fx::mul<29, 30, 28>(t[41], t[73], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part10(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part10(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[218] = fx::mul<29, 28, 30>(t[42], t[105], st);
   t[105] = fx::add<28, 29, 29>(t[154], t[218], st);
   t[218] = fx::mul<29, 30, 28>(t[40], t[62], st);
@@ -8272,10 +8347,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[271] = fx::mul<27, 28, 28>(t[42], t[73], st);
   t[77] = fx::mul<26, 28, 27>(std::int32_t{536870912}, t[271], st);
   t[271] = fx::add<26, 27, 26>(t[272], t[77], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part11(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part11(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[185] = fx::add<26, 28, 26>(t[247], t[274], st);
   t[247] = fx::add<26, 28, 27>(t[256], t[187], st);
   t[187] = fx::neg<26, 26>(t[247], st);
@@ -8507,10 +8584,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   out[439] = t[260];
   t[260] = fx::mul<27, 28, 28>(t[47], t[71], st);
   t[274] = fx::mul<26, 28, 27>(std::int32_t{536870912}, t[260], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part12(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part12(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[260] = fx::sub<25, 26, 26>(t[77], t[274], st);
   t[274] = fx::sub<26, 26, 28>(t[252], t[256], st);
   t[252] = fx::add<26, 28, 26>(t[257], t[261], st);
@@ -8739,10 +8818,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[263] = fx::mul<25, 30, 25>(t[8], t[105], st);
   t[105] = fx::mul<24, 30, 24>(t[9], t[266], st);
   t[266] = fx::add<24, 25, 24>(t[263], t[105], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part13(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part13(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[105] = fx::mul<26, 30, 26>(t[9], t[260], st);
   t[263] = fx::mul<26, 30, 26>(t[8], t[77], st);
   t[265] = fx::add<26, 26, 26>(t[105], t[263], st);
@@ -8977,10 +9058,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   out[596] = t[256];
   t[257] = fx::mul<27, 30, 27>(t[7], t[271], st);
   t[126] = fx::mul<26, 30, 26>(t[6], t[252], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part14(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part14(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[115] = fx::sub<26, 27, 26>(t[257], t[126], st);
   t[126] = fx::mul<27, 30, 27>(t[6], t[271], st);
   t[271] = fx::mul<26, 30, 26>(t[7], t[252], st);
@@ -9213,10 +9296,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   out[602] = t[154];
   t[94] = fx::mul<26, 30, 26>(t[7], t[263], st);
   t[105] = fx::mul<25, 30, 25>(t[6], t[240], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part15(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part15(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[262] = fx::sub<25, 25, 26>(t[105], t[94], st);
   t[105] = fx::sub<25, 25, 26>(t[138], t[77], st);
   t[77] = fx::mul<26, 30, 26>(t[6], t[263], st);
@@ -9444,10 +9529,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[154] = fx::add<24, 24, 24>(t[265], t[218], st);
   t[218] = fx::mul<25, 31, 24>(std::int32_t{837518623}, t[154], st);
   t[265] = fx::mul<25, 31, 24>(std::int32_t{837518623}, t[126], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part16(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part16(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[138] = fx::mul<27, 30, 27>(t[7], t[266], st);
   t[261] = fx::mul<27, 30, 27>(t[6], t[120], st);
   t[105] = fx::sub<27, 27, 27>(t[261], t[138], st);
@@ -9682,10 +9769,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[125] = fx::mul<27, 30, 27>(t[3], t[138], st);
   t[154] = fx::mul<27, 30, 27>(t[2], t[124], st);
   t[265] = fx::sub<26, 27, 27>(t[154], t[125], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part17(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part17(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[154] = fx::mul<27, 30, 27>(t[2], t[138], st);
   t[138] = fx::mul<27, 30, 27>(t[3], t[124], st);
   t[124] = fx::add<26, 27, 27>(t[154], t[138], st);
@@ -9916,10 +10005,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[131] = fx::mul<25, 30, 25>(t[2], t[43], st);
   t[43] = fx::mul<25, 30, 25>(t[3], t[263], st);
   t[263] = fx::add<24, 25, 25>(t[131], t[43], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part18(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part18(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[43] = fx::neg<24, 24>(t[263], st);
   out[647] = t[43];
   t[43] = fx::mul<25, 30, 25>(t[0], t[124], st);
@@ -10153,10 +10244,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[218] = fx::mul<27, 30, 27>(t[1], t[158], st);
   t[158] = fx::sub<27, 27, 28>(t[218], t[144], st);
   out[704] = t[158];
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part19(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part19(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[158] = fx::mul<27, 28, 28>(std::int32_t{536870912}, t[42], st);
   t[218] = fx::mul<29, 31, 27>(std::int32_t{837518623}, t[120], st);
   t[144] = fx::mul<29, 31, 27>(std::int32_t{837518623}, t[38], st);
@@ -10392,10 +10485,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   out[760] = t[154];
   t[154] = fx::mul<26, 30, 26>(t[9], t[77], st);
   t[38] = fx::mul<25, 30, 25>(t[8], t[133], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part20(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part20(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[261] = fx::sub<25, 25, 26>(t[38], t[154], st);
   t[38] = fx::mul<26, 30, 26>(t[8], t[77], st);
   t[77] = fx::mul<25, 30, 25>(t[9], t[133], st);
@@ -10627,10 +10722,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[158] = fx::mul<28, 30, 28>(t[2], t[49], st);
   t[49] = fx::mul<28, 30, 28>(t[3], t[132], st);
   t[132] = fx::sub<27, 28, 28>(t[158], t[49], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part21(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part21(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[49] = fx::add<26, 27, 27>(t[139], t[147], st);
   t[147] = fx::add<26, 27, 27>(t[135], t[132], st);
   t[132] = fx::neg<26, 26>(t[147], st);
@@ -10867,10 +10964,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[158] = fx::add<26, 27, 26>(t[136], t[145], st);
   t[145] = fx::neg<26, 26>(t[158], st);
   out[818] = t[145];
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part22(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part22(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[145] = fx::mul<26, 30, 26>(t[3], t[45], st);
   t[136] = fx::mul<26, 30, 26>(t[2], t[152], st);
   t[263] = fx::add<26, 26, 26>(t[145], t[136], st);
@@ -11104,10 +11203,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[153] = fx::sub<27, 27, 28>(t[38], t[261], st);
   t[38] = fx::mul<28, 30, 28>(t[2], t[120], st);
   t[120] = fx::mul<27, 30, 27>(t[3], t[145], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part23(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part23(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[145] = fx::add<27, 28, 27>(t[38], t[120], st);
   t[120] = fx::neg<27, 27>(t[145], st);
   out[854] = t[120];
@@ -11339,10 +11440,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[136] = fx::add<26, 26, 26>(t[135], t[158], st);
   t[158] = fx::neg<26, 26>(t[136], st);
   out[875] = t[158];
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part24(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part24(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[158] = fx::mul<26, 30, 26>(t[3], t[49], st);
   t[135] = fx::mul<26, 30, 26>(t[2], t[139], st);
   t[236] = fx::sub<26, 26, 26>(t[135], t[158], st);
@@ -11573,10 +11676,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[144] = fx::mul<28, 30, 28>(t[10], t[146], st);
   t[263] = fx::mul<28, 30, 28>(t[11], t[146], st);
   out[915] = t[263];
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part25(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part25(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[146] = fx::mul<26, 30, 26>(t[9], t[149], st);
   t[148] = fx::mul<25, 30, 25>(t[8], t[152], st);
   t[236] = fx::sub<25, 25, 26>(t[148], t[146], st);
@@ -11811,10 +11916,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[52] = fx::mul<27, 28, 28>(std::int32_t{536870912}, t[55], st);
   t[261] = fx::mul<27, 30, 27>(t[7], t[52], st);
   t[147] = fx::sub<27, 28, 27>(t[153], t[261], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part26(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part26(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[261] = fx::mul<27, 30, 27>(t[6], t[52], st);
   t[52] = fx::add<27, 28, 27>(t[140], t[261], st);
   t[261] = fx::mul<28, 31, 27>(std::int32_t{837518623}, t[52], st);
@@ -12043,10 +12150,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[140] = fx::mul<26, 30, 26>(t[9], t[141], st);
   t[236] = fx::mul<27, 30, 27>(t[8], t[49], st);
   t[153] = fx::add<26, 26, 27>(t[140], t[236], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part27(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part27(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[236] = fx::sub<27, 29, 27>(t[160], t[144], st);
   t[160] = fx::mul<26, 30, 26>(t[8], t[141], st);
   t[140] = fx::mul<27, 30, 27>(t[9], t[49], st);
@@ -12275,10 +12384,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[162] = fx::sub<27, 27, 28>(t[132], t[146], st);
   out[1003] = t[162];
   t[162] = fx::mul<28, 30, 28>(t[6], t[167], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part28(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part28(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[132] = fx::mul<28, 30, 28>(t[7], t[167], st);
   out[1040] = t[132];
   t[167] = fx::mul<28, 30, 28>(t[4], t[162], st);
@@ -12516,10 +12627,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[80] = fx::add<26, 27, 27>(t[58], t[146], st);
   out[1054] = t[80];
   t[146] = fx::mul<27, 30, 27>(t[7], t[172], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part29(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part29(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[58] = fx::mul<26, 30, 26>(t[6], t[70], st);
   t[55] = fx::sub<26, 26, 27>(t[58], t[146], st);
   t[58] = fx::mul<27, 30, 27>(t[6], t[172], st);
@@ -12753,10 +12866,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[178] = fx::mul<28, 30, 28>(t[5], t[174], st);
   t[174] = fx::sub<27, 28, 28>(t[162], t[178], st);
   out[1084] = t[174];
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part30(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part30(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[178] = fx::mul<28, 30, 28>(t[3], t[179], st);
   t[162] = fx::mul<27, 30, 27>(t[2], t[263], st);
   t[144] = fx::sub<27, 27, 28>(t[162], t[178], st);
@@ -12989,10 +13104,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[59] = fx::mul<27, 30, 27>(t[7], t[162], st);
   t[170] = fx::mul<27, 30, 27>(t[6], t[182], st);
   t[74] = fx::sub<27, 27, 27>(t[170], t[59], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part31(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part31(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[170] = fx::mul<27, 30, 27>(t[6], t[162], st);
   t[162] = fx::mul<27, 30, 27>(t[7], t[182], st);
   t[182] = fx::add<27, 27, 27>(t[170], t[162], st);
@@ -13230,10 +13347,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[70] = fx::mul<28, 30, 28>(t[5], t[175], st);
   t[175] = fx::sub<28, 28, 28>(t[146], t[70], st);
   out[1164] = t[175];
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part32(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part32(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[70] = fx::mul<28, 30, 28>(t[3], t[172], st);
   t[146] = fx::mul<28, 30, 28>(t[2], t[58], st);
   t[174] = fx::sub<27, 28, 28>(t[146], t[70], st);
@@ -13466,10 +13585,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   out[1170] = t[167];
   t[162] = fx::mul<26, 30, 26>(t[3], t[178], st);
   t[190] = fx::mul<26, 30, 26>(t[2], t[194], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part33(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part33(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[74] = fx::sub<26, 26, 26>(t[190], t[162], st);
   t[190] = fx::mul<26, 30, 26>(t[2], t[178], st);
   t[178] = fx::mul<26, 30, 26>(t[3], t[194], st);
@@ -13697,10 +13818,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[61] = fx::add<24, 25, 25>(t[180], t[190], st);
   t[190] = fx::mul<25, 31, 24>(std::int32_t{858993459}, t[61], st);
   t[61] = fx::mul<25, 31, 24>(std::int32_t{858993459}, t[84], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part34(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part34(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[84] = fx::mul<26, 30, 26>(t[3], t[74], st);
   t[180] = fx::mul<26, 30, 26>(t[2], t[167], st);
   t[263] = fx::sub<25, 26, 26>(t[180], t[84], st);
@@ -13938,10 +14061,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[69] = fx::add<28, 28, 28>(t[203], t[184], st);
   t[184] = fx::mul<28, 30, 28>(t[2], t[175], st);
   t[175] = fx::mul<28, 30, 28>(t[3], t[191], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part35(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part35(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[191] = fx::sub<28, 28, 28>(t[184], t[175], st);
   t[175] = fx::add<27, 28, 28>(t[59], t[69], st);
   t[69] = fx::add<27, 28, 28>(t[84], t[191], st);
@@ -14174,10 +14299,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[263] = fx::mul<28, 30, 28>(t[4], t[207], st);
   t[74] = fx::mul<28, 30, 28>(t[5], t[168], st);
   t[168] = fx::sub<28, 28, 28>(t[74], t[263], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part36(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part36(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[61] = fx::sub<28, 28, 28>(t[263], t[74], st);
   out[1291] = t[61];
   t[61] = fx::mul<28, 30, 28>(t[3], t[167], st);
@@ -14412,10 +14539,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[168] = fx::add<26, 26, 26>(t[208], t[200], st);
   t[200] = fx::mul<27, 31, 26>(std::int32_t{858993459}, t[168], st);
   t[168] = fx::mul<27, 31, 26>(std::int32_t{858993459}, t[198], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part37(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part37(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[198] = fx::mul<28, 30, 28>(t[3], t[258], st);
   t[208] = fx::mul<28, 30, 28>(t[2], t[207], st);
   t[167] = fx::add<27, 28, 28>(t[198], t[208], st);
@@ -14655,10 +14784,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[207] = fx::mul<28, 30, 28>(t[3], t[258], st);
   t[168] = fx::mul<28, 30, 28>(t[2], t[197], st);
   t[211] = fx::sub<28, 28, 28>(t[168], t[207], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part38(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part38(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[168] = fx::mul<28, 30, 28>(t[2], t[258], st);
   t[258] = fx::mul<28, 30, 28>(t[3], t[197], st);
   t[197] = fx::add<28, 28, 28>(t[168], t[258], st);
@@ -14892,10 +15023,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[263] = fx::mul<27, 30, 27>(t[4], t[198], st);
   t[167] = fx::sub<27, 27, 27>(t[263], t[88], st);
   t[263] = fx::mul<27, 30, 27>(t[4], t[224], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part39(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part39(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[224] = fx::mul<27, 30, 27>(t[5], t[198], st);
   t[198] = fx::add<27, 27, 27>(t[263], t[224], st);
   t[224] = fx::neg<27, 27>(t[198], st);
@@ -15129,10 +15262,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[232] = fx::mul<27, 30, 27>(t[10], t[211], st);
   t[215] = fx::sub<27, 27, 28>(t[232], t[225], st);
   t[232] = fx::mul<28, 30, 28>(t[10], t[229], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part40(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part40(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[229] = fx::mul<27, 30, 27>(t[11], t[211], st);
   t[211] = fx::add<27, 28, 27>(t[232], t[229], st);
   t[229] = fx::neg<27, 27>(t[211], st);
@@ -15368,10 +15503,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[103] = fx::neg<29, 29>(t[200], st);
   out[1455] = t[103];
   t[103] = fx::mul<27, 30, 27>(t[5], t[74], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part41(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part41(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[74] = fx::mul<27, 30, 27>(t[4], t[105], st);
   t[105] = fx::sub<27, 27, 27>(t[103], t[74], st);
   t[74] = fx::mul<29, 30, 29>(t[4], t[198], st);
@@ -15608,10 +15745,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[200] = fx::mul<28, 30, 28>(t[8], t[208], st);
   t[242] = fx::add<28, 28, 28>(t[74], t[230], st);
   t[230] = fx::mul<28, 30, 28>(t[9], t[208], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part42(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part42(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[208] = fx::mul<28, 30, 28>(t[7], t[242], st);
   t[74] = fx::mul<28, 30, 28>(t[6], t[200], st);
   t[211] = fx::sub<27, 28, 28>(t[74], t[208], st);
@@ -15848,10 +15987,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   out[1526] = t[105];
   t[105] = fx::mul<28, 30, 28>(t[0], t[208], st);
   t[208] = fx::mul<28, 30, 28>(t[1], t[211], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part43(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part43(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[211] = fx::sub<28, 28, 28>(t[105], t[208], st);
   out[1523] = t[211];
   t[211] = fx::mul<28, 28, 30>(std::int32_t{536870912}, t[10], st);
@@ -16089,10 +16230,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   out[1546] = t[122];
   t[122] = fx::mul<27, 28, 28>(t[42], t[42], st);
   t[119] = fx::sub<27, 27, 27>(t[122], t[237], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part44(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part44(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[33] = fx::mul<27, 30, 27>(t[7], t[118], st);
   t[74] = fx::mul<27, 30, 27>(t[6], t[119], st);
   t[242] = fx::sub<27, 27, 27>(t[74], t[33], st);
@@ -16326,10 +16469,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[123] = fx::add<26, 28, 26>(t[33], t[47], st);
   t[47] = fx::mul<28, 30, 28>(t[4], t[216], st);
   t[216] = fx::mul<26, 30, 26>(t[5], t[211], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part45(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part45(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[211] = fx::sub<26, 28, 26>(t[47], t[216], st);
   out[1593] = t[211];
   t[216] = fx::mul<25, 30, 25>(t[3], t[122], st);
@@ -16561,10 +16706,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[65] = fx::mul<29, 28, 30>(t[62], t[66], st);
   t[66] = fx::add<28, 29, 29>(t[53], t[65], st);
   t[65] = fx::mul<30, 30, 30>(t[6], t[50], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part46(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part46(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[53] = fx::mul<30, 30, 30>(t[7], t[50], st);
   t[41] = fx::add<29, 30, 30>(t[35], t[65], st);
   t[65] = fx::add<29, 30, 30>(t[48], t[53], st);
@@ -16802,10 +16949,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   out[1714] = t[53];
   t[122] = fx::mul<27, 30, 27>(t[9], t[44], st);
   t[41] = fx::mul<27, 30, 27>(t[8], t[44], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part47(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part47(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[150] = fx::neg<27, 27>(t[41], st);
   out[1706] = t[150];
   t[150] = fx::mul<27, 30, 27>(t[7], t[53], st);
@@ -17039,10 +17188,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[71] = fx::sub<25, 25, 25>(t[40], t[48], st);
   t[40] = fx::mul<25, 30, 25>(t[2], t[28], st);
   t[28] = fx::mul<25, 30, 25>(t[3], t[65], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part48(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part48(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[65] = fx::add<25, 25, 25>(t[40], t[28], st);
   t[28] = fx::neg<25, 25>(t[65], st);
   out[1669] = t[28];
@@ -17279,10 +17430,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[183] = fx::mul<28, 30, 28>(t[1], t[35], st);
   t[35] = fx::sub<28, 28, 29>(t[183], t[68], st);
   out[1731] = t[35];
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part49(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part49(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[35] = fx::mul<29, 29, 29>(t[83], t[83], st);
   t[83] = fx::add<28, 29, 29>(t[193], t[35], st);
   t[35] = fx::mul<28, 30, 28>(t[7], t[83], st);
@@ -17513,10 +17666,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[105] = fx::sub<26, 27, 27>(t[81], t[183], st);
   t[81] = fx::mul<27, 30, 27>(t[6], t[35], st);
   t[183] = fx::mul<27, 30, 27>(t[7], t[89], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part50(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part50(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[89] = fx::add<26, 27, 27>(t[81], t[183], st);
   out[1780] = t[89];
   t[183] = fx::mul<27, 30, 27>(t[5], t[62], st);
@@ -17752,10 +17907,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[155] = fx::mul<29, 30, 29>(t[5], t[89], st);
   out[1834] = t[155];
   t[89] = fx::mul<29, 30, 29>(t[3], t[159], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part51(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part51(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[62] = fx::mul<29, 30, 29>(t[2], t[31], st);
   t[212] = fx::sub<28, 29, 29>(t[62], t[89], st);
   t[62] = fx::mul<29, 30, 29>(t[2], t[159], st);
@@ -17989,10 +18146,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[89] = fx::add<26, 27, 27>(t[96], t[212], st);
   out[1850] = t[89];
   t[212] = fx::mul<27, 30, 27>(t[5], t[177], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part52(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part52(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[96] = fx::mul<26, 30, 26>(t[4], t[31], st);
   t[223] = fx::sub<26, 26, 27>(t[96], t[212], st);
   t[96] = fx::mul<27, 30, 27>(t[4], t[177], st);
@@ -18224,10 +18383,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[233] = fx::mul<29, 30, 29>(t[10], t[192], st);
   t[214] = fx::neg<29, 29>(t[233], st);
   out[1912] = t[214];
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part53(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part53(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[214] = fx::mul<29, 30, 29>(t[9], t[212], st);
   t[238] = fx::mul<29, 30, 29>(t[8], t[60], st);
   t[98] = fx::add<29, 29, 29>(t[214], t[238], st);
@@ -18460,10 +18621,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[219] = fx::mul<28, 30, 28>(t[3], t[243], st);
   t[100] = fx::mul<28, 30, 28>(t[2], t[227], st);
   t[250] = fx::sub<28, 28, 28>(t[100], t[219], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part54(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part54(std::int32_t (&t)[277], std::int32_t (&out)[1978], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[100] = fx::mul<28, 30, 28>(t[2], t[243], st);
   t[243] = fx::mul<28, 30, 28>(t[3], t[227], st);
   t[227] = fx::add<28, 28, 28>(t[100], t[243], st);
@@ -18662,6 +18825,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
   t[9] = fx::mul<23, 30, 23>(t[1], t[5], st);
   t[5] = fx::add<23, 24, 23>(t[24], t[9], st);
   out[1956] = t[5];
+  status.saturated = status.saturated | st.saturated;
 }
 
 // Operations: 3559 add, 6790 mul, 614 neg, 0 rescale, 6 sincos; 277 live int32 values at most.

@@ -9,8 +9,9 @@
 
 namespace tauguard::generated::puma560 {
 
-[[gnu::noinline]] static void momentum_fx_part0(std::int32_t (&t)[47], std::int32_t (&out)[6], fx::Status& st) {
+[[gnu::noinline]] static void momentum_fx_part0(std::int32_t (&t)[47], std::int32_t (&out)[6], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[16] = fx::mul<31, 31, 30>(std::int32_t{927283439}, t[6], st);
   t[17] = fx::mul<28, 28, 30>(t[0], t[7], st);
   t[18] = fx::mul<28, 28, 30>(t[0], t[6], st);
@@ -214,10 +215,12 @@ namespace tauguard::generated::puma560 {
   t[42] = fx::add<29, 29, 32>(t[25], t[24], st);
   t[24] = fx::add<29, 29, 32>(t[39], t[33], st);
   t[33] = fx::add<31, 34, 31>(t[34], t[27], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void momentum_fx_part1(std::int32_t (&t)[47], std::int32_t (&out)[6], fx::Status& st) {
+[[gnu::noinline]] static void momentum_fx_part1(std::int32_t (&t)[47], std::int32_t (&out)[6], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[27] = fx::sub<27, 29, 27>(t[42], t[35], st);
   t[42] = fx::add<27, 27, 29>(t[29], t[24], st);
   t[24] = fx::add<25, 26, 26>(t[20], t[4], st);
@@ -305,6 +308,7 @@ namespace tauguard::generated::puma560 {
   t[33] = fx::mul<28, 30, 28>(std::int32_t{841813590}, t[0], st);
   t[0] = fx::add<23, 23, 28>(t[35], t[33], st);
   out[0] = t[0];
+  status.saturated = status.saturated | st.saturated;
 }
 
 // Operations: 121 add, 163 mul, 0 neg, 0 rescale, 5 sincos; 47 live int32 values at most.
@@ -338,8 +342,9 @@ void momentum_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd)[6], st
   momentum_fx_part1(t, out, st);
 }
 
-[[gnu::noinline]] static void coriolis_transpose_qd_fx_part0(std::int32_t (&t)[80], std::int32_t (&out)[6], fx::Status& st) {
+[[gnu::noinline]] static void coriolis_transpose_qd_fx_part0(std::int32_t (&t)[80], std::int32_t (&out)[6], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[16] = fx::mul<28, 28, 30>(t[0], t[7], st);
   t[17] = fx::mul<28, 28, 30>(t[0], t[6], st);
   t[18] = fx::mul<29, 31, 28>(std::int32_t{927283439}, t[1], st);
@@ -541,10 +546,12 @@ void momentum_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd)[6], st
   t[53] = fx::mul<26, 27, 28>(t[30], t[46], st);
   t[51] = fx::add<26, 28, 26>(t[54], t[62], st);
   t[62] = fx::mul<27, 28, 28>(t[25], t[46], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void coriolis_transpose_qd_fx_part1(std::int32_t (&t)[80], std::int32_t (&out)[6], fx::Status& st) {
+[[gnu::noinline]] static void coriolis_transpose_qd_fx_part1(std::int32_t (&t)[80], std::int32_t (&out)[6], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[46] = fx::mul<28, 30, 28>(t[12], t[37], st);
   t[54] = fx::add<26, 27, 28>(t[3], t[46], st);
   t[46] = fx::mul<25, 27, 28>(t[30], t[37], st);
@@ -645,6 +652,7 @@ void momentum_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd)[6], st
   t[22] = fx::mul<22, 30, 22>(t[7], t[16], st);
   t[16] = fx::sub<22, 23, 22>(t[73], t[22], st);
   out[1] = t[16];
+  status.saturated = status.saturated | st.saturated;
 }
 
 // Operations: 128 add, 168 mul, 0 neg, 0 rescale, 5 sincos; 80 live int32 values at most.
@@ -679,8 +687,9 @@ void coriolis_transpose_qd_fx(const std::int32_t (&q_q28)[6], const std::int32_t
   coriolis_transpose_qd_fx_part1(t, out, st);
 }
 
-[[gnu::noinline]] static void gravity_fx_part0(std::int32_t (&t)[27], std::int32_t (&out)[6], fx::Status& st) {
+[[gnu::noinline]] static void gravity_fx_part0(std::int32_t (&t)[27], std::int32_t (&out)[6], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[10] = fx::mul<31, 31, 30>(std::int32_t{927283439}, t[0], st);
   t[11] = fx::mul<35, 35, 30>(std::int32_t{697502689}, t[2], st);
   t[12] = fx::mul<35, 35, 30>(std::int32_t{697502689}, t[3], st);
@@ -823,6 +832,7 @@ void coriolis_transpose_qd_fx(const std::int32_t (&q_q28)[6], const std::int32_t
   t[6] = fx::add<23, 23, 23>(t[9], t[24], st);
   t[24] = fx::sub<23, 23, 26>(t[6], t[13], st);
   out[0] = t[24];
+  status.saturated = status.saturated | st.saturated;
 }
 
 // Operations: 51 add, 85 mul, 1 neg, 0 rescale, 5 sincos; 27 live int32 values at most.
@@ -849,8 +859,9 @@ void gravity_fx(const std::int32_t (&q_q28)[6], std::int32_t (&out)[6], fx::Stat
   gravity_fx_part0(t, out, st);
 }
 
-[[gnu::noinline]] static void observer_terms_fx_part0(std::int32_t (&t)[99], std::int32_t (&out)[18], fx::Status& st) {
+[[gnu::noinline]] static void observer_terms_fx_part0(std::int32_t (&t)[99], std::int32_t (&out)[18], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[16] = fx::mul<31, 31, 30>(std::int32_t{927283439}, t[6], st);
   t[17] = fx::mul<28, 28, 30>(t[0], t[7], st);
   t[18] = fx::mul<28, 28, 30>(t[0], t[6], st);
@@ -1054,10 +1065,12 @@ void gravity_fx(const std::int32_t (&q_q28)[6], std::int32_t (&out)[6], fx::Stat
   t[52] = fx::add<29, 29, 32>(t[89], t[91], st);
   t[91] = fx::add<29, 29, 32>(t[84], t[72], st);
   t[72] = fx::add<31, 34, 31>(t[71], t[87], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void observer_terms_fx_part1(std::int32_t (&t)[99], std::int32_t (&out)[18], fx::Status& st) {
+[[gnu::noinline]] static void observer_terms_fx_part1(std::int32_t (&t)[99], std::int32_t (&out)[18], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[87] = fx::sub<27, 29, 27>(t[52], t[55], st);
   t[52] = fx::add<27, 27, 29>(t[81], t[91], st);
   t[91] = fx::add<25, 26, 26>(t[78], t[80], st);
@@ -1263,10 +1276,12 @@ void gravity_fx(const std::int32_t (&q_q28)[6], std::int32_t (&out)[6], fx::Stat
   t[58] = fx::add<25, 25, 26>(t[83], t[45], st);
   t[45] = fx::mul<25, 29, 26>(t[33], t[68], st);
   t[33] = fx::sub<25, 25, 26>(t[45], t[87], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void observer_terms_fx_part2(std::int32_t (&t)[99], std::int32_t (&out)[18], fx::Status& st) {
+[[gnu::noinline]] static void observer_terms_fx_part2(std::int32_t (&t)[99], std::int32_t (&out)[18], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[45] = fx::mul<26, 30, 26>(t[11], t[68], st);
   t[87] = fx::add<25, 25, 26>(t[42], t[45], st);
   t[45] = fx::mul<26, 29, 26>(t[31], t[68], st);
@@ -1469,6 +1484,7 @@ void gravity_fx(const std::int32_t (&q_q28)[6], std::int32_t (&out)[6], fx::Stat
   t[12] = fx::add<23, 23, 23>(t[15], t[4], st);
   t[4] = fx::sub<23, 23, 26>(t[12], t[17], st);
   out[12] = t[4];
+  status.saturated = status.saturated | st.saturated;
 }
 
 // Operations: 270 add, 323 mul, 1 neg, 0 rescale, 5 sincos; 99 live int32 values at most.
@@ -1505,8 +1521,9 @@ void observer_terms_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd)[
   observer_terms_fx_part2(t, out, st);
 }
 
-[[gnu::noinline]] static void mass_matrix_fx_part0(std::int32_t (&t)[40], std::int32_t (&out)[36], fx::Status& st) {
+[[gnu::noinline]] static void mass_matrix_fx_part0(std::int32_t (&t)[40], std::int32_t (&out)[36], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[10] = fx::mul<31, 31, 30>(std::int32_t{927283439}, t[0], st);
   t[11] = fx::mul<35, 35, 30>(std::int32_t{697502689}, t[2], st);
   t[12] = fx::mul<35, 35, 30>(std::int32_t{697502689}, t[3], st);
@@ -1711,10 +1728,12 @@ void observer_terms_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd)[
   t[22] = fx::mul<30, 32, 28>(std::int32_t{644459843}, t[30], st);
   t[18] = fx::add<30, 33, 30>(t[17], t[22], st);
   t[22] = fx::mul<33, 35, 28>(t[12], t[30], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void mass_matrix_fx_part1(std::int32_t (&t)[40], std::int32_t (&out)[36], fx::Status& st) {
+[[gnu::noinline]] static void mass_matrix_fx_part1(std::int32_t (&t)[40], std::int32_t (&out)[36], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[30] = fx::mul<33, 35, 28>(t[11], t[13], st);
   t[17] = fx::sub<32, 33, 33>(t[30], t[22], st);
   t[30] = fx::mul<33, 30, 33>(t[3], t[31], st);
@@ -1924,10 +1943,12 @@ void observer_terms_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd)[
   t[16] = fx::add<31, 35, 31>(t[25], t[27], st);
   t[27] = fx::mul<31, 30, 31>(t[9], t[13], st);
   t[25] = fx::mul<31, 30, 31>(t[8], t[39], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void mass_matrix_fx_part2(std::int32_t (&t)[40], std::int32_t (&out)[36], fx::Status& st) {
+[[gnu::noinline]] static void mass_matrix_fx_part2(std::int32_t (&t)[40], std::int32_t (&out)[36], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[36] = fx::add<30, 31, 31>(t[27], t[25], st);
   t[25] = fx::mul<31, 30, 31>(t[8], t[13], st);
   t[13] = fx::mul<31, 30, 31>(t[9], t[39], st);
@@ -2140,10 +2161,12 @@ void observer_terms_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd)[
   t[27] = fx::mul<42, 30, 42>(t[8], t[16], st);
   t[16] = fx::mul<42, 30, 42>(t[9], t[36], st);
   t[36] = fx::add<41, 42, 42>(t[27], t[16], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void mass_matrix_fx_part3(std::int32_t (&t)[40], std::int32_t (&out)[36], fx::Status& st) {
+[[gnu::noinline]] static void mass_matrix_fx_part3(std::int32_t (&t)[40], std::int32_t (&out)[36], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[16] = fx::sub<40, 41, 41>(t[36], std::int32_t{-879609302}, st);
   t[36] = fx::add<32, 32, 40>(std::int32_t{733150917}, t[16], st);
   out[28] = t[36];
@@ -2221,6 +2244,7 @@ void observer_terms_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd)[
   t[7] = fx::mul<44, 30, 44>(t[1], t[5], st);
   t[5] = fx::sub<43, 44, 44>(t[28], t[7], st);
   out[5] = t[5];
+  status.saturated = status.saturated | st.saturated;
 }
 
 // Operations: 272 add, 396 mul, 1 neg, 0 rescale, 5 sincos; 40 live int32 values at most.
@@ -2252,8 +2276,9 @@ void mass_matrix_fx(const std::int32_t (&q_q28)[6], std::int32_t (&out)[36], fx:
   mass_matrix_fx_part3(t, out, st);
 }
 
-[[gnu::noinline]] static void inverse_dynamics_fx_part0(std::int32_t (&t)[93], std::int32_t (&out)[6], fx::Status& st) {
+[[gnu::noinline]] static void inverse_dynamics_fx_part0(std::int32_t (&t)[93], std::int32_t (&out)[6], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[22] = fx::mul<31, 31, 30>(std::int32_t{927283439}, t[6], st);
   t[23] = fx::mul<28, 28, 30>(t[0], t[7], st);
   t[24] = fx::mul<28, 28, 30>(t[0], t[6], st);
@@ -2454,10 +2479,12 @@ void mass_matrix_fx(const std::int32_t (&q_q28)[6], std::int32_t (&out)[36], fx:
   t[4] = fx::add<23, 26, 23>(t[20], t[73], st);
   t[81] = fx::add<23, 25, 23>(t[72], t[32], st);
   t[32] = fx::sub<23, 23, 25>(t[33], t[38], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void inverse_dynamics_fx_part1(std::int32_t (&t)[93], std::int32_t (&out)[6], fx::Status& st) {
+[[gnu::noinline]] static void inverse_dynamics_fx_part1(std::int32_t (&t)[93], std::int32_t (&out)[6], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[33] = fx::mul<23, 30, 23>(t[13], t[35], st);
   t[38] = fx::mul<23, 30, 23>(t[12], t[83], st);
   t[72] = fx::add<23, 23, 23>(t[33], t[38], st);
@@ -2661,10 +2688,12 @@ void mass_matrix_fx(const std::int32_t (&q_q28)[6], std::int32_t (&out)[36], fx:
   t[59] = fx::mul<35, 39, 25>(std::int32_t{755311712}, t[2], st);
   t[30] = fx::mul<28, 33, 24>(std::int32_t{777168216}, t[70], st);
   t[28] = fx::add<28, 35, 28>(t[59], t[30], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void inverse_dynamics_fx_part2(std::int32_t (&t)[93], std::int32_t (&out)[6], fx::Status& st) {
+[[gnu::noinline]] static void inverse_dynamics_fx_part2(std::int32_t (&t)[93], std::int32_t (&out)[6], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[30] = fx::add<28, 31, 28>(t[63], t[28], st);
   t[28] = fx::mul<32, 37, 24>(std::int32_t{651130786}, t[78], st);
   t[63] = fx::mul<28, 33, 25>(std::int32_t{957760802}, t[2], st);
@@ -2810,6 +2839,7 @@ void mass_matrix_fx(const std::int32_t (&q_q28)[6], std::int32_t (&out)[36], fx:
   t[85] = fx::mul<27, 30, 26>(std::int32_t{841813590}, t[16], st);
   t[16] = fx::add<20, 20, 27>(t[23], t[85], st);
   out[0] = t[16];
+  status.saturated = status.saturated | st.saturated;
 }
 
 // Operations: 231 add, 311 mul, 0 neg, 0 rescale, 5 sincos; 93 live int32 values at most.
@@ -2851,8 +2881,9 @@ void inverse_dynamics_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd
   inverse_dynamics_fx_part2(t, out, st);
 }
 
-[[gnu::noinline]] static void base_regressor_fx_part0(std::int32_t (&t)[84], std::int32_t (&out)[240], fx::Status& st) {
+[[gnu::noinline]] static void base_regressor_fx_part0(std::int32_t (&t)[84], std::int32_t (&out)[240], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[22] = fx::mul<31, 31, 30>(std::int32_t{927283439}, t[6], st);
   t[23] = fx::mul<28, 28, 30>(t[0], t[7], st);
   t[24] = fx::mul<28, 28, 30>(t[0], t[6], st);
@@ -3068,10 +3099,12 @@ void inverse_dynamics_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd
   t[45] = fx::add<25, 26, 25>(t[48], t[64], st);
   out[44] = t[45];
   t[45] = fx::mul<25, 30, 25>(t[6], t[81], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void base_regressor_fx_part1(std::int32_t (&t)[84], std::int32_t (&out)[240], fx::Status& st) {
+[[gnu::noinline]] static void base_regressor_fx_part1(std::int32_t (&t)[84], std::int32_t (&out)[240], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[81] = fx::mul<26, 30, 26>(t[7], t[16], st);
   t[16] = fx::add<25, 25, 26>(t[45], t[81], st);
   out[4] = t[16];
@@ -3313,10 +3346,12 @@ void inverse_dynamics_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd
   t[25] = fx::mul<28, 35, 23>(std::int32_t{697502689}, t[30], st);
   t[62] = fx::sub<22, 28, 22>(t[25], t[3], st);
   out[99] = t[62];
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void base_regressor_fx_part2(std::int32_t (&t)[84], std::int32_t (&out)[240], fx::Status& st) {
+[[gnu::noinline]] static void base_regressor_fx_part2(std::int32_t (&t)[84], std::int32_t (&out)[240], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[62] = fx::mul<23, 30, 23>(t[9], t[30], st);
   t[25] = fx::mul<22, 30, 22>(t[8], t[71], st);
   t[3] = fx::sub<22, 22, 23>(t[25], t[62], st);
@@ -3546,10 +3581,12 @@ void inverse_dynamics_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd
   t[23] = fx::mul<21, 30, 21>(t[7], t[62], st);
   t[62] = fx::add<20, 21, 21>(t[25], t[23], st);
   out[26] = t[62];
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void base_regressor_fx_part3(std::int32_t (&t)[84], std::int32_t (&out)[240], fx::Status& st) {
+[[gnu::noinline]] static void base_regressor_fx_part3(std::int32_t (&t)[84], std::int32_t (&out)[240], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[62] = fx::mul<23, 30, 23>(t[13], t[32], st);
   t[23] = fx::add<22, 23, 23>(t[56], t[62], st);
   t[62] = fx::mul<23, 30, 23>(t[12], t[32], st);
@@ -3767,10 +3804,12 @@ void inverse_dynamics_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd
   t[32] = fx::mul<22, 30, 22>(t[14], t[21], st);
   t[58] = fx::sub<21, 22, 22>(t[32], t[43], st);
   t[32] = fx::mul<22, 30, 22>(t[14], t[40], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void base_regressor_fx_part4(std::int32_t (&t)[84], std::int32_t (&out)[240], fx::Status& st) {
+[[gnu::noinline]] static void base_regressor_fx_part4(std::int32_t (&t)[84], std::int32_t (&out)[240], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[73] = fx::mul<22, 30, 22>(t[15], t[21], st);
   t[4] = fx::add<21, 22, 22>(t[32], t[73], st);
   t[73] = fx::neg<21, 21>(t[4], st);
@@ -4002,10 +4041,12 @@ void inverse_dynamics_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd
   t[72] = fx::sub<22, 22, 25>(t[19], t[21], st);
   t[19] = fx::mul<25, 35, 19>(t[27], t[74], st);
   t[74] = fx::mul<25, 35, 19>(t[26], t[29], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void base_regressor_fx_part5(std::int32_t (&t)[84], std::int32_t (&out)[240], fx::Status& st) {
+[[gnu::noinline]] static void base_regressor_fx_part5(std::int32_t (&t)[84], std::int32_t (&out)[240], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[21] = fx::sub<24, 25, 25>(t[74], t[19], st);
   t[74] = fx::mul<22, 30, 22>(t[9], t[32], st);
   t[19] = fx::mul<20, 30, 20>(t[8], t[44], st);
@@ -4102,6 +4143,7 @@ void inverse_dynamics_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd
   t[76] = fx::add<19, 20, 20>(t[79], t[27], st);
   t[27] = fx::sub<19, 19, 21>(t[76], t[13], st);
   out[38] = t[27];
+  status.saturated = status.saturated | st.saturated;
 }
 
 // Operations: 435 add, 630 mul, 23 neg, 0 rescale, 5 sincos; 84 live int32 values at most.
@@ -4245,8 +4287,9 @@ void base_regressor_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd)[
   base_regressor_fx_part5(t, out, st);
 }
 
-[[gnu::noinline]] static void coriolis_transpose_regressor_fx_part0(std::int32_t (&t)[66], std::int32_t (&out)[240], fx::Status& st) {
+[[gnu::noinline]] static void coriolis_transpose_regressor_fx_part0(std::int32_t (&t)[66], std::int32_t (&out)[240], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[16] = fx::mul<28, 28, 30>(t[0], t[7], st);
   t[17] = fx::mul<28, 28, 30>(t[0], t[6], st);
   t[18] = fx::mul<29, 31, 28>(std::int32_t{927283439}, t[1], st);
@@ -4467,10 +4510,12 @@ void base_regressor_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd)[
   t[23] = fx::mul<27, 30, 27>(t[8], t[28], st);
   t[63] = fx::mul<25, 28, 27>(t[17], t[28], st);
   t[1] = fx::mul<27, 30, 27>(t[8], t[58], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void coriolis_transpose_regressor_fx_part1(std::int32_t (&t)[66], std::int32_t (&out)[240], fx::Status& st) {
+[[gnu::noinline]] static void coriolis_transpose_regressor_fx_part1(std::int32_t (&t)[66], std::int32_t (&out)[240], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[62] = fx::add<26, 27, 27>(t[59], t[1], st);
   t[1] = fx::mul<25, 28, 27>(t[16], t[58], st);
   t[59] = fx::add<24, 25, 25>(t[63], t[1], st);
@@ -4690,10 +4735,12 @@ void base_regressor_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd)[
   t[64] = fx::sub<26, 26, 26>(t[63], t[59], st);
   t[63] = fx::mul<25, 28, 26>(t[16], t[34], st);
   t[59] = fx::add<24, 25, 25>(t[31], t[63], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void coriolis_transpose_regressor_fx_part2(std::int32_t (&t)[66], std::int32_t (&out)[240], fx::Status& st) {
+[[gnu::noinline]] static void coriolis_transpose_regressor_fx_part2(std::int32_t (&t)[66], std::int32_t (&out)[240], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[63] = fx::mul<26, 30, 26>(t[9], t[34], st);
   t[31] = fx::add<26, 26, 26>(t[58], t[63], st);
   t[63] = fx::mul<25, 28, 26>(t[17], t[34], st);
@@ -4916,10 +4963,12 @@ void base_regressor_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd)[
   t[31] = fx::mul<27, 31, 26>(std::int32_t{927283439}, t[64], st);
   t[51] = fx::add<26, 27, 27>(t[42], t[31], st);
   t[31] = fx::mul<26, 30, 26>(t[11], t[51], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void coriolis_transpose_regressor_fx_part3(std::int32_t (&t)[66], std::int32_t (&out)[240], fx::Status& st) {
+[[gnu::noinline]] static void coriolis_transpose_regressor_fx_part3(std::int32_t (&t)[66], std::int32_t (&out)[240], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[21] = fx::mul<24, 27, 26>(t[22], t[51], st);
   t[50] = fx::add<23, 24, 24>(t[57], t[21], st);
   t[21] = fx::mul<24, 27, 26>(t[20], t[51], st);
@@ -5133,10 +5182,12 @@ void base_regressor_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd)[
   t[19] = fx::sub<22, 23, 23>(t[61], t[55], st);
   out[192] = t[19];
   t[19] = fx::mul<26, 30, 26>(t[11], t[1], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void coriolis_transpose_regressor_fx_part4(std::int32_t (&t)[66], std::int32_t (&out)[240], fx::Status& st) {
+[[gnu::noinline]] static void coriolis_transpose_regressor_fx_part4(std::int32_t (&t)[66], std::int32_t (&out)[240], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[55] = fx::mul<24, 27, 26>(t[22], t[1], st);
   t[61] = fx::mul<23, 27, 26>(t[20], t[1], st);
   t[58] = fx::mul<26, 30, 26>(t[10], t[65], st);
@@ -5356,10 +5407,12 @@ void base_regressor_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd)[
   t[21] = fx::add<22, 23, 23>(t[42], t[54], st);
   t[54] = fx::neg<22, 22>(t[21], st);
   out[196] = t[54];
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void coriolis_transpose_regressor_fx_part5(std::int32_t (&t)[66], std::int32_t (&out)[240], fx::Status& st) {
+[[gnu::noinline]] static void coriolis_transpose_regressor_fx_part5(std::int32_t (&t)[66], std::int32_t (&out)[240], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[54] = fx::mul<26, 30, 26>(t[10], t[31], st);
   t[21] = fx::mul<24, 27, 26>(t[22], t[31], st);
   t[42] = fx::mul<23, 27, 26>(t[20], t[31], st);
@@ -5571,10 +5624,12 @@ void base_regressor_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd)[
   t[27] = fx::mul<26, 30, 26>(t[8], t[55], st);
   t[46] = fx::mul<24, 28, 26>(t[17], t[55], st);
   t[55] = fx::add<23, 25, 24>(t[22], t[46], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void coriolis_transpose_regressor_fx_part6(std::int32_t (&t)[66], std::int32_t (&out)[240], fx::Status& st) {
+[[gnu::noinline]] static void coriolis_transpose_regressor_fx_part6(std::int32_t (&t)[66], std::int32_t (&out)[240], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[46] = fx::mul<25, 30, 25>(t[8], t[18], st);
   t[22] = fx::sub<25, 25, 26>(t[46], t[59], st);
   t[46] = fx::mul<23, 28, 25>(t[16], t[18], st);
@@ -5595,6 +5650,7 @@ void base_regressor_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd)[
   t[61] = fx::mul<23, 30, 23>(t[7], t[16], st);
   t[16] = fx::sub<22, 23, 23>(t[22], t[61], st);
   out[78] = t[16];
+  status.saturated = status.saturated | st.saturated;
 }
 
 // Operations: 405 add, 801 mul, 12 neg, 0 rescale, 5 sincos; 66 live int32 values at most.
@@ -5767,8 +5823,9 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   coriolis_transpose_regressor_fx_part6(t, out, st);
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part0(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part0(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[10] = fx::neg<29, 30>(t[1], st);
   out[1599] = t[10];
   t[10] = fx::mul<31, 31, 30>(std::int32_t{927283439}, t[0], st);
@@ -6090,10 +6147,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   t[89] = fx::mul<29, 30, 29>(t[2], t[33], st);
   t[93] = fx::mul<29, 30, 29>(t[3], t[23], st);
   t[94] = fx::add<28, 29, 29>(t[89], t[93], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part1(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part1(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[93] = fx::mul<28, 30, 28>(t[0], t[94], st);
   t[94] = fx::mul<28, 30, 28>(t[1], t[92], st);
   t[92] = fx::add<28, 28, 28>(t[93], t[94], st);
@@ -6339,10 +6398,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   t[114] = fx::add<28, 31, 28>(t[108], t[111], st);
   t[111] = fx::add<28, 31, 28>(t[107], t[103], st);
   t[103] = fx::sub<28, 33, 28>(t[109], t[113], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part2(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part2(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[109] = fx::mul<29, 31, 28>(std::int32_t{927283439}, t[37], st);
   t[37] = fx::add<28, 28, 29>(t[103], t[109], st);
   out[49] = t[37];
@@ -6581,10 +6642,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   t[113] = fx::mul<29, 30, 29>(t[8], t[36], st);
   t[36] = fx::neg<29, 29>(t[113], st);
   out[112] = t[36];
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part3(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part3(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[36] = fx::add<28, 28, 28>(t[103], t[109], st);
   t[109] = fx::sub<28, 28, 28>(t[89], t[40], st);
   t[40] = fx::mul<29, 30, 29>(t[7], t[45], st);
@@ -6859,10 +6922,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   t[120] = fx::mul<29, 30, 29>(t[1], t[117], st);
   t[117] = fx::add<29, 29, 29>(t[118], t[120], st);
   out[129] = t[117];
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part4(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part4(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[117] = fx::sub<30, 31, 31>(t[53], t[55], st);
   t[55] = fx::add<29, 29, 29>(t[37], t[99], st);
   t[120] = fx::mul<30, 31, 29>(std::int32_t{927283439}, t[55], st);
@@ -7149,10 +7214,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   t[149] = fx::add<28, 29, 30>(t[143], t[157], st);
   out[162] = t[149];
   t[149] = fx::mul<30, 31, 29>(t[10], t[147], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part5(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part5(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[147] = fx::mul<28, 30, 28>(t[0], t[165], st);
   t[165] = fx::mul<28, 30, 28>(t[1], t[151], st);
   t[151] = fx::add<28, 28, 28>(t[147], t[165], st);
@@ -7414,10 +7481,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   t[190] = fx::sub<28, 28, 30>(t[184], t[172], st);
   t[184] = fx::add<28, 32, 28>(t[183], t[67], st);
   t[67] = fx::mul<29, 31, 28>(std::int32_t{927283439}, t[185], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part6(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part6(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[185] = fx::add<27, 28, 29>(t[184], t[67], st);
   out[169] = t[185];
   t[185] = fx::mul<29, 31, 28>(t[10], t[180], st);
@@ -7651,10 +7720,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   t[138] = fx::mul<30, 30, 30>(t[2], t[76], st);
   t[76] = fx::mul<29, 30, 29>(t[3], t[73], st);
   t[73] = fx::add<28, 30, 29>(t[138], t[76], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part7(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part7(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[76] = fx::sub<29, 29, 30>(t[181], t[149], st);
   t[149] = fx::add<28, 30, 28>(t[188], t[187], st);
   t[187] = fx::sub<28, 28, 30>(t[73], t[172], st);
@@ -7911,10 +7982,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   t[178] = fx::neg<29, 29>(t[72], st);
   out[361] = t[178];
   out[379] = t[178];
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part8(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part8(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[178] = fx::mul<29, 30, 29>(t[3], t[183], st);
   t[72] = fx::mul<29, 30, 29>(t[2], t[103], st);
   t[173] = fx::sub<29, 29, 29>(t[72], t[178], st);
@@ -8157,10 +8230,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   t[151] = fx::mul<32, 32, 29>(std::int32_t{644459843}, t[124], st);
   t[69] = fx::mul<35, 35, 29>(t[12], t[59], st);
   t[62] = fx::add<32, 32, 35>(t[151], t[69], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part9(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part9(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[69] = fx::mul<35, 35, 29>(t[11], t[59], st);
   t[151] = fx::mul<32, 32, 29>(std::int32_t{644459843}, t[188], st);
   t[181] = fx::sub<32, 32, 35>(t[151], t[69], st);
@@ -8414,10 +8489,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   t[126] = fx::add<29, 29, 29>(t[168], t[62], st);
   t[62] = fx::mul<29, 30, 29>(t[3], t[155], st);
   t[155] = fx::sub<29, 29, 29>(t[62], t[64], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part10(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part10(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[62] = fx::mul<31, 32, 29>(std::int32_t{644459843}, t[155], st);
   t[64] = fx::mul<35, 35, 29>(t[12], t[130], st);
   t[168] = fx::sub<31, 35, 31>(t[64], t[62], st);
@@ -8668,10 +8745,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   t[88] = fx::mul<27, 30, 27>(t[3], t[168], st);
   t[168] = fx::sub<27, 27, 28>(t[88], t[213], st);
   t[213] = fx::sub<27, 28, 29>(t[205], t[211], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part11(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part11(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[205] = fx::add<27, 30, 27>(t[209], t[206], st);
   t[206] = fx::add<27, 30, 27>(t[208], t[168], st);
   t[168] = fx::add<27, 32, 27>(t[199], t[213], st);
@@ -8934,10 +9013,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   t[225] = fx::sub<27, 27, 28>(t[130], t[206], st);
   t[130] = fx::mul<27, 30, 27>(t[0], t[225], st);
   t[225] = fx::mul<27, 30, 27>(t[1], t[218], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part12(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part12(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[218] = fx::add<26, 27, 27>(t[130], t[225], st);
   out[490] = t[218];
   out[604] = t[218];
@@ -9159,10 +9240,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   t[150] = fx::mul<27, 30, 27>(t[5], t[212], st);
   t[233] = fx::mul<26, 30, 26>(t[4], t[236], st);
   t[237] = fx::sub<26, 26, 27>(t[233], t[150], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part13(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part13(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[233] = fx::mul<27, 30, 27>(t[4], t[212], st);
   t[212] = fx::mul<26, 30, 26>(t[5], t[236], st);
   t[236] = fx::add<26, 27, 26>(t[233], t[212], st);
@@ -9419,10 +9502,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   t[54] = fx::sub<25, 25, 27>(t[150], t[228], st);
   t[150] = fx::add<25, 27, 25>(t[106], t[235], st);
   t[235] = fx::add<25, 27, 25>(t[225], t[54], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part14(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part14(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[54] = fx::sub<25, 29, 25>(t[201], t[198], st);
   t[198] = fx::mul<26, 31, 24>(std::int32_t{927283439}, t[240], st);
   t[240] = fx::add<24, 25, 26>(t[54], t[198], st);
@@ -9649,10 +9734,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   out[651] = t[196];
   t[196] = fx::mul<29, 30, 29>(t[3], t[207], st);
   t[224] = fx::mul<27, 30, 27>(t[2], t[161], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part15(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part15(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[62] = fx::sub<27, 27, 29>(t[224], t[196], st);
   t[224] = fx::mul<29, 30, 29>(t[2], t[207], st);
   t[207] = fx::mul<27, 30, 27>(t[3], t[161], st);
@@ -9898,10 +9985,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   out[756] = t[31];
   t[31] = fx::mul<28, 30, 28>(t[3], t[225], st);
   t[84] = fx::mul<28, 30, 28>(t[2], t[62], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part16(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part16(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[195] = fx::sub<28, 28, 28>(t[84], t[31], st);
   t[84] = fx::mul<28, 30, 28>(t[2], t[225], st);
   t[225] = fx::mul<28, 30, 28>(t[3], t[62], st);
@@ -10127,10 +10216,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   t[195] = fx::mul<27, 30, 27>(t[9], t[235], st);
   t[126] = fx::mul<27, 30, 27>(t[8], t[85], st);
   t[225] = fx::add<26, 27, 27>(t[195], t[126], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part17(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part17(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[126] = fx::mul<27, 30, 27>(t[8], t[235], st);
   t[235] = fx::mul<27, 30, 27>(t[9], t[85], st);
   t[85] = fx::sub<26, 27, 27>(t[126], t[235], st);
@@ -10357,10 +10448,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   t[61] = fx::mul<31, 35, 25>(t[12], t[194], st);
   t[194] = fx::mul<31, 35, 25>(t[11], t[91], st);
   t[47] = fx::sub<30, 31, 31>(t[194], t[61], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part18(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part18(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[194] = fx::mul<27, 30, 27>(t[2], t[31], st);
   t[61] = fx::mul<27, 30, 27>(t[3], t[31], st);
   t[31] = fx::add<26, 28, 27>(t[106], t[194], st);
@@ -10593,10 +10686,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   t[194] = fx::sub<27, 28, 28>(t[31], t[91], st);
   t[91] = fx::mul<28, 30, 28>(t[6], t[116], st);
   t[130] = fx::mul<28, 30, 28>(t[7], t[195], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part19(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part19(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[195] = fx::add<27, 28, 28>(t[91], t[130], st);
   out[849] = t[195];
   t[91] = fx::mul<28, 30, 28>(t[5], t[61], st);
@@ -10827,10 +10922,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   t[46] = fx::add<26, 27, 27>(t[110], t[116], st);
   out[826] = t[46];
   t[46] = fx::mul<27, 31, 26>(t[10], t[61], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part20(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part20(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[61] = fx::mul<27, 30, 27>(t[0], t[94], st);
   t[94] = fx::mul<27, 30, 27>(t[1], t[104], st);
   t[104] = fx::sub<26, 27, 27>(t[61], t[94], st);
@@ -11066,10 +11163,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   t[207] = fx::mul<31, 30, 31>(t[1], t[126], st);
   t[126] = fx::sub<31, 31, 31>(t[207], t[94], st);
   out[896] = t[126];
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part21(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part21(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[126] = fx::mul<28, 30, 28>(t[3], t[108], st);
   t[207] = fx::mul<28, 30, 28>(t[2], t[108], st);
   t[94] = fx::mul<28, 30, 28>(t[0], t[207], st);
@@ -11314,10 +11413,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   t[195] = fx::mul<28, 30, 28>(t[4], t[95], st);
   t[198] = fx::add<28, 28, 28>(t[126], t[195], st);
   t[195] = fx::mul<28, 30, 28>(t[5], t[95], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part22(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part22(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[126] = fx::sub<28, 28, 28>(t[195], t[114], st);
   out[930] = t[126];
   out[950] = t[126];
@@ -11541,10 +11642,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   t[207] = fx::sub<26, 26, 26>(t[31], t[100], st);
   t[31] = fx::mul<26, 30, 26>(t[2], t[108], st);
   t[108] = fx::mul<26, 30, 26>(t[3], t[94], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part23(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part23(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[94] = fx::add<26, 26, 26>(t[31], t[108], st);
   t[108] = fx::mul<26, 30, 26>(t[0], t[94], st);
   t[94] = fx::mul<26, 30, 26>(t[1], t[207], st);
@@ -11775,10 +11878,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   t[90] = fx::sub<26, 26, 27>(t[47], t[191], st);
   t[47] = fx::mul<26, 30, 26>(t[7], t[110], st);
   t[110] = fx::add<26, 27, 26>(t[140], t[47], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part24(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part24(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[47] = fx::mul<29, 30, 29>(t[7], t[46], st);
   t[140] = fx::mul<29, 30, 29>(t[6], t[98], st);
   t[191] = fx::add<29, 29, 29>(t[47], t[140], st);
@@ -12053,10 +12158,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   out[1192] = t[114];
   t[114] = fx::sub<28, 29, 30>(t[137], t[5], st);
   t[137] = fx::mul<28, 30, 28>(t[7], t[114], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part25(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part25(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[126] = fx::add<28, 28, 28>(t[116], t[137], st);
   t[137] = fx::mul<28, 30, 28>(t[6], t[114], st);
   t[114] = fx::sub<28, 28, 28>(t[137], t[193], st);
@@ -12301,10 +12408,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   t[116] = fx::mul<27, 30, 27>(t[8], t[106], st);
   t[137] = fx::sub<27, 27, 27>(t[116], t[98], st);
   t[98] = fx::mul<27, 30, 27>(t[8], t[193], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part26(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part26(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[193] = fx::mul<27, 30, 27>(t[9], t[106], st);
   t[106] = fx::add<27, 27, 27>(t[98], t[193], st);
   t[98] = fx::neg<27, 27>(t[106], st);
@@ -12559,10 +12668,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   t[148] = fx::sub<28, 28, 28>(t[137], t[60], st);
   t[137] = fx::mul<28, 30, 28>(t[6], t[193], st);
   t[60] = fx::mul<28, 30, 28>(t[7], t[98], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part27(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part27(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[89] = fx::add<28, 28, 28>(t[137], t[60], st);
   out[1134] = t[89];
   out[1316] = t[89];
@@ -12833,10 +12944,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   t[160] = fx::sub<27, 28, 27>(t[70], t[159], st);
   t[159] = fx::mul<28, 30, 28>(t[6], t[132], st);
   t[132] = fx::mul<27, 30, 27>(t[7], t[98], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part28(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part28(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[98] = fx::add<27, 28, 27>(t[159], t[132], st);
   t[132] = fx::neg<27, 27>(t[98], st);
   out[1141] = t[132];
@@ -13101,10 +13214,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   t[186] = fx::mul<28, 30, 28>(t[5], t[56], st);
   t[165] = fx::mul<28, 30, 28>(t[4], t[63], st);
   t[175] = fx::sub<27, 28, 28>(t[165], t[186], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part29(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part29(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[165] = fx::mul<28, 30, 28>(t[4], t[56], st);
   t[56] = fx::mul<28, 30, 28>(t[5], t[63], st);
   t[63] = fx::add<27, 28, 28>(t[165], t[56], st);
@@ -13345,10 +13460,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   t[175] = fx::neg<28, 28>(t[176], st);
   out[1384] = t[175];
   out[1397] = t[175];
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part30(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part30(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[175] = fx::mul<28, 30, 28>(t[3], t[170], st);
   t[176] = fx::mul<28, 30, 28>(t[2], t[66], st);
   t[121] = fx::sub<28, 28, 28>(t[176], t[175], st);
@@ -13578,10 +13695,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   t[76] = fx::add<28, 28, 28>(t[63], t[172], st);
   out[1448] = t[76];
   t[172] = fx::mul<28, 30, 28>(t[6], t[72], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part31(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part31(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[63] = fx::mul<28, 30, 28>(t[7], t[72], st);
   out[1443] = t[63];
   t[72] = fx::mul<28, 30, 28>(t[5], t[76], st);
@@ -13816,10 +13935,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   t[63] = fx::mul<30, 31, 28>(std::int32_t{927283439}, t[104], st);
   t[72] = fx::mul<30, 31, 28>(std::int32_t{927283439}, t[175], st);
   t[187] = fx::mul<34, 35, 28>(std::int32_t{697502689}, t[73], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part32(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part32(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[172] = fx::add<30, 30, 34>(t[72], t[187], st);
   t[187] = fx::neg<30, 30>(t[172], st);
   out[1465] = t[187];
@@ -14059,10 +14180,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   t[183] = fx::mul<28, 30, 28>(t[3], t[127], st);
   t[26] = fx::mul<28, 30, 28>(t[2], t[187], st);
   t[165] = fx::sub<28, 28, 28>(t[26], t[183], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part33(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part33(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[26] = fx::mul<28, 30, 28>(t[2], t[127], st);
   t[127] = fx::mul<28, 30, 28>(t[3], t[187], st);
   t[187] = fx::add<28, 28, 28>(t[26], t[127], st);
@@ -14295,10 +14418,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   t[32] = fx::add<27, 27, 27>(t[104], t[81], st);
   t[81] = fx::mul<27, 30, 27>(t[0], t[32], st);
   t[32] = fx::mul<27, 30, 27>(t[1], t[80], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part34(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part34(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[80] = fx::add<26, 27, 27>(t[81], t[32], st);
   out[1487] = t[80];
   t[80] = fx::sub<27, 28, 27>(t[173], t[76], st);
@@ -14519,10 +14644,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   out[1522] = t[41];
   t[41] = fx::mul<28, 31, 27>(t[10], t[104], st);
   t[104] = fx::mul<26, 30, 26>(t[0], t[80], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part35(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part35(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[80] = fx::mul<26, 30, 26>(t[1], t[29], st);
   t[29] = fx::add<26, 26, 26>(t[104], t[80], st);
   t[80] = fx::sub<26, 26, 28>(t[29], t[41], st);
@@ -14757,10 +14884,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   t[87] = fx::mul<27, 31, 25>(t[10], t[76], st);
   t[76] = fx::mul<25, 30, 25>(t[0], t[173], st);
   t[173] = fx::mul<25, 30, 25>(t[1], t[42], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part36(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part36(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[42] = fx::add<25, 25, 25>(t[76], t[173], st);
   t[173] = fx::sub<25, 25, 27>(t[42], t[87], st);
   out[1498] = t[173];
@@ -15002,10 +15131,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   t[105] = fx::mul<29, 30, 29>(t[5], t[142], st);
   t[187] = fx::mul<29, 30, 29>(t[4], t[175], st);
   t[48] = fx::add<29, 29, 29>(t[105], t[187], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part37(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part37(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[187] = fx::mul<29, 30, 29>(t[4], t[142], st);
   t[27] = fx::mul<29, 30, 29>(t[5], t[175], st);
   t[175] = fx::sub<29, 29, 29>(t[187], t[27], st);
@@ -15256,10 +15387,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   t[101] = fx::mul<28, 30, 28>(t[4], t[99], st);
   t[32] = fx::add<28, 29, 28>(t[105], t[101], st);
   t[101] = fx::mul<28, 30, 28>(t[5], t[99], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part38(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part38(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[99] = fx::sub<28, 28, 29>(t[101], t[187], st);
   t[105] = fx::mul<29, 31, 28>(std::int32_t{927283439}, t[99], st);
   t[99] = fx::mul<29, 31, 28>(std::int32_t{927283439}, t[32], st);
@@ -15521,10 +15654,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   out[1686] = t[66];
   t[66] = fx::mul<27, 30, 27>(t[5], t[72], st);
   t[31] = fx::mul<27, 30, 27>(t[4], t[198], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part39(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part39(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[112] = fx::sub<26, 27, 27>(t[31], t[66], st);
   t[31] = fx::mul<27, 30, 27>(t[4], t[72], st);
   t[72] = fx::mul<27, 30, 27>(t[5], t[198], st);
@@ -15751,10 +15886,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   t[131] = fx::add<29, 29, 30>(t[193], t[50], st);
   t[50] = fx::sub<29, 35, 29>(t[185], t[131], st);
   out[1766] = t[50];
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part40(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part40(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[50] = fx::mul<30, 30, 30>(t[3], t[37], st);
   t[185] = fx::mul<29, 30, 29>(t[2], t[175], st);
   t[193] = fx::sub<28, 29, 30>(t[185], t[50], st);
@@ -15987,10 +16124,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   t[184] = fx::mul<35, 35, 29>(t[12], t[71], st);
   t[71] = fx::mul<35, 35, 29>(t[11], t[68], st);
   t[81] = fx::sub<34, 35, 35>(t[71], t[184], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part41(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part41(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[71] = fx::mul<30, 30, 30>(t[2], t[57], st);
   t[184] = fx::mul<30, 30, 30>(t[3], t[57], st);
   t[57] = fx::add<30, 32, 30>(t[207], t[71], st);
@@ -16224,10 +16363,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   t[39] = fx::mul<33, 35, 28>(t[12], t[53], st);
   t[43] = fx::sub<30, 33, 30>(t[39], t[128], st);
   t[39] = fx::mul<33, 35, 28>(t[11], t[53], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part42(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part42(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[128] = fx::mul<30, 32, 27>(std::int32_t{644459843}, t[67], st);
   t[68] = fx::sub<30, 30, 33>(t[128], t[39], st);
   t[128] = fx::mul<33, 35, 27>(t[12], t[67], st);
@@ -16456,10 +16597,12 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   t[120] = fx::mul<30, 30, 30>(t[3], t[74], st);
   t[74] = fx::sub<29, 31, 30>(t[146], t[69], st);
   t[69] = fx::sub<29, 31, 30>(t[117], t[120], st);
+  status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part43(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& st) {
+[[gnu::noinline]] static void regressor_pieces_fx_part43(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[120] = fx::sub<30, 33, 30>(t[180], t[124], st);
   t[180] = fx::mul<29, 31, 28>(std::int32_t{927283439}, t[134], st);
   t[134] = fx::add<28, 30, 29>(t[120], t[180], st);
@@ -16652,6 +16795,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   t[7] = fx::mul<24, 30, 24>(t[1], t[9], st);
   t[9] = fx::add<23, 24, 24>(t[22], t[7], st);
   out[1950] = t[9];
+  status.saturated = status.saturated | st.saturated;
 }
 
 // Operations: 3295 add, 5174 mul, 288 neg, 0 rescale, 5 sincos; 245 live int32 values at most.
