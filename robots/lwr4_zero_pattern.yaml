@@ -13,9 +13,10 @@
 #   (Section 2.4.1), so viscous friction is 0. Rotor inertia is not published: 0.
 # Zero pattern: thesis Table 2.5. Link 1 keeps only ZZ1; links 2..7 have XY = XZ = MX = 0,
 # and no link has a rotor inertia parameter IA (Table 2.5 has none).
-# The CAD values of the zeroed parameters are small (|XY|, |XZ| < 2e-7 kg m^2 about the COM,
-# |MX| < 3e-6 kg m) and are dropped from the model; with this pattern the LWR has the 25 base
-# parameters of Table 2.6.
+# The CAD values of the zeroed parameters that affect the torques are small (about the link
+# origin |XY|, |XZ| <= 1.8e-7 kg m^2, |MX| <= 3.3e-6 kg m; tauguard-gen prints the largest)
+# and are dropped from the model; with this pattern the LWR has the 25 base parameters of
+# Table 2.6.
 format: tauguard-robot-1
 name: lwr4_zero_pattern
 description: KUKA LWR IV+ (7 revolute joints), thesis Table 2.5 zero pattern

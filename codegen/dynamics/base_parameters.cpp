@@ -124,6 +124,7 @@ BaseParameterSet find_base_parameters(const robot::RobotDescription& robot, cons
     const int link = c / kParamsPerLink, p = c % kParamsPerLink;
     if (!robot.known_zero.empty() && robot.known_zero[static_cast<std::size_t>(link)][static_cast<std::size_t>(p)]) {
       set.known_zero.push_back(c);
+      if (Y.col(c).norm() > 1e-12 * max_norm) set.known_zero_effective.push_back(c);
       continue;
     }
     const double norm = Y.col(c).norm();

@@ -31,6 +31,7 @@ struct BaseParameterSet {
   std::vector<int> dropped;      // identifiable classical columns regrouped into others
   std::vector<int> unidentifiable;  // columns that never affect the torques
   std::vector<int> known_zero;   // columns removed by the description's zero pattern
+  std::vector<int> known_zero_effective;  // those of them that would affect the torques
   Eigen::MatrixXd beta;          // independent x dropped
   Eigen::VectorXd values;        // theta_b for the description's parameters
   std::vector<std::string> names;  // e.g. ZZ1R (R: the parameter absorbs others)

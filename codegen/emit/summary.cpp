@@ -28,15 +28,20 @@ void print_summary(std::ostream& os, const dynamics::DerivedModel& m) {
       return copy.classical_parameters();
     }();
     double worst = 0;
-    int worst_index = 0;
-    for (int c : b.known_zero) {
+    int worst_index = -1;
+    for (int c : b.known_zero_effective) {
       if (std::abs(all(c)) > worst) {
         worst = std::abs(all(c));
         worst_index = c;
       }
     }
-    os << "known zeros: the largest value they remove is " << r.parameter_label(worst_index) << " = "
-       << std::setprecision(3) << all(worst_index) << "\n";
+    os << "known zeros: " << b.known_zero_effective.size() << " of the " << b.known_zero.size()
+       << " would affect the torques";
+    if (worst_index >= 0) {
+      os << "; the largest value they remove from the description is " << r.parameter_label(worst_index) << " = "
+         << std::setprecision(3) << all(worst_index);
+    }
+    os << "\n";
   }
   os << "\n  #  name      value            closed form"
      << (b.closed_form_exact ? " (coefficients in the lengths:" : " (numeric coefficients:");

@@ -1,6 +1,6 @@
 // GENERATED FILE - DO NOT EDIT.
 // Generator: tauguard-gen 1 (codegen/), fixed-point emission
-// Input: robots/lwr4_zero_pattern.yaml (FNV-1a 64: 16ce3868120cae27)
+// Input: robots/lwr4_zero_pattern.yaml (FNV-1a 64: e279f1242df902f9)
 // Regenerate: tauguard-gen --robot robots/lwr4_zero_pattern.yaml --out firmware/generated (all robots: cmake --build --preset release --target regenerate)
 //
 // HOST-ONLY: proven output ranges and error bounds of the fixed-point functions, for
