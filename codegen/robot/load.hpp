@@ -12,10 +12,10 @@ RobotDescription load_yaml(const std::string& path);
 RobotDescription load_yaml_string(const std::string& text, const std::string& name_for_errors);
 
 // URDF: the chain from the root link to its single leaf; fixed joints are merged into the
-// next link, rotations within 1e-12 of axis-aligned are snapped to exact values. URDF has
-// no acceleration limits and no friction in tauguard's sense, so `limits_yaml` (optional,
-// empty for none) may give per-joint acceleration limits and friction in the YAML format's
-// 'joints' layout, matched by joint name.
+// moving link before them, rotations within 1e-12 of axis-aligned are snapped to exact
+// values. URDF has no acceleration limits and no asymmetric Coulomb friction, so
+// `overrides_yaml_path` names a tauguard-urdf-overrides-1 file that gives them per joint
+// name (docs/robot-description.md); every joint needs an acceleration limit.
 RobotDescription load_urdf(const std::string& path, const std::string& overrides_yaml_path = "");
 RobotDescription load_urdf_string(const std::string& xml, const std::string& name_for_errors,
                                   const std::string& overrides_yaml_path = "");

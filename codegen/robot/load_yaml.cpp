@@ -1,4 +1,5 @@
 // The tauguard robot YAML format; docs/robot-description.md describes every field.
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <numbers>
