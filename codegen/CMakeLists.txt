@@ -1,9 +1,10 @@
 # The offline toolchain: robot descriptions, symbolic derivation, base parameters, emission.
 add_library(tauguard_codegen STATIC
   expr/graph.cpp expr/evaluate.cpp expr/calculus.cpp
-  robot/description.cpp robot/yaml_fields.cpp robot/load_yaml.cpp robot/load_urdf.cpp
+  robot/description.cpp robot/yaml_fields.cpp robot/load_yaml.cpp robot/load_urdf.cpp robot/model_band.cpp
   dynamics/vec3.cpp dynamics/symbolic_model.cpp dynamics/base_parameters.cpp
   dynamics/closed_form.cpp dynamics/regressor_pieces.cpp dynamics/derived_model.cpp
+  dynamics/model_band.cpp
   emit/cpp_function.cpp emit/model_files.cpp emit/summary.cpp
   emit/fixed_function.cpp emit/fixed_model_files.cpp
   fixed/range_analysis.cpp fixed/fixed_plan.cpp fixed/fixed_eval.cpp)
@@ -18,11 +19,19 @@ target_link_libraries(tauguard-gen PRIVATE tauguard_codegen)
 # Every shipped robot and its generated model in firmware/generated/<robot>/.
 set(TAUGUARD_ROBOTS lwr4 lwr4_zero_pattern puma560 CACHE INTERNAL "robots with checked-in generated models")
 set(regen_commands)
+# A robot's model band (robots/<robot>_model_band.yaml), when it has one, is passed
+# explicitly; one added after configuring is still found by tauguard-gen's default (the
+# file beside the description), so the generated files never silently lack it.
 foreach(robot IN LISTS TAUGUARD_ROBOTS)
-  list(APPEND regen_commands COMMAND $<TARGET_FILE:tauguard-gen> --quiet --robot robots/${robot}.yaml
+  set(band_args)
+  if(EXISTS ${PROJECT_SOURCE_DIR}/robots/${robot}_model_band.yaml)
+    set(band_args --model-band robots/${robot}_model_band.yaml)
+  endif()
+  list(APPEND regen_commands COMMAND $<TARGET_FILE:tauguard-gen> --quiet --robot robots/${robot}.yaml ${band_args}
        --out firmware/generated --source-root .)
 endforeach()
 add_custom_target(regenerate ${regen_commands}
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-  COMMENT "Regenerating firmware/generated from robots/*.yaml"
+  COMMENT "Regenerating firmware/generated from robots/*.yaml (with their *_model_band.yaml)"
   VERBATIM)
+

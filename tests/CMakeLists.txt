@@ -17,6 +17,8 @@ tauguard_test(test_robot_description codegen/test_robot_description.cpp)
 tauguard_test(test_urdf codegen/test_urdf.cpp)
 tauguard_test(test_model_vs_kdl codegen/test_model_vs_kdl.cpp)
 tauguard_test(test_base_parameters codegen/test_base_parameters.cpp)
+tauguard_test(test_abs codegen/test_abs.cpp)
+tauguard_test(test_model_band codegen/test_model_band.cpp)
 tauguard_test(test_fixed_point firmware/test_fixed_point.cpp)
 target_link_libraries(test_fixed_point PRIVATE tauguard_fixed)
 tauguard_test(test_trig firmware/test_trig.cpp)
@@ -39,6 +41,8 @@ if(TARGET tauguard_models_double)
   tauguard_test(test_generated_drift codegen/test_generated_drift.cpp)
   tauguard_test(test_fixed_plan codegen/test_fixed_plan.cpp)
   target_link_libraries(test_fixed_plan PRIVATE tauguard_models_fixed)
+  tauguard_test(test_generated_band codegen/test_generated_band.cpp)
+  target_link_libraries(test_generated_band PRIVATE tauguard_models_double tauguard_models_fixed)
   tauguard_test(test_fixed_models codegen/test_fixed_models.cpp)
   target_link_libraries(test_fixed_models PRIVATE tauguard_models_double tauguard_models_fixed)
   if(TAUGUARD_SANITIZE)
@@ -52,6 +56,15 @@ if(TARGET tauguard_models_double)
                      --out firmware/generated --source-root .
              WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   endforeach()
+  # The model band is part of the checked input: without it the LWR's files are stale.
+  add_test(NAME generator_check_needs_model_band
+           COMMAND $<TARGET_FILE:tauguard-gen> --quiet --check --robot robots/lwr4.yaml --no-model-band
+                   --out firmware/generated --source-root .
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(generator_check_needs_model_band PROPERTIES
+                       PASS_REGULAR_EXPRESSION "lwr4_model.hpp is out of date with robots/lwr4.yaml;")
+  add_test(NAME generator_help_describes_model_band COMMAND $<TARGET_FILE:tauguard-gen> --help)
+  set_tests_properties(generator_help_describes_model_band PROPERTIES PASS_REGULAR_EXPRESSION "--model-band FILE")
 
   add_executable(bench_model benchmarks/bench_model.cpp)
   target_link_libraries(bench_model PRIVATE tauguard_test_support tauguard_models_double tauguard_models_fixed
@@ -59,3 +72,4 @@ if(TARGET tauguard_models_double)
   add_executable(fixed_accuracy benchmarks/fixed_accuracy.cpp)
   target_link_libraries(fixed_accuracy PRIVATE tauguard_test_support tauguard_models_double tauguard_models_fixed)
 endif()
+

@@ -34,6 +34,9 @@ struct DerivedModel {
   std::vector<PieceEntry> piece_entries;
   std::vector<PieceFactor> piece_factors;
   double derivation_seconds = 0;
+  // The bounds folded into the function model_band, when it exists (add_model_band):
+  // B_Q per component of Q (kPieceFactors' order) and B_theta per base parameter.
+  std::vector<double> band_b_q, band_b_theta;
 
   const ModelFunction& function(const std::string& name) const;
 };

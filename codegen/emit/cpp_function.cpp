@@ -13,6 +13,7 @@ using expr::Op;
 std::string OpCount::text() const {
   std::ostringstream os;
   os << add << " add, " << mul << " mul, " << neg << " neg, " << sin << " sin, " << cos << " cos";
+  if (abs > 0) os << ", " << abs << " abs";
   return os.str();
 }
 
@@ -26,6 +27,7 @@ OpCount count_ops(const expr::Graph& g, const std::vector<Ex>& outputs) {
       case Op::Sub: ++c.add; break;
       case Op::Mul: ++c.mul; break;
       case Op::Neg: ++c.neg; break;
+      case Op::Abs: ++c.abs; break;
       case Op::Sin: ++c.sin; break;
       case Op::Cos: ++c.cos; break;
       default: break;
@@ -108,6 +110,7 @@ std::string definition(const expr::Graph& g, const FunctionSpec& f, int dof) {
       case Op::Sub: e = "(" + T(n.a) + " - " + T(n.b) + ")"; break;
       case Op::Mul: e = T(n.a) + "*" + T(n.b); break;
       case Op::Neg: e = "(-" + T(n.a) + ")"; break;
+      case Op::Abs: e = "std::fabs(" + T(n.a) + ")"; break;
     }
     if (!leaf && uses[static_cast<std::size_t>(id)] >= 2) {
       const std::string name = "t" + std::to_string(temps++);

@@ -16,8 +16,11 @@ struct OpCount {
   int neg = 0;
   int sin = 0;
   int cos = 0;
-  int total() const { return add + mul + neg + sin + cos; }
-  std::string text() const;  // "412 add, 530 mul, 12 neg, 7 sin, 7 cos"
+  int abs = 0;
+  int total() const { return add + mul + neg + sin + cos + abs; }
+  // "412 add, 530 mul, 12 neg, 7 sin, 7 cos" (", 9 abs" appended only when there are any,
+  // so the counts of the functions without |x| read as they always have).
+  std::string text() const;
 };
 
 OpCount count_ops(const expr::Graph& g, const std::vector<expr::Ex>& outputs);

@@ -16,6 +16,7 @@ using expr::Op;
 std::string FixedOpCount::text() const {
   std::ostringstream os;
   os << add << " add, " << mul << " mul, " << neg << " neg, " << rescale << " rescale, " << sincos << " sincos";
+  if (abs > 0) os << ", " << abs << " abs";
   return os.str();
 }
 
@@ -134,6 +135,10 @@ std::string fixed_definition(const expr::Graph& g, const fixed::FixedPlan& plan,
       case Op::Neg:
         rhs = "fx::neg<" + std::to_string(p.frac) + ", " + std::to_string(F(n.a)) + ">(" + ref(n.a) + ", st)";
         ++ops.neg;
+        break;
+      case Op::Abs:
+        rhs = "fx::abs<" + std::to_string(p.frac) + ", " + std::to_string(F(n.a)) + ">(" + ref(n.a) + ", st)";
+        ++ops.abs;
         break;
       case Op::Add:
       case Op::Sub: {

@@ -13,9 +13,9 @@
 namespace tauguard::emit {
 
 struct FixedOpCount {
-  int add = 0, mul = 0, neg = 0, sincos = 0, rescale = 0;
-  int total() const { return add + mul + neg + sincos + rescale; }
-  std::string text() const;
+  int add = 0, mul = 0, neg = 0, sincos = 0, rescale = 0, abs = 0;
+  int total() const { return add + mul + neg + sincos + rescale + abs; }
+  std::string text() const;  // ", N abs" only when there are any (as OpCount::text)
 };
 
 struct FixedFunctionSpec {

@@ -54,7 +54,7 @@ FixedModelFiles emit_fixed_model_files(const dynamics::DerivedModel& m, const Pr
   std::ostringstream banner;
   banner << "// GENERATED FILE - DO NOT EDIT.\n"
          << "// Generator: tauguard-gen 1 (codegen/), fixed-point emission\n"
-         << "// Input: " << prov.input_label << " (FNV-1a 64: " << prov.input_digest << ")\n"
+         << input_lines(prov)
          << "// Regenerate: " << prov.command << "\n";
 
   std::ostringstream h, c, b, j;
@@ -81,8 +81,9 @@ FixedModelFiles emit_fixed_model_files(const dynamics::DerivedModel& m, const Pr
   b << banner.str() << "//\n// HOST-ONLY: proven output ranges and error bounds of the fixed-point functions, for\n"
     << "// tests and tools (floating-point constants; not part of the firmware build).\n#pragma once\n\nnamespace "
     << ns << "::fx_bounds {\n\n";
-  j << "{\n  \"robot\": \"" << m.robot.name << "\",\n  \"input\": \"" << prov.input_label << "\",\n"
-    << "  \"angle_frac\": " << fixed::kAngleFrac << ",\n  \"sincos_error_bound\": " << fixed::kSinCosError
+  j << "{\n  \"robot\": \"" << m.robot.name << "\",\n  \"input\": \"" << prov.input_label << "\",\n";
+  if (!prov.band_label.empty()) j << "  \"model_band_input\": \"" << prov.band_label << "\",\n";
+  j << "  \"angle_frac\": " << fixed::kAngleFrac << ",\n  \"sincos_error_bound\": " << fixed::kSinCosError
     << ",\n  \"functions\": [\n";
 
   bool first_fn = true;

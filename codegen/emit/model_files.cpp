@@ -15,7 +15,7 @@ std::string banner(const dynamics::DerivedModel& m, const Provenance& p) {
   std::ostringstream os;
   os << "// GENERATED FILE - DO NOT EDIT.\n"
      << "// Generator: " << kGeneratorVersion << " (codegen/)\n"
-     << "// Input: " << p.input_label << " (FNV-1a 64: " << p.input_digest << ")\n"
+     << input_lines(p)
      << "// Regenerate: " << p.command << "\n"
      << "// Robot '" << m.robot.name << "': " << m.robot.dof() << " revolute joints, " << m.robot.convention
      << " kinematics, " << m.base.independent.size() << " base parameters.\n";
@@ -36,6 +36,18 @@ std::string base_table(const dynamics::DerivedModel& m) {
 }
 
 }  // namespace
+
+std::string regenerate_command(const std::string& input_label, const std::string& band_label,
+                               const std::string& out_label) {
+  return "tauguard-gen --robot " + input_label + (band_label.empty() ? "" : " --model-band " + band_label) + " --out " +
+         out_label + " (all robots: cmake --build --preset release --target regenerate)";
+}
+
+std::string input_lines(const Provenance& p) {
+  std::string s = "// Input: " + p.input_label + " (FNV-1a 64: " + p.input_digest + ")\n";
+  if (!p.band_label.empty()) s += "// Model band: " + p.band_label + " (FNV-1a 64: " + p.band_digest + ")\n";
+  return s;
+}
 
 std::string fnv1a64_hex(const std::string& bytes) {
   std::uint64_t h = 1469598103934665603ull;
@@ -102,6 +114,18 @@ ModelFiles emit_model_files(const dynamics::DerivedModel& m, const Provenance& p
     h << (e % 6 == 0 ? "\n    " : " ") << "{" << pe.piece << ", " << pe.row << ", " << pe.col << "},";
   }
   h << "\n};\n\n";
+  if (!m.band_b_q.empty()) {
+    h << "// The bounds folded into model_band (the model band file in the banner): B_Q on the\n"
+      << "// estimation error of each Q_k (kPieceFactors' order; the constant 1 is exact) and\n"
+      << "// B_theta on the error of each base parameter, in its own unit.\n"
+      << "inline constexpr double kModelBandBQ[kNumPieces] = {";
+    for (std::size_t k = 0; k < m.band_b_q.size(); ++k) h << (k % 6 == 0 ? "\n    " : " ") << literal(m.band_b_q[k]) << ",";
+    h << "\n};\ninline constexpr double kModelBandBTheta[kNumBaseParameters] = {";
+    for (std::size_t k = 0; k < m.band_b_theta.size(); ++k) {
+      h << (k % 6 == 0 ? "\n    " : " ") << literal(m.band_b_theta[k]) << ",";
+    }
+    h << "\n};\n\n";
+  }
   for (const auto& s : specs) {
     for (const auto& line : s.doc) h << "// " << line << "\n";
     h << signature(s, n) << ";\n\n";

@@ -12,6 +12,8 @@ struct Provenance {
   std::string input_label;    // the description's path as recorded in the banner
   std::string input_digest;   // FNV-1a 64 of its bytes, hex
   std::string command;        // the command line that regenerates the files
+  std::string band_label;     // the model band file (empty: none), as recorded in the banner
+  std::string band_digest;    // FNV-1a 64 of its bytes, hex
 };
 
 struct ModelFiles {
@@ -24,5 +26,11 @@ struct ModelFiles {
 ModelFiles emit_model_files(const dynamics::DerivedModel& model, const Provenance& provenance);
 
 std::string fnv1a64_hex(const std::string& bytes);
+// The command the banner records: tauguard-gen with these inputs and output directory.
+std::string regenerate_command(const std::string& input_label, const std::string& band_label,
+                               const std::string& out_label);
+// The banner's input lines: the description and, when there is one, the model band file,
+// each with its digest, so that a change to either is drift.
+std::string input_lines(const Provenance& provenance);
 
 }  // namespace tauguard::emit

@@ -5,6 +5,13 @@
 namespace tauguard::expr {
 namespace {
 std::size_t at(int id) { return static_cast<std::size_t>(id); }
+
+// |x| is not differentiable at 0, and the graph has no sign(x) node to write its
+// derivative elsewhere with. Only the model-based thresholds use |x|, and nothing
+// differentiates them, so a derivative through |x| is refused instead of half-supported.
+constexpr const char* kAbsNotDifferentiable =
+    "cannot differentiate through |x| (Op::Abs): it is not differentiable at 0; differentiate before taking "
+    "absolute values";
 }  // namespace
 
 std::vector<Ex> directional_derivative(Graph& g, const std::vector<Ex>& roots, const std::map<int, Ex>& dvar) {
@@ -30,6 +37,7 @@ std::vector<Ex> directional_derivative(Graph& g, const std::vector<Ex>& roots, c
       case Op::Sub: r = g.sub(D(n.a), D(n.b)); break;
       case Op::Mul: r = g.add(g.mul(D(n.a), E(n.b)), g.mul(E(n.a), D(n.b))); break;
       case Op::Neg: r = g.neg(D(n.a)); break;
+      case Op::Abs: throw std::invalid_argument(kAbsNotDifferentiable);
     }
     d[at(id)] = r.id();
   }
@@ -69,6 +77,7 @@ std::vector<Ex> gradient(Graph& g, Ex f, const std::vector<int>& vars) {
         accumulate(n.b, g.mul(a, Ex(&g, n.a)));
         break;
       case Op::Neg: accumulate(n.a, g.neg(a)); break;
+      case Op::Abs: throw std::invalid_argument(kAbsNotDifferentiable);
     }
   }
   std::vector<Ex> out;
@@ -106,6 +115,7 @@ std::vector<Ex> substitute(Graph& g, const std::vector<Ex>& roots, const std::ma
       case Op::Sub: r = g.sub(S(n.a), S(n.b)); break;
       case Op::Mul: r = g.mul(S(n.a), S(n.b)); break;
       case Op::Neg: r = g.neg(S(n.a)); break;
+      case Op::Abs: r = g.abs(S(n.a)); break;
     }
     s[at(id)] = r.id();
   }

@@ -12,7 +12,8 @@ namespace tauguard::expr {
 
 // Forward mode: the derivative of each root along the tangent `dvar` (input number ->
 // d input / d t). Inputs absent from the map are constant. Sin/Cos nodes are functions of
-// their input, so d sin(x) = cos(x) dx.
+// their input, so d sin(x) = cos(x) dx. Both modes throw std::invalid_argument on a root
+// that depends on |x| (Op::Abs): it is not differentiable at 0.
 std::vector<Ex> directional_derivative(Graph& g, const std::vector<Ex>& roots, const std::map<int, Ex>& dvar);
 
 // Reverse mode: the gradient of the scalar `f` with respect to each input in `vars`.

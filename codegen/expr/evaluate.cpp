@@ -33,6 +33,7 @@ void Evaluator::run(std::span<const double> in, std::span<double> out) {
       case Op::Sub: v = values_[static_cast<std::size_t>(n.a)] - values_[static_cast<std::size_t>(n.b)]; break;
       case Op::Mul: v = values_[static_cast<std::size_t>(n.a)] * values_[static_cast<std::size_t>(n.b)]; break;
       case Op::Neg: v = -values_[static_cast<std::size_t>(n.a)]; break;
+      case Op::Abs: v = std::fabs(values_[static_cast<std::size_t>(n.a)]); break;
     }
     values_[static_cast<std::size_t>(id)] = v;
   }

@@ -93,6 +93,25 @@ Ex Graph::neg(Ex a) {
   return intern(n);
 }
 
+Ex Graph::abs(Ex a) {
+  const Node na = node(a.id());  // a copy: the calls below may grow nodes_
+  if (na.op == Op::Const) return constant(std::fabs(na.value));
+  if (na.op == Op::Abs) return a;
+  if (na.op == Op::Neg) return abs(Ex(this, na.a));
+  // A constant factor is positive here (mul() moves signs out into a Neg), so |c x| is
+  // c |x|: the absolute values of c x and of x share one node.
+  if (na.op == Op::Mul && node(na.a).op == Op::Const) {
+    const Ex c = constant(std::fabs(node(na.a).value));
+    return mul(c, abs(Ex(this, na.b)));
+  }
+  // A square is never negative, in double and in fixed point (the product of a raw value
+  // with itself, rounded symmetrically), so |x x| is x x.
+  if (na.op == Op::Mul && na.a == na.b) return a;
+  Node n{Op::Abs};
+  n.a = a.id();
+  return intern(n);
+}
+
 Ex Graph::add(Ex a, Ex b) {
   if (a.is_zero()) return b;
   if (b.is_zero()) return a;
@@ -163,6 +182,7 @@ Ex operator+(Ex a, Ex b) { return a.graph()->add(a, b); }
 Ex operator-(Ex a, Ex b) { return a.graph()->sub(a, b); }
 Ex operator*(Ex a, Ex b) { return a.graph()->mul(a, b); }
 Ex operator-(Ex a) { return a.graph()->neg(a); }
+Ex abs(Ex a) { return a.graph()->abs(a); }
 Ex operator*(double c, Ex b) { return b.graph()->mul(b.graph()->constant(c), b); }
 Ex& operator+=(Ex& a, Ex b) { return a = a + b; }
 Ex& operator-=(Ex& a, Ex b) { return a = a - b; }

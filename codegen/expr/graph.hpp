@@ -2,7 +2,8 @@
 //
 // A hash-consed DAG of scalar operations over named inputs. Structurally equal
 // subexpressions are one node, so common subexpressions are shared by construction, and
-// every constructor folds constants and the identities x*0, x*1, x*(-1), x+0, --x. This is
+// every constructor folds constants and the identities x*0, x*1, x*(-1), x+0, --x (and for
+// |x|: |c|, ||x||, |-x|, |c x| = |c| |x|, |x x| = x x). This is
 // the single source the double emitter and (later) the fixed-point range analysis read.
 //
 // Node ids are topologically ordered: a node's operands always have smaller ids.
@@ -24,6 +25,7 @@ enum class Op : std::uint8_t {
   Sub,    // a - b
   Mul,    // a * b
   Neg,    // -a
+  Abs,    // |a| (model-based thresholds, eq. 3.36); never differentiated
 };
 
 struct Node {
@@ -72,6 +74,7 @@ class Graph {
   Ex sub(Ex a, Ex b);
   Ex mul(Ex a, Ex b);
   Ex neg(Ex a);
+  Ex abs(Ex a);
 
   const Node& node(int id) const { return nodes_[static_cast<std::size_t>(id)]; }
   int size() const { return static_cast<int>(nodes_.size()); }
@@ -98,6 +101,7 @@ Ex operator+(Ex a, Ex b);
 Ex operator-(Ex a, Ex b);
 Ex operator*(Ex a, Ex b);
 Ex operator-(Ex a);
+Ex abs(Ex a);
 Ex operator*(double c, Ex b);
 Ex& operator+=(Ex& a, Ex b);
 Ex& operator-=(Ex& a, Ex b);

@@ -50,6 +50,7 @@ std::vector<std::int32_t> FixedEvaluator::run(const std::vector<std::int32_t>& i
       case Op::Sin: r = fx::sincos_q28(clamped(n.var)).sin_q30; break;
       case Op::Cos: r = fx::sincos_q28(clamped(n.var)).cos_q30; break;
       case Op::Neg: r = fx::neg_dyn(V(n.a), F(n.a), fo, st); break;
+      case Op::Abs: r = fx::abs_dyn(V(n.a), F(n.a), fo, st); break;
       case Op::Add:
       case Op::Sub: {
         std::int32_t a = V(n.a), b = V(n.b);

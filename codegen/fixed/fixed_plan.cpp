@@ -62,6 +62,10 @@ FixedPlan plan_fixed(const expr::Graph& g, const std::vector<expr::Ex>& outputs,
         p.error = up(kSinCosError + std::ldexp(1.0, -(kAngleFrac + 1)));
         break;
       case Op::Neg: p.error = P(n.a).error + (p.frac < P(n.a).frac ? half_ulp(p.frac) : 0.0); break;
+      // ||x~| - |x|| <= |x~ - x|: the operand's error passes through unchanged.
+      case Op::Abs:
+        p.error = p.frac < P(n.a).frac ? up(P(n.a).error + half_ulp(p.frac)) : P(n.a).error;
+        break;
       case Op::Add:
       case Op::Sub: {
         int F = std::max(P(n.a).frac, P(n.b).frac);

@@ -6,7 +6,7 @@
 // half a unit of the node's last place when bits are dropped, 0 when the store is exact):
 //   constant   |round(c 2^f) 2^-f - c|          input     2^-(f+1)  (quantising the real input)
 //   sin, cos   5e-9 (fx::sincos_q28) + 2^-29 (the angle quantised to Q28)
-//   a +- b     e_a + e_b + rho                   -a        e_a
+//   a +- b     e_a + e_b + rho                   -a, |a|   e_a (+ rho on a format change)
 //   a * b      R_a e_b + R_b e_a + e_a e_b + rho
 // A format is 30 - ceil(log2 R) fractional bits, so the proven range uses at most half of
 // int32; the plan checks that e < R, so the computed value cannot overflow either.

@@ -86,6 +86,18 @@ std::vector<Interval> analyse_ranges(const Graph& g, const std::vector<expr::Ex>
       case Op::Sin: v = sin_range(input(n.var)); break;
       case Op::Cos: v = cos_range(input(n.var)); break;
       case Op::Neg: v = {-R(n.a).hi, -R(n.a).lo}; break;
+      case Op::Abs: {
+        // Exact (no rounding): |x| over [lo, hi] only reflects the negative part.
+        const Interval& a = R(n.a);
+        if (a.lo >= 0) {
+          v = a;
+        } else if (a.hi <= 0) {
+          v = {-a.hi, -a.lo};
+        } else {
+          v = {0.0, std::max(-a.lo, a.hi)};
+        }
+        break;
+      }
       case Op::Add: v = {down(R(n.a).lo + R(n.b).lo), up(R(n.a).hi + R(n.b).hi)}; break;
       case Op::Sub: v = {down(R(n.a).lo - R(n.b).hi), up(R(n.a).hi - R(n.b).lo)}; break;
       case Op::Mul: {

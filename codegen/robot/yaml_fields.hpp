@@ -22,6 +22,7 @@ class Field {
   Field at(std::size_t i) const;                   // sequence element
   std::size_t size() const;                        // sequence length (requires a sequence)
   bool is_map() const { return node_.IsMap(); }
+  bool is_sequence() const { return node_.IsSequence(); }
   double number() const;
   std::string text() const;
   std::vector<double> numbers(std::size_t expected) const;

@@ -11,7 +11,9 @@
 #include "emit/fixed_model_files.hpp"
 #include "emit/model_files.hpp"
 #include "emit/summary.hpp"
+#include "dynamics/model_band.hpp"
 #include "robot/load.hpp"
+#include "robot/model_band.hpp"
 
 namespace fs = std::filesystem;
 using namespace tauguard;
@@ -30,6 +32,13 @@ options:
   --robot FILE           robot description: tauguard YAML (tauguard-robot-1) or URDF (.urdf)
   --urdf-overrides FILE  for URDF input: acceleration limits, friction, rotor inertia
                          (format tauguard-urdf-overrides-1)
+  --model-band FILE      the bounds of the model-based collision threshold B_c (thesis eq.
+                         3.36), format tauguard-model-band-1: adds the generated function
+                         model_band(q, qd, qdd) and its fixed twin model_band_fx. Default for
+                         a YAML description X.yaml: X_model_band.yaml beside it, when that
+                         file exists (none for URDF). The file and its digest go into the
+                         banner, so --check reports a changed band file as drift.
+  --no-model-band        no model band, even when X_model_band.yaml exists
   --out DIR              write DIR/<robot>/<robot>_model.{hpp,cpp} (double),
                          <robot>_model_fx.{hpp,cpp} (fixed point), <robot>_model_fx_report.json
                          and <robot>_model_fx_bounds.hpp (host-only bounds)
@@ -53,8 +62,8 @@ std::string read_file(const fs::path& p) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string robot_path, overrides, out_dir, source_root = ".";
-  bool check = false, quiet = false;
+  std::string robot_path, overrides, out_dir, source_root = ".", band_path;
+  bool check = false, quiet = false, no_band = false;
   std::vector<std::string> args(argv + 1, argv + argc);
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
@@ -72,6 +81,10 @@ int main(int argc, char** argv) {
       robot_path = value();
     } else if (a == "--urdf-overrides") {
       overrides = value();
+    } else if (a == "--model-band") {
+      band_path = value();
+    } else if (a == "--no-model-band") {
+      no_band = true;
     } else if (a == "--out") {
       out_dir = value();
     } else if (a == "--source-root") {
@@ -89,6 +102,14 @@ int main(int argc, char** argv) {
     std::cerr << "tauguard-gen: --robot is required\n" << kUsage;
     return 2;
   }
+  if (no_band && !band_path.empty()) {
+    std::cerr << "tauguard-gen: --model-band and --no-model-band exclude each other\n";
+    return 2;
+  }
+  if (band_path.empty() && !no_band) {
+    const std::string beside = robot::default_model_band_path(robot_path);
+    if (!beside.empty() && fs::exists(beside)) band_path = beside;
+  }
   if (check && out_dir.empty()) {
     std::cerr << "tauguard-gen: --check needs --out\n";
     return 2;
@@ -96,16 +117,35 @@ int main(int argc, char** argv) {
   try {
     const bool urdf = robot_path.size() > 5 && robot_path.substr(robot_path.size() - 5) == ".urdf";
     const robot::RobotDescription robot = urdf ? robot::load_urdf(robot_path, overrides) : robot::load_yaml(robot_path);
-    const dynamics::DerivedModel model = dynamics::derive(robot);
-    if (!quiet) emit::print_summary(std::cout, model);
+    dynamics::DerivedModel model = dynamics::derive(robot);
+    if (!band_path.empty()) {
+      const robot::ModelBand band = robot::load_model_band(band_path, robot, model.base.independent.size());
+      dynamics::add_model_band(model, band);
+    }
+    if (!quiet) {
+      emit::print_summary(std::cout, model);
+      std::cout << "model band: ";
+      if (!band_path.empty()) {
+        std::cout << band_path << " (function model_band, " << model.function("model_band").outputs.size()
+                  << " outputs)\n";
+      } else {
+        std::cout << "none" << (no_band ? " (--no-model-band)" : " (no --model-band given and no file beside the robot's)")
+                  << "\n";
+      }
+    }
     if (out_dir.empty()) return 0;
 
+    auto label = [&](const std::string& path) {
+      return fs::relative(fs::absolute(path), fs::absolute(source_root)).generic_string();
+    };
     emit::Provenance prov;
-    prov.input_label = fs::relative(fs::absolute(robot_path), fs::absolute(source_root)).generic_string();
+    prov.input_label = label(robot_path);
     prov.input_digest = emit::fnv1a64_hex(read_file(robot_path));
-    std::string out_label = fs::relative(fs::absolute(out_dir), fs::absolute(source_root)).generic_string();
-    prov.command = "tauguard-gen --robot " + prov.input_label + " --out " + out_label +
-                   " (all robots: cmake --build --preset release --target regenerate)";
+    if (!band_path.empty()) {
+      prov.band_label = label(band_path);
+      prov.band_digest = emit::fnv1a64_hex(read_file(band_path));
+    }
+    prov.command = emit::regenerate_command(prov.input_label, prov.band_label, label(out_dir));
     const emit::ModelFiles files = emit::emit_model_files(model, prov);
     const emit::FixedModelFiles fixed_files = emit::emit_fixed_model_files(model, prov);
     const fs::path dir = fs::path(out_dir) / robot.name;
@@ -119,7 +159,7 @@ int main(int argc, char** argv) {
         const fs::path p = dir / name;
         if (!fs::exists(p) || read_file(p) != *text) {
           std::cerr << "tauguard-gen: " << p.generic_string() << " is out of date with " << robot_path
-                    << "; regenerate with: cmake --build --preset release --target regenerate\n";
+                    << (band_path.empty() ? std::string() : " and " + band_path) << "; regenerate with: cmake --build --preset release --target regenerate\n";
           ++stale;
         }
       }

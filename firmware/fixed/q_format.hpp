@@ -99,6 +99,15 @@ constexpr std::int32_t neg_dyn(std::int32_t a, int fa, int fo, Status& st) {
   return rescale_dyn(saturate(-static_cast<std::int64_t>(a), st), fa, fo, st);
 }
 
+// |a| in format fo. Branch-free: m is 0 for a >= 0 and -1 for a < 0 (arithmetic shift), so
+// (a ^ m) - m is a or -a, formed in int64 so that |INT32_MIN| = 2^31 exists and then
+// saturates to INT32_MAX, raising the flag.
+constexpr std::int32_t abs_dyn(std::int32_t a, int fa, int fo, Status& st) {
+  const std::int64_t v = a;
+  const std::int64_t m = v >> 63;
+  return rescale_dyn(saturate((v ^ m) - m, st), fa, fo, st);
+}
+
 template <int To, int From>
 constexpr std::int32_t rescale(std::int32_t a, Status& st) {
   static_assert(To - From < 32 && From - To < 64, "rescale: shift too large");
@@ -128,6 +137,12 @@ constexpr std::int32_t sub(std::int32_t a, std::int32_t b, Status& st) {
 template <int Fo, int Fa>
 constexpr std::int32_t neg(std::int32_t a, Status& st) {
   return neg_dyn(a, Fa, Fo, st);
+}
+
+template <int Fo, int Fa>
+constexpr std::int32_t abs(std::int32_t a, Status& st) {
+  static_assert(Fo - Fa < 32 && Fa - Fo < 64, "abs: format change too large");
+  return abs_dyn(a, Fa, Fo, st);
 }
 
 // An input clamped to its declared raw range [lo, hi]; outside it the flag is raised, so an
@@ -160,6 +175,10 @@ constexpr Q<Fo> operator_sub(Q<Fa> a, Q<Fb> b, Status& st) {
 template <int Fo, int Fa>
 constexpr Q<Fo> convert(Q<Fa> a, Status& st) {
   return {rescale<Fo, Fa>(a.raw, st)};
+}
+template <int Fo, int Fa>
+constexpr Q<Fo> operator_abs(Q<Fa> a, Status& st) {
+  return {abs<Fo, Fa>(a.raw, st)};
 }
 
 }  // namespace tauguard::fx

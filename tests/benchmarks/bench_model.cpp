@@ -17,7 +17,7 @@ namespace gen = tauguard::generated::lwr4;
 namespace {
 
 struct Inputs {
-  double q[7], qd[7];
+  double q[7], qd[7], qdd[7];
   KDL::JntArray kq{7}, kqd{7};
   Inputs() {
     std::mt19937_64 rng(5);
@@ -28,6 +28,8 @@ struct Inputs {
       kq(static_cast<unsigned>(i)) = q[i];
       kqd(static_cast<unsigned>(i)) = qd[i];
     }
+    // Drawn after q and qd, so that their values (and the earlier figures) are unchanged.
+    for (int i = 0; i < 7; ++i) qdd[i] = u(rng);
   }
 };
 
@@ -59,6 +61,17 @@ void generated_q(benchmark::State& st) {
   }
 }
 
+// The model-based threshold B_c (eq. 3.36) of (q, qd, qdd).
+void Generated_ModelBand(benchmark::State& st) {
+  Inputs in;
+  double out[7];
+  for (auto _ : st) {
+    gen::model_band(in.q, in.qd, in.qdd, out);
+    benchmark::DoNotOptimize(out);
+    benchmark::ClobberMemory();
+  }
+}
+
 void Generated_ThreeCalls(benchmark::State& st) {  // p, C'qd and g by their own functions
   Inputs in;
   double p[7], c[7], g[7];
@@ -75,15 +88,28 @@ void Generated_ThreeCalls(benchmark::State& st) {  // p, C'qd and g by their own
 
 // The integer-only twin of a (q, qd) or q function, on the same state in its Q formats.
 struct FixedInputs {
-  std::int32_t q[7], qd[7];
+  std::int32_t q[7], qd[7], qdd[7];
   FixedInputs() {
     Inputs in;
     for (int i = 0; i < 7; ++i) {
       q[i] = static_cast<std::int32_t>(std::llround(std::ldexp(in.q[i], gen::kAngleFrac)));
       qd[i] = static_cast<std::int32_t>(std::llround(std::ldexp(in.qd[i], gen::kQdFrac[i])));
+      qdd[i] = static_cast<std::int32_t>(std::llround(std::ldexp(in.qdd[i], gen::kQddFrac[i])));
     }
   }
 };
+
+void Fixed_ModelBand(benchmark::State& st) {
+  FixedInputs in;
+  std::int32_t out[7];
+  tauguard::fx::Status status;
+  for (auto _ : st) {
+    gen::model_band_fx(in.q, in.qd, in.qdd, out, status);
+    benchmark::DoNotOptimize(out);
+    benchmark::ClobberMemory();
+  }
+  if (status.saturated) st.SkipWithError("saturated");
+}
 
 template <int N, void (*F)(const std::int32_t (&)[7], const std::int32_t (&)[7], std::int32_t (&)[N], tauguard::fx::Status&)>
 void fixed_q_qd(benchmark::State& st) {
@@ -137,11 +163,13 @@ BENCHMARK(generated_q<7, gen::gravity>)->Name("Generated_Gravity");
 BENCHMARK(generated_q_qd<21, gen::observer_terms>)->Name("Generated_ObserverTerms");
 BENCHMARK(Generated_ThreeCalls);
 BENCHMARK(generated_q<49, gen::mass_matrix>)->Name("Generated_MassMatrix");
+BENCHMARK(Generated_ModelBand);
 BENCHMARK(fixed_q_qd<7, gen::momentum_fx>)->Name("Fixed_Momentum");
 BENCHMARK(fixed_q_qd<7, gen::coriolis_transpose_qd_fx>)->Name("Fixed_CoriolisTransposeQd");
 BENCHMARK(fixed_q<7, gen::gravity_fx>)->Name("Fixed_Gravity");
 BENCHMARK(fixed_q_qd<21, gen::observer_terms_fx>)->Name("Fixed_ObserverTerms");
 BENCHMARK(fixed_q<49, gen::mass_matrix_fx>)->Name("Fixed_MassMatrix");
+BENCHMARK(Fixed_ModelBand);
 BENCHMARK(kdl<1>)->Name("Kdl_JntToMass");
 BENCHMARK(kdl<2>)->Name("Kdl_JntToCoriolis");
 BENCHMARK(kdl<4>)->Name("Kdl_JntToGravity");

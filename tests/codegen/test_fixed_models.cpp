@@ -2,7 +2,8 @@
 // from: the measured error of every output stays within its proven bound, no saturation
 // occurs inside the declared ranges (random states and range corners), and a state outside
 // the ranges raises the flag. toolchain/print-fixed-figures.sh runs 10^6 states through
-// every function; this suite runs 10^6 through the observer's functions (release build).
+// every function; this suite runs 10^6 through the observer's functions (release build)
+// and 2*10^4 through the model-based threshold model_band_fx (5*10^3 for the others).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -61,6 +62,19 @@ TYPED_TEST(FixedModel, RegressorFunctionsStayWithinTheirBounds) {
   }
 }
 
+TYPED_TEST(FixedModel, ModelBandStaysWithinItsBoundAndIsNeverNegative) {
+  const int states = (std::string(TypeParam::name) == "lwr4" ? 20000 : 5000) / kScale;
+  const auto r = test::check_fixed<TypeParam>(test::shipped_robot(TypeParam::name), states, 4, test::kBandFunctions);
+  for (const auto& f : r) {
+    EXPECT_LE(f.worst_ratio, 1.0) << f.name << ": measured " << f.worst_error << " against bound " << f.bound_at_worst;
+    EXPECT_FALSE(f.saturated) << f.name;
+    EXPECT_GT(f.worst_error, 0.0) << f.name << ": no error measured at all (a check that cannot fail?)";
+    EXPECT_GE(f.min_fixed, 0.0) << f.name;
+    EXPECT_GE(f.min_double, 0.0) << f.name;
+    EXPECT_GT(f.max_bound, 0.0) << f.name;
+  }
+}
+
 TEST(FixedModelLwr, ProvenBoundsMeetTheRequiredAccuracy) {
   // Issue 3: at most 1e-3 N m on every torque-like output, 1e-4 N m s on the momentum.
   namespace B = generated::lwr4::fx_bounds;
@@ -76,6 +90,7 @@ TEST(FixedModelLwr, ProvenBoundsMeetTheRequiredAccuracy) {
   EXPECT_LE(worst(B::k_inverse_dynamics_bound, 0, 7), 1e-3);
   EXPECT_LE(worst(B::k_observer_terms_bound, 0, 7), 1e-4);   // its p
   EXPECT_LE(worst(B::k_observer_terms_bound, 7, 21), 1e-3);  // its C'qd and g
+  EXPECT_LE(worst(B::k_model_band_bound, 0, 7), 1e-3);       // B_c (eq. 3.36), N m
   // Regressor-times-parameter products: sum_j bound_ij |theta_b,j| per joint.
   for (int i = 0; i < 7; ++i) {
     double yb = 0, yc = 0;

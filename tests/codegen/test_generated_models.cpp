@@ -170,7 +170,14 @@ TYPED_TEST(GeneratedModel, HasNoNearZeroConstants) {
                                      "_model.cpp"));
   std::stringstream ss;
   ss << in.rdbuf();
-  const std::string code = ss.str();
+  // model_band (printed last) is left out: its constants are products of the band file's
+  // bounds with the base parameters (B_Q B_theta, 4.8e-5 * 2 % * theta_b for the cross
+  // term), legitimately below 1e-14 for a tiny identified parameter; they come from no
+  // twist and are checked against eq. 3.36 in test_generated_band.cpp.
+  std::string code = ss.str();
+  const auto band = code.find("void model_band(");
+  ASSERT_NE(band, std::string::npos);
+  code.resize(band);
   ASSERT_GT(code.size(), 1000u);
   const std::regex literal(R"(\b\d+\.\d*(e-?\d+)?\b)");
   int checked = 0;

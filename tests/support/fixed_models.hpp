@@ -39,12 +39,17 @@ struct FixedResult {
   double worst_ratio = 0;     // max (|fixed - double| - slack) / bound
   double max_bound = 0;
   bool saturated = false;
+  // Smallest output seen, fixed and double (a threshold such as B_c must never be negative).
+  double min_fixed = std::numeric_limits<double>::infinity();
+  double min_double = std::numeric_limits<double>::infinity();
 };
 
 inline const std::vector<std::string> kObserverFunctions = {"momentum",      "coriolis_transpose_qd", "gravity",
                                                             "observer_terms", "mass_matrix",          "inverse_dynamics"};
 inline const std::vector<std::string> kRegressorFunctions = {"base_regressor", "coriolis_transpose_regressor",
                                                              "regressor_pieces"};
+// The model-based threshold of eq. 3.36 (every shipped robot has a model band file).
+inline const std::vector<std::string> kBandFunctions = {"model_band"};
 
 // The double reference is itself rounded (about 1e-15 relative); this slack keeps its
 // rounding from being charged to the fixed-point code.
@@ -67,6 +72,8 @@ void accumulate(const State& x, const std::vector<std::string>& names, std::vect
     e->fx(x, f, sat);
     r.saturated = r.saturated || sat;
     for (std::size_t o = 0; o < e->outputs; ++o) {
+      r.min_fixed = std::min(r.min_fixed, f[o]);
+      r.min_double = std::min(r.min_double, d[o]);
       const double err = std::abs(f[o] - d[o]);
       const double b = e->bound[o];
       r.max_bound = std::max(r.max_bound, b);
@@ -107,6 +114,7 @@ template <class Api>
 std::vector<FixedResult> check_fixed_corners(const robot::RobotDescription& robot) {
   std::vector<std::string> names = kObserverFunctions;
   names.insert(names.end(), kRegressorFunctions.begin(), kRegressorFunctions.end());
+  names.insert(names.end(), kBandFunctions.begin(), kBandFunctions.end());
   std::vector<FixedResult> results(names.size());
   const int n = robot.dof();
   State x = zero_state(n);
@@ -229,6 +237,9 @@ bool inverse_dynamics_flags(const State& x) {
           entry<e>("regressor_pieces", [](const In& i, double(&v)[e]) { G::regressor_pieces(i.q, v); },             \
                    [](const In& i, std::int32_t(&r)[e], S& s) { G::regressor_pieces_fx(i.rq, r, s); },              \
                    G::k_regressor_pieces_frac, B::k_regressor_pieces_bound),                                        \
+          entry<n>("model_band", [](const In& i, double(&v)[n]) { G::model_band(i.q, i.qd, i.qdd, v); },            \
+                   [](const In& i, std::int32_t(&r)[n], S& s) { G::model_band_fx(i.rq, i.rqd, i.rqdd, r, s); },     \
+                   G::k_model_band_frac, B::k_model_band_bound),                                                    \
       };                                                                                                            \
     }                                                                                                               \
   };                                                                                                                \

@@ -1,7 +1,8 @@
 // GENERATED FILE - DO NOT EDIT.
 // Generator: tauguard-gen 1 (codegen/)
 // Input: robots/lwr4.yaml (FNV-1a 64: 36d3628440e77171)
-// Regenerate: tauguard-gen --robot robots/lwr4.yaml --out firmware/generated (all robots: cmake --build --preset release --target regenerate)
+// Model band: robots/lwr4_model_band.yaml (FNV-1a 64: b73a5a969b949c68)
+// Regenerate: tauguard-gen --robot robots/lwr4.yaml --model-band robots/lwr4_model_band.yaml --out firmware/generated (all robots: cmake --build --preset release --target regenerate)
 // Robot 'lwr4': 7 revolute joints, modified_dh kinematics, 48 base parameters.
 //
 // Base parameters (theta_b), regrouped from the classical parameters of each link
@@ -733,6 +734,28 @@ inline constexpr PieceEntry kPieceEntries[kNumPieceEntries] = {
     {35, 5, 45}, {35, 5, 46}, {35, 6, 45}, {35, 6, 46},
 };
 
+// The bounds folded into model_band (the model band file in the banner): B_Q on the
+// estimation error of each Q_k (kPieceFactors' order; the constant 1 is exact) and
+// B_theta on the error of each base parameter, in its own unit.
+inline constexpr double kModelBandBQ[kNumPieces] = {
+    0.37725, 0.37717, 0.37725, 0.37717, 0.37725, 0.37725,
+    0.37725, 4.818e-05, 4.818e-05, 4.7028e-05, 4.818e-05, 4.818e-05,
+    4.818e-05, 4.818e-05, 4.5749e-05, 4.818e-05, 4.818e-05, 4.818e-05,
+    4.818e-05, 4.818e-05, 4.818e-05, 4.818e-05, 4.818e-05, 4.818e-05,
+    4.818e-05, 4.818e-05, 4.818e-05, 4.818e-05, 4.9527e-05, 4.6902e-05,
+    4.9527e-05, 4.5008e-05, 4.9527e-05, 4.9527e-05, 4.9527e-05, 0.0,
+};
+inline constexpr double kModelBandBTheta[kNumBaseParameters] = {
+    0.00024757521840127855, 0.02279221025477305, 8.876768418575871e-10, 1.1649868749000228e-09, 0.00015673415680893084, 0.02287511160072113,
+    5.840360537305347e-08, 0.06170430654796479, 0.0001646739176467206, 5.636103002959389e-10, 3.5084595056516846e-09, 0.000160947729742062,
+    0.0002475744336296928, 6.492009054116731e-08, 0.0004337195689295814, 0.0, 0.007953546912907634, 3.517408136395445e-09,
+    1.3479028564513153e-09, 0.0001567244750033215, 0.008036468217108796, 5.170706761654395e-09, 0.024776621095413058, 0.0,
+    9.260873433620582e-05, 2.8559814138751325e-09, 3.29351631039978e-09, 0.0001269707493882736, 0.00015109389295931783, 1.923358927527979e-08,
+    0.0005301587382279593, 0.0, 4.485049245853496e-06, 3.666607157714125e-11, 8.310005113411382e-11, 9.056754782668731e-07,
+    6.94692166458953e-05, 7.898666265968501e-10, 4.699086330726325e-05, 0.0, 0.0, 0.0,
+    0.0, 0.0, 1.4015137580000002e-06, 0.0, 0.0, 0.0,
+};
+
 // generalized momentum p = M(q) qd.
 // Operations: 155 add, 195 mul, 0 neg, 6 sin, 6 cos.
 void momentum(const double (&q)[7], const double (&qd)[7], double (&out)[7]);
@@ -772,5 +795,9 @@ void coriolis_transpose_regressor(const double (&q)[7], const double (&qd)[7], d
 // nonzero entries of the Y_k(q) of eq. 3.12, positions in kPieceEntries.
 // Operations: 6195 add, 11029 mul, 1010 neg, 6 sin, 6 cos.
 void regressor_pieces(const double (&q)[7], double (&out)[3490]);
+
+// collision threshold B_c(q, qd, qdd) of eq. 3.36 less its run-time constants, with B_Q, B_theta and theta_b folded in.
+// Operations: 8363 add, 11411 mul, 0 neg, 6 sin, 6 cos, 2223 abs.
+void model_band(const double (&q)[7], const double (&qd)[7], const double (&qdd)[7], double (&out)[7]);
 
 }  // namespace tauguard::generated::lwr4

@@ -1,7 +1,8 @@
 // GENERATED FILE - DO NOT EDIT.
 // Generator: tauguard-gen 1 (codegen/), fixed-point emission
 // Input: robots/lwr4.yaml (FNV-1a 64: 36d3628440e77171)
-// Regenerate: tauguard-gen --robot robots/lwr4.yaml --out firmware/generated (all robots: cmake --build --preset release --target regenerate)
+// Model band: robots/lwr4_model_band.yaml (FNV-1a 64: b73a5a969b949c68)
+// Regenerate: tauguard-gen --robot robots/lwr4.yaml --model-band robots/lwr4_model_band.yaml --out firmware/generated (all robots: cmake --build --preset release --target regenerate)
 //
 // HOST-ONLY: proven output ranges and error bounds of the fixed-point functions, for
 // tests and tools (floating-point constants; not part of the firmware build).
@@ -741,5 +742,9 @@ inline constexpr double k_regressor_pieces_bound[3490] = {
     2.5019505212699756e-06, 2.5019505212699756e-06, 6.270857685023318e-06, 6.270857685023318e-06, 7.228978018076745e-07, 7.228978018076745e-07,
     8.544050431765262e-07, 8.544050431765262e-07, 4.287040905513129e-06, 4.287040905513129e-06, 1.3505992695694164e-06, 1.3505992695694164e-06,
     1.5160382358221087e-06, 1.5160382358221087e-06, 2.370443278998636e-06, 2.370443278998636e-06,
+};
+inline constexpr double k_model_band_bound[7] = {
+    8.013574872339856e-07, 5.928233775527567e-07, 1.9678905669240004e-07, 1.3199670542150933e-07, 1.1332708457395025e-08, 1.5490620483835183e-09,
+    2.375947403621677e-11,
 };
 }  // namespace tauguard::generated::lwr4::fx_bounds

@@ -1,7 +1,8 @@
 // GENERATED FILE - DO NOT EDIT.
 // Generator: tauguard-gen 1 (codegen/)
 // Input: robots/lwr4_zero_pattern.yaml (FNV-1a 64: e279f1242df902f9)
-// Regenerate: tauguard-gen --robot robots/lwr4_zero_pattern.yaml --out firmware/generated (all robots: cmake --build --preset release --target regenerate)
+// Model band: robots/lwr4_zero_pattern_model_band.yaml (FNV-1a 64: 5cabbd21804b5980)
+// Regenerate: tauguard-gen --robot robots/lwr4_zero_pattern.yaml --model-band robots/lwr4_zero_pattern_model_band.yaml --out firmware/generated (all robots: cmake --build --preset release --target regenerate)
 // Robot 'lwr4_zero_pattern': 7 revolute joints, modified_dh kinematics, 25 base parameters.
 //
 // Base parameters (theta_b), regrouped from the classical parameters of each link
@@ -433,6 +434,25 @@ inline constexpr PieceEntry kPieceEntries[kNumPieceEntries] = {
     {35, 4, 24}, {35, 5, 20}, {35, 5, 24}, {35, 6, 24},
 };
 
+// The bounds folded into model_band (the model band file in the banner): B_Q on the
+// estimation error of each Q_k (kPieceFactors' order; the constant 1 is exact) and
+// B_theta on the error of each base parameter, in its own unit.
+inline constexpr double kModelBandBQ[kNumPieces] = {
+    0.37725, 0.37717, 0.37725, 0.37717, 0.37725, 0.37725,
+    0.37725, 4.818e-05, 4.818e-05, 4.7028e-05, 4.818e-05, 4.818e-05,
+    4.818e-05, 4.818e-05, 4.5749e-05, 4.818e-05, 4.818e-05, 4.818e-05,
+    4.818e-05, 4.818e-05, 4.818e-05, 4.818e-05, 4.818e-05, 4.818e-05,
+    4.818e-05, 4.818e-05, 4.818e-05, 4.818e-05, 4.9527e-05, 4.6902e-05,
+    4.9527e-05, 4.5008e-05, 4.9527e-05, 4.9527e-05, 4.9527e-05, 0.0,
+};
+inline constexpr double kModelBandBTheta[kNumBaseParameters] = {
+    0.00024757521840127855, 0.02279221025477305, 0.00015673415680893084, 0.02287511160072113, 0.06170430654796479, 0.0001646739176467206,
+    0.000160947729742062, 0.0002475744336296928, 0.0004337195689295814, 0.007953546912907634, 0.0001567244750033215, 0.008036468217108796,
+    0.024776621095413058, 9.260873433620582e-05, 0.0001269707493882736, 0.00015109389295931783, 0.0005301587382279593, 4.485049245853496e-06,
+    9.056754782668731e-07, 6.94692166458953e-05, 4.699086330726325e-05, 0.0, 0.0, 1.4015137580000002e-06,
+    0.0,
+};
+
 // generalized momentum p = M(q) qd.
 // Operations: 119 add, 159 mul, 0 neg, 6 sin, 6 cos.
 void momentum(const double (&q)[7], const double (&qd)[7], double (&out)[7]);
@@ -472,5 +492,9 @@ void coriolis_transpose_regressor(const double (&q)[7], const double (&qd)[7], d
 // nonzero entries of the Y_k(q) of eq. 3.12, positions in kPieceEntries.
 // Operations: 3559 add, 6790 mul, 614 neg, 6 sin, 6 cos.
 void regressor_pieces(const double (&q)[7], double (&out)[1978]);
+
+// collision threshold B_c(q, qd, qdd) of eq. 3.36 less its run-time constants, with B_Q, B_theta and theta_b folded in.
+// Operations: 5099 add, 7356 mul, 0 neg, 6 sin, 6 cos, 1455 abs.
+void model_band(const double (&q)[7], const double (&qd)[7], const double (&qdd)[7], double (&out)[7]);
 
 }  // namespace tauguard::generated::lwr4_zero_pattern

@@ -1,7 +1,8 @@
 // GENERATED FILE - DO NOT EDIT.
 // Generator: tauguard-gen 1 (codegen/), fixed-point emission
 // Input: robots/lwr4_zero_pattern.yaml (FNV-1a 64: e279f1242df902f9)
-// Regenerate: tauguard-gen --robot robots/lwr4_zero_pattern.yaml --out firmware/generated (all robots: cmake --build --preset release --target regenerate)
+// Model band: robots/lwr4_zero_pattern_model_band.yaml (FNV-1a 64: 5cabbd21804b5980)
+// Regenerate: tauguard-gen --robot robots/lwr4_zero_pattern.yaml --model-band robots/lwr4_zero_pattern_model_band.yaml --out firmware/generated (all robots: cmake --build --preset release --target regenerate)
 //
 // HOST-ONLY: proven output ranges and error bounds of the fixed-point functions, for
 // tests and tools (floating-point constants; not part of the firmware build).
@@ -437,5 +438,9 @@ inline constexpr double k_regressor_pieces_bound[1978] = {
     1.8196392162993926e-05, 1.5193044486126004e-07, 2.2670357541478442e-07, 1.4532583151969267e-06, 3.7229832309246713e-06, 1.1145863595054091e-05,
     3.786340202760446e-07, 4.81293065199042e-07, 2.5019505212699756e-06, 6.270857685023318e-06, 7.228978018076745e-07, 8.544050431765262e-07,
     4.287040905513129e-06, 1.3505992695694164e-06, 1.5160382358221087e-06, 2.370443278998636e-06,
+};
+inline constexpr double k_model_band_bound[7] = {
+    7.172677844850528e-07, 5.194162038963551e-07, 1.730298823943045e-07, 1.133279072825197e-07, 1.0479230686766149e-08, 1.5046959747320205e-09,
+    2.375947403621677e-11,
 };
 }  // namespace tauguard::generated::lwr4_zero_pattern::fx_bounds

@@ -1,7 +1,8 @@
 // GENERATED FILE - DO NOT EDIT.
 // Generator: tauguard-gen 1 (codegen/)
 // Input: robots/puma560.yaml (FNV-1a 64: 2eb7dd8e0ba82040)
-// Regenerate: tauguard-gen --robot robots/puma560.yaml --out firmware/generated (all robots: cmake --build --preset release --target regenerate)
+// Model band: robots/puma560_model_band.yaml (FNV-1a 64: 587eaa6e406c92be)
+// Regenerate: tauguard-gen --robot robots/puma560.yaml --model-band robots/puma560_model_band.yaml --out firmware/generated (all robots: cmake --build --preset release --target regenerate)
 // Robot 'puma560': 6 revolute joints, standard_dh kinematics, 40 base parameters.
 //
 // Base parameters (theta_b), regrouped from the classical parameters of each link
@@ -464,6 +465,26 @@ inline constexpr PieceEntry kPieceEntries[kNumPieceEntries] = {
     {27, 5, 38},
 };
 
+// The bounds folded into model_band (the model band file in the banner): B_Q on the
+// estimation error of each Q_k (kPieceFactors' order; the constant 1 is exact) and
+// B_theta on the error of each base parameter, in its own unit.
+inline constexpr double kModelBandBQ[kNumPieces] = {
+    0.37725, 0.37725, 0.37725, 0.37725, 0.37725, 0.37725,
+    4.818e-05, 4.818e-05, 4.818e-05, 4.818e-05, 4.818e-05, 4.818e-05,
+    4.818e-05, 4.818e-05, 4.818e-05, 4.818e-05, 4.818e-05, 4.818e-05,
+    4.818e-05, 4.818e-05, 4.818e-05, 4.9527e-05, 4.9527e-05, 4.9527e-05,
+    4.9527e-05, 4.9527e-05, 4.9527e-05, 0.0,
+};
+inline constexpr double kModelBandBTheta[kNumBaseParameters] = {
+    0.09879608049375001, 0.25140154830000006, 0.005697107999999999, 0.10355870152500003, 0.00356265, 0.11925637170000003,
+    0.5693384999999999, 0.015659999999999997, 0.004720466249999999, 0.0, 0.0010231199999999998, 0.0007106399999999999,
+    0.0038062499999999997, 0.08653499999999999, 0.06201491137500001, 0.0, 0.0, 0.0,
+    0.06181991137500001, 0.0, 0.1336995, 0.02862, 0.00027632399999999994, 0.0,
+    0.0, 9.6324e-05, 0.0, 0.00023999999999999998, 0.0, 0.0,
+    0.00043199999999999993, 0.025605, 0.0, 0.0, 0.0, 0.0,
+    6e-06, 0.0, 0.0, 0.029115,
+};
+
 // generalized momentum p = M(q) qd.
 // Operations: 121 add, 163 mul, 0 neg, 5 sin, 5 cos.
 void momentum(const double (&q)[6], const double (&qd)[6], double (&out)[6]);
@@ -503,5 +524,9 @@ void coriolis_transpose_regressor(const double (&q)[6], const double (&qd)[6], d
 // nonzero entries of the Y_k(q) of eq. 3.12, positions in kPieceEntries.
 // Operations: 3295 add, 5174 mul, 288 neg, 5 sin, 5 cos.
 void regressor_pieces(const double (&q)[6], double (&out)[1981]);
+
+// collision threshold B_c(q, qd, qdd) of eq. 3.36 less its run-time constants, with B_Q, B_theta and theta_b folded in.
+// Operations: 2211 add, 2577 mul, 0 neg, 5 sin, 5 cos, 461 abs.
+void model_band(const double (&q)[6], const double (&qd)[6], const double (&qdd)[6], double (&out)[6]);
 
 }  // namespace tauguard::generated::puma560

@@ -1,7 +1,8 @@
 // GENERATED FILE - DO NOT EDIT.
 // Generator: tauguard-gen 1 (codegen/), fixed-point emission
 // Input: robots/puma560.yaml (FNV-1a 64: 2eb7dd8e0ba82040)
-// Regenerate: tauguard-gen --robot robots/puma560.yaml --out firmware/generated (all robots: cmake --build --preset release --target regenerate)
+// Model band: robots/puma560_model_band.yaml (FNV-1a 64: 587eaa6e406c92be)
+// Regenerate: tauguard-gen --robot robots/puma560.yaml --model-band robots/puma560_model_band.yaml --out firmware/generated (all robots: cmake --build --preset release --target regenerate)
 //
 // HOST-ONLY: proven output ranges and error bounds of the fixed-point functions, for
 // tests and tools (floating-point constants; not part of the firmware build).
@@ -450,5 +451,8 @@ inline constexpr double k_regressor_pieces_bound[1981] = {
     4.501014855198475e-06, 4.065199341323761e-07, 5.091789792467447e-07, 2.1602926799622156e-06, 5.091789792467447e-07, 3.0137261520630697e-06,
     3.0137261520630697e-06, 9.306000745729689e-07, 9.306000745729689e-07, 1.0801463399811071e-06, 1.0801463399811071e-06, 1.6042264804217002e-06,
     1.6042264804217002e-06,
+};
+inline constexpr double k_model_band_bound[6] = {
+    1.0608970052158745e-05, 4.978168515539587e-06, 3.015670230971062e-06, 3.825560326649242e-07, 1.1504254433128708e-08, 1.6594109799697944e-09,
 };
 }  // namespace tauguard::generated::puma560::fx_bounds

@@ -1,0 +1,26 @@
+// The model-based collision threshold of the thesis's eq. 3.36 as expressions:
+//   B_c,j = sum_k |Y_kj(q) theta_hat| B_Q[k]                         (error of Q, exact theta)
+//         + sum_p sum_k |Y_kjp(q)| B_Q[k] B_theta[p]                 (both errors: the cross term)
+//         + sum_p |Y_jp(q, qd, qdd)| B_theta[p]                      (error of theta, measured Q)
+// with Y_k the regressor pieces (eq. 3.12), Y the base regressor and theta_hat the base
+// parameters. The per-joint constants |tau_L err| + |tau_fr err| + B_d of eq. 3.36 are not
+// functions of the state; the firmware adds them at run time.
+#pragma once
+
+#include <vector>
+
+#include "dynamics/derived_model.hpp"
+#include "robot/model_band.hpp"
+
+namespace tauguard::dynamics {
+
+// B_c(q, qd, qdd), one output per joint, in the model's graph. `b_q` has one bound per
+// component of Q (l of them), `b_theta` one per base parameter; both are folded in as
+// constants and every term with a zero factor is left out.
+std::vector<Ex> model_band_outputs(DerivedModel& model, const std::vector<double>& b_q,
+                                   const std::vector<double>& b_theta);
+
+// Adds the generated function model_band(q, qd, qdd, out) for `band` to `model`.
+void add_model_band(DerivedModel& model, const robot::ModelBand& band);
+
+}  // namespace tauguard::dynamics

@@ -1,0 +1,124 @@
+// The tauguard-model-band-1 format; docs/robot-description.md describes every field.
+#include "robot/model_band.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "robot/yaml_fields.hpp"
+
+namespace tauguard::robot {
+namespace {
+
+constexpr const char* kFormat = "tauguard-model-band-1";
+
+// A bound: finite (Field::number checks that) and not negative.
+double bound(const Field& f) {
+  const double v = f.number();
+  if (v < 0) f.fail("a bound must be >= 0, got " + f.text());
+  return v;
+}
+
+// One value for every element, or a list of exactly `count` values.
+std::vector<double> bounds(const Field& f, std::size_t count, const std::string& what) {
+  if (!f.is_sequence()) return std::vector<double>(count, bound(f));
+  if (f.size() != count) {
+    f.fail("expected a number or a list of " + std::to_string(count) + " (" + what + "), got a list of " +
+           std::to_string(f.size()));
+  }
+  std::vector<double> out;
+  for (std::size_t i = 0; i < count; ++i) out.push_back(bound(f.at(i)));
+  return out;
+}
+
+ModelBand parse(const YAML::Node& root_node, const std::string& file, const RobotDescription& robot,
+                std::size_t base_parameters) {
+  const Field root(root_node, "", &file);
+  root.only_keys({"format", "robot", "B_Q", "B_theta", "source"});
+  const std::string format = root["format"].text();
+  if (format != kFormat) root["format"].fail("unsupported format '" + format + "' (expected " + kFormat + ")");
+  ModelBand b;
+  b.file = file;
+  b.robot = root["robot"].text();
+  if (b.robot != robot.name) {
+    root["robot"].fail("'" + b.robot + "' does not match the robot description's name '" + robot.name + "' (" +
+                       robot.file + ")");
+  }
+  b.source = root["source"].text();
+  if (b.source.empty()) root["source"].fail("must say where the numbers come from");
+
+  const std::size_t n = static_cast<std::size_t>(robot.dof());
+  const Field q = root["B_Q"];
+  q.only_keys({"qdd", "qd_products", "qd_squares"});
+  b.qdd = bounds(q["qdd"], n, "one per joint, rad/s^2");
+  // A one-joint robot has no products; its qd_products must still be given (0 or []), so
+  // that a file never leaves a group out by accident.
+  b.qd_products = bounds(q["qd_products"], n * (n - 1) / 2, "one per pair i < j of joints, rad^2/s^2");
+  b.qd_squares = bounds(q["qd_squares"], n, "one per joint, rad^2/s^2");
+
+  const Field t = root["B_theta"];
+  t.only_keys({"relative", "absolute"});
+  const std::string kind = t.one_of("relative", "absolute");
+  b.theta_is_relative = kind == "relative";
+  if (b.theta_is_relative) {
+    b.theta_relative = bound(t["relative"]);
+  } else {
+    const Field a = t["absolute"];
+    if (!a.is_sequence()) a.fail("expected a list of " + std::to_string(base_parameters) + " bounds, one per base parameter");
+    b.theta_absolute = bounds(a, base_parameters, "one per base parameter, in the order of kBaseParameters");
+  }
+  return b;
+}
+
+}  // namespace
+
+std::vector<double> ModelBand::b_q() const {
+  std::vector<double> out = qdd;
+  out.insert(out.end(), qd_products.begin(), qd_products.end());
+  out.insert(out.end(), qd_squares.begin(), qd_squares.end());
+  out.push_back(0.0);  // Q's last component is the constant 1: no estimation error
+  return out;
+}
+
+std::vector<double> ModelBand::b_theta(const Eigen::VectorXd& theta_hat) const {
+  const std::size_t np = static_cast<std::size_t>(theta_hat.size());
+  if (!theta_is_relative) {
+    if (theta_absolute.size() != np) {
+      throw DescriptionError(file + ": B_theta.absolute: has " + std::to_string(theta_absolute.size()) +
+                             " values for a model with " + std::to_string(np) + " base parameters");
+    }
+    return theta_absolute;
+  }
+  std::vector<double> out(np);
+  for (std::size_t p = 0; p < np; ++p) out[p] = theta_relative * std::abs(theta_hat(static_cast<Eigen::Index>(p)));
+  return out;
+}
+
+ModelBand load_model_band_string(const std::string& text, const std::string& file, const RobotDescription& robot,
+                                 std::size_t base_parameters) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw DescriptionError(file + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+  }
+  return parse(root, file, robot, base_parameters);
+}
+
+ModelBand load_model_band(const std::string& path, const RobotDescription& robot, std::size_t base_parameters) {
+  std::ifstream in(path);
+  if (!in) throw DescriptionError(path + ": cannot open the model band file");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return load_model_band_string(ss.str(), path, robot, base_parameters);
+}
+
+std::string default_model_band_path(const std::string& robot_path) {
+  const std::string ext = ".yaml";
+  if (robot_path.size() <= ext.size() || robot_path.compare(robot_path.size() - ext.size(), ext.size(), ext) != 0) {
+    return "";
+  }
+  return robot_path.substr(0, robot_path.size() - ext.size()) + "_model_band.yaml";
+}
+
+}  // namespace tauguard::robot

@@ -1,0 +1,168 @@
+// The compiled model-based threshold model_band of the shipped robots against eq. 3.36
+// transcribed directly from the other generated functions (the pieces Y_k, the base
+// regressor, theta_b) and the robot's band file read by the loader; and the plan
+// interpreter bit for bit against the compiled model_band_fx.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "dynamics/derived_model.hpp"
+#include "dynamics/model_band.hpp"
+#include "emit/fixed_model_files.hpp"
+#include "fixed/fixed_eval.hpp"
+#include "lwr4/lwr4_model.hpp"
+#include "lwr4_zero_pattern/lwr4_zero_pattern_model.hpp"
+#include "puma560/puma560_model.hpp"
+#include "puma560/puma560_model_fx.hpp"
+#include "robot/model_band.hpp"
+#include "support/robots.hpp"
+
+using namespace tauguard;
+
+namespace {
+
+#define TAUGUARD_BAND_API(NS)                                                                                   \
+  struct NS##_band_api {                                                                                        \
+    static constexpr const char* name = #NS;                                                                    \
+    static constexpr int n = generated::NS::kDof;                                                               \
+    static constexpr int nb = generated::NS::kNumBaseParameters;                                                \
+    static constexpr int l = generated::NS::kNumPieces;                                                         \
+    static constexpr int nnz = generated::NS::kNumPieceEntries;                                                 \
+    using V = double[n];                                                                                        \
+    static void band(const V& q, const V& qd, const V& qdd, double (&o)[n]) { generated::NS::model_band(q, qd, qdd, o); } \
+    static void pieces(const V& q, double (&o)[nnz]) { generated::NS::regressor_pieces(q, o); }                 \
+    static void yb(const V& q, const V& qd, const V& qdd, double (&o)[n * nb]) {                                \
+      generated::NS::base_regressor(q, qd, qdd, o);                                                             \
+    }                                                                                                           \
+    static constexpr const auto& theta_b = generated::NS::kBaseParameters;                                      \
+    static constexpr const auto& entries = generated::NS::kPieceEntries;                                        \
+    static constexpr const auto& folded_bq = generated::NS::kModelBandBQ;                                       \
+    static constexpr const auto& folded_btheta = generated::NS::kModelBandBTheta;                               \
+  };
+TAUGUARD_BAND_API(lwr4)
+TAUGUARD_BAND_API(lwr4_zero_pattern)
+TAUGUARD_BAND_API(puma560)
+
+template <class Api>
+class GeneratedBand : public ::testing::Test {
+ protected:
+  static constexpr int n = Api::n, nb = Api::nb, l = Api::l;
+
+  void SetUp() override {
+    robot_ = test::shipped_robot(Api::name);
+    const auto band = robot::load_model_band(test::source_path(std::string("robots/") + Api::name + "_model_band.yaml"),
+                                             robot_, nb);
+    bq_ = band.b_q();
+    Eigen::VectorXd theta(nb);
+    for (int p = 0; p < nb; ++p) theta(p) = Api::theta_b[p];
+    btheta_ = band.b_theta(theta);
+  }
+
+  // Eq. 3.36 without its constant terms, written out from its definition.
+  std::vector<double> direct(const double (&q)[n], const double (&qd)[n], const double (&qdd)[n]) const {
+    double pe[Api::nnz], yb[n * nb];
+    Api::pieces(q, pe);
+    Api::yb(q, qd, qdd, yb);
+    std::vector<double> Y(static_cast<std::size_t>(l * n * nb), 0.0);  // Y[k][j][p], dense
+    for (int e = 0; e < Api::nnz; ++e) {
+      const auto& en = Api::entries[e];
+      Y[(static_cast<std::size_t>(en.piece) * n + en.row) * nb + en.col] = pe[e];
+    }
+    auto y = [&](int k, int j, int p) { return Y[(static_cast<std::size_t>(k) * n + static_cast<std::size_t>(j)) * nb + static_cast<std::size_t>(p)]; };
+    std::vector<double> out(n);
+    for (int j = 0; j < n; ++j) {
+      double t1 = 0, t2 = 0, t3 = 0;
+      for (int k = 0; k < l; ++k) {
+        double row = 0;
+        for (int p = 0; p < nb; ++p) row += y(k, j, p) * Api::theta_b[p];
+        t1 += std::abs(row) * bq_[static_cast<std::size_t>(k)];
+      }
+      for (int p = 0; p < nb; ++p) {
+        for (int k = 0; k < l; ++k) t2 += std::abs(y(k, j, p)) * bq_[static_cast<std::size_t>(k)] * btheta_[static_cast<std::size_t>(p)];
+      }
+      for (int p = 0; p < nb; ++p) t3 += std::abs(yb[j * nb + p]) * btheta_[static_cast<std::size_t>(p)];
+      out[static_cast<std::size_t>(j)] = t1 + t2 + t3;
+    }
+    return out;
+  }
+
+  robot::RobotDescription robot_;
+  std::vector<double> bq_, btheta_;
+};
+
+using Apis = ::testing::Types<lwr4_band_api, lwr4_zero_pattern_band_api, puma560_band_api>;
+TYPED_TEST_SUITE(GeneratedBand, Apis);
+
+}  // namespace
+
+TYPED_TEST(GeneratedBand, FoldedBoundsAreTheBandFilesValues) {
+  ASSERT_EQ(this->bq_.size(), static_cast<std::size_t>(TypeParam::l));
+  for (int k = 0; k < TypeParam::l; ++k) EXPECT_EQ(TypeParam::folded_bq[k], this->bq_[static_cast<std::size_t>(k)]) << k;
+  for (int p = 0; p < TypeParam::nb; ++p) EXPECT_EQ(TypeParam::folded_btheta[p], this->btheta_[static_cast<std::size_t>(p)]) << p;
+}
+
+TYPED_TEST(GeneratedBand, EqualsEq336WrittenOutAndIsNeverNegative) {
+  constexpr int n = TypeParam::n;
+  std::mt19937_64 rng(36);
+  double worst = 0;
+  for (int s = 0; s < 1000; ++s) {
+    double q[n], qd[n], qdd[n];
+    for (int i = 0; i < n; ++i) {
+      const auto& lim = this->robot_.joints[static_cast<std::size_t>(i)].limits;
+      q[i] = std::uniform_real_distribution<double>(lim.position_min, lim.position_max)(rng);
+      qd[i] = std::uniform_real_distribution<double>(-lim.velocity, lim.velocity)(rng);
+      qdd[i] = std::uniform_real_distribution<double>(-lim.acceleration, lim.acceleration)(rng);
+    }
+    double got[n];
+    TypeParam::band(q, qd, qdd, got);
+    const auto want = this->direct(q, qd, qdd);
+    for (int j = 0; j < n; ++j) {
+      ASSERT_GT(want[static_cast<std::size_t>(j)], 0.0) << "joint " << j;
+      ASSERT_GE(got[j], 0.0) << "joint " << j;
+      const double rel = std::abs(got[j] - want[static_cast<std::size_t>(j)]) / want[static_cast<std::size_t>(j)];
+      worst = std::max(worst, rel);
+      ASSERT_LE(rel, 1e-9) << "joint " << j << " state " << s << ": " << got[j] << " vs " << want[static_cast<std::size_t>(j)];
+    }
+  }
+  ::testing::Test::RecordProperty("worst_relative_difference", std::to_string(worst));
+}
+
+TEST(GeneratedBandFixed, InterpreterIsBitExactWithTheCompiledCode) {
+  namespace G = generated::puma560;
+  const auto robot = test::shipped_robot("puma560");
+  auto m = dynamics::derive(robot);
+  dynamics::add_model_band(m, robot::load_model_band(test::source_path("robots/puma560_model_band.yaml"), robot,
+                                                     m.base.independent.size()));
+  const auto& f = m.function("model_band");
+  const auto declared = emit::declared_input_ranges(robot);
+  std::map<int, int> input_frac;
+  for (int v = 6; v < 18; ++v) input_frac[v] = fixed::frac_for(declared[static_cast<std::size_t>(v)].magnitude());
+  const auto plan = fixed::plan_fixed(*m.graph, f.outputs, emit::fixed_input_ranges(robot), input_frac);
+  fixed::FixedEvaluator ev(*m.graph, plan, f.outputs, declared, 6);
+  std::mt19937_64 rng(9);
+  for (int s = 0; s < 100; ++s) {
+    std::int32_t q[6], qd[6], qdd[6];
+    std::vector<std::int32_t> raw(18);
+    for (int i = 0; i < 6; ++i) {
+      const auto& lim = robot.joints[static_cast<std::size_t>(i)].limits;
+      auto u = [&](double lo, double hi, int frac) {
+        return static_cast<std::int32_t>(std::llround(std::ldexp(std::uniform_real_distribution<double>(lo, hi)(rng), frac)));
+      };
+      raw[static_cast<std::size_t>(i)] = q[i] = u(lim.position_min, lim.position_max, G::kAngleFrac);
+      raw[static_cast<std::size_t>(6 + i)] = qd[i] = u(-lim.velocity, lim.velocity, G::kQdFrac[i]);
+      raw[static_cast<std::size_t>(12 + i)] = qdd[i] = u(-lim.acceleration, lim.acceleration, G::kQddFrac[i]);
+    }
+    fx::Status st_c, st_i;
+    std::int32_t out[6];
+    G::model_band_fx(q, qd, qdd, out, st_c);
+    const auto v = ev.run(raw, st_i);
+    for (int j = 0; j < 6; ++j) {
+      ASSERT_EQ(v[static_cast<std::size_t>(j)], out[j]) << "joint " << j;
+      ASSERT_EQ(ev.output_frac(static_cast<std::size_t>(j)), static_cast<int>(G::k_model_band_frac[j]));
+      ASSERT_GE(out[j], 0);
+    }
+    ASSERT_FALSE(st_c.saturated);
+    ASSERT_FALSE(st_i.saturated);
+  }
+}

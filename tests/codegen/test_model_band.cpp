@@ -1,0 +1,244 @@
+// The model band: loading and validating tauguard-model-band-1 files, and the graph of
+// B_c (eq. 3.36) built from them, through the interpreter (the compiled code is tested in
+// test_generated_band.cpp).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <string>
+
+#include "dynamics/derived_model.hpp"
+#include "dynamics/model_band.hpp"
+#include "emit/cpp_function.hpp"
+#include "expr/evaluate.hpp"
+#include "robot/model_band.hpp"
+#include "support/robots.hpp"
+
+using namespace tauguard;
+
+namespace {
+
+// A valid band for the PUMA (6 joints, 15 pairs); tests replace one line of it.
+const std::string kPumaBand = R"(format: tauguard-model-band-1
+robot: puma560
+B_Q:
+  qdd: [0.1, 0.2, 0.3, 0.4, 0.5, 0.6]
+  qd_products: 1.0e-5
+  qd_squares: [1, 2, 3, 4, 5, 6]
+B_theta:
+  relative: 0.05
+source: "test"
+)";
+
+const robot::RobotDescription& puma() {
+  static const robot::RobotDescription r = test::shipped_robot("puma560");
+  return r;
+}
+
+robot::ModelBand load(const std::string& text, std::size_t np = 40) {
+  return robot::load_model_band_string(text, "band_test.yaml", puma(), np);
+}
+
+std::string replaced(const std::string& from, const std::string& to) {
+  std::string s = kPumaBand;
+  const auto at = s.find(from);
+  if (at == std::string::npos) throw std::logic_error("test text has no '" + from + "'");
+  return s.replace(at, from.size(), to);
+}
+
+// The loader's message for `text`, which must be rejected.
+std::string error_of(const std::string& text, std::size_t np = 40) {
+  try {
+    (void)load(text, np);
+  } catch (const robot::DescriptionError& e) {
+    return e.what();
+  }
+  ADD_FAILURE() << "accepted:\n" << text;
+  return "";
+}
+
+void expect_names(const std::string& message, std::initializer_list<const char*> parts) {
+  for (const char* p : parts) EXPECT_NE(message.find(p), std::string::npos) << "'" << p << "' not in: " << message;
+}
+
+}  // namespace
+
+TEST(ModelBandFile, ReadsScalarsAndListsIntoBQInQsOrder) {
+  const auto b = load(kPumaBand);
+  const auto bq = b.b_q();
+  ASSERT_EQ(bq.size(), 28u);  // (36 + 18 + 2) / 2
+  EXPECT_EQ(bq[0], 0.1);
+  EXPECT_EQ(bq[5], 0.6);
+  for (int k = 6; k < 21; ++k) EXPECT_EQ(bq[static_cast<std::size_t>(k)], 1.0e-5) << k;
+  EXPECT_EQ(bq[21], 1.0);
+  EXPECT_EQ(bq[26], 6.0);
+  EXPECT_EQ(bq[27], 0.0);  // the constant 1 of Q
+  Eigen::VectorXd theta(3);
+  theta << 2.0, -4.0, 0.0;
+  const auto bt = b.b_theta(theta);
+  EXPECT_DOUBLE_EQ(bt[0], 0.1);
+  EXPECT_DOUBLE_EQ(bt[1], 0.2);  // |theta|: a negative parameter has a positive bound
+  EXPECT_EQ(bt[2], 0.0);
+}
+
+TEST(ModelBandFile, AbsoluteBThetaIsTakenAsGiven) {
+  const auto b = load(replaced("  relative: 0.05", "  absolute: [1, 2, 3]"), 3);
+  Eigen::VectorXd theta(3);
+  theta << 10, 20, 30;
+  EXPECT_EQ(b.b_theta(theta), (std::vector<double>{1, 2, 3}));
+  Eigen::VectorXd other(4);
+  other.setOnes();
+  EXPECT_THROW((void)b.b_theta(other), robot::DescriptionError);
+}
+
+TEST(ModelBandFile, ShippedFilesLoadWithTheThesisValues) {
+  for (const std::string name : {"lwr4", "lwr4_zero_pattern", "puma560"}) {
+    const auto r = test::shipped_robot(name);
+    const auto m = dynamics::derive(r);
+    const auto b = robot::load_model_band(test::source_path("robots/" + name + "_model_band.yaml"), r,
+                                          m.base.independent.size());
+    EXPECT_EQ(b.robot, name);
+    const auto bq = b.b_q();
+    EXPECT_EQ(bq.size(), m.piece_factors.size());
+    EXPECT_EQ(bq[0], 0.37725) << name;  // Table 3.1, joint 1, largest of the trajectories
+    EXPECT_EQ(bq.back(), 0.0);
+    EXPECT_TRUE(b.theta_is_relative);
+    EXPECT_EQ(b.theta_relative, name == "puma560" ? 0.15 : 0.02) << name;  // eq. 3.40; thesis 5.4
+    EXPECT_FALSE(b.source.empty());
+  }
+}
+
+TEST(ModelBandFile, DefaultPathIsBesideAYamlDescription) {
+  EXPECT_EQ(robot::default_model_band_path("robots/lwr4.yaml"), "robots/lwr4_model_band.yaml");
+  EXPECT_EQ(robot::default_model_band_path("/a/b/x.yaml"), "/a/b/x_model_band.yaml");
+  EXPECT_EQ(robot::default_model_band_path("robots/lwr4.urdf"), "");
+  EXPECT_EQ(robot::default_model_band_path(".yaml"), "");
+}
+
+TEST(ModelBandFile, NegativeBoundsAreRejectedWithFileFieldAndValue) {
+  expect_names(error_of(replaced("qdd: [0.1, 0.2, 0.3,", "qdd: [0.1, 0.2, -0.3,")),
+               {"band_test.yaml:4", "B_Q.qdd[2]", "-0.3", ">= 0"});
+  expect_names(error_of(replaced("qd_products: 1.0e-5", "qd_products: -1.0e-5")), {"band_test.yaml", "B_Q.qd_products", "-1.0e-5"});
+  expect_names(error_of(replaced("relative: 0.05", "relative: -0.02")), {"band_test.yaml", "B_theta.relative", "-0.02"});
+  expect_names(error_of(replaced("  relative: 0.05", "  absolute: [1, -2, 3]"), 3), {"B_theta.absolute[1]", "-2"});
+}
+
+TEST(ModelBandFile, NonFiniteBoundsAreRejected) {
+  expect_names(error_of(replaced("qd_products: 1.0e-5", "qd_products: .inf")), {"band_test.yaml", "B_Q.qd_products", ".inf"});
+  expect_names(error_of(replaced("relative: 0.05", "relative: .nan")), {"B_theta.relative", ".nan"});
+  expect_names(error_of(replaced("qd_squares: [1, 2, 3,", "qd_squares: [1, two, 3,")), {"B_Q.qd_squares[1]", "two"});
+}
+
+TEST(ModelBandFile, WrongListLengthsAreRejected) {
+  expect_names(error_of(replaced("qdd: [0.1, 0.2, 0.3, 0.4, 0.5, 0.6]", "qdd: [0.1, 0.2, 0.3, 0.4, 0.5]")),
+               {"band_test.yaml", "B_Q.qdd", "list of 6", "got a list of 5"});
+  expect_names(error_of(replaced("qd_products: 1.0e-5", "qd_products: [1, 2, 3]")),
+               {"B_Q.qd_products", "list of 15", "got a list of 3"});
+  expect_names(error_of(replaced("qd_squares: [1, 2, 3, 4, 5, 6]", "qd_squares: [1, 2, 3, 4, 5, 6, 7]")),
+               {"B_Q.qd_squares", "got a list of 7"});
+  expect_names(error_of(replaced("  relative: 0.05", "  absolute: [1, 2, 3]"), 40), {"B_theta.absolute", "list of 40", "got a list of 3"});
+  expect_names(error_of(replaced("  relative: 0.05", "  absolute: 0.1"), 40), {"B_theta.absolute", "one per base parameter"});
+}
+
+TEST(ModelBandFile, RobotNameMustMatch) {
+  expect_names(error_of(replaced("robot: puma560", "robot: lwr4")), {"band_test.yaml:2", "robot", "'lwr4'", "'puma560'"});
+}
+
+TEST(ModelBandFile, UnknownKeysAndMissingOrDoubleFieldsAreRejected) {
+  expect_names(error_of(kPumaBand + "comment: x\n"), {"band_test.yaml", "unknown field 'comment'"});
+  expect_names(error_of(replaced("  qd_squares:", "  qdd_squares: 1\n  qd_squares:")), {"B_Q", "unknown field 'qdd_squares'"});
+  expect_names(error_of(replaced("  relative: 0.05", "  relativ: 0.05")), {"B_theta", "unknown field 'relativ'"});
+  expect_names(error_of(replaced("  relative: 0.05", "  relative: 0.05\n  absolute: [1]")), {"B_theta", "not both"});
+  expect_names(error_of(replaced("  qd_products: 1.0e-5\n", "")), {"B_Q", "missing field 'qd_products'"});
+  expect_names(error_of(replaced("source: \"test\"\n", "")), {"missing field 'source'"});
+  expect_names(error_of(replaced("source: \"test\"", "source: \"\"")), {"source", "where the numbers come from"});
+  expect_names(error_of(replaced("format: tauguard-model-band-1", "format: tauguard-model-band-2")),
+               {"format", "tauguard-model-band-2"});
+  expect_names(error_of("B_Q: [1\n"), {"band_test.yaml", "not valid YAML"});
+  EXPECT_THROW((void)robot::load_model_band("/nonexistent/band.yaml", puma(), 40), robot::DescriptionError);
+}
+
+// ---- the graph of B_c ----
+
+namespace {
+
+// The cross term sum_p sum_k |Y_kjp| B_Q[k] B_theta[p] per joint straight from the pieces' entries, through the interpreter.
+Eigen::VectorXd cross_term(const dynamics::DerivedModel& m, const std::vector<double>& bq, const std::vector<double>& bt,
+                           const std::vector<double>& q) {
+  expr::Evaluator ev(*m.graph, m.function("regressor_pieces").outputs);
+  std::vector<double> in(q);
+  in.resize(static_cast<std::size_t>(3 * m.robot.dof()), 0.0);
+  const auto y = ev.run(in);
+  Eigen::VectorXd c = Eigen::VectorXd::Zero(m.robot.dof());
+  for (std::size_t e = 0; e < y.size(); ++e) {
+    const auto& pe = m.piece_entries[e];
+    c(pe.row) += std::abs(y[e]) * bq[static_cast<std::size_t>(pe.piece)] * bt[static_cast<std::size_t>(pe.col)];
+  }
+  return c;
+}
+
+}  // namespace
+
+TEST(ModelBandGraph, DoublingEveryBoundDoublesBcExceptTheCrossTermWhichQuadruples) {
+  auto m = dynamics::derive(puma());
+  const int n = m.robot.dof();
+  const auto band = load(kPumaBand, m.base.independent.size());
+  const auto bq = band.b_q();
+  const auto bt = band.b_theta(m.base.values);
+  std::vector<double> bq2 = bq, bt2 = bt;
+  for (double& v : bq2) v *= 2;
+  for (double& v : bt2) v *= 2;
+  const auto once = dynamics::model_band_outputs(m, bq, bt);
+  const auto twice = dynamics::model_band_outputs(m, bq2, bt2);
+  std::vector<expr::Ex> both = once;
+  both.insert(both.end(), twice.begin(), twice.end());
+  expr::Evaluator ev(*m.graph, both);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int s = 0; s < 50; ++s) {
+    std::vector<double> x(static_cast<std::size_t>(3 * n));
+    for (double& v : x) v = u(rng);
+    const auto b = ev.run(x);
+    const Eigen::VectorXd cross = cross_term(m, bq, bt, std::vector<double>(x.begin(), x.begin() + n));
+    for (int j = 0; j < n; ++j) {
+      const double b1 = b[static_cast<std::size_t>(j)], b2 = b[static_cast<std::size_t>(n + j)];
+      // B(2) = 2 (T1 + T3) + 4 T2 = 2 B(1) + 2 T2: exactly twice the cross term is left over,
+      // which fails if the cross term were missing, linear, or counted twice.
+      EXPECT_GT(cross(j), 0.0) << "joint " << j;
+      EXPECT_NEAR(b2 - 2 * b1, 2 * cross(j), 1e-9 * b2) << "joint " << j << " state " << s;
+    }
+  }
+}
+
+TEST(ModelBandGraph, ZeroBoundsPruneEverything) {
+  auto m = dynamics::derive(puma());
+  const std::vector<double> bq(m.piece_factors.size(), 0.0), bt(m.base.independent.size(), 0.0);
+  for (const auto& o : dynamics::model_band_outputs(m, bq, bt)) EXPECT_TRUE(o.is_zero());
+  // Only B_theta: no piece is read, the band is sum_p |Y_jp| B_theta[p] alone.
+  std::vector<double> bt1(m.base.independent.size(), 0.0);
+  bt1[0] = 1.0;
+  const auto only = dynamics::model_band_outputs(m, bq, bt1);
+  const auto& yb = m.function("base_regressor").outputs;
+  const std::size_t nb = m.base.independent.size();
+  for (std::size_t j = 0; j < only.size(); ++j) EXPECT_EQ(only[j].id(), expr::abs(yb[j * nb]).id()) << j;
+  EXPECT_THROW((void)dynamics::model_band_outputs(m, std::vector<double>(3, 0.0), bt), std::invalid_argument);
+  std::vector<double> negative = bq;
+  negative[0] = -1;
+  EXPECT_THROW((void)dynamics::model_band_outputs(m, negative, bt), std::invalid_argument);
+}
+
+TEST(ModelBandGraph, AddsOneFunctionOfQQdQddAndRefusesAnotherRobotsBand) {
+  auto m = dynamics::derive(puma());
+  const std::size_t before = m.functions.size();
+  dynamics::add_model_band(m, load(kPumaBand, m.base.independent.size()));
+  ASSERT_EQ(m.functions.size(), before + 1);
+  const auto& f = m.function("model_band");
+  EXPECT_TRUE(f.takes_qd);
+  EXPECT_TRUE(f.takes_qdd);
+  EXPECT_EQ(f.outputs.size(), 6u);
+  EXPECT_GT(emit::count_ops(*m.graph, f.outputs).abs, 0);
+  EXPECT_EQ(m.band_b_q.size(), m.piece_factors.size());
+  auto other = load(kPumaBand, m.base.independent.size());
+  other.robot = "lwr4";
+  EXPECT_THROW(dynamics::add_model_band(m, other), robot::DescriptionError);
+}
