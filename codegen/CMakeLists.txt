@@ -35,3 +35,34 @@ add_custom_target(regenerate ${regen_commands}
   COMMENT "Regenerating firmware/generated from robots/*.yaml (with their *_model_band.yaml)"
   VERBATIM)
 
+# The detector's low-pass filters (codegen/filters, docs/filters.md): no CAS, so the tool
+# and its tests do not pull in GiNaC.
+add_library(tauguard_filters STATIC filters/butterworth.cpp)
+target_include_directories(tauguard_filters PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/firmware)
+
+add_executable(tauguard-filter tools/tauguard_filter.cpp)
+target_link_libraries(tauguard-filter PRIVATE tauguard_filters)
+
+# Every shipped filter design, "name order cutoff_hz rate_hz", written to
+# firmware/generated/filters/<name>.hpp. 20 Hz is our choice for the thesis's Chapter 3
+# 5th-order Butterworth (the thesis gives no cutoff); 333.3333333333333 Hz is its Chapter 5
+# 3 ms cycle.
+set(TAUGUARD_FILTERS
+  "butterworth5_20hz_1khz 5 20 1000"
+  "butterworth5_20hz_333hz 5 20 333.3333333333333"
+  CACHE INTERNAL "filter designs with checked-in generated constants")
+set(filter_regen_commands)
+foreach(spec IN LISTS TAUGUARD_FILTERS)
+  separate_arguments(f UNIX_COMMAND "${spec}")
+  list(GET f 0 name)
+  list(GET f 1 order)
+  list(GET f 2 cutoff)
+  list(GET f 3 rate)
+  list(APPEND filter_regen_commands COMMAND $<TARGET_FILE:tauguard-filter> --quiet --order ${order}
+       --cutoff-hz ${cutoff} --rate-hz ${rate} --name ${name} --out firmware/generated/filters --source-root .)
+endforeach()
+add_custom_target(regenerate_filters ${filter_regen_commands}
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  COMMENT "Regenerating firmware/generated/filters"
+  VERBATIM)
+add_dependencies(regenerate regenerate_filters)

@@ -23,6 +23,21 @@ tauguard_test(test_fixed_point firmware/test_fixed_point.cpp)
 target_link_libraries(test_fixed_point PRIVATE tauguard_fixed)
 tauguard_test(test_trig firmware/test_trig.cpp)
 target_link_libraries(test_trig PRIVATE tauguard_fixed)
+tauguard_test(test_butterworth codegen/test_butterworth.cpp)
+target_link_libraries(test_butterworth PRIVATE tauguard_filters)
+target_include_directories(test_butterworth PRIVATE ${PROJECT_SOURCE_DIR}/firmware/generated)
+# The filter tool's own drift check on every shipped design, as a user runs it.
+foreach(spec IN LISTS TAUGUARD_FILTERS)
+  separate_arguments(f UNIX_COMMAND "${spec}")
+  list(GET f 0 name)
+  list(GET f 1 order)
+  list(GET f 2 cutoff)
+  list(GET f 3 rate)
+  add_test(NAME filter_check_${name}
+           COMMAND $<TARGET_FILE:tauguard-filter> --quiet --check --order ${order} --cutoff-hz ${cutoff}
+                   --rate-hz ${rate} --name ${name} --out firmware/generated/filters --source-root .
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endforeach()
 
 # No floating point in the fixed-point runtime: this object fails to build if it uses any.
 add_library(integer_only_check OBJECT firmware/integer_only_check.cpp)
