@@ -25,4 +25,7 @@ B_Q:
   qd_squares: [4.9527e-5, 4.6902e-5, 4.9527e-5, 4.5008e-5, 4.9527e-5, 4.9527e-5, 4.9527e-5]
 B_theta:
   relative: 0.02
+# The cross term sum_p sum_k |Y_kjp(q)| B_Q[k] B_theta[p] (products of two small bounds):
+# replaced by its proven bound over the declared position ranges (docs/model-derivation.md).
+cross_term: bound
 source: "thesis Table 3.1 (B_Q of joints 1, 2, 4, largest of the three trajectories; the other joints assumed equal to the largest) and eq. 3.40 (2 %)"

@@ -19,4 +19,7 @@ B_Q:
   qd_squares: 4.9527e-5   # rad^2/s^2, every joint
 B_theta:
   relative: 0.15
+# The cross term sum_p sum_k |Y_kjp(q)| B_Q[k] B_theta[p] (products of two small bounds):
+# replaced by its proven bound over the declared position ranges (docs/model-derivation.md).
+cross_term: bound
 source: "assumed: B_Q the LWR's of thesis Table 3.1 (same filter assumed); B_theta 15 % after thesis section 5.4"

@@ -37,6 +37,9 @@ struct DerivedModel {
   // The bounds folded into the function model_band, when it exists (add_model_band):
   // B_Q per component of Q (kPieceFactors' order) and B_theta per base parameter.
   std::vector<double> band_b_q, band_b_theta;
+  // With cross_term: bound, the constant per joint that replaced the cross term (its proven
+  // upper bound over the declared ranges); empty when the cross term is exact.
+  std::vector<double> band_cross_term_bound;
 
   const ModelFunction& function(const std::string& name) const;
 };

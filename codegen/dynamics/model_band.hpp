@@ -17,8 +17,22 @@ namespace tauguard::dynamics {
 // B_c(q, qd, qdd), one output per joint, in the model's graph. `b_q` has one bound per
 // component of Q (l of them), `b_theta` one per base parameter; both are folded in as
 // constants and every term with a zero factor is left out.
+//
+// With `cross_term` bound, the cross term of joint j is replaced by the constant C_j, the
+// upper end of its proven range over the robot's declared position ranges (interval range
+// analysis, fixed/range_analysis, rounded outwards once more): C_j >= cross term at every q
+// in the declared box, so B_c stays an upper bound of the error of tau_c (eq. 3.35). The
+// constants are returned in `cross_bound` when it is given.
 std::vector<Ex> model_band_outputs(DerivedModel& model, const std::vector<double>& b_q,
-                                   const std::vector<double>& b_theta);
+                                   const std::vector<double>& b_theta,
+                                   robot::ModelBand::CrossTerm cross_term = robot::ModelBand::CrossTerm::exact,
+                                   std::vector<double>* cross_bound = nullptr);
+
+// The cross term of every joint as expressions (eq. 3.36's middle sum), and their proven
+// upper bounds over the robot's declared ranges.
+std::vector<Ex> model_band_cross_terms(DerivedModel& model, const std::vector<double>& b_q,
+                                       const std::vector<double>& b_theta);
+std::vector<double> cross_term_bounds(const DerivedModel& model, const std::vector<Ex>& cross_terms);
 
 // Adds the generated function model_band(q, qd, qdd, out) for `band` to `model`.
 void add_model_band(DerivedModel& model, const robot::ModelBand& band);

@@ -190,7 +190,12 @@ std::string fixed_definition(const expr::Graph& g, const fixed::FixedPlan& plan,
   const std::string slots_s = std::to_string(std::max(slots, 1));
   std::ostringstream os;
   for (std::size_t c = 0; c < chunks.size(); ++c) {
-    os << "[[gnu::noinline]] static void " << f.name << "_part" << c << "(std::int32_t (&t)[" << slots_s
+    // flatten: every fx:: operation (and what it calls) is inlined into the part, so that
+    // its formats are compile-time constants. Without it GCC stops inlining once a long
+    // part outgrows its inline limits and calls mul_dyn/add_dyn out of line with the formats
+    // as run-time arguments (a call and variable shifts per operation: 2 to 4x slower).
+    // The arithmetic and the saturation of every store are the same functions either way.
+    os << "[[gnu::noinline, gnu::flatten]] static void " << f.name << "_part" << c << "(std::int32_t (&t)[" << slots_s
        << "], std::int32_t (&out)[" << n_out << "], fx::Status& status) {\n  (void)out;\n"
        << "  fx::Status st;  // local, so the flag can stay in a register\n"
        << chunks[c] << "  status.saturated = status.saturated | st.saturated;\n}\n\n";

@@ -35,6 +35,53 @@ std::string base_table(const dynamics::DerivedModel& m) {
   return os.str();
 }
 
+// The description's limits and friction, per joint, for the firmware.
+std::string robot_constants(const dynamics::DerivedModel& m, const Provenance& p) {
+  const int n = m.robot.dof();
+  const std::string src = p.input_label;
+  std::ostringstream os;
+  os << "// Limits and friction of every joint, from " << src << " (the firmware's compile-time copy).\n";
+  auto array = [&](const char* type, const char* name, const std::string& comment, auto value) {
+    os << "// " << comment << "; " << src << ".\n";
+    os << "inline constexpr " << type << " " << name << "[kDof] = {";
+    for (int i = 0; i < n; ++i) os << (i ? ", " : "") << value(m.robot.joints[static_cast<std::size_t>(i)]);
+    os << "};\n";
+  };
+  using J = robot::Joint;
+  auto num = [](double v) { return literal(v); };
+  array("double", "kPositionMin", "rad, lower position limit (joints[i].limits)", [&](const J& j) { return num(j.limits.position_min); });
+  array("double", "kPositionMax", "rad, upper position limit (joints[i].limits)", [&](const J& j) { return num(j.limits.position_max); });
+  array("double", "kVelocityLimit", "rad/s, |qd| limit (joints[i].limits)", [&](const J& j) { return num(j.limits.velocity); });
+  array("double", "kAccelerationLimit", "rad/s^2, |qdd| limit (joints[i].limits)",
+        [&](const J& j) { return num(j.limits.acceleration); });
+  array("double", "kTorqueLimit", "N m, |tau| limit (joints[i].limits.torque)", [&](const J& j) { return num(j.limits.torque); });
+  array("double", "kCoulombPositive", "N m, Coulomb friction for qd > 0 (joints[i].friction.coulomb_pos)",
+        [&](const J& j) { return num(j.friction.coulomb_pos); });
+  array("double", "kCoulombNegative", "N m, Coulomb friction for qd < 0, <= 0 (joints[i].friction.coulomb_neg)",
+        [&](const J& j) { return num(j.friction.coulomb_neg); });
+  array("double", "kViscous", "N m s/rad, viscous friction (joints[i].friction.viscous)",
+        [&](const J& j) { return num(j.friction.viscous); });
+  array("bool", "kHasLuGre", "true where the joint has a LuGre model (joints[i].friction.lugre)",
+        [&](const J& j) { return std::string(j.friction.lugre ? "true" : "false"); });
+  auto lugre = [&](double robot::LuGre::*field) {
+    return [field, &num](const J& j) { return num(j.friction.lugre ? (*j.friction.lugre).*field : 0.0); };
+  };
+  array("double", "kLuGreSigma0", "N m/rad, LuGre bristle stiffness, 0 without LuGre (friction.lugre.sigma0)",
+        lugre(&robot::LuGre::sigma0));
+  array("double", "kLuGreSigma1", "N m s/rad, LuGre bristle damping, 0 without LuGre (friction.lugre.sigma1)",
+        lugre(&robot::LuGre::sigma1));
+  array("double", "kLuGreSigma2", "N m s/rad, LuGre viscous, 0 without LuGre (friction.lugre.sigma2)",
+        lugre(&robot::LuGre::sigma2));
+  array("double", "kLuGreCoulomb", "N m, LuGre Coulomb level F_c, 0 without LuGre (friction.lugre.coulomb)",
+        lugre(&robot::LuGre::coulomb));
+  array("double", "kLuGreStiction", "N m, LuGre stiction level F_s, 0 without LuGre (friction.lugre.stiction)",
+        lugre(&robot::LuGre::stiction));
+  array("double", "kLuGreStribeckVelocity", "rad/s, LuGre Stribeck velocity v_s, 0 without LuGre (friction.lugre.stribeck_velocity)",
+        lugre(&robot::LuGre::stribeck_velocity));
+  os << "\n";
+  return os.str();
+}
+
 }  // namespace
 
 std::string regenerate_command(const std::string& input_label, const std::string& band_label,
@@ -124,8 +171,23 @@ ModelFiles emit_model_files(const dynamics::DerivedModel& m, const Provenance& p
     for (std::size_t k = 0; k < m.band_b_theta.size(); ++k) {
       h << (k % 6 == 0 ? "\n    " : " ") << literal(m.band_b_theta[k]) << ",";
     }
-    h << "\n};\n\n";
+    h << "\n};\n";
+    const bool bounded = !m.band_cross_term_bound.empty();
+    h << "// The cross term sum_p sum_k |Y_kjp(q)| B_Q[k] B_theta[p] of eq. 3.36 is "
+      << (bounded ? "replaced in model_band by\n// the constant kModelBandCrossTermBound[j] (N m), its proven upper bound over the declared\n"
+                    "// position ranges (interval range analysis, rounded outwards): cross_term: bound.\n"
+                  : "evaluated at the state\n// (cross_term: exact).\n")
+      << "inline constexpr bool kModelBandCrossTermIsBound = " << (bounded ? "true" : "false") << ";\n";
+    if (bounded) {
+      h << "inline constexpr double kModelBandCrossTermBound[kDof] = {";
+      for (std::size_t k = 0; k < m.band_cross_term_bound.size(); ++k) {
+        h << (k ? " " : "") << literal(m.band_cross_term_bound[k]) << ",";
+      }
+      h << "};\n";
+    }
+    h << "\n";
   }
+  h << robot_constants(m, p);
   for (const auto& s : specs) {
     for (const auto& line : s.doc) h << "// " << line << "\n";
     h << signature(s, n) << ";\n\n";

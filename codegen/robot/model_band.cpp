@@ -34,7 +34,7 @@ std::vector<double> bounds(const Field& f, std::size_t count, const std::string&
 ModelBand parse(const YAML::Node& root_node, const std::string& file, const RobotDescription& robot,
                 std::size_t base_parameters) {
   const Field root(root_node, "", &file);
-  root.only_keys({"format", "robot", "B_Q", "B_theta", "source"});
+  root.only_keys({"format", "robot", "B_Q", "B_theta", "cross_term", "source"});
   const std::string format = root["format"].text();
   if (format != kFormat) root["format"].fail("unsupported format '" + format + "' (expected " + kFormat + ")");
   ModelBand b;
@@ -66,6 +66,19 @@ ModelBand parse(const YAML::Node& root_node, const std::string& file, const Robo
     const Field a = t["absolute"];
     if (!a.is_sequence()) a.fail("expected a list of " + std::to_string(base_parameters) + " bounds, one per base parameter");
     b.theta_absolute = bounds(a, base_parameters, "one per base parameter, in the order of kBaseParameters");
+  }
+  // Optional; absent means bound (B_c stays an upper bound either way).
+  if (root.has("cross_term")) {
+    const Field c = root["cross_term"];
+    if (c.is_map() || c.is_sequence()) c.fail("expected 'exact' or 'bound'");
+    const std::string v = c.text();
+    if (v == "exact") {
+      b.cross_term = ModelBand::CrossTerm::exact;
+    } else if (v == "bound") {
+      b.cross_term = ModelBand::CrossTerm::bound;
+    } else {
+      c.fail("expected 'exact' or 'bound', got '" + v + "'");
+    }
   }
   return b;
 }

@@ -2,7 +2,8 @@
 // read from a tauguard-model-band-1 YAML file (docs/robot-description.md, "Model band"):
 // B_Q, the bound on the estimation error of every component of
 //   Q = [qdd; qd_i qd_j (i < j); qd_i^2; 1]       (eq. 3.11, 3.26)
-// and B_theta, the bound on the error of every base parameter (eq. 3.27, 3.40).
+// and B_theta, the bound on the error of every base parameter (eq. 3.27, 3.40); and how
+// the cross term of eq. 3.36 is evaluated (cross_term: exact or bound).
 #pragma once
 
 #include <Eigen/Dense>
@@ -24,6 +25,11 @@ struct ModelBand {
   bool theta_is_relative = true;
   double theta_relative = 0;
   std::vector<double> theta_absolute;
+  // The cross term sum_p sum_k |Y_kjp(q)| B_Q[k] B_theta[p] of eq. 3.36: evaluated at the
+  // state (exact), or replaced per joint by a constant proven to bound it over the robot's
+  // declared ranges (bound: the default, far fewer operations, B_c a little looser).
+  enum class CrossTerm { exact, bound };
+  CrossTerm cross_term = CrossTerm::bound;
 
   // B_Q over the l = (n^2 + 3n + 2) / 2 components of Q; the constant 1 is exact (0).
   std::vector<double> b_q() const;

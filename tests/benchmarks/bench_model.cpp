@@ -61,12 +61,14 @@ void generated_q(benchmark::State& st) {
   }
 }
 
-// The model-based threshold B_c (eq. 3.36) of (q, qd, qdd).
-void Generated_ModelBand(benchmark::State& st) {
+// A generated function of (q, qd, qdd): the model-based threshold B_c (eq. 3.36) and the
+// inverse dynamics.
+template <int N, void (*F)(const double (&)[7], const double (&)[7], const double (&)[7], double (&)[N])>
+void generated_q_qd_qdd(benchmark::State& st) {
   Inputs in;
-  double out[7];
+  double out[N];
   for (auto _ : st) {
-    gen::model_band(in.q, in.qd, in.qdd, out);
+    F(in.q, in.qd, in.qdd, out);
     benchmark::DoNotOptimize(out);
     benchmark::ClobberMemory();
   }
@@ -99,12 +101,14 @@ struct FixedInputs {
   }
 };
 
-void Fixed_ModelBand(benchmark::State& st) {
+template <int N, void (*F)(const std::int32_t (&)[7], const std::int32_t (&)[7], const std::int32_t (&)[7],
+                            std::int32_t (&)[N], tauguard::fx::Status&)>
+void fixed_q_qd_qdd(benchmark::State& st) {
   FixedInputs in;
-  std::int32_t out[7];
+  std::int32_t out[N];
   tauguard::fx::Status status;
   for (auto _ : st) {
-    gen::model_band_fx(in.q, in.qd, in.qdd, out, status);
+    F(in.q, in.qd, in.qdd, out, status);
     benchmark::DoNotOptimize(out);
     benchmark::ClobberMemory();
   }
@@ -163,13 +167,15 @@ BENCHMARK(generated_q<7, gen::gravity>)->Name("Generated_Gravity");
 BENCHMARK(generated_q_qd<21, gen::observer_terms>)->Name("Generated_ObserverTerms");
 BENCHMARK(Generated_ThreeCalls);
 BENCHMARK(generated_q<49, gen::mass_matrix>)->Name("Generated_MassMatrix");
-BENCHMARK(Generated_ModelBand);
+BENCHMARK(generated_q_qd_qdd<7, gen::model_band>)->Name("Generated_ModelBand");
+BENCHMARK(generated_q_qd_qdd<7, gen::inverse_dynamics>)->Name("Generated_InverseDynamics");
 BENCHMARK(fixed_q_qd<7, gen::momentum_fx>)->Name("Fixed_Momentum");
 BENCHMARK(fixed_q_qd<7, gen::coriolis_transpose_qd_fx>)->Name("Fixed_CoriolisTransposeQd");
 BENCHMARK(fixed_q<7, gen::gravity_fx>)->Name("Fixed_Gravity");
 BENCHMARK(fixed_q_qd<21, gen::observer_terms_fx>)->Name("Fixed_ObserverTerms");
 BENCHMARK(fixed_q<49, gen::mass_matrix_fx>)->Name("Fixed_MassMatrix");
-BENCHMARK(Fixed_ModelBand);
+BENCHMARK(fixed_q_qd_qdd<7, gen::model_band_fx>)->Name("Fixed_ModelBand");
+BENCHMARK(fixed_q_qd_qdd<7, gen::inverse_dynamics_fx>)->Name("Fixed_InverseDynamics");
 BENCHMARK(kdl<1>)->Name("Kdl_JntToMass");
 BENCHMARK(kdl<2>)->Name("Kdl_JntToCoriolis");
 BENCHMARK(kdl<4>)->Name("Kdl_JntToGravity");

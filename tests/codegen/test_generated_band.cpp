@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <random>
 
 #include "dynamics/derived_model.hpp"
@@ -39,6 +40,8 @@ namespace {
     static constexpr const auto& entries = generated::NS::kPieceEntries;                                        \
     static constexpr const auto& folded_bq = generated::NS::kModelBandBQ;                                       \
     static constexpr const auto& folded_btheta = generated::NS::kModelBandBTheta;                               \
+    static constexpr bool cross_is_bound = generated::NS::kModelBandCrossTermIsBound;                           \
+    static constexpr const auto& cross_bound = generated::NS::kModelBandCrossTermBound;                         \
   };
 TAUGUARD_BAND_API(lwr4)
 TAUGUARD_BAND_API(lwr4_zero_pattern)
@@ -59,8 +62,23 @@ class GeneratedBand : public ::testing::Test {
     btheta_ = band.b_theta(theta);
   }
 
-  // Eq. 3.36 without its constant terms, written out from its definition.
+  // Eq. 3.36 without its constant terms, written out from its definition, term by term:
+  // t1 (error of Q), t2 (the cross term), t3 (error of theta), per joint.
+  struct Terms {
+    std::vector<double> t1, t2, t3;
+    double exact(int j) const { return t1[static_cast<std::size_t>(j)] + t2[static_cast<std::size_t>(j)] + t3[static_cast<std::size_t>(j)]; }
+  };
+  // What model_band computes: the cross term exact, or replaced by the header's constant.
   std::vector<double> direct(const double (&q)[n], const double (&qd)[n], const double (&qdd)[n]) const {
+    const Terms t = terms(q, qd, qdd);
+    std::vector<double> out(n);
+    for (int j = 0; j < n; ++j) {
+      const std::size_t u = static_cast<std::size_t>(j);
+      out[u] = t.t1[u] + (Api::cross_is_bound ? Api::cross_bound[j] : t.t2[u]) + t.t3[u];
+    }
+    return out;
+  }
+  Terms terms(const double (&q)[n], const double (&qd)[n], const double (&qdd)[n]) const {
     double pe[Api::nnz], yb[n * nb];
     Api::pieces(q, pe);
     Api::yb(q, qd, qdd, yb);
@@ -70,7 +88,7 @@ class GeneratedBand : public ::testing::Test {
       Y[(static_cast<std::size_t>(en.piece) * n + en.row) * nb + en.col] = pe[e];
     }
     auto y = [&](int k, int j, int p) { return Y[(static_cast<std::size_t>(k) * n + static_cast<std::size_t>(j)) * nb + static_cast<std::size_t>(p)]; };
-    std::vector<double> out(n);
+    Terms out{std::vector<double>(n), std::vector<double>(n), std::vector<double>(n)};
     for (int j = 0; j < n; ++j) {
       double t1 = 0, t2 = 0, t3 = 0;
       for (int k = 0; k < l; ++k) {
@@ -82,9 +100,23 @@ class GeneratedBand : public ::testing::Test {
         for (int k = 0; k < l; ++k) t2 += std::abs(y(k, j, p)) * bq_[static_cast<std::size_t>(k)] * btheta_[static_cast<std::size_t>(p)];
       }
       for (int p = 0; p < nb; ++p) t3 += std::abs(yb[j * nb + p]) * btheta_[static_cast<std::size_t>(p)];
-      out[static_cast<std::size_t>(j)] = t1 + t2 + t3;
+      out.t1[static_cast<std::size_t>(j)] = t1;
+      out.t2[static_cast<std::size_t>(j)] = t2;
+      out.t3[static_cast<std::size_t>(j)] = t3;
     }
     return out;
+  }
+
+  // A state uniform in the declared ranges; with `corner` >= 0, q at the corner of the
+  // position box whose bit i selects joint i's upper limit.
+  void draw(std::mt19937_64& rng, double (&q)[n], double (&qd)[n], double (&qdd)[n], long corner = -1) const {
+    for (int i = 0; i < n; ++i) {
+      const auto& lim = this->robot_.joints[static_cast<std::size_t>(i)].limits;
+      q[i] = std::uniform_real_distribution<double>(lim.position_min, lim.position_max)(rng);
+      if (corner >= 0) q[i] = (corner >> i) & 1 ? lim.position_max : lim.position_min;
+      qd[i] = std::uniform_real_distribution<double>(-lim.velocity, lim.velocity)(rng);
+      qdd[i] = std::uniform_real_distribution<double>(-lim.acceleration, lim.acceleration)(rng);
+    }
   }
 
   robot::RobotDescription robot_;
@@ -126,6 +158,51 @@ TYPED_TEST(GeneratedBand, EqualsEq336WrittenOutAndIsNeverNegative) {
     }
   }
   ::testing::Test::RecordProperty("worst_relative_difference", std::to_string(worst));
+}
+
+// cross_term: bound (the shipped files): B_c with the constant C_j is never below B_c
+// with the exact cross term, and exceeds it by exactly C_j - cross term, at 10^4 random
+// states and at every corner of the position box. The looseness is recorded (and printed)
+// for docs/model-derivation.md.
+TYPED_TEST(GeneratedBand, BoundCrossTermIsAboveTheExactOneByConstantMinusCrossTerm) {
+  constexpr int n = TypeParam::n;
+  ASSERT_TRUE(TypeParam::cross_is_bound) << "the shipped band files say cross_term: bound";
+  std::mt19937_64 rng(335);
+  double max_gap = 0, sum_gap = 0, max_rel = 0, sum_rel = 0, min_margin = INFINITY;
+  long count = 0;
+  const long corners = 1L << n;
+  for (long s = 0; s < 10000 + corners; ++s) {
+    double q[n], qd[n], qdd[n];
+    this->draw(rng, q, qd, qdd, s < 10000 ? -1 : s - 10000);
+    double got[n];
+    TypeParam::band(q, qd, qdd, got);
+    const auto t = this->terms(q, qd, qdd);
+    for (int j = 0; j < n; ++j) {
+      const std::size_t u = static_cast<std::size_t>(j);
+      const double exact = t.exact(j);
+      const double c = TypeParam::cross_bound[j];
+      ASSERT_GE(c, t.t2[u]) << "joint " << j << " state " << s << ": C_j below the cross term";
+      ASSERT_GE(got[j], exact) << "joint " << j << " state " << s;
+      ASSERT_NEAR(got[j] - exact, c - t.t2[u], 1e-9) << "joint " << j << " state " << s;
+      min_margin = std::min(min_margin, c - t.t2[u]);
+      if (s < 10000) {
+        const double gap = c - t.t2[u];
+        max_gap = std::max(max_gap, gap);
+        sum_gap += gap;
+        max_rel = std::max(max_rel, gap / got[j]);
+        sum_rel += gap / got[j];
+        ++count;
+      }
+    }
+  }
+  double cmax = 0;
+  for (int j = 0; j < n; ++j) cmax = std::max(cmax, TypeParam::cross_bound[j]);
+  std::printf("[ looseness ] %s: C_j - cross term over 10^4 states x %d joints: max %.4g N m, mean %.4g N m; "
+              "relative to B_c: max %.3g %%, mean %.3g %%; largest C_j %.4g N m; smallest margin (corners too) %.3g N m\n",
+              TypeParam::name, n, max_gap, sum_gap / static_cast<double>(count), 100 * max_rel,
+              100 * sum_rel / static_cast<double>(count), cmax, min_margin);
+  ::testing::Test::RecordProperty("max_gap_Nm", std::to_string(max_gap));
+  ::testing::Test::RecordProperty("max_relative_gap", std::to_string(max_rel));
 }
 
 TEST(GeneratedBandFixed, InterpreterIsBitExactWithTheCompiledCode) {

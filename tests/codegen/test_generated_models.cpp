@@ -44,6 +44,21 @@ namespace {
     static constexpr const auto& theta_b = generated::NS::kBaseParameters;                              \
     static constexpr const auto& entries = generated::NS::kPieceEntries;                                \
     static constexpr const auto& factors = generated::NS::kPieceFactors;                                \
+    static constexpr const auto& position_min = generated::NS::kPositionMin;                            \
+    static constexpr const auto& position_max = generated::NS::kPositionMax;                            \
+    static constexpr const auto& velocity_limit = generated::NS::kVelocityLimit;                        \
+    static constexpr const auto& acceleration_limit = generated::NS::kAccelerationLimit;                \
+    static constexpr const auto& torque_limit = generated::NS::kTorqueLimit;                            \
+    static constexpr const auto& coulomb_pos = generated::NS::kCoulombPositive;                         \
+    static constexpr const auto& coulomb_neg = generated::NS::kCoulombNegative;                         \
+    static constexpr const auto& viscous = generated::NS::kViscous;                                     \
+    static constexpr const auto& has_lugre = generated::NS::kHasLuGre;                                  \
+    static constexpr const auto& lugre_sigma0 = generated::NS::kLuGreSigma0;                            \
+    static constexpr const auto& lugre_sigma1 = generated::NS::kLuGreSigma1;                            \
+    static constexpr const auto& lugre_sigma2 = generated::NS::kLuGreSigma2;                            \
+    static constexpr const auto& lugre_coulomb = generated::NS::kLuGreCoulomb;                          \
+    static constexpr const auto& lugre_stiction = generated::NS::kLuGreStiction;                        \
+    static constexpr const auto& lugre_stribeck = generated::NS::kLuGreStribeckVelocity;                \
   };
 TAUGUARD_GENERATED_API(lwr4)
 TAUGUARD_GENERATED_API(lwr4_zero_pattern)
@@ -92,6 +107,38 @@ TYPED_TEST_SUITE(GeneratedModel, Apis);
 constexpr double kTol = 1e-9;
 
 }  // namespace
+
+// The firmware's compile-time limits and friction are the loaded description's, exactly.
+TYPED_TEST(GeneratedModel, LimitsAndFrictionConstantsAreTheDescriptions) {
+  const auto r = TestFixture::robot();
+  ASSERT_EQ(r.dof(), TypeParam::n);
+  static_assert(sizeof(TypeParam::position_min) / sizeof(double) == TypeParam::n);
+  int lugre_joints = 0;
+  for (int i = 0; i < TypeParam::n; ++i) {
+    const auto& j = r.joints[static_cast<std::size_t>(i)];
+    EXPECT_EQ(TypeParam::position_min[i], j.limits.position_min) << i;
+    EXPECT_EQ(TypeParam::position_max[i], j.limits.position_max) << i;
+    EXPECT_EQ(TypeParam::velocity_limit[i], j.limits.velocity) << i;
+    EXPECT_EQ(TypeParam::acceleration_limit[i], j.limits.acceleration) << i;
+    EXPECT_EQ(TypeParam::torque_limit[i], j.limits.torque) << i;
+    EXPECT_EQ(TypeParam::coulomb_pos[i], j.friction.coulomb_pos) << i;
+    EXPECT_EQ(TypeParam::coulomb_neg[i], j.friction.coulomb_neg) << i;
+    EXPECT_EQ(TypeParam::viscous[i], j.friction.viscous) << i;
+    EXPECT_EQ(TypeParam::has_lugre[i], j.friction.lugre.has_value()) << i;
+    const robot::LuGre l = j.friction.lugre.value_or(robot::LuGre{});  // zeros where absent
+    lugre_joints += j.friction.lugre.has_value();
+    EXPECT_EQ(TypeParam::lugre_sigma0[i], l.sigma0) << i;
+    EXPECT_EQ(TypeParam::lugre_sigma1[i], l.sigma1) << i;
+    EXPECT_EQ(TypeParam::lugre_sigma2[i], l.sigma2) << i;
+    EXPECT_EQ(TypeParam::lugre_coulomb[i], l.coulomb) << i;
+    EXPECT_EQ(TypeParam::lugre_stiction[i], l.stiction) << i;
+    EXPECT_EQ(TypeParam::lugre_stribeck[i], l.stribeck_velocity) << i;
+    EXPECT_LT(TypeParam::position_min[i], TypeParam::position_max[i]) << i;
+    EXPECT_GT(TypeParam::torque_limit[i], 0.0) << i;
+  }
+  // The PUMA's description gives LuGre on its first three joints; the LWR's none.
+  EXPECT_EQ(lugre_joints, std::string(TypeParam::name) == "puma560" ? 3 : 0);
+}
 
 TYPED_TEST(GeneratedModel, AgreesWithKdl) {
   using A = TypeParam;

@@ -108,6 +108,22 @@ TEST(ModelBandFile, ShippedFilesLoadWithTheThesisValues) {
   }
 }
 
+TEST(ModelBandFile, CrossTermIsExactOrBoundAndBoundByDefault) {
+  EXPECT_EQ(load(kPumaBand).cross_term, robot::ModelBand::CrossTerm::bound);  // key absent
+  EXPECT_EQ(load(kPumaBand + "cross_term: exact\n").cross_term, robot::ModelBand::CrossTerm::exact);
+  EXPECT_EQ(load(kPumaBand + "cross_term: bound\n").cross_term, robot::ModelBand::CrossTerm::bound);
+  expect_names(error_of(kPumaBand + "cross_term: approximate\n"),
+               {"band_test.yaml:10", "cross_term", "'approximate'", "'exact' or 'bound'"});
+  expect_names(error_of(kPumaBand + "cross_term: Exact\n"), {"band_test.yaml", "cross_term", "'Exact'"});
+  expect_names(error_of(kPumaBand + "cross_term: [exact]\n"), {"band_test.yaml", "cross_term", "'exact' or 'bound'"});
+  expect_names(error_of(kPumaBand + "cross_term:\n"), {"band_test.yaml", "cross_term"});
+  for (const std::string name : {"lwr4", "lwr4_zero_pattern", "puma560"}) {
+    const auto r = test::shipped_robot(name);
+    const auto b = robot::load_model_band(test::source_path("robots/" + name + "_model_band.yaml"), r, 1000);
+    EXPECT_EQ(b.cross_term, robot::ModelBand::CrossTerm::bound) << name;
+  }
+}
+
 TEST(ModelBandFile, DefaultPathIsBesideAYamlDescription) {
   EXPECT_EQ(robot::default_model_band_path("robots/lwr4.yaml"), "robots/lwr4_model_band.yaml");
   EXPECT_EQ(robot::default_model_band_path("/a/b/x.yaml"), "/a/b/x_model_band.yaml");
@@ -241,4 +257,59 @@ TEST(ModelBandGraph, AddsOneFunctionOfQQdQddAndRefusesAnotherRobotsBand) {
   auto other = load(kPumaBand, m.base.independent.size());
   other.robot = "lwr4";
   EXPECT_THROW(dynamics::add_model_band(m, other), robot::DescriptionError);
+}
+
+// cross_term: bound through the interpreter: the constant C_j is the range analysis's upper
+// end of the exact cross term, and B_c(bound) - B_c(exact) = C_j - cross term >= 0 at random
+// states and at the corners of the position box.
+TEST(ModelBandGraph, BoundCrossTermReplacesTheCrossTermByItsProvenSup) {
+  auto m = dynamics::derive(puma());
+  const int n = m.robot.dof();
+  const auto band = load(kPumaBand, m.base.independent.size());
+  const auto bq = band.b_q();
+  const auto bt = band.b_theta(m.base.values);
+  std::vector<double> c;
+  const auto exact = dynamics::model_band_outputs(m, bq, bt);
+  const auto bound = dynamics::model_band_outputs(m, bq, bt, robot::ModelBand::CrossTerm::bound, &c);
+  ASSERT_EQ(c.size(), static_cast<std::size_t>(n));
+  EXPECT_EQ(c, dynamics::cross_term_bounds(m, dynamics::model_band_cross_terms(m, bq, bt)));
+  std::vector<double> none;
+  (void)dynamics::model_band_outputs(m, bq, bt, robot::ModelBand::CrossTerm::exact, &none);
+  EXPECT_TRUE(none.empty());
+  std::vector<expr::Ex> both = exact;
+  both.insert(both.end(), bound.begin(), bound.end());
+  // Far fewer operations: the cross term's |Y_kjp| are gone.
+  EXPECT_LT(emit::count_ops(*m.graph, bound).abs, emit::count_ops(*m.graph, exact).abs);
+  expr::Evaluator ev(*m.graph, both);
+  std::mt19937_64 rng(11);
+  for (int s = 0; s < 2000 + (1 << n); ++s) {
+    std::vector<double> x(static_cast<std::size_t>(3 * n));
+    for (int i = 0; i < n; ++i) {
+      const auto& l = m.robot.joints[static_cast<std::size_t>(i)].limits;
+      x[static_cast<std::size_t>(i)] = s < 2000 ? std::uniform_real_distribution<double>(l.position_min, l.position_max)(rng)
+                                                : (((s - 2000) >> i) & 1 ? l.position_max : l.position_min);
+      x[static_cast<std::size_t>(n + i)] = std::uniform_real_distribution<double>(-l.velocity, l.velocity)(rng);
+      x[static_cast<std::size_t>(2 * n + i)] = std::uniform_real_distribution<double>(-l.acceleration, l.acceleration)(rng);
+    }
+    const auto b = ev.run(x);
+    const Eigen::VectorXd cross = cross_term(m, bq, bt, std::vector<double>(x.begin(), x.begin() + n));
+    for (int j = 0; j < n; ++j) {
+      const double be = b[static_cast<std::size_t>(j)], bb = b[static_cast<std::size_t>(n + j)];
+      ASSERT_GE(c[static_cast<std::size_t>(j)], cross(j)) << "joint " << j << " state " << s;
+      ASSERT_GE(bb, be) << "joint " << j << " state " << s;
+      ASSERT_NEAR(bb - be, c[static_cast<std::size_t>(j)] - cross(j), 1e-9) << "joint " << j << " state " << s;
+    }
+  }
+}
+
+TEST(ModelBandGraph, AddModelBandFoldsTheCrossTermBoundOnlyWhenAsked) {
+  auto exact = dynamics::derive(puma());
+  dynamics::add_model_band(exact, load(kPumaBand + "cross_term: exact\n", exact.base.independent.size()));
+  EXPECT_TRUE(exact.band_cross_term_bound.empty());
+  auto bound = dynamics::derive(puma());
+  dynamics::add_model_band(bound, load(kPumaBand, bound.base.independent.size()));
+  ASSERT_EQ(bound.band_cross_term_bound.size(), 6u);
+  for (double v : bound.band_cross_term_bound) EXPECT_GT(v, 0.0);
+  EXPECT_LT(emit::count_ops(*bound.graph, bound.function("model_band").outputs).total(),
+            emit::count_ops(*exact.graph, exact.function("model_band").outputs).total());
 }

@@ -1,7 +1,7 @@
 // GENERATED FILE - DO NOT EDIT.
 // Generator: tauguard-gen 1 (codegen/), fixed-point emission
 // Input: robots/lwr4.yaml (FNV-1a 64: 36d3628440e77171)
-// Model band: robots/lwr4_model_band.yaml (FNV-1a 64: b73a5a969b949c68)
+// Model band: robots/lwr4_model_band.yaml (FNV-1a 64: 943c09a0eea36ee8)
 // Regenerate: tauguard-gen --robot robots/lwr4.yaml --model-band robots/lwr4_model_band.yaml --out firmware/generated (all robots: cmake --build --preset release --target regenerate)
 //
 // Integer-only model functions of robot 'lwr4': int32 values in the Q formats below, int64
@@ -354,9 +354,9 @@ inline constexpr std::int8_t k_regressor_pieces_frac[3490] = {
 };
 void regressor_pieces_fx(const std::int32_t (&q_q28)[7], std::int32_t (&out)[3490], fx::Status& st);
 
-// collision threshold B_c(q, qd, qdd) of eq. 3.36 less its run-time constants, with B_Q, B_theta and theta_b folded in.
-// Operations: 8363 add, 11411 mul, 0 neg, 0 rescale, 6 sincos, 2223 abs; int64 products.
-// Proven: outputs within +-7.646520914322075, |error| <= 8.013574872339856e-07 on every output (per output: lwr4_model_fx_report.json).
+// collision threshold B_c(q, qd, qdd) of eq. 3.36 less its run-time constants, with B_Q, B_theta and theta_b folded in and the cross term replaced by its bound kModelBandCrossTermBound.
+// Operations: 6190 add, 9253 mul, 0 neg, 0 rescale, 6 sincos, 363 abs; int64 products.
+// Proven: outputs within +-7.646520914322075, |error| <= 7.718597211306577e-07 on every output (per output: lwr4_model_fx_report.json).
 inline constexpr std::int8_t k_model_band_frac[7] = {
     27, 27, 28, 28, 32, 35, 41,
 };

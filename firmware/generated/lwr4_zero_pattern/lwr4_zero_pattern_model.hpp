@@ -1,7 +1,7 @@
 // GENERATED FILE - DO NOT EDIT.
 // Generator: tauguard-gen 1 (codegen/)
 // Input: robots/lwr4_zero_pattern.yaml (FNV-1a 64: e279f1242df902f9)
-// Model band: robots/lwr4_zero_pattern_model_band.yaml (FNV-1a 64: 5cabbd21804b5980)
+// Model band: robots/lwr4_zero_pattern_model_band.yaml (FNV-1a 64: 6dd90f189f629140)
 // Regenerate: tauguard-gen --robot robots/lwr4_zero_pattern.yaml --model-band robots/lwr4_zero_pattern_model_band.yaml --out firmware/generated (all robots: cmake --build --preset release --target regenerate)
 // Robot 'lwr4_zero_pattern': 7 revolute joints, modified_dh kinematics, 25 base parameters.
 //
@@ -452,6 +452,43 @@ inline constexpr double kModelBandBTheta[kNumBaseParameters] = {
     9.056754782668731e-07, 6.94692166458953e-05, 4.699086330726325e-05, 0.0, 0.0, 1.4015137580000002e-06,
     0.0,
 };
+// The cross term sum_p sum_k |Y_kjp(q)| B_Q[k] B_theta[p] of eq. 3.36 is replaced in model_band by
+// the constant kModelBandCrossTermBound[j] (N m), its proven upper bound over the declared
+// position ranges (interval range analysis, rounded outwards): cross_term: bound.
+inline constexpr bool kModelBandCrossTermIsBound = true;
+inline constexpr double kModelBandCrossTermBound[kDof] = {0.07308747426301702, 0.06580766845068789, 0.022336166375873538, 0.018112796544952996, 0.0013842061008041452, 0.0002581101326691077, 5.413589358705922e-06,};
+
+// Limits and friction of every joint, from robots/lwr4_zero_pattern.yaml (the firmware's compile-time copy).
+// rad, lower position limit (joints[i].limits); robots/lwr4_zero_pattern.yaml.
+inline constexpr double kPositionMin[kDof] = {-2.9670597283903604, -2.0943951023931953, -2.9670597283903604, -2.0943951023931953, -2.9670597283903604, -2.0943951023931953, -2.9670597283903604};
+// rad, upper position limit (joints[i].limits); robots/lwr4_zero_pattern.yaml.
+inline constexpr double kPositionMax[kDof] = {2.9670597283903604, 2.0943951023931953, 2.9670597283903604, 2.0943951023931953, 2.9670597283903604, 2.0943951023931953, 2.9670597283903604};
+// rad/s, |qd| limit (joints[i].limits); robots/lwr4_zero_pattern.yaml.
+inline constexpr double kVelocityLimit[kDof] = {1.9198621771937625, 1.9198621771937625, 2.234021442552742, 2.234021442552742, 3.5604716740684323, 3.2114058236695664, 3.2114058236695664};
+// rad/s^2, |qdd| limit (joints[i].limits); robots/lwr4_zero_pattern.yaml.
+inline constexpr double kAccelerationLimit[kDof] = {10.0, 10.0, 10.0, 10.0, 10.0, 10.0, 10.0};
+// N m, |tau| limit (joints[i].limits.torque); robots/lwr4_zero_pattern.yaml.
+inline constexpr double kTorqueLimit[kDof] = {176.0, 176.0, 100.0, 100.0, 100.0, 38.0, 38.0};
+// N m, Coulomb friction for qd > 0 (joints[i].friction.coulomb_pos); robots/lwr4_zero_pattern.yaml.
+inline constexpr double kCoulombPositive[kDof] = {0.2508, 0.4902, 0.3609, 0.3491, 0.2945, 1.1474, 0.2954};
+// N m, Coulomb friction for qd < 0, <= 0 (joints[i].friction.coulomb_neg); robots/lwr4_zero_pattern.yaml.
+inline constexpr double kCoulombNegative[kDof] = {-0.2591, -0.4939, -0.3717, -0.3581, -0.3034, -1.1174, -0.2961};
+// N m s/rad, viscous friction (joints[i].friction.viscous); robots/lwr4_zero_pattern.yaml.
+inline constexpr double kViscous[kDof] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+// true where the joint has a LuGre model (joints[i].friction.lugre); robots/lwr4_zero_pattern.yaml.
+inline constexpr bool kHasLuGre[kDof] = {false, false, false, false, false, false, false};
+// N m/rad, LuGre bristle stiffness, 0 without LuGre (friction.lugre.sigma0); robots/lwr4_zero_pattern.yaml.
+inline constexpr double kLuGreSigma0[kDof] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+// N m s/rad, LuGre bristle damping, 0 without LuGre (friction.lugre.sigma1); robots/lwr4_zero_pattern.yaml.
+inline constexpr double kLuGreSigma1[kDof] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+// N m s/rad, LuGre viscous, 0 without LuGre (friction.lugre.sigma2); robots/lwr4_zero_pattern.yaml.
+inline constexpr double kLuGreSigma2[kDof] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+// N m, LuGre Coulomb level F_c, 0 without LuGre (friction.lugre.coulomb); robots/lwr4_zero_pattern.yaml.
+inline constexpr double kLuGreCoulomb[kDof] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+// N m, LuGre stiction level F_s, 0 without LuGre (friction.lugre.stiction); robots/lwr4_zero_pattern.yaml.
+inline constexpr double kLuGreStiction[kDof] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+// rad/s, LuGre Stribeck velocity v_s, 0 without LuGre (friction.lugre.stribeck_velocity); robots/lwr4_zero_pattern.yaml.
+inline constexpr double kLuGreStribeckVelocity[kDof] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
 
 // generalized momentum p = M(q) qd.
 // Operations: 119 add, 159 mul, 0 neg, 6 sin, 6 cos.
@@ -493,8 +530,8 @@ void coriolis_transpose_regressor(const double (&q)[7], const double (&qd)[7], d
 // Operations: 3559 add, 6790 mul, 614 neg, 6 sin, 6 cos.
 void regressor_pieces(const double (&q)[7], double (&out)[1978]);
 
-// collision threshold B_c(q, qd, qdd) of eq. 3.36 less its run-time constants, with B_Q, B_theta and theta_b folded in.
-// Operations: 5099 add, 7356 mul, 0 neg, 6 sin, 6 cos, 1455 abs.
+// collision threshold B_c(q, qd, qdd) of eq. 3.36 less its run-time constants, with B_Q, B_theta and theta_b folded in and the cross term replaced by its bound kModelBandCrossTermBound.
+// Operations: 3783 add, 6051 mul, 0 neg, 6 sin, 6 cos, 302 abs.
 void model_band(const double (&q)[7], const double (&qd)[7], const double (&qdd)[7], double (&out)[7]);
 
 }  // namespace tauguard::generated::lwr4_zero_pattern

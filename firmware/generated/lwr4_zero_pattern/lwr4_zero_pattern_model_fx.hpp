@@ -1,7 +1,7 @@
 // GENERATED FILE - DO NOT EDIT.
 // Generator: tauguard-gen 1 (codegen/), fixed-point emission
 // Input: robots/lwr4_zero_pattern.yaml (FNV-1a 64: e279f1242df902f9)
-// Model band: robots/lwr4_zero_pattern_model_band.yaml (FNV-1a 64: 5cabbd21804b5980)
+// Model band: robots/lwr4_zero_pattern_model_band.yaml (FNV-1a 64: 6dd90f189f629140)
 // Regenerate: tauguard-gen --robot robots/lwr4_zero_pattern.yaml --model-band robots/lwr4_zero_pattern_model_band.yaml --out firmware/generated (all robots: cmake --build --preset release --target regenerate)
 //
 // Integer-only model functions of robot 'lwr4_zero_pattern': int32 values in the Q formats below, int64
@@ -239,9 +239,9 @@ inline constexpr std::int8_t k_regressor_pieces_frac[1978] = {
 };
 void regressor_pieces_fx(const std::int32_t (&q_q28)[7], std::int32_t (&out)[1978], fx::Status& st);
 
-// collision threshold B_c(q, qd, qdd) of eq. 3.36 less its run-time constants, with B_Q, B_theta and theta_b folded in.
-// Operations: 5099 add, 7356 mul, 0 neg, 0 rescale, 6 sincos, 1455 abs; int64 products.
-// Proven: outputs within +-7.642684590815096, |error| <= 7.172677844850528e-07 on every output (per output: lwr4_zero_pattern_model_fx_report.json).
+// collision threshold B_c(q, qd, qdd) of eq. 3.36 less its run-time constants, with B_Q, B_theta and theta_b folded in and the cross term replaced by its bound kModelBandCrossTermBound.
+// Operations: 3783 add, 6051 mul, 0 neg, 0 rescale, 6 sincos, 302 abs; int64 products.
+// Proven: outputs within +-7.642684590815096, |error| <= 6.985163063755598e-07 on every output (per output: lwr4_zero_pattern_model_fx_report.json).
 inline constexpr std::int8_t k_model_band_frac[7] = {
     27, 27, 28, 28, 32, 35, 41,
 };

@@ -1,7 +1,7 @@
 // GENERATED FILE - DO NOT EDIT.
 // Generator: tauguard-gen 1 (codegen/), fixed-point emission
 // Input: robots/lwr4_zero_pattern.yaml (FNV-1a 64: e279f1242df902f9)
-// Model band: robots/lwr4_zero_pattern_model_band.yaml (FNV-1a 64: 5cabbd21804b5980)
+// Model band: robots/lwr4_zero_pattern_model_band.yaml (FNV-1a 64: 6dd90f189f629140)
 // Regenerate: tauguard-gen --robot robots/lwr4_zero_pattern.yaml --model-band robots/lwr4_zero_pattern_model_band.yaml --out firmware/generated (all robots: cmake --build --preset release --target regenerate)
 //
 // HOST-ONLY: proven output ranges and error bounds of the fixed-point functions, for
@@ -440,7 +440,7 @@ inline constexpr double k_regressor_pieces_bound[1978] = {
     4.287040905513129e-06, 1.3505992695694164e-06, 1.5160382358221087e-06, 2.370443278998636e-06,
 };
 inline constexpr double k_model_band_bound[7] = {
-    7.172677844850528e-07, 5.194162038963551e-07, 1.730298823943045e-07, 1.133279072825197e-07, 1.0479230686766149e-08, 1.5046959747320205e-09,
-    2.375947403621677e-11,
+    6.985163063755598e-07, 5.028326778816814e-07, 1.6895541279959964e-07, 1.1008795961699187e-07, 1.0309058443391425e-08, 1.4800175913455832e-09,
+    2.3534521519786976e-11,
 };
 }  // namespace tauguard::generated::lwr4_zero_pattern::fx_bounds

@@ -1,7 +1,7 @@
 // GENERATED FILE - DO NOT EDIT.
 // Generator: tauguard-gen 1 (codegen/)
 // Input: robots/puma560.yaml (FNV-1a 64: 2eb7dd8e0ba82040)
-// Model band: robots/puma560_model_band.yaml (FNV-1a 64: 587eaa6e406c92be)
+// Model band: robots/puma560_model_band.yaml (FNV-1a 64: 77c84562687e12f8)
 // Regenerate: tauguard-gen --robot robots/puma560.yaml --model-band robots/puma560_model_band.yaml --out firmware/generated (all robots: cmake --build --preset release --target regenerate)
 // Robot 'puma560': 6 revolute joints, standard_dh kinematics, 40 base parameters.
 //
@@ -484,6 +484,43 @@ inline constexpr double kModelBandBTheta[kNumBaseParameters] = {
     0.00043199999999999993, 0.025605, 0.0, 0.0, 0.0, 0.0,
     6e-06, 0.0, 0.0, 0.029115,
 };
+// The cross term sum_p sum_k |Y_kjp(q)| B_Q[k] B_theta[p] of eq. 3.36 is replaced in model_band by
+// the constant kModelBandCrossTermBound[j] (N m), its proven upper bound over the declared
+// position ranges (interval range analysis, rounded outwards): cross_term: bound.
+inline constexpr bool kModelBandCrossTermIsBound = true;
+inline constexpr double kModelBandCrossTermBound[kDof] = {0.9827244711080447, 0.8285650674293218, 0.47325942800998216, 0.012238952653337945, 0.010235479595628693, 0.010997218338700876,};
+
+// Limits and friction of every joint, from robots/puma560.yaml (the firmware's compile-time copy).
+// rad, lower position limit (joints[i].limits); robots/puma560.yaml.
+inline constexpr double kPositionMin[kDof] = {-2.792526803190927, -0.7853981633974483, -3.9269908169872414, -1.9198621771937625, -1.7453292519943295, -4.642575810304916};
+// rad, upper position limit (joints[i].limits); robots/puma560.yaml.
+inline constexpr double kPositionMax[kDof] = {2.792526803190927, 3.9269908169872414, 0.7853981633974483, 2.9670597283903604, 1.7453292519943295, 4.642575810304916};
+// rad/s, |qd| limit (joints[i].limits); robots/puma560.yaml.
+inline constexpr double kVelocityLimit[kDof] = {3.0, 3.0, 3.0, 3.0, 3.0, 3.0};
+// rad/s^2, |qdd| limit (joints[i].limits); robots/puma560.yaml.
+inline constexpr double kAccelerationLimit[kDof] = {10.0, 10.0, 10.0, 10.0, 10.0, 10.0};
+// N m, |tau| limit (joints[i].limits.torque); robots/puma560.yaml.
+inline constexpr double kTorqueLimit[kDof] = {97.6, 186.4, 89.4, 24.2, 20.1, 21.3};
+// N m, Coulomb friction for qd > 0 (joints[i].friction.coulomb_pos); robots/puma560.yaml.
+inline constexpr double kCoulombPositive[kDof] = {24.7314, 13.5847, 7.0892, 0.8516, 0.666, 0.3037};
+// N m, Coulomb friction for qd < 0, <= 0 (joints[i].friction.coulomb_neg); robots/puma560.yaml.
+inline constexpr double kCoulombNegative[kDof] = {-27.2358, -7.6549, -5.6392, -1.285, -1.0429, -0.8052};
+// N m s/rad, viscous friction (joints[i].friction.viscous); robots/puma560.yaml.
+inline constexpr double kViscous[kDof] = {5.8018, 9.4969, 3.9804, 0.4116, 0.4273, 0.2158};
+// true where the joint has a LuGre model (joints[i].friction.lugre); robots/puma560.yaml.
+inline constexpr bool kHasLuGre[kDof] = {true, true, true, false, false, false};
+// N m/rad, LuGre bristle stiffness, 0 without LuGre (friction.lugre.sigma0); robots/puma560.yaml.
+inline constexpr double kLuGreSigma0[kDof] = {10000.0, 10000.0, 10000.0, 0.0, 0.0, 0.0};
+// N m s/rad, LuGre bristle damping, 0 without LuGre (friction.lugre.sigma1); robots/puma560.yaml.
+inline constexpr double kLuGreSigma1[kDof] = {100.0, 100.0, 100.0, 0.0, 0.0, 0.0};
+// N m s/rad, LuGre viscous, 0 without LuGre (friction.lugre.sigma2); robots/puma560.yaml.
+inline constexpr double kLuGreSigma2[kDof] = {5.8018, 9.4969, 3.9804, 0.0, 0.0, 0.0};
+// N m, LuGre Coulomb level F_c, 0 without LuGre (friction.lugre.coulomb); robots/puma560.yaml.
+inline constexpr double kLuGreCoulomb[kDof] = {25.9836, 10.6198, 6.3642, 0.0, 0.0, 0.0};
+// N m, LuGre stiction level F_s, 0 without LuGre (friction.lugre.stiction); robots/puma560.yaml.
+inline constexpr double kLuGreStiction[kDof] = {31.18032, 12.74376, 7.63704, 0.0, 0.0, 0.0};
+// rad/s, LuGre Stribeck velocity v_s, 0 without LuGre (friction.lugre.stribeck_velocity); robots/puma560.yaml.
+inline constexpr double kLuGreStribeckVelocity[kDof] = {0.05, 0.05, 0.05, 0.0, 0.0, 0.0};
 
 // generalized momentum p = M(q) qd.
 // Operations: 121 add, 163 mul, 0 neg, 5 sin, 5 cos.
@@ -525,8 +562,8 @@ void coriolis_transpose_regressor(const double (&q)[6], const double (&qd)[6], d
 // Operations: 3295 add, 5174 mul, 288 neg, 5 sin, 5 cos.
 void regressor_pieces(const double (&q)[6], double (&out)[1981]);
 
-// collision threshold B_c(q, qd, qdd) of eq. 3.36 less its run-time constants, with B_Q, B_theta and theta_b folded in.
-// Operations: 2211 add, 2577 mul, 0 neg, 5 sin, 5 cos, 461 abs.
+// collision threshold B_c(q, qd, qdd) of eq. 3.36 less its run-time constants, with B_Q, B_theta and theta_b folded in and the cross term replaced by its bound kModelBandCrossTermBound.
+// Operations: 1612 add, 2201 mul, 0 neg, 5 sin, 5 cos, 167 abs.
 void model_band(const double (&q)[6], const double (&qd)[6], const double (&qdd)[6], double (&out)[6]);
 
 }  // namespace tauguard::generated::puma560

@@ -1,7 +1,7 @@
 // GENERATED FILE - DO NOT EDIT.
 // Generator: tauguard-gen 1 (codegen/), fixed-point emission
 // Input: robots/puma560.yaml (FNV-1a 64: 2eb7dd8e0ba82040)
-// Model band: robots/puma560_model_band.yaml (FNV-1a 64: 587eaa6e406c92be)
+// Model band: robots/puma560_model_band.yaml (FNV-1a 64: 77c84562687e12f8)
 // Regenerate: tauguard-gen --robot robots/puma560.yaml --model-band robots/puma560_model_band.yaml --out firmware/generated (all robots: cmake --build --preset release --target regenerate)
 
 #include "puma560_model_fx.hpp"
@@ -10,7 +10,7 @@
 
 namespace tauguard::generated::puma560 {
 
-[[gnu::noinline]] static void momentum_fx_part0(std::int32_t (&t)[47], std::int32_t (&out)[6], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void momentum_fx_part0(std::int32_t (&t)[47], std::int32_t (&out)[6], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[16] = fx::mul<31, 31, 30>(std::int32_t{927283439}, t[6], st);
@@ -219,7 +219,7 @@ namespace tauguard::generated::puma560 {
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void momentum_fx_part1(std::int32_t (&t)[47], std::int32_t (&out)[6], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void momentum_fx_part1(std::int32_t (&t)[47], std::int32_t (&out)[6], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[27] = fx::sub<27, 29, 27>(t[42], t[35], st);
@@ -343,7 +343,7 @@ void momentum_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd)[6], st
   momentum_fx_part1(t, out, st);
 }
 
-[[gnu::noinline]] static void coriolis_transpose_qd_fx_part0(std::int32_t (&t)[80], std::int32_t (&out)[6], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void coriolis_transpose_qd_fx_part0(std::int32_t (&t)[80], std::int32_t (&out)[6], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[16] = fx::mul<28, 28, 30>(t[0], t[7], st);
@@ -550,7 +550,7 @@ void momentum_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd)[6], st
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void coriolis_transpose_qd_fx_part1(std::int32_t (&t)[80], std::int32_t (&out)[6], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void coriolis_transpose_qd_fx_part1(std::int32_t (&t)[80], std::int32_t (&out)[6], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[46] = fx::mul<28, 30, 28>(t[12], t[37], st);
@@ -688,7 +688,7 @@ void coriolis_transpose_qd_fx(const std::int32_t (&q_q28)[6], const std::int32_t
   coriolis_transpose_qd_fx_part1(t, out, st);
 }
 
-[[gnu::noinline]] static void gravity_fx_part0(std::int32_t (&t)[27], std::int32_t (&out)[6], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void gravity_fx_part0(std::int32_t (&t)[27], std::int32_t (&out)[6], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[10] = fx::mul<31, 31, 30>(std::int32_t{927283439}, t[0], st);
@@ -860,7 +860,7 @@ void gravity_fx(const std::int32_t (&q_q28)[6], std::int32_t (&out)[6], fx::Stat
   gravity_fx_part0(t, out, st);
 }
 
-[[gnu::noinline]] static void observer_terms_fx_part0(std::int32_t (&t)[99], std::int32_t (&out)[18], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void observer_terms_fx_part0(std::int32_t (&t)[99], std::int32_t (&out)[18], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[16] = fx::mul<31, 31, 30>(std::int32_t{927283439}, t[6], st);
@@ -1069,7 +1069,7 @@ void gravity_fx(const std::int32_t (&q_q28)[6], std::int32_t (&out)[6], fx::Stat
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void observer_terms_fx_part1(std::int32_t (&t)[99], std::int32_t (&out)[18], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void observer_terms_fx_part1(std::int32_t (&t)[99], std::int32_t (&out)[18], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[87] = fx::sub<27, 29, 27>(t[52], t[55], st);
@@ -1280,7 +1280,7 @@ void gravity_fx(const std::int32_t (&q_q28)[6], std::int32_t (&out)[6], fx::Stat
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void observer_terms_fx_part2(std::int32_t (&t)[99], std::int32_t (&out)[18], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void observer_terms_fx_part2(std::int32_t (&t)[99], std::int32_t (&out)[18], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[45] = fx::mul<26, 30, 26>(t[11], t[68], st);
@@ -1522,7 +1522,7 @@ void observer_terms_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd)[
   observer_terms_fx_part2(t, out, st);
 }
 
-[[gnu::noinline]] static void mass_matrix_fx_part0(std::int32_t (&t)[40], std::int32_t (&out)[36], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void mass_matrix_fx_part0(std::int32_t (&t)[40], std::int32_t (&out)[36], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[10] = fx::mul<31, 31, 30>(std::int32_t{927283439}, t[0], st);
@@ -1732,7 +1732,7 @@ void observer_terms_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd)[
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void mass_matrix_fx_part1(std::int32_t (&t)[40], std::int32_t (&out)[36], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void mass_matrix_fx_part1(std::int32_t (&t)[40], std::int32_t (&out)[36], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[30] = fx::mul<33, 35, 28>(t[11], t[13], st);
@@ -1947,7 +1947,7 @@ void observer_terms_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd)[
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void mass_matrix_fx_part2(std::int32_t (&t)[40], std::int32_t (&out)[36], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void mass_matrix_fx_part2(std::int32_t (&t)[40], std::int32_t (&out)[36], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[36] = fx::add<30, 31, 31>(t[27], t[25], st);
@@ -2165,7 +2165,7 @@ void observer_terms_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd)[
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void mass_matrix_fx_part3(std::int32_t (&t)[40], std::int32_t (&out)[36], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void mass_matrix_fx_part3(std::int32_t (&t)[40], std::int32_t (&out)[36], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[16] = fx::sub<40, 41, 41>(t[36], std::int32_t{-879609302}, st);
@@ -2277,7 +2277,7 @@ void mass_matrix_fx(const std::int32_t (&q_q28)[6], std::int32_t (&out)[36], fx:
   mass_matrix_fx_part3(t, out, st);
 }
 
-[[gnu::noinline]] static void inverse_dynamics_fx_part0(std::int32_t (&t)[93], std::int32_t (&out)[6], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void inverse_dynamics_fx_part0(std::int32_t (&t)[93], std::int32_t (&out)[6], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[22] = fx::mul<31, 31, 30>(std::int32_t{927283439}, t[6], st);
@@ -2483,7 +2483,7 @@ void mass_matrix_fx(const std::int32_t (&q_q28)[6], std::int32_t (&out)[36], fx:
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void inverse_dynamics_fx_part1(std::int32_t (&t)[93], std::int32_t (&out)[6], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void inverse_dynamics_fx_part1(std::int32_t (&t)[93], std::int32_t (&out)[6], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[33] = fx::mul<23, 30, 23>(t[13], t[35], st);
@@ -2692,7 +2692,7 @@ void mass_matrix_fx(const std::int32_t (&q_q28)[6], std::int32_t (&out)[36], fx:
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void inverse_dynamics_fx_part2(std::int32_t (&t)[93], std::int32_t (&out)[6], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void inverse_dynamics_fx_part2(std::int32_t (&t)[93], std::int32_t (&out)[6], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[30] = fx::add<28, 31, 28>(t[63], t[28], st);
@@ -2882,7 +2882,7 @@ void inverse_dynamics_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd
   inverse_dynamics_fx_part2(t, out, st);
 }
 
-[[gnu::noinline]] static void base_regressor_fx_part0(std::int32_t (&t)[84], std::int32_t (&out)[240], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void base_regressor_fx_part0(std::int32_t (&t)[84], std::int32_t (&out)[240], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[22] = fx::mul<31, 31, 30>(std::int32_t{927283439}, t[6], st);
@@ -3103,7 +3103,7 @@ void inverse_dynamics_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void base_regressor_fx_part1(std::int32_t (&t)[84], std::int32_t (&out)[240], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void base_regressor_fx_part1(std::int32_t (&t)[84], std::int32_t (&out)[240], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[81] = fx::mul<26, 30, 26>(t[7], t[16], st);
@@ -3350,7 +3350,7 @@ void inverse_dynamics_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void base_regressor_fx_part2(std::int32_t (&t)[84], std::int32_t (&out)[240], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void base_regressor_fx_part2(std::int32_t (&t)[84], std::int32_t (&out)[240], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[62] = fx::mul<23, 30, 23>(t[9], t[30], st);
@@ -3585,7 +3585,7 @@ void inverse_dynamics_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void base_regressor_fx_part3(std::int32_t (&t)[84], std::int32_t (&out)[240], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void base_regressor_fx_part3(std::int32_t (&t)[84], std::int32_t (&out)[240], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[62] = fx::mul<23, 30, 23>(t[13], t[32], st);
@@ -3808,7 +3808,7 @@ void inverse_dynamics_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void base_regressor_fx_part4(std::int32_t (&t)[84], std::int32_t (&out)[240], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void base_regressor_fx_part4(std::int32_t (&t)[84], std::int32_t (&out)[240], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[73] = fx::mul<22, 30, 22>(t[15], t[21], st);
@@ -4045,7 +4045,7 @@ void inverse_dynamics_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void base_regressor_fx_part5(std::int32_t (&t)[84], std::int32_t (&out)[240], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void base_regressor_fx_part5(std::int32_t (&t)[84], std::int32_t (&out)[240], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[21] = fx::sub<24, 25, 25>(t[74], t[19], st);
@@ -4288,7 +4288,7 @@ void base_regressor_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd)[
   base_regressor_fx_part5(t, out, st);
 }
 
-[[gnu::noinline]] static void coriolis_transpose_regressor_fx_part0(std::int32_t (&t)[66], std::int32_t (&out)[240], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void coriolis_transpose_regressor_fx_part0(std::int32_t (&t)[66], std::int32_t (&out)[240], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[16] = fx::mul<28, 28, 30>(t[0], t[7], st);
@@ -4514,7 +4514,7 @@ void base_regressor_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd)[
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void coriolis_transpose_regressor_fx_part1(std::int32_t (&t)[66], std::int32_t (&out)[240], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void coriolis_transpose_regressor_fx_part1(std::int32_t (&t)[66], std::int32_t (&out)[240], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[62] = fx::add<26, 27, 27>(t[59], t[1], st);
@@ -4739,7 +4739,7 @@ void base_regressor_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd)[
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void coriolis_transpose_regressor_fx_part2(std::int32_t (&t)[66], std::int32_t (&out)[240], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void coriolis_transpose_regressor_fx_part2(std::int32_t (&t)[66], std::int32_t (&out)[240], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[63] = fx::mul<26, 30, 26>(t[9], t[34], st);
@@ -4967,7 +4967,7 @@ void base_regressor_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd)[
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void coriolis_transpose_regressor_fx_part3(std::int32_t (&t)[66], std::int32_t (&out)[240], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void coriolis_transpose_regressor_fx_part3(std::int32_t (&t)[66], std::int32_t (&out)[240], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[21] = fx::mul<24, 27, 26>(t[22], t[51], st);
@@ -5186,7 +5186,7 @@ void base_regressor_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd)[
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void coriolis_transpose_regressor_fx_part4(std::int32_t (&t)[66], std::int32_t (&out)[240], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void coriolis_transpose_regressor_fx_part4(std::int32_t (&t)[66], std::int32_t (&out)[240], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[55] = fx::mul<24, 27, 26>(t[22], t[1], st);
@@ -5411,7 +5411,7 @@ void base_regressor_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd)[
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void coriolis_transpose_regressor_fx_part5(std::int32_t (&t)[66], std::int32_t (&out)[240], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void coriolis_transpose_regressor_fx_part5(std::int32_t (&t)[66], std::int32_t (&out)[240], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[54] = fx::mul<26, 30, 26>(t[10], t[31], st);
@@ -5628,7 +5628,7 @@ void base_regressor_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd)[
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void coriolis_transpose_regressor_fx_part6(std::int32_t (&t)[66], std::int32_t (&out)[240], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void coriolis_transpose_regressor_fx_part6(std::int32_t (&t)[66], std::int32_t (&out)[240], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[46] = fx::mul<25, 30, 25>(t[8], t[18], st);
@@ -5824,7 +5824,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   coriolis_transpose_regressor_fx_part6(t, out, st);
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part0(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void regressor_pieces_fx_part0(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[10] = fx::neg<29, 30>(t[1], st);
@@ -6151,7 +6151,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part1(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void regressor_pieces_fx_part1(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[93] = fx::mul<28, 30, 28>(t[0], t[94], st);
@@ -6402,7 +6402,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part2(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void regressor_pieces_fx_part2(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[109] = fx::mul<29, 31, 28>(std::int32_t{927283439}, t[37], st);
@@ -6646,7 +6646,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part3(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void regressor_pieces_fx_part3(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[36] = fx::add<28, 28, 28>(t[103], t[109], st);
@@ -6926,7 +6926,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part4(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void regressor_pieces_fx_part4(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[117] = fx::sub<30, 31, 31>(t[53], t[55], st);
@@ -7218,7 +7218,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part5(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void regressor_pieces_fx_part5(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[147] = fx::mul<28, 30, 28>(t[0], t[165], st);
@@ -7485,7 +7485,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part6(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void regressor_pieces_fx_part6(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[185] = fx::add<27, 28, 29>(t[184], t[67], st);
@@ -7724,7 +7724,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part7(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void regressor_pieces_fx_part7(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[76] = fx::sub<29, 29, 30>(t[181], t[149], st);
@@ -7986,7 +7986,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part8(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void regressor_pieces_fx_part8(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[178] = fx::mul<29, 30, 29>(t[3], t[183], st);
@@ -8234,7 +8234,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part9(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void regressor_pieces_fx_part9(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[69] = fx::mul<35, 35, 29>(t[11], t[59], st);
@@ -8493,7 +8493,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part10(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void regressor_pieces_fx_part10(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[62] = fx::mul<31, 32, 29>(std::int32_t{644459843}, t[155], st);
@@ -8749,7 +8749,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part11(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void regressor_pieces_fx_part11(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[205] = fx::add<27, 30, 27>(t[209], t[206], st);
@@ -9017,7 +9017,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part12(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void regressor_pieces_fx_part12(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[218] = fx::add<26, 27, 27>(t[130], t[225], st);
@@ -9244,7 +9244,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part13(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void regressor_pieces_fx_part13(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[233] = fx::mul<27, 30, 27>(t[4], t[212], st);
@@ -9506,7 +9506,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part14(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void regressor_pieces_fx_part14(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[54] = fx::sub<25, 29, 25>(t[201], t[198], st);
@@ -9738,7 +9738,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part15(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void regressor_pieces_fx_part15(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[62] = fx::sub<27, 27, 29>(t[224], t[196], st);
@@ -9989,7 +9989,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part16(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void regressor_pieces_fx_part16(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[195] = fx::sub<28, 28, 28>(t[84], t[31], st);
@@ -10220,7 +10220,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part17(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void regressor_pieces_fx_part17(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[126] = fx::mul<27, 30, 27>(t[8], t[235], st);
@@ -10452,7 +10452,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part18(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void regressor_pieces_fx_part18(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[194] = fx::mul<27, 30, 27>(t[2], t[31], st);
@@ -10690,7 +10690,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part19(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void regressor_pieces_fx_part19(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[195] = fx::add<27, 28, 28>(t[91], t[130], st);
@@ -10926,7 +10926,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part20(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void regressor_pieces_fx_part20(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[61] = fx::mul<27, 30, 27>(t[0], t[94], st);
@@ -11167,7 +11167,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part21(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void regressor_pieces_fx_part21(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[126] = fx::mul<28, 30, 28>(t[3], t[108], st);
@@ -11417,7 +11417,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part22(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void regressor_pieces_fx_part22(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[126] = fx::sub<28, 28, 28>(t[195], t[114], st);
@@ -11646,7 +11646,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part23(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void regressor_pieces_fx_part23(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[94] = fx::add<26, 26, 26>(t[31], t[108], st);
@@ -11882,7 +11882,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part24(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void regressor_pieces_fx_part24(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[47] = fx::mul<29, 30, 29>(t[7], t[46], st);
@@ -12162,7 +12162,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part25(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void regressor_pieces_fx_part25(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[126] = fx::add<28, 28, 28>(t[116], t[137], st);
@@ -12412,7 +12412,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part26(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void regressor_pieces_fx_part26(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[193] = fx::mul<27, 30, 27>(t[9], t[106], st);
@@ -12672,7 +12672,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part27(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void regressor_pieces_fx_part27(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[89] = fx::add<28, 28, 28>(t[137], t[60], st);
@@ -12948,7 +12948,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part28(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void regressor_pieces_fx_part28(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[98] = fx::add<27, 28, 27>(t[159], t[132], st);
@@ -13218,7 +13218,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part29(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void regressor_pieces_fx_part29(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[165] = fx::mul<28, 30, 28>(t[4], t[56], st);
@@ -13464,7 +13464,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part30(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void regressor_pieces_fx_part30(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[175] = fx::mul<28, 30, 28>(t[3], t[170], st);
@@ -13699,7 +13699,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part31(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void regressor_pieces_fx_part31(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[63] = fx::mul<28, 30, 28>(t[7], t[72], st);
@@ -13939,7 +13939,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part32(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void regressor_pieces_fx_part32(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[172] = fx::add<30, 30, 34>(t[72], t[187], st);
@@ -14184,7 +14184,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part33(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void regressor_pieces_fx_part33(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[26] = fx::mul<28, 30, 28>(t[2], t[127], st);
@@ -14422,7 +14422,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part34(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void regressor_pieces_fx_part34(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[80] = fx::add<26, 27, 27>(t[81], t[32], st);
@@ -14648,7 +14648,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part35(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void regressor_pieces_fx_part35(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[80] = fx::mul<26, 30, 26>(t[1], t[29], st);
@@ -14888,7 +14888,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part36(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void regressor_pieces_fx_part36(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[42] = fx::add<25, 25, 25>(t[76], t[173], st);
@@ -15135,7 +15135,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part37(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void regressor_pieces_fx_part37(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[187] = fx::mul<29, 30, 29>(t[4], t[142], st);
@@ -15391,7 +15391,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part38(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void regressor_pieces_fx_part38(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[99] = fx::sub<28, 28, 29>(t[101], t[187], st);
@@ -15658,7 +15658,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part39(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void regressor_pieces_fx_part39(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[112] = fx::sub<26, 27, 27>(t[31], t[66], st);
@@ -15890,7 +15890,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part40(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void regressor_pieces_fx_part40(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[50] = fx::mul<30, 30, 30>(t[3], t[37], st);
@@ -16128,7 +16128,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part41(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void regressor_pieces_fx_part41(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[71] = fx::mul<30, 30, 30>(t[2], t[57], st);
@@ -16367,7 +16367,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part42(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void regressor_pieces_fx_part42(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[128] = fx::mul<30, 32, 27>(std::int32_t{644459843}, t[67], st);
@@ -16601,7 +16601,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void regressor_pieces_fx_part43(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void regressor_pieces_fx_part43(std::int32_t (&t)[245], std::int32_t (&out)[1981], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[120] = fx::sub<30, 33, 30>(t[180], t[124], st);
@@ -16892,7 +16892,7 @@ void regressor_pieces_fx(const std::int32_t (&q_q28)[6], std::int32_t (&out)[198
   regressor_pieces_fx_part43(t, out, st);
 }
 
-[[gnu::noinline]] static void model_band_fx_part0(std::int32_t (&t)[407], std::int32_t (&out)[6], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void model_band_fx_part0(std::int32_t (&t)[407], std::int32_t (&out)[6], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[22] = fx::mul<31, 31, 30>(std::int32_t{927283439}, t[6], st);
@@ -17098,7 +17098,7 @@ void regressor_pieces_fx(const std::int32_t (&q_q28)[6], std::int32_t (&out)[198
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void model_band_fx_part1(std::int32_t (&t)[407], std::int32_t (&out)[6], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void model_band_fx_part1(std::int32_t (&t)[407], std::int32_t (&out)[6], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[32] = fx::sub<23, 24, 24>(t[110], t[35], st);
@@ -17304,7 +17304,7 @@ void regressor_pieces_fx(const std::int32_t (&q_q28)[6], std::int32_t (&out)[198
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void model_band_fx_part2(std::int32_t (&t)[407], std::int32_t (&out)[6], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void model_band_fx_part2(std::int32_t (&t)[407], std::int32_t (&out)[6], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[29] = fx::mul<22, 30, 22>(t[6], t[0], st);
@@ -17510,7 +17510,7 @@ void regressor_pieces_fx(const std::int32_t (&q_q28)[6], std::int32_t (&out)[198
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void model_band_fx_part3(std::int32_t (&t)[407], std::int32_t (&out)[6], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void model_band_fx_part3(std::int32_t (&t)[407], std::int32_t (&out)[6], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[122] = fx::mul<29, 30, 29>(t[9], t[123], st);
@@ -17716,7 +17716,7 @@ void regressor_pieces_fx(const std::int32_t (&q_q28)[6], std::int32_t (&out)[198
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void model_band_fx_part4(std::int32_t (&t)[407], std::int32_t (&out)[6], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void model_band_fx_part4(std::int32_t (&t)[407], std::int32_t (&out)[6], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[176] = fx::sub<29, 29, 32>(t[175], t[174], st);
@@ -17922,7 +17922,7 @@ void regressor_pieces_fx(const std::int32_t (&q_q28)[6], std::int32_t (&out)[198
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void model_band_fx_part5(std::int32_t (&t)[407], std::int32_t (&out)[6], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void model_band_fx_part5(std::int32_t (&t)[407], std::int32_t (&out)[6], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[218] = fx::mul<29, 30, 29>(t[7], t[236], st);
@@ -18128,7 +18128,7 @@ void regressor_pieces_fx(const std::int32_t (&q_q28)[6], std::int32_t (&out)[198
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void model_band_fx_part6(std::int32_t (&t)[407], std::int32_t (&out)[6], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void model_band_fx_part6(std::int32_t (&t)[407], std::int32_t (&out)[6], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[277] = fx::mul<30, 32, 27>(std::int32_t{644459843}, t[287], st);
@@ -18334,7 +18334,7 @@ void regressor_pieces_fx(const std::int32_t (&q_q28)[6], std::int32_t (&out)[198
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void model_band_fx_part7(std::int32_t (&t)[407], std::int32_t (&out)[6], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void model_band_fx_part7(std::int32_t (&t)[407], std::int32_t (&out)[6], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[294] = fx::add<28, 29, 29>(t[281], t[257], st);
@@ -18540,7 +18540,7 @@ void regressor_pieces_fx(const std::int32_t (&q_q28)[6], std::int32_t (&out)[198
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void model_band_fx_part8(std::int32_t (&t)[407], std::int32_t (&out)[6], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void model_band_fx_part8(std::int32_t (&t)[407], std::int32_t (&out)[6], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[263] = fx::sub<30, 30, 33>(t[82], t[209], st);
@@ -18746,7 +18746,7 @@ void regressor_pieces_fx(const std::int32_t (&q_q28)[6], std::int32_t (&out)[198
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void model_band_fx_part9(std::int32_t (&t)[407], std::int32_t (&out)[6], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void model_band_fx_part9(std::int32_t (&t)[407], std::int32_t (&out)[6], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[226] = fx::sub<27, 28, 27>(t[326], t[322], st);
@@ -18952,7 +18952,7 @@ void regressor_pieces_fx(const std::int32_t (&q_q28)[6], std::int32_t (&out)[198
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void model_band_fx_part10(std::int32_t (&t)[407], std::int32_t (&out)[6], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void model_band_fx_part10(std::int32_t (&t)[407], std::int32_t (&out)[6], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[196] = fx::mul<28, 30, 28>(t[10], t[345], st);
@@ -19158,7 +19158,7 @@ void regressor_pieces_fx(const std::int32_t (&q_q28)[6], std::int32_t (&out)[198
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void model_band_fx_part11(std::int32_t (&t)[407], std::int32_t (&out)[6], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void model_band_fx_part11(std::int32_t (&t)[407], std::int32_t (&out)[6], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[63] = fx::mul<28, 30, 28>(t[13], t[254], st);
@@ -19364,7 +19364,7 @@ void regressor_pieces_fx(const std::int32_t (&q_q28)[6], std::int32_t (&out)[198
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void model_band_fx_part12(std::int32_t (&t)[407], std::int32_t (&out)[6], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void model_band_fx_part12(std::int32_t (&t)[407], std::int32_t (&out)[6], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[380] = fx::sub<29, 29, 32>(t[361], t[377], st);
@@ -19570,7 +19570,7 @@ void regressor_pieces_fx(const std::int32_t (&q_q28)[6], std::int32_t (&out)[198
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void model_band_fx_part13(std::int32_t (&t)[407], std::int32_t (&out)[6], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void model_band_fx_part13(std::int32_t (&t)[407], std::int32_t (&out)[6], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
   t[91] = fx::mul<27, 30, 27>(t[9], t[405], st);
@@ -19704,2152 +19704,841 @@ void regressor_pieces_fx(const std::int32_t (&q_q28)[6], std::int32_t (&out)[198
   t[8] = fx::mul<30, 30, 30>(t[7], t[14], st);
   t[14] = fx::sub<30, 30, 30>(t[26], t[8], st);
   t[8] = fx::add<29, 31, 30>(t[200], t[14], st);
-  t[14] = fx::mul<29, 29, 29>(std::int32_t{899801190}, t[57], st);
-  t[200] = fx::add<28, 30, 29>(std::int32_t{707209891}, t[14], st);
-  t[14] = fx::mul<33, 33, 29>(std::int32_t{814679998}, t[57], st);
-  t[57] = fx::add<32, 34, 33>(std::int32_t{640307835}, t[14], st);
-  t[14] = fx::mul<33, 33, 29>(std::int32_t{652503801}, t[25], st);
-  t[26] = fx::add<28, 28, 33>(t[200], t[14], st);
-  t[14] = fx::abs<29, 29>(t[25], st);
-  t[200] = fx::mul<37, 37, 29>(std::int32_t{590776942}, t[14], st);
-  t[188] = fx::add<32, 32, 37>(t[57], t[200], st);
-  t[200] = fx::mul<28, 27, 31>(std::int32_t{1018870932}, t[2], st);
-  t[57] = fx::add<27, 28, 28>(t[26], t[200], st);
-  t[200] = fx::abs<31, 31>(t[2], st);
-  t[2] = fx::mul<32, 31, 31>(std::int32_t{922485742}, t[200], st);
-  t[200] = fx::add<31, 32, 32>(t[188], t[2], st);
-  t[2] = fx::mul<33, 32, 31>(std::int32_t{896789171}, t[39], st);
-  t[188] = fx::sub<27, 27, 33>(t[57], t[2], st);
-  t[2] = fx::abs<31, 31>(t[39], st);
-  t[39] = fx::mul<37, 36, 31>(std::int32_t{811952916}, t[2], st);
-  t[2] = fx::add<31, 31, 37>(t[200], t[39], st);
-  t[39] = fx::mul<33, 34, 28>(std::int32_t{540646618}, t[119], st);
-  t[200] = fx::sub<27, 27, 33>(t[188], t[39], st);
-  t[39] = fx::abs<28, 28>(t[119], st);
-  t[119] = fx::mul<38, 39, 28>(std::int32_t{979002895}, t[39], st);
-  t[39] = fx::add<31, 31, 38>(t[2], t[119], st);
-  t[119] = fx::mul<35, 37, 28>(std::int32_t{937443614}, t[117], st);
-  t[2] = fx::add<27, 27, 35>(t[200], t[119], st);
-  t[119] = fx::abs<28, 28>(t[117], st);
-  t[200] = fx::mul<39, 41, 28>(std::int32_t{848761448}, t[119], st);
-  t[188] = fx::add<31, 31, 39>(t[39], t[200], st);
-  t[200] = fx::mul<34, 35, 29>(std::int32_t{871878361}, t[118], st);
-  t[39] = fx::add<27, 27, 34>(t[2], t[200], st);
-  t[200] = fx::abs<29, 29>(t[118], st);
-  t[118] = fx::mul<39, 39, 29>(std::int32_t{789398668}, t[200], st);
-  t[200] = fx::add<31, 31, 39>(t[188], t[118], st);
-  t[118] = fx::mul<30, 31, 28>(std::int32_t{887840054}, t[59], st);
-  t[188] = fx::sub<27, 27, 30>(t[39], t[118], st);
-  t[118] = fx::abs<28, 28>(t[59], st);
-  t[59] = fx::mul<34, 35, 28>(std::int32_t{803850385}, t[118], st);
-  t[118] = fx::add<31, 31, 34>(t[200], t[59], st);
-  t[59] = fx::mul<30, 31, 28>(std::int32_t{885048325}, t[127], st);
-  t[200] = fx::sub<27, 27, 30>(t[188], t[59], st);
-  t[59] = fx::abs<28, 28>(t[127], st);
-  t[188] = fx::mul<34, 35, 28>(std::int32_t{801322754}, t[59], st);
-  t[39] = fx::add<31, 31, 34>(t[118], t[188], st);
-  t[188] = fx::mul<27, 30, 27>(std::int32_t{957058300}, t[130], st);
-  t[118] = fx::add<26, 27, 27>(t[200], t[188], st);
-  t[188] = fx::abs<27, 27>(t[130], st);
-  t[130] = fx::mul<32, 34, 27>(std::int32_t{866520585}, t[188], st);
-  t[188] = fx::add<30, 31, 32>(t[39], t[130], st);
-  t[130] = fx::mul<37, 39, 27>(std::int32_t{1012738170}, t[134], st);
-  t[39] = fx::add<26, 26, 37>(t[118], t[130], st);
-  t[130] = fx::abs<27, 27>(t[134], st);
-  t[134] = fx::mul<41, 43, 27>(std::int32_t{916933139}, t[130], st);
-  t[130] = fx::add<30, 30, 41>(t[188], t[134], st);
-  t[134] = fx::mul<39, 40, 28>(std::int32_t{706062387}, t[127], st);
-  t[127] = fx::add<26, 26, 39>(t[39], t[134], st);
-  t[134] = fx::mul<43, 44, 28>(std::int32_t{639268885}, t[59], st);
-  t[59] = fx::add<30, 30, 43>(t[130], t[134], st);
-  t[134] = fx::mul<37, 39, 27>(std::int32_t{879609302}, t[151], st);
-  t[130] = fx::add<26, 26, 37>(t[127], t[134], st);
-  t[134] = fx::abs<27, 27>(t[151], st);
-  t[127] = fx::mul<41, 43, 27>(std::int32_t{796398262}, t[134], st);
-  t[39] = fx::add<30, 30, 41>(t[59], t[127], st);
-  t[127] = fx::mul<35, 38, 27>(std::int32_t{791648372}, t[153], st);
-  t[59] = fx::add<26, 26, 35>(t[130], t[127], st);
-  t[127] = fx::abs<27, 27>(t[153], st);
-  t[153] = fx::mul<40, 42, 27>(std::int32_t{716758436}, t[127], st);
-  t[127] = fx::add<30, 30, 40>(t[39], t[153], st);
-  t[153] = fx::mul<42, 44, 27>(std::int32_t{703687442}, t[151], st);
-  status.saturated = status.saturated | st.saturated;
-}
-
-[[gnu::noinline]] static void model_band_fx_part14(std::int32_t (&t)[407], std::int32_t (&out)[6], fx::Status& status) {
-  (void)out;
-  fx::Status st;  // local, so the flag can stay in a register
-  t[151] = fx::add<26, 26, 42>(t[59], t[153], st);
-  t[153] = fx::mul<46, 48, 27>(std::int32_t{637118610}, t[134], st);
-  t[134] = fx::add<30, 30, 46>(t[127], t[153], st);
-  t[153] = fx::mul<30, 30, 30>(std::int32_t{741302060}, t[7], st);
-  t[127] = fx::abs<29, 30>(t[7], st);
-  t[59] = fx::mul<34, 34, 29>(std::int32_t{671174886}, t[127], st);
-  t[39] = fx::add<30, 35, 30>(t[70], t[153], st);
-  t[153] = fx::abs<29, 30>(t[6], st);
-  t[70] = fx::mul<39, 39, 29>(std::int32_t{738877153}, t[153], st);
-  t[130] = fx::add<34, 34, 39>(t[59], t[70], st);
-  t[188] = fx::mul<37, 37, 29>(std::int32_t{651130786}, t[116], st);
-  t[118] = fx::sub<30, 37, 30>(t[188], t[39], st);
-  t[39] = fx::abs<29, 29>(t[116], st);
-  t[116] = fx::mul<41, 41, 29>(std::int32_t{589533814}, t[39], st);
-  t[39] = fx::add<34, 34, 41>(t[130], t[116], st);
-  t[130] = fx::mul<37, 38, 29>(std::int32_t{1046602785}, t[60], st);
-  t[200] = fx::sub<30, 30, 37>(t[118], t[130], st);
-  t[2] = fx::abs<29, 29>(t[60], st);
-  t[57] = fx::mul<41, 42, 29>(std::int32_t{947594161}, t[2], st);
-  t[26] = fx::add<34, 34, 41>(t[39], t[57], st);
-  t[39] = fx::mul<30, 31, 29>(std::int32_t{887840054}, t[41], st);
-  t[202] = fx::add<29, 30, 30>(t[200], t[39], st);
-  t[200] = fx::abs<29, 29>(t[41], st);
-  t[41] = fx::mul<34, 35, 29>(std::int32_t{803850385}, t[200], st);
-  t[200] = fx::add<33, 34, 34>(t[26], t[41], st);
-  t[26] = fx::mul<30, 31, 29>(std::int32_t{885048325}, t[121], st);
-  t[253] = fx::sub<29, 29, 30>(t[202], t[26], st);
-  t[202] = fx::abs<29, 29>(t[121], st);
-  t[191] = fx::mul<34, 35, 29>(std::int32_t{801322754}, t[202], st);
-  t[252] = fx::add<33, 33, 34>(t[200], t[191], st);
-  t[200] = fx::mul<28, 30, 28>(std::int32_t{957058300}, t[129], st);
-  t[248] = fx::add<27, 29, 28>(t[253], t[200], st);
-  t[200] = fx::abs<28, 28>(t[129], st);
-  t[129] = fx::mul<32, 34, 28>(std::int32_t{866520585}, t[200], st);
-  t[200] = fx::add<31, 33, 32>(t[252], t[129], st);
-  t[129] = fx::mul<38, 39, 28>(std::int32_t{1012738170}, t[72], st);
-  t[252] = fx::sub<27, 27, 38>(t[248], t[129], st);
-  t[248] = fx::abs<28, 28>(t[72], st);
-  t[72] = fx::mul<42, 43, 28>(std::int32_t{916933139}, t[248], st);
-  t[248] = fx::add<31, 31, 42>(t[200], t[72], st);
-  t[200] = fx::mul<40, 40, 29>(std::int32_t{706062387}, t[121], st);
-  t[121] = fx::add<27, 27, 40>(t[252], t[200], st);
-  t[252] = fx::mul<44, 44, 29>(std::int32_t{639268885}, t[202], st);
-  t[202] = fx::add<31, 31, 44>(t[248], t[252], st);
-  t[248] = fx::mul<38, 39, 28>(std::int32_t{879609302}, t[148], st);
-  t[253] = fx::add<27, 27, 38>(t[121], t[248], st);
-  t[121] = fx::abs<28, 28>(t[148], st);
-  t[388] = fx::mul<42, 43, 28>(std::int32_t{796398262}, t[121], st);
-  t[247] = fx::add<31, 31, 42>(t[202], t[388], st);
-  t[202] = fx::mul<36, 38, 28>(std::int32_t{791648372}, t[74], st);
-  t[22] = fx::add<27, 27, 36>(t[253], t[202], st);
-  t[202] = fx::abs<28, 28>(t[74], st);
-  t[74] = fx::mul<40, 42, 28>(std::int32_t{716758436}, t[202], st);
-  t[202] = fx::add<31, 31, 40>(t[247], t[74], st);
-  t[74] = fx::mul<43, 44, 28>(std::int32_t{703687442}, t[148], st);
-  t[148] = fx::add<27, 27, 43>(t[22], t[74], st);
-  t[22] = fx::mul<47, 48, 28>(std::int32_t{637118610}, t[121], st);
-  t[121] = fx::add<31, 31, 47>(t[202], t[22], st);
-  t[202] = fx::sub<36, 37, 37>(t[188], t[130], st);
-  t[130] = fx::add<40, 41, 41>(t[116], t[57], st);
-  t[57] = fx::add<30, 30, 36>(t[39], t[202], st);
-  t[202] = fx::add<34, 34, 40>(t[41], t[130], st);
-  t[130] = fx::sub<29, 30, 30>(t[57], t[26], st);
-  t[57] = fx::add<33, 34, 34>(t[191], t[202], st);
-  t[202] = fx::mul<28, 30, 28>(std::int32_t{957058300}, t[132], st);
-  t[191] = fx::sub<28, 29, 28>(t[130], t[202], st);
-  t[202] = fx::abs<28, 28>(t[132], st);
-  t[132] = fx::mul<33, 34, 28>(std::int32_t{866520585}, t[202], st);
-  t[202] = fx::add<32, 33, 33>(t[57], t[132], st);
-  t[132] = fx::sub<28, 28, 38>(t[191], t[129], st);
-  t[191] = fx::add<32, 42, 32>(t[72], t[202], st);
-  t[202] = fx::add<28, 40, 28>(t[200], t[132], st);
-  t[132] = fx::add<32, 44, 32>(t[252], t[191], st);
-  t[191] = fx::add<28, 38, 28>(t[248], t[202], st);
-  t[202] = fx::add<32, 42, 32>(t[388], t[132], st);
-  t[132] = fx::mul<37, 38, 28>(std::int32_t{791648372}, t[131], st);
-  t[388] = fx::sub<28, 28, 37>(t[191], t[132], st);
-  t[132] = fx::abs<28, 28>(t[131], st);
-  t[131] = fx::mul<41, 42, 28>(std::int32_t{716758436}, t[132], st);
-  t[132] = fx::add<32, 32, 41>(t[202], t[131], st);
-  t[131] = fx::add<28, 43, 28>(t[74], t[388], st);
-  t[388] = fx::add<32, 47, 32>(t[22], t[132], st);
-  t[132] = fx::mul<38, 39, 28>(std::int32_t{1012738170}, t[123], st);
-  t[22] = fx::abs<28, 28>(t[123], st);
-  t[123] = fx::mul<42, 43, 28>(std::int32_t{916933139}, t[22], st);
-  t[22] = fx::mul<38, 39, 28>(std::int32_t{879609302}, t[140], st);
-  t[74] = fx::add<37, 38, 38>(t[132], t[22], st);
-  t[22] = fx::abs<28, 28>(t[140], st);
-  t[132] = fx::mul<42, 43, 28>(std::int32_t{796398262}, t[22], st);
-  t[202] = fx::add<41, 42, 42>(t[123], t[132], st);
-  t[132] = fx::mul<38, 38, 29>(std::int32_t{791648372}, t[144], st);
-  t[123] = fx::add<36, 37, 38>(t[74], t[132], st);
-  t[132] = fx::abs<29, 29>(t[144], st);
-  t[144] = fx::mul<42, 42, 29>(std::int32_t{716758436}, t[132], st);
-  t[132] = fx::add<40, 41, 42>(t[202], t[144], st);
-  t[144] = fx::mul<43, 44, 28>(std::int32_t{703687442}, t[140], st);
-  t[140] = fx::add<36, 36, 43>(t[123], t[144], st);
-  t[144] = fx::mul<47, 48, 28>(std::int32_t{637118610}, t[22], st);
-  t[22] = fx::add<40, 40, 47>(t[132], t[144], st);
-  t[144] = fx::mul<40, 40, 29>(std::int32_t{706062387}, t[67], st);
-  t[132] = fx::abs<29, 29>(t[67], st);
-  t[67] = fx::mul<44, 44, 29>(std::int32_t{639268885}, t[132], st);
-  t[132] = fx::mul<38, 38, 29>(std::int32_t{791648372}, t[71], st);
-  t[123] = fx::add<37, 40, 38>(t[144], t[132], st);
-  t[132] = fx::abs<29, 29>(t[71], st);
-  t[71] = fx::mul<42, 42, 29>(std::int32_t{716758436}, t[132], st);
-  t[132] = fx::add<42, 44, 42>(t[67], t[71], st);
-  t[71] = fx::abs<28, 28>(t[76], st);
-  t[76] = fx::mul<47, 48, 28>(std::int32_t{637118610}, t[71], st);
-  t[67] = fx::add<30, 30, 34>(t[134], t[59], st);
-  t[59] = fx::add<30, 39, 30>(t[70], t[67], st);
-  t[67] = fx::add<30, 41, 30>(t[116], t[59], st);
-  t[59] = fx::mul<37, 35, 32>(std::int32_t{871878361}, t[155], st);
-  t[70] = fx::sub<30, 30, 37>(t[118], t[59], st);
-  t[118] = fx::abs<32, 32>(t[155], st);
-  t[155] = fx::mul<41, 39, 32>(std::int32_t{789398668}, t[118], st);
-  t[118] = fx::add<30, 30, 41>(t[67], t[155], st);
-  t[67] = fx::mul<30, 31, 29>(std::int32_t{887840054}, t[158], st);
-  t[134] = fx::add<29, 30, 30>(t[70], t[67], st);
-  t[70] = fx::abs<29, 29>(t[158], st);
-  t[144] = fx::mul<34, 35, 29>(std::int32_t{803850385}, t[70], st);
-  t[202] = fx::add<30, 30, 34>(t[118], t[144], st);
-  t[118] = fx::mul<30, 31, 29>(std::int32_t{885048325}, t[158], st);
-  t[74] = fx::sub<29, 29, 30>(t[134], t[118], st);
-  t[134] = fx::mul<34, 35, 29>(std::int32_t{801322754}, t[70], st);
-  t[191] = fx::add<30, 30, 34>(t[202], t[134], st);
-  t[202] = fx::mul<29, 30, 29>(std::int32_t{957058300}, t[172], st);
-  t[248] = fx::add<28, 29, 29>(t[74], t[202], st);
-  t[202] = fx::abs<29, 29>(t[172], st);
-  t[172] = fx::mul<33, 34, 29>(std::int32_t{866520585}, t[202], st);
-  t[202] = fx::add<30, 30, 33>(t[191], t[172], st);
-  t[172] = fx::mul<38, 39, 28>(std::int32_t{1012738170}, t[184], st);
-  t[191] = fx::add<28, 28, 38>(t[248], t[172], st);
-  t[248] = fx::abs<28, 28>(t[184], st);
-  t[184] = fx::mul<42, 43, 28>(std::int32_t{916933139}, t[248], st);
-  t[248] = fx::add<30, 30, 42>(t[202], t[184], st);
-  t[202] = fx::mul<40, 40, 29>(std::int32_t{706062387}, t[158], st);
-  t[158] = fx::add<28, 28, 40>(t[191], t[202], st);
-  t[191] = fx::mul<44, 44, 29>(std::int32_t{639268885}, t[70], st);
-  t[70] = fx::add<30, 30, 44>(t[248], t[191], st);
-  t[248] = fx::mul<38, 39, 28>(std::int32_t{879609302}, t[204], st);
-  t[74] = fx::add<28, 28, 38>(t[158], t[248], st);
-  t[158] = fx::abs<28, 28>(t[204], st);
-  t[252] = fx::mul<42, 43, 28>(std::int32_t{796398262}, t[158], st);
-  t[200] = fx::add<30, 30, 42>(t[70], t[252], st);
-  t[70] = fx::mul<36, 38, 28>(std::int32_t{791648372}, t[219], st);
-  t[72] = fx::add<28, 28, 36>(t[74], t[70], st);
-  t[70] = fx::abs<28, 28>(t[219], st);
-  t[219] = fx::mul<40, 42, 28>(std::int32_t{716758436}, t[70], st);
-  t[70] = fx::add<30, 30, 40>(t[200], t[219], st);
-  t[219] = fx::mul<43, 44, 28>(std::int32_t{703687442}, t[204], st);
-  t[204] = fx::add<28, 28, 43>(t[72], t[219], st);
-  t[72] = fx::mul<47, 48, 28>(std::int32_t{637118610}, t[158], st);
-  t[158] = fx::add<30, 30, 47>(t[70], t[72], st);
-  t[70] = fx::add<31, 31, 34>(t[121], std::int32_t{772913144}, st);
-  t[121] = fx::add<30, 31, 32>(t[70], std::int32_t{796658687}, st);
-  t[70] = fx::mul<35, 35, 30>(std::int32_t{871878361}, t[81], st);
-  t[200] = fx::add<27, 27, 35>(std::int32_t{546657264}, t[70], st);
-  t[70] = fx::abs<30, 30>(t[81], st);
-  t[81] = fx::mul<39, 39, 30>(std::int32_t{789398668}, t[70], st);
-  t[70] = fx::add<30, 30, 39>(t[121], t[81], st);
-  t[81] = fx::mul<31, 31, 29>(std::int32_t{887840054}, t[157], st);
-  t[121] = fx::sub<27, 27, 31>(t[200], t[81], st);
-  t[200] = fx::mul<35, 35, 29>(std::int32_t{803850385}, t[157], st);
-  t[157] = fx::add<30, 30, 35>(t[70], t[200], st);
-  t[70] = fx::mul<31, 31, 29>(std::int32_t{885048325}, t[165], st);
-  t[74] = fx::sub<27, 27, 31>(t[121], t[70], st);
-  t[121] = fx::mul<35, 35, 29>(std::int32_t{801322754}, t[165], st);
-  t[129] = fx::add<30, 30, 35>(t[157], t[121], st);
-  t[157] = fx::mul<28, 30, 28>(std::int32_t{957058300}, t[179], st);
-  t[57] = fx::add<27, 27, 28>(t[74], t[157], st);
-  t[157] = fx::abs<28, 28>(t[179], st);
-  t[179] = fx::mul<32, 34, 28>(std::int32_t{866520585}, t[157], st);
-  t[157] = fx::add<30, 30, 32>(t[129], t[179], st);
-  t[179] = fx::mul<39, 39, 29>(std::int32_t{1012738170}, t[181], st);
-  t[129] = fx::add<27, 27, 39>(t[57], t[179], st);
-  t[57] = fx::abs<29, 29>(t[181], st);
-  t[181] = fx::mul<43, 43, 29>(std::int32_t{916933139}, t[57], st);
-  t[57] = fx::add<30, 30, 43>(t[157], t[181], st);
-  t[157] = fx::mul<40, 40, 29>(std::int32_t{706062387}, t[165], st);
-  t[74] = fx::add<27, 27, 40>(t[129], t[157], st);
-  t[129] = fx::mul<44, 44, 29>(std::int32_t{639268885}, t[165], st);
-  t[165] = fx::add<30, 30, 44>(t[57], t[129], st);
-  t[57] = fx::mul<39, 39, 29>(std::int32_t{879609302}, t[201], st);
-  t[130] = fx::add<27, 27, 39>(t[74], t[57], st);
-  t[74] = fx::abs<29, 29>(t[201], st);
-  t[26] = fx::mul<43, 43, 29>(std::int32_t{796398262}, t[74], st);
-  t[41] = fx::add<30, 30, 43>(t[165], t[26], st);
-  t[165] = fx::mul<36, 38, 28>(std::int32_t{791648372}, t[210], st);
-  t[39] = fx::add<27, 27, 36>(t[130], t[165], st);
-  t[165] = fx::abs<28, 28>(t[210], st);
-  t[210] = fx::mul<41, 42, 28>(std::int32_t{716758436}, t[165], st);
-  t[165] = fx::add<30, 30, 41>(t[41], t[210], st);
-  t[210] = fx::mul<44, 44, 29>(std::int32_t{703687442}, t[201], st);
-  t[201] = fx::add<27, 27, 44>(t[39], t[210], st);
-  t[39] = fx::mul<48, 48, 29>(std::int32_t{637118610}, t[74], st);
-  t[74] = fx::add<30, 30, 48>(t[165], t[39], st);
-  t[165] = fx::mul<36, 35, 31>(std::int32_t{871878361}, t[154], st);
-  t[41] = fx::abs<31, 31>(t[154], st);
-  t[154] = fx::mul<40, 39, 31>(std::int32_t{789398668}, t[41], st);
-  status.saturated = status.saturated | st.saturated;
-}
-
-[[gnu::noinline]] static void model_band_fx_part15(std::int32_t (&t)[407], std::int32_t (&out)[6], fx::Status& status) {
-  (void)out;
-  fx::Status st;  // local, so the flag can stay in a register
-  t[41] = fx::add<32, 32, 40>(t[388], t[154], st);
-  t[154] = fx::sub<31, 36, 31>(t[165], t[81], st);
-  t[165] = fx::add<32, 35, 32>(t[200], t[41], st);
-  t[41] = fx::sub<30, 31, 31>(t[154], t[70], st);
-  t[154] = fx::add<32, 35, 32>(t[121], t[165], st);
-  t[165] = fx::mul<29, 30, 29>(std::int32_t{957058300}, t[162], st);
-  t[388] = fx::add<29, 30, 29>(t[41], t[165], st);
-  t[165] = fx::abs<29, 29>(t[162], st);
-  t[162] = fx::mul<33, 34, 29>(std::int32_t{866520585}, t[165], st);
-  t[165] = fx::add<31, 32, 33>(t[154], t[162], st);
-  t[162] = fx::add<29, 39, 29>(t[179], t[388], st);
-  t[388] = fx::add<31, 43, 31>(t[181], t[165], st);
-  t[165] = fx::add<29, 40, 29>(t[157], t[162], st);
-  t[162] = fx::add<31, 44, 31>(t[129], t[388], st);
-  t[388] = fx::add<29, 39, 29>(t[57], t[165], st);
-  t[165] = fx::add<31, 43, 31>(t[26], t[162], st);
-  t[162] = fx::mul<37, 38, 29>(std::int32_t{791648372}, t[214], st);
-  t[154] = fx::sub<29, 29, 37>(t[388], t[162], st);
-  t[162] = fx::abs<29, 29>(t[214], st);
-  t[214] = fx::mul<41, 42, 29>(std::int32_t{716758436}, t[162], st);
-  t[162] = fx::add<31, 31, 41>(t[165], t[214], st);
-  t[214] = fx::add<29, 44, 29>(t[210], t[154], st);
-  t[154] = fx::add<31, 48, 31>(t[39], t[162], st);
-  t[162] = fx::mul<39, 39, 29>(std::int32_t{1012738170}, t[175], st);
-  t[165] = fx::abs<29, 29>(t[175], st);
-  t[175] = fx::mul<43, 43, 29>(std::int32_t{916933139}, t[165], st);
-  t[165] = fx::add<40, 40, 43>(t[22], t[175], st);
-  t[22] = fx::mul<39, 39, 29>(std::int32_t{879609302}, t[190], st);
-  t[388] = fx::sub<38, 39, 39>(t[22], t[162], st);
-  t[22] = fx::abs<29, 29>(t[190], st);
-  t[162] = fx::mul<43, 43, 29>(std::int32_t{796398262}, t[22], st);
-  t[41] = fx::add<40, 40, 43>(t[165], t[162], st);
-  t[165] = fx::mul<38, 38, 30>(std::int32_t{791648372}, t[208], st);
-  t[130] = fx::add<37, 38, 38>(t[388], t[165], st);
-  t[165] = fx::abs<30, 30>(t[208], st);
-  t[208] = fx::mul<42, 42, 30>(std::int32_t{716758436}, t[165], st);
-  t[165] = fx::add<40, 40, 42>(t[41], t[208], st);
-  t[208] = fx::mul<44, 44, 29>(std::int32_t{703687442}, t[190], st);
-  t[190] = fx::add<37, 37, 44>(t[130], t[208], st);
-  t[130] = fx::mul<48, 48, 29>(std::int32_t{637118610}, t[22], st);
-  t[22] = fx::add<40, 40, 48>(t[165], t[130], st);
-  t[165] = fx::mul<40, 40, 30>(std::int32_t{706062387}, t[10], st);
-  t[41] = fx::abs<29, 30>(t[10], st);
-  t[10] = fx::mul<44, 44, 29>(std::int32_t{639268885}, t[41], st);
-  t[41] = fx::add<41, 42, 44>(t[132], t[10], st);
-  t[132] = fx::mul<38, 38, 30>(std::int32_t{791648372}, t[86], st);
-  t[247] = fx::sub<38, 40, 38>(t[165], t[132], st);
-  t[132] = fx::abs<30, 30>(t[86], st);
-  t[86] = fx::mul<42, 42, 30>(std::int32_t{716758436}, t[132], st);
-  t[132] = fx::add<41, 41, 42>(t[41], t[86], st);
-  t[86] = fx::abs<29, 29>(t[88], st);
-  t[41] = fx::mul<48, 48, 29>(std::int32_t{637118610}, t[86], st);
-  t[253] = fx::add<47, 47, 48>(t[76], t[41], st);
-  t[76] = fx::add<30, 41, 30>(t[116], t[158], st);
-  t[158] = fx::sub<36, 37, 37>(t[188], t[59], st);
-  t[59] = fx::add<30, 41, 30>(t[155], t[76], st);
-  t[76] = fx::add<30, 30, 36>(t[67], t[158], st);
-  t[158] = fx::add<30, 34, 30>(t[144], t[59], st);
-  t[59] = fx::sub<29, 30, 30>(t[76], t[118], st);
-  t[76] = fx::add<30, 34, 30>(t[134], t[158], st);
-  t[158] = fx::mul<30, 30, 30>(std::int32_t{957058300}, t[228], st);
-  t[134] = fx::add<29, 29, 30>(t[59], t[158], st);
-  t[158] = fx::abs<30, 30>(t[228], st);
-  t[228] = fx::mul<34, 34, 30>(std::int32_t{866520585}, t[158], st);
-  t[158] = fx::add<30, 30, 34>(t[76], t[228], st);
-  t[228] = fx::add<29, 38, 29>(t[172], t[134], st);
-  t[134] = fx::add<30, 42, 30>(t[184], t[158], st);
-  t[158] = fx::add<29, 40, 29>(t[202], t[228], st);
-  t[228] = fx::add<30, 44, 30>(t[191], t[134], st);
-  t[134] = fx::add<28, 38, 29>(t[248], t[158], st);
-  t[158] = fx::add<30, 42, 30>(t[252], t[228], st);
-  t[228] = fx::mul<36, 38, 28>(std::int32_t{791648372}, t[183], st);
-  t[252] = fx::add<28, 28, 36>(t[134], t[228], st);
-  t[228] = fx::abs<28, 28>(t[183], st);
-  t[183] = fx::mul<41, 42, 28>(std::int32_t{716758436}, t[228], st);
-  t[228] = fx::add<30, 30, 41>(t[158], t[183], st);
-  t[183] = fx::add<28, 43, 28>(t[219], t[252], st);
-  t[252] = fx::add<30, 47, 30>(t[72], t[228], st);
-  t[228] = fx::mul<36, 35, 31>(std::int32_t{871878361}, t[159], st);
-  t[72] = fx::abs<31, 31>(t[159], st);
-  t[159] = fx::mul<40, 39, 31>(std::int32_t{789398668}, t[72], st);
-  t[72] = fx::add<30, 30, 40>(t[74], t[159], st);
-  t[159] = fx::sub<31, 36, 31>(t[228], t[81], st);
-  t[228] = fx::add<30, 35, 30>(t[200], t[72], st);
-  t[72] = fx::sub<30, 31, 31>(t[159], t[70], st);
-  t[159] = fx::add<30, 35, 30>(t[121], t[228], st);
-  t[228] = fx::mul<29, 30, 29>(std::int32_t{957058300}, t[177], st);
-  t[74] = fx::add<29, 30, 29>(t[72], t[228], st);
-  t[228] = fx::abs<29, 29>(t[177], st);
-  t[177] = fx::mul<33, 34, 29>(std::int32_t{866520585}, t[228], st);
-  t[228] = fx::add<30, 30, 33>(t[159], t[177], st);
-  t[177] = fx::add<29, 39, 29>(t[179], t[74], st);
-  t[74] = fx::add<30, 43, 30>(t[181], t[228], st);
-  t[228] = fx::add<29, 40, 29>(t[157], t[177], st);
-  t[177] = fx::add<30, 44, 30>(t[129], t[74], st);
-  t[74] = fx::add<29, 39, 29>(t[57], t[228], st);
-  t[228] = fx::add<30, 43, 30>(t[26], t[177], st);
-  t[177] = fx::mul<37, 38, 28>(std::int32_t{791648372}, t[233], st);
-  t[159] = fx::add<29, 29, 37>(t[74], t[177], st);
-  t[177] = fx::abs<28, 28>(t[233], st);
-  t[233] = fx::mul<41, 42, 28>(std::int32_t{716758436}, t[177], st);
-  t[177] = fx::add<30, 30, 41>(t[228], t[233], st);
-  t[233] = fx::add<29, 44, 29>(t[210], t[159], st);
-  t[159] = fx::add<30, 48, 30>(t[39], t[177], st);
-  t[177] = fx::add<31, 31, 44>(t[154], std::int32_t{1025586750}, st);
-  t[154] = fx::add<31, 31, 34>(t[177], std::int32_t{560842477}, st);
-  t[177] = fx::sub<30, 30, 31>(std::int32_t{620547854}, t[81], st);
-  t[81] = fx::add<31, 35, 31>(t[200], t[154], st);
-  t[154] = fx::sub<30, 30, 31>(t[177], t[70], st);
-  t[177] = fx::add<31, 35, 31>(t[121], t[81], st);
-  t[81] = fx::mul<29, 30, 29>(std::int32_t{957058300}, t[230], st);
-  t[121] = fx::add<29, 30, 29>(t[154], t[81], st);
-  t[81] = fx::abs<29, 29>(t[230], st);
-  t[230] = fx::mul<34, 34, 29>(std::int32_t{866520585}, t[81], st);
-  t[81] = fx::add<31, 31, 34>(t[177], t[230], st);
-  t[230] = fx::add<29, 39, 29>(t[179], t[121], st);
-  t[121] = fx::add<31, 43, 31>(t[181], t[81], st);
-  t[81] = fx::add<29, 40, 29>(t[157], t[230], st);
-  t[230] = fx::add<31, 44, 31>(t[129], t[121], st);
-  t[121] = fx::add<29, 39, 29>(t[57], t[81], st);
-  t[81] = fx::add<31, 43, 31>(t[26], t[230], st);
-  t[230] = fx::mul<38, 38, 29>(std::int32_t{791648372}, t[231], st);
-  t[26] = fx::add<29, 29, 38>(t[121], t[230], st);
-  t[230] = fx::abs<29, 29>(t[231], st);
-  t[231] = fx::mul<42, 42, 29>(std::int32_t{716758436}, t[230], st);
-  t[230] = fx::add<31, 31, 42>(t[81], t[231], st);
-  t[231] = fx::add<29, 44, 29>(t[210], t[26], st);
-  t[26] = fx::add<31, 48, 31>(t[39], t[230], st);
-  t[230] = fx::add<39, 43, 40>(t[175], t[22], st);
-  t[22] = fx::add<39, 43, 39>(t[162], t[230], st);
-  t[230] = fx::mul<39, 38, 31>(std::int32_t{791648372}, t[166], st);
-  t[162] = fx::sub<38, 38, 39>(t[388], t[230], st);
-  t[230] = fx::abs<31, 31>(t[166], st);
-  t[166] = fx::mul<43, 42, 31>(std::int32_t{716758436}, t[230], st);
-  t[230] = fx::add<39, 39, 43>(t[22], t[166], st);
-  t[166] = fx::add<38, 44, 38>(t[208], t[162], st);
-  t[162] = fx::add<39, 48, 39>(t[130], t[230], st);
-  t[230] = fx::add<41, 44, 41>(t[10], t[132], st);
-  t[132] = fx::mul<39, 38, 31>(std::int32_t{791648372}, t[178], st);
-  t[130] = fx::add<39, 40, 39>(t[165], t[132], st);
-  t[132] = fx::abs<31, 31>(t[178], st);
-  t[178] = fx::mul<43, 42, 31>(std::int32_t{716758436}, t[132], st);
-  t[132] = fx::add<40, 41, 43>(t[230], t[178], st);
-  t[178] = fx::add<46, 48, 47>(t[41], t[253], st);
-  t[253] = fx::mul<38, 39, 28>(std::int32_t{1012738170}, t[217], st);
-  t[230] = fx::abs<28, 28>(t[217], st);
-  t[217] = fx::mul<42, 43, 28>(std::int32_t{916933139}, t[230], st);
-  t[230] = fx::add<30, 30, 42>(t[252], t[217], st);
-  t[217] = fx::mul<38, 39, 28>(std::int32_t{879609302}, t[236], st);
-  t[252] = fx::add<37, 38, 38>(t[253], t[217], st);
-  t[217] = fx::abs<28, 28>(t[236], st);
-  t[253] = fx::mul<42, 43, 28>(std::int32_t{796398262}, t[217], st);
-  t[208] = fx::add<30, 30, 42>(t[230], t[253], st);
-  t[253] = fx::mul<38, 38, 29>(std::int32_t{791648372}, t[232], st);
-  t[230] = fx::add<36, 37, 38>(t[252], t[253], st);
-  t[253] = fx::abs<29, 29>(t[232], st);
-  t[232] = fx::mul<42, 42, 29>(std::int32_t{716758436}, t[253], st);
-  t[253] = fx::add<30, 30, 42>(t[208], t[232], st);
-  t[232] = fx::mul<43, 44, 28>(std::int32_t{703687442}, t[236], st);
-  t[236] = fx::add<36, 36, 43>(t[230], t[232], st);
-  t[232] = fx::mul<47, 48, 28>(std::int32_t{637118610}, t[217], st);
-  t[217] = fx::add<30, 30, 47>(t[253], t[232], st);
-  t[232] = fx::abs<29, 29>(t[215], st);
-  t[253] = fx::mul<43, 43, 29>(std::int32_t{916933139}, t[232], st);
-  t[230] = fx::add<30, 30, 43>(t[159], t[253], st);
-  t[159] = fx::mul<42, 42, 29>(std::int32_t{1065030943}, t[215], st);
-  t[208] = fx::mul<43, 43, 29>(std::int32_t{796398262}, t[232], st);
-  t[252] = fx::add<30, 30, 43>(t[230], t[208], st);
-  t[230] = fx::mul<38, 38, 30>(std::int32_t{791648372}, t[216], st);
-  t[22] = fx::sub<38, 38, 42>(t[230], t[159], st);
-  t[230] = fx::abs<30, 30>(t[216], st);
-  t[216] = fx::mul<42, 42, 30>(std::int32_t{716758436}, t[230], st);
-  t[230] = fx::add<30, 30, 42>(t[252], t[216], st);
-  t[216] = fx::mul<44, 44, 29>(std::int32_t{703687442}, t[215], st);
-  t[215] = fx::add<38, 38, 44>(t[22], t[216], st);
-  t[22] = fx::mul<48, 48, 29>(std::int32_t{637118610}, t[232], st);
-  t[232] = fx::add<30, 30, 48>(t[230], t[22], st);
-  t[230] = fx::add<31, 31, 43>(t[26], t[253], st);
-  t[253] = fx::add<31, 43, 31>(t[208], t[230], st);
-  t[230] = fx::mul<39, 39, 29>(std::int32_t{683667534}, t[88], st);
-  t[88] = fx::add<39, 42, 39>(t[159], t[230], st);
-  t[230] = fx::mul<43, 43, 29>(std::int32_t{618992585}, t[86], st);
-  t[159] = fx::add<31, 31, 43>(t[253], t[230], st);
-  t[230] = fx::sub<39, 44, 39>(t[216], t[88], st);
-  t[88] = fx::add<31, 48, 31>(t[22], t[159], st);
-  t[159] = fx::add<36, 39, 36>(t[162], std::int32_t{741956975}, st);
-  t[162] = fx::mul<39, 39, 29>(std::int32_t{1012738170}, t[211], st);
-  t[22] = fx::add<32, 32, 39>(std::int32_t{819479760}, t[162], st);
-  t[162] = fx::mul<43, 43, 29>(std::int32_t{916933139}, t[211], st);
-  t[211] = fx::add<36, 36, 43>(t[159], t[162], st);
-  t[162] = fx::mul<39, 39, 29>(std::int32_t{879609302}, t[234], st);
-  t[159] = fx::add<32, 32, 39>(t[22], t[162], st);
-  t[162] = fx::mul<43, 43, 29>(std::int32_t{796398262}, t[234], st);
-  t[22] = fx::add<36, 36, 43>(t[211], t[162], st);
-  t[162] = fx::mul<44, 44, 29>(std::int32_t{703687442}, t[234], st);
-  t[211] = fx::add<32, 32, 44>(t[159], t[162], st);
-  t[162] = fx::mul<48, 48, 29>(std::int32_t{637118610}, t[234], st);
-  t[234] = fx::add<36, 36, 48>(t[22], t[162], st);
-  t[162] = fx::abs<29, 30>(t[12], st);
-  t[12] = fx::mul<48, 48, 29>(std::int32_t{637118610}, t[162], st);
-  status.saturated = status.saturated | st.saturated;
-}
-
-[[gnu::noinline]] static void model_band_fx_part16(std::int32_t (&t)[407], std::int32_t (&out)[6], fx::Status& status) {
-  (void)out;
-  fx::Status st;  // local, so the flag can stay in a register
-  t[22] = fx::add<46, 46, 48>(t[178], t[12], st);
-  t[178] = fx::mul<40, 40, 29>(std::int32_t{706062387}, t[161], st);
-  t[159] = fx::abs<29, 29>(t[161], st);
-  t[161] = fx::mul<44, 44, 29>(std::int32_t{639268885}, t[159], st);
-  t[159] = fx::add<30, 30, 44>(t[217], t[161], st);
-  t[161] = fx::mul<37, 38, 29>(std::int32_t{791648372}, t[249], st);
-  t[217] = fx::add<37, 40, 37>(t[178], t[161], st);
-  t[161] = fx::abs<29, 29>(t[249], st);
-  t[249] = fx::mul<42, 42, 29>(std::int32_t{716758436}, t[161], st);
-  t[161] = fx::add<30, 30, 42>(t[159], t[249], st);
-  t[249] = fx::add<30, 44, 30>(t[10], t[232], st);
-  t[232] = fx::mul<38, 38, 29>(std::int32_t{791648372}, t[199], st);
-  t[159] = fx::add<38, 40, 38>(t[165], t[232], st);
-  t[232] = fx::abs<29, 29>(t[199], st);
-  t[199] = fx::mul<42, 42, 29>(std::int32_t{716758436}, t[232], st);
-  t[232] = fx::add<30, 30, 42>(t[249], t[199], st);
-  t[199] = fx::add<31, 44, 31>(t[10], t[88], st);
-  t[88] = fx::mul<39, 38, 31>(std::int32_t{791648372}, t[250], st);
-  t[10] = fx::add<39, 40, 39>(t[165], t[88], st);
-  t[88] = fx::abs<31, 31>(t[250], st);
-  t[250] = fx::mul<43, 42, 31>(std::int32_t{716758436}, t[88], st);
-  t[88] = fx::add<31, 31, 43>(t[199], t[250], st);
-  t[250] = fx::add<40, 44, 40>(std::int32_t{639268885}, t[132], st);
-  t[132] = fx::add<36, 40, 36>(t[250], std::int32_t{663794841}, st);
-  t[250] = fx::abs<28, 28>(t[95], st);
-  t[95] = fx::mul<47, 48, 28>(std::int32_t{637118610}, t[250], st);
-  t[199] = fx::add<30, 30, 47>(t[161], t[95], st);
-  t[95] = fx::add<30, 48, 30>(t[41], t[232], st);
-  t[232] = fx::add<31, 48, 31>(t[41], t[88], st);
-  t[88] = fx::add<36, 36, 48>(t[234], t[12], st);
-  t[12] = fx::add<46, 48, 46>(std::int32_t{637118610}, t[22], st);
-  t[22] = fx::add<36, 46, 36>(t[12], std::int32_t{754789564}, st);
-  t[12] = fx::mul<28, 28, 29>(std::int32_t{899801190}, t[25], st);
-  t[234] = fx::mul<45, 45, 29>(std::int32_t{852343285}, t[14], st);
-  t[41] = fx::add<30, 30, 45>(t[199], t[234], st);
-  t[234] = fx::mul<33, 34, 28>(std::int32_t{652503801}, t[270], st);
-  t[199] = fx::add<28, 28, 33>(t[12], t[234], st);
-  t[234] = fx::abs<28, 28>(t[270], st);
-  t[270] = fx::mul<50, 51, 28>(std::int32_t{618089018}, t[234], st);
-  t[234] = fx::add<30, 30, 50>(t[41], t[270], st);
-  t[270] = fx::mul<27, 28, 29>(std::int32_t{1018870932}, t[93], st);
-  t[41] = fx::sub<26, 28, 27>(t[199], t[270], st);
-  t[270] = fx::abs<29, 29>(t[93], st);
-  t[93] = fx::mul<44, 45, 29>(std::int32_t{965132973}, t[270], st);
-  t[270] = fx::add<30, 30, 44>(t[234], t[93], st);
-  t[93] = fx::mul<32, 33, 29>(std::int32_t{896789171}, t[267], st);
-  t[234] = fx::add<26, 26, 32>(t[41], t[93], st);
-  t[93] = fx::abs<29, 29>(t[267], st);
-  t[267] = fx::mul<49, 50, 29>(std::int32_t{849490129}, t[93], st);
-  t[93] = fx::add<30, 30, 49>(t[270], t[267], st);
-  t[267] = fx::mul<33, 34, 28>(std::int32_t{540646618}, t[117], st);
-  t[117] = fx::sub<26, 26, 33>(t[234], t[267], st);
-  t[234] = fx::mul<50, 52, 28>(std::int32_t{1024262958}, t[119], st);
-  t[119] = fx::add<30, 30, 50>(t[93], t[234], st);
-  t[93] = fx::mul<34, 37, 27>(std::int32_t{937443614}, t[272], st);
-  t[270] = fx::add<26, 26, 34>(t[117], t[93], st);
-  t[117] = fx::abs<27, 27>(t[272], st);
-  t[272] = fx::mul<51, 54, 27>(std::int32_t{888000348}, t[117], st);
-  t[117] = fx::add<30, 30, 51>(t[119], t[272], st);
-  t[119] = fx::mul<33, 35, 28>(std::int32_t{871878361}, t[271], st);
-  t[41] = fx::add<26, 26, 33>(t[270], t[119], st);
-  t[119] = fx::abs<28, 28>(t[271], st);
-  t[271] = fx::mul<50, 52, 28>(std::int32_t{825893181}, t[119], st);
-  t[119] = fx::add<30, 30, 50>(t[117], t[271], st);
-  t[271] = fx::mul<29, 31, 27>(std::int32_t{887840054}, t[278], st);
-  t[117] = fx::sub<26, 26, 29>(t[41], t[271], st);
-  t[41] = fx::abs<27, 27>(t[278], st);
-  t[278] = fx::mul<46, 48, 27>(std::int32_t{841013012}, t[41], st);
-  t[41] = fx::add<30, 30, 46>(t[119], t[278], st);
-  t[119] = fx::mul<29, 31, 27>(std::int32_t{885048325}, t[283], st);
-  t[270] = fx::sub<26, 26, 29>(t[117], t[119], st);
-  t[117] = fx::abs<27, 27>(t[283], st);
-  t[283] = fx::mul<46, 48, 27>(std::int32_t{838368526}, t[117], st);
-  t[117] = fx::add<30, 30, 46>(t[41], t[283], st);
-  t[41] = fx::mul<26, 30, 26>(std::int32_t{957058300}, t[287], st);
-  t[199] = fx::add<25, 26, 26>(t[270], t[41], st);
-  t[41] = fx::abs<26, 26>(t[287], st);
-  t[287] = fx::mul<43, 47, 26>(std::int32_t{906580503}, t[41], st);
-  t[41] = fx::add<30, 30, 43>(t[117], t[287], st);
-  t[287] = fx::mul<35, 39, 26>(std::int32_t{1012738170}, t[296], st);
-  t[117] = fx::add<25, 25, 35>(t[199], t[287], st);
-  t[199] = fx::abs<26, 26>(t[296], st);
-  t[296] = fx::mul<52, 56, 26>(std::int32_t{959323669}, t[199], st);
-  t[199] = fx::add<30, 30, 52>(t[41], t[296], st);
-  t[41] = fx::mul<37, 40, 26>(std::int32_t{706062387}, t[255], st);
-  t[270] = fx::add<25, 25, 37>(t[117], t[41], st);
-  t[117] = fx::abs<26, 26>(t[255], st);
-  t[255] = fx::mul<54, 57, 26>(std::int32_t{668822781}, t[117], st);
-  t[117] = fx::add<30, 30, 54>(t[199], t[255], st);
-  t[199] = fx::mul<36, 39, 26>(std::int32_t{879609302}, t[291], st);
-  t[12] = fx::add<25, 25, 36>(t[270], t[199], st);
-  t[270] = fx::abs<26, 26>(t[291], st);
-  t[291] = fx::mul<53, 56, 26>(std::int32_t{833216371}, t[270], st);
-  t[270] = fx::add<30, 30, 53>(t[117], t[291], st);
-  t[117] = fx::mul<34, 38, 25>(std::int32_t{791648372}, t[305], st);
-  t[161] = fx::add<25, 25, 34>(t[12], t[117], st);
-  t[117] = fx::abs<25, 25>(t[305], st);
-  t[305] = fx::mul<51, 55, 25>(std::int32_t{749894734}, t[117], st);
-  t[117] = fx::add<30, 30, 51>(t[270], t[305], st);
-  t[305] = fx::mul<40, 44, 25>(std::int32_t{703687442}, t[261], st);
-  t[270] = fx::add<25, 25, 40>(t[161], t[305], st);
-  t[161] = fx::abs<25, 25>(t[261], st);
-  t[261] = fx::mul<57, 61, 25>(std::int32_t{666573097}, t[161], st);
-  t[161] = fx::add<30, 30, 57>(t[117], t[261], st);
-  t[117] = fx::abs<28, 28>(t[276], st);
-  t[12] = fx::mul<47, 48, 28>(std::int32_t{841013012}, t[117], st);
-  t[165] = fx::add<30, 30, 47>(t[95], t[12], st);
-  t[95] = fx::mul<29, 30, 28>(std::int32_t{886444190}, t[276], st);
-  t[276] = fx::mul<47, 48, 28>(std::int32_t{838368526}, t[117], st);
-  t[117] = fx::add<30, 30, 47>(t[165], t[276], st);
-  t[165] = fx::mul<27, 30, 27>(std::int32_t{957058300}, t[279], st);
-  t[249] = fx::sub<26, 27, 29>(t[165], t[95], st);
-  t[165] = fx::abs<27, 27>(t[279], st);
-  t[279] = fx::mul<44, 47, 27>(std::int32_t{906580503}, t[165], st);
-  t[165] = fx::add<30, 30, 44>(t[117], t[279], st);
-  t[279] = fx::mul<36, 39, 27>(std::int32_t{1012738170}, t[136], st);
-  t[117] = fx::sub<26, 26, 36>(t[249], t[279], st);
-  t[249] = fx::abs<27, 27>(t[136], st);
-  t[136] = fx::mul<53, 56, 27>(std::int32_t{959323669}, t[249], st);
-  t[249] = fx::add<30, 30, 53>(t[165], t[136], st);
-  t[165] = fx::mul<38, 40, 27>(std::int32_t{706062387}, t[297], st);
-  t[178] = fx::add<26, 26, 38>(t[117], t[165], st);
-  t[117] = fx::abs<27, 27>(t[297], st);
-  t[297] = fx::mul<55, 57, 27>(std::int32_t{668822781}, t[117], st);
-  t[117] = fx::add<30, 30, 55>(t[249], t[297], st);
-  t[249] = fx::mul<36, 39, 27>(std::int32_t{879609302}, t[300], st);
-  t[216] = fx::add<26, 26, 36>(t[178], t[249], st);
-  t[178] = fx::abs<27, 27>(t[300], st);
-  t[300] = fx::mul<53, 56, 27>(std::int32_t{833216371}, t[178], st);
-  t[178] = fx::add<30, 30, 53>(t[117], t[300], st);
-  t[117] = fx::mul<34, 38, 26>(std::int32_t{791648372}, t[260], st);
-  t[253] = fx::add<26, 26, 34>(t[216], t[117], st);
-  t[117] = fx::abs<26, 26>(t[260], st);
-  t[260] = fx::mul<51, 55, 26>(std::int32_t{749894734}, t[117], st);
-  t[117] = fx::add<30, 30, 51>(t[178], t[260], st);
-  t[260] = fx::mul<40, 44, 26>(std::int32_t{703687442}, t[304], st);
-  t[178] = fx::add<26, 26, 40>(t[253], t[260], st);
-  t[253] = fx::abs<26, 26>(t[304], st);
-  t[304] = fx::mul<57, 61, 26>(std::int32_t{666573097}, t[253], st);
-  t[253] = fx::add<30, 30, 57>(t[117], t[304], st);
-  t[117] = fx::add<31, 31, 47>(t[232], t[12], st);
-  t[232] = fx::add<31, 47, 31>(t[276], t[117], st);
-  t[117] = fx::mul<27, 30, 27>(std::int32_t{957058300}, t[275], st);
-  t[216] = fx::add<27, 29, 27>(t[95], t[117], st);
-  t[117] = fx::abs<27, 27>(t[275], st);
-  t[275] = fx::mul<44, 47, 27>(std::int32_t{906580503}, t[117], st);
-  t[117] = fx::add<31, 31, 44>(t[232], t[275], st);
-  t[275] = fx::add<27, 36, 27>(t[279], t[216], st);
-  t[216] = fx::add<31, 53, 31>(t[136], t[117], st);
-  t[117] = fx::sub<27, 38, 27>(t[165], t[275], st);
-  t[275] = fx::add<31, 55, 31>(t[297], t[216], st);
-  t[216] = fx::add<27, 36, 27>(t[249], t[117], st);
-  t[117] = fx::add<31, 53, 31>(t[300], t[275], st);
-  t[275] = fx::mul<35, 38, 26>(std::int32_t{791648372}, t[58], st);
-  t[232] = fx::add<27, 27, 35>(t[216], t[275], st);
-  t[275] = fx::abs<26, 26>(t[58], st);
-  t[58] = fx::mul<52, 55, 26>(std::int32_t{749894734}, t[275], st);
-  t[275] = fx::add<31, 31, 52>(t[117], t[58], st);
-  t[58] = fx::add<27, 40, 27>(t[260], t[232], st);
-  t[232] = fx::add<31, 57, 31>(t[304], t[275], st);
-  t[275] = fx::mul<30, 31, 28>(std::int32_t{887840054}, t[125], st);
-  t[117] = fx::abs<28, 28>(t[125], st);
-  t[216] = fx::mul<47, 48, 28>(std::int32_t{841013012}, t[117], st);
-  t[208] = fx::add<36, 36, 47>(t[88], t[216], st);
-  t[88] = fx::mul<30, 31, 28>(std::int32_t{885048325}, t[124], st);
-  t[26] = fx::add<29, 30, 30>(t[275], t[88], st);
-  t[88] = fx::abs<28, 28>(t[124], st);
-  t[275] = fx::mul<47, 48, 28>(std::int32_t{838368526}, t[88], st);
-  t[252] = fx::add<36, 36, 47>(t[208], t[275], st);
-  t[208] = fx::mul<37, 39, 28>(std::int32_t{1012738170}, t[262], st);
-  t[388] = fx::sub<29, 37, 29>(t[208], t[26], st);
-  t[208] = fx::abs<28, 28>(t[262], st);
-  t[262] = fx::mul<54, 56, 28>(std::int32_t{959323669}, t[208], st);
-  t[208] = fx::add<36, 36, 54>(t[252], t[262], st);
-  t[252] = fx::mul<38, 40, 27>(std::int32_t{706062387}, t[298], st);
-  t[26] = fx::add<29, 29, 38>(t[388], t[252], st);
-  t[252] = fx::abs<27, 27>(t[298], st);
-  t[298] = fx::mul<55, 57, 27>(std::int32_t{668822781}, t[252], st);
-  t[252] = fx::add<36, 36, 55>(t[208], t[298], st);
-  t[208] = fx::mul<37, 39, 28>(std::int32_t{879609302}, t[301], st);
-  t[388] = fx::sub<29, 29, 37>(t[26], t[208], st);
-  t[208] = fx::abs<28, 28>(t[301], st);
-  t[301] = fx::mul<54, 56, 28>(std::int32_t{833216371}, t[208], st);
-  t[208] = fx::add<36, 36, 54>(t[252], t[301], st);
-  t[252] = fx::mul<37, 38, 28>(std::int32_t{791648372}, t[302], st);
-  t[26] = fx::add<29, 29, 37>(t[388], t[252], st);
-  t[252] = fx::abs<28, 28>(t[302], st);
-  t[302] = fx::mul<54, 55, 28>(std::int32_t{749894734}, t[252], st);
-  t[252] = fx::add<36, 36, 54>(t[208], t[302], st);
-  t[302] = fx::mul<41, 44, 26>(std::int32_t{703687442}, t[83], st);
-  t[208] = fx::add<29, 29, 41>(t[26], t[302], st);
-  t[26] = fx::abs<26, 26>(t[83], st);
-  t[83] = fx::mul<58, 61, 26>(std::int32_t{666573097}, t[26], st);
-  t[26] = fx::add<36, 36, 58>(t[252], t[83], st);
-  t[252] = fx::mul<37, 39, 27>(std::int32_t{1012738170}, t[290], st);
-  t[175] = fx::abs<27, 27>(t[290], st);
-  t[290] = fx::mul<54, 56, 27>(std::int32_t{959323669}, t[175], st);
-  t[175] = fx::add<36, 36, 54>(t[132], t[290], st);
-  t[132] = fx::mul<40, 40, 29>(std::int32_t{706062387}, t[120], st);
-  t[39] = fx::add<36, 37, 40>(t[252], t[132], st);
-  status.saturated = status.saturated | st.saturated;
-}
-
-[[gnu::noinline]] static void model_band_fx_part17(std::int32_t (&t)[407], std::int32_t (&out)[6], fx::Status& status) {
-  (void)out;
-  fx::Status st;  // local, so the flag can stay in a register
-  t[132] = fx::abs<29, 29>(t[120], st);
-  t[120] = fx::mul<57, 57, 29>(std::int32_t{668822781}, t[132], st);
-  t[132] = fx::add<36, 36, 57>(t[175], t[120], st);
-  t[175] = fx::mul<37, 39, 27>(std::int32_t{879609302}, t[289], st);
-  t[252] = fx::add<36, 36, 37>(t[39], t[175], st);
-  t[175] = fx::abs<27, 27>(t[289], st);
-  t[289] = fx::mul<54, 56, 27>(std::int32_t{833216371}, t[175], st);
-  t[175] = fx::add<36, 36, 54>(t[132], t[289], st);
-  t[132] = fx::mul<36, 38, 28>(std::int32_t{791648372}, t[258], st);
-  t[39] = fx::add<35, 36, 36>(t[252], t[132], st);
-  t[132] = fx::abs<28, 28>(t[258], st);
-  t[258] = fx::mul<53, 55, 28>(std::int32_t{749894734}, t[132], st);
-  t[132] = fx::add<36, 36, 53>(t[175], t[258], st);
-  t[258] = fx::mul<41, 44, 26>(std::int32_t{703687442}, t[224], st);
-  t[175] = fx::add<35, 35, 41>(t[39], t[258], st);
-  t[39] = fx::abs<26, 26>(t[224], st);
-  t[224] = fx::mul<58, 61, 26>(std::int32_t{666573097}, t[39], st);
-  t[39] = fx::add<36, 36, 58>(t[132], t[224], st);
-  t[132] = fx::abs<28, 28>(t[265], st);
-  t[265] = fx::mul<60, 61, 28>(std::int32_t{666573097}, t[132], st);
-  t[210] = fx::add<36, 36, 60>(t[22], t[265], st);
-  t[22] = fx::add<30, 50, 30>(t[234], t[161], st);
-  t[161] = fx::sub<32, 34, 33>(t[93], t[267], st);
-  t[93] = fx::add<30, 51, 30>(t[272], t[22], st);
-  t[22] = fx::mul<34, 35, 29>(std::int32_t{871878361}, t[256], st);
-  t[272] = fx::add<32, 32, 34>(t[161], t[22], st);
-  t[22] = fx::abs<29, 29>(t[256], st);
-  t[256] = fx::mul<51, 52, 29>(std::int32_t{825893181}, t[22], st);
-  t[22] = fx::add<30, 30, 51>(t[93], t[256], st);
-  t[256] = fx::sub<29, 32, 29>(t[272], t[271], st);
-  t[272] = fx::add<30, 46, 30>(t[278], t[22], st);
-  t[22] = fx::sub<28, 29, 29>(t[256], t[119], st);
-  t[256] = fx::add<30, 46, 30>(t[283], t[272], st);
-  t[272] = fx::mul<27, 30, 26>(std::int32_t{957058300}, t[274], st);
-  t[283] = fx::add<26, 28, 27>(t[22], t[272], st);
-  t[272] = fx::abs<26, 26>(t[274], st);
-  t[274] = fx::mul<44, 47, 26>(std::int32_t{906580503}, t[272], st);
-  t[272] = fx::add<30, 30, 44>(t[256], t[274], st);
-  t[274] = fx::add<26, 35, 26>(t[287], t[283], st);
-  t[283] = fx::add<30, 52, 30>(t[296], t[272], st);
-  t[272] = fx::add<26, 37, 26>(t[41], t[274], st);
-  t[274] = fx::add<30, 54, 30>(t[255], t[283], st);
-  t[283] = fx::add<26, 36, 26>(t[199], t[272], st);
-  t[272] = fx::add<30, 53, 30>(t[291], t[274], st);
-  t[274] = fx::mul<34, 38, 25>(std::int32_t{791648372}, t[293], st);
-  t[291] = fx::add<26, 26, 34>(t[283], t[274], st);
-  t[274] = fx::abs<25, 25>(t[293], st);
-  t[293] = fx::mul<51, 55, 25>(std::int32_t{749894734}, t[274], st);
-  t[274] = fx::add<30, 30, 51>(t[272], t[293], st);
-  t[293] = fx::add<26, 40, 26>(t[305], t[291], st);
-  t[291] = fx::add<30, 57, 30>(t[261], t[274], st);
-  t[274] = fx::add<30, 47, 30>(t[12], t[253], st);
-  t[253] = fx::add<30, 47, 30>(t[276], t[274], st);
-  t[274] = fx::mul<27, 30, 27>(std::int32_t{957058300}, t[257], st);
-  t[261] = fx::sub<27, 27, 29>(t[274], t[95], st);
-  t[274] = fx::abs<27, 27>(t[257], st);
-  t[257] = fx::mul<44, 47, 27>(std::int32_t{906580503}, t[274], st);
-  t[274] = fx::add<30, 30, 44>(t[253], t[257], st);
-  t[257] = fx::sub<27, 27, 36>(t[261], t[279], st);
-  t[261] = fx::add<30, 53, 30>(t[136], t[274], st);
-  t[274] = fx::add<27, 38, 27>(t[165], t[257], st);
-  t[257] = fx::add<30, 55, 30>(t[297], t[261], st);
-  t[261] = fx::add<27, 36, 27>(t[249], t[274], st);
-  t[274] = fx::add<30, 53, 30>(t[300], t[257], st);
-  t[257] = fx::mul<34, 38, 26>(std::int32_t{791648372}, t[280], st);
-  t[253] = fx::add<27, 27, 34>(t[261], t[257], st);
-  t[257] = fx::abs<26, 26>(t[280], st);
-  t[280] = fx::mul<51, 55, 26>(std::int32_t{749894734}, t[257], st);
-  t[257] = fx::add<30, 30, 51>(t[274], t[280], st);
-  t[280] = fx::add<27, 40, 27>(t[260], t[253], st);
-  t[253] = fx::add<30, 57, 30>(t[304], t[257], st);
-  t[257] = fx::add<31, 47, 31>(t[12], t[232], st);
-  t[232] = fx::add<31, 47, 31>(t[276], t[257], st);
-  t[257] = fx::mul<28, 30, 28>(std::int32_t{957058300}, t[299], st);
-  t[276] = fx::add<27, 29, 28>(t[95], t[257], st);
-  t[257] = fx::abs<28, 28>(t[299], st);
-  t[299] = fx::mul<45, 47, 28>(std::int32_t{906580503}, t[257], st);
-  t[257] = fx::add<31, 31, 45>(t[232], t[299], st);
-  t[299] = fx::add<27, 36, 27>(t[279], t[276], st);
-  t[276] = fx::add<31, 53, 31>(t[136], t[257], st);
-  t[257] = fx::sub<27, 38, 27>(t[165], t[299], st);
-  t[299] = fx::add<31, 55, 31>(t[297], t[276], st);
-  t[276] = fx::add<27, 36, 27>(t[249], t[257], st);
-  t[257] = fx::add<31, 53, 31>(t[300], t[299], st);
-  t[299] = fx::mul<35, 38, 27>(std::int32_t{791648372}, t[277], st);
-  t[300] = fx::add<27, 27, 35>(t[276], t[299], st);
-  t[299] = fx::abs<27, 27>(t[277], st);
-  t[277] = fx::mul<52, 55, 27>(std::int32_t{749894734}, t[299], st);
-  t[299] = fx::add<31, 31, 52>(t[257], t[277], st);
-  t[277] = fx::add<27, 40, 27>(t[260], t[300], st);
-  t[300] = fx::add<31, 57, 31>(t[304], t[299], st);
-  t[299] = fx::add<36, 47, 36>(t[216], t[26], st);
-  t[26] = fx::add<36, 47, 36>(t[275], t[299], st);
-  t[299] = fx::add<36, 54, 36>(t[262], t[26], st);
-  t[26] = fx::add<36, 55, 36>(t[298], t[299], st);
-  t[299] = fx::add<36, 54, 36>(t[301], t[26], st);
-  t[26] = fx::mul<38, 38, 29>(std::int32_t{791648372}, t[294], st);
-  t[301] = fx::add<29, 29, 38>(t[388], t[26], st);
-  t[26] = fx::abs<29, 29>(t[294], st);
-  t[294] = fx::mul<55, 55, 29>(std::int32_t{749894734}, t[26], st);
-  t[26] = fx::add<36, 36, 55>(t[299], t[294], st);
-  t[294] = fx::add<29, 41, 29>(t[302], t[301], st);
-  t[301] = fx::add<36, 58, 36>(t[83], t[26], st);
-  t[26] = fx::add<36, 54, 36>(t[290], t[39], st);
-  t[39] = fx::add<36, 57, 36>(t[120], t[26], st);
-  t[26] = fx::add<36, 54, 36>(t[289], t[39], st);
-  t[39] = fx::mul<36, 38, 28>(std::int32_t{791648372}, t[307], st);
-  t[289] = fx::add<35, 36, 36>(t[252], t[39], st);
-  t[39] = fx::abs<28, 28>(t[307], st);
-  t[307] = fx::mul<54, 55, 28>(std::int32_t{749894734}, t[39], st);
-  t[39] = fx::add<36, 36, 54>(t[26], t[307], st);
-  t[307] = fx::add<35, 41, 35>(t[258], t[289], st);
-  t[289] = fx::add<36, 58, 36>(t[224], t[39], st);
-  t[39] = fx::add<36, 60, 36>(t[265], t[210], st);
-  t[210] = fx::abs<28, 28>(t[126], st);
-  t[265] = fx::mul<46, 48, 28>(std::int32_t{841013012}, t[210], st);
-  t[224] = fx::add<30, 30, 46>(t[291], t[265], st);
-  t[265] = fx::mul<38, 39, 28>(std::int32_t{714682558}, t[126], st);
-  t[126] = fx::mul<46, 48, 28>(std::int32_t{838368526}, t[210], st);
-  t[210] = fx::add<30, 30, 46>(t[224], t[126], st);
-  t[126] = fx::mul<36, 39, 27>(std::int32_t{1012738170}, t[288], st);
-  t[224] = fx::add<36, 38, 36>(t[265], t[126], st);
-  t[126] = fx::abs<27, 27>(t[288], st);
-  t[288] = fx::mul<53, 56, 27>(std::int32_t{959323669}, t[126], st);
-  t[126] = fx::add<30, 30, 53>(t[210], t[288], st);
-  t[288] = fx::mul<38, 40, 27>(std::int32_t{706062387}, t[269], st);
-  t[210] = fx::add<35, 36, 38>(t[224], t[288], st);
-  t[288] = fx::abs<27, 27>(t[269], st);
-  t[269] = fx::mul<55, 57, 27>(std::int32_t{668822781}, t[288], st);
-  t[288] = fx::add<30, 30, 55>(t[126], t[269], st);
-  t[269] = fx::mul<36, 39, 27>(std::int32_t{879609302}, t[264], st);
-  t[126] = fx::add<35, 35, 36>(t[210], t[269], st);
-  t[269] = fx::abs<27, 27>(t[264], st);
-  t[264] = fx::mul<53, 56, 27>(std::int32_t{833216371}, t[269], st);
-  t[269] = fx::add<30, 30, 53>(t[288], t[264], st);
-  t[264] = fx::mul<35, 38, 27>(std::int32_t{791648372}, t[268], st);
-  t[288] = fx::add<34, 35, 35>(t[126], t[264], st);
-  t[264] = fx::abs<27, 27>(t[268], st);
-  t[268] = fx::mul<52, 55, 27>(std::int32_t{749894734}, t[264], st);
-  t[264] = fx::add<30, 30, 52>(t[269], t[268], st);
-  t[268] = fx::mul<40, 44, 26>(std::int32_t{703687442}, t[295], st);
-  t[269] = fx::add<34, 34, 40>(t[288], t[268], st);
-  t[268] = fx::abs<26, 26>(t[295], st);
-  t[295] = fx::mul<57, 61, 26>(std::int32_t{666573097}, t[268], st);
-  t[268] = fx::add<30, 30, 57>(t[264], t[295], st);
-  t[295] = fx::mul<30, 31, 28>(std::int32_t{887840054}, t[124], st);
-  t[124] = fx::mul<47, 48, 28>(std::int32_t{841013012}, t[88], st);
-  t[88] = fx::add<30, 30, 47>(t[253], t[124], st);
-  t[253] = fx::mul<30, 31, 28>(std::int32_t{885048325}, t[125], st);
-  t[125] = fx::add<29, 30, 30>(t[295], t[253], st);
-  t[253] = fx::mul<47, 48, 28>(std::int32_t{838368526}, t[117], st);
-  t[117] = fx::add<30, 30, 47>(t[88], t[253], st);
-  t[88] = fx::mul<37, 39, 28>(std::int32_t{1012738170}, t[292], st);
-  t[295] = fx::sub<29, 37, 29>(t[88], t[125], st);
-  t[88] = fx::abs<28, 28>(t[292], st);
-  t[292] = fx::mul<54, 56, 28>(std::int32_t{959323669}, t[88], st);
-  t[88] = fx::add<30, 30, 54>(t[117], t[292], st);
-  t[117] = fx::mul<39, 40, 28>(std::int32_t{706062387}, t[273], st);
-  t[125] = fx::add<29, 29, 39>(t[295], t[117], st);
-  t[117] = fx::abs<28, 28>(t[273], st);
-  t[273] = fx::mul<56, 57, 28>(std::int32_t{668822781}, t[117], st);
-  t[117] = fx::add<30, 30, 56>(t[88], t[273], st);
-  t[88] = fx::mul<37, 39, 28>(std::int32_t{879609302}, t[303], st);
-  t[295] = fx::add<29, 29, 37>(t[125], t[88], st);
-  t[88] = fx::abs<28, 28>(t[303], st);
-  t[303] = fx::mul<54, 56, 28>(std::int32_t{833216371}, t[88], st);
-  t[88] = fx::add<30, 30, 54>(t[117], t[303], st);
-  t[117] = fx::mul<35, 38, 27>(std::int32_t{791648372}, t[65], st);
-  t[125] = fx::add<29, 29, 35>(t[295], t[117], st);
-  t[117] = fx::abs<27, 27>(t[65], st);
-  t[65] = fx::mul<52, 55, 27>(std::int32_t{749894734}, t[117], st);
-  t[117] = fx::add<30, 30, 52>(t[88], t[65], st);
-  t[65] = fx::mul<41, 44, 26>(std::int32_t{703687442}, t[138], st);
-  t[88] = fx::add<29, 29, 41>(t[125], t[65], st);
-  t[125] = fx::abs<26, 26>(t[138], st);
-  t[138] = fx::mul<58, 61, 26>(std::int32_t{666573097}, t[125], st);
-  t[125] = fx::add<30, 30, 58>(t[117], t[138], st);
-  t[117] = fx::add<31, 31, 47>(t[300], t[124], st);
-  t[124] = fx::add<31, 47, 31>(t[253], t[117], st);
-  t[117] = fx::add<31, 54, 31>(t[292], t[124], st);
-  t[124] = fx::add<31, 56, 31>(t[273], t[117], st);
-  t[117] = fx::add<31, 54, 31>(t[303], t[124], st);
-  t[124] = fx::mul<37, 38, 28>(std::int32_t{791648372}, t[286], st);
-  t[303] = fx::add<29, 29, 37>(t[295], t[124], st);
-  t[124] = fx::abs<28, 28>(t[286], st);
-  t[286] = fx::mul<54, 55, 28>(std::int32_t{749894734}, t[124], st);
-  t[124] = fx::add<31, 31, 54>(t[117], t[286], st);
-  t[286] = fx::add<29, 41, 29>(t[65], t[303], st);
-  t[303] = fx::add<31, 58, 31>(t[138], t[124], st);
-  t[124] = fx::mul<38, 39, 28>(std::int32_t{1012738170}, t[128], st);
-  t[138] = fx::abs<28, 28>(t[128], st);
-  t[65] = fx::mul<55, 56, 28>(std::int32_t{959323669}, t[138], st);
-  t[117] = fx::add<36, 36, 55>(t[301], t[65], st);
-  t[65] = fx::mul<39, 40, 28>(std::int32_t{706062387}, t[259], st);
-  t[301] = fx::add<37, 38, 39>(t[124], t[65], st);
-  t[65] = fx::abs<28, 28>(t[259], st);
-  t[259] = fx::mul<56, 57, 28>(std::int32_t{668822781}, t[65], st);
-  t[65] = fx::add<36, 36, 56>(t[117], t[259], st);
-  t[259] = fx::mul<38, 39, 28>(std::int32_t{879609302}, t[128], st);
-  t[128] = fx::add<36, 37, 38>(t[301], t[259], st);
-  status.saturated = status.saturated | st.saturated;
-}
-
-[[gnu::noinline]] static void model_band_fx_part18(std::int32_t (&t)[407], std::int32_t (&out)[6], fx::Status& status) {
-  (void)out;
-  fx::Status st;  // local, so the flag can stay in a register
-  t[259] = fx::mul<55, 56, 28>(std::int32_t{833216371}, t[138], st);
-  t[138] = fx::add<36, 36, 55>(t[65], t[259], st);
-  t[259] = fx::mul<41, 44, 27>(std::int32_t{703687442}, t[149], st);
-  t[65] = fx::add<36, 36, 41>(t[128], t[259], st);
-  t[259] = fx::abs<27, 27>(t[149], st);
-  t[149] = fx::mul<58, 61, 27>(std::int32_t{666573097}, t[259], st);
-  t[259] = fx::add<36, 36, 58>(t[138], t[149], st);
-  t[149] = fx::mul<37, 39, 28>(std::int32_t{1012738170}, t[143], st);
-  t[138] = fx::abs<28, 28>(t[143], st);
-  t[128] = fx::mul<54, 56, 28>(std::int32_t{959323669}, t[138], st);
-  t[301] = fx::add<36, 36, 54>(t[289], t[128], st);
-  t[289] = fx::mul<40, 40, 29>(std::int32_t{706062387}, t[66], st);
-  t[117] = fx::sub<37, 40, 37>(t[289], t[149], st);
-  t[289] = fx::abs<29, 29>(t[66], st);
-  t[66] = fx::mul<57, 57, 29>(std::int32_t{668822781}, t[289], st);
-  t[289] = fx::add<36, 36, 57>(t[301], t[66], st);
-  t[66] = fx::mul<37, 39, 28>(std::int32_t{879609302}, t[143], st);
-  t[143] = fx::add<36, 37, 37>(t[117], t[66], st);
-  t[117] = fx::mul<54, 56, 28>(std::int32_t{833216371}, t[138], st);
-  t[138] = fx::add<36, 36, 54>(t[289], t[117], st);
-  t[289] = fx::mul<41, 44, 27>(std::int32_t{703687442}, t[281], st);
-  t[301] = fx::add<36, 36, 41>(t[143], t[289], st);
-  t[289] = fx::abs<27, 27>(t[281], st);
-  t[281] = fx::mul<59, 61, 27>(std::int32_t{666573097}, t[289], st);
-  t[289] = fx::add<36, 36, 59>(t[138], t[281], st);
-  t[281] = fx::abs<29, 29>(t[133], st);
-  t[133] = fx::mul<61, 61, 29>(std::int32_t{666573097}, t[281], st);
-  t[138] = fx::add<36, 36, 61>(t[39], t[133], st);
-  t[133] = fx::mul<36, 39, 27>(std::int32_t{1012738170}, t[147], st);
-  t[39] = fx::abs<27, 27>(t[147], st);
-  t[147] = fx::mul<53, 56, 27>(std::int32_t{959323669}, t[39], st);
-  t[39] = fx::add<30, 30, 53>(t[268], t[147], st);
-  t[147] = fx::mul<38, 40, 27>(std::int32_t{706062387}, t[310], st);
-  t[268] = fx::add<36, 36, 38>(t[133], t[147], st);
-  t[147] = fx::abs<27, 27>(t[310], st);
-  t[310] = fx::mul<55, 57, 27>(std::int32_t{668822781}, t[147], st);
-  t[147] = fx::add<30, 30, 55>(t[39], t[310], st);
-  t[310] = fx::mul<36, 39, 27>(std::int32_t{879609302}, t[311], st);
-  t[39] = fx::add<35, 36, 36>(t[268], t[310], st);
-  t[310] = fx::abs<27, 27>(t[311], st);
-  t[311] = fx::mul<53, 56, 27>(std::int32_t{833216371}, t[310], st);
-  t[310] = fx::add<30, 30, 53>(t[147], t[311], st);
-  t[311] = fx::mul<35, 38, 27>(std::int32_t{791648372}, t[141], st);
-  t[147] = fx::add<34, 35, 35>(t[39], t[311], st);
-  t[311] = fx::abs<27, 27>(t[141], st);
-  t[141] = fx::mul<52, 55, 27>(std::int32_t{749894734}, t[311], st);
-  t[311] = fx::add<30, 30, 52>(t[310], t[141], st);
-  t[141] = fx::mul<41, 44, 26>(std::int32_t{703687442}, t[146], st);
-  t[310] = fx::add<34, 34, 41>(t[147], t[141], st);
-  t[141] = fx::abs<26, 26>(t[146], st);
-  t[146] = fx::mul<58, 61, 26>(std::int32_t{666573097}, t[141], st);
-  t[141] = fx::add<30, 30, 58>(t[311], t[146], st);
-  t[146] = fx::mul<37, 39, 28>(std::int32_t{1012738170}, t[145], st);
-  t[311] = fx::abs<28, 28>(t[145], st);
-  t[145] = fx::mul<54, 56, 28>(std::int32_t{959323669}, t[311], st);
-  t[311] = fx::add<30, 30, 54>(t[125], t[145], st);
-  t[125] = fx::mul<39, 40, 28>(std::int32_t{706062387}, t[308], st);
-  t[147] = fx::add<37, 37, 39>(t[146], t[125], st);
-  t[125] = fx::abs<28, 28>(t[308], st);
-  t[308] = fx::mul<56, 57, 28>(std::int32_t{668822781}, t[125], st);
-  t[125] = fx::add<30, 30, 56>(t[311], t[308], st);
-  t[311] = fx::mul<37, 39, 28>(std::int32_t{879609302}, t[309], st);
-  t[146] = fx::add<36, 37, 37>(t[147], t[311], st);
-  t[311] = fx::abs<28, 28>(t[309], st);
-  t[309] = fx::mul<54, 56, 28>(std::int32_t{833216371}, t[311], st);
-  t[311] = fx::add<30, 30, 54>(t[125], t[309], st);
-  t[125] = fx::mul<36, 38, 27>(std::int32_t{791648372}, t[142], st);
-  t[147] = fx::sub<35, 36, 36>(t[125], t[146], st);
-  t[125] = fx::abs<27, 27>(t[142], st);
-  t[142] = fx::mul<53, 55, 27>(std::int32_t{749894734}, t[125], st);
-  t[125] = fx::add<30, 30, 53>(t[311], t[142], st);
-  t[142] = fx::mul<42, 44, 27>(std::int32_t{703687442}, t[82], st);
-  t[311] = fx::add<35, 35, 42>(t[147], t[142], st);
-  t[147] = fx::abs<27, 27>(t[82], st);
-  t[82] = fx::mul<59, 61, 27>(std::int32_t{666573097}, t[147], st);
-  t[147] = fx::add<30, 30, 59>(t[125], t[82], st);
-  t[125] = fx::add<31, 31, 54>(t[303], t[145], st);
-  t[145] = fx::add<31, 56, 31>(t[308], t[125], st);
-  t[125] = fx::add<31, 54, 31>(t[309], t[145], st);
-  t[145] = fx::mul<37, 38, 28>(std::int32_t{791648372}, t[284], st);
-  t[309] = fx::add<35, 36, 37>(t[146], t[145], st);
-  t[145] = fx::abs<28, 28>(t[284], st);
-  t[284] = fx::mul<54, 55, 28>(std::int32_t{749894734}, t[145], st);
-  t[145] = fx::add<31, 31, 54>(t[125], t[284], st);
-  t[284] = fx::sub<35, 42, 35>(t[142], t[309], st);
-  t[309] = fx::add<31, 59, 31>(t[82], t[145], st);
-  t[145] = fx::add<36, 36, 54>(t[259], t[128], st);
-  t[128] = fx::mul<39, 40, 28>(std::int32_t{706062387}, t[306], st);
-  t[259] = fx::add<37, 37, 39>(t[149], t[128], st);
-  t[128] = fx::abs<28, 28>(t[306], st);
-  t[306] = fx::mul<56, 57, 28>(std::int32_t{668822781}, t[128], st);
-  t[128] = fx::add<36, 36, 56>(t[145], t[306], st);
-  t[306] = fx::sub<36, 37, 37>(t[259], t[66], st);
-  t[259] = fx::add<36, 54, 36>(t[117], t[128], st);
-  t[128] = fx::mul<42, 44, 28>(std::int32_t{703687442}, t[150], st);
-  t[117] = fx::sub<36, 36, 42>(t[306], t[128], st);
-  t[128] = fx::abs<28, 28>(t[150], st);
-  t[150] = fx::mul<59, 61, 28>(std::int32_t{666573097}, t[128], st);
-  t[128] = fx::add<36, 36, 59>(t[259], t[150], st);
-  t[150] = fx::abs<28, 28>(t[152], st);
-  t[152] = fx::mul<60, 61, 28>(std::int32_t{666573097}, t[150], st);
-  t[259] = fx::add<36, 36, 60>(t[289], t[152], st);
+  t[14] = fx::abs<28, 28>(t[76], st);
+  t[76] = fx::abs<29, 29>(t[88], st);
+  t[200] = fx::abs<29, 30>(t[12], st);
+  t[12] = fx::abs<28, 28>(t[95], st);
+  t[95] = fx::abs<28, 28>(t[265], st);
+  t[265] = fx::abs<29, 29>(t[133], st);
+  t[133] = fx::abs<28, 28>(t[152], st);
   t[152] = fx::abs<28, 28>(t[75], st);
-  t[75] = fx::mul<60, 61, 28>(std::int32_t{666573097}, t[152], st);
-  t[289] = fx::add<36, 36, 60>(t[138], t[75], st);
   t[75] = fx::abs<26, 26>(t[282], st);
-  t[282] = fx::mul<58, 61, 26>(std::int32_t{666573097}, t[75], st);
-  t[138] = fx::add<30, 30, 58>(t[141], t[282], st);
   t[282] = fx::abs<27, 27>(t[73], st);
-  t[73] = fx::mul<59, 61, 27>(std::int32_t{666573097}, t[282], st);
-  t[141] = fx::add<30, 30, 59>(t[147], t[73], st);
-  t[147] = fx::add<31, 31, 59>(t[309], t[73], st);
   t[73] = fx::abs<28, 28>(t[137], st);
-  t[137] = fx::mul<59, 61, 28>(std::int32_t{666573097}, t[73], st);
-  t[309] = fx::add<36, 36, 59>(t[128], t[137], st);
   t[137] = fx::abs<28, 28>(t[135], st);
-  t[135] = fx::mul<59, 61, 28>(std::int32_t{666573097}, t[137], st);
-  t[128] = fx::add<36, 36, 59>(t[259], t[135], st);
-  t[135] = fx::mul<36, 37, 28>(std::int32_t{651130786}, t[263], st);
-  t[259] = fx::abs<28, 28>(t[263], st);
-  t[263] = fx::mul<53, 54, 28>(std::int32_t{616788419}, t[259], st);
-  t[259] = fx::add<30, 30, 53>(t[138], t[263], st);
-  t[263] = fx::mul<36, 35, 31>(std::int32_t{871878361}, t[285], st);
-  t[138] = fx::add<35, 36, 36>(t[135], t[263], st);
-  t[263] = fx::abs<31, 31>(t[285], st);
-  t[285] = fx::mul<53, 52, 31>(std::int32_t{825893181}, t[263], st);
-  t[263] = fx::add<30, 30, 53>(t[259], t[285], st);
-  t[285] = fx::mul<29, 31, 28>(std::int32_t{887840054}, t[139], st);
-  t[259] = fx::sub<29, 35, 29>(t[138], t[285], st);
-  t[285] = fx::abs<28, 28>(t[139], st);
-  t[139] = fx::mul<46, 48, 28>(std::int32_t{841013012}, t[285], st);
-  t[285] = fx::add<30, 30, 46>(t[263], t[139], st);
-  t[139] = fx::mul<29, 31, 28>(std::int32_t{885048325}, t[313], st);
-  t[263] = fx::sub<28, 29, 29>(t[259], t[139], st);
-  t[139] = fx::abs<28, 28>(t[313], st);
-  t[313] = fx::mul<46, 48, 28>(std::int32_t{838368526}, t[139], st);
-  t[139] = fx::add<30, 30, 46>(t[285], t[313], st);
-  t[313] = fx::mul<30, 30, 30>(std::int32_t{957058300}, t[314], st);
-  t[285] = fx::add<28, 28, 30>(t[263], t[313], st);
-  t[313] = fx::abs<30, 30>(t[314], st);
-  t[314] = fx::mul<47, 47, 30>(std::int32_t{906580503}, t[313], st);
-  t[313] = fx::add<30, 30, 47>(t[139], t[314], st);
-  t[314] = fx::mul<36, 39, 27>(std::int32_t{1012738170}, t[323], st);
-  t[139] = fx::add<28, 28, 36>(t[285], t[314], st);
-  t[314] = fx::abs<27, 27>(t[323], st);
-  t[323] = fx::mul<53, 56, 27>(std::int32_t{959323669}, t[314], st);
-  t[314] = fx::add<30, 30, 53>(t[313], t[323], st);
-  t[323] = fx::mul<38, 40, 27>(std::int32_t{706062387}, t[332], st);
-  t[313] = fx::add<28, 28, 38>(t[139], t[323], st);
-  t[323] = fx::abs<27, 27>(t[332], st);
-  t[332] = fx::mul<55, 57, 27>(std::int32_t{668822781}, t[323], st);
-  t[323] = fx::add<30, 30, 55>(t[314], t[332], st);
-  t[332] = fx::mul<36, 39, 27>(std::int32_t{879609302}, t[317], st);
-  t[314] = fx::add<28, 28, 36>(t[313], t[332], st);
-  t[332] = fx::abs<27, 27>(t[317], st);
-  t[317] = fx::mul<54, 56, 27>(std::int32_t{833216371}, t[332], st);
-  t[332] = fx::add<30, 30, 54>(t[323], t[317], st);
-  t[317] = fx::mul<35, 38, 26>(std::int32_t{791648372}, t[334], st);
-  t[323] = fx::add<28, 28, 35>(t[314], t[317], st);
-  t[317] = fx::abs<26, 26>(t[334], st);
-  t[334] = fx::mul<52, 55, 26>(std::int32_t{749894734}, t[317], st);
-  t[317] = fx::add<30, 30, 52>(t[332], t[334], st);
-  t[334] = fx::mul<40, 44, 26>(std::int32_t{703687442}, t[331], st);
-  t[332] = fx::add<28, 28, 40>(t[323], t[334], st);
-  t[334] = fx::abs<26, 26>(t[331], st);
-  t[331] = fx::mul<57, 61, 26>(std::int32_t{666573097}, t[334], st);
-  t[334] = fx::add<30, 30, 57>(t[317], t[331], st);
-  t[331] = fx::mul<35, 35, 30>(std::int32_t{871878361}, t[266], st);
-  t[317] = fx::abs<30, 30>(t[266], st);
-  t[266] = fx::mul<52, 52, 30>(std::int32_t{825893181}, t[317], st);
-  t[317] = fx::add<30, 30, 52>(t[141], t[266], st);
-  t[266] = fx::mul<29, 30, 29>(std::int32_t{957058300}, t[315], st);
-  t[141] = fx::add<29, 35, 29>(t[331], t[266], st);
-  t[266] = fx::abs<29, 29>(t[315], st);
-  t[315] = fx::mul<46, 47, 29>(std::int32_t{906580503}, t[266], st);
-  t[266] = fx::add<30, 30, 46>(t[317], t[315], st);
-  t[315] = fx::mul<37, 39, 28>(std::int32_t{1012738170}, t[321], st);
-  t[317] = fx::add<29, 29, 37>(t[141], t[315], st);
-  t[141] = fx::abs<28, 28>(t[321], st);
-  t[321] = fx::mul<54, 56, 28>(std::int32_t{959323669}, t[141], st);
-  t[141] = fx::add<30, 30, 54>(t[266], t[321], st);
-  t[266] = fx::mul<39, 40, 28>(std::int32_t{706062387}, t[330], st);
-  t[331] = fx::sub<29, 29, 39>(t[317], t[266], st);
-  t[317] = fx::abs<28, 28>(t[330], st);
-  t[330] = fx::mul<56, 57, 28>(std::int32_t{668822781}, t[317], st);
-  t[317] = fx::add<30, 30, 56>(t[141], t[330], st);
-  t[141] = fx::mul<37, 39, 28>(std::int32_t{879609302}, t[328], st);
-  t[323] = fx::add<29, 29, 37>(t[331], t[141], st);
-  t[331] = fx::abs<28, 28>(t[328], st);
-  t[328] = fx::mul<54, 56, 28>(std::int32_t{833216371}, t[331], st);
-  t[331] = fx::add<30, 30, 54>(t[317], t[328], st);
-  t[317] = fx::mul<35, 38, 27>(std::int32_t{791648372}, t[325], st);
-  t[314] = fx::add<29, 29, 35>(t[323], t[317], st);
-  t[317] = fx::abs<27, 27>(t[325], st);
-  t[325] = fx::mul<52, 55, 27>(std::int32_t{749894734}, t[317], st);
-  t[317] = fx::add<30, 30, 52>(t[331], t[325], st);
-  t[325] = fx::mul<41, 44, 26>(std::int32_t{703687442}, t[324], st);
-  t[331] = fx::sub<29, 29, 41>(t[314], t[325], st);
-  t[314] = fx::abs<26, 26>(t[324], st);
-  t[324] = fx::mul<58, 61, 26>(std::int32_t{666573097}, t[314], st);
-  status.saturated = status.saturated | st.saturated;
-}
-
-[[gnu::noinline]] static void model_band_fx_part19(std::int32_t (&t)[407], std::int32_t (&out)[6], fx::Status& status) {
-  (void)out;
-  fx::Status st;  // local, so the flag can stay in a register
-  t[314] = fx::add<30, 30, 58>(t[317], t[324], st);
-  t[317] = fx::mul<33, 30, 33>(std::int32_t{957058300}, t[167], st);
-  t[323] = fx::abs<33, 33>(t[167], st);
-  t[167] = fx::mul<50, 47, 33>(std::int32_t{906580503}, t[323], st);
-  t[323] = fx::add<31, 31, 50>(t[147], t[167], st);
-  t[167] = fx::add<33, 37, 33>(t[315], t[317], st);
-  t[317] = fx::add<31, 54, 31>(t[321], t[323], st);
-  t[323] = fx::sub<33, 33, 39>(t[167], t[266], st);
-  t[167] = fx::add<31, 56, 31>(t[330], t[317], st);
-  t[317] = fx::add<33, 37, 33>(t[141], t[323], st);
-  t[323] = fx::add<31, 54, 31>(t[328], t[167], st);
-  t[167] = fx::mul<36, 38, 28>(std::int32_t{791648372}, t[209], st);
-  t[328] = fx::sub<33, 33, 36>(t[317], t[167], st);
-  t[167] = fx::abs<28, 28>(t[209], st);
-  t[209] = fx::mul<53, 55, 28>(std::int32_t{749894734}, t[167], st);
-  t[167] = fx::add<31, 31, 53>(t[323], t[209], st);
-  t[209] = fx::sub<33, 33, 41>(t[328], t[325], st);
-  t[328] = fx::add<31, 58, 31>(t[324], t[167], st);
-  t[167] = fx::abs<29, 29>(t[156], st);
-  t[324] = fx::mul<47, 47, 29>(std::int32_t{841013012}, t[167], st);
-  t[325] = fx::add<36, 36, 47>(t[309], t[324], st);
-  t[309] = fx::mul<38, 38, 29>(std::int32_t{714682558}, t[156], st);
-  t[323] = fx::mul<47, 47, 29>(std::int32_t{838368526}, t[167], st);
-  t[317] = fx::add<36, 36, 47>(t[325], t[323], st);
-  t[325] = fx::mul<38, 39, 28>(std::int32_t{1012738170}, t[316], st);
-  t[141] = fx::sub<37, 38, 38>(t[309], t[325], st);
-  t[325] = fx::abs<28, 28>(t[316], st);
-  t[316] = fx::mul<55, 56, 28>(std::int32_t{959323669}, t[325], st);
-  t[325] = fx::add<36, 36, 55>(t[317], t[316], st);
-  t[316] = fx::mul<39, 40, 28>(std::int32_t{706062387}, t[227], st);
-  t[317] = fx::add<36, 37, 39>(t[141], t[316], st);
-  t[316] = fx::abs<28, 28>(t[227], st);
-  t[227] = fx::mul<56, 57, 28>(std::int32_t{668822781}, t[316], st);
-  t[316] = fx::add<36, 36, 56>(t[325], t[227], st);
-  t[227] = fx::mul<38, 39, 28>(std::int32_t{879609302}, t[327], st);
-  t[325] = fx::sub<36, 36, 38>(t[317], t[227], st);
-  t[227] = fx::abs<28, 28>(t[327], st);
-  t[327] = fx::mul<55, 56, 28>(std::int32_t{833216371}, t[227], st);
-  t[227] = fx::add<36, 36, 55>(t[316], t[327], st);
-  t[327] = fx::mul<43, 38, 34>(std::int32_t{791648372}, t[319], st);
-  t[316] = fx::sub<36, 36, 43>(t[325], t[327], st);
-  t[327] = fx::abs<34, 34>(t[319], st);
-  t[319] = fx::mul<60, 55, 34>(std::int32_t{749894734}, t[327], st);
-  t[327] = fx::add<36, 36, 60>(t[227], t[319], st);
-  t[319] = fx::mul<42, 44, 27>(std::int32_t{703687442}, t[226], st);
-  t[227] = fx::add<36, 36, 42>(t[316], t[319], st);
-  t[319] = fx::abs<27, 27>(t[226], st);
-  t[226] = fx::mul<59, 61, 27>(std::int32_t{666573097}, t[319], st);
-  t[319] = fx::add<36, 36, 59>(t[327], t[226], st);
-  t[226] = fx::abs<29, 29>(t[225], st);
-  t[327] = fx::mul<55, 55, 29>(std::int32_t{959323669}, t[226], st);
-  t[316] = fx::add<36, 36, 55>(t[128], t[327], st);
-  t[327] = fx::mul<41, 41, 29>(std::int32_t{1065030943}, t[225], st);
-  t[128] = fx::mul<55, 55, 29>(std::int32_t{833216371}, t[226], st);
-  t[325] = fx::add<36, 36, 55>(t[316], t[128], st);
-  t[128] = fx::mul<38, 38, 29>(std::int32_t{791648372}, t[122], st);
-  t[316] = fx::add<37, 41, 38>(t[327], t[128], st);
-  t[128] = fx::abs<29, 29>(t[122], st);
-  t[122] = fx::mul<55, 55, 29>(std::int32_t{749894734}, t[128], st);
-  t[128] = fx::add<36, 36, 55>(t[325], t[122], st);
-  t[122] = fx::mul<42, 44, 27>(std::int32_t{703687442}, t[326], st);
-  t[325] = fx::sub<37, 37, 42>(t[316], t[122], st);
-  t[122] = fx::abs<27, 27>(t[326], st);
-  t[326] = fx::mul<59, 61, 27>(std::int32_t{666573097}, t[122], st);
-  t[122] = fx::add<36, 36, 59>(t[128], t[326], st);
-  t[326] = fx::mul<30, 31, 29>(std::int32_t{887840054}, t[92], st);
-  t[128] = fx::abs<29, 29>(t[92], st);
-  t[92] = fx::mul<47, 48, 29>(std::int32_t{841013012}, t[128], st);
-  t[128] = fx::add<30, 30, 47>(t[334], t[92], st);
-  t[334] = fx::mul<30, 31, 29>(std::int32_t{885048325}, t[168], st);
-  t[316] = fx::add<29, 30, 30>(t[326], t[334], st);
-  t[334] = fx::abs<29, 29>(t[168], st);
-  t[168] = fx::mul<47, 48, 29>(std::int32_t{838368526}, t[334], st);
-  t[334] = fx::add<30, 30, 47>(t[128], t[168], st);
-  t[128] = fx::mul<37, 39, 28>(std::int32_t{1012738170}, t[343], st);
-  t[326] = fx::sub<29, 37, 29>(t[128], t[316], st);
-  t[128] = fx::abs<28, 28>(t[343], st);
-  t[343] = fx::mul<54, 56, 28>(std::int32_t{959323669}, t[128], st);
-  t[128] = fx::add<30, 30, 54>(t[334], t[343], st);
-  t[334] = fx::mul<38, 40, 28>(std::int32_t{706062387}, t[349], st);
-  t[316] = fx::add<29, 29, 38>(t[326], t[334], st);
-  t[334] = fx::abs<28, 28>(t[349], st);
-  t[349] = fx::mul<56, 57, 28>(std::int32_t{668822781}, t[334], st);
-  t[334] = fx::add<30, 30, 56>(t[128], t[349], st);
-  t[128] = fx::mul<37, 39, 28>(std::int32_t{879609302}, t[339], st);
-  t[326] = fx::add<29, 29, 37>(t[316], t[128], st);
-  t[128] = fx::abs<28, 28>(t[339], st);
-  t[339] = fx::mul<54, 56, 28>(std::int32_t{833216371}, t[128], st);
-  t[128] = fx::add<30, 30, 54>(t[334], t[339], st);
-  t[334] = fx::mul<36, 38, 27>(std::int32_t{791648372}, t[348], st);
-  t[316] = fx::add<29, 29, 36>(t[326], t[334], st);
-  t[334] = fx::abs<27, 27>(t[348], st);
-  t[348] = fx::mul<53, 55, 27>(std::int32_t{749894734}, t[334], st);
-  t[334] = fx::add<30, 30, 53>(t[128], t[348], st);
-  t[128] = fx::mul<41, 44, 26>(std::int32_t{703687442}, t[342], st);
-  t[326] = fx::add<29, 29, 41>(t[316], t[128], st);
-  t[128] = fx::abs<26, 26>(t[342], st);
-  t[342] = fx::mul<58, 61, 26>(std::int32_t{666573097}, t[128], st);
-  t[128] = fx::add<30, 30, 58>(t[334], t[342], st);
-  t[334] = fx::add<30, 30, 47>(t[314], t[324], st);
-  t[314] = fx::add<30, 47, 30>(t[323], t[334], st);
-  t[334] = fx::mul<38, 39, 28>(std::int32_t{1012738170}, t[322], st);
-  t[316] = fx::sub<37, 38, 38>(t[334], t[309], st);
-  t[334] = fx::abs<28, 28>(t[322], st);
-  t[322] = fx::mul<55, 56, 28>(std::int32_t{959323669}, t[334], st);
-  t[334] = fx::add<30, 30, 55>(t[314], t[322], st);
-  t[314] = fx::mul<39, 40, 29>(std::int32_t{706062387}, t[346], st);
-  t[309] = fx::sub<37, 37, 39>(t[316], t[314], st);
-  t[314] = fx::abs<29, 29>(t[346], st);
-  t[346] = fx::mul<56, 57, 29>(std::int32_t{668822781}, t[314], st);
-  t[314] = fx::add<30, 30, 56>(t[334], t[346], st);
-  t[334] = fx::mul<38, 39, 28>(std::int32_t{879609302}, t[337], st);
-  t[316] = fx::add<36, 37, 38>(t[309], t[334], st);
-  t[334] = fx::abs<28, 28>(t[337], st);
-  t[337] = fx::mul<55, 56, 28>(std::int32_t{833216371}, t[334], st);
-  t[334] = fx::add<30, 30, 55>(t[314], t[337], st);
-  t[314] = fx::mul<36, 38, 28>(std::int32_t{791648372}, t[340], st);
-  t[309] = fx::add<35, 36, 36>(t[316], t[314], st);
-  t[314] = fx::abs<28, 28>(t[340], st);
-  t[340] = fx::mul<53, 55, 28>(std::int32_t{749894734}, t[314], st);
-  t[314] = fx::add<30, 30, 53>(t[334], t[340], st);
-  t[334] = fx::mul<42, 44, 27>(std::int32_t{703687442}, t[223], st);
-  t[327] = fx::add<35, 35, 42>(t[309], t[334], st);
-  t[309] = fx::abs<27, 27>(t[223], st);
-  t[223] = fx::mul<59, 61, 27>(std::int32_t{666573097}, t[309], st);
-  t[309] = fx::add<30, 30, 59>(t[314], t[223], st);
-  t[314] = fx::add<31, 31, 47>(t[328], t[324], st);
-  t[328] = fx::add<31, 47, 31>(t[323], t[314], st);
-  t[314] = fx::add<31, 55, 31>(t[322], t[328], st);
-  t[328] = fx::add<31, 56, 31>(t[346], t[314], st);
-  t[314] = fx::add<31, 55, 31>(t[337], t[328], st);
-  t[328] = fx::mul<37, 38, 29>(std::int32_t{791648372}, t[336], st);
-  t[317] = fx::add<36, 36, 37>(t[316], t[328], st);
-  t[328] = fx::abs<29, 29>(t[336], st);
-  t[336] = fx::mul<55, 55, 29>(std::int32_t{749894734}, t[328], st);
-  t[328] = fx::add<31, 31, 55>(t[314], t[336], st);
-  t[314] = fx::add<36, 42, 36>(t[334], t[317], st);
-  t[317] = fx::add<31, 59, 31>(t[223], t[328], st);
-  t[328] = fx::mul<38, 39, 29>(std::int32_t{1012738170}, t[180], st);
-  t[334] = fx::abs<29, 29>(t[180], st);
-  t[316] = fx::mul<55, 56, 29>(std::int32_t{959323669}, t[334], st);
-  t[141] = fx::add<36, 36, 55>(t[319], t[316], st);
-  t[319] = fx::mul<40, 40, 29>(std::int32_t{706062387}, t[338], st);
-  t[330] = fx::add<38, 38, 40>(t[328], t[319], st);
-  t[319] = fx::abs<29, 29>(t[338], st);
-  t[338] = fx::mul<57, 57, 29>(std::int32_t{668822781}, t[319], st);
-  t[319] = fx::add<36, 36, 57>(t[141], t[338], st);
-  t[141] = fx::mul<38, 39, 29>(std::int32_t{879609302}, t[180], st);
-  t[180] = fx::add<37, 38, 38>(t[330], t[141], st);
-  t[141] = fx::mul<55, 56, 29>(std::int32_t{833216371}, t[334], st);
-  t[334] = fx::add<36, 36, 55>(t[319], t[141], st);
-  t[319] = fx::mul<42, 44, 27>(std::int32_t{703687442}, t[90], st);
-  t[330] = fx::add<37, 37, 42>(t[180], t[319], st);
-  t[319] = fx::abs<27, 27>(t[90], st);
-  t[90] = fx::mul<59, 61, 27>(std::int32_t{666573097}, t[319], st);
-  t[319] = fx::add<36, 36, 59>(t[334], t[90], st);
-  t[334] = fx::mul<38, 39, 29>(std::int32_t{1012738170}, t[318], st);
-  t[180] = fx::abs<29, 29>(t[318], st);
-  t[328] = fx::mul<55, 56, 29>(std::int32_t{959323669}, t[180], st);
-  t[266] = fx::add<36, 36, 55>(t[122], t[328], st);
-  t[122] = fx::mul<40, 40, 30>(std::int32_t{706062387}, t[11], st);
-  t[321] = fx::sub<38, 38, 40>(t[334], t[122], st);
-  t[122] = fx::abs<29, 30>(t[11], st);
-  t[11] = fx::mul<57, 57, 29>(std::int32_t{668822781}, t[122], st);
-  t[122] = fx::add<36, 36, 57>(t[266], t[11], st);
-  t[266] = fx::mul<38, 39, 29>(std::int32_t{879609302}, t[193], st);
-  t[334] = fx::add<37, 38, 38>(t[321], t[266], st);
-  t[266] = fx::abs<29, 29>(t[193], st);
-  t[321] = fx::mul<55, 56, 29>(std::int32_t{833216371}, t[266], st);
-  t[315] = fx::add<36, 36, 55>(t[122], t[321], st);
-  t[122] = fx::mul<42, 44, 27>(std::int32_t{703687442}, t[97], st);
-  t[147] = fx::add<37, 37, 42>(t[334], t[122], st);
-  t[122] = fx::abs<27, 27>(t[97], st);
-  t[97] = fx::mul<59, 61, 27>(std::int32_t{666573097}, t[122], st);
-  t[122] = fx::add<36, 36, 59>(t[315], t[97], st);
-  t[315] = fx::abs<29, 29>(t[182], st);
-  t[182] = fx::mul<61, 61, 29>(std::int32_t{666573097}, t[315], st);
-  t[334] = fx::add<36, 36, 61>(t[289], t[182], st);
-  t[289] = fx::mul<37, 39, 28>(std::int32_t{1012738170}, t[197], st);
-  t[313] = fx::abs<28, 28>(t[197], st);
-  t[197] = fx::mul<54, 56, 28>(std::int32_t{959323669}, t[313], st);
-  t[313] = fx::add<30, 30, 54>(t[128], t[197], st);
-  t[128] = fx::mul<39, 40, 28>(std::int32_t{706062387}, t[341], st);
-  t[139] = fx::add<37, 37, 39>(t[289], t[128], st);
-  t[128] = fx::abs<28, 28>(t[341], st);
-  t[341] = fx::mul<56, 57, 28>(std::int32_t{668822781}, t[128], st);
-  t[128] = fx::add<30, 30, 56>(t[313], t[341], st);
-  t[313] = fx::mul<37, 39, 28>(std::int32_t{879609302}, t[335], st);
-  t[289] = fx::add<36, 37, 37>(t[139], t[313], st);
-  t[313] = fx::abs<28, 28>(t[335], st);
-  t[335] = fx::mul<54, 56, 28>(std::int32_t{833216371}, t[313], st);
-  t[313] = fx::add<30, 30, 54>(t[128], t[335], st);
-  t[128] = fx::mul<36, 38, 28>(std::int32_t{791648372}, t[206], st);
-  t[139] = fx::add<35, 36, 36>(t[289], t[128], st);
-  t[128] = fx::abs<28, 28>(t[206], st);
-  t[206] = fx::mul<53, 55, 28>(std::int32_t{749894734}, t[128], st);
-  t[128] = fx::add<30, 30, 53>(t[313], t[206], st);
-  t[313] = fx::mul<42, 44, 27>(std::int32_t{703687442}, t[198], st);
-  t[289] = fx::add<35, 35, 42>(t[139], t[313], st);
-  t[313] = fx::abs<27, 27>(t[198], st);
-  status.saturated = status.saturated | st.saturated;
-}
-
-[[gnu::noinline]] static void model_band_fx_part20(std::int32_t (&t)[407], std::int32_t (&out)[6], fx::Status& status) {
-  (void)out;
-  fx::Status st;  // local, so the flag can stay in a register
-  t[198] = fx::mul<59, 61, 27>(std::int32_t{666573097}, t[313], st);
-  t[313] = fx::add<30, 30, 59>(t[128], t[198], st);
-  t[128] = fx::mul<38, 39, 29>(std::int32_t{1012738170}, t[195], st);
-  t[139] = fx::abs<29, 29>(t[195], st);
-  t[285] = fx::mul<55, 56, 29>(std::int32_t{959323669}, t[139], st);
-  t[263] = fx::add<30, 30, 55>(t[309], t[285], st);
-  t[309] = fx::mul<40, 40, 29>(std::int32_t{706062387}, t[350], st);
-  t[259] = fx::add<38, 38, 40>(t[128], t[309], st);
-  t[309] = fx::abs<29, 29>(t[350], st);
-  t[350] = fx::mul<57, 57, 29>(std::int32_t{668822781}, t[309], st);
-  t[309] = fx::add<30, 30, 57>(t[263], t[350], st);
-  t[263] = fx::mul<38, 39, 29>(std::int32_t{879609302}, t[195], st);
-  t[195] = fx::sub<37, 38, 38>(t[263], t[259], st);
-  t[263] = fx::mul<55, 56, 29>(std::int32_t{833216371}, t[139], st);
-  t[139] = fx::add<30, 30, 55>(t[309], t[263], st);
-  t[309] = fx::mul<36, 38, 28>(std::int32_t{791648372}, t[344], st);
-  t[259] = fx::add<36, 37, 36>(t[195], t[309], st);
-  t[309] = fx::abs<28, 28>(t[344], st);
-  t[344] = fx::mul<54, 55, 28>(std::int32_t{749894734}, t[309], st);
-  t[309] = fx::add<30, 30, 54>(t[139], t[344], st);
-  t[139] = fx::mul<43, 44, 28>(std::int32_t{703687442}, t[222], st);
-  t[128] = fx::add<36, 36, 43>(t[259], t[139], st);
-  t[259] = fx::abs<28, 28>(t[222], st);
-  t[222] = fx::mul<60, 61, 28>(std::int32_t{666573097}, t[259], st);
-  t[259] = fx::add<30, 30, 60>(t[309], t[222], st);
-  t[309] = fx::add<31, 31, 55>(t[317], t[285], st);
-  t[317] = fx::add<31, 57, 31>(t[350], t[309], st);
-  t[309] = fx::add<31, 55, 31>(t[263], t[317], st);
-  t[317] = fx::mul<38, 38, 29>(std::int32_t{791648372}, t[96], st);
-  t[138] = fx::sub<36, 37, 38>(t[195], t[317], st);
-  t[317] = fx::abs<29, 29>(t[96], st);
-  t[96] = fx::mul<55, 55, 29>(std::int32_t{749894734}, t[317], st);
-  t[317] = fx::add<31, 31, 55>(t[309], t[96], st);
-  t[309] = fx::add<36, 43, 36>(t[139], t[138], st);
-  t[138] = fx::add<31, 60, 31>(t[222], t[317], st);
-  t[317] = fx::mul<38, 39, 29>(std::int32_t{1012738170}, t[193], st);
-  t[193] = fx::mul<55, 56, 29>(std::int32_t{959323669}, t[266], st);
-  t[266] = fx::add<36, 36, 55>(t[319], t[193], st);
-  t[319] = fx::mul<40, 40, 29>(std::int32_t{706062387}, t[203], st);
-  t[139] = fx::add<38, 38, 40>(t[317], t[319], st);
-  t[319] = fx::abs<29, 29>(t[203], st);
-  t[203] = fx::mul<57, 57, 29>(std::int32_t{668822781}, t[319], st);
-  t[319] = fx::add<36, 36, 57>(t[266], t[203], st);
-  t[266] = fx::mul<38, 39, 29>(std::int32_t{879609302}, t[318], st);
-  t[318] = fx::add<37, 38, 38>(t[139], t[266], st);
-  t[266] = fx::mul<55, 56, 29>(std::int32_t{833216371}, t[180], st);
-  t[180] = fx::add<36, 36, 55>(t[319], t[266], st);
-  t[319] = fx::mul<43, 44, 29>(std::int32_t{703687442}, t[333], st);
-  t[139] = fx::add<37, 37, 43>(t[318], t[319], st);
-  t[319] = fx::abs<29, 29>(t[333], st);
-  t[333] = fx::mul<60, 61, 29>(std::int32_t{666573097}, t[319], st);
-  t[319] = fx::add<36, 36, 60>(t[180], t[333], st);
-  t[180] = fx::abs<29, 29>(t[221], st);
-  t[221] = fx::mul<61, 61, 29>(std::int32_t{666573097}, t[180], st);
-  t[318] = fx::add<36, 36, 61>(t[122], t[221], st);
-  t[122] = fx::abs<29, 29>(t[85], st);
-  t[85] = fx::mul<61, 61, 29>(std::int32_t{666573097}, t[122], st);
-  t[317] = fx::add<36, 36, 61>(t[334], t[85], st);
-  t[334] = fx::abs<27, 27>(t[345], st);
-  t[345] = fx::mul<58, 61, 27>(std::int32_t{666573097}, t[334], st);
-  t[195] = fx::add<30, 30, 58>(t[313], t[345], st);
-  t[313] = fx::abs<27, 27>(t[220], st);
-  t[220] = fx::mul<59, 61, 27>(std::int32_t{666573097}, t[313], st);
-  t[135] = fx::add<30, 30, 59>(t[259], t[220], st);
-  t[259] = fx::add<31, 31, 59>(t[138], t[220], st);
-  t[138] = fx::abs<28, 28>(t[207], st);
-  t[207] = fx::mul<60, 61, 28>(std::int32_t{666573097}, t[138], st);
-  t[306] = fx::add<36, 36, 60>(t[319], t[207], st);
-  t[319] = fx::abs<28, 28>(t[187], st);
-  t[187] = fx::mul<60, 61, 28>(std::int32_t{666573097}, t[319], st);
-  t[66] = fx::add<36, 36, 60>(t[318], t[187], st);
-  t[318] = fx::add<30, 47, 30>(t[92], t[195], st);
-  t[195] = fx::add<30, 47, 30>(t[168], t[318], st);
-  t[318] = fx::add<30, 54, 30>(t[343], t[195], st);
-  t[195] = fx::add<30, 56, 30>(t[349], t[318], st);
-  t[318] = fx::add<30, 54, 30>(t[339], t[195], st);
-  t[195] = fx::add<30, 53, 30>(t[348], t[318], st);
-  t[318] = fx::add<30, 58, 30>(t[342], t[195], st);
-  t[195] = fx::add<30, 47, 30>(t[324], t[135], st);
-  t[135] = fx::add<30, 47, 30>(t[323], t[195], st);
-  t[195] = fx::add<30, 55, 30>(t[322], t[135], st);
-  t[135] = fx::add<30, 56, 30>(t[346], t[195], st);
-  t[195] = fx::add<30, 55, 30>(t[337], t[135], st);
-  t[135] = fx::add<30, 53, 30>(t[340], t[195], st);
-  t[195] = fx::add<30, 59, 30>(t[223], t[135], st);
-  t[135] = fx::add<31, 47, 31>(t[324], t[259], st);
-  t[259] = fx::add<31, 47, 31>(t[323], t[135], st);
-  t[135] = fx::add<31, 55, 31>(t[322], t[259], st);
-  t[259] = fx::add<31, 56, 31>(t[346], t[135], st);
-  t[135] = fx::add<31, 55, 31>(t[337], t[259], st);
-  t[259] = fx::add<31, 55, 31>(t[336], t[135], st);
-  t[135] = fx::add<31, 59, 31>(t[223], t[259], st);
-  t[259] = fx::add<36, 55, 36>(t[316], t[306], st);
-  t[306] = fx::add<36, 57, 36>(t[338], t[259], st);
-  t[259] = fx::add<36, 55, 36>(t[141], t[306], st);
-  t[306] = fx::add<36, 59, 36>(t[90], t[259], st);
-  t[259] = fx::add<36, 55, 36>(t[328], t[66], st);
-  t[66] = fx::add<36, 57, 36>(t[11], t[259], st);
-  t[259] = fx::add<36, 55, 36>(t[321], t[66], st);
-  t[66] = fx::add<36, 59, 36>(t[97], t[259], st);
-  t[259] = fx::add<36, 61, 36>(t[182], t[317], st);
-  t[317] = fx::add<30, 54, 30>(t[197], t[318], st);
-  t[318] = fx::add<30, 56, 30>(t[341], t[317], st);
-  t[317] = fx::add<30, 54, 30>(t[335], t[318], st);
-  t[318] = fx::add<30, 53, 30>(t[206], t[317], st);
-  t[317] = fx::add<30, 59, 30>(t[198], t[318], st);
-  t[318] = fx::add<30, 55, 30>(t[285], t[195], st);
-  t[195] = fx::add<30, 57, 30>(t[350], t[318], st);
-  t[318] = fx::add<30, 55, 30>(t[263], t[195], st);
-  t[195] = fx::add<30, 54, 30>(t[344], t[318], st);
-  t[318] = fx::add<30, 60, 30>(t[222], t[195], st);
-  t[195] = fx::add<31, 55, 31>(t[285], t[135], st);
-  t[135] = fx::add<31, 57, 31>(t[350], t[195], st);
-  t[195] = fx::add<31, 55, 31>(t[263], t[135], st);
-  t[135] = fx::add<31, 55, 31>(t[96], t[195], st);
-  t[195] = fx::add<31, 60, 31>(t[222], t[135], st);
-  t[135] = fx::add<36, 55, 36>(t[193], t[306], st);
-  t[306] = fx::add<36, 57, 36>(t[203], t[135], st);
-  t[135] = fx::add<36, 55, 36>(t[266], t[306], st);
-  t[306] = fx::add<36, 60, 36>(t[333], t[135], st);
-  t[135] = fx::add<36, 61, 36>(t[221], t[66], st);
-  t[66] = fx::add<36, 61, 36>(t[85], t[259], st);
-  t[259] = fx::add<30, 58, 30>(t[345], t[317], st);
-  t[317] = fx::add<30, 59, 30>(t[220], t[318], st);
-  t[318] = fx::add<31, 59, 31>(t[220], t[195], st);
-  t[195] = fx::add<36, 60, 36>(t[207], t[306], st);
-  t[306] = fx::add<36, 60, 36>(t[187], t[135], st);
-  t[135] = fx::mul<37, 39, 28>(std::int32_t{1012738170}, t[240], st);
-  t[187] = fx::abs<28, 28>(t[240], st);
-  t[240] = fx::mul<54, 56, 28>(std::int32_t{959323669}, t[187], st);
-  t[187] = fx::add<30, 30, 54>(t[259], t[240], st);
-  t[240] = fx::mul<39, 40, 28>(std::int32_t{706062387}, t[218], st);
-  t[259] = fx::add<37, 37, 39>(t[135], t[240], st);
-  t[240] = fx::abs<28, 28>(t[218], st);
-  t[218] = fx::mul<56, 57, 28>(std::int32_t{668822781}, t[240], st);
-  t[240] = fx::add<30, 30, 56>(t[187], t[218], st);
-  t[218] = fx::mul<37, 39, 28>(std::int32_t{879609302}, t[192], st);
-  t[187] = fx::add<36, 37, 37>(t[259], t[218], st);
-  t[218] = fx::abs<28, 28>(t[192], st);
-  t[192] = fx::mul<54, 56, 28>(std::int32_t{833216371}, t[218], st);
-  t[218] = fx::add<30, 30, 54>(t[240], t[192], st);
-  t[192] = fx::mul<37, 38, 28>(std::int32_t{791648372}, t[235], st);
-  t[240] = fx::add<35, 36, 37>(t[187], t[192], st);
-  t[192] = fx::abs<28, 28>(t[235], st);
-  t[235] = fx::mul<54, 55, 28>(std::int32_t{749894734}, t[192], st);
-  t[192] = fx::add<30, 30, 54>(t[218], t[235], st);
-  t[235] = fx::mul<42, 44, 27>(std::int32_t{703687442}, t[176], st);
-  t[218] = fx::add<35, 35, 42>(t[240], t[235], st);
-  t[235] = fx::abs<27, 27>(t[176], st);
-  t[176] = fx::mul<59, 61, 27>(std::int32_t{666573097}, t[235], st);
-  t[235] = fx::add<30, 30, 59>(t[192], t[176], st);
-  t[176] = fx::mul<39, 39, 29>(std::int32_t{1012738170}, t[238], st);
-  t[192] = fx::abs<29, 29>(t[238], st);
-  t[238] = fx::mul<56, 56, 29>(std::int32_t{959323669}, t[192], st);
-  t[192] = fx::add<30, 30, 56>(t[317], t[238], st);
-  t[317] = fx::mul<40, 40, 29>(std::int32_t{706062387}, t[185], st);
-  t[240] = fx::add<38, 39, 40>(t[176], t[317], st);
-  t[317] = fx::abs<29, 29>(t[185], st);
-  t[185] = fx::mul<57, 57, 29>(std::int32_t{668822781}, t[317], st);
-  t[317] = fx::add<30, 30, 57>(t[192], t[185], st);
-  t[192] = fx::mul<39, 39, 29>(std::int32_t{879609302}, t[312], st);
-  t[176] = fx::add<37, 38, 39>(t[240], t[192], st);
-  t[192] = fx::abs<29, 29>(t[312], st);
-  t[312] = fx::mul<56, 56, 29>(std::int32_t{833216371}, t[192], st);
-  t[192] = fx::add<30, 30, 56>(t[317], t[312], st);
-  t[317] = fx::mul<37, 38, 29>(std::int32_t{791648372}, t[347], st);
-  t[240] = fx::sub<36, 37, 37>(t[317], t[176], st);
-  t[317] = fx::abs<29, 29>(t[347], st);
-  t[347] = fx::mul<54, 55, 29>(std::int32_t{749894734}, t[317], st);
-  t[317] = fx::add<30, 30, 54>(t[192], t[347], st);
-  t[347] = fx::mul<43, 44, 28>(std::int32_t{703687442}, t[205], st);
-  t[192] = fx::add<36, 36, 43>(t[240], t[347], st);
-  t[240] = fx::abs<28, 28>(t[205], st);
-  t[205] = fx::mul<60, 61, 28>(std::int32_t{666573097}, t[240], st);
-  t[240] = fx::add<30, 30, 60>(t[317], t[205], st);
-  t[317] = fx::add<31, 31, 56>(t[318], t[238], st);
-  t[238] = fx::add<31, 57, 31>(t[185], t[317], st);
-  t[317] = fx::add<31, 56, 31>(t[312], t[238], st);
-  t[238] = fx::mul<38, 39, 28>(std::int32_t{683667534}, t[213], st);
-  t[312] = fx::add<37, 37, 38>(t[176], t[238], st);
-  t[238] = fx::abs<28, 28>(t[213], st);
-  t[213] = fx::mul<55, 56, 28>(std::int32_t{647609092}, t[238], st);
-  t[238] = fx::add<31, 31, 55>(t[317], t[213], st);
-  t[213] = fx::sub<37, 43, 37>(t[347], t[312], st);
-  t[312] = fx::add<31, 60, 31>(t[205], t[238], st);
-  t[238] = fx::abs<29, 29>(t[212], st);
-  t[205] = fx::mul<55, 55, 29>(std::int32_t{959323669}, t[238], st);
-  t[347] = fx::add<36, 36, 55>(t[195], t[205], st);
-  t[205] = fx::mul<41, 41, 29>(std::int32_t{1065030943}, t[212], st);
-  t[195] = fx::mul<55, 55, 29>(std::int32_t{833216371}, t[238], st);
-  t[317] = fx::add<36, 36, 55>(t[347], t[195], st);
-  t[195] = fx::mul<43, 44, 29>(std::int32_t{703687442}, t[245], st);
-  t[347] = fx::sub<40, 41, 43>(t[205], t[195], st);
-  t[195] = fx::abs<29, 29>(t[245], st);
-  t[245] = fx::mul<60, 61, 29>(std::int32_t{666573097}, t[195], st);
-  t[195] = fx::add<36, 36, 60>(t[317], t[245], st);
-  t[245] = fx::abs<29, 29>(t[242], st);
-  t[242] = fx::mul<61, 61, 29>(std::int32_t{666573097}, t[245], st);
-  t[317] = fx::add<36, 36, 61>(t[306], t[242], st);
+  t[135] = fx::abs<29, 29>(t[182], st);
+  t[182] = fx::abs<29, 29>(t[221], st);
+  t[221] = fx::abs<29, 29>(t[85], st);
+  t[85] = fx::abs<27, 27>(t[345], st);
+  t[345] = fx::abs<27, 27>(t[220], st);
+  t[220] = fx::abs<28, 28>(t[207], st);
+  t[207] = fx::abs<28, 28>(t[187], st);
+  t[187] = fx::abs<29, 29>(t[242], st);
   t[242] = fx::abs<29, 30>(t[13], st);
-  status.saturated = status.saturated | st.saturated;
-}
-
-[[gnu::noinline]] static void model_band_fx_part21(std::int32_t (&t)[407], std::int32_t (&out)[6], fx::Status& status) {
-  (void)out;
-  fx::Status st;  // local, so the flag can stay in a register
-  t[13] = fx::mul<61, 61, 29>(std::int32_t{666573097}, t[242], st);
-  t[306] = fx::add<36, 36, 61>(t[66], t[13], st);
   t[13] = fx::abs<28, 28>(t[196], st);
-  t[196] = fx::mul<59, 61, 28>(std::int32_t{666573097}, t[13], st);
-  t[66] = fx::add<30, 30, 59>(t[235], t[196], st);
   t[196] = fx::abs<28, 28>(t[243], st);
-  t[243] = fx::mul<60, 61, 28>(std::int32_t{666573097}, t[196], st);
-  t[235] = fx::add<30, 30, 60>(t[240], t[243], st);
-  t[240] = fx::add<31, 31, 60>(t[312], t[243], st);
   t[243] = fx::abs<29, 29>(t[244], st);
-  t[244] = fx::mul<61, 61, 29>(std::int32_t{666573097}, t[243], st);
-  t[312] = fx::add<36, 36, 61>(t[195], t[244], st);
   t[244] = fx::abs<29, 29>(t[241], st);
-  t[241] = fx::mul<61, 61, 29>(std::int32_t{666573097}, t[244], st);
-  t[195] = fx::add<36, 36, 61>(t[317], t[241], st);
   t[241] = fx::abs<28, 28>(t[353], st);
-  t[353] = fx::mul<60, 61, 28>(std::int32_t{666573097}, t[241], st);
-  t[317] = fx::add<30, 30, 60>(t[66], t[353], st);
   t[353] = fx::abs<29, 29>(t[239], st);
-  t[239] = fx::mul<61, 61, 29>(std::int32_t{666573097}, t[353], st);
-  t[66] = fx::add<30, 30, 60>(t[235], fx::rescale<60, 61>(t[239], st), st);
-  t[235] = fx::add<31, 31, 61>(t[240], t[239], st);
   t[239] = fx::abs<29, 29>(t[87], st);
-  t[87] = fx::mul<61, 61, 29>(std::int32_t{666573097}, t[239], st);
-  t[240] = fx::add<36, 36, 61>(t[312], t[87], st);
-  t[87] = fx::mul<30, 30, 29>(std::int32_t{741302060}, t[354], st);
-  t[312] = fx::abs<29, 29>(t[354], st);
-  t[354] = fx::mul<47, 47, 29>(std::int32_t{721835796}, t[312], st);
-  t[312] = fx::add<30, 30, 47>(t[317], t[354], st);
-  t[354] = fx::mul<34, 35, 29>(std::int32_t{816078146}, t[51], st);
-  t[317] = fx::add<29, 30, 34>(t[87], t[354], st);
-  t[354] = fx::abs<29, 29>(t[51], st);
-  t[51] = fx::mul<51, 52, 29>(std::int32_t{794648294}, t[354], st);
-  t[354] = fx::add<30, 30, 51>(t[312], t[51], st);
-  t[51] = fx::mul<35, 37, 27>(std::int32_t{651130786}, t[357], st);
-  t[312] = fx::sub<29, 35, 29>(t[51], t[317], st);
-  t[51] = fx::abs<27, 27>(t[357], st);
-  t[357] = fx::mul<52, 54, 27>(std::int32_t{634032379}, t[51], st);
-  t[51] = fx::add<30, 30, 52>(t[354], t[357], st);
-  t[357] = fx::mul<34, 35, 29>(std::int32_t{871878361}, t[62], st);
-  t[354] = fx::add<29, 29, 34>(t[312], t[357], st);
-  t[357] = fx::abs<29, 29>(t[62], st);
-  t[62] = fx::mul<51, 52, 29>(std::int32_t{848983220}, t[357], st);
-  t[357] = fx::add<30, 30, 51>(t[51], t[62], st);
-  t[62] = fx::mul<29, 31, 27>(std::int32_t{887840054}, t[356], st);
-  t[51] = fx::sub<28, 29, 29>(t[354], t[62], st);
-  t[62] = fx::abs<27, 27>(t[356], st);
-  t[356] = fx::mul<46, 48, 27>(std::int32_t{864525766}, t[62], st);
-  t[62] = fx::add<30, 30, 46>(t[357], t[356], st);
-  t[356] = fx::mul<29, 31, 27>(std::int32_t{885048325}, t[368], st);
-  t[357] = fx::sub<27, 28, 29>(t[51], t[356], st);
-  t[356] = fx::abs<27, 27>(t[368], st);
-  t[368] = fx::mul<46, 48, 27>(std::int32_t{861807347}, t[356], st);
-  t[356] = fx::add<30, 30, 46>(t[62], t[368], st);
-  t[368] = fx::mul<27, 30, 27>(std::int32_t{957058300}, t[370], st);
-  t[62] = fx::add<26, 27, 27>(t[357], t[368], st);
-  t[368] = fx::abs<27, 27>(t[370], st);
-  t[370] = fx::mul<44, 47, 27>(std::int32_t{931926372}, t[368], st);
-  t[368] = fx::add<30, 30, 44>(t[356], t[370], st);
-  t[370] = fx::mul<36, 39, 26>(std::int32_t{1012738170}, t[374], st);
-  t[356] = fx::add<26, 26, 36>(t[62], t[370], st);
-  t[370] = fx::abs<26, 26>(t[374], st);
-  t[374] = fx::mul<53, 56, 26>(std::int32_t{986144113}, t[370], st);
-  t[370] = fx::add<30, 30, 53>(t[368], t[374], st);
-  t[374] = fx::mul<37, 40, 26>(std::int32_t{706062387}, t[383], st);
-  t[368] = fx::add<26, 26, 37>(t[356], t[374], st);
-  t[374] = fx::abs<26, 26>(t[383], st);
-  t[383] = fx::mul<54, 57, 26>(std::int32_t{687521500}, t[374], st);
-  t[374] = fx::add<30, 30, 54>(t[370], t[383], st);
-  t[383] = fx::mul<36, 39, 26>(std::int32_t{879609302}, t[362], st);
-  t[370] = fx::add<26, 26, 36>(t[368], t[383], st);
-  t[383] = fx::abs<26, 26>(t[362], st);
-  t[362] = fx::mul<53, 56, 26>(std::int32_t{856511150}, t[383], st);
-  t[383] = fx::add<30, 30, 53>(t[374], t[362], st);
-  t[362] = fx::mul<34, 38, 26>(std::int32_t{791648372}, t[384], st);
-  t[374] = fx::add<26, 26, 34>(t[370], t[362], st);
-  t[362] = fx::abs<26, 26>(t[384], st);
-  t[384] = fx::mul<51, 55, 26>(std::int32_t{770860035}, t[362], st);
-  t[362] = fx::add<30, 30, 51>(t[383], t[384], st);
-  t[384] = fx::mul<40, 44, 25>(std::int32_t{703687442}, t[382], st);
-  t[383] = fx::add<26, 26, 40>(t[374], t[384], st);
-  t[384] = fx::abs<25, 25>(t[382], st);
-  t[382] = fx::mul<57, 61, 25>(std::int32_t{685208920}, t[384], st);
-  t[384] = fx::add<30, 30, 57>(t[362], t[382], st);
-  t[382] = fx::mul<29, 29, 29>(std::int32_t{899801190}, t[25], st);
-  t[25] = fx::mul<46, 46, 29>(std::int32_t{876172808}, t[14], st);
-  t[14] = fx::add<30, 30, 46>(t[66], t[25], st);
-  t[25] = fx::mul<34, 34, 29>(std::int32_t{652503801}, t[254], st);
-  t[66] = fx::sub<29, 34, 29>(t[25], t[382], st);
-  t[25] = fx::abs<29, 29>(t[254], st);
-  t[254] = fx::mul<51, 51, 29>(std::int32_t{635369339}, t[25], st);
-  t[25] = fx::add<30, 30, 51>(t[14], t[254], st);
-  t[254] = fx::mul<28, 28, 30>(std::int32_t{1018870932}, t[63], st);
-  t[14] = fx::add<27, 29, 28>(t[66], t[254], st);
-  t[254] = fx::abs<30, 30>(t[63], st);
-  t[63] = fx::mul<45, 45, 30>(std::int32_t{992115832}, t[254], st);
-  t[254] = fx::add<30, 30, 45>(t[25], t[63], st);
-  t[63] = fx::mul<33, 33, 30>(std::int32_t{896789171}, t[352], st);
-  t[25] = fx::add<27, 27, 33>(t[14], t[63], st);
-  t[63] = fx::abs<30, 30>(t[352], st);
-  t[352] = fx::mul<51, 50, 30>(std::int32_t{873239884}, t[63], st);
-  t[63] = fx::add<30, 30, 51>(t[254], t[352], st);
-  t[352] = fx::mul<33, 34, 28>(std::int32_t{540646618}, t[64], st);
-  t[254] = fx::add<27, 27, 33>(t[25], t[352], st);
-  t[25] = fx::abs<28, 28>(t[64], st);
-  t[64] = fx::mul<51, 52, 28>(std::int32_t{1052898953}, t[25], st);
-  t[25] = fx::add<30, 30, 51>(t[63], t[64], st);
-  t[63] = fx::mul<36, 37, 28>(std::int32_t{937443614}, t[359], st);
-  t[14] = fx::add<27, 27, 36>(t[254], t[63], st);
-  t[254] = fx::abs<28, 28>(t[359], st);
-  t[359] = fx::mul<53, 54, 28>(std::int32_t{912826759}, t[254], st);
-  t[254] = fx::add<30, 30, 53>(t[25], t[359], st);
-  t[25] = fx::mul<34, 35, 29>(std::int32_t{871878361}, t[358], st);
-  t[66] = fx::add<27, 27, 34>(t[14], t[25], st);
-  t[25] = fx::abs<29, 29>(t[358], st);
-  t[358] = fx::mul<51, 52, 29>(std::int32_t{848983220}, t[25], st);
-  t[25] = fx::add<30, 30, 51>(t[254], t[358], st);
-  t[358] = fx::mul<30, 31, 28>(std::int32_t{887840054}, t[237], st);
-  t[254] = fx::add<27, 27, 30>(t[66], t[358], st);
-  t[66] = fx::abs<28, 28>(t[237], st);
-  t[237] = fx::mul<47, 48, 28>(std::int32_t{864525766}, t[66], st);
-  t[66] = fx::add<30, 30, 47>(t[25], t[237], st);
-  t[25] = fx::mul<30, 31, 28>(std::int32_t{885048325}, t[366], st);
-  t[14] = fx::add<27, 27, 30>(t[254], t[25], st);
-  t[254] = fx::abs<28, 28>(t[366], st);
-  t[366] = fx::mul<47, 48, 28>(std::int32_t{861807347}, t[254], st);
-  t[254] = fx::add<30, 30, 47>(t[66], t[366], st);
-  t[66] = fx::mul<27, 30, 27>(std::int32_t{957058300}, t[61], st);
-  t[382] = fx::add<26, 27, 27>(t[14], t[66], st);
-  t[66] = fx::abs<27, 27>(t[61], st);
-  t[61] = fx::mul<44, 47, 27>(std::int32_t{931926372}, t[66], st);
-  t[66] = fx::add<30, 30, 44>(t[254], t[61], st);
-  t[61] = fx::mul<36, 39, 27>(std::int32_t{1012738170}, t[372], st);
-  t[254] = fx::add<26, 26, 36>(t[382], t[61], st);
-  t[382] = fx::abs<27, 27>(t[372], st);
-  t[372] = fx::mul<53, 56, 27>(std::int32_t{986144113}, t[382], st);
-  t[382] = fx::add<30, 30, 53>(t[66], t[372], st);
-  t[66] = fx::mul<38, 40, 27>(std::int32_t{706062387}, t[381], st);
-  t[14] = fx::sub<26, 26, 38>(t[254], t[66], st);
-  t[254] = fx::abs<27, 27>(t[381], st);
-  t[381] = fx::mul<55, 57, 27>(std::int32_t{687521500}, t[254], st);
-  t[254] = fx::add<30, 30, 55>(t[382], t[381], st);
-  t[382] = fx::mul<36, 39, 27>(std::int32_t{879609302}, t[379], st);
-  t[362] = fx::add<26, 26, 36>(t[14], t[382], st);
-  t[14] = fx::abs<27, 27>(t[379], st);
-  t[379] = fx::mul<54, 56, 27>(std::int32_t{856511150}, t[14], st);
-  t[14] = fx::add<30, 30, 54>(t[254], t[379], st);
-  t[254] = fx::mul<34, 38, 26>(std::int32_t{791648372}, t[375], st);
-  t[374] = fx::add<26, 26, 34>(t[362], t[254], st);
-  t[254] = fx::abs<26, 26>(t[375], st);
-  t[375] = fx::mul<51, 55, 26>(std::int32_t{770860035}, t[254], st);
-  t[254] = fx::add<30, 30, 51>(t[14], t[375], st);
-  t[375] = fx::mul<41, 44, 26>(std::int32_t{703687442}, t[79], st);
-  t[14] = fx::add<26, 26, 41>(t[374], t[375], st);
-  t[374] = fx::abs<26, 26>(t[79], st);
-  t[79] = fx::mul<58, 61, 26>(std::int32_t{685208920}, t[374], st);
-  t[374] = fx::add<30, 30, 58>(t[254], t[79], st);
-  t[254] = fx::add<31, 31, 51>(t[235], t[64], st);
-  t[64] = fx::add<33, 33, 36>(t[352], t[63], st);
-  t[63] = fx::add<31, 53, 31>(t[359], t[254], st);
-  t[254] = fx::mul<35, 35, 30>(std::int32_t{871878361}, t[355], st);
-  t[359] = fx::add<33, 33, 35>(t[64], t[254], st);
-  t[254] = fx::abs<30, 30>(t[355], st);
-  t[355] = fx::mul<52, 52, 30>(std::int32_t{848983220}, t[254], st);
-  t[254] = fx::add<31, 31, 52>(t[63], t[355], st);
-  t[355] = fx::add<30, 30, 33>(t[358], t[359], st);
-  t[359] = fx::add<31, 47, 31>(t[237], t[254], st);
-  t[254] = fx::add<29, 30, 30>(t[25], t[355], st);
-  t[355] = fx::add<31, 47, 31>(t[366], t[359], st);
-  t[359] = fx::mul<28, 30, 28>(std::int32_t{957058300}, t[365], st);
-  t[366] = fx::sub<27, 29, 28>(t[254], t[359], st);
-  t[359] = fx::abs<28, 28>(t[365], st);
-  t[365] = fx::mul<45, 47, 28>(std::int32_t{931926372}, t[359], st);
-  t[359] = fx::add<31, 31, 45>(t[355], t[365], st);
-  t[365] = fx::add<27, 36, 27>(t[61], t[366], st);
-  t[366] = fx::add<31, 53, 31>(t[372], t[359], st);
-  t[359] = fx::sub<27, 27, 38>(t[365], t[66], st);
-  t[365] = fx::add<31, 55, 31>(t[381], t[366], st);
-  t[366] = fx::add<27, 36, 27>(t[382], t[359], st);
-  t[359] = fx::add<31, 54, 31>(t[379], t[365], st);
-  t[365] = fx::mul<35, 38, 27>(std::int32_t{791648372}, t[364], st);
-  t[379] = fx::add<27, 27, 35>(t[366], t[365], st);
-  t[365] = fx::abs<27, 27>(t[364], st);
-  t[364] = fx::mul<52, 55, 27>(std::int32_t{770860035}, t[365], st);
-  t[365] = fx::add<31, 31, 52>(t[359], t[364], st);
-  t[364] = fx::add<27, 41, 27>(t[375], t[379], st);
-  t[379] = fx::add<31, 58, 31>(t[79], t[365], st);
-  t[365] = fx::abs<28, 28>(t[360], st);
-  t[79] = fx::mul<47, 48, 28>(std::int32_t{864525766}, t[365], st);
-  t[375] = fx::add<36, 36, 47>(t[240], t[79], st);
-  t[79] = fx::mul<38, 39, 28>(std::int32_t{714682558}, t[360], st);
-  t[360] = fx::mul<47, 48, 28>(std::int32_t{861807347}, t[365], st);
-  t[365] = fx::add<36, 36, 47>(t[375], t[360], st);
-  t[360] = fx::mul<37, 39, 28>(std::int32_t{1012738170}, t[367], st);
-  t[375] = fx::sub<37, 37, 38>(t[360], t[79], st);
-  t[360] = fx::abs<28, 28>(t[367], st);
-  t[367] = fx::mul<54, 56, 28>(std::int32_t{986144113}, t[360], st);
-  t[360] = fx::add<36, 36, 54>(t[365], t[367], st);
-  t[367] = fx::mul<38, 40, 27>(std::int32_t{706062387}, t[363], st);
-  t[365] = fx::add<36, 37, 38>(t[375], t[367], st);
+  t[87] = fx::abs<29, 29>(t[27], st);
+  t[27] = fx::abs<29, 29>(t[8], st);
+  t[8] = fx::abs<29, 29>(t[189], st);
+  t[189] = fx::abs<31, 31>(t[251], st);
+  t[251] = fx::mul<29, 29, 29>(std::int32_t{899801190}, t[57], st);
+  t[57] = fx::add<28, 30, 29>(std::int32_t{707209891}, t[251], st);
+  t[251] = fx::mul<33, 33, 29>(std::int32_t{652503801}, t[25], st);
+  t[26] = fx::add<28, 28, 33>(t[57], t[251], st);
+  t[251] = fx::mul<28, 27, 31>(std::int32_t{1018870932}, t[2], st);
+  t[2] = fx::add<27, 28, 28>(t[26], t[251], st);
+  t[251] = fx::mul<33, 32, 31>(std::int32_t{896789171}, t[39], st);
+  t[39] = fx::sub<27, 27, 33>(t[2], t[251], st);
+  t[251] = fx::mul<33, 34, 28>(std::int32_t{540646618}, t[119], st);
+  t[119] = fx::sub<27, 27, 33>(t[39], t[251], st);
+  t[251] = fx::mul<35, 37, 28>(std::int32_t{937443614}, t[117], st);
+  t[39] = fx::add<27, 27, 35>(t[119], t[251], st);
+  t[251] = fx::mul<34, 35, 29>(std::int32_t{871878361}, t[118], st);
+  t[118] = fx::add<27, 27, 34>(t[39], t[251], st);
+  t[251] = fx::mul<30, 31, 28>(std::int32_t{887840054}, t[59], st);
+  t[59] = fx::sub<27, 27, 30>(t[118], t[251], st);
+  t[251] = fx::mul<30, 31, 28>(std::int32_t{885048325}, t[127], st);
+  t[118] = fx::sub<27, 27, 30>(t[59], t[251], st);
+  t[251] = fx::mul<27, 30, 27>(std::int32_t{957058300}, t[130], st);
+  t[130] = fx::add<26, 27, 27>(t[118], t[251], st);
+  t[251] = fx::mul<37, 39, 27>(std::int32_t{1012738170}, t[134], st);
+  t[134] = fx::add<26, 26, 37>(t[130], t[251], st);
+  t[251] = fx::mul<39, 40, 28>(std::int32_t{706062387}, t[127], st);
+  t[127] = fx::add<26, 26, 39>(t[134], t[251], st);
+  t[251] = fx::mul<37, 39, 27>(std::int32_t{879609302}, t[151], st);
+  t[134] = fx::add<26, 26, 37>(t[127], t[251], st);
+  t[251] = fx::mul<35, 38, 27>(std::int32_t{791648372}, t[153], st);
+  t[153] = fx::add<26, 26, 35>(t[134], t[251], st);
+  t[251] = fx::mul<42, 44, 27>(std::int32_t{703687442}, t[151], st);
+  t[151] = fx::add<26, 26, 42>(t[153], t[251], st);
+  t[251] = fx::mul<30, 30, 30>(std::int32_t{741302060}, t[7], st);
+  t[153] = fx::add<30, 35, 30>(t[70], t[251], st);
+  t[251] = fx::mul<37, 37, 29>(std::int32_t{651130786}, t[116], st);
+  t[116] = fx::sub<30, 37, 30>(t[251], t[153], st);
+  t[153] = fx::mul<37, 38, 29>(std::int32_t{1046602785}, t[60], st);
+  t[70] = fx::sub<30, 30, 37>(t[116], t[153], st);
+  t[134] = fx::mul<30, 31, 29>(std::int32_t{887840054}, t[41], st);
   status.saturated = status.saturated | st.saturated;
 }
 
-[[gnu::noinline]] static void model_band_fx_part22(std::int32_t (&t)[407], std::int32_t (&out)[6], fx::Status& status) {
+[[gnu::noinline, gnu::flatten]] static void model_band_fx_part14(std::int32_t (&t)[407], std::int32_t (&out)[6], fx::Status& status) {
   (void)out;
   fx::Status st;  // local, so the flag can stay in a register
-  t[367] = fx::abs<27, 27>(t[363], st);
-  t[363] = fx::mul<55, 57, 27>(std::int32_t{687521500}, t[367], st);
-  t[367] = fx::add<36, 36, 55>(t[360], t[363], st);
-  t[363] = fx::mul<37, 39, 28>(std::int32_t{879609302}, t[378], st);
-  t[360] = fx::sub<36, 36, 37>(t[365], t[363], st);
-  t[363] = fx::abs<28, 28>(t[378], st);
-  t[378] = fx::mul<54, 56, 28>(std::int32_t{856511150}, t[363], st);
-  t[363] = fx::add<36, 36, 54>(t[367], t[378], st);
-  t[378] = fx::mul<37, 38, 29>(std::int32_t{791648372}, t[369], st);
-  t[367] = fx::add<35, 36, 37>(t[360], t[378], st);
-  t[378] = fx::abs<29, 29>(t[369], st);
-  t[369] = fx::mul<54, 55, 29>(std::int32_t{770860035}, t[378], st);
-  t[378] = fx::add<36, 36, 54>(t[363], t[369], st);
-  t[369] = fx::mul<41, 44, 27>(std::int32_t{703687442}, t[377], st);
-  t[363] = fx::add<35, 35, 41>(t[367], t[369], st);
-  t[369] = fx::abs<27, 27>(t[377], st);
-  t[377] = fx::mul<58, 61, 27>(std::int32_t{685208920}, t[369], st);
-  t[369] = fx::add<36, 36, 58>(t[378], t[377], st);
-  t[377] = fx::abs<27, 27>(t[68], st);
-  t[378] = fx::mul<54, 56, 27>(std::int32_t{986144113}, t[377], st);
-  t[367] = fx::add<36, 36, 54>(t[195], t[378], st);
-  t[378] = fx::mul<40, 42, 27>(std::int32_t{1065030943}, t[68], st);
-  t[68] = fx::mul<54, 56, 27>(std::int32_t{856511150}, t[377], st);
-  t[377] = fx::add<36, 36, 54>(t[367], t[68], st);
+  t[41] = fx::add<29, 30, 30>(t[70], t[134], st);
+  t[70] = fx::mul<30, 31, 29>(std::int32_t{885048325}, t[121], st);
+  t[127] = fx::sub<29, 29, 30>(t[41], t[70], st);
+  t[41] = fx::mul<28, 30, 28>(std::int32_t{957058300}, t[129], st);
+  t[129] = fx::add<27, 29, 28>(t[127], t[41], st);
+  t[41] = fx::mul<38, 39, 28>(std::int32_t{1012738170}, t[72], st);
+  t[72] = fx::sub<27, 27, 38>(t[129], t[41], st);
+  t[129] = fx::mul<40, 40, 29>(std::int32_t{706062387}, t[121], st);
+  t[121] = fx::add<27, 27, 40>(t[72], t[129], st);
+  t[72] = fx::mul<38, 39, 28>(std::int32_t{879609302}, t[148], st);
+  t[127] = fx::add<27, 27, 38>(t[121], t[72], st);
+  t[121] = fx::mul<36, 38, 28>(std::int32_t{791648372}, t[74], st);
+  t[74] = fx::add<27, 27, 36>(t[127], t[121], st);
+  t[121] = fx::mul<43, 44, 28>(std::int32_t{703687442}, t[148], st);
+  t[148] = fx::add<27, 27, 43>(t[74], t[121], st);
+  t[74] = fx::sub<36, 37, 37>(t[251], t[153], st);
+  t[153] = fx::add<30, 30, 36>(t[134], t[74], st);
+  t[74] = fx::sub<29, 30, 30>(t[153], t[70], st);
+  t[153] = fx::mul<28, 30, 28>(std::int32_t{957058300}, t[132], st);
+  t[132] = fx::sub<28, 29, 28>(t[74], t[153], st);
+  t[153] = fx::sub<28, 28, 38>(t[132], t[41], st);
+  t[132] = fx::add<28, 40, 28>(t[129], t[153], st);
+  t[153] = fx::add<28, 38, 28>(t[72], t[132], st);
+  t[132] = fx::mul<37, 38, 28>(std::int32_t{791648372}, t[131], st);
+  t[131] = fx::sub<28, 28, 37>(t[153], t[132], st);
+  t[132] = fx::add<28, 43, 28>(t[121], t[131], st);
+  t[131] = fx::mul<38, 39, 28>(std::int32_t{1012738170}, t[123], st);
+  t[123] = fx::mul<38, 39, 28>(std::int32_t{879609302}, t[140], st);
+  t[121] = fx::add<37, 38, 38>(t[131], t[123], st);
+  t[123] = fx::mul<38, 38, 29>(std::int32_t{791648372}, t[144], st);
+  t[144] = fx::add<36, 37, 38>(t[121], t[123], st);
+  t[123] = fx::mul<43, 44, 28>(std::int32_t{703687442}, t[140], st);
+  t[140] = fx::add<36, 36, 43>(t[144], t[123], st);
+  t[123] = fx::mul<40, 40, 29>(std::int32_t{706062387}, t[67], st);
+  t[67] = fx::mul<38, 38, 29>(std::int32_t{791648372}, t[71], st);
+  t[71] = fx::add<37, 40, 38>(t[123], t[67], st);
+  t[67] = fx::mul<37, 35, 32>(std::int32_t{871878361}, t[155], st);
+  t[155] = fx::sub<30, 30, 37>(t[116], t[67], st);
+  t[116] = fx::mul<30, 31, 29>(std::int32_t{887840054}, t[158], st);
+  t[123] = fx::add<29, 30, 30>(t[155], t[116], st);
+  t[155] = fx::mul<30, 31, 29>(std::int32_t{885048325}, t[158], st);
+  t[144] = fx::sub<29, 29, 30>(t[123], t[155], st);
+  t[123] = fx::mul<29, 30, 29>(std::int32_t{957058300}, t[172], st);
+  t[172] = fx::add<28, 29, 29>(t[144], t[123], st);
+  t[123] = fx::mul<38, 39, 28>(std::int32_t{1012738170}, t[184], st);
+  t[184] = fx::add<28, 28, 38>(t[172], t[123], st);
+  t[172] = fx::mul<40, 40, 29>(std::int32_t{706062387}, t[158], st);
+  t[158] = fx::add<28, 28, 40>(t[184], t[172], st);
+  t[184] = fx::mul<38, 39, 28>(std::int32_t{879609302}, t[204], st);
+  t[144] = fx::add<28, 28, 38>(t[158], t[184], st);
+  t[158] = fx::mul<36, 38, 28>(std::int32_t{791648372}, t[219], st);
+  t[219] = fx::add<28, 28, 36>(t[144], t[158], st);
+  t[158] = fx::mul<43, 44, 28>(std::int32_t{703687442}, t[204], st);
+  t[204] = fx::add<28, 28, 43>(t[219], t[158], st);
+  t[219] = fx::mul<35, 35, 30>(std::int32_t{871878361}, t[81], st);
+  t[81] = fx::add<27, 27, 35>(std::int32_t{546657264}, t[219], st);
+  t[219] = fx::mul<31, 31, 29>(std::int32_t{887840054}, t[157], st);
+  t[157] = fx::sub<27, 27, 31>(t[81], t[219], st);
+  t[81] = fx::mul<31, 31, 29>(std::int32_t{885048325}, t[165], st);
+  t[144] = fx::sub<27, 27, 31>(t[157], t[81], st);
+  t[157] = fx::mul<28, 30, 28>(std::int32_t{957058300}, t[179], st);
+  t[179] = fx::add<27, 27, 28>(t[144], t[157], st);
+  t[157] = fx::mul<39, 39, 29>(std::int32_t{1012738170}, t[181], st);
+  t[181] = fx::add<27, 27, 39>(t[179], t[157], st);
+  t[179] = fx::mul<40, 40, 29>(std::int32_t{706062387}, t[165], st);
+  t[165] = fx::add<27, 27, 40>(t[181], t[179], st);
+  t[181] = fx::mul<39, 39, 29>(std::int32_t{879609302}, t[201], st);
+  t[144] = fx::add<27, 27, 39>(t[165], t[181], st);
+  t[165] = fx::mul<36, 38, 28>(std::int32_t{791648372}, t[210], st);
+  t[210] = fx::add<27, 27, 36>(t[144], t[165], st);
+  t[165] = fx::mul<44, 44, 29>(std::int32_t{703687442}, t[201], st);
+  t[201] = fx::add<27, 27, 44>(t[210], t[165], st);
+  t[210] = fx::mul<36, 35, 31>(std::int32_t{871878361}, t[154], st);
+  t[154] = fx::sub<31, 36, 31>(t[210], t[219], st);
+  t[210] = fx::sub<30, 31, 31>(t[154], t[81], st);
+  t[154] = fx::mul<29, 30, 29>(std::int32_t{957058300}, t[162], st);
+  t[162] = fx::add<29, 30, 29>(t[210], t[154], st);
+  t[154] = fx::add<29, 39, 29>(t[157], t[162], st);
+  t[162] = fx::add<29, 40, 29>(t[179], t[154], st);
+  t[154] = fx::add<29, 39, 29>(t[181], t[162], st);
+  t[162] = fx::mul<37, 38, 29>(std::int32_t{791648372}, t[214], st);
+  t[214] = fx::sub<29, 29, 37>(t[154], t[162], st);
+  t[162] = fx::add<29, 44, 29>(t[165], t[214], st);
+  t[214] = fx::mul<39, 39, 29>(std::int32_t{1012738170}, t[175], st);
+  t[175] = fx::mul<39, 39, 29>(std::int32_t{879609302}, t[190], st);
+  t[154] = fx::sub<38, 39, 39>(t[175], t[214], st);
+  t[175] = fx::mul<38, 38, 30>(std::int32_t{791648372}, t[208], st);
+  t[208] = fx::add<37, 38, 38>(t[154], t[175], st);
+  t[175] = fx::mul<44, 44, 29>(std::int32_t{703687442}, t[190], st);
+  t[190] = fx::add<37, 37, 44>(t[208], t[175], st);
+  t[208] = fx::mul<40, 40, 30>(std::int32_t{706062387}, t[10], st);
+  t[10] = fx::mul<38, 38, 30>(std::int32_t{791648372}, t[86], st);
+  t[86] = fx::sub<38, 40, 38>(t[208], t[10], st);
+  t[10] = fx::sub<36, 37, 37>(t[251], t[67], st);
+  t[67] = fx::add<30, 30, 36>(t[116], t[10], st);
+  t[10] = fx::sub<29, 30, 30>(t[67], t[155], st);
+  t[67] = fx::mul<30, 30, 30>(std::int32_t{957058300}, t[228], st);
+  t[228] = fx::add<29, 29, 30>(t[10], t[67], st);
+  t[67] = fx::add<29, 38, 29>(t[123], t[228], st);
+  t[228] = fx::add<29, 40, 29>(t[172], t[67], st);
+  t[67] = fx::add<28, 38, 29>(t[184], t[228], st);
+  t[228] = fx::mul<36, 38, 28>(std::int32_t{791648372}, t[183], st);
+  t[183] = fx::add<28, 28, 36>(t[67], t[228], st);
+  t[228] = fx::add<28, 43, 28>(t[158], t[183], st);
+  t[183] = fx::mul<36, 35, 31>(std::int32_t{871878361}, t[159], st);
+  t[159] = fx::sub<31, 36, 31>(t[183], t[219], st);
+  t[183] = fx::sub<30, 31, 31>(t[159], t[81], st);
+  t[159] = fx::mul<29, 30, 29>(std::int32_t{957058300}, t[177], st);
+  t[177] = fx::add<29, 30, 29>(t[183], t[159], st);
+  t[159] = fx::add<29, 39, 29>(t[157], t[177], st);
+  t[177] = fx::add<29, 40, 29>(t[179], t[159], st);
+  t[159] = fx::add<29, 39, 29>(t[181], t[177], st);
+  t[177] = fx::mul<37, 38, 28>(std::int32_t{791648372}, t[233], st);
+  t[233] = fx::add<29, 29, 37>(t[159], t[177], st);
+  t[177] = fx::add<29, 44, 29>(t[165], t[233], st);
+  t[233] = fx::sub<30, 30, 31>(std::int32_t{620547854}, t[219], st);
+  t[219] = fx::sub<30, 30, 31>(t[233], t[81], st);
+  t[233] = fx::mul<29, 30, 29>(std::int32_t{957058300}, t[230], st);
+  t[230] = fx::add<29, 30, 29>(t[219], t[233], st);
+  t[233] = fx::add<29, 39, 29>(t[157], t[230], st);
+  t[230] = fx::add<29, 40, 29>(t[179], t[233], st);
+  t[233] = fx::add<29, 39, 29>(t[181], t[230], st);
+  t[230] = fx::mul<38, 38, 29>(std::int32_t{791648372}, t[231], st);
+  t[231] = fx::add<29, 29, 38>(t[233], t[230], st);
+  t[230] = fx::add<29, 44, 29>(t[165], t[231], st);
+  t[231] = fx::mul<39, 38, 31>(std::int32_t{791648372}, t[166], st);
+  t[166] = fx::sub<38, 38, 39>(t[154], t[231], st);
+  t[231] = fx::add<38, 44, 38>(t[175], t[166], st);
+  t[166] = fx::mul<39, 38, 31>(std::int32_t{791648372}, t[178], st);
+  t[178] = fx::add<39, 40, 39>(t[208], t[166], st);
+  t[166] = fx::mul<38, 39, 28>(std::int32_t{1012738170}, t[217], st);
+  t[217] = fx::mul<38, 39, 28>(std::int32_t{879609302}, t[236], st);
+  t[175] = fx::add<37, 38, 38>(t[166], t[217], st);
+  t[217] = fx::mul<38, 38, 29>(std::int32_t{791648372}, t[232], st);
+  t[232] = fx::add<36, 37, 38>(t[175], t[217], st);
+  t[217] = fx::mul<43, 44, 28>(std::int32_t{703687442}, t[236], st);
+  t[236] = fx::add<36, 36, 43>(t[232], t[217], st);
+  t[217] = fx::mul<42, 42, 29>(std::int32_t{1065030943}, t[215], st);
+  t[232] = fx::mul<38, 38, 30>(std::int32_t{791648372}, t[216], st);
+  t[216] = fx::sub<38, 38, 42>(t[232], t[217], st);
+  t[232] = fx::mul<44, 44, 29>(std::int32_t{703687442}, t[215], st);
+  t[215] = fx::add<38, 38, 44>(t[216], t[232], st);
+  t[216] = fx::mul<39, 39, 29>(std::int32_t{683667534}, t[88], st);
+  t[88] = fx::add<39, 42, 39>(t[217], t[216], st);
+  t[216] = fx::sub<39, 44, 39>(t[232], t[88], st);
+  t[88] = fx::mul<39, 39, 29>(std::int32_t{1012738170}, t[211], st);
+  t[211] = fx::add<32, 32, 39>(std::int32_t{819479760}, t[88], st);
+  t[88] = fx::mul<39, 39, 29>(std::int32_t{879609302}, t[234], st);
+  t[232] = fx::add<32, 32, 39>(t[211], t[88], st);
+  t[88] = fx::mul<44, 44, 29>(std::int32_t{703687442}, t[234], st);
+  t[234] = fx::add<32, 32, 44>(t[232], t[88], st);
+  t[88] = fx::mul<40, 40, 29>(std::int32_t{706062387}, t[161], st);
+  t[161] = fx::mul<37, 38, 29>(std::int32_t{791648372}, t[249], st);
+  t[249] = fx::add<37, 40, 37>(t[88], t[161], st);
+  t[161] = fx::mul<38, 38, 29>(std::int32_t{791648372}, t[199], st);
+  t[199] = fx::add<38, 40, 38>(t[208], t[161], st);
+  t[161] = fx::mul<39, 38, 31>(std::int32_t{791648372}, t[250], st);
+  t[250] = fx::add<39, 40, 39>(t[208], t[161], st);
+  t[161] = fx::mul<28, 28, 29>(std::int32_t{899801190}, t[25], st);
+  t[208] = fx::mul<33, 34, 28>(std::int32_t{652503801}, t[270], st);
+  t[270] = fx::add<28, 28, 33>(t[161], t[208], st);
+  t[208] = fx::mul<27, 28, 29>(std::int32_t{1018870932}, t[93], st);
+  t[93] = fx::sub<26, 28, 27>(t[270], t[208], st);
+  t[208] = fx::mul<32, 33, 29>(std::int32_t{896789171}, t[267], st);
+  t[267] = fx::add<26, 26, 32>(t[93], t[208], st);
+  t[208] = fx::mul<33, 34, 28>(std::int32_t{540646618}, t[117], st);
+  t[117] = fx::sub<26, 26, 33>(t[267], t[208], st);
+  t[267] = fx::mul<34, 37, 27>(std::int32_t{937443614}, t[272], st);
+  t[272] = fx::add<26, 26, 34>(t[117], t[267], st);
+  t[117] = fx::mul<33, 35, 28>(std::int32_t{871878361}, t[271], st);
+  t[271] = fx::add<26, 26, 33>(t[272], t[117], st);
+  t[117] = fx::mul<29, 31, 27>(std::int32_t{887840054}, t[278], st);
+  t[278] = fx::sub<26, 26, 29>(t[271], t[117], st);
+  t[271] = fx::mul<29, 31, 27>(std::int32_t{885048325}, t[283], st);
+  t[283] = fx::sub<26, 26, 29>(t[278], t[271], st);
+  t[278] = fx::mul<26, 30, 26>(std::int32_t{957058300}, t[287], st);
+  t[287] = fx::add<25, 26, 26>(t[283], t[278], st);
+  t[278] = fx::mul<35, 39, 26>(std::int32_t{1012738170}, t[296], st);
+  t[296] = fx::add<25, 25, 35>(t[287], t[278], st);
+  t[287] = fx::mul<37, 40, 26>(std::int32_t{706062387}, t[255], st);
+  t[255] = fx::add<25, 25, 37>(t[296], t[287], st);
+  t[296] = fx::mul<36, 39, 26>(std::int32_t{879609302}, t[291], st);
+  t[291] = fx::add<25, 25, 36>(t[255], t[296], st);
+  t[255] = fx::mul<34, 38, 25>(std::int32_t{791648372}, t[305], st);
+  t[305] = fx::add<25, 25, 34>(t[291], t[255], st);
+  t[255] = fx::mul<40, 44, 25>(std::int32_t{703687442}, t[261], st);
+  t[261] = fx::add<25, 25, 40>(t[305], t[255], st);
+  t[305] = fx::mul<29, 30, 28>(std::int32_t{886444190}, t[276], st);
+  t[276] = fx::mul<27, 30, 27>(std::int32_t{957058300}, t[279], st);
+  t[279] = fx::sub<26, 27, 29>(t[276], t[305], st);
+  t[276] = fx::mul<36, 39, 27>(std::int32_t{1012738170}, t[136], st);
+  t[136] = fx::sub<26, 26, 36>(t[279], t[276], st);
+  t[279] = fx::mul<38, 40, 27>(std::int32_t{706062387}, t[297], st);
+  t[297] = fx::add<26, 26, 38>(t[136], t[279], st);
+  t[136] = fx::mul<36, 39, 27>(std::int32_t{879609302}, t[300], st);
+  t[300] = fx::add<26, 26, 36>(t[297], t[136], st);
+  t[297] = fx::mul<34, 38, 26>(std::int32_t{791648372}, t[260], st);
+  t[260] = fx::add<26, 26, 34>(t[300], t[297], st);
+  t[297] = fx::mul<40, 44, 26>(std::int32_t{703687442}, t[304], st);
+  t[304] = fx::add<26, 26, 40>(t[260], t[297], st);
+  status.saturated = status.saturated | st.saturated;
+}
+
+[[gnu::noinline, gnu::flatten]] static void model_band_fx_part15(std::int32_t (&t)[407], std::int32_t (&out)[6], fx::Status& status) {
+  (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
+  t[260] = fx::mul<27, 30, 27>(std::int32_t{957058300}, t[275], st);
+  t[275] = fx::add<27, 29, 27>(t[305], t[260], st);
+  t[260] = fx::add<27, 36, 27>(t[276], t[275], st);
+  t[275] = fx::sub<27, 38, 27>(t[279], t[260], st);
+  t[260] = fx::add<27, 36, 27>(t[136], t[275], st);
+  t[275] = fx::mul<35, 38, 26>(std::int32_t{791648372}, t[58], st);
+  t[58] = fx::add<27, 27, 35>(t[260], t[275], st);
+  t[275] = fx::add<27, 40, 27>(t[297], t[58], st);
+  t[58] = fx::mul<30, 31, 28>(std::int32_t{887840054}, t[125], st);
+  t[260] = fx::mul<30, 31, 28>(std::int32_t{885048325}, t[124], st);
+  t[300] = fx::add<29, 30, 30>(t[58], t[260], st);
+  t[260] = fx::mul<37, 39, 28>(std::int32_t{1012738170}, t[262], st);
+  t[262] = fx::sub<29, 37, 29>(t[260], t[300], st);
+  t[260] = fx::mul<38, 40, 27>(std::int32_t{706062387}, t[298], st);
+  t[298] = fx::add<29, 29, 38>(t[262], t[260], st);
+  t[260] = fx::mul<37, 39, 28>(std::int32_t{879609302}, t[301], st);
+  t[301] = fx::sub<29, 29, 37>(t[298], t[260], st);
+  t[260] = fx::mul<37, 38, 28>(std::int32_t{791648372}, t[302], st);
+  t[302] = fx::add<29, 29, 37>(t[301], t[260], st);
+  t[260] = fx::mul<41, 44, 26>(std::int32_t{703687442}, t[83], st);
+  t[83] = fx::add<29, 29, 41>(t[302], t[260], st);
+  t[302] = fx::mul<37, 39, 27>(std::int32_t{1012738170}, t[290], st);
+  t[290] = fx::mul<40, 40, 29>(std::int32_t{706062387}, t[120], st);
+  t[120] = fx::add<36, 37, 40>(t[302], t[290], st);
+  t[290] = fx::mul<37, 39, 27>(std::int32_t{879609302}, t[289], st);
+  t[289] = fx::add<36, 36, 37>(t[120], t[290], st);
+  t[290] = fx::mul<36, 38, 28>(std::int32_t{791648372}, t[258], st);
+  t[258] = fx::add<35, 36, 36>(t[289], t[290], st);
+  t[290] = fx::mul<41, 44, 26>(std::int32_t{703687442}, t[224], st);
+  t[224] = fx::add<35, 35, 41>(t[258], t[290], st);
+  t[258] = fx::sub<32, 34, 33>(t[267], t[208], st);
+  t[267] = fx::mul<34, 35, 29>(std::int32_t{871878361}, t[256], st);
+  t[256] = fx::add<32, 32, 34>(t[258], t[267], st);
+  t[267] = fx::sub<29, 32, 29>(t[256], t[117], st);
+  t[256] = fx::sub<28, 29, 29>(t[267], t[271], st);
+  t[267] = fx::mul<27, 30, 26>(std::int32_t{957058300}, t[274], st);
+  t[274] = fx::add<26, 28, 27>(t[256], t[267], st);
+  t[267] = fx::add<26, 35, 26>(t[278], t[274], st);
+  t[274] = fx::add<26, 37, 26>(t[287], t[267], st);
+  t[267] = fx::add<26, 36, 26>(t[296], t[274], st);
+  t[274] = fx::mul<34, 38, 25>(std::int32_t{791648372}, t[293], st);
+  t[293] = fx::add<26, 26, 34>(t[267], t[274], st);
+  t[274] = fx::add<26, 40, 26>(t[255], t[293], st);
+  t[293] = fx::mul<27, 30, 27>(std::int32_t{957058300}, t[257], st);
+  t[257] = fx::sub<27, 27, 29>(t[293], t[305], st);
+  t[293] = fx::sub<27, 27, 36>(t[257], t[276], st);
+  t[257] = fx::add<27, 38, 27>(t[279], t[293], st);
+  t[293] = fx::add<27, 36, 27>(t[136], t[257], st);
+  t[257] = fx::mul<34, 38, 26>(std::int32_t{791648372}, t[280], st);
+  t[280] = fx::add<27, 27, 34>(t[293], t[257], st);
+  t[257] = fx::add<27, 40, 27>(t[297], t[280], st);
+  t[280] = fx::mul<28, 30, 28>(std::int32_t{957058300}, t[299], st);
+  t[299] = fx::add<27, 29, 28>(t[305], t[280], st);
+  t[280] = fx::add<27, 36, 27>(t[276], t[299], st);
+  t[299] = fx::sub<27, 38, 27>(t[279], t[280], st);
+  t[280] = fx::add<27, 36, 27>(t[136], t[299], st);
+  t[299] = fx::mul<35, 38, 27>(std::int32_t{791648372}, t[277], st);
+  t[277] = fx::add<27, 27, 35>(t[280], t[299], st);
+  t[299] = fx::add<27, 40, 27>(t[297], t[277], st);
+  t[277] = fx::mul<38, 38, 29>(std::int32_t{791648372}, t[294], st);
+  t[294] = fx::add<29, 29, 38>(t[301], t[277], st);
+  t[277] = fx::add<29, 41, 29>(t[260], t[294], st);
+  t[294] = fx::mul<36, 38, 28>(std::int32_t{791648372}, t[307], st);
+  t[307] = fx::add<35, 36, 36>(t[289], t[294], st);
+  t[294] = fx::add<35, 41, 35>(t[290], t[307], st);
+  t[307] = fx::mul<38, 39, 28>(std::int32_t{714682558}, t[126], st);
+  t[126] = fx::mul<36, 39, 27>(std::int32_t{1012738170}, t[288], st);
+  t[288] = fx::add<36, 38, 36>(t[307], t[126], st);
+  t[126] = fx::mul<38, 40, 27>(std::int32_t{706062387}, t[269], st);
+  t[269] = fx::add<35, 36, 38>(t[288], t[126], st);
+  t[126] = fx::mul<36, 39, 27>(std::int32_t{879609302}, t[264], st);
+  t[264] = fx::add<35, 35, 36>(t[269], t[126], st);
+  t[126] = fx::mul<35, 38, 27>(std::int32_t{791648372}, t[268], st);
+  t[268] = fx::add<34, 35, 35>(t[264], t[126], st);
+  t[126] = fx::mul<40, 44, 26>(std::int32_t{703687442}, t[295], st);
+  t[295] = fx::add<34, 34, 40>(t[268], t[126], st);
+  t[126] = fx::mul<30, 31, 28>(std::int32_t{887840054}, t[124], st);
+  t[124] = fx::mul<30, 31, 28>(std::int32_t{885048325}, t[125], st);
+  t[125] = fx::add<29, 30, 30>(t[126], t[124], st);
+  t[124] = fx::mul<37, 39, 28>(std::int32_t{1012738170}, t[292], st);
+  t[292] = fx::sub<29, 37, 29>(t[124], t[125], st);
+  t[124] = fx::mul<39, 40, 28>(std::int32_t{706062387}, t[273], st);
+  t[273] = fx::add<29, 29, 39>(t[292], t[124], st);
+  t[124] = fx::mul<37, 39, 28>(std::int32_t{879609302}, t[303], st);
+  t[303] = fx::add<29, 29, 37>(t[273], t[124], st);
+  t[124] = fx::mul<35, 38, 27>(std::int32_t{791648372}, t[65], st);
+  t[65] = fx::add<29, 29, 35>(t[303], t[124], st);
+  t[124] = fx::mul<41, 44, 26>(std::int32_t{703687442}, t[138], st);
+  t[138] = fx::add<29, 29, 41>(t[65], t[124], st);
+  t[65] = fx::mul<37, 38, 28>(std::int32_t{791648372}, t[286], st);
+  t[286] = fx::add<29, 29, 37>(t[303], t[65], st);
+  t[65] = fx::add<29, 41, 29>(t[124], t[286], st);
+  t[286] = fx::mul<38, 39, 28>(std::int32_t{1012738170}, t[128], st);
+  t[124] = fx::mul<39, 40, 28>(std::int32_t{706062387}, t[259], st);
+  t[259] = fx::add<37, 38, 39>(t[286], t[124], st);
+  t[124] = fx::mul<38, 39, 28>(std::int32_t{879609302}, t[128], st);
+  t[128] = fx::add<36, 37, 38>(t[259], t[124], st);
+  t[124] = fx::mul<41, 44, 27>(std::int32_t{703687442}, t[149], st);
+  t[149] = fx::add<36, 36, 41>(t[128], t[124], st);
+  t[124] = fx::mul<37, 39, 28>(std::int32_t{1012738170}, t[143], st);
+  t[128] = fx::mul<40, 40, 29>(std::int32_t{706062387}, t[66], st);
+  t[66] = fx::sub<37, 40, 37>(t[128], t[124], st);
+  t[128] = fx::mul<37, 39, 28>(std::int32_t{879609302}, t[143], st);
+  t[143] = fx::add<36, 37, 37>(t[66], t[128], st);
+  t[66] = fx::mul<41, 44, 27>(std::int32_t{703687442}, t[281], st);
+  t[281] = fx::add<36, 36, 41>(t[143], t[66], st);
+  t[66] = fx::mul<36, 39, 27>(std::int32_t{1012738170}, t[147], st);
+  t[147] = fx::mul<38, 40, 27>(std::int32_t{706062387}, t[310], st);
+  t[310] = fx::add<36, 36, 38>(t[66], t[147], st);
+  t[147] = fx::mul<36, 39, 27>(std::int32_t{879609302}, t[311], st);
+  t[311] = fx::add<35, 36, 36>(t[310], t[147], st);
+  t[147] = fx::mul<35, 38, 27>(std::int32_t{791648372}, t[141], st);
+  t[141] = fx::add<34, 35, 35>(t[311], t[147], st);
+  t[147] = fx::mul<41, 44, 26>(std::int32_t{703687442}, t[146], st);
+  t[146] = fx::add<34, 34, 41>(t[141], t[147], st);
+  t[147] = fx::mul<37, 39, 28>(std::int32_t{1012738170}, t[145], st);
+  t[145] = fx::mul<39, 40, 28>(std::int32_t{706062387}, t[308], st);
+  t[308] = fx::add<37, 37, 39>(t[147], t[145], st);
+  t[145] = fx::mul<37, 39, 28>(std::int32_t{879609302}, t[309], st);
+  t[309] = fx::add<36, 37, 37>(t[308], t[145], st);
+  t[145] = fx::mul<36, 38, 27>(std::int32_t{791648372}, t[142], st);
+  t[142] = fx::sub<35, 36, 36>(t[145], t[309], st);
+  t[145] = fx::mul<42, 44, 27>(std::int32_t{703687442}, t[82], st);
+  t[82] = fx::add<35, 35, 42>(t[142], t[145], st);
+  t[142] = fx::mul<37, 38, 28>(std::int32_t{791648372}, t[284], st);
+  t[284] = fx::add<35, 36, 37>(t[309], t[142], st);
+  t[142] = fx::sub<35, 42, 35>(t[145], t[284], st);
+  t[284] = fx::mul<39, 40, 28>(std::int32_t{706062387}, t[306], st);
+  t[306] = fx::add<37, 37, 39>(t[124], t[284], st);
+  t[284] = fx::sub<36, 37, 37>(t[306], t[128], st);
+  t[306] = fx::mul<42, 44, 28>(std::int32_t{703687442}, t[150], st);
+  t[150] = fx::sub<36, 36, 42>(t[284], t[306], st);
+  t[306] = fx::mul<36, 37, 28>(std::int32_t{651130786}, t[263], st);
+  t[263] = fx::mul<36, 35, 31>(std::int32_t{871878361}, t[285], st);
+  t[285] = fx::add<35, 36, 36>(t[306], t[263], st);
+  t[263] = fx::mul<29, 31, 28>(std::int32_t{887840054}, t[139], st);
+  t[139] = fx::sub<29, 35, 29>(t[285], t[263], st);
+  t[263] = fx::mul<29, 31, 28>(std::int32_t{885048325}, t[313], st);
+  t[313] = fx::sub<28, 29, 29>(t[139], t[263], st);
+  t[263] = fx::mul<30, 30, 30>(std::int32_t{957058300}, t[314], st);
+  t[314] = fx::add<28, 28, 30>(t[313], t[263], st);
+  t[263] = fx::mul<36, 39, 27>(std::int32_t{1012738170}, t[323], st);
+  t[323] = fx::add<28, 28, 36>(t[314], t[263], st);
+  t[263] = fx::mul<38, 40, 27>(std::int32_t{706062387}, t[332], st);
+  t[332] = fx::add<28, 28, 38>(t[323], t[263], st);
+  t[263] = fx::mul<36, 39, 27>(std::int32_t{879609302}, t[317], st);
+  t[317] = fx::add<28, 28, 36>(t[332], t[263], st);
+  t[263] = fx::mul<35, 38, 26>(std::int32_t{791648372}, t[334], st);
+  t[334] = fx::add<28, 28, 35>(t[317], t[263], st);
+  t[263] = fx::mul<40, 44, 26>(std::int32_t{703687442}, t[331], st);
+  t[331] = fx::add<28, 28, 40>(t[334], t[263], st);
+  t[263] = fx::mul<35, 35, 30>(std::int32_t{871878361}, t[266], st);
+  t[266] = fx::mul<29, 30, 29>(std::int32_t{957058300}, t[315], st);
+  t[315] = fx::add<29, 35, 29>(t[263], t[266], st);
+  t[266] = fx::mul<37, 39, 28>(std::int32_t{1012738170}, t[321], st);
+  t[321] = fx::add<29, 29, 37>(t[315], t[266], st);
+  t[315] = fx::mul<39, 40, 28>(std::int32_t{706062387}, t[330], st);
+  t[330] = fx::sub<29, 29, 39>(t[321], t[315], st);
+  t[321] = fx::mul<37, 39, 28>(std::int32_t{879609302}, t[328], st);
+  t[328] = fx::add<29, 29, 37>(t[330], t[321], st);
+  t[330] = fx::mul<35, 38, 27>(std::int32_t{791648372}, t[325], st);
+  t[325] = fx::add<29, 29, 35>(t[328], t[330], st);
+  t[330] = fx::mul<41, 44, 26>(std::int32_t{703687442}, t[324], st);
+  t[324] = fx::sub<29, 29, 41>(t[325], t[330], st);
+  t[325] = fx::mul<33, 30, 33>(std::int32_t{957058300}, t[167], st);
+  t[167] = fx::add<33, 37, 33>(t[266], t[325], st);
+  t[325] = fx::sub<33, 33, 39>(t[167], t[315], st);
+  t[167] = fx::add<33, 37, 33>(t[321], t[325], st);
+  t[325] = fx::mul<36, 38, 28>(std::int32_t{791648372}, t[209], st);
+  t[209] = fx::sub<33, 33, 36>(t[167], t[325], st);
+  t[325] = fx::sub<33, 33, 41>(t[209], t[330], st);
+  t[209] = fx::mul<38, 38, 29>(std::int32_t{714682558}, t[156], st);
+  t[330] = fx::mul<38, 39, 28>(std::int32_t{1012738170}, t[316], st);
+  t[316] = fx::sub<37, 38, 38>(t[209], t[330], st);
+  t[330] = fx::mul<39, 40, 28>(std::int32_t{706062387}, t[227], st);
+  t[227] = fx::add<36, 37, 39>(t[316], t[330], st);
+  t[330] = fx::mul<38, 39, 28>(std::int32_t{879609302}, t[327], st);
+  t[327] = fx::sub<36, 36, 38>(t[227], t[330], st);
+  t[330] = fx::mul<43, 38, 34>(std::int32_t{791648372}, t[319], st);
+  t[319] = fx::sub<36, 36, 43>(t[327], t[330], st);
+  t[330] = fx::mul<42, 44, 27>(std::int32_t{703687442}, t[226], st);
+  t[226] = fx::add<36, 36, 42>(t[319], t[330], st);
+  t[330] = fx::mul<41, 41, 29>(std::int32_t{1065030943}, t[225], st);
+  t[319] = fx::mul<38, 38, 29>(std::int32_t{791648372}, t[122], st);
+  t[122] = fx::add<37, 41, 38>(t[330], t[319], st);
+  t[319] = fx::mul<42, 44, 27>(std::int32_t{703687442}, t[326], st);
+  t[326] = fx::sub<37, 37, 42>(t[122], t[319], st);
+  t[319] = fx::mul<30, 31, 29>(std::int32_t{887840054}, t[92], st);
+  t[92] = fx::mul<30, 31, 29>(std::int32_t{885048325}, t[168], st);
+  t[168] = fx::add<29, 30, 30>(t[319], t[92], st);
+  t[92] = fx::mul<37, 39, 28>(std::int32_t{1012738170}, t[343], st);
+  t[343] = fx::sub<29, 37, 29>(t[92], t[168], st);
+  t[92] = fx::mul<38, 40, 28>(std::int32_t{706062387}, t[349], st);
+  t[349] = fx::add<29, 29, 38>(t[343], t[92], st);
+  t[92] = fx::mul<37, 39, 28>(std::int32_t{879609302}, t[339], st);
+  t[339] = fx::add<29, 29, 37>(t[349], t[92], st);
+  t[92] = fx::mul<36, 38, 27>(std::int32_t{791648372}, t[348], st);
+  t[348] = fx::add<29, 29, 36>(t[339], t[92], st);
+  t[92] = fx::mul<41, 44, 26>(std::int32_t{703687442}, t[342], st);
+  t[342] = fx::add<29, 29, 41>(t[348], t[92], st);
+  status.saturated = status.saturated | st.saturated;
+}
+
+[[gnu::noinline, gnu::flatten]] static void model_band_fx_part16(std::int32_t (&t)[407], std::int32_t (&out)[6], fx::Status& status) {
+  (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
+  t[92] = fx::mul<38, 39, 28>(std::int32_t{1012738170}, t[322], st);
+  t[322] = fx::sub<37, 38, 38>(t[92], t[209], st);
+  t[92] = fx::mul<39, 40, 29>(std::int32_t{706062387}, t[346], st);
+  t[346] = fx::sub<37, 37, 39>(t[322], t[92], st);
+  t[92] = fx::mul<38, 39, 28>(std::int32_t{879609302}, t[337], st);
+  t[337] = fx::add<36, 37, 38>(t[346], t[92], st);
+  t[92] = fx::mul<36, 38, 28>(std::int32_t{791648372}, t[340], st);
+  t[340] = fx::add<35, 36, 36>(t[337], t[92], st);
+  t[92] = fx::mul<42, 44, 27>(std::int32_t{703687442}, t[223], st);
+  t[223] = fx::add<35, 35, 42>(t[340], t[92], st);
+  t[340] = fx::mul<37, 38, 29>(std::int32_t{791648372}, t[336], st);
+  t[336] = fx::add<36, 36, 37>(t[337], t[340], st);
+  t[340] = fx::add<36, 42, 36>(t[92], t[336], st);
+  t[336] = fx::mul<38, 39, 29>(std::int32_t{1012738170}, t[180], st);
+  t[92] = fx::mul<40, 40, 29>(std::int32_t{706062387}, t[338], st);
+  t[338] = fx::add<38, 38, 40>(t[336], t[92], st);
+  t[92] = fx::mul<38, 39, 29>(std::int32_t{879609302}, t[180], st);
+  t[180] = fx::add<37, 38, 38>(t[338], t[92], st);
+  t[92] = fx::mul<42, 44, 27>(std::int32_t{703687442}, t[90], st);
+  t[90] = fx::add<37, 37, 42>(t[180], t[92], st);
+  t[92] = fx::mul<38, 39, 29>(std::int32_t{1012738170}, t[318], st);
+  t[180] = fx::mul<40, 40, 30>(std::int32_t{706062387}, t[11], st);
+  t[11] = fx::sub<38, 38, 40>(t[92], t[180], st);
+  t[180] = fx::mul<38, 39, 29>(std::int32_t{879609302}, t[193], st);
+  t[92] = fx::add<37, 38, 38>(t[11], t[180], st);
+  t[180] = fx::mul<42, 44, 27>(std::int32_t{703687442}, t[97], st);
+  t[97] = fx::add<37, 37, 42>(t[92], t[180], st);
+  t[180] = fx::mul<37, 39, 28>(std::int32_t{1012738170}, t[197], st);
+  t[197] = fx::mul<39, 40, 28>(std::int32_t{706062387}, t[341], st);
+  t[341] = fx::add<37, 37, 39>(t[180], t[197], st);
+  t[197] = fx::mul<37, 39, 28>(std::int32_t{879609302}, t[335], st);
+  t[335] = fx::add<36, 37, 37>(t[341], t[197], st);
+  t[197] = fx::mul<36, 38, 28>(std::int32_t{791648372}, t[206], st);
+  t[206] = fx::add<35, 36, 36>(t[335], t[197], st);
+  t[197] = fx::mul<42, 44, 27>(std::int32_t{703687442}, t[198], st);
+  t[198] = fx::add<35, 35, 42>(t[206], t[197], st);
+  t[197] = fx::mul<38, 39, 29>(std::int32_t{1012738170}, t[195], st);
+  t[206] = fx::mul<40, 40, 29>(std::int32_t{706062387}, t[350], st);
+  t[350] = fx::add<38, 38, 40>(t[197], t[206], st);
+  t[206] = fx::mul<38, 39, 29>(std::int32_t{879609302}, t[195], st);
+  t[195] = fx::sub<37, 38, 38>(t[206], t[350], st);
+  t[206] = fx::mul<36, 38, 28>(std::int32_t{791648372}, t[344], st);
+  t[344] = fx::add<36, 37, 36>(t[195], t[206], st);
+  t[206] = fx::mul<43, 44, 28>(std::int32_t{703687442}, t[222], st);
+  t[222] = fx::add<36, 36, 43>(t[344], t[206], st);
+  t[344] = fx::mul<38, 38, 29>(std::int32_t{791648372}, t[96], st);
+  t[96] = fx::sub<36, 37, 38>(t[195], t[344], st);
+  t[344] = fx::add<36, 43, 36>(t[206], t[96], st);
+  t[96] = fx::mul<38, 39, 29>(std::int32_t{1012738170}, t[193], st);
+  t[193] = fx::mul<40, 40, 29>(std::int32_t{706062387}, t[203], st);
+  t[203] = fx::add<38, 38, 40>(t[96], t[193], st);
+  t[193] = fx::mul<38, 39, 29>(std::int32_t{879609302}, t[318], st);
+  t[318] = fx::add<37, 38, 38>(t[203], t[193], st);
+  t[193] = fx::mul<43, 44, 29>(std::int32_t{703687442}, t[333], st);
+  t[333] = fx::add<37, 37, 43>(t[318], t[193], st);
+  t[193] = fx::mul<37, 39, 28>(std::int32_t{1012738170}, t[240], st);
+  t[240] = fx::mul<39, 40, 28>(std::int32_t{706062387}, t[218], st);
+  t[218] = fx::add<37, 37, 39>(t[193], t[240], st);
+  t[240] = fx::mul<37, 39, 28>(std::int32_t{879609302}, t[192], st);
+  t[192] = fx::add<36, 37, 37>(t[218], t[240], st);
+  t[240] = fx::mul<37, 38, 28>(std::int32_t{791648372}, t[235], st);
+  t[235] = fx::add<35, 36, 37>(t[192], t[240], st);
+  t[240] = fx::mul<42, 44, 27>(std::int32_t{703687442}, t[176], st);
+  t[176] = fx::add<35, 35, 42>(t[235], t[240], st);
+  t[240] = fx::mul<39, 39, 29>(std::int32_t{1012738170}, t[238], st);
+  t[238] = fx::mul<40, 40, 29>(std::int32_t{706062387}, t[185], st);
+  t[185] = fx::add<38, 39, 40>(t[240], t[238], st);
+  t[238] = fx::mul<39, 39, 29>(std::int32_t{879609302}, t[312], st);
+  t[312] = fx::add<37, 38, 39>(t[185], t[238], st);
+  t[238] = fx::mul<37, 38, 29>(std::int32_t{791648372}, t[347], st);
+  t[347] = fx::sub<36, 37, 37>(t[238], t[312], st);
+  t[238] = fx::mul<43, 44, 28>(std::int32_t{703687442}, t[205], st);
+  t[205] = fx::add<36, 36, 43>(t[347], t[238], st);
+  t[347] = fx::mul<38, 39, 28>(std::int32_t{683667534}, t[213], st);
+  t[213] = fx::add<37, 37, 38>(t[312], t[347], st);
+  t[347] = fx::sub<37, 43, 37>(t[238], t[213], st);
+  t[213] = fx::mul<41, 41, 29>(std::int32_t{1065030943}, t[212], st);
+  t[238] = fx::mul<43, 44, 29>(std::int32_t{703687442}, t[245], st);
+  t[245] = fx::sub<40, 41, 43>(t[213], t[238], st);
+  t[238] = fx::mul<30, 30, 29>(std::int32_t{741302060}, t[354], st);
+  t[354] = fx::mul<34, 35, 29>(std::int32_t{816078146}, t[51], st);
+  t[51] = fx::add<29, 30, 34>(t[238], t[354], st);
+  t[354] = fx::mul<35, 37, 27>(std::int32_t{651130786}, t[357], st);
+  t[357] = fx::sub<29, 35, 29>(t[354], t[51], st);
+  t[354] = fx::mul<34, 35, 29>(std::int32_t{871878361}, t[62], st);
+  t[62] = fx::add<29, 29, 34>(t[357], t[354], st);
+  t[354] = fx::mul<29, 31, 27>(std::int32_t{887840054}, t[356], st);
+  t[356] = fx::sub<28, 29, 29>(t[62], t[354], st);
+  t[354] = fx::mul<29, 31, 27>(std::int32_t{885048325}, t[368], st);
+  t[368] = fx::sub<27, 28, 29>(t[356], t[354], st);
+  t[354] = fx::mul<27, 30, 27>(std::int32_t{957058300}, t[370], st);
+  t[370] = fx::add<26, 27, 27>(t[368], t[354], st);
+  t[354] = fx::mul<36, 39, 26>(std::int32_t{1012738170}, t[374], st);
+  t[374] = fx::add<26, 26, 36>(t[370], t[354], st);
+  t[354] = fx::mul<37, 40, 26>(std::int32_t{706062387}, t[383], st);
+  t[383] = fx::add<26, 26, 37>(t[374], t[354], st);
+  t[354] = fx::mul<36, 39, 26>(std::int32_t{879609302}, t[362], st);
+  t[362] = fx::add<26, 26, 36>(t[383], t[354], st);
+  t[354] = fx::mul<34, 38, 26>(std::int32_t{791648372}, t[384], st);
+  t[384] = fx::add<26, 26, 34>(t[362], t[354], st);
+  t[354] = fx::mul<40, 44, 25>(std::int32_t{703687442}, t[382], st);
+  t[382] = fx::add<26, 26, 40>(t[384], t[354], st);
+  t[354] = fx::mul<29, 29, 29>(std::int32_t{899801190}, t[25], st);
+  t[25] = fx::mul<34, 34, 29>(std::int32_t{652503801}, t[254], st);
+  t[254] = fx::sub<29, 34, 29>(t[25], t[354], st);
+  t[25] = fx::mul<28, 28, 30>(std::int32_t{1018870932}, t[63], st);
+  t[63] = fx::add<27, 29, 28>(t[254], t[25], st);
+  t[25] = fx::mul<33, 33, 30>(std::int32_t{896789171}, t[352], st);
+  t[352] = fx::add<27, 27, 33>(t[63], t[25], st);
+  t[25] = fx::mul<33, 34, 28>(std::int32_t{540646618}, t[64], st);
+  t[64] = fx::add<27, 27, 33>(t[352], t[25], st);
+  t[352] = fx::mul<36, 37, 28>(std::int32_t{937443614}, t[359], st);
+  t[359] = fx::add<27, 27, 36>(t[64], t[352], st);
+  t[64] = fx::mul<34, 35, 29>(std::int32_t{871878361}, t[358], st);
+  t[358] = fx::add<27, 27, 34>(t[359], t[64], st);
+  t[64] = fx::mul<30, 31, 28>(std::int32_t{887840054}, t[237], st);
+  t[237] = fx::add<27, 27, 30>(t[358], t[64], st);
+  t[358] = fx::mul<30, 31, 28>(std::int32_t{885048325}, t[366], st);
+  t[366] = fx::add<27, 27, 30>(t[237], t[358], st);
+  t[237] = fx::mul<27, 30, 27>(std::int32_t{957058300}, t[61], st);
+  t[61] = fx::add<26, 27, 27>(t[366], t[237], st);
+  t[237] = fx::mul<36, 39, 27>(std::int32_t{1012738170}, t[372], st);
+  t[372] = fx::add<26, 26, 36>(t[61], t[237], st);
+  t[61] = fx::mul<38, 40, 27>(std::int32_t{706062387}, t[381], st);
+  t[381] = fx::sub<26, 26, 38>(t[372], t[61], st);
+  t[372] = fx::mul<36, 39, 27>(std::int32_t{879609302}, t[379], st);
+  t[379] = fx::add<26, 26, 36>(t[381], t[372], st);
+  t[381] = fx::mul<34, 38, 26>(std::int32_t{791648372}, t[375], st);
+  t[375] = fx::add<26, 26, 34>(t[379], t[381], st);
+  t[381] = fx::mul<41, 44, 26>(std::int32_t{703687442}, t[79], st);
+  t[79] = fx::add<26, 26, 41>(t[375], t[381], st);
+  t[375] = fx::add<33, 33, 36>(t[25], t[352], st);
+  t[352] = fx::mul<35, 35, 30>(std::int32_t{871878361}, t[355], st);
+  t[355] = fx::add<33, 33, 35>(t[375], t[352], st);
+  t[352] = fx::add<30, 30, 33>(t[64], t[355], st);
+  t[355] = fx::add<29, 30, 30>(t[358], t[352], st);
+  t[352] = fx::mul<28, 30, 28>(std::int32_t{957058300}, t[365], st);
+  t[365] = fx::sub<27, 29, 28>(t[355], t[352], st);
+  t[352] = fx::add<27, 36, 27>(t[237], t[365], st);
+  t[365] = fx::sub<27, 27, 38>(t[352], t[61], st);
+  t[352] = fx::add<27, 36, 27>(t[372], t[365], st);
+  t[365] = fx::mul<35, 38, 27>(std::int32_t{791648372}, t[364], st);
+  t[364] = fx::add<27, 27, 35>(t[352], t[365], st);
+  t[365] = fx::add<27, 41, 27>(t[381], t[364], st);
+  t[364] = fx::mul<38, 39, 28>(std::int32_t{714682558}, t[360], st);
+  t[360] = fx::mul<37, 39, 28>(std::int32_t{1012738170}, t[367], st);
+  t[367] = fx::sub<37, 37, 38>(t[360], t[364], st);
+  t[360] = fx::mul<38, 40, 27>(std::int32_t{706062387}, t[363], st);
+  t[363] = fx::add<36, 37, 38>(t[367], t[360], st);
+  t[360] = fx::mul<37, 39, 28>(std::int32_t{879609302}, t[378], st);
+  t[378] = fx::sub<36, 36, 37>(t[363], t[360], st);
+  t[360] = fx::mul<37, 38, 29>(std::int32_t{791648372}, t[369], st);
+  t[369] = fx::add<35, 36, 37>(t[378], t[360], st);
+  t[360] = fx::mul<41, 44, 27>(std::int32_t{703687442}, t[377], st);
+  t[377] = fx::add<35, 35, 41>(t[369], t[360], st);
+  t[360] = fx::mul<40, 42, 27>(std::int32_t{1065030943}, t[68], st);
   t[68] = fx::mul<36, 38, 28>(std::int32_t{791648372}, t[69], st);
-  t[367] = fx::add<36, 40, 36>(t[378], t[68], st);
-  t[68] = fx::abs<28, 28>(t[69], st);
-  t[69] = fx::mul<53, 55, 28>(std::int32_t{770860035}, t[68], st);
-  t[68] = fx::add<36, 36, 53>(t[377], t[69], st);
-  t[69] = fx::mul<41, 44, 27>(std::int32_t{703687442}, t[351], st);
-  t[377] = fx::sub<36, 41, 36>(t[69], t[367], st);
-  t[69] = fx::abs<27, 27>(t[351], st);
-  t[351] = fx::mul<58, 61, 27>(std::int32_t{685208920}, t[69], st);
-  t[69] = fx::add<36, 36, 58>(t[68], t[351], st);
-  t[351] = fx::mul<30, 30, 30>(std::int32_t{741302060}, t[6], st);
-  t[6] = fx::mul<47, 47, 29>(std::int32_t{721835796}, t[153], st);
-  t[153] = fx::add<30, 30, 47>(t[384], t[6], st);
+  t[69] = fx::add<36, 40, 36>(t[360], t[68], st);
+  t[68] = fx::mul<41, 44, 27>(std::int32_t{703687442}, t[351], st);
+  t[351] = fx::sub<36, 41, 36>(t[68], t[69], st);
+  t[68] = fx::mul<30, 30, 30>(std::int32_t{741302060}, t[6], st);
   t[6] = fx::mul<35, 35, 30>(std::int32_t{816078146}, t[7], st);
-  t[7] = fx::sub<30, 35, 30>(t[6], t[351], st);
-  t[6] = fx::mul<52, 52, 29>(std::int32_t{794648294}, t[127], st);
-  t[127] = fx::add<30, 30, 52>(t[153], t[6], st);
+  t[7] = fx::sub<30, 35, 30>(t[6], t[68], st);
   t[6] = fx::mul<37, 37, 29>(std::int32_t{651130786}, t[60], st);
   t[60] = fx::add<30, 30, 37>(t[7], t[6], st);
-  t[7] = fx::mul<54, 54, 29>(std::int32_t{634032379}, t[2], st);
-  t[2] = fx::add<30, 30, 54>(t[127], t[7], st);
-  t[127] = fx::mul<37, 35, 32>(std::int32_t{871878361}, t[160], st);
-  t[153] = fx::add<30, 30, 37>(t[60], t[127], st);
-  t[60] = fx::abs<32, 32>(t[160], st);
-  t[160] = fx::mul<54, 52, 32>(std::int32_t{848983220}, t[60], st);
-  t[60] = fx::add<30, 30, 54>(t[2], t[160], st);
-  t[2] = fx::mul<30, 31, 29>(std::int32_t{887840054}, t[164], st);
-  t[351] = fx::sub<29, 30, 30>(t[153], t[2], st);
-  t[153] = fx::abs<29, 29>(t[164], st);
-  t[164] = fx::mul<47, 48, 29>(std::int32_t{864525766}, t[153], st);
-  t[153] = fx::add<30, 30, 47>(t[60], t[164], st);
-  t[60] = fx::mul<30, 31, 29>(std::int32_t{885048325}, t[169], st);
-  t[384] = fx::sub<29, 29, 30>(t[351], t[60], st);
-  t[351] = fx::abs<29, 29>(t[169], st);
-  t[169] = fx::mul<47, 48, 29>(std::int32_t{861807347}, t[351], st);
-  t[351] = fx::add<30, 30, 47>(t[153], t[169], st);
-  t[153] = fx::mul<29, 30, 29>(std::int32_t{957058300}, t[385], st);
-  t[68] = fx::add<28, 29, 29>(t[384], t[153], st);
-  t[153] = fx::abs<29, 29>(t[385], st);
-  t[385] = fx::mul<46, 47, 29>(std::int32_t{931926372}, t[153], st);
-  t[153] = fx::add<30, 30, 46>(t[351], t[385], st);
-  t[385] = fx::mul<37, 39, 28>(std::int32_t{1012738170}, t[392], st);
-  t[351] = fx::add<28, 28, 37>(t[68], t[385], st);
-  t[68] = fx::abs<28, 28>(t[392], st);
-  t[392] = fx::mul<54, 56, 28>(std::int32_t{986144113}, t[68], st);
-  t[68] = fx::add<30, 30, 54>(t[153], t[392], st);
-  t[153] = fx::mul<39, 40, 28>(std::int32_t{706062387}, t[399], st);
-  t[384] = fx::add<28, 28, 39>(t[351], t[153], st);
-  t[351] = fx::abs<28, 28>(t[399], st);
-  t[399] = fx::mul<56, 57, 28>(std::int32_t{687521500}, t[351], st);
-  t[351] = fx::add<30, 30, 56>(t[68], t[399], st);
-  t[68] = fx::mul<37, 39, 28>(std::int32_t{879609302}, t[186], st);
-  t[367] = fx::add<28, 28, 37>(t[384], t[68], st);
-  t[384] = fx::abs<28, 28>(t[186], st);
-  t[186] = fx::mul<55, 56, 28>(std::int32_t{856511150}, t[384], st);
-  t[384] = fx::add<30, 30, 55>(t[351], t[186], st);
-  t[351] = fx::mul<36, 38, 27>(std::int32_t{791648372}, t[404], st);
-  t[378] = fx::add<28, 28, 36>(t[367], t[351], st);
-  t[351] = fx::abs<27, 27>(t[404], st);
-  t[404] = fx::mul<53, 55, 27>(std::int32_t{770860035}, t[351], st);
-  t[351] = fx::add<30, 30, 53>(t[384], t[404], st);
-  t[404] = fx::mul<41, 44, 27>(std::int32_t{703687442}, t[406], st);
-  t[384] = fx::add<28, 28, 41>(t[378], t[404], st);
-  t[378] = fx::abs<27, 27>(t[406], st);
-  t[406] = fx::mul<58, 61, 27>(std::int32_t{685208920}, t[378], st);
-  t[378] = fx::add<30, 30, 58>(t[351], t[406], st);
-  t[351] = fx::mul<35, 35, 30>(std::int32_t{871878361}, t[373], st);
-  t[367] = fx::abs<30, 30>(t[373], st);
-  t[373] = fx::mul<52, 52, 30>(std::int32_t{848983220}, t[367], st);
-  t[367] = fx::add<30, 30, 52>(t[374], t[373], st);
+  t[7] = fx::mul<37, 35, 32>(std::int32_t{871878361}, t[160], st);
+  t[160] = fx::add<30, 30, 37>(t[60], t[7], st);
+  t[60] = fx::mul<30, 31, 29>(std::int32_t{887840054}, t[164], st);
+  t[164] = fx::sub<29, 30, 30>(t[160], t[60], st);
+  t[160] = fx::mul<30, 31, 29>(std::int32_t{885048325}, t[169], st);
+  t[169] = fx::sub<29, 29, 30>(t[164], t[160], st);
+  t[164] = fx::mul<29, 30, 29>(std::int32_t{957058300}, t[385], st);
+  t[385] = fx::add<28, 29, 29>(t[169], t[164], st);
+  t[164] = fx::mul<37, 39, 28>(std::int32_t{1012738170}, t[392], st);
+  t[392] = fx::add<28, 28, 37>(t[385], t[164], st);
+  t[385] = fx::mul<39, 40, 28>(std::int32_t{706062387}, t[399], st);
+  t[399] = fx::add<28, 28, 39>(t[392], t[385], st);
+  t[392] = fx::mul<37, 39, 28>(std::int32_t{879609302}, t[186], st);
+  t[186] = fx::add<28, 28, 37>(t[399], t[392], st);
+  t[399] = fx::mul<36, 38, 27>(std::int32_t{791648372}, t[404], st);
+  t[404] = fx::add<28, 28, 36>(t[186], t[399], st);
+  t[399] = fx::mul<41, 44, 27>(std::int32_t{703687442}, t[406], st);
+  t[406] = fx::add<28, 28, 41>(t[404], t[399], st);
+  t[404] = fx::mul<35, 35, 30>(std::int32_t{871878361}, t[373], st);
   t[373] = fx::mul<29, 30, 29>(std::int32_t{957058300}, t[170], st);
-  t[374] = fx::sub<29, 35, 29>(t[351], t[373], st);
-  t[373] = fx::abs<29, 29>(t[170], st);
-  t[170] = fx::mul<46, 47, 29>(std::int32_t{931926372}, t[373], st);
-  t[373] = fx::add<30, 30, 46>(t[367], t[170], st);
-  t[170] = fx::mul<38, 39, 29>(std::int32_t{1012738170}, t[390], st);
-  t[367] = fx::add<29, 29, 38>(t[374], t[170], st);
-  t[374] = fx::abs<29, 29>(t[390], st);
-  t[390] = fx::mul<55, 56, 29>(std::int32_t{986144113}, t[374], st);
-  t[374] = fx::add<30, 30, 55>(t[373], t[390], st);
-  t[373] = fx::mul<40, 40, 29>(std::int32_t{706062387}, t[397], st);
-  t[351] = fx::sub<29, 29, 40>(t[367], t[373], st);
-  t[367] = fx::abs<29, 29>(t[397], st);
-  t[397] = fx::mul<57, 57, 29>(std::int32_t{687521500}, t[367], st);
-  t[367] = fx::add<30, 30, 57>(t[374], t[397], st);
-  t[374] = fx::mul<38, 39, 29>(std::int32_t{879609302}, t[395], st);
-  t[195] = fx::add<29, 29, 38>(t[351], t[374], st);
-  t[351] = fx::abs<29, 29>(t[395], st);
-  t[395] = fx::mul<55, 56, 29>(std::int32_t{856511150}, t[351], st);
-  t[351] = fx::add<30, 30, 55>(t[367], t[395], st);
-  t[367] = fx::mul<36, 38, 28>(std::int32_t{791648372}, t[389], st);
-  t[360] = fx::add<29, 29, 36>(t[195], t[367], st);
-  t[367] = fx::abs<28, 28>(t[389], st);
-  t[389] = fx::mul<53, 55, 28>(std::int32_t{770860035}, t[367], st);
-  t[367] = fx::add<30, 30, 53>(t[351], t[389], st);
-  t[389] = fx::mul<42, 44, 27>(std::int32_t{703687442}, t[329], st);
-  t[351] = fx::sub<29, 29, 42>(t[360], t[389], st);
-  t[360] = fx::abs<27, 27>(t[329], st);
-  t[329] = fx::mul<59, 61, 27>(std::int32_t{685208920}, t[360], st);
-  t[360] = fx::add<30, 30, 59>(t[367], t[329], st);
-  t[367] = fx::mul<36, 36, 30>(std::int32_t{752954153}, t[9], st);
-  t[195] = fx::abs<29, 30>(t[9], st);
-  t[9] = fx::mul<53, 53, 29>(std::int32_t{733181909}, t[195], st);
-  t[195] = fx::add<31, 31, 53>(t[379], t[9], st);
+  t[170] = fx::sub<29, 35, 29>(t[404], t[373], st);
+  t[373] = fx::mul<38, 39, 29>(std::int32_t{1012738170}, t[390], st);
+  t[390] = fx::add<29, 29, 38>(t[170], t[373], st);
+  t[170] = fx::mul<40, 40, 29>(std::int32_t{706062387}, t[397], st);
+  t[397] = fx::sub<29, 29, 40>(t[390], t[170], st);
+  t[390] = fx::mul<38, 39, 29>(std::int32_t{879609302}, t[395], st);
+  t[395] = fx::add<29, 29, 38>(t[397], t[390], st);
+  t[397] = fx::mul<36, 38, 28>(std::int32_t{791648372}, t[389], st);
+  t[389] = fx::add<29, 29, 36>(t[395], t[397], st);
+  t[397] = fx::mul<42, 44, 27>(std::int32_t{703687442}, t[329], st);
+  t[329] = fx::sub<29, 29, 42>(t[389], t[397], st);
+  t[389] = fx::mul<36, 36, 30>(std::int32_t{752954153}, t[9], st);
   t[9] = fx::mul<30, 30, 30>(std::int32_t{957058300}, t[84], st);
-  t[379] = fx::sub<30, 36, 30>(t[367], t[9], st);
-  t[9] = fx::abs<30, 30>(t[84], st);
-  t[84] = fx::mul<47, 47, 30>(std::int32_t{931926372}, t[9], st);
-  t[9] = fx::add<31, 31, 47>(t[195], t[84], st);
-  t[84] = fx::add<30, 38, 30>(t[170], t[379], st);
-  t[379] = fx::add<31, 55, 31>(t[390], t[9], st);
-  t[9] = fx::sub<30, 30, 40>(t[84], t[373], st);
-  t[84] = fx::add<31, 57, 31>(t[397], t[379], st);
-  t[379] = fx::add<30, 38, 30>(t[374], t[9], st);
-  t[9] = fx::add<31, 55, 31>(t[395], t[84], st);
+  t[84] = fx::sub<30, 36, 30>(t[389], t[9], st);
+  t[9] = fx::add<30, 38, 30>(t[373], t[84], st);
+  status.saturated = status.saturated | st.saturated;
+}
+
+[[gnu::noinline, gnu::flatten]] static void model_band_fx_part17(std::int32_t (&t)[407], std::int32_t (&out)[6], fx::Status& status) {
+  (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
+  t[84] = fx::sub<30, 30, 40>(t[9], t[170], st);
+  t[9] = fx::add<30, 38, 30>(t[390], t[84], st);
   t[84] = fx::mul<37, 38, 28>(std::int32_t{791648372}, t[398], st);
-  t[195] = fx::sub<30, 30, 37>(t[379], t[84], st);
-  t[84] = fx::abs<28, 28>(t[398], st);
-  t[398] = fx::mul<54, 55, 28>(std::int32_t{770860035}, t[84], st);
-  t[84] = fx::add<31, 31, 54>(t[9], t[398], st);
-  t[398] = fx::sub<30, 30, 42>(t[195], t[389], st);
-  t[195] = fx::add<31, 59, 31>(t[329], t[84], st);
-  t[84] = fx::mul<48, 48, 29>(std::int32_t{864525766}, t[167], st);
-  t[9] = fx::add<36, 36, 48>(t[369], t[84], st);
-  t[369] = fx::mul<39, 39, 29>(std::int32_t{714682558}, t[156], st);
-  t[156] = fx::mul<48, 48, 29>(std::int32_t{861807347}, t[167], st);
-  t[167] = fx::add<36, 36, 48>(t[9], t[156], st);
-  t[9] = fx::mul<39, 39, 29>(std::int32_t{1012738170}, t[361], st);
-  t[379] = fx::sub<38, 39, 39>(t[369], t[9], st);
-  t[9] = fx::abs<29, 29>(t[361], st);
-  t[361] = fx::mul<56, 56, 29>(std::int32_t{986144113}, t[9], st);
-  t[9] = fx::add<36, 36, 56>(t[167], t[361], st);
-  t[167] = fx::mul<40, 40, 29>(std::int32_t{706062387}, t[171], st);
-  t[369] = fx::add<37, 38, 40>(t[379], t[167], st);
-  t[167] = fx::abs<29, 29>(t[171], st);
-  t[171] = fx::mul<57, 57, 29>(std::int32_t{687521500}, t[167], st);
-  t[167] = fx::add<36, 36, 57>(t[9], t[171], st);
-  t[9] = fx::mul<39, 39, 29>(std::int32_t{879609302}, t[394], st);
-  t[379] = fx::sub<37, 37, 39>(t[369], t[9], st);
-  t[9] = fx::abs<29, 29>(t[394], st);
-  t[394] = fx::mul<56, 56, 29>(std::int32_t{856511150}, t[9], st);
-  t[9] = fx::add<36, 36, 56>(t[167], t[394], st);
-  t[167] = fx::mul<39, 38, 31>(std::int32_t{791648372}, t[194], st);
-  t[369] = fx::add<37, 37, 39>(t[379], t[167], st);
-  t[167] = fx::abs<31, 31>(t[194], st);
-  t[194] = fx::mul<56, 55, 31>(std::int32_t{770860035}, t[167], st);
-  t[167] = fx::add<36, 36, 56>(t[9], t[194], st);
-  t[194] = fx::mul<43, 44, 28>(std::int32_t{703687442}, t[371], st);
-  t[9] = fx::add<37, 37, 43>(t[369], t[194], st);
-  t[369] = fx::abs<28, 28>(t[371], st);
-  t[371] = fx::mul<60, 61, 28>(std::int32_t{685208920}, t[369], st);
-  t[369] = fx::add<36, 36, 60>(t[167], t[371], st);
-  t[167] = fx::mul<56, 56, 29>(std::int32_t{986144113}, t[226], st);
-  t[367] = fx::add<36, 36, 56>(t[69], t[167], st);
-  t[69] = fx::mul<42, 42, 29>(std::int32_t{1065030943}, t[225], st);
-  t[225] = fx::mul<56, 56, 29>(std::int32_t{856511150}, t[226], st);
-  t[226] = fx::add<36, 36, 56>(t[367], t[225], st);
-  t[367] = fx::mul<38, 38, 29>(std::int32_t{791648372}, t[380], st);
-  t[365] = fx::sub<38, 42, 38>(t[69], t[367], st);
-  t[367] = fx::abs<29, 29>(t[380], st);
-  t[380] = fx::mul<55, 55, 29>(std::int32_t{770860035}, t[367], st);
-  t[367] = fx::add<36, 36, 55>(t[226], t[380], st);
-  t[380] = fx::mul<43, 44, 28>(std::int32_t{703687442}, t[320], st);
-  t[226] = fx::sub<38, 38, 43>(t[365], t[380], st);
-  t[365] = fx::abs<28, 28>(t[320], st);
-  t[320] = fx::mul<60, 61, 28>(std::int32_t{685208920}, t[365], st);
-  t[365] = fx::add<36, 36, 60>(t[367], t[320], st);
-  t[367] = fx::add<30, 54, 30>(t[7], t[378], st);
-  t[378] = fx::add<36, 37, 37>(t[6], t[127], st);
-  t[127] = fx::add<30, 54, 30>(t[160], t[367], st);
-  t[367] = fx::sub<30, 36, 30>(t[378], t[2], st);
-  t[378] = fx::add<30, 47, 30>(t[164], t[127], st);
-  t[127] = fx::sub<29, 30, 30>(t[367], t[60], st);
-  t[367] = fx::add<30, 47, 30>(t[169], t[378], st);
-  t[378] = fx::mul<31, 30, 31>(std::int32_t{957058300}, t[405], st);
-  t[169] = fx::add<29, 29, 31>(t[127], t[378], st);
-  status.saturated = status.saturated | st.saturated;
-}
-
-[[gnu::noinline]] static void model_band_fx_part23(std::int32_t (&t)[407], std::int32_t (&out)[6], fx::Status& status) {
-  (void)out;
-  fx::Status st;  // local, so the flag can stay in a register
-  t[378] = fx::abs<31, 31>(t[405], st);
-  t[405] = fx::mul<48, 47, 31>(std::int32_t{931926372}, t[378], st);
-  t[378] = fx::add<30, 30, 48>(t[367], t[405], st);
-  t[405] = fx::add<29, 37, 29>(t[385], t[169], st);
-  t[169] = fx::add<30, 54, 30>(t[392], t[378], st);
-  t[378] = fx::add<29, 39, 29>(t[153], t[405], st);
-  t[405] = fx::add<30, 56, 30>(t[399], t[169], st);
-  t[169] = fx::add<29, 37, 29>(t[68], t[378], st);
-  t[378] = fx::add<30, 55, 30>(t[186], t[405], st);
+  t[398] = fx::sub<30, 30, 37>(t[9], t[84], st);
+  t[84] = fx::sub<30, 30, 42>(t[398], t[397], st);
+  t[398] = fx::mul<39, 39, 29>(std::int32_t{714682558}, t[156], st);
+  t[156] = fx::mul<39, 39, 29>(std::int32_t{1012738170}, t[361], st);
+  t[361] = fx::sub<38, 39, 39>(t[398], t[156], st);
+  t[156] = fx::mul<40, 40, 29>(std::int32_t{706062387}, t[171], st);
+  t[171] = fx::add<37, 38, 40>(t[361], t[156], st);
+  t[156] = fx::mul<39, 39, 29>(std::int32_t{879609302}, t[394], st);
+  t[394] = fx::sub<37, 37, 39>(t[171], t[156], st);
+  t[156] = fx::mul<39, 38, 31>(std::int32_t{791648372}, t[194], st);
+  t[194] = fx::add<37, 37, 39>(t[394], t[156], st);
+  t[156] = fx::mul<43, 44, 28>(std::int32_t{703687442}, t[371], st);
+  t[371] = fx::add<37, 37, 43>(t[194], t[156], st);
+  t[194] = fx::mul<42, 42, 29>(std::int32_t{1065030943}, t[225], st);
+  t[225] = fx::mul<38, 38, 29>(std::int32_t{791648372}, t[380], st);
+  t[380] = fx::sub<38, 42, 38>(t[194], t[225], st);
+  t[225] = fx::mul<43, 44, 28>(std::int32_t{703687442}, t[320], st);
+  t[320] = fx::sub<38, 38, 43>(t[380], t[225], st);
+  t[380] = fx::add<36, 37, 37>(t[6], t[7], st);
+  t[7] = fx::sub<30, 36, 30>(t[380], t[60], st);
+  t[380] = fx::sub<29, 30, 30>(t[7], t[160], st);
+  t[7] = fx::mul<31, 30, 31>(std::int32_t{957058300}, t[405], st);
+  t[405] = fx::add<29, 29, 31>(t[380], t[7], st);
+  t[7] = fx::add<29, 37, 29>(t[164], t[405], st);
+  t[405] = fx::add<29, 39, 29>(t[385], t[7], st);
+  t[7] = fx::add<29, 37, 29>(t[392], t[405], st);
   t[405] = fx::mul<36, 38, 27>(std::int32_t{791648372}, t[78], st);
-  t[186] = fx::add<29, 29, 36>(t[169], t[405], st);
-  t[405] = fx::abs<27, 27>(t[78], st);
-  t[78] = fx::mul<53, 55, 27>(std::int32_t{770860035}, t[405], st);
-  t[405] = fx::add<30, 30, 53>(t[378], t[78], st);
-  t[78] = fx::add<29, 41, 29>(t[404], t[186], st);
-  t[186] = fx::add<30, 58, 30>(t[406], t[405], st);
-  t[405] = fx::mul<36, 35, 31>(std::int32_t{871878361}, t[229], st);
-  t[406] = fx::abs<31, 31>(t[229], st);
-  t[229] = fx::mul<53, 52, 31>(std::int32_t{848983220}, t[406], st);
-  t[406] = fx::add<30, 30, 53>(t[360], t[229], st);
+  t[78] = fx::add<29, 29, 36>(t[7], t[405], st);
+  t[405] = fx::add<29, 41, 29>(t[399], t[78], st);
+  t[78] = fx::mul<36, 35, 31>(std::int32_t{871878361}, t[229], st);
   t[229] = fx::mul<30, 30, 30>(std::int32_t{957058300}, t[376], st);
-  t[360] = fx::add<30, 36, 30>(t[405], t[229], st);
-  t[229] = fx::abs<30, 30>(t[376], st);
-  t[376] = fx::mul<47, 47, 30>(std::int32_t{931926372}, t[229], st);
-  t[229] = fx::add<30, 30, 47>(t[406], t[376], st);
-  t[376] = fx::add<30, 38, 30>(t[170], t[360], st);
-  t[360] = fx::add<30, 55, 30>(t[390], t[229], st);
-  t[229] = fx::sub<30, 30, 40>(t[376], t[373], st);
-  t[376] = fx::add<30, 57, 30>(t[397], t[360], st);
-  t[360] = fx::add<30, 38, 30>(t[374], t[229], st);
-  t[229] = fx::add<30, 55, 30>(t[395], t[376], st);
+  t[376] = fx::add<30, 36, 30>(t[78], t[229], st);
+  t[229] = fx::add<30, 38, 30>(t[373], t[376], st);
+  t[376] = fx::sub<30, 30, 40>(t[229], t[170], st);
+  t[229] = fx::add<30, 38, 30>(t[390], t[376], st);
   t[376] = fx::mul<36, 38, 28>(std::int32_t{791648372}, t[386], st);
-  t[406] = fx::add<30, 30, 36>(t[360], t[376], st);
-  t[376] = fx::abs<28, 28>(t[386], st);
-  t[386] = fx::mul<53, 55, 28>(std::int32_t{770860035}, t[376], st);
-  t[376] = fx::add<30, 30, 53>(t[229], t[386], st);
-  t[386] = fx::sub<30, 30, 42>(t[406], t[389], st);
-  t[406] = fx::add<30, 59, 30>(t[329], t[376], st);
-  t[376] = fx::mul<34, 30, 34>(std::int32_t{957058300}, t[163], st);
-  t[229] = fx::abs<34, 34>(t[163], st);
-  t[163] = fx::mul<51, 47, 34>(std::int32_t{931926372}, t[229], st);
-  t[229] = fx::add<31, 31, 51>(t[195], t[163], st);
-  t[163] = fx::add<34, 38, 34>(t[170], t[376], st);
-  t[376] = fx::add<31, 55, 31>(t[390], t[229], st);
-  t[229] = fx::sub<34, 34, 40>(t[163], t[373], st);
-  t[163] = fx::add<31, 57, 31>(t[397], t[376], st);
-  t[376] = fx::add<34, 38, 34>(t[374], t[229], st);
-  t[229] = fx::add<31, 55, 31>(t[395], t[163], st);
-  t[163] = fx::mul<37, 38, 29>(std::int32_t{791648372}, t[391], st);
-  t[395] = fx::sub<34, 34, 37>(t[376], t[163], st);
-  t[163] = fx::abs<29, 29>(t[391], st);
-  t[391] = fx::mul<54, 55, 29>(std::int32_t{770860035}, t[163], st);
-  t[163] = fx::add<31, 31, 54>(t[229], t[391], st);
-  t[391] = fx::sub<34, 34, 42>(t[395], t[389], st);
-  t[395] = fx::add<31, 59, 31>(t[329], t[163], st);
-  t[163] = fx::add<36, 48, 36>(t[84], t[369], st);
-  t[369] = fx::add<36, 48, 36>(t[156], t[163], st);
-  t[163] = fx::add<36, 56, 36>(t[361], t[369], st);
-  t[369] = fx::add<36, 57, 36>(t[171], t[163], st);
-  t[163] = fx::add<36, 56, 36>(t[394], t[369], st);
-  t[369] = fx::mul<44, 38, 35>(std::int32_t{791648372}, t[80], st);
-  t[394] = fx::sub<37, 37, 44>(t[379], t[369], st);
-  t[369] = fx::abs<35, 35>(t[80], st);
-  t[80] = fx::mul<61, 55, 35>(std::int32_t{770860035}, t[369], st);
-  t[369] = fx::add<36, 36, 61>(t[163], t[80], st);
-  t[80] = fx::add<37, 43, 37>(t[194], t[394], st);
-  t[394] = fx::add<36, 60, 36>(t[371], t[369], st);
-  t[369] = fx::add<36, 56, 36>(t[167], t[365], st);
-  t[365] = fx::add<36, 56, 36>(t[225], t[369], st);
-  t[369] = fx::mul<39, 38, 30>(std::int32_t{791648372}, t[91], st);
-  t[225] = fx::add<38, 42, 39>(t[69], t[369], st);
-  t[369] = fx::abs<30, 30>(t[91], st);
-  t[91] = fx::mul<56, 55, 30>(std::int32_t{770860035}, t[369], st);
-  t[369] = fx::add<36, 36, 56>(t[365], t[91], st);
-  t[91] = fx::sub<38, 38, 43>(t[225], t[380], st);
-  t[225] = fx::add<36, 60, 36>(t[320], t[369], st);
-  t[369] = fx::abs<29, 29>(t[77], st);
-  t[320] = fx::mul<55, 56, 29>(std::int32_t{986144113}, t[369], st);
-  t[380] = fx::add<30, 30, 55>(t[186], t[320], st);
-  t[320] = fx::mul<41, 42, 29>(std::int32_t{1065030943}, t[77], st);
-  t[77] = fx::mul<55, 56, 29>(std::int32_t{856511150}, t[369], st);
-  t[369] = fx::add<30, 30, 55>(t[380], t[77], st);
+  t[386] = fx::add<30, 30, 36>(t[229], t[376], st);
+  t[376] = fx::sub<30, 30, 42>(t[386], t[397], st);
+  t[386] = fx::mul<34, 30, 34>(std::int32_t{957058300}, t[163], st);
+  t[163] = fx::add<34, 38, 34>(t[373], t[386], st);
+  t[386] = fx::sub<34, 34, 40>(t[163], t[170], st);
+  t[163] = fx::add<34, 38, 34>(t[390], t[386], st);
+  t[386] = fx::mul<37, 38, 29>(std::int32_t{791648372}, t[391], st);
+  t[391] = fx::sub<34, 34, 37>(t[163], t[386], st);
+  t[386] = fx::sub<34, 34, 42>(t[391], t[397], st);
+  t[391] = fx::mul<44, 38, 35>(std::int32_t{791648372}, t[80], st);
+  t[80] = fx::sub<37, 37, 44>(t[394], t[391], st);
+  t[391] = fx::add<37, 43, 37>(t[156], t[80], st);
+  t[80] = fx::mul<39, 38, 30>(std::int32_t{791648372}, t[91], st);
+  t[91] = fx::add<38, 42, 39>(t[194], t[80], st);
+  t[80] = fx::sub<38, 38, 43>(t[91], t[225], st);
+  t[91] = fx::mul<41, 42, 29>(std::int32_t{1065030943}, t[77], st);
   t[77] = fx::mul<37, 38, 29>(std::int32_t{791648372}, t[173], st);
-  t[380] = fx::sub<37, 37, 41>(t[77], t[320], st);
-  t[77] = fx::abs<29, 29>(t[173], st);
-  t[173] = fx::mul<54, 55, 29>(std::int32_t{770860035}, t[77], st);
-  t[77] = fx::add<30, 30, 54>(t[369], t[173], st);
-  t[173] = fx::mul<42, 44, 28>(std::int32_t{703687442}, t[401], st);
-  t[369] = fx::add<37, 37, 42>(t[380], t[173], st);
-  t[173] = fx::abs<28, 28>(t[401], st);
-  t[401] = fx::mul<59, 61, 28>(std::int32_t{685208920}, t[173], st);
-  t[173] = fx::add<30, 30, 59>(t[77], t[401], st);
-  t[401] = fx::abs<29, 29>(t[94], st);
-  t[77] = fx::mul<56, 56, 29>(std::int32_t{986144113}, t[401], st);
-  t[380] = fx::add<30, 30, 56>(t[406], t[77], st);
-  t[406] = fx::mul<42, 42, 29>(std::int32_t{1065030943}, t[94], st);
-  t[94] = fx::mul<56, 56, 29>(std::int32_t{856511150}, t[401], st);
-  t[401] = fx::add<30, 30, 56>(t[380], t[94], st);
-  t[380] = fx::mul<37, 38, 29>(std::int32_t{791648372}, t[387], st);
-  t[320] = fx::sub<37, 37, 42>(t[380], t[406], st);
-  t[380] = fx::abs<29, 29>(t[387], st);
-  t[387] = fx::mul<54, 55, 29>(std::int32_t{770860035}, t[380], st);
-  t[380] = fx::add<30, 30, 54>(t[401], t[387], st);
-  t[387] = fx::mul<43, 44, 28>(std::int32_t{703687442}, t[246], st);
-  t[401] = fx::add<37, 37, 43>(t[320], t[387], st);
-  t[320] = fx::abs<28, 28>(t[246], st);
-  t[246] = fx::mul<60, 61, 28>(std::int32_t{685208920}, t[320], st);
-  t[320] = fx::add<30, 30, 60>(t[380], t[246], st);
-  t[380] = fx::add<31, 31, 56>(t[395], t[77], st);
-  t[77] = fx::add<31, 56, 31>(t[94], t[380], st);
-  t[380] = fx::mul<39, 38, 30>(std::int32_t{791648372}, t[396], st);
-  t[94] = fx::sub<38, 39, 42>(t[380], t[406], st);
-  t[380] = fx::abs<30, 30>(t[396], st);
-  t[396] = fx::mul<56, 55, 30>(std::int32_t{770860035}, t[380], st);
-  t[380] = fx::add<31, 31, 56>(t[77], t[396], st);
-  t[396] = fx::add<38, 43, 38>(t[387], t[94], st);
-  t[94] = fx::add<31, 60, 31>(t[246], t[380], st);
-  t[380] = fx::abs<29, 29>(t[27], st);
-  t[27] = fx::mul<61, 61, 29>(std::int32_t{685208920}, t[380], st);
-  t[246] = fx::add<36, 36, 61>(t[394], t[27], st);
-  t[27] = fx::mul<56, 56, 29>(std::int32_t{986144113}, t[238], st);
-  t[394] = fx::add<36, 36, 56>(t[225], t[27], st);
-  t[27] = fx::mul<42, 42, 29>(std::int32_t{1065030943}, t[212], st);
-  t[212] = fx::mul<56, 56, 29>(std::int32_t{856511150}, t[238], st);
-  t[238] = fx::add<36, 36, 56>(t[394], t[212], st);
+  t[173] = fx::sub<37, 37, 41>(t[77], t[91], st);
+  t[77] = fx::mul<42, 44, 28>(std::int32_t{703687442}, t[401], st);
+  t[401] = fx::add<37, 37, 42>(t[173], t[77], st);
+  t[77] = fx::mul<42, 42, 29>(std::int32_t{1065030943}, t[94], st);
+  t[94] = fx::mul<37, 38, 29>(std::int32_t{791648372}, t[387], st);
+  t[387] = fx::sub<37, 37, 42>(t[94], t[77], st);
+  t[94] = fx::mul<43, 44, 28>(std::int32_t{703687442}, t[246], st);
+  t[246] = fx::add<37, 37, 43>(t[387], t[94], st);
+  t[387] = fx::mul<39, 38, 30>(std::int32_t{791648372}, t[396], st);
+  t[396] = fx::sub<38, 39, 42>(t[387], t[77], st);
+  t[387] = fx::add<38, 43, 38>(t[94], t[396], st);
+  t[396] = fx::mul<42, 42, 29>(std::int32_t{1065030943}, t[212], st);
   t[212] = fx::mul<44, 44, 29>(std::int32_t{703687442}, t[15], st);
-  t[394] = fx::sub<41, 44, 42>(t[212], t[27], st);
-  t[212] = fx::abs<29, 29>(t[15], st);
-  t[15] = fx::mul<61, 61, 29>(std::int32_t{685208920}, t[212], st);
-  t[212] = fx::add<36, 36, 61>(t[238], t[15], st);
-  t[15] = fx::abs<29, 29>(t[8], st);
-  t[8] = fx::mul<55, 55, 29>(std::int32_t{770860035}, t[15], st);
-  t[238] = fx::add<30, 30, 55>(t[173], t[8], st);
-  t[8] = fx::abs<29, 29>(t[189], st);
-  t[189] = fx::mul<55, 55, 29>(std::int32_t{770860035}, t[8], st);
-  t[173] = fx::add<30, 30, 55>(t[320], t[189], st);
-  t[189] = fx::abs<31, 31>(t[251], st);
-  t[251] = fx::mul<56, 55, 31>(std::int32_t{770860035}, t[189], st);
-  t[320] = fx::add<31, 31, 56>(t[94], t[251], st);
-  t[251] = fx::abs<26, 26>(t[151], st);
-  t[151] = fx::mul<27, 31, 26>(std::int32_t{810138206}, t[251], st);
-  t[251] = fx::abs<28, 28>(t[204], st);
-  t[204] = fx::mul<29, 31, 28>(std::int32_t{810138206}, t[251], st);
-  t[251] = fx::add<27, 27, 29>(t[151], t[204], st);
-  t[204] = fx::abs<28, 28>(t[183], st);
-  t[183] = fx::mul<30, 31, 28>(std::int32_t{810138206}, t[204], st);
-  t[204] = fx::add<27, 27, 30>(t[251], t[183], st);
-  t[183] = fx::abs<36, 36>(t[236], st);
-  t[236] = fx::mul<37, 31, 36>(std::int32_t{810138206}, t[183], st);
-  t[183] = fx::add<27, 27, 37>(t[204], t[236], st);
-  t[236] = fx::abs<37, 37>(t[217], st);
-  t[217] = fx::mul<39, 31, 37>(std::int32_t{810138206}, t[236], st);
-  t[236] = fx::add<27, 27, 39>(t[183], t[217], st);
-  t[217] = fx::mul<45, 46, 28>(std::int32_t{1061864350}, t[250], st);
-  t[250] = fx::add<27, 27, 45>(t[236], t[217], st);
-  t[217] = fx::abs<25, 25>(t[270], st);
-  t[270] = fx::mul<39, 44, 25>(std::int32_t{847591524}, t[217], st);
-  t[217] = fx::add<27, 27, 39>(t[250], t[270], st);
-  t[270] = fx::abs<26, 26>(t[293], st);
-  t[293] = fx::mul<40, 44, 26>(std::int32_t{847591524}, t[270], st);
-  t[270] = fx::add<27, 27, 40>(t[217], t[293], st);
-  t[293] = fx::abs<34, 34>(t[269], st);
-  t[269] = fx::mul<48, 44, 34>(std::int32_t{847591524}, t[293], st);
-  t[293] = fx::add<27, 27, 48>(t[270], t[269], st);
-  t[269] = fx::abs<34, 34>(t[310], st);
-  t[310] = fx::mul<48, 44, 34>(std::int32_t{847591524}, t[269], st);
-  t[269] = fx::add<27, 27, 48>(t[293], t[310], st);
-  t[310] = fx::mul<55, 58, 26>(std::int32_t{555477581}, t[75], st);
-  t[75] = fx::add<27, 27, 55>(t[269], t[310], st);
-  t[310] = fx::abs<28, 28>(t[332], st);
-  t[332] = fx::mul<42, 44, 28>(std::int32_t{847591524}, t[310], st);
-  t[310] = fx::add<27, 27, 42>(t[75], t[332], st);
-  t[332] = fx::abs<29, 29>(t[326], st);
-  t[326] = fx::mul<44, 44, 29>(std::int32_t{847591524}, t[332], st);
-  t[332] = fx::add<27, 27, 44>(t[310], t[326], st);
-  t[310] = fx::abs<35, 35>(t[289], st);
-  t[289] = fx::mul<49, 44, 35>(std::int32_t{847591524}, t[310], st);
-  t[310] = fx::add<27, 27, 49>(t[332], t[289], st);
-  t[332] = fx::mul<56, 58, 27>(std::int32_t{555477581}, t[334], st);
-  t[334] = fx::add<27, 27, 56>(t[310], t[332], st);
-  t[310] = fx::add<27, 44, 27>(t[326], t[334], st);
-  t[334] = fx::add<27, 49, 27>(t[289], t[310], st);
-  t[310] = fx::add<27, 56, 27>(t[332], t[334], st);
-  t[334] = fx::abs<35, 35>(t[218], st);
-  t[218] = fx::mul<50, 44, 35>(std::int32_t{847591524}, t[334], st);
-  t[334] = fx::add<27, 27, 50>(t[310], t[218], st);
-  t[218] = fx::mul<57, 58, 28>(std::int32_t{555477581}, t[13], st);
-  t[13] = fx::add<27, 27, 57>(t[334], t[218], st);
-  t[218] = fx::mul<57, 58, 28>(std::int32_t{555477581}, t[241], st);
-  t[241] = fx::add<27, 27, 57>(t[13], t[218], st);
-  t[218] = fx::abs<26, 26>(t[383], st);
-  t[383] = fx::mul<40, 44, 26>(std::int32_t{871288198}, t[218], st);
-  t[218] = fx::add<27, 27, 40>(t[241], t[383], st);
-  t[383] = fx::abs<28, 28>(t[384], st);
-  t[384] = fx::mul<42, 44, 28>(std::int32_t{871288198}, t[383], st);
-  t[383] = fx::add<27, 27, 42>(t[218], t[384], st);
-  t[384] = fx::abs<29, 29>(t[78], st);
-  t[78] = fx::mul<43, 44, 29>(std::int32_t{871288198}, t[384], st);
-  t[384] = fx::add<27, 27, 43>(t[383], t[78], st);
-  t[78] = fx::abs<37, 37>(t[369], st);
-  status.saturated = status.saturated | st.saturated;
-}
-
-[[gnu::noinline]] static void model_band_fx_part24(std::int32_t (&t)[407], std::int32_t (&out)[6], fx::Status& status) {
-  (void)out;
-  fx::Status st;  // local, so the flag can stay in a register
-  t[369] = fx::mul<51, 44, 37>(std::int32_t{871288198}, t[78], st);
-  t[78] = fx::add<27, 27, 51>(t[384], t[369], st);
-  t[369] = fx::mul<52, 52, 29>(std::int32_t{642383363}, t[15], st);
-  t[15] = fx::add<27, 27, 52>(t[78], t[369], st);
-  t[369] = fx::add<27, 30, 27>(t[238], t[15], st);
-  t[15] = fx::abs<26, 26>(t[16], st);
-  t[16] = fx::mul<30, 33, 26>(std::int32_t{848651869}, t[15], st);
-  t[15] = fx::add<26, 27, 30>(t[369], t[16], st);
+  t[15] = fx::sub<41, 44, 42>(t[212], t[396], st);
+  t[212] = fx::abs<26, 26>(t[151], st);
+  t[151] = fx::mul<27, 31, 26>(std::int32_t{810138206}, t[212], st);
+  t[212] = fx::abs<28, 28>(t[204], st);
+  t[204] = fx::mul<29, 31, 28>(std::int32_t{810138206}, t[212], st);
+  t[212] = fx::add<27, 27, 29>(t[151], t[204], st);
+  t[204] = fx::abs<28, 28>(t[228], st);
+  t[228] = fx::mul<30, 31, 28>(std::int32_t{810138206}, t[204], st);
+  t[204] = fx::add<27, 27, 30>(t[212], t[228], st);
+  t[228] = fx::abs<36, 36>(t[236], st);
+  t[236] = fx::mul<37, 31, 36>(std::int32_t{810138206}, t[228], st);
+  t[228] = fx::add<27, 27, 37>(t[204], t[236], st);
+  t[236] = fx::abs<37, 37>(t[249], st);
+  t[249] = fx::mul<39, 31, 37>(std::int32_t{810138206}, t[236], st);
+  t[236] = fx::add<27, 27, 39>(t[228], t[249], st);
+  t[249] = fx::mul<45, 46, 28>(std::int32_t{1061864350}, t[12], st);
+  t[12] = fx::add<27, 27, 45>(t[236], t[249], st);
+  t[249] = fx::abs<25, 25>(t[261], st);
+  t[261] = fx::mul<39, 44, 25>(std::int32_t{847591524}, t[249], st);
+  t[249] = fx::add<27, 27, 39>(t[12], t[261], st);
+  t[261] = fx::abs<26, 26>(t[274], st);
+  t[274] = fx::mul<40, 44, 26>(std::int32_t{847591524}, t[261], st);
+  t[261] = fx::add<27, 27, 40>(t[249], t[274], st);
+  t[274] = fx::abs<34, 34>(t[295], st);
+  t[295] = fx::mul<48, 44, 34>(std::int32_t{847591524}, t[274], st);
+  t[274] = fx::add<27, 27, 48>(t[261], t[295], st);
+  t[295] = fx::abs<34, 34>(t[146], st);
+  t[146] = fx::mul<48, 44, 34>(std::int32_t{847591524}, t[295], st);
+  t[295] = fx::add<27, 27, 48>(t[274], t[146], st);
+  t[146] = fx::mul<55, 58, 26>(std::int32_t{555477581}, t[75], st);
+  t[75] = fx::add<27, 27, 55>(t[295], t[146], st);
+  t[146] = fx::abs<28, 28>(t[331], st);
+  t[331] = fx::mul<42, 44, 28>(std::int32_t{847591524}, t[146], st);
+  t[146] = fx::add<27, 27, 42>(t[75], t[331], st);
+  t[331] = fx::abs<29, 29>(t[342], st);
+  t[342] = fx::mul<44, 44, 29>(std::int32_t{847591524}, t[331], st);
+  t[331] = fx::add<27, 27, 44>(t[146], t[342], st);
+  t[146] = fx::abs<35, 35>(t[198], st);
+  t[198] = fx::mul<49, 44, 35>(std::int32_t{847591524}, t[146], st);
+  t[146] = fx::add<27, 27, 49>(t[331], t[198], st);
+  t[331] = fx::mul<56, 58, 27>(std::int32_t{555477581}, t[85], st);
+  t[85] = fx::add<27, 27, 56>(t[146], t[331], st);
+  t[146] = fx::add<27, 44, 27>(t[342], t[85], st);
+  t[85] = fx::add<27, 49, 27>(t[198], t[146], st);
+  t[146] = fx::add<27, 56, 27>(t[331], t[85], st);
+  t[85] = fx::abs<35, 35>(t[176], st);
+  t[176] = fx::mul<50, 44, 35>(std::int32_t{847591524}, t[85], st);
+  t[85] = fx::add<27, 27, 50>(t[146], t[176], st);
+  t[176] = fx::mul<57, 58, 28>(std::int32_t{555477581}, t[13], st);
+  t[13] = fx::add<27, 27, 57>(t[85], t[176], st);
+  t[176] = fx::mul<57, 58, 28>(std::int32_t{555477581}, t[241], st);
+  t[241] = fx::add<27, 27, 57>(t[13], t[176], st);
+  t[176] = fx::abs<26, 26>(t[382], st);
+  t[382] = fx::mul<40, 44, 26>(std::int32_t{871288198}, t[176], st);
+  t[176] = fx::add<27, 27, 40>(t[241], t[382], st);
+  t[382] = fx::abs<28, 28>(t[406], st);
+  t[406] = fx::mul<42, 44, 28>(std::int32_t{871288198}, t[382], st);
+  t[382] = fx::add<27, 27, 42>(t[176], t[406], st);
+  t[406] = fx::abs<29, 29>(t[405], st);
+  t[405] = fx::mul<43, 44, 29>(std::int32_t{871288198}, t[406], st);
+  t[406] = fx::add<27, 27, 43>(t[382], t[405], st);
+  t[405] = fx::abs<37, 37>(t[401], st);
+  t[401] = fx::mul<51, 44, 37>(std::int32_t{871288198}, t[405], st);
+  t[405] = fx::add<27, 27, 51>(t[406], t[401], st);
+  t[401] = fx::mul<52, 52, 29>(std::int32_t{642383363}, t[27], st);
+  t[27] = fx::add<27, 27, 52>(t[405], t[401], st);
+  t[401] = fx::add<27, 30, 27>(std::int32_t{1055192366}, t[27], st);
+  t[27] = fx::abs<26, 26>(t[16], st);
+  t[16] = fx::mul<30, 33, 26>(std::int32_t{848651869}, t[27], st);
+  t[27] = fx::add<26, 27, 30>(t[401], t[16], st);
   t[16] = fx::abs<25, 25>(t[34], st);
   t[34] = fx::mul<27, 31, 25>(std::int32_t{539880714}, t[16], st);
-  t[16] = fx::add<26, 26, 27>(t[15], t[34], st);
+  t[16] = fx::add<26, 26, 27>(t[27], t[34], st);
   t[34] = fx::abs<24, 24>(t[33], st);
   t[33] = fx::mul<32, 37, 24>(std::int32_t{783004561}, t[34], st);
   t[34] = fx::add<26, 26, 32>(t[16], t[33], st);
@@ -21909,71 +20598,77 @@ void regressor_pieces_fx(const std::int32_t (&q_q28)[6], std::int32_t (&out)[198
   t[148] = fx::mul<29, 31, 27>(std::int32_t{810138206}, t[115], st);
   t[115] = fx::abs<27, 27>(t[201], st);
   t[201] = fx::mul<28, 31, 27>(std::int32_t{810138206}, t[115], st);
+  status.saturated = status.saturated | st.saturated;
+}
+
+[[gnu::noinline, gnu::flatten]] static void model_band_fx_part18(std::int32_t (&t)[407], std::int32_t (&out)[6], fx::Status& status) {
+  (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[115] = fx::add<27, 29, 28>(t[148], t[201], st);
-  t[201] = fx::abs<29, 29>(t[233], st);
-  t[233] = fx::mul<30, 31, 29>(std::int32_t{810138206}, t[201], st);
-  t[201] = fx::add<27, 27, 30>(t[115], t[233], st);
-  t[233] = fx::abs<38, 38>(t[215], st);
-  t[215] = fx::mul<39, 31, 38>(std::int32_t{810138206}, t[233], st);
-  t[233] = fx::add<27, 27, 39>(t[201], t[215], st);
-  t[215] = fx::abs<38, 38>(t[159], st);
-  t[159] = fx::mul<39, 31, 38>(std::int32_t{810138206}, t[215], st);
-  t[215] = fx::add<27, 27, 39>(t[233], t[159], st);
-  t[159] = fx::mul<46, 46, 29>(std::int32_t{1061864350}, t[86], st);
-  t[86] = fx::add<27, 27, 46>(t[215], t[159], st);
-  t[215] = fx::abs<26, 26>(t[178], st);
-  t[178] = fx::mul<41, 44, 26>(std::int32_t{847591524}, t[215], st);
-  t[215] = fx::add<27, 27, 41>(t[86], t[178], st);
-  t[178] = fx::abs<27, 27>(t[280], st);
-  t[280] = fx::mul<41, 44, 27>(std::int32_t{847591524}, t[178], st);
-  t[178] = fx::add<27, 27, 41>(t[215], t[280], st);
-  t[280] = fx::abs<29, 29>(t[88], st);
-  t[88] = fx::mul<43, 44, 29>(std::int32_t{847591524}, t[280], st);
-  t[280] = fx::add<27, 27, 43>(t[178], t[88], st);
-  t[88] = fx::abs<35, 35>(t[311], st);
-  t[311] = fx::mul<49, 44, 35>(std::int32_t{847591524}, t[88], st);
-  t[88] = fx::add<27, 27, 49>(t[280], t[311], st);
-  t[311] = fx::mul<56, 58, 27>(std::int32_t{555477581}, t[282], st);
-  t[282] = fx::add<27, 27, 56>(t[88], t[311], st);
-  t[88] = fx::abs<29, 29>(t[331], st);
-  t[331] = fx::mul<43, 44, 29>(std::int32_t{847591524}, t[88], st);
-  t[88] = fx::add<27, 27, 43>(t[282], t[331], st);
-  t[331] = fx::abs<35, 35>(t[327], st);
-  t[327] = fx::mul<49, 44, 35>(std::int32_t{847591524}, t[331], st);
-  t[331] = fx::add<27, 27, 49>(t[88], t[327], st);
-  t[88] = fx::abs<36, 36>(t[128], st);
-  t[128] = fx::mul<50, 44, 36>(std::int32_t{847591524}, t[88], st);
-  t[88] = fx::add<27, 27, 50>(t[331], t[128], st);
-  t[331] = fx::mul<56, 58, 27>(std::int32_t{555477581}, t[313], st);
-  t[313] = fx::add<27, 27, 56>(t[88], t[331], st);
-  t[88] = fx::add<27, 49, 27>(t[327], t[313], st);
-  t[313] = fx::add<27, 50, 27>(t[128], t[88], st);
-  t[88] = fx::add<27, 56, 27>(t[331], t[313], st);
-  t[313] = fx::abs<36, 36>(t[192], st);
-  t[192] = fx::mul<51, 44, 36>(std::int32_t{847591524}, t[313], st);
-  t[313] = fx::add<27, 27, 51>(t[88], t[192], st);
-  t[192] = fx::mul<57, 58, 28>(std::int32_t{555477581}, t[196], st);
-  t[196] = fx::add<27, 27, 57>(t[313], t[192], st);
-  t[313] = fx::mul<58, 58, 29>(std::int32_t{555477581}, t[353], st);
-  t[353] = fx::add<27, 27, 57>(t[196], fx::rescale<57, 58>(t[313], st), st);
-  t[196] = fx::abs<26, 26>(t[14], st);
-  t[14] = fx::mul<40, 44, 26>(std::int32_t{871288198}, t[196], st);
-  t[196] = fx::add<27, 27, 40>(t[353], t[14], st);
-  t[14] = fx::abs<29, 29>(t[351], st);
-  t[351] = fx::mul<44, 44, 29>(std::int32_t{871288198}, t[14], st);
-  t[14] = fx::add<27, 27, 44>(t[196], t[351], st);
-  t[351] = fx::abs<30, 30>(t[386], st);
-  t[386] = fx::mul<44, 44, 30>(std::int32_t{871288198}, t[351], st);
-  t[351] = fx::add<27, 27, 44>(t[14], t[386], st);
-  t[386] = fx::abs<37, 37>(t[401], st);
-  t[401] = fx::mul<52, 44, 37>(std::int32_t{871288198}, t[386], st);
-  t[386] = fx::add<27, 27, 52>(t[351], t[401], st);
-  t[401] = fx::mul<52, 52, 29>(std::int32_t{642383363}, t[8], st);
-  t[8] = fx::add<27, 27, 52>(t[386], t[401], st);
-  t[401] = fx::add<27, 30, 27>(t[173], t[8], st);
+  t[201] = fx::abs<29, 29>(t[177], st);
+  t[177] = fx::mul<30, 31, 29>(std::int32_t{810138206}, t[201], st);
+  t[201] = fx::add<27, 27, 30>(t[115], t[177], st);
+  t[177] = fx::abs<38, 38>(t[215], st);
+  t[215] = fx::mul<39, 31, 38>(std::int32_t{810138206}, t[177], st);
+  t[177] = fx::add<27, 27, 39>(t[201], t[215], st);
+  t[215] = fx::abs<38, 38>(t[199], st);
+  t[199] = fx::mul<39, 31, 38>(std::int32_t{810138206}, t[215], st);
+  t[215] = fx::add<27, 27, 39>(t[177], t[199], st);
+  t[199] = fx::mul<46, 46, 29>(std::int32_t{1061864350}, t[76], st);
+  t[76] = fx::add<27, 27, 46>(t[215], t[199], st);
+  t[215] = fx::abs<26, 26>(t[304], st);
+  t[304] = fx::mul<41, 44, 26>(std::int32_t{847591524}, t[215], st);
+  t[215] = fx::add<27, 27, 41>(t[76], t[304], st);
+  t[304] = fx::abs<27, 27>(t[257], st);
+  t[257] = fx::mul<41, 44, 27>(std::int32_t{847591524}, t[304], st);
+  t[304] = fx::add<27, 27, 41>(t[215], t[257], st);
+  t[257] = fx::abs<29, 29>(t[138], st);
+  t[138] = fx::mul<43, 44, 29>(std::int32_t{847591524}, t[257], st);
+  t[257] = fx::add<27, 27, 43>(t[304], t[138], st);
+  t[138] = fx::abs<35, 35>(t[82], st);
+  t[82] = fx::mul<49, 44, 35>(std::int32_t{847591524}, t[138], st);
+  t[138] = fx::add<27, 27, 49>(t[257], t[82], st);
+  t[82] = fx::mul<56, 58, 27>(std::int32_t{555477581}, t[282], st);
+  t[282] = fx::add<27, 27, 56>(t[138], t[82], st);
+  t[138] = fx::abs<29, 29>(t[324], st);
+  t[324] = fx::mul<43, 44, 29>(std::int32_t{847591524}, t[138], st);
+  t[138] = fx::add<27, 27, 43>(t[282], t[324], st);
+  t[324] = fx::abs<35, 35>(t[223], st);
+  t[223] = fx::mul<49, 44, 35>(std::int32_t{847591524}, t[324], st);
+  t[324] = fx::add<27, 27, 49>(t[138], t[223], st);
+  t[138] = fx::abs<36, 36>(t[222], st);
+  t[222] = fx::mul<50, 44, 36>(std::int32_t{847591524}, t[138], st);
+  t[138] = fx::add<27, 27, 50>(t[324], t[222], st);
+  t[324] = fx::mul<56, 58, 27>(std::int32_t{555477581}, t[345], st);
+  t[345] = fx::add<27, 27, 56>(t[138], t[324], st);
+  t[138] = fx::add<27, 49, 27>(t[223], t[345], st);
+  t[345] = fx::add<27, 50, 27>(t[222], t[138], st);
+  t[138] = fx::add<27, 56, 27>(t[324], t[345], st);
+  t[345] = fx::abs<36, 36>(t[205], st);
+  t[205] = fx::mul<51, 44, 36>(std::int32_t{847591524}, t[345], st);
+  t[345] = fx::add<27, 27, 51>(t[138], t[205], st);
+  t[205] = fx::mul<57, 58, 28>(std::int32_t{555477581}, t[196], st);
+  t[196] = fx::add<27, 27, 57>(t[345], t[205], st);
+  t[345] = fx::mul<58, 58, 29>(std::int32_t{555477581}, t[353], st);
+  t[353] = fx::add<27, 27, 57>(t[196], fx::rescale<57, 58>(t[345], st), st);
+  t[196] = fx::abs<26, 26>(t[79], st);
+  t[79] = fx::mul<40, 44, 26>(std::int32_t{871288198}, t[196], st);
+  t[196] = fx::add<27, 27, 40>(t[353], t[79], st);
+  t[79] = fx::abs<29, 29>(t[329], st);
+  t[329] = fx::mul<44, 44, 29>(std::int32_t{871288198}, t[79], st);
+  t[79] = fx::add<27, 27, 44>(t[196], t[329], st);
+  t[329] = fx::abs<30, 30>(t[376], st);
+  t[376] = fx::mul<44, 44, 30>(std::int32_t{871288198}, t[329], st);
+  t[329] = fx::add<27, 27, 44>(t[79], t[376], st);
+  t[376] = fx::abs<37, 37>(t[246], st);
+  t[246] = fx::mul<52, 44, 37>(std::int32_t{871288198}, t[376], st);
+  t[376] = fx::add<27, 27, 52>(t[329], t[246], st);
+  t[246] = fx::mul<52, 52, 29>(std::int32_t{642383363}, t[8], st);
+  t[8] = fx::add<27, 27, 52>(t[376], t[246], st);
+  t[246] = fx::add<27, 30, 27>(std::int32_t{889664967}, t[8], st);
   t[8] = fx::abs<26, 26>(t[5], st);
   t[5] = fx::mul<28, 31, 26>(std::int32_t{539880714}, t[8], st);
-  t[8] = fx::add<26, 27, 28>(t[401], t[5], st);
+  t[8] = fx::add<26, 27, 28>(t[246], t[5], st);
   t[5] = fx::abs<26, 26>(t[23], st);
   t[23] = fx::mul<34, 37, 26>(std::int32_t{783004561}, t[5], st);
   t[5] = fx::add<26, 26, 34>(t[8], t[23], st);
@@ -22029,82 +20724,76 @@ void regressor_pieces_fx(const std::int32_t (&q_q28)[6], std::int32_t (&out)[198
   t[38] = fx::mul<38, 47, 21>(std::int32_t{844424930}, t[50], st);
   t[50] = fx::add<23, 23, 38>(t[31], t[38], st);
   out[1] = t[50];
-  t[50] = fx::abs<28, 28>(t[131], st);
-  t[131] = fx::mul<29, 31, 28>(std::int32_t{810138206}, t[50], st);
-  t[50] = fx::abs<29, 29>(t[214], st);
-  t[214] = fx::mul<30, 31, 29>(std::int32_t{810138206}, t[50], st);
-  t[50] = fx::add<28, 29, 30>(t[131], t[214], st);
-  t[214] = fx::abs<29, 29>(t[231], st);
-  t[231] = fx::mul<30, 31, 29>(std::int32_t{810138206}, t[214], st);
-  t[214] = fx::add<28, 28, 30>(t[50], t[231], st);
-  t[231] = fx::abs<39, 39>(t[230], st);
-  t[230] = fx::mul<40, 31, 39>(std::int32_t{810138206}, t[231], st);
-  t[231] = fx::add<28, 28, 40>(t[214], t[230], st);
-  t[230] = fx::abs<39, 39>(t[10], st);
-  status.saturated = status.saturated | st.saturated;
-}
-
-[[gnu::noinline]] static void model_band_fx_part25(std::int32_t (&t)[407], std::int32_t (&out)[6], fx::Status& status) {
-  (void)out;
-  fx::Status st;  // local, so the flag can stay in a register
-  t[10] = fx::mul<40, 31, 39>(std::int32_t{810138206}, t[230], st);
-  t[230] = fx::add<28, 28, 40>(t[231], t[10], st);
-  t[10] = fx::add<28, 46, 28>(t[159], t[230], st);
-  t[230] = fx::abs<27, 27>(t[58], st);
-  t[58] = fx::mul<41, 44, 27>(std::int32_t{847591524}, t[230], st);
-  t[230] = fx::add<28, 28, 41>(t[10], t[58], st);
-  t[58] = fx::abs<27, 27>(t[277], st);
-  t[277] = fx::mul<42, 44, 27>(std::int32_t{847591524}, t[58], st);
-  t[58] = fx::add<28, 28, 42>(t[230], t[277], st);
-  t[277] = fx::abs<29, 29>(t[286], st);
-  t[286] = fx::mul<43, 44, 29>(std::int32_t{847591524}, t[277], st);
-  t[277] = fx::add<28, 28, 43>(t[58], t[286], st);
-  t[286] = fx::abs<35, 35>(t[284], st);
-  t[284] = fx::mul<50, 44, 35>(std::int32_t{847591524}, t[286], st);
-  t[286] = fx::add<28, 28, 50>(t[277], t[284], st);
-  t[284] = fx::add<28, 56, 28>(t[311], t[286], st);
-  t[286] = fx::abs<33, 33>(t[209], st);
-  t[209] = fx::mul<47, 44, 33>(std::int32_t{847591524}, t[286], st);
-  t[286] = fx::add<28, 28, 47>(t[284], t[209], st);
-  t[209] = fx::abs<36, 36>(t[314], st);
-  t[314] = fx::mul<50, 44, 36>(std::int32_t{847591524}, t[209], st);
-  t[209] = fx::add<28, 28, 50>(t[286], t[314], st);
-  t[286] = fx::abs<36, 36>(t[309], st);
-  t[309] = fx::mul<51, 44, 36>(std::int32_t{847591524}, t[286], st);
-  t[286] = fx::add<28, 28, 51>(t[209], t[309], st);
-  t[209] = fx::add<28, 56, 28>(t[331], t[286], st);
-  t[286] = fx::add<28, 50, 28>(t[314], t[209], st);
-  t[209] = fx::add<28, 51, 28>(t[309], t[286], st);
-  t[286] = fx::add<28, 56, 28>(t[331], t[209], st);
-  t[209] = fx::abs<37, 37>(t[213], st);
-  t[213] = fx::mul<51, 44, 37>(std::int32_t{847591524}, t[209], st);
-  t[209] = fx::add<28, 28, 51>(t[286], t[213], st);
-  t[213] = fx::add<28, 57, 28>(t[192], t[209], st);
-  t[209] = fx::add<28, 58, 28>(t[313], t[213], st);
-  t[213] = fx::abs<27, 27>(t[364], st);
-  t[364] = fx::mul<41, 44, 27>(std::int32_t{871288198}, t[213], st);
-  t[213] = fx::add<28, 28, 41>(t[209], t[364], st);
-  t[364] = fx::abs<30, 30>(t[398], st);
-  t[398] = fx::mul<44, 44, 30>(std::int32_t{871288198}, t[364], st);
-  t[364] = fx::add<28, 28, 44>(t[213], t[398], st);
-  t[398] = fx::abs<34, 34>(t[391], st);
-  t[391] = fx::mul<48, 44, 34>(std::int32_t{871288198}, t[398], st);
-  t[398] = fx::add<28, 28, 48>(t[364], t[391], st);
-  t[391] = fx::abs<38, 38>(t[396], st);
-  t[396] = fx::mul<53, 44, 38>(std::int32_t{871288198}, t[391], st);
-  t[391] = fx::add<28, 28, 53>(t[398], t[396], st);
-  t[396] = fx::mul<53, 52, 31>(std::int32_t{642383363}, t[189], st);
-  t[189] = fx::add<28, 28, 53>(t[391], t[396], st);
-  t[396] = fx::add<28, 31, 28>(t[320], t[189], st);
-  t[189] = fx::add<28, 33, 28>(t[47], t[396], st);
-  t[396] = fx::add<28, 35, 28>(t[105], t[189], st);
-  t[189] = fx::add<28, 34, 28>(t[102], t[396], st);
-  t[396] = fx::abs<24, 24>(t[30], st);
-  t[30] = fx::mul<32, 38, 24>(std::int32_t{1046254033}, t[396], st);
-  t[396] = fx::add<28, 28, 32>(t[189], t[30], st);
+  t[50] = fx::abs<28, 28>(t[132], st);
+  t[132] = fx::mul<29, 31, 28>(std::int32_t{810138206}, t[50], st);
+  t[50] = fx::abs<29, 29>(t[162], st);
+  t[162] = fx::mul<30, 31, 29>(std::int32_t{810138206}, t[50], st);
+  t[50] = fx::add<28, 29, 30>(t[132], t[162], st);
+  t[162] = fx::abs<29, 29>(t[230], st);
+  t[230] = fx::mul<30, 31, 29>(std::int32_t{810138206}, t[162], st);
+  t[162] = fx::add<28, 28, 30>(t[50], t[230], st);
+  t[230] = fx::abs<39, 39>(t[216], st);
+  t[216] = fx::mul<40, 31, 39>(std::int32_t{810138206}, t[230], st);
+  t[230] = fx::add<28, 28, 40>(t[162], t[216], st);
+  t[216] = fx::abs<39, 39>(t[250], st);
+  t[250] = fx::mul<40, 31, 39>(std::int32_t{810138206}, t[216], st);
+  t[216] = fx::add<28, 28, 40>(t[230], t[250], st);
+  t[250] = fx::add<28, 46, 28>(t[199], t[216], st);
+  t[216] = fx::abs<27, 27>(t[275], st);
+  t[275] = fx::mul<41, 44, 27>(std::int32_t{847591524}, t[216], st);
+  t[216] = fx::add<28, 28, 41>(t[250], t[275], st);
+  t[275] = fx::abs<27, 27>(t[299], st);
+  t[299] = fx::mul<42, 44, 27>(std::int32_t{847591524}, t[275], st);
+  t[275] = fx::add<28, 28, 42>(t[216], t[299], st);
+  t[299] = fx::abs<29, 29>(t[65], st);
+  t[65] = fx::mul<43, 44, 29>(std::int32_t{847591524}, t[299], st);
+  t[299] = fx::add<28, 28, 43>(t[275], t[65], st);
+  t[65] = fx::abs<35, 35>(t[142], st);
+  t[142] = fx::mul<50, 44, 35>(std::int32_t{847591524}, t[65], st);
+  t[65] = fx::add<28, 28, 50>(t[299], t[142], st);
+  t[142] = fx::add<28, 56, 28>(t[82], t[65], st);
+  t[65] = fx::abs<33, 33>(t[325], st);
+  t[325] = fx::mul<47, 44, 33>(std::int32_t{847591524}, t[65], st);
+  t[65] = fx::add<28, 28, 47>(t[142], t[325], st);
+  t[325] = fx::abs<36, 36>(t[340], st);
+  t[340] = fx::mul<50, 44, 36>(std::int32_t{847591524}, t[325], st);
+  t[325] = fx::add<28, 28, 50>(t[65], t[340], st);
+  t[65] = fx::abs<36, 36>(t[344], st);
+  t[344] = fx::mul<51, 44, 36>(std::int32_t{847591524}, t[65], st);
+  t[65] = fx::add<28, 28, 51>(t[325], t[344], st);
+  t[325] = fx::add<28, 56, 28>(t[324], t[65], st);
+  t[65] = fx::add<28, 50, 28>(t[340], t[325], st);
+  t[325] = fx::add<28, 51, 28>(t[344], t[65], st);
+  t[65] = fx::add<28, 56, 28>(t[324], t[325], st);
+  t[325] = fx::abs<37, 37>(t[347], st);
+  t[347] = fx::mul<51, 44, 37>(std::int32_t{847591524}, t[325], st);
+  t[325] = fx::add<28, 28, 51>(t[65], t[347], st);
+  t[347] = fx::add<28, 57, 28>(t[205], t[325], st);
+  t[325] = fx::add<28, 58, 28>(t[345], t[347], st);
+  t[347] = fx::abs<27, 27>(t[365], st);
+  t[365] = fx::mul<41, 44, 27>(std::int32_t{871288198}, t[347], st);
+  t[347] = fx::add<28, 28, 41>(t[325], t[365], st);
+  t[365] = fx::abs<30, 30>(t[84], st);
+  t[84] = fx::mul<44, 44, 30>(std::int32_t{871288198}, t[365], st);
+  t[365] = fx::add<28, 28, 44>(t[347], t[84], st);
+  t[84] = fx::abs<34, 34>(t[386], st);
+  t[386] = fx::mul<48, 44, 34>(std::int32_t{871288198}, t[84], st);
+  t[84] = fx::add<28, 28, 48>(t[365], t[386], st);
+  t[386] = fx::abs<38, 38>(t[387], st);
+  t[387] = fx::mul<53, 44, 38>(std::int32_t{871288198}, t[386], st);
+  t[386] = fx::add<28, 28, 53>(t[84], t[387], st);
+  t[387] = fx::mul<53, 52, 31>(std::int32_t{642383363}, t[189], st);
+  t[189] = fx::add<28, 28, 53>(t[386], t[387], st);
+  t[387] = fx::add<28, 31, 28>(std::int32_t{1016316883}, t[189], st);
+  t[189] = fx::add<28, 33, 28>(t[47], t[387], st);
+  t[387] = fx::add<28, 35, 28>(t[105], t[189], st);
+  t[189] = fx::add<28, 34, 28>(t[102], t[387], st);
+  t[387] = fx::abs<24, 24>(t[30], st);
+  t[30] = fx::mul<32, 38, 24>(std::int32_t{1046254033}, t[387], st);
+  t[387] = fx::add<28, 28, 32>(t[189], t[30], st);
   t[30] = fx::abs<26, 26>(t[18], st);
   t[18] = fx::mul<30, 33, 26>(std::int32_t{743329990}, t[30], st);
-  t[30] = fx::add<27, 28, 30>(t[396], t[18], st);
+  t[30] = fx::add<27, 28, 30>(t[387], t[18], st);
   t[18] = fx::add<26, 27, 27>(t[106], t[30], st);
   t[30] = fx::add<26, 27, 26>(t[53], t[18], st);
   t[18] = fx::abs<22, 22>(t[107], st);
@@ -22116,6 +20805,12 @@ void regressor_pieces_fx(const std::int32_t (&q_q28)[6], std::int32_t (&out)[198
   t[18] = fx::abs<21, 21>(t[37], st);
   t[37] = fx::mul<32, 41, 21>(std::int32_t{949978046}, t[18], st);
   t[18] = fx::add<24, 24, 32>(t[107], t[37], st);
+  status.saturated = status.saturated | st.saturated;
+}
+
+[[gnu::noinline, gnu::flatten]] static void model_band_fx_part19(std::int32_t (&t)[407], std::int32_t (&out)[6], fx::Status& status) {
+  (void)out;
+  fx::Status st;  // local, so the flag can stay in a register
   t[37] = fx::add<24, 38, 24>(t[38], t[18], st);
   out[2] = t[37];
   t[37] = fx::abs<36, 36>(t[140], st);
@@ -22123,69 +20818,69 @@ void regressor_pieces_fx(const std::int32_t (&q_q28)[6], std::int32_t (&out)[198
   t[37] = fx::abs<37, 37>(t[190], st);
   t[190] = fx::mul<39, 31, 37>(std::int32_t{810138206}, t[37], st);
   t[37] = fx::add<37, 38, 39>(t[140], t[190], st);
-  t[190] = fx::abs<38, 38>(t[166], st);
-  t[166] = fx::mul<39, 31, 38>(std::int32_t{810138206}, t[190], st);
-  t[190] = fx::add<37, 37, 39>(t[37], t[166], st);
-  t[166] = fx::abs<32, 32>(t[211], st);
-  t[211] = fx::mul<33, 31, 32>(std::int32_t{810138206}, t[166], st);
-  t[166] = fx::add<33, 37, 33>(t[190], t[211], st);
-  t[211] = fx::mul<46, 46, 29>(std::int32_t{1061864350}, t[162], st);
-  t[162] = fx::add<33, 33, 46>(t[166], t[211], st);
-  t[166] = fx::abs<29, 29>(t[208], st);
-  t[208] = fx::mul<43, 44, 29>(std::int32_t{847591524}, t[166], st);
-  t[166] = fx::add<33, 33, 43>(t[162], t[208], st);
-  t[208] = fx::abs<29, 29>(t[294], st);
-  t[294] = fx::mul<43, 44, 29>(std::int32_t{847591524}, t[208], st);
-  t[208] = fx::add<33, 33, 43>(t[166], t[294], st);
-  t[294] = fx::abs<36, 36>(t[65], st);
-  t[65] = fx::mul<51, 44, 36>(std::int32_t{847591524}, t[294], st);
-  t[294] = fx::add<33, 33, 51>(t[208], t[65], st);
-  t[65] = fx::abs<36, 36>(t[117], st);
-  t[117] = fx::mul<50, 44, 36>(std::int32_t{847591524}, t[65], st);
-  t[65] = fx::add<33, 33, 50>(t[294], t[117], st);
-  t[117] = fx::mul<57, 58, 28>(std::int32_t{555477581}, t[73], st);
-  t[73] = fx::add<33, 33, 57>(t[65], t[117], st);
-  t[117] = fx::abs<36, 36>(t[227], st);
-  t[227] = fx::mul<50, 44, 36>(std::int32_t{847591524}, t[117], st);
-  t[117] = fx::add<33, 33, 50>(t[73], t[227], st);
-  t[227] = fx::abs<37, 37>(t[330], st);
-  t[330] = fx::mul<51, 44, 37>(std::int32_t{847591524}, t[227], st);
-  t[227] = fx::add<33, 33, 51>(t[117], t[330], st);
-  t[117] = fx::abs<37, 37>(t[139], st);
-  t[139] = fx::mul<51, 44, 37>(std::int32_t{847591524}, t[117], st);
-  t[117] = fx::add<33, 33, 51>(t[227], t[139], st);
-  t[227] = fx::mul<57, 58, 28>(std::int32_t{555477581}, t[138], st);
-  t[138] = fx::add<33, 33, 57>(t[117], t[227], st);
-  t[117] = fx::add<33, 51, 33>(t[330], t[138], st);
-  t[138] = fx::add<33, 51, 33>(t[139], t[117], st);
-  t[117] = fx::add<33, 57, 33>(t[227], t[138], st);
-  t[138] = fx::abs<40, 40>(t[347], st);
-  t[347] = fx::mul<55, 44, 40>(std::int32_t{847591524}, t[138], st);
-  t[138] = fx::add<33, 33, 55>(t[117], t[347], st);
-  t[347] = fx::mul<58, 58, 29>(std::int32_t{555477581}, t[243], st);
-  t[243] = fx::add<33, 33, 58>(t[138], t[347], st);
-  t[347] = fx::mul<58, 58, 29>(std::int32_t{555477581}, t[239], st);
-  t[239] = fx::add<33, 33, 58>(t[243], t[347], st);
-  t[347] = fx::abs<35, 35>(t[363], st);
-  t[363] = fx::mul<49, 44, 35>(std::int32_t{871288198}, t[347], st);
-  t[347] = fx::add<33, 33, 49>(t[239], t[363], st);
-  t[363] = fx::abs<37, 37>(t[9], st);
-  t[9] = fx::mul<51, 44, 37>(std::int32_t{871288198}, t[363], st);
-  t[363] = fx::add<33, 33, 51>(t[347], t[9], st);
-  t[9] = fx::abs<37, 37>(t[80], st);
-  t[80] = fx::mul<51, 44, 37>(std::int32_t{871288198}, t[9], st);
-  t[9] = fx::add<33, 33, 51>(t[363], t[80], st);
-  t[80] = fx::mul<58, 58, 29>(std::int32_t{571007434}, t[380], st);
-  t[380] = fx::add<33, 33, 58>(t[9], t[80], st);
-  t[80] = fx::add<33, 36, 33>(t[246], t[380], st);
-  t[380] = fx::abs<24, 24>(t[52], st);
-  t[52] = fx::mul<28, 34, 24>(std::int32_t{1065408065}, t[380], st);
-  t[246] = fx::add<28, 33, 28>(t[80], t[52], st);
-  t[52] = fx::mul<28, 34, 24>(std::int32_t{1062057990}, t[380], st);
-  t[380] = fx::add<27, 28, 28>(t[246], t[52], st);
+  t[190] = fx::abs<38, 38>(t[231], st);
+  t[231] = fx::mul<39, 31, 38>(std::int32_t{810138206}, t[190], st);
+  t[190] = fx::add<37, 37, 39>(t[37], t[231], st);
+  t[231] = fx::abs<32, 32>(t[234], st);
+  t[234] = fx::mul<33, 31, 32>(std::int32_t{810138206}, t[231], st);
+  t[231] = fx::add<33, 37, 33>(t[190], t[234], st);
+  t[234] = fx::mul<46, 46, 29>(std::int32_t{1061864350}, t[200], st);
+  t[200] = fx::add<33, 33, 46>(t[231], t[234], st);
+  t[231] = fx::abs<29, 29>(t[83], st);
+  t[83] = fx::mul<43, 44, 29>(std::int32_t{847591524}, t[231], st);
+  t[231] = fx::add<33, 33, 43>(t[200], t[83], st);
+  t[83] = fx::abs<29, 29>(t[277], st);
+  t[277] = fx::mul<43, 44, 29>(std::int32_t{847591524}, t[83], st);
+  t[83] = fx::add<33, 33, 43>(t[231], t[277], st);
+  t[277] = fx::abs<36, 36>(t[149], st);
+  t[149] = fx::mul<51, 44, 36>(std::int32_t{847591524}, t[277], st);
+  t[277] = fx::add<33, 33, 51>(t[83], t[149], st);
+  t[149] = fx::abs<36, 36>(t[150], st);
+  t[150] = fx::mul<50, 44, 36>(std::int32_t{847591524}, t[149], st);
+  t[149] = fx::add<33, 33, 50>(t[277], t[150], st);
+  t[150] = fx::mul<57, 58, 28>(std::int32_t{555477581}, t[73], st);
+  t[73] = fx::add<33, 33, 57>(t[149], t[150], st);
+  t[150] = fx::abs<36, 36>(t[226], st);
+  t[226] = fx::mul<50, 44, 36>(std::int32_t{847591524}, t[150], st);
+  t[150] = fx::add<33, 33, 50>(t[73], t[226], st);
+  t[226] = fx::abs<37, 37>(t[90], st);
+  t[90] = fx::mul<51, 44, 37>(std::int32_t{847591524}, t[226], st);
+  t[226] = fx::add<33, 33, 51>(t[150], t[90], st);
+  t[150] = fx::abs<37, 37>(t[333], st);
+  t[333] = fx::mul<51, 44, 37>(std::int32_t{847591524}, t[150], st);
+  t[150] = fx::add<33, 33, 51>(t[226], t[333], st);
+  t[226] = fx::mul<57, 58, 28>(std::int32_t{555477581}, t[220], st);
+  t[220] = fx::add<33, 33, 57>(t[150], t[226], st);
+  t[150] = fx::add<33, 51, 33>(t[90], t[220], st);
+  t[220] = fx::add<33, 51, 33>(t[333], t[150], st);
+  t[150] = fx::add<33, 57, 33>(t[226], t[220], st);
+  t[220] = fx::abs<40, 40>(t[245], st);
+  t[245] = fx::mul<55, 44, 40>(std::int32_t{847591524}, t[220], st);
+  t[220] = fx::add<33, 33, 55>(t[150], t[245], st);
+  t[245] = fx::mul<58, 58, 29>(std::int32_t{555477581}, t[243], st);
+  t[243] = fx::add<33, 33, 58>(t[220], t[245], st);
+  t[245] = fx::mul<58, 58, 29>(std::int32_t{555477581}, t[239], st);
+  t[239] = fx::add<33, 33, 58>(t[243], t[245], st);
+  t[245] = fx::abs<35, 35>(t[377], st);
+  t[377] = fx::mul<49, 44, 35>(std::int32_t{871288198}, t[245], st);
+  t[245] = fx::add<33, 33, 49>(t[239], t[377], st);
+  t[377] = fx::abs<37, 37>(t[371], st);
+  t[371] = fx::mul<51, 44, 37>(std::int32_t{871288198}, t[377], st);
+  t[377] = fx::add<33, 33, 51>(t[245], t[371], st);
+  t[371] = fx::abs<37, 37>(t[391], st);
+  t[391] = fx::mul<51, 44, 37>(std::int32_t{871288198}, t[371], st);
+  t[371] = fx::add<33, 33, 51>(t[377], t[391], st);
+  t[391] = fx::mul<58, 58, 29>(std::int32_t{571007434}, t[87], st);
+  t[87] = fx::add<33, 33, 58>(t[371], t[391], st);
+  t[391] = fx::add<33, 36, 33>(std::int32_t{841054422}, t[87], st);
+  t[87] = fx::abs<24, 24>(t[52], st);
+  t[52] = fx::mul<28, 34, 24>(std::int32_t{1065408065}, t[87], st);
+  t[371] = fx::add<28, 33, 28>(t[391], t[52], st);
+  t[52] = fx::mul<28, 34, 24>(std::int32_t{1062057990}, t[87], st);
+  t[87] = fx::add<27, 28, 28>(t[371], t[52], st);
   t[52] = fx::abs<26, 26>(t[19], st);
   t[19] = fx::mul<31, 35, 26>(std::int32_t{983375712}, t[52], st);
-  t[52] = fx::add<27, 27, 31>(t[380], t[19], st);
+  t[52] = fx::add<27, 27, 31>(t[87], t[19], st);
   t[19] = fx::abs<22, 22>(t[36], st);
   t[36] = fx::mul<34, 41, 22>(std::int32_t{607642902}, t[19], st);
   t[19] = fx::add<27, 27, 34>(t[52], t[36], st);
@@ -22202,75 +20897,69 @@ void regressor_pieces_fx(const std::int32_t (&q_q28)[6], std::int32_t (&out)[198
   t[35] = fx::mul<39, 47, 21>(std::int32_t{844424930}, t[101], st);
   t[101] = fx::add<27, 27, 39>(t[109], t[35], st);
   out[3] = t[101];
-  t[101] = fx::abs<37, 37>(t[123], st);
-  t[123] = fx::mul<39, 31, 37>(std::int32_t{810138206}, t[101], st);
-  t[101] = fx::abs<38, 38>(t[247], st);
-  t[247] = fx::mul<39, 31, 38>(std::int32_t{810138206}, t[101], st);
-  t[101] = fx::add<38, 39, 39>(t[123], t[247], st);
-  t[247] = fx::abs<39, 39>(t[130], st);
-  t[130] = fx::mul<40, 31, 39>(std::int32_t{810138206}, t[247], st);
-  t[247] = fx::add<38, 38, 40>(t[101], t[130], st);
-  t[130] = fx::add<33, 38, 33>(t[247], std::int32_t{555243321}, st);
-  t[247] = fx::abs<35, 35>(t[175], st);
-  t[175] = fx::mul<49, 44, 35>(std::int32_t{847591524}, t[247], st);
-  t[247] = fx::add<33, 33, 49>(t[130], t[175], st);
-  t[175] = fx::abs<35, 35>(t[307], st);
-  t[307] = fx::mul<49, 44, 35>(std::int32_t{847591524}, t[175], st);
-  t[175] = fx::add<33, 33, 49>(t[247], t[307], st);
-  t[307] = fx::abs<36, 36>(t[301], st);
-  t[301] = fx::mul<50, 44, 36>(std::int32_t{847591524}, t[307], st);
-  t[307] = fx::add<33, 33, 50>(t[175], t[301], st);
-  t[301] = fx::mul<57, 58, 28>(std::int32_t{555477581}, t[150], st);
-  t[150] = fx::add<33, 33, 57>(t[307], t[301], st);
-  t[301] = fx::mul<57, 58, 28>(std::int32_t{555477581}, t[137], st);
-  t[137] = fx::add<33, 33, 57>(t[150], t[301], st);
-  t[301] = fx::abs<37, 37>(t[325], st);
-  t[325] = fx::mul<52, 44, 37>(std::int32_t{847591524}, t[301], st);
-  t[301] = fx::add<33, 33, 52>(t[137], t[325], st);
-  t[325] = fx::abs<37, 37>(t[147], st);
-  t[147] = fx::mul<51, 44, 37>(std::int32_t{847591524}, t[325], st);
-  t[325] = fx::add<33, 33, 51>(t[301], t[147], st);
-  t[301] = fx::mul<58, 58, 29>(std::int32_t{555477581}, t[180], st);
-  t[180] = fx::add<33, 33, 58>(t[325], t[301], st);
-  t[325] = fx::mul<57, 58, 28>(std::int32_t{555477581}, t[319], st);
-  t[319] = fx::add<33, 33, 57>(t[180], t[325], st);
-  t[180] = fx::add<33, 51, 33>(t[147], t[319], st);
-  t[319] = fx::add<33, 58, 33>(t[301], t[180], st);
-  t[180] = fx::add<33, 57, 33>(t[325], t[319], st);
-  t[319] = fx::mul<58, 58, 29>(std::int32_t{555477581}, t[245], st);
-  t[245] = fx::add<33, 33, 58>(t[180], t[319], st);
-  t[319] = fx::mul<58, 58, 29>(std::int32_t{555477581}, t[244], st);
-  t[244] = fx::add<33, 33, 58>(t[245], t[319], st);
-  t[319] = fx::abs<36, 36>(t[377], st);
-  t[377] = fx::mul<50, 44, 36>(std::int32_t{871288198}, t[319], st);
-  t[319] = fx::add<33, 33, 50>(t[244], t[377], st);
-  t[377] = fx::abs<38, 38>(t[226], st);
-  t[226] = fx::mul<52, 44, 38>(std::int32_t{871288198}, t[377], st);
-  t[377] = fx::add<33, 33, 52>(t[319], t[226], st);
-  t[226] = fx::abs<38, 38>(t[91], st);
-  t[91] = fx::mul<53, 44, 38>(std::int32_t{871288198}, t[226], st);
-  status.saturated = status.saturated | st.saturated;
-}
-
-[[gnu::noinline]] static void model_band_fx_part26(std::int32_t (&t)[407], std::int32_t (&out)[6], fx::Status& status) {
-  (void)out;
-  fx::Status st;  // local, so the flag can stay in a register
-  t[226] = fx::add<33, 33, 53>(t[377], t[91], st);
-  t[91] = fx::abs<41, 41>(t[394], st);
-  t[394] = fx::mul<56, 44, 41>(std::int32_t{871288198}, t[91], st);
-  t[91] = fx::add<33, 33, 56>(t[226], t[394], st);
-  t[394] = fx::add<33, 36, 33>(t[212], t[91], st);
-  t[91] = fx::abs<23, 23>(t[55], st);
-  t[55] = fx::mul<35, 41, 23>(std::int32_t{607642902}, t[91], st);
-  t[212] = fx::add<33, 33, 35>(t[394], t[55], st);
+  t[101] = fx::abs<37, 37>(t[71], st);
+  t[71] = fx::mul<39, 31, 37>(std::int32_t{810138206}, t[101], st);
+  t[101] = fx::abs<38, 38>(t[86], st);
+  t[86] = fx::mul<39, 31, 38>(std::int32_t{810138206}, t[101], st);
+  t[101] = fx::add<38, 39, 39>(t[71], t[86], st);
+  t[86] = fx::abs<39, 39>(t[178], st);
+  t[178] = fx::mul<40, 31, 39>(std::int32_t{810138206}, t[86], st);
+  t[86] = fx::add<38, 38, 40>(t[101], t[178], st);
+  t[178] = fx::add<33, 38, 33>(t[86], std::int32_t{555243321}, st);
+  t[86] = fx::abs<35, 35>(t[224], st);
+  t[224] = fx::mul<49, 44, 35>(std::int32_t{847591524}, t[86], st);
+  t[86] = fx::add<33, 33, 49>(t[178], t[224], st);
+  t[224] = fx::abs<35, 35>(t[294], st);
+  t[294] = fx::mul<49, 44, 35>(std::int32_t{847591524}, t[224], st);
+  t[224] = fx::add<33, 33, 49>(t[86], t[294], st);
+  t[294] = fx::abs<36, 36>(t[281], st);
+  t[281] = fx::mul<50, 44, 36>(std::int32_t{847591524}, t[294], st);
+  t[294] = fx::add<33, 33, 50>(t[224], t[281], st);
+  t[281] = fx::mul<57, 58, 28>(std::int32_t{555477581}, t[133], st);
+  t[133] = fx::add<33, 33, 57>(t[294], t[281], st);
+  t[281] = fx::mul<57, 58, 28>(std::int32_t{555477581}, t[137], st);
+  t[137] = fx::add<33, 33, 57>(t[133], t[281], st);
+  t[281] = fx::abs<37, 37>(t[326], st);
+  t[326] = fx::mul<52, 44, 37>(std::int32_t{847591524}, t[281], st);
+  t[281] = fx::add<33, 33, 52>(t[137], t[326], st);
+  t[326] = fx::abs<37, 37>(t[97], st);
+  t[97] = fx::mul<51, 44, 37>(std::int32_t{847591524}, t[326], st);
+  t[326] = fx::add<33, 33, 51>(t[281], t[97], st);
+  t[281] = fx::mul<58, 58, 29>(std::int32_t{555477581}, t[182], st);
+  t[182] = fx::add<33, 33, 58>(t[326], t[281], st);
+  t[326] = fx::mul<57, 58, 28>(std::int32_t{555477581}, t[207], st);
+  t[207] = fx::add<33, 33, 57>(t[182], t[326], st);
+  t[182] = fx::add<33, 51, 33>(t[97], t[207], st);
+  t[207] = fx::add<33, 58, 33>(t[281], t[182], st);
+  t[182] = fx::add<33, 57, 33>(t[326], t[207], st);
+  t[207] = fx::mul<58, 58, 29>(std::int32_t{555477581}, t[187], st);
+  t[187] = fx::add<33, 33, 58>(t[182], t[207], st);
+  t[207] = fx::mul<58, 58, 29>(std::int32_t{555477581}, t[244], st);
+  t[244] = fx::add<33, 33, 58>(t[187], t[207], st);
+  t[207] = fx::abs<36, 36>(t[351], st);
+  t[351] = fx::mul<50, 44, 36>(std::int32_t{871288198}, t[207], st);
+  t[207] = fx::add<33, 33, 50>(t[244], t[351], st);
+  t[351] = fx::abs<38, 38>(t[320], st);
+  t[320] = fx::mul<52, 44, 38>(std::int32_t{871288198}, t[351], st);
+  t[351] = fx::add<33, 33, 52>(t[207], t[320], st);
+  t[320] = fx::abs<38, 38>(t[80], st);
+  t[80] = fx::mul<53, 44, 38>(std::int32_t{871288198}, t[320], st);
+  t[320] = fx::add<33, 33, 53>(t[351], t[80], st);
+  t[80] = fx::abs<41, 41>(t[15], st);
+  t[15] = fx::mul<56, 44, 41>(std::int32_t{871288198}, t[80], st);
+  t[80] = fx::add<33, 33, 56>(t[320], t[15], st);
+  t[15] = fx::add<33, 36, 33>(std::int32_t{703376802}, t[80], st);
+  t[80] = fx::abs<23, 23>(t[55], st);
+  t[55] = fx::mul<35, 41, 23>(std::int32_t{607642902}, t[80], st);
+  t[320] = fx::add<33, 33, 35>(t[15], t[55], st);
   t[55] = fx::abs<23, 23>(t[3], st);
   t[3] = fx::mul<37, 43, 23>(std::int32_t{847274864}, t[55], st);
-  t[55] = fx::add<33, 33, 37>(t[212], t[3], st);
-  t[3] = fx::mul<35, 42, 23>(std::int32_t{1055531163}, t[91], st);
-  t[91] = fx::add<32, 33, 35>(t[55], t[3], st);
+  t[55] = fx::add<33, 33, 37>(t[320], t[3], st);
+  t[3] = fx::mul<35, 42, 23>(std::int32_t{1055531163}, t[80], st);
+  t[80] = fx::add<32, 33, 35>(t[55], t[3], st);
   t[3] = fx::abs<23, 23>(t[42], st);
   t[42] = fx::mul<34, 41, 23>(std::int32_t{949978046}, t[3], st);
-  t[3] = fx::add<32, 32, 34>(t[91], t[42], st);
+  t[3] = fx::add<32, 32, 34>(t[80], t[42], st);
   t[42] = fx::abs<26, 26>(t[20], st);
   t[20] = fx::mul<31, 35, 26>(std::int32_t{879781101}, t[42], st);
   t[42] = fx::add<31, 32, 31>(t[3], t[20], st);
@@ -22278,30 +20967,30 @@ void regressor_pieces_fx(const std::int32_t (&q_q28)[6], std::int32_t (&out)[198
   t[44] = fx::mul<39, 47, 21>(std::int32_t{844424930}, t[20], st);
   t[20] = fx::add<31, 31, 39>(t[42], t[44], st);
   out[4] = t[20];
-  t[20] = fx::mul<45, 46, 28>(std::int32_t{1061864350}, t[71], st);
-  t[71] = fx::add<44, 46, 45>(t[159], t[20], st);
-  t[20] = fx::add<44, 46, 44>(t[159], t[71], st);
-  t[71] = fx::add<43, 46, 44>(t[211], t[20], st);
-  t[20] = fx::add<33, 43, 33>(t[71], std::int32_t{629120925}, st);
-  t[71] = fx::mul<57, 58, 28>(std::int32_t{555477581}, t[132], st);
-  t[132] = fx::add<33, 33, 57>(t[20], t[71], st);
-  t[20] = fx::add<33, 57, 33>(t[71], t[132], st);
-  t[132] = fx::mul<58, 58, 29>(std::int32_t{555477581}, t[281], st);
-  t[281] = fx::add<33, 33, 58>(t[20], t[132], st);
-  t[132] = fx::mul<57, 58, 28>(std::int32_t{555477581}, t[152], st);
-  t[152] = fx::add<33, 33, 57>(t[281], t[132], st);
-  t[132] = fx::mul<58, 58, 29>(std::int32_t{555477581}, t[315], st);
-  t[315] = fx::add<33, 33, 58>(t[152], t[132], st);
-  t[152] = fx::mul<58, 58, 29>(std::int32_t{555477581}, t[122], st);
-  t[122] = fx::add<33, 33, 58>(t[315], t[152], st);
-  t[315] = fx::add<33, 58, 33>(t[132], t[122], st);
-  t[122] = fx::add<33, 58, 33>(t[152], t[315], st);
-  t[315] = fx::mul<58, 58, 29>(std::int32_t{555477581}, t[242], st);
-  t[242] = fx::add<33, 33, 58>(t[122], t[315], st);
-  t[315] = fx::add<33, 36, 33>(t[306], t[242], st);
+  t[20] = fx::mul<45, 46, 28>(std::int32_t{1061864350}, t[14], st);
+  t[14] = fx::add<44, 46, 45>(t[199], t[20], st);
+  t[20] = fx::add<44, 46, 44>(t[199], t[14], st);
+  t[14] = fx::add<43, 46, 44>(t[234], t[20], st);
+  t[20] = fx::add<33, 43, 33>(t[14], std::int32_t{629120925}, st);
+  t[14] = fx::mul<57, 58, 28>(std::int32_t{555477581}, t[95], st);
+  t[95] = fx::add<33, 33, 57>(t[20], t[14], st);
+  t[20] = fx::add<33, 57, 33>(t[14], t[95], st);
+  t[95] = fx::mul<58, 58, 29>(std::int32_t{555477581}, t[265], st);
+  t[265] = fx::add<33, 33, 58>(t[20], t[95], st);
+  t[95] = fx::mul<57, 58, 28>(std::int32_t{555477581}, t[152], st);
+  t[152] = fx::add<33, 33, 57>(t[265], t[95], st);
+  t[95] = fx::mul<58, 58, 29>(std::int32_t{555477581}, t[135], st);
+  t[135] = fx::add<33, 33, 58>(t[152], t[95], st);
+  t[152] = fx::mul<58, 58, 29>(std::int32_t{555477581}, t[221], st);
+  t[221] = fx::add<33, 33, 58>(t[135], t[152], st);
+  t[135] = fx::add<33, 58, 33>(t[95], t[221], st);
+  t[221] = fx::add<33, 58, 33>(t[152], t[135], st);
+  t[135] = fx::mul<58, 58, 29>(std::int32_t{555477581}, t[242], st);
+  t[242] = fx::add<33, 33, 58>(t[221], t[135], st);
+  t[135] = fx::add<33, 36, 33>(std::int32_t{755723090}, t[242], st);
   t[242] = fx::abs<23, 23>(t[32], st);
   t[32] = fx::mul<40, 47, 23>(std::int32_t{844424930}, t[242], st);
-  t[242] = fx::add<33, 33, 40>(t[315], t[32], st);
+  t[242] = fx::add<33, 33, 40>(t[135], t[32], st);
   t[32] = fx::abs<26, 26>(t[21], st);
   t[21] = fx::mul<31, 35, 26>(std::int32_t{1000383783}, t[32], st);
   t[32] = fx::add<31, 33, 31>(t[242], t[21], st);
@@ -22309,7 +20998,7 @@ void regressor_pieces_fx(const std::int32_t (&q_q28)[6], std::int32_t (&out)[198
   status.saturated = status.saturated | st.saturated;
 }
 
-// Operations: 2211 add, 2577 mul, 0 neg, 2 rescale, 5 sincos, 461 abs; 407 live int32 values at most.
+// Operations: 1612 add, 2201 mul, 0 neg, 1 rescale, 5 sincos, 167 abs; 407 live int32 values at most.
 void model_band_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd)[6], const std::int32_t (&qdd)[6], std::int32_t (&out)[6], fx::Status& st) {
   (void)q_q28;
   (void)qd;
@@ -22363,13 +21052,6 @@ void model_band_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd)[6], 
   model_band_fx_part17(t, out, st);
   model_band_fx_part18(t, out, st);
   model_band_fx_part19(t, out, st);
-  model_band_fx_part20(t, out, st);
-  model_band_fx_part21(t, out, st);
-  model_band_fx_part22(t, out, st);
-  model_band_fx_part23(t, out, st);
-  model_band_fx_part24(t, out, st);
-  model_band_fx_part25(t, out, st);
-  model_band_fx_part26(t, out, st);
 }
 
 }  // namespace tauguard::generated::puma560

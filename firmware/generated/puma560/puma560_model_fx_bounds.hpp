@@ -1,7 +1,7 @@
 // GENERATED FILE - DO NOT EDIT.
 // Generator: tauguard-gen 1 (codegen/), fixed-point emission
 // Input: robots/puma560.yaml (FNV-1a 64: 2eb7dd8e0ba82040)
-// Model band: robots/puma560_model_band.yaml (FNV-1a 64: 587eaa6e406c92be)
+// Model band: robots/puma560_model_band.yaml (FNV-1a 64: 77c84562687e12f8)
 // Regenerate: tauguard-gen --robot robots/puma560.yaml --model-band robots/puma560_model_band.yaml --out firmware/generated (all robots: cmake --build --preset release --target regenerate)
 //
 // HOST-ONLY: proven output ranges and error bounds of the fixed-point functions, for
@@ -453,6 +453,6 @@ inline constexpr double k_regressor_pieces_bound[1981] = {
     1.6042264804217002e-06,
 };
 inline constexpr double k_model_band_bound[6] = {
-    1.0608970052158745e-05, 4.978168515539587e-06, 3.015670230971062e-06, 3.825560326649242e-07, 1.1504254433128708e-08, 1.6594109799697944e-09,
+    1.0484511514941147e-05, 4.8958740944214085e-06, 2.9720018432113048e-06, 3.819189200724481e-07, 1.1118745713166558e-08, 1.5888344065796723e-09,
 };
 }  // namespace tauguard::generated::puma560::fx_bounds
