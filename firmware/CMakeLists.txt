@@ -40,3 +40,9 @@ if(TAUGUARD_SANITIZE)
   target_compile_options(tauguard_models_double PRIVATE -fno-sanitize=all)
   target_compile_options(tauguard_models_fixed PRIVATE -fno-sanitize=all)
 endif()
+
+# The detector (firmware/detector/): header-only, a template over the arithmetic (fixed or
+# double twin) and the robot's model binding (detector/models/<robot>.hpp).
+add_library(tauguard_detector INTERFACE)
+target_include_directories(tauguard_detector INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tauguard_detector INTERFACE tauguard_fixed tauguard_models_double tauguard_models_fixed)

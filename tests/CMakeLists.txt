@@ -88,3 +88,46 @@ if(TARGET tauguard_models_double)
   target_link_libraries(fixed_accuracy PRIVATE tauguard_test_support tauguard_models_double tauguard_models_fixed)
 endif()
 
+# The detector (firmware/detector/).
+if(TARGET tauguard_models_double)
+  add_library(tauguard_test_detector INTERFACE)
+  target_link_libraries(tauguard_test_detector INTERFACE tauguard_detector)
+  tauguard_test(test_detector_observer firmware/test_detector_observer.cpp)
+  target_link_libraries(test_detector_observer PRIVATE tauguard_detector)
+endif()
+if(TARGET tauguard_models_double)
+  tauguard_test(test_detector_families firmware/test_detector_families.cpp)
+  target_link_libraries(test_detector_families PRIVATE tauguard_detector)
+endif()
+if(TARGET tauguard_models_double)
+  tauguard_test(test_detector_decision firmware/test_detector_decision.cpp)
+  target_link_libraries(test_detector_decision PRIVATE tauguard_detector)
+endif()
+
+# The fixed-point detector of every shipped robot: built with -mgeneral-regs-only (no
+# floating point), -fno-exceptions and -fno-rtti, and its object checked for heap, exception,
+# RTTI and stdio symbols. The positive control shows the symbol check can fail.
+if(TARGET tauguard_models_double)
+  add_library(detector_integer_only OBJECT firmware/detector_integer_only.cpp)
+  target_link_libraries(detector_integer_only PRIVATE tauguard_detector)
+  target_compile_options(detector_integer_only PRIVATE -mgeneral-regs-only -fno-exceptions -fno-rtti)
+  add_library(detector_uses_heap OBJECT firmware/uses_heap.cpp)
+  add_test(NAME firmware_detector_has_no_heap_exceptions_rtti_stdio
+           COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DOBJECT=$<TARGET_OBJECTS:detector_integer_only>
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/firmware/check_firmware_symbols.cmake)
+  add_test(NAME firmware_symbol_check_detects_heap
+           COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DOBJECT=$<TARGET_OBJECTS:detector_uses_heap>
+                   -P ${CMAKE_CURRENT_SOURCE_DIR}/firmware/check_firmware_symbols.cmake)
+  set_tests_properties(firmware_symbol_check_detects_heap PROPERTIES WILL_FAIL TRUE)
+  add_dependencies(test_detector_decision detector_integer_only detector_uses_heap)
+endif()
+if(TARGET tauguard_models_double)
+  tauguard_test(test_detector_twin firmware/test_detector_twin.cpp)
+  target_link_libraries(test_detector_twin PRIVATE tauguard_detector)
+  add_executable(bench_detector benchmarks/bench_detector.cpp)
+  target_link_libraries(bench_detector PRIVATE tauguard_test_support tauguard_detector benchmark::benchmark)
+endif()
+if(TARGET tauguard_models_double)
+  tauguard_test(test_detector_defaults firmware/test_detector_defaults.cpp)
+  target_link_libraries(test_detector_defaults PRIVATE tauguard_detector)
+endif()

@@ -1,0 +1,192 @@
+// The detector's configuration in its own number format: Parameters (SI doubles) turned
+// into signals and coefficients of the chosen arithmetic, with every derived constant of
+// the discrete-time formulas computed once (docs/detector.md derives them):
+//   phi_j        = exp(-K_I,j T)        pole of the first-order lag K_I/(s + K_I)
+//   lag_input_j  = (1 - phi_j) / 2      weight of (x[k] + x[k-1]) in the lag
+//   obs_p_gain_j = (1 - phi_j) / T      weight of p[k] - p[k-1] in the observer
+// quantize() is constexpr: `inline constexpr auto kCfg = quantize<FixedArith>(kParams);`
+// evaluates it in the compiler, so the fixed-point build contains only its integers.
+#pragma once
+
+#include <cstdint>
+
+#include "detector/arith.hpp"
+#include "detector/parameters.hpp"
+
+namespace tauguard::detector {
+
+namespace config_detail {
+// exp for constant evaluation (std::exp is not constexpr in C++20): range reduction by
+// ln 2, then the Taylor series to 1 ulp for |r| <= 0.35.
+constexpr double cexp(double x) {
+  constexpr double kLn2 = 0.69314718055994530942;
+  int k = 0;
+  while (x > 0.35) {
+    x -= kLn2;
+    ++k;
+  }
+  while (x < -0.35) {
+    x += kLn2;
+    --k;
+  }
+  double term = 1, sum = 1;
+  for (int i = 1; i < 24; ++i) {
+    term *= x / i;
+    sum += term;
+  }
+  for (; k > 0; --k) sum *= 2;
+  for (; k < 0; ++k) sum /= 2;
+  return sum;
+}
+}  // namespace config_detail
+
+template <class Arith>
+struct FrictionConfig {
+  using S = typename Arith::Signal;
+  using C = typename Arith::Coef;
+  FrictionKind kind = FrictionKind::kNone;
+  S coulomb_plus{}, coulomb_minus{}, deadband{};
+  C viscous{};
+  // LuGre in terms of the bristle force w = sigma0 z (N m), which keeps its resolution in
+  // Q20 where z itself (~1e-5 rad) would not: implicit Euler step
+  //   w+ = (w + T sigma0 qd) / (1 + |qd| a(|qd|)),  a(v) = T sigma0 / s(v),
+  //   tau = damping (w+ - w) + w+ + sigma2 qd,       damping = sigma1 / (sigma0 T).
+  C t_sigma0{}, damping{}, sigma2{}, inv_table_step{};
+  S a_table[kLugreTableSize] = {};
+};
+
+template <class Arith>
+struct VelocityTableConfig {
+  using S = typename Arith::Signal;
+  S model_error[kMaxVelocityBins] = {};
+  S lower[kMaxVelocityBins] = {};
+  S upper[kMaxVelocityBins] = {};
+};
+
+template <class Arith, int N>
+struct Config {
+  using S = typename Arith::Signal;
+  using C = typename Arith::Coef;
+  using A = typename Arith::Angle;
+
+  C inv_sample_time{};
+  C lag_phi[N] = {}, lag_input[N] = {}, obs_p_gain[N] = {};
+
+  SosDesign velocity_filter{}, acceleration_filter{};
+  bool use_module_velocity = false, use_module_acceleration = false;
+  bool has_torque_sensors = false;
+  FrictionConfig<Arith> motor_friction[N] = {}, link_friction[N] = {};
+
+  bool enabled[kNumFamilies][N] = {};
+  C contact_ratio[kNumFamilies] = {};
+  bool contact_on[kNumFamilies] = {};
+  S constant_beta[N] = {}, constant_sensor_beta[N] = {};
+  S model_band_constant[N] = {};
+
+  C inv_bin_width{};
+  int velocity_bins = 1;
+  C velocity_gamma[N] = {}, velocity_sensor_gamma[N] = {};
+  VelocityTableConfig<Arith> velocity_table[N] = {}, velocity_sensor_table[N] = {};
+
+  S tv_alpha[N] = {};
+  C tv_gamma[N] = {}, tv_eps_fr[N] = {};
+  bool tv_lwr_variant[N] = {};
+  C tv_lwr_c[N] = {};
+
+  Combination combination = Combination::kAny;
+  Family named_family = Family::kTimeVariant;
+  int k_of_n = 1;
+
+  int stale_cycles = 2;
+  A position_min[N] = {}, position_max[N] = {};
+  S motor_torque_max[N] = {}, sensor_torque_max[N] = {};
+  S velocity_max[N] = {}, acceleration_max[N] = {};
+};
+
+template <class Arith>
+constexpr FrictionConfig<Arith> quantize_friction(const FrictionParameters& p, double t) {
+  FrictionConfig<Arith> f;
+  f.kind = p.kind;
+  f.coulomb_plus = Arith::signal(p.coulomb_plus);
+  f.coulomb_minus = Arith::signal(p.coulomb_minus);
+  f.deadband = Arith::signal(p.deadband);
+  f.viscous = Arith::coef(p.viscous);
+  if (p.kind == FrictionKind::kLuGre && p.sigma0 > 0) {
+    f.t_sigma0 = Arith::coef(t * p.sigma0);
+    f.damping = Arith::coef(p.sigma1 / (p.sigma0 * t));
+    f.sigma2 = Arith::coef(p.sigma2);
+    const double step = p.table_max_velocity / (kLugreTableSize - 1);
+    f.inv_table_step = Arith::coef(1.0 / step);
+    for (int i = 0; i < kLugreTableSize; ++i) {
+      const double v = i * step;
+      const double s = p.fc + (p.fs - p.fc) * config_detail::cexp(-p.alpha * v);
+      f.a_table[i] = Arith::signal(s > 0 ? t * p.sigma0 / s : 0.0);
+    }
+  }
+  return f;
+}
+
+template <class Arith>
+constexpr VelocityTableConfig<Arith> quantize_table(const VelocityTable& v) {
+  VelocityTableConfig<Arith> c;
+  for (int b = 0; b < kMaxVelocityBins; ++b) {
+    c.model_error[b] = Arith::signal(v.model_error[b]);
+    c.lower[b] = Arith::signal(v.lower[b]);
+    c.upper[b] = Arith::signal(v.upper[b]);
+  }
+  return c;
+}
+
+template <class Arith, int N>
+constexpr Config<Arith, N> quantize(const Parameters<N>& p) {
+  Config<Arith, N> c;
+  const double t = p.sample_time;
+  c.inv_sample_time = Arith::coef(1.0 / t);
+  for (int j = 0; j < N; ++j) {
+    const double phi = config_detail::cexp(-p.observer_gain[j] * t);
+    c.lag_phi[j] = Arith::coef(phi);
+    c.lag_input[j] = Arith::coef((1.0 - phi) / 2.0);
+    c.obs_p_gain[j] = Arith::coef((1.0 - phi) / t);
+  }
+  c.velocity_filter = p.velocity_filter;
+  c.acceleration_filter = p.acceleration_filter;
+  c.use_module_velocity = p.use_module_velocity;
+  c.use_module_acceleration = p.use_module_acceleration;
+  c.has_torque_sensors = p.has_torque_sensors;
+  for (int f = 0; f < kNumFamilies; ++f) {
+    c.contact_ratio[f] = Arith::coef(p.contact_ratio[f]);
+    c.contact_on[f] = p.contact_ratio[f] > 0;
+    for (int j = 0; j < N; ++j) c.enabled[f][j] = p.enabled[f][j];
+  }
+  c.inv_bin_width = Arith::coef(1.0 / p.velocity_bin_width);
+  c.velocity_bins = p.velocity_bins;
+  for (int j = 0; j < N; ++j) {
+    c.motor_friction[j] = quantize_friction<Arith>(p.motor_friction[j], t);
+    c.link_friction[j] = quantize_friction<Arith>(p.link_friction[j], t);
+    c.constant_beta[j] = Arith::signal(p.constant_beta[j]);
+    c.constant_sensor_beta[j] = Arith::signal(p.constant_sensor_beta[j]);
+    c.model_band_constant[j] = Arith::signal(p.model_band_constant[j]);
+    c.velocity_gamma[j] = Arith::coef(p.velocity_gamma[j]);
+    c.velocity_sensor_gamma[j] = Arith::coef(p.velocity_sensor_gamma[j]);
+    c.velocity_table[j] = quantize_table<Arith>(p.velocity_table[j]);
+    c.velocity_sensor_table[j] = quantize_table<Arith>(p.velocity_sensor_table[j]);
+    c.tv_alpha[j] = Arith::signal(p.tv_alpha[j]);
+    c.tv_gamma[j] = Arith::coef(p.tv_gamma[j]);
+    c.tv_eps_fr[j] = Arith::coef(p.tv_eps_fr[j]);
+    c.tv_lwr_variant[j] = p.tv_lwr_variant[j];
+    c.tv_lwr_c[j] = Arith::coef(p.tv_lwr_c[j]);
+    c.position_min[j] = Arith::angle(p.position_min[j]);
+    c.position_max[j] = Arith::angle(p.position_max[j]);
+    c.motor_torque_max[j] = Arith::signal(p.motor_torque_max[j]);
+    c.sensor_torque_max[j] = Arith::signal(p.sensor_torque_max[j]);
+    c.velocity_max[j] = Arith::signal(p.velocity_max[j]);
+    c.acceleration_max[j] = Arith::signal(p.acceleration_max[j]);
+  }
+  c.combination = p.combination;
+  c.named_family = p.named_family;
+  c.k_of_n = p.k_of_n;
+  c.stale_cycles = p.stale_cycles;
+  return c;
+}
+
+}  // namespace tauguard::detector

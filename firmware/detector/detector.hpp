@@ -1,0 +1,320 @@
+// The collision detector: one step() per control cycle, a pure function of the state held
+// here and the cycle's Input. Statically sized for the robot it is bound to; no heap,
+// exceptions, RTTI, recursion, stdio, and (with FixedArith) no floating point.
+//
+//   Monitor -> StateEstimate -> Friction -> Observers -> Thresholds -> Decision
+//
+// Arith is FixedArith (the MCU build) or DoubleArith (its twin on the host); Model is the
+// robot's binding (model_binding.hpp). Config is referenced, not copied: on the MCU it is
+// an inline constexpr object in flash. docs/detector.md derives every formula used here.
+#pragma once
+
+#include <cstdint>
+
+#include "detector/arith.hpp"
+#include "detector/config.hpp"
+#include "detector/families.hpp"
+#include "detector/friction.hpp"
+#include "detector/io.hpp"
+#include "detector/lag.hpp"
+#include "detector/sos_filter.hpp"
+
+namespace tauguard::detector {
+
+template <class Arith, class Model>
+class Detector {
+ public:
+  static constexpr int N = Model::kDof;
+  using A = Arith;
+  using S = typename Arith::Signal;
+  using C = typename Arith::Coef;
+  using InputT = Input<Arith, N>;
+  using OutputT = Output<Arith, N>;
+  using ConfigT = Config<Arith, N>;
+
+  explicit constexpr Detector(const ConfigT& config) : cfg_(config) {}
+
+  const ConfigT& config() const { return cfg_; }
+  const OutputT& output() const { return out_; }
+
+  const OutputT& step(const InputT& in) {
+    fx::Status st{};
+    std::uint32_t faults = 0;
+    ++out_.cycle;
+
+    if (in.reset) reset_latches();
+    out_.hal_fault = in.hal_fault;
+    if (in.hal_fault != 0) faults |= kFaultHalCheck;
+
+    // Monitor: freshness and sequence. A repeated sample is not processed (the observers
+    // must not integrate one sample twice); more than stale_cycles repeats is a fault.
+    bool fresh = true;
+    if (primed_) {
+      if (in.sequence == last_sequence_) {
+        fresh = false;
+        if (++stale_count_ > cfg_.stale_cycles) faults |= kFaultStaleInput;
+      } else {
+        if (in.sequence != last_sequence_ + 1u) faults |= kFaultSequenceJump;
+        stale_count_ = 0;
+      }
+    }
+    last_sequence_ = in.sequence;
+    faults |= check_raw(in);
+
+    if (fresh) {
+      estimate_state(in, st);
+      faults |= check_estimate();
+      run_observers(in, st);
+      evaluate_families(st);
+      primed_ = true;
+    }
+    if (st.saturated) faults |= kFaultSaturation;
+    decide(faults);
+    return out_;
+  }
+
+ private:
+  std::uint32_t check_raw(const InputT& in) const {
+    std::uint32_t f = 0;
+    fx::Status ignore{};
+    for (int j = 0; j < N; ++j) {
+      if (A::angle_less(in.q[j], cfg_.position_min[j]) || A::angle_less(cfg_.position_max[j], in.q[j])) {
+        f |= kFaultRawOutOfRange;
+      }
+      if (A::less(cfg_.motor_torque_max[j], A::abs(in.tau_m[j], ignore))) f |= kFaultRawOutOfRange;
+      if (cfg_.has_torque_sensors && A::less(cfg_.sensor_torque_max[j], A::abs(in.tau_s[j], ignore))) {
+        f |= kFaultRawOutOfRange;
+      }
+    }
+    return f;
+  }
+
+  std::uint32_t check_estimate() const {
+    std::uint32_t f = 0;
+    fx::Status ignore{};
+    for (int j = 0; j < N; ++j) {
+      if (A::less(cfg_.velocity_max[j], A::abs(out_.qd[j], ignore))) f |= kFaultImplausibleVelocity;
+      if (A::less(cfg_.acceleration_max[j], A::abs(out_.qdd[j], ignore))) f |= kFaultImplausibleAcceleration;
+    }
+    return f;
+  }
+
+  // Velocity: differentiated angles through the velocity filter, or the module's value.
+  // Acceleration: the filtered velocity differentiated, through the acceleration filter, or
+  // the module's value. On the first sample the filters start at rest.
+  void estimate_state(const InputT& in, fx::Status& st) {
+    for (int j = 0; j < N; ++j) {
+      S qd{};
+      if (cfg_.use_module_velocity) {
+        qd = in.qd[j];
+      } else {
+        const S raw = primed_ ? A::angle_difference_scaled(in.q[j], q_prev_[j], cfg_.inv_sample_time, st) : A::zero();
+        qd = velocity_filter_[j].step(cfg_.velocity_filter, raw, st);
+      }
+      S qdd{};
+      if (cfg_.use_module_acceleration) {
+        qdd = in.qdd[j];
+      } else {
+        const S raw = primed_ ? A::scale(A::sub(qd, out_.qd[j], st), cfg_.inv_sample_time, st) : A::zero();
+        qdd = acceleration_filter_[j].step(cfg_.acceleration_filter, raw, st);
+      }
+      q_prev_[j] = in.q[j];
+      out_.qd[j] = qd;
+      out_.qdd[j] = qdd;
+    }
+  }
+
+  // Friction, model terms, the observers r (4.4), r_s (4.9), h (5.30, = h-hat of 4.26) and
+  // the direct estimate tau_c (3.16), and the lags the thresholds need.
+  void run_observers(const InputT& in, fx::Status& st) {
+    S p[N], ctqd[N], g[N];
+    Model::observer_terms(in.q, out_.qd, p, ctqd, g, st);
+    for (int j = 0; j < N; ++j) {
+      out_.tau_fr[j] = friction_step(cfg_.motor_friction[j], motor_friction_[j], out_.qd[j], st);
+      const S model = A::sub(ctqd[j], g[j], st);  // C' qd - g
+      const S u = A::sub(A::add(in.tau_m[j], model, st), out_.tau_fr[j], st);
+      const C phi = cfg_.lag_phi[j], w = cfg_.lag_input[j], kp = cfg_.obs_p_gain[j];
+      out_.r[j] = motor_observer_[j].step(phi, w, kp, p[j], u, st);
+      out_.h[j] = model_observer_[j].step(phi, w, kp, p[j], model, st);
+      if (cfg_.has_torque_sensors) {
+        out_.tau_fr_link[j] = friction_step(cfg_.link_friction[j], link_friction_[j], out_.qd[j], st);
+        const S us = A::sub(A::add(in.tau_s[j], model, st), out_.tau_fr_link[j], st);
+        out_.r_s[j] = sensor_observer_[j].step(phi, w, kp, p[j], us, st);
+      }
+      // Lags of the thresholds' friction terms (computed whether or not a family uses
+      // them, so that enabling a family never changes another's numbers).
+      friction_lag_[j].step(phi, w, out_.tau_fr[j], st);
+      sign_lag_[j].step(phi, w, A::unit(A::sign(out_.qd[j])), st);
+      const int bin = velocity_bin(out_.qd[j], st);
+      fme_lag_[j].step(phi, w, cfg_.velocity_table[j].model_error[bin], st);
+      sfe_lag_[j].step(phi, w, cfg_.velocity_sensor_table[j].model_error[bin], st);
+      bin_[j] = bin;
+    }
+    if (any_enabled(Family::kModelBased)) {
+      S tau[N];
+      Model::inverse_dynamics(in.q, out_.qd, out_.qdd, tau, st);
+      S band[N];
+      Model::model_band(in.q, out_.qd, out_.qdd, band, st);
+      for (int j = 0; j < N; ++j) {
+        out_.tau_c[j] = A::add(A::sub(tau[j], in.tau_m[j], st), out_.tau_fr[j], st);
+        model_band_[j] = A::add(band[j], cfg_.model_band_constant[j], st);
+      }
+    }
+  }
+
+  // Nearest bin of the velocity tables, clamped to the table.
+  int velocity_bin(S qd, fx::Status& st) const {
+    const int half = cfg_.velocity_bins / 2;
+    const S limit = A::from_int(half + 1);
+    S x = A::scale(qd, cfg_.inv_bin_width, st);
+    if (A::less(limit, x)) x = limit;
+    if (A::less(x, A::neg(limit, st))) x = A::neg(limit, st);
+    int b = A::round_index(x) + half;
+    if (b < 0) b = 0;
+    if (b > cfg_.velocity_bins - 1) b = cfg_.velocity_bins - 1;
+    return b;
+  }
+
+  bool any_enabled(Family f) const {
+    for (int j = 0; j < N; ++j) {
+      if (cfg_.enabled[static_cast<int>(f)][j]) return true;
+    }
+    return false;
+  }
+
+  void set_band(Family f, int j, S lower, S upper) {
+    out_.lower[static_cast<int>(f)][j] = lower;
+    out_.upper[static_cast<int>(f)][j] = upper;
+  }
+
+  // Band edges of every family on every joint (eq. numbers in families.hpp).
+  void evaluate_families(fx::Status& st) {
+    for (int j = 0; j < N; ++j) {
+      set_band(Family::kConstant, j, A::neg(cfg_.constant_beta[j], st), cfg_.constant_beta[j]);
+      set_band(Family::kConstantSensor, j, A::neg(cfg_.constant_sensor_beta[j], st), cfg_.constant_sensor_beta[j]);
+      set_band(Family::kModelBased, j, A::neg(model_band_[j], st), model_band_[j]);
+
+      const VelocityTableConfig<Arith>& vt = cfg_.velocity_table[j];
+      const S shift = A::add(A::scale(out_.h[j], cfg_.velocity_gamma[j], st), fme_lag_[j].y, st);
+      set_band(Family::kVelocity, j, A::add(vt.lower[bin_[j]], shift, st), A::add(vt.upper[bin_[j]], shift, st));
+
+      const VelocityTableConfig<Arith>& vs = cfg_.velocity_sensor_table[j];
+      const S shift_s = A::sub(A::scale(out_.h[j], cfg_.velocity_sensor_gamma[j], st), sfe_lag_[j].y, st);
+      set_band(Family::kVelocitySensor, j, A::add(vs.lower[bin_[j]], shift_s, st), A::add(vs.upper[bin_[j]], shift_s, st));
+
+      const S friction = cfg_.tv_lwr_variant[j] ? A::neg(A::scale(sign_lag_[j].y, cfg_.tv_lwr_c[j], st), st)
+                                                : A::scale(friction_lag_[j].y, cfg_.tv_eps_fr[j], st);
+      const S centre = A::add(A::scale(out_.h[j], cfg_.tv_gamma[j], st), friction, st);
+      set_band(Family::kTimeVariant, j, A::sub(centre, cfg_.tv_alpha[j], st), A::add(centre, cfg_.tv_alpha[j], st));
+    }
+    for (int f = 0; f < kNumFamilies; ++f) {
+      for (int j = 0; j < N; ++j) {
+        const S lo = out_.lower[f][j], hi = out_.upper[f][j];
+        const S x = residual_of(static_cast<Family>(f), j);
+        const std::uint8_t bit = family_bit(static_cast<Family>(f));
+        const bool on = cfg_.enabled[f][j];
+        const bool crossed = on && (A::less(hi, x) || A::less(x, lo));
+        out_.crossed[j] = static_cast<std::uint8_t>(crossed ? (out_.crossed[j] | bit) : (out_.crossed[j] & ~bit));
+        bool contact = false;
+        if (on && cfg_.contact_on[f]) {
+          // Contact level: the band shrunk about its centre by contact_ratio.
+          const S mid = A::scale(A::add(lo, hi, st), A::coef_half(), st);
+          const S half = A::scale(A::scale(A::sub(hi, lo, st), A::coef_half(), st), cfg_.contact_ratio[f], st);
+          contact = A::less(A::add(mid, half, st), x) || A::less(x, A::sub(mid, half, st));
+        }
+        out_.contact[j] = static_cast<std::uint8_t>(contact ? (out_.contact[j] | bit) : (out_.contact[j] & ~bit));
+      }
+    }
+  }
+
+  S residual_of(Family f, int j) const {
+    switch (f) {
+      case Family::kConstant:
+      case Family::kVelocity:
+      case Family::kTimeVariant:
+        return out_.r[j];
+      case Family::kConstantSensor:
+      case Family::kVelocitySensor:
+        return out_.r_s[j];
+      case Family::kModelBased:
+        return out_.tau_c[j];
+    }
+    return out_.r[j];
+  }
+
+  void decide(std::uint32_t faults) {
+    std::uint8_t crossing = 0;
+    std::uint8_t enabled = 0;
+    out_.candidate_joint = -1;
+    for (int j = 0; j < N; ++j) {
+      crossing = static_cast<std::uint8_t>(crossing | out_.crossed[j]);
+      for (int f = 0; f < kNumFamilies; ++f) {
+        if (cfg_.enabled[f][j]) enabled = static_cast<std::uint8_t>(enabled | family_bit(static_cast<Family>(f)));
+      }
+    }
+    out_.families_crossing = crossing;
+
+    std::uint8_t deciding = 0;  // the families whose verdict counts
+    bool now = false;
+    switch (cfg_.combination) {
+      case Combination::kAny:
+        deciding = enabled;
+        now = crossing != 0;
+        break;
+      case Combination::kNamed:
+        deciding = family_bit(cfg_.named_family);
+        now = (crossing & deciding) != 0;
+        break;
+      case Combination::kKOfN: {
+        deciding = enabled;
+        int count = 0;
+        for (int f = 0; f < kNumFamilies; ++f) count += (crossing >> f) & 1;
+        now = count >= cfg_.k_of_n && cfg_.k_of_n > 0;
+        break;
+      }
+    }
+    // Candidate link: the most distal joint whose residual crossed a deciding band (a
+    // contact on link i shows on joints 1..i only).
+    for (int j = N - 1; j >= 0; --j) {
+      if (out_.crossed[j] & deciding) {
+        out_.candidate_joint = static_cast<std::int8_t>(j);
+        break;
+      }
+    }
+    out_.collision_now = now;
+    if (now && !out_.collision) {
+      out_.collision = true;
+      if (!out_.detected) {
+        out_.detected = true;
+        out_.first_detection_cycle = out_.cycle;
+        out_.first_candidate_joint = out_.candidate_joint;
+      }
+    }
+    out_.faults = faults;
+    out_.latched_faults |= faults;
+    out_.safe_output = out_.collision || out_.latched_faults != 0;
+  }
+
+  // A reset clears the latches; a condition still present this cycle latches again in
+  // decide(), so a reset can never hide an active fault or collision.
+  void reset_latches() {
+    out_.collision = false;
+    out_.latched_faults = 0;
+  }
+
+  const ConfigT& cfg_;
+  OutputT out_{};
+  bool primed_ = false;
+  std::uint32_t last_sequence_ = 0;
+  int stale_count_ = 0;
+  typename Arith::Angle q_prev_[N] = {};
+  SosFilter<Arith, 4> velocity_filter_[N] = {};
+  SosFilter<Arith, 0> acceleration_filter_[N] = {};
+  FrictionState<Arith> motor_friction_[N] = {}, link_friction_[N] = {};
+  MomentumObserver<Arith> motor_observer_[N] = {}, sensor_observer_[N] = {}, model_observer_[N] = {};
+  Lag<Arith> friction_lag_[N] = {}, sign_lag_[N] = {}, fme_lag_[N] = {}, sfe_lag_[N] = {};
+  int bin_[N] = {};
+  S model_band_[N] = {};
+};
+
+}  // namespace tauguard::detector

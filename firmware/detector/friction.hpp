@@ -1,0 +1,64 @@
+// Friction estimates per joint, evaluated once per cycle from the velocity estimate:
+// Coulomb with separate C+ and C- (thesis eq. 2.7, 2.8) plus viscous, or LuGre (eq. 5.4 to
+// 5.5) integrated per cycle by an implicit Euler step, which is stable at any bristle
+// stiffness and sample time (an explicit step diverges once T sigma0 |qd| / s(qd) > 2,
+// e.g. sigma0 = 1e4 N m/rad at 1 rad/s and 1 ms).
+#pragma once
+
+#include "detector/config.hpp"
+
+namespace tauguard::detector {
+
+template <class Arith>
+struct FrictionState {
+  typename Arith::Signal bristle_force{};  // w = sigma0 z, N m (LuGre only)
+};
+
+template <class Arith>
+constexpr typename Arith::Signal coulomb_viscous(const FrictionConfig<Arith>& f, typename Arith::Signal qd, fx::Status& st) {
+  using A = Arith;
+  typename A::Signal c = A::zero();
+  if (A::less(f.deadband, qd)) {
+    c = f.coulomb_plus;
+  } else if (A::less(qd, A::neg(f.deadband, st))) {
+    c = f.coulomb_minus;
+  }
+  return A::add(c, A::scale(qd, f.viscous, st), st);
+}
+
+// a(|qd|) = T sigma0 / s(|qd|) by linear interpolation in the table; beyond its end the
+// last entry (s(qd) has settled at Fc there).
+template <class Arith>
+constexpr typename Arith::Signal lugre_a(const FrictionConfig<Arith>& f, typename Arith::Signal speed, fx::Status& st) {
+  using A = Arith;
+  const typename A::Signal x = A::scale(speed, f.inv_table_step, st);
+  if (!A::less(x, A::from_int(kLugreTableSize - 1))) return f.a_table[kLugreTableSize - 1];
+  const int i = A::floor_index(x);
+  const typename A::Signal w = A::fraction(x);
+  const typename A::Signal d = A::sub(f.a_table[i + 1], f.a_table[i], st);
+  return A::add(f.a_table[i], A::mul(d, w, st), st);
+}
+
+template <class Arith>
+constexpr typename Arith::Signal friction_step(const FrictionConfig<Arith>& f, FrictionState<Arith>& s,
+                                               typename Arith::Signal qd, fx::Status& st) {
+  using A = Arith;
+  switch (f.kind) {
+    case FrictionKind::kNone:
+      return A::zero();
+    case FrictionKind::kCoulombViscous:
+      return coulomb_viscous<Arith>(f, qd, st);
+    case FrictionKind::kLuGre: {
+      const typename A::Signal speed = A::abs(qd, st);
+      const typename A::Signal den = A::add(A::from_int(1), A::mul(speed, lugre_a<Arith>(f, speed, st), st), st);
+      const typename A::Signal num = A::add(s.bristle_force, A::scale(qd, f.t_sigma0, st), st);
+      const typename A::Signal w_next = A::div_positive(num, den, st);
+      const typename A::Signal damping = A::scale(A::sub(w_next, s.bristle_force, st), f.damping, st);
+      s.bristle_force = w_next;
+      return A::add(A::add(damping, w_next, st), A::scale(qd, f.sigma2, st), st);
+    }
+  }
+  return A::zero();
+}
+
+}  // namespace tauguard::detector

@@ -1,0 +1,64 @@
+// The first-order lag K_I / (s + K_I) of the thesis's convolutions
+// K_I int_0^t exp(-K_I (t - u)) x(u) du, in discrete time:
+//   y[k] = phi y[k-1] + (1 - phi) (x[k] + x[k-1]) / 2,   phi = exp(-K_I T),
+// exact for an input that is linear over each sample interval (docs/detector.md). The
+// integral starts at t = 0 with y = 0, as in the thesis.
+#pragma once
+
+#include "detector/config.hpp"
+
+namespace tauguard::detector {
+
+template <class Arith>
+struct Lag {
+  typename Arith::Signal y{}, x_prev{};
+  bool primed = false;
+
+  constexpr typename Arith::Signal step(typename Arith::Coef phi, typename Arith::Coef input_weight,
+                                        typename Arith::Signal x, fx::Status& st) {
+    using A = Arith;
+    if (!primed) {  // t = 0: the integral over [0, 0] is zero
+      x_prev = x;
+      primed = true;
+      y = A::zero();
+      return y;
+    }
+    y = A::add(A::scale(y, phi, st), A::scale(A::add(x, x_prev, st), input_weight, st), st);
+    x_prev = x;
+    return y;
+  }
+};
+
+// The generalized-momentum observer (eq. 4.4 and 4.9) as a lag of p' - u:
+//   r = K_I/(s + K_I) (p' - u),  u = tau + C(q,qd)' qd - g(q) - tau_fr,
+// which is eq. 4.3 (r = K_I [p - int (u + r) - p(0)]) differentiated. Discretely, with p'
+// integrated exactly over the interval:
+//   r[k] = phi r[k-1] + ((1 - phi) / T) (p[k] - p[k-1]) - (1 - phi) (u[k] + u[k-1]) / 2.
+// The state is r itself (bounded), never the growing integral of eq. 4.3, so it cannot
+// overflow over a long run.
+template <class Arith>
+struct MomentumObserver {
+  typename Arith::Signal r{}, p_prev{}, u_prev{};
+  bool primed = false;
+
+  constexpr typename Arith::Signal step(typename Arith::Coef phi, typename Arith::Coef input_weight,
+                                        typename Arith::Coef p_gain, typename Arith::Signal p,
+                                        typename Arith::Signal u, fx::Status& st) {
+    using A = Arith;
+    if (!primed) {  // t = 0: r(0) = 0, and p(0) is subtracted from then on (eq. 4.3)
+      p_prev = p;
+      u_prev = u;
+      primed = true;
+      r = A::zero();
+      return r;
+    }
+    const typename A::Signal dp = A::scale(A::sub(p, p_prev, st), p_gain, st);
+    const typename A::Signal du = A::scale(A::add(u, u_prev, st), input_weight, st);
+    r = A::sub(A::add(A::scale(r, phi, st), dp, st), du, st);
+    p_prev = p;
+    u_prev = u;
+    return r;
+  }
+};
+
+}  // namespace tauguard::detector

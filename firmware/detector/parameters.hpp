@@ -1,0 +1,106 @@
+// Everything the detector is told about its robot besides the generated model: sample
+// time, observer gains, filters, friction models, the parameters of every threshold family,
+// the decision rule and the monitors' limits, in SI units as doubles.
+//
+// This is plain data. config.hpp turns it into the detector's own number format
+// (quantize<Arith>); for the MCU that happens at compile time (an inline constexpr
+// Config), so no floating point reaches the fixed-point build. Defaults for the shipped
+// robots, with their sources, are in firmware/detector/defaults/.
+#pragma once
+
+#include <cstdint>
+
+#include "detector/families.hpp"
+#include "detector/sos_filter_design.hpp"
+
+namespace tauguard::detector {
+
+inline constexpr int kMaxVelocityBins = 129;  // 0.06 rad/s bins: +-3.84 rad/s
+inline constexpr int kLugreTableSize = 33;
+
+enum class FrictionKind : std::uint8_t { kNone = 0, kCoulombViscous, kLuGre };
+
+// One joint's friction model (eq. 2.7, 2.8 Coulomb with separate C+ and C-; viscous;
+// LuGre eq. 5.4 to 5.5).
+struct FrictionParameters {
+  FrictionKind kind = FrictionKind::kNone;
+  double coulomb_plus = 0;   // N m, for qd > deadband
+  double coulomb_minus = 0;  // N m (negative, as in the thesis's Table 2.2), for qd < -deadband
+  double viscous = 0;        // N m s/rad
+  double deadband = 1e-3;    // rad/s: |qd| <= deadband gives no Coulomb term (sgn(0) = 0)
+  // LuGre: z' = qd - sigma0 |qd| z / s(qd), tau = sigma1 z' + sigma0 z + sigma2 qd,
+  // s(qd) = Fc + (Fs - Fc) exp(-alpha |qd|).
+  double sigma0 = 0;  // N m/rad (bristle stiffness)
+  double sigma1 = 0;  // N m s/rad (bristle damping)
+  double sigma2 = 0;  // N m s/rad (viscous)
+  double fc = 0;      // N m (Coulomb level)
+  double fs = 0;      // N m (stiction level)
+  double alpha = 0;   // s/rad (Stribeck decay)
+  double table_max_velocity = 4.0;  // rad/s covered by the 1/s(qd) table
+};
+
+// Velocity-indexed tables (eq. 4.35 to 4.39): bin b holds the value for qd in
+// [(b - bins/2 - 0.5) w, (b - bins/2 + 0.5) w); velocities beyond the table use its end bins.
+struct VelocityTable {
+  double model_error[kMaxVelocityBins] = {};  // tau_fme(qd) (motor) or tau_sfe(qd) (sensor), N m
+  double lower[kMaxVelocityBins] = {};        // L(qd), N m
+  double upper[kMaxVelocityBins] = {};        // U(qd), N m
+};
+
+template <int N>
+struct Parameters {
+  double sample_time = 1e-3;  // s
+  double observer_gain[N] = {};  // K_I per joint, 1/s
+
+  // State estimate: qd from differentiated positions through velocity_filter (unless the
+  // joint modules provide it), qdd from differentiated qd through acceleration_filter.
+  SosDesign velocity_filter = {};
+  SosDesign acceleration_filter = {};
+  bool use_module_velocity = false;
+  bool use_module_acceleration = false;
+
+  bool has_torque_sensors = false;
+  FrictionParameters motor_friction[N] = {};  // tau_fr of the motor-torque observer (4.4)
+  FrictionParameters link_friction[N] = {};   // tau_fr,L of the torque-sensor observer (4.9)
+
+  // Families: enabled per joint.
+  bool enabled[kNumFamilies][N] = {};
+  // Contact level per family: a band ratio in [0, 1) of the collision band around its
+  // centre, reported every cycle but not latched; 0 disables it.
+  double contact_ratio[kNumFamilies] = {};
+
+  double constant_beta[N] = {};         // N m (eq. 5.32)
+  double constant_sensor_beta[N] = {};  // N m
+
+  // Model-based: B_c,j = model_band_j(q, qd, qdd) (generated, eq. 3.36 without the
+  // constant terms) + band_constant_j = |tau_L err| + |tau_fr err| + B_d.
+  double model_band_constant[N] = {};  // N m
+
+  double velocity_bin_width = 0.06;  // rad/s (thesis section 4.5.2)
+  int velocity_bins = kMaxVelocityBins;  // odd, <= kMaxVelocityBins
+  double velocity_gamma[N] = {};         // gamma (eq. 4.25)
+  double velocity_sensor_gamma[N] = {};  // gamma_s (eq. 4.27)
+  VelocityTable velocity_table[N] = {};
+  VelocityTable velocity_sensor_table[N] = {};
+
+  double tv_alpha[N] = {};   // alpha, N m (eq. 5.33)
+  double tv_gamma[N] = {};   // gamma (eq. 5.29)
+  double tv_eps_fr[N] = {};  // eps_fr (eq. 5.18)
+  bool tv_lwr_variant[N] = {};  // eq. 5.39: the friction term is -C K_I/(s+K_I) sgn(qd)
+  double tv_lwr_c[N] = {};      // C, N m
+
+  Combination combination = Combination::kAny;
+  Family named_family = Family::kTimeVariant;
+  int k_of_n = 1;
+
+  // Monitors.
+  int stale_cycles = 2;  // a sample may repeat this many cycles before kFaultStaleInput
+  double position_min[N] = {};  // rad, raw plausibility (with margin beyond the joint limits)
+  double position_max[N] = {};
+  double motor_torque_max[N] = {};   // N m, |tau_m| above is implausible
+  double sensor_torque_max[N] = {};  // N m
+  double velocity_max[N] = {};       // rad/s, |qd estimate| above is implausible
+  double acceleration_max[N] = {};   // rad/s^2
+};
+
+}  // namespace tauguard::detector

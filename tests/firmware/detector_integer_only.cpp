@@ -1,0 +1,39 @@
+// Compiled with -mgeneral-regs-only (tests/CMakeLists.txt): the fixed-point detector for
+// every shipped robot, with a configuration quantized at compile time, must build without
+// a single floating-point instruction. The heap is excluded by the link check of
+// detector_no_heap (tests/CMakeLists.txt), which links this object without an allocator.
+#include "detector/defaults/lwr4.hpp"
+#include "detector/defaults/puma560.hpp"
+#include "detector/detector.hpp"
+#include "detector/models/lwr4.hpp"
+#include "detector/models/lwr4_zero_pattern.hpp"
+#include "detector/models/puma560.hpp"
+
+namespace tauguard::detector {
+
+template <class Model>
+using FixedDetector = Detector<FixedArith, Model>;
+
+const Output<FixedArith, 7>& integer_only_step_lwr4(FixedDetector<models::lwr4::Model<FixedArith>>& d,
+                                                    const Input<FixedArith, 7>& in) {
+  return d.step(in);
+}
+const Output<FixedArith, 7>& integer_only_step_lwr4_zero_pattern(
+    FixedDetector<models::lwr4_zero_pattern::Model<FixedArith>>& d, const Input<FixedArith, 7>& in) {
+  return d.step(in);
+}
+const Output<FixedArith, 6>& integer_only_step_puma560(FixedDetector<models::puma560::Model<FixedArith>>& d,
+                                                       const Input<FixedArith, 6>& in) {
+  return d.step(in);
+}
+
+// The shipped defaults, quantised by the compiler, in statically allocated detectors
+// (constant-initialised: no constructor runs, no guard variable): no floating point either.
+FixedDetector<models::lwr4::Model<FixedArith>> default_lwr4(defaults::kLwr4FixedConfig);
+FixedDetector<models::puma560::Model<FixedArith>> default_puma560(defaults::kPuma560FixedConfig);
+const Output<FixedArith, 7>& integer_only_default_lwr4(const Input<FixedArith, 7>& in) { return default_lwr4.step(in); }
+const Output<FixedArith, 6>& integer_only_default_puma560(const Input<FixedArith, 6>& in) {
+  return default_puma560.step(in);
+}
+
+}  // namespace tauguard::detector
