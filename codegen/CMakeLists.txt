@@ -51,15 +51,23 @@ set(TAUGUARD_FILTERS
   "butterworth5_20hz_1khz 5 20 1000"
   "butterworth5_20hz_333hz 5 20 333.3333333333333"
   CACHE INTERNAL "filter designs with checked-in generated constants")
-set(filter_regen_commands)
-foreach(spec IN LISTS TAUGUARD_FILTERS)
+# tauguard_filter_arguments(spec name_var args_var): the name of a TAUGUARD_FILTERS entry and
+# the tauguard-filter arguments that write it (the regenerate target and the drift tests in
+# tests/CMakeLists.txt use the same).
+function(tauguard_filter_arguments spec name_var args_var)
   separate_arguments(f UNIX_COMMAND "${spec}")
   list(GET f 0 name)
   list(GET f 1 order)
   list(GET f 2 cutoff)
   list(GET f 3 rate)
-  list(APPEND filter_regen_commands COMMAND $<TARGET_FILE:tauguard-filter> --quiet --order ${order}
-       --cutoff-hz ${cutoff} --rate-hz ${rate} --name ${name} --out firmware/generated/filters --source-root .)
+  set(${name_var} ${name} PARENT_SCOPE)
+  set(${args_var} --quiet --order ${order} --cutoff-hz ${cutoff} --rate-hz ${rate} --name ${name}
+      --out firmware/generated/filters --source-root . PARENT_SCOPE)
+endfunction()
+set(filter_regen_commands)
+foreach(spec IN LISTS TAUGUARD_FILTERS)
+  tauguard_filter_arguments("${spec}" name args)
+  list(APPEND filter_regen_commands COMMAND $<TARGET_FILE:tauguard-filter> ${args})
 endforeach()
 add_custom_target(regenerate_filters ${filter_regen_commands}
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}

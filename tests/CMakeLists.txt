@@ -28,14 +28,8 @@ target_link_libraries(test_butterworth PRIVATE tauguard_filters)
 target_include_directories(test_butterworth PRIVATE ${PROJECT_SOURCE_DIR}/firmware/generated)
 # The filter tool's own drift check on every shipped design, as a user runs it.
 foreach(spec IN LISTS TAUGUARD_FILTERS)
-  separate_arguments(f UNIX_COMMAND "${spec}")
-  list(GET f 0 name)
-  list(GET f 1 order)
-  list(GET f 2 cutoff)
-  list(GET f 3 rate)
-  add_test(NAME filter_check_${name}
-           COMMAND $<TARGET_FILE:tauguard-filter> --quiet --check --order ${order} --cutoff-hz ${cutoff}
-                   --rate-hz ${rate} --name ${name} --out firmware/generated/filters --source-root .
+  tauguard_filter_arguments("${spec}" name args)
+  add_test(NAME filter_check_${name} COMMAND $<TARGET_FILE:tauguard-filter> --check ${args}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endforeach()
 
@@ -90,24 +84,17 @@ endif()
 
 # The detector (firmware/detector/).
 if(TARGET tauguard_models_double)
-  add_library(tauguard_test_detector INTERFACE)
-  target_link_libraries(tauguard_test_detector INTERFACE tauguard_detector)
-  tauguard_test(test_detector_observer firmware/test_detector_observer.cpp)
-  target_link_libraries(test_detector_observer PRIVATE tauguard_detector)
-endif()
-if(TARGET tauguard_models_double)
-  tauguard_test(test_detector_families firmware/test_detector_families.cpp)
-  target_link_libraries(test_detector_families PRIVATE tauguard_detector)
-endif()
-if(TARGET tauguard_models_double)
-  tauguard_test(test_detector_decision firmware/test_detector_decision.cpp)
-  target_link_libraries(test_detector_decision PRIVATE tauguard_detector)
-endif()
+  foreach(suite observer families decision twin defaults signals)
+    tauguard_test(test_detector_${suite} firmware/test_detector_${suite}.cpp)
+    target_link_libraries(test_detector_${suite} PRIVATE tauguard_detector)
+  endforeach()
+  add_executable(bench_detector benchmarks/bench_detector.cpp)
+  target_link_libraries(bench_detector PRIVATE tauguard_test_support tauguard_detector benchmark::benchmark)
 
-# The fixed-point detector of every shipped robot: built with -mgeneral-regs-only (no
-# floating point), -fno-exceptions and -fno-rtti, and its object checked for heap, exception,
-# RTTI and stdio symbols. The positive control shows the symbol check can fail.
-if(TARGET tauguard_models_double)
+  # The fixed-point detector of every shipped robot (and the shipped defaults): built with
+  # -mgeneral-regs-only (no floating point), -fno-exceptions and -fno-rtti, and its object
+  # checked for heap, exception, RTTI and stdio symbols. The positive control shows the
+  # symbol check can fail.
   add_library(detector_integer_only OBJECT firmware/detector_integer_only.cpp)
   target_link_libraries(detector_integer_only PRIVATE tauguard_detector)
   target_compile_options(detector_integer_only PRIVATE -mgeneral-regs-only -fno-exceptions -fno-rtti)
@@ -120,14 +107,4 @@ if(TARGET tauguard_models_double)
                    -P ${CMAKE_CURRENT_SOURCE_DIR}/firmware/check_firmware_symbols.cmake)
   set_tests_properties(firmware_symbol_check_detects_heap PROPERTIES WILL_FAIL TRUE)
   add_dependencies(test_detector_decision detector_integer_only detector_uses_heap)
-endif()
-if(TARGET tauguard_models_double)
-  tauguard_test(test_detector_twin firmware/test_detector_twin.cpp)
-  target_link_libraries(test_detector_twin PRIVATE tauguard_detector)
-  add_executable(bench_detector benchmarks/bench_detector.cpp)
-  target_link_libraries(bench_detector PRIVATE tauguard_test_support tauguard_detector benchmark::benchmark)
-endif()
-if(TARGET tauguard_models_double)
-  tauguard_test(test_detector_defaults firmware/test_detector_defaults.cpp)
-  target_link_libraries(test_detector_defaults PRIVATE tauguard_detector)
 endif()

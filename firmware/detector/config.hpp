@@ -115,7 +115,12 @@ constexpr FrictionConfig<Arith> quantize_friction(const FrictionParameters& p, d
     f.t_sigma0 = Arith::coef(t * p.sigma0);
     f.damping = Arith::coef(p.sigma1 / (p.sigma0 * t));
     f.sigma2 = Arith::coef(p.sigma2);
-    const double step = p.table_max_velocity / (kLugreTableSize - 1);
+    // The table spans alpha |qd| in [0, 10] (beyond, e^-10 = 4.5e-5 of Fs - Fc is left): the
+    // same resolution in the Stribeck curve whatever alpha is, so the interpolation error
+    // of s is at most (Fs - Fc) (10/32)^2 / 8 = 0.012 (Fs - Fc). Without a Stribeck term
+    // (alpha = 0) s is constant and one step of 1 rad/s does.
+    const double span = p.alpha > 0 ? 10.0 / p.alpha : static_cast<double>(kLugreTableSize - 1);
+    const double step = span / (kLugreTableSize - 1);
     f.inv_table_step = Arith::coef(1.0 / step);
     for (int i = 0; i < kLugreTableSize; ++i) {
       const double v = i * step;

@@ -36,7 +36,6 @@ struct FrictionParameters {
   double fc = 0;      // N m (Coulomb level)
   double fs = 0;      // N m (stiction level)
   double alpha = 0;   // s/rad (Stribeck decay)
-  double table_max_velocity = 4.0;  // rad/s covered by the 1/s(qd) table
 };
 
 // Velocity-indexed tables (eq. 4.35 to 4.39): bin b holds the value for qd in

@@ -29,7 +29,7 @@ std::unique_ptr<Parameters<kN>> parameters(bool model_based) {
   for (int j = 0; j < kN; ++j) {
     p->motor_friction[j] = {.kind = FrictionKind::kCoulombViscous, .coulomb_plus = 0.3, .coulomb_minus = -0.3};
     p->link_friction[j] = {.kind = FrictionKind::kLuGre, .sigma0 = 2000, .sigma1 = 5, .sigma2 = 0.05, .fc = 0.4,
-                           .fs = 0.5, .alpha = 20, .table_max_velocity = 3};
+                           .fs = 0.5, .alpha = 20};
     for (int f = 0; f < kNumFamilies; ++f) p->enabled[f][j] = model_based || f != int(Family::kModelBased);
     p->constant_beta[j] = p->constant_sensor_beta[j] = 1.0;
     p->model_band_constant[j] = 0.5;

@@ -76,15 +76,12 @@ const Recording& recording() {
       tr.w[j] = 1.3 + 0.4 * j;
       tr.ph[j] = 0.2 * j;
     }
-    Det det(*std::make_unique<Config<DoubleArith, kN>>(quantize<DoubleArith>(p)).release());
+    const auto cfg = std::make_unique<Config<DoubleArith, kN>>(quantize<DoubleArith>(p));
+    Det det(*cfg);
     for (int k = 0; k < kCycles; ++k) {
       const double t = k * kT;
       double q[kN], qd[kN], qdd[kN], tau[kN];
-      for (int j = 0; j < kN; ++j) {
-        q[j] = tr.q(j, t);
-        qd[j] = tr.qd(j, t);
-        qdd[j] = tr.qdd(j, t);
-      }
+      tr.state(t, q, qd, qdd);
       generated::lwr4::inverse_dynamics(q, qd, qdd, tau);
       Input<DoubleArith, kN> in;
       in.sequence = static_cast<std::uint32_t>(k);

@@ -50,11 +50,7 @@ struct Run {
 template <class Arith>
 Input<Arith, kN> exact_input(const test::SineTrajectory& tr, double t, const double (&tau_c)[kN], std::uint32_t seq) {
   double q[kN], qd[kN], qdd[kN], tau[kN];
-  for (int j = 0; j < kN; ++j) {
-    q[j] = tr.q(j, t);
-    qd[j] = tr.qd(j, t);
-    qdd[j] = tr.qdd(j, t);
-  }
+  tr.state(t, q, qd, qdd);
   generated::lwr4::inverse_dynamics(q, qd, qdd, tau);
   Input<Arith, kN> in;
   in.sequence = seq;

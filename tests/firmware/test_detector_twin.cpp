@@ -38,7 +38,7 @@ std::unique_ptr<Parameters<kN>> twin_parameters() {
     p->motor_friction[j] = {.kind = FrictionKind::kCoulombViscous, .coulomb_plus = 0.3, .coulomb_minus = -0.32,
                             .viscous = 0.1, .deadband = 0.01};
     p->link_friction[j] = {.kind = FrictionKind::kLuGre, .sigma0 = 2000, .sigma1 = 5, .sigma2 = 0.05, .fc = 0.4,
-                           .fs = 0.5, .alpha = 20, .table_max_velocity = 3};
+                           .fs = 0.5, .alpha = 20};
     for (int f = 0; f < kNumFamilies; ++f) p->enabled[f][j] = true;
     p->constant_beta[j] = 1.0;
     p->constant_sensor_beta[j] = 1.0;
@@ -93,11 +93,7 @@ TEST(DetectorTwin, FixedAndDoubleMakeTheSameDecisions) {
   for (int k = 0; k < kCycles; ++k) {
     const double t = k * kT;
     double q[kN], qd[kN], qdd[kN], tau[kN];
-    for (int j = 0; j < kN; ++j) {
-      q[j] = tr.q(j, t);
-      qd[j] = tr.qd(j, t);
-      qdd[j] = tr.qdd(j, t);
-    }
+    tr.state(t, q, qd, qdd);
     generated::lwr4::inverse_dynamics(q, qd, qdd, tau);
     // Collisions: 200 ms pushes of 3 N m on joint 2 and 1.5 N m on joint 4, every 2 s.
     const bool push = std::fmod(t, 2.0) > 1.0 && std::fmod(t, 2.0) < 1.2;

@@ -42,6 +42,15 @@ struct SineTrajectory {
   double q(int j, double t) const { return c[j] + a[j] * std::sin(w[j] * t + ph[j]); }
   double qd(int j, double t) const { return a[j] * w[j] * std::cos(w[j] * t + ph[j]); }
   double qdd(int j, double t) const { return -a[j] * w[j] * w[j] * std::sin(w[j] * t + ph[j]); }
+  // The state of all N joints at t.
+  template <int N>
+  void state(double t, double (&q_)[N], double (&qd_)[N], double (&qdd_)[N]) const {
+    for (int j = 0; j < N; ++j) {
+      q_[j] = q(j, t);
+      qd_[j] = qd(j, t);
+      qdd_[j] = qdd(j, t);
+    }
+  }
 };
 
 // K_I/(s + K_I) applied to a step of height h at t0 (zero before), at time t.

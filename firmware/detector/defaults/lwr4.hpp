@@ -9,6 +9,7 @@
 #pragma once
 
 #include "detector/config.hpp"
+#include "detector/defaults/monitor_limits.hpp"
 #include "detector/parameters.hpp"
 #include "filters/butterworth5_20hz_1khz.hpp"
 #include "lwr4/lwr4_model.hpp"
@@ -62,15 +63,9 @@ constexpr Parameters<7> lwr4_parameters() {
     // Model-based: the generated band plus an ASSUMED 0.5 N m for |tau_L err| + |tau_fr err|
     // + B_d; disabled by default (its generated band is the most expensive part of a step).
     p.model_band_constant[j] = 0.5;
-    // Monitors: 2 degrees beyond the joint limits; 1.5 times the torque limits; the
-    // model's declared velocity and acceleration ranges (robots/lwr4.yaml).
-    p.position_min[j] = gen::kPositionMin[j] - 0.035;
-    p.position_max[j] = gen::kPositionMax[j] + 0.035;
-    p.motor_torque_max[j] = 1.5 * gen::kTorqueLimit[j];
-    p.sensor_torque_max[j] = 1.5 * gen::kTorqueLimit[j];
-    p.velocity_max[j] = gen::kVelocityLimit[j];
-    p.acceleration_max[j] = gen::kAccelerationLimit[j];
   }
+  set_monitor_limits(p, gen::kPositionMin, gen::kPositionMax, gen::kTorqueLimit, gen::kVelocityLimit,
+                     gen::kAccelerationLimit);
   p.combination = Combination::kAny;
   return p;
 }

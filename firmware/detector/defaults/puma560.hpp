@@ -7,6 +7,7 @@
 #pragma once
 
 #include "detector/config.hpp"
+#include "detector/defaults/monitor_limits.hpp"
 #include "detector/parameters.hpp"
 #include "filters/butterworth5_20hz_1khz.hpp"
 #include "puma560/puma560_model.hpp"
@@ -34,8 +35,7 @@ constexpr Parameters<6> puma560_parameters() {
                              .sigma2 = gen::kLuGreSigma2[j],
                              .fc = gen::kLuGreCoulomb[j],
                              .fs = gen::kLuGreStiction[j],
-                             .alpha = gen::kLuGreStribeckVelocity[j] > 0 ? 1.0 / gen::kLuGreStribeckVelocity[j] : 0.0,
-                             .table_max_velocity = gen::kVelocityLimit[j]};
+                             .alpha = gen::kLuGreStribeckVelocity[j] > 0 ? 1.0 / gen::kLuGreStribeckVelocity[j] : 0.0};
     } else {
       p.motor_friction[j] = {.kind = FrictionKind::kCoulombViscous,
                              .coulomb_plus = gen::kCoulombPositive[j],
@@ -52,13 +52,9 @@ constexpr Parameters<6> puma560_parameters() {
       p.tv_eps_fr[j] = kEpsFr[j];
     }
     p.model_band_constant[j] = 1.0;  // ASSUMED, disabled by default
-    p.position_min[j] = gen::kPositionMin[j] - 0.035;
-    p.position_max[j] = gen::kPositionMax[j] + 0.035;
-    p.motor_torque_max[j] = 1.5 * gen::kTorqueLimit[j];
-    p.sensor_torque_max[j] = 1.5 * gen::kTorqueLimit[j];
-    p.velocity_max[j] = gen::kVelocityLimit[j];
-    p.acceleration_max[j] = gen::kAccelerationLimit[j];
   }
+  set_monitor_limits(p, gen::kPositionMin, gen::kPositionMax, gen::kTorqueLimit, gen::kVelocityLimit,
+                     gen::kAccelerationLimit);
   p.combination = Combination::kAny;
   return p;
 }

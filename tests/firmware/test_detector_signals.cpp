@@ -1,0 +1,125 @@
+// The detector's signal path on its own: the velocity/acceleration estimate through the
+// designed filters (unit DC gain: a constant-velocity ramp gives exactly its velocity once
+// settled; a sine comes out with the filter's designed gain and delay), and the friction
+// models: asymmetric Coulomb with viscous and dead band, and LuGre against a fine-step
+// Runge-Kutta integration of eq. 5.4.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <complex>
+#include <memory>
+
+#include "detector/config.hpp"
+#include "detector/friction.hpp"
+#include "detector/sos_filter.hpp"
+#include "filters/butterworth5_20hz_1khz.hpp"
+#include "support/detector_harness.hpp"
+
+namespace tauguard::detector {
+namespace {
+
+template <class Arith>
+class Signals : public ::testing::Test {};
+using Arithmetics = ::testing::Types<DoubleArith, FixedArith>;
+TYPED_TEST_SUITE(Signals, Arithmetics);
+
+constexpr double kT = 1e-3;
+
+// The designed cascade's frequency response, from its double coefficients.
+std::complex<double> response(const SosDesign& d, double f_hz) {
+  const std::complex<double> z = std::polar(1.0, -2 * M_PI * f_hz * kT);  // z^-1
+  std::complex<double> h = 1;
+  for (int i = 0; i < d.sections; ++i) {
+    const SosSection& s = d.section[i];
+    h *= (s.b0 + s.b1 * z + s.b2 * z * z) / (1.0 + s.a1 * z + s.a2 * z * z);
+  }
+  return h;
+}
+
+TYPED_TEST(Signals, VelocityFilterHasUnitDcGainAndItsDesignedResponse) {
+  using A = TypeParam;
+  const SosDesign& d = generated::filters::kButterworth5_20Hz1Khz;
+  fx::Status st;
+  SosFilter<A, 4> ramp{}, sine{};
+  const double f = 5.0, amp = 0.8;
+  double worst_ramp = 0, worst_sine = 0;
+  const std::complex<double> h = response(d, f);
+  for (int k = 0; k < 4000; ++k) {
+    const double t = k * kT;
+    const double v = test::to_double<A>(ramp.step(d, A::signal(0.5), st));
+    if (t > 1.0) worst_ramp = std::max(worst_ramp, std::abs(v - 0.5));
+    const double y = test::to_double<A>(sine.step(d, A::signal(amp * std::sin(2 * M_PI * f * t)), st));
+    if (t > 1.0) {
+      const double expected = amp * std::abs(h) * std::sin(2 * M_PI * f * t + std::arg(h));
+      worst_sine = std::max(worst_sine, std::abs(y - expected));
+    }
+  }
+  EXPECT_FALSE(st.saturated);
+  // Unit DC gain, exact in Q29; what remains in fixed point is the rounding dead band of
+  // each section: a constant input can rest up to half an LSB of its Q24 history over
+  // (1 + a1 + a2) away from it (the section's DC gain from its output rounding), plus
+  // the final rounding to Q20.
+  double dead_band = std::ldexp(1.0, -21);
+  for (int i = 0; i < d.sections; ++i) dead_band += std::ldexp(0.5, -24) / (1 + d.section[i].a1 + d.section[i].a2);
+  EXPECT_LE(worst_ramp, A::kIsFixed ? dead_band : 1e-12);
+  EXPECT_LT(worst_sine, A::kIsFixed ? 2e-5 : 1e-9);
+}
+
+TYPED_TEST(Signals, CoulombViscousWithDeadBand) {
+  using A = TypeParam;
+  FrictionParameters p{.kind = FrictionKind::kCoulombViscous, .coulomb_plus = 0.4902, .coulomb_minus = -0.4939,
+                       .viscous = 0.3, .deadband = 0.01};
+  const auto f = quantize_friction<A>(p, kT);
+  FrictionState<A> s;
+  fx::Status st;
+  const double tol = A::kIsFixed ? 4e-6 : 1e-15;
+  for (double v : {-1.5, -0.02, -0.01, -0.005, 0.0, 0.005, 0.01, 0.0101, 0.7}) {
+    const double expected = (v > 0.01 ? 0.4902 : (v < -0.01 ? -0.4939 : 0.0)) + 0.3 * v;
+    EXPECT_NEAR(test::to_double<A>(friction_step(f, s, A::signal(v), st)), expected, tol) << v;
+  }
+  EXPECT_FALSE(st.saturated);
+}
+
+// Eq. 5.4 integrated by RK4 at 2 us steps (the bristle time constant s/(sigma0 |v|) is down
+// to 50 us here) against the detector's implicit Euler at 1 ms, on a velocity sweep
+// through zero with stiction.
+TYPED_TEST(Signals, LuGreMatchesFineIntegrationOfEquation5_4) {
+  using A = TypeParam;
+  const FrictionParameters p{.kind = FrictionKind::kLuGre, .sigma0 = 1e4, .sigma1 = 30, .sigma2 = 0.4, .fc = 0.5,
+                             .fs = 0.8, .alpha = 10};
+  const auto f = quantize_friction<A>(p, kT);
+  FrictionState<A> s;
+  fx::Status st;
+  const auto g = [&](double v) { return p.fc + (p.fs - p.fc) * std::exp(-p.alpha * std::abs(v)); };
+  const auto zdot = [&](double z, double v) { return v - p.sigma0 * std::abs(v) * z / g(v); };
+  const auto velocity = [](double t) { return 1.2 * std::sin(2 * M_PI * 0.5 * t); };
+  double z = 0, worst = 0, worst_settled = 0, peak = 0;
+  const int sub = 500;
+  const double h = kT / sub;
+  for (int k = 1; k <= 4000; ++k) {
+    for (int i = 0; i < sub; ++i) {
+      const double t = (k - 1) * kT + i * h;
+      const double k1 = zdot(z, velocity(t)), k2 = zdot(z + h / 2 * k1, velocity(t + h / 2));
+      const double k3 = zdot(z + h / 2 * k2, velocity(t + h / 2)), k4 = zdot(z + h * k3, velocity(t + h));
+      z += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+    }
+    const double v = velocity(k * kT);
+    const double ref = p.sigma1 * zdot(z, v) + p.sigma0 * z + p.sigma2 * v;
+    const double est = test::to_double<A>(friction_step(f, s, A::signal(v), st));
+    worst = std::max(worst, std::abs(est - ref));
+    // Away from the reversals the bristles settle within a cycle: their time constant
+    // s(v) / (sigma0 |v|) is under T/5 for |v| > 5 Fs / (sigma0 T) = 0.4 rad/s.
+    if (std::abs(v) > 5 * p.fs / (p.sigma0 * kT)) worst_settled = std::max(worst_settled, std::abs(est - ref));
+    peak = std::max(peak, std::abs(ref));
+  }
+  EXPECT_FALSE(st.saturated);
+  EXPECT_GT(peak, p.fs) << "the sweep must reach the viscous range";
+  // Settled: s(v) from the 33-point table by linear interpolation, within 1.2 % of
+  // Fs - Fc (config.hpp), plus the damping term's one-step lag.
+  EXPECT_LT(worst_settled, 0.012 * (p.fs - p.fc) + 2e-3);
+  // At the reversals implicit Euler lags the bristle transient by up to one cycle.
+  EXPECT_LT(worst, 0.25 * p.fs);
+}
+
+}  // namespace
+}  // namespace tauguard::detector
