@@ -28,4 +28,8 @@ B_theta:
 # The cross term sum_p sum_k |Y_kjp(q)| B_Q[k] B_theta[p] (products of two small bounds):
 # replaced by its proven bound over the declared position ranges (docs/model-derivation.md).
 cross_term: bound
+# The velocity terms of the first sum, sum over k = qd_i qd_j, qd_i^2 of |Y_kj(q) theta_b| B_Q[k]
+# (Coriolis and centrifugal coefficients times B_Q ~ 5e-5): replaced by their proven bound over
+# the declared position ranges (docs/model-derivation.md).
+velocity_terms: bound
 source: "thesis Table 3.1 (B_Q of joints 1, 2, 4, largest of the three trajectories; the other joints assumed equal to the largest) and eq. 3.40 (2 %)"

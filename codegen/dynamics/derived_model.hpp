@@ -40,6 +40,9 @@ struct DerivedModel {
   // With cross_term: bound, the constant per joint that replaced the cross term (its proven
   // upper bound over the declared ranges); empty when the cross term is exact.
   std::vector<double> band_cross_term_bound;
+  // With velocity_terms: bound, the constant per joint that replaced the velocity part of the
+  // first sum (its proven upper bound); empty when the velocity terms are exact.
+  std::vector<double> band_velocity_term_bound;
 
   const ModelFunction& function(const std::string& name) const;
 };

@@ -185,6 +185,20 @@ ModelFiles emit_model_files(const dynamics::DerivedModel& m, const Provenance& p
       }
       h << "};\n";
     }
+    const bool velocity_bounded = !m.band_velocity_term_bound.empty();
+    h << "// The velocity terms sum over k = qd_i qd_j, qd_i^2 of |Y_kj(q) theta_b| B_Q[k] of eq. 3.36 are "
+      << (velocity_bounded
+              ? "replaced in\n// model_band by the constant kModelBandVelocityTermBound[j] (N m), their proven upper bound over\n"
+                "// the declared position ranges (interval range analysis, rounded outwards): velocity_terms: bound.\n"
+              : "evaluated\n// at the state (velocity_terms: exact).\n")
+      << "inline constexpr bool kModelBandVelocityTermIsBound = " << (velocity_bounded ? "true" : "false") << ";\n";
+    if (velocity_bounded) {
+      h << "inline constexpr double kModelBandVelocityTermBound[kDof] = {";
+      for (std::size_t k = 0; k < m.band_velocity_term_bound.size(); ++k) {
+        h << (k ? " " : "") << literal(m.band_velocity_term_bound[k]) << ",";
+      }
+      h << "};\n";
+    }
     h << "\n";
   }
   h << robot_constants(m, p);

@@ -31,10 +31,19 @@ std::vector<double> bounds(const Field& f, std::size_t count, const std::string&
   return out;
 }
 
+// A scalar 'exact' (false) or 'bound' (true); anything else names the field and the value.
+bool exact_or_bound(const Field& c) {
+  if (c.is_map() || c.is_sequence()) c.fail("expected 'exact' or 'bound'");
+  const std::string v = c.text();
+  if (v == "exact") return false;
+  if (v == "bound") return true;
+  c.fail("expected 'exact' or 'bound', got '" + v + "'");
+}
+
 ModelBand parse(const YAML::Node& root_node, const std::string& file, const RobotDescription& robot,
                 std::size_t base_parameters) {
   const Field root(root_node, "", &file);
-  root.only_keys({"format", "robot", "B_Q", "B_theta", "cross_term", "source"});
+  root.only_keys({"format", "robot", "B_Q", "B_theta", "cross_term", "velocity_terms", "source"});
   const std::string format = root["format"].text();
   if (format != kFormat) root["format"].fail("unsupported format '" + format + "' (expected " + kFormat + ")");
   ModelBand b;
@@ -67,18 +76,14 @@ ModelBand parse(const YAML::Node& root_node, const std::string& file, const Robo
     if (!a.is_sequence()) a.fail("expected a list of " + std::to_string(base_parameters) + " bounds, one per base parameter");
     b.theta_absolute = bounds(a, base_parameters, "one per base parameter, in the order of kBaseParameters");
   }
-  // Optional; absent means bound (B_c stays an upper bound either way).
+  // Both optional; absent means bound (B_c stays an upper bound either way, and the bound
+  // is the cheaper form, so a file only has to say so to get the exact one).
   if (root.has("cross_term")) {
-    const Field c = root["cross_term"];
-    if (c.is_map() || c.is_sequence()) c.fail("expected 'exact' or 'bound'");
-    const std::string v = c.text();
-    if (v == "exact") {
-      b.cross_term = ModelBand::CrossTerm::exact;
-    } else if (v == "bound") {
-      b.cross_term = ModelBand::CrossTerm::bound;
-    } else {
-      c.fail("expected 'exact' or 'bound', got '" + v + "'");
-    }
+    b.cross_term = exact_or_bound(root["cross_term"]) ? ModelBand::CrossTerm::bound : ModelBand::CrossTerm::exact;
+  }
+  if (root.has("velocity_terms")) {
+    b.velocity_terms =
+        exact_or_bound(root["velocity_terms"]) ? ModelBand::VelocityTerms::bound : ModelBand::VelocityTerms::exact;
   }
   return b;
 }

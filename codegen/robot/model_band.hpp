@@ -3,7 +3,7 @@
 // B_Q, the bound on the estimation error of every component of
 //   Q = [qdd; qd_i qd_j (i < j); qd_i^2; 1]       (eq. 3.11, 3.26)
 // and B_theta, the bound on the error of every base parameter (eq. 3.27, 3.40); and how
-// the cross term of eq. 3.36 is evaluated (cross_term: exact or bound).
+// the cross term and the velocity terms of eq. 3.36 are evaluated (exact or bound).
 #pragma once
 
 #include <Eigen/Dense>
@@ -30,6 +30,12 @@ struct ModelBand {
   // declared ranges (bound: the default, far fewer operations, B_c a little looser).
   enum class CrossTerm { exact, bound };
   CrossTerm cross_term = CrossTerm::bound;
+  // The velocity terms of eq. 3.36's first sum, sum over the k of qd_i qd_j and qd_i^2 of
+  // |Y_kj(q) theta_hat| B_Q[k] (Coriolis and centrifugal coefficients times bounds of
+  // ~5e-5 rad^2/s^2): evaluated at the state (exact), or replaced per joint by a constant
+  // proven to bound them over the declared ranges (bound: the default, as for cross_term).
+  enum class VelocityTerms { exact, bound };
+  VelocityTerms velocity_terms = VelocityTerms::bound;
 
   // B_Q over the l = (n^2 + 3n + 2) / 2 components of Q; the constant 1 is exact (0).
   std::vector<double> b_q() const;

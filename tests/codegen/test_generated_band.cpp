@@ -42,6 +42,8 @@ namespace {
     static constexpr const auto& folded_btheta = generated::NS::kModelBandBTheta;                               \
     static constexpr bool cross_is_bound = generated::NS::kModelBandCrossTermIsBound;                           \
     static constexpr const auto& cross_bound = generated::NS::kModelBandCrossTermBound;                         \
+    static constexpr bool velocity_is_bound = generated::NS::kModelBandVelocityTermIsBound;                     \
+    static constexpr const auto& velocity_bound = generated::NS::kModelBandVelocityTermBound;                   \
   };
 TAUGUARD_BAND_API(lwr4)
 TAUGUARD_BAND_API(lwr4_zero_pattern)
@@ -63,20 +65,34 @@ class GeneratedBand : public ::testing::Test {
   }
 
   // Eq. 3.36 without its constant terms, written out from its definition, term by term:
-  // t1 (error of Q), t2 (the cross term), t3 (error of theta), per joint.
+  // t1 (error of Q) split into its qdd part t1a and its velocity part t1v (the k of
+  // qd_i qd_j and qd_i^2), t2 (the cross term), t3 (error of theta), per joint. Everything
+  // from the pieces Y_k, as the thesis writes it (the generated code reads M for t1a).
   struct Terms {
-    std::vector<double> t1, t2, t3;
-    double exact(int j) const { return t1[static_cast<std::size_t>(j)] + t2[static_cast<std::size_t>(j)] + t3[static_cast<std::size_t>(j)]; }
+    std::vector<double> t1a, t1v, t2, t3;
+    double exact(int j) const {
+      const std::size_t u = static_cast<std::size_t>(j);
+      return t1a[u] + t1v[u] + t2[u] + t3[u];
+    }
   };
-  // What model_band computes: the cross term exact, or replaced by the header's constant.
+  // What model_band computes: the velocity part and the cross term exact, or replaced by
+  // the header's constants.
   std::vector<double> direct(const double (&q)[n], const double (&qd)[n], const double (&qdd)[n]) const {
     const Terms t = terms(q, qd, qdd);
     std::vector<double> out(n);
     for (int j = 0; j < n; ++j) {
       const std::size_t u = static_cast<std::size_t>(j);
-      out[u] = t.t1[u] + (Api::cross_is_bound ? Api::cross_bound[j] : t.t2[u]) + t.t3[u];
+      out[u] = t.t1a[u] + (Api::velocity_is_bound ? Api::velocity_bound[j] : t.t1v[u]) +
+               (Api::cross_is_bound ? Api::cross_bound[j] : t.t2[u]) + t.t3[u];
     }
     return out;
+  }
+  // The gaps the two constants add over the exact band at this state (0 when exact).
+  double velocity_gap(const Terms& t, int j) const {
+    return Api::velocity_is_bound ? Api::velocity_bound[j] - t.t1v[static_cast<std::size_t>(j)] : 0.0;
+  }
+  double cross_gap(const Terms& t, int j) const {
+    return Api::cross_is_bound ? Api::cross_bound[j] - t.t2[static_cast<std::size_t>(j)] : 0.0;
   }
   Terms terms(const double (&q)[n], const double (&qd)[n], const double (&qdd)[n]) const {
     double pe[Api::nnz], yb[n * nb];
@@ -88,19 +104,20 @@ class GeneratedBand : public ::testing::Test {
       Y[(static_cast<std::size_t>(en.piece) * n + en.row) * nb + en.col] = pe[e];
     }
     auto y = [&](int k, int j, int p) { return Y[(static_cast<std::size_t>(k) * n + static_cast<std::size_t>(j)) * nb + static_cast<std::size_t>(p)]; };
-    Terms out{std::vector<double>(n), std::vector<double>(n), std::vector<double>(n)};
+    Terms out{std::vector<double>(n), std::vector<double>(n), std::vector<double>(n), std::vector<double>(n)};
     for (int j = 0; j < n; ++j) {
-      double t1 = 0, t2 = 0, t3 = 0;
+      double t1a = 0, t1v = 0, t2 = 0, t3 = 0;
       for (int k = 0; k < l; ++k) {
         double row = 0;
         for (int p = 0; p < nb; ++p) row += y(k, j, p) * Api::theta_b[p];
-        t1 += std::abs(row) * bq_[static_cast<std::size_t>(k)];
+        (k < n ? t1a : t1v) += std::abs(row) * bq_[static_cast<std::size_t>(k)];  // Q = [qdd; products; squares; 1]
       }
       for (int p = 0; p < nb; ++p) {
         for (int k = 0; k < l; ++k) t2 += std::abs(y(k, j, p)) * bq_[static_cast<std::size_t>(k)] * btheta_[static_cast<std::size_t>(p)];
       }
       for (int p = 0; p < nb; ++p) t3 += std::abs(yb[j * nb + p]) * btheta_[static_cast<std::size_t>(p)];
-      out.t1[static_cast<std::size_t>(j)] = t1;
+      out.t1a[static_cast<std::size_t>(j)] = t1a;
+      out.t1v[static_cast<std::size_t>(j)] = t1v;
       out.t2[static_cast<std::size_t>(j)] = t2;
       out.t3[static_cast<std::size_t>(j)] = t3;
     }
@@ -183,7 +200,8 @@ TYPED_TEST(GeneratedBand, BoundCrossTermIsAboveTheExactOneByConstantMinusCrossTe
       const double c = TypeParam::cross_bound[j];
       ASSERT_GE(c, t.t2[u]) << "joint " << j << " state " << s << ": C_j below the cross term";
       ASSERT_GE(got[j], exact) << "joint " << j << " state " << s;
-      ASSERT_NEAR(got[j] - exact, c - t.t2[u], 1e-9) << "joint " << j << " state " << s;
+      // The velocity part's constant adds its own gap (its test below).
+      ASSERT_NEAR(got[j] - exact - this->velocity_gap(t, j), c - t.t2[u], 1e-9) << "joint " << j << " state " << s;
       min_margin = std::min(min_margin, c - t.t2[u]);
       if (s < 10000) {
         const double gap = c - t.t2[u];
@@ -201,6 +219,55 @@ TYPED_TEST(GeneratedBand, BoundCrossTermIsAboveTheExactOneByConstantMinusCrossTe
               "relative to B_c: max %.3g %%, mean %.3g %%; largest C_j %.4g N m; smallest margin (corners too) %.3g N m\n",
               TypeParam::name, n, max_gap, sum_gap / static_cast<double>(count), 100 * max_rel,
               100 * sum_rel / static_cast<double>(count), cmax, min_margin);
+  ::testing::Test::RecordProperty("max_gap_Nm", std::to_string(max_gap));
+  ::testing::Test::RecordProperty("max_relative_gap", std::to_string(max_rel));
+}
+
+// velocity_terms: bound (the shipped files): the same for the velocity part of the first
+// sum, V_j against sum over k = qd_i qd_j, qd_i^2 of |Y_kj theta_b| B_Q[k] from the pieces.
+// The looseness is printed for docs/model-derivation.md, alone and with the cross term's.
+TYPED_TEST(GeneratedBand, BoundVelocityTermsAreAboveTheExactOnesByConstantMinusVelocityPart) {
+  constexpr int n = TypeParam::n;
+  ASSERT_TRUE(TypeParam::velocity_is_bound) << "the shipped band files say velocity_terms: bound";
+  std::mt19937_64 rng(336);
+  double max_gap = 0, sum_gap = 0, max_rel = 0, sum_rel = 0, min_margin = INFINITY, max_both_rel = 0, sum_both_rel = 0;
+  long count = 0;
+  const long corners = 1L << n;
+  for (long s = 0; s < 10000 + corners; ++s) {
+    double q[n], qd[n], qdd[n];
+    this->draw(rng, q, qd, qdd, s < 10000 ? -1 : s - 10000);
+    double got[n];
+    TypeParam::band(q, qd, qdd, got);
+    const auto t = this->terms(q, qd, qdd);
+    for (int j = 0; j < n; ++j) {
+      const std::size_t u = static_cast<std::size_t>(j);
+      const double exact = t.exact(j);
+      const double v = TypeParam::velocity_bound[j];
+      ASSERT_GE(v, t.t1v[u]) << "joint " << j << " state " << s << ": V_j below the velocity part";
+      ASSERT_GE(got[j], exact) << "joint " << j << " state " << s;
+      ASSERT_NEAR(got[j] - exact - this->cross_gap(t, j), v - t.t1v[u], 1e-9) << "joint " << j << " state " << s;
+      min_margin = std::min(min_margin, v - t.t1v[u]);
+      if (s < 10000) {
+        const double gap = v - t.t1v[u];
+        max_gap = std::max(max_gap, gap);
+        sum_gap += gap;
+        max_rel = std::max(max_rel, gap / got[j]);
+        sum_rel += gap / got[j];
+        const double both = (got[j] - exact) / got[j];
+        max_both_rel = std::max(max_both_rel, both);
+        sum_both_rel += both;
+        ++count;
+      }
+    }
+  }
+  double vmax = 0;
+  for (int j = 0; j < n; ++j) vmax = std::max(vmax, TypeParam::velocity_bound[j]);
+  std::printf("[ looseness ] %s: V_j - velocity part over 10^4 states x %d joints: max %.4g N m, mean %.4g N m; "
+              "relative to B_c: max %.3g %%, mean %.3g %%; largest V_j %.4g N m; smallest margin (corners too) %.3g N m; "
+              "both constants relative to B_c: max %.3g %%, mean %.3g %%\n",
+              TypeParam::name, n, max_gap, sum_gap / static_cast<double>(count), 100 * max_rel,
+              100 * sum_rel / static_cast<double>(count), vmax, min_margin, 100 * max_both_rel,
+              100 * sum_both_rel / static_cast<double>(count));
   ::testing::Test::RecordProperty("max_gap_Nm", std::to_string(max_gap));
   ::testing::Test::RecordProperty("max_relative_gap", std::to_string(max_rel));
 }

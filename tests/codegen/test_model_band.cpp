@@ -124,6 +124,28 @@ TEST(ModelBandFile, CrossTermIsExactOrBoundAndBoundByDefault) {
   }
 }
 
+TEST(ModelBandFile, VelocityTermsAreExactOrBoundAndBoundByDefault) {
+  EXPECT_EQ(load(kPumaBand).velocity_terms, robot::ModelBand::VelocityTerms::bound);  // key absent
+  EXPECT_EQ(load(kPumaBand + "velocity_terms: exact\n").velocity_terms, robot::ModelBand::VelocityTerms::exact);
+  EXPECT_EQ(load(kPumaBand + "velocity_terms: bound\n").velocity_terms, robot::ModelBand::VelocityTerms::bound);
+  // Independent of cross_term.
+  const auto mixed = load(kPumaBand + "velocity_terms: exact\ncross_term: bound\n");
+  EXPECT_EQ(mixed.velocity_terms, robot::ModelBand::VelocityTerms::exact);
+  EXPECT_EQ(mixed.cross_term, robot::ModelBand::CrossTerm::bound);
+  expect_names(error_of(kPumaBand + "velocity_terms: approximate\n"),
+               {"band_test.yaml:10", "velocity_terms", "'approximate'", "'exact' or 'bound'"});
+  expect_names(error_of(kPumaBand + "velocity_terms: Bound\n"), {"band_test.yaml", "velocity_terms", "'Bound'"});
+  expect_names(error_of(kPumaBand + "velocity_terms: [bound]\n"), {"band_test.yaml", "velocity_terms", "'exact' or 'bound'"});
+  expect_names(error_of(kPumaBand + "velocity_terms: {a: 1}\n"), {"band_test.yaml", "velocity_terms"});
+  expect_names(error_of(kPumaBand + "velocity_terms:\n"), {"band_test.yaml", "velocity_terms"});
+  expect_names(error_of(kPumaBand + "velocity_term: bound\n"), {"band_test.yaml", "velocity_term"});
+  for (const std::string name : {"lwr4", "lwr4_zero_pattern", "puma560"}) {
+    const auto r = test::shipped_robot(name);
+    const auto b = robot::load_model_band(test::source_path("robots/" + name + "_model_band.yaml"), r, 1000);
+    EXPECT_EQ(b.velocity_terms, robot::ModelBand::VelocityTerms::bound) << name;
+  }
+}
+
 TEST(ModelBandFile, DefaultPathIsBesideAYamlDescription) {
   EXPECT_EQ(robot::default_model_band_path("robots/lwr4.yaml"), "robots/lwr4_model_band.yaml");
   EXPECT_EQ(robot::default_model_band_path("/a/b/x.yaml"), "/a/b/x_model_band.yaml");
@@ -191,6 +213,42 @@ Eigen::VectorXd cross_term(const dynamics::DerivedModel& m, const std::vector<do
     c(pe.row) += std::abs(y[e]) * bq[static_cast<std::size_t>(pe.piece)] * bt[static_cast<std::size_t>(pe.col)];
   }
   return c;
+}
+
+// The velocity part sum over k = qd_i qd_j, qd_i^2 of |sum_p Y_kjp theta_p| B_Q[k] per joint,
+// straight from the pieces' entries, through the interpreter.
+Eigen::VectorXd velocity_part(const dynamics::DerivedModel& m, const std::vector<double>& bq, const std::vector<double>& q) {
+  expr::Evaluator ev(*m.graph, m.function("regressor_pieces").outputs);
+  std::vector<double> in(q);
+  in.resize(static_cast<std::size_t>(3 * m.robot.dof()), 0.0);
+  const auto y = ev.run(in);
+  const int n = m.robot.dof();
+  Eigen::MatrixXd rows = Eigen::MatrixXd::Zero(static_cast<Eigen::Index>(m.piece_factors.size()), n);
+  for (std::size_t e = 0; e < y.size(); ++e) {
+    const auto& pe = m.piece_entries[e];
+    rows(pe.piece, pe.row) += y[e] * m.base.values(pe.col);
+  }
+  Eigen::VectorXd v = Eigen::VectorXd::Zero(n);
+  for (std::size_t k = 0; k < m.piece_factors.size(); ++k) {
+    const int kind = m.piece_factors[k].kind;
+    if (kind != 1 && kind != 2) continue;
+    for (int j = 0; j < n; ++j) v(j) += std::abs(rows(static_cast<Eigen::Index>(k), j)) * bq[k];
+  }
+  return v;
+}
+
+// A state uniform in the declared ranges, or (s >= count) q at corner s - count of the box.
+std::vector<double> state(const robot::RobotDescription& r, std::mt19937_64& rng, int s, int count) {
+  const int n = r.dof();
+  std::vector<double> x(static_cast<std::size_t>(3 * n));
+  for (int i = 0; i < n; ++i) {
+    const auto& l = r.joints[static_cast<std::size_t>(i)].limits;
+    x[static_cast<std::size_t>(i)] = s < count ? std::uniform_real_distribution<double>(l.position_min, l.position_max)(rng)
+                                               : (((s - count) >> i) & 1 ? l.position_max : l.position_min);
+    x[static_cast<std::size_t>(n + i)] = std::uniform_real_distribution<double>(-l.velocity, l.velocity)(rng);
+    x[static_cast<std::size_t>(2 * n + i)] = std::uniform_real_distribution<double>(-l.acceleration, l.acceleration)(rng);
+  }
+  return x;
 }
 
 }  // namespace
@@ -312,4 +370,99 @@ TEST(ModelBandGraph, AddModelBandFoldsTheCrossTermBoundOnlyWhenAsked) {
   for (double v : bound.band_cross_term_bound) EXPECT_GT(v, 0.0);
   EXPECT_LT(emit::count_ops(*bound.graph, bound.function("model_band").outputs).total(),
             emit::count_ops(*exact.graph, exact.function("model_band").outputs).total());
+}
+
+// velocity_terms: bound through the interpreter: the constant V_j is the range analysis's
+// upper end of the exact velocity part, and B_c(bound) - B_c(exact) = V_j - velocity part >= 0
+// at random states and at the corners of the position box; the cross term is untouched.
+TEST(ModelBandGraph, BoundVelocityTermsReplaceThemByTheirProvenSup) {
+  auto m = dynamics::derive(puma());
+  const int n = m.robot.dof();
+  const auto band = load(kPumaBand, m.base.independent.size());
+  const auto bq = band.b_q();
+  const auto bt = band.b_theta(m.base.values);
+  using VT = robot::ModelBand::VelocityTerms;
+  using CT = robot::ModelBand::CrossTerm;
+  std::vector<double> v, c_exact, c_bound;
+  const auto exact = dynamics::model_band_outputs(m, bq, bt, CT::exact, &c_exact, VT::exact, nullptr);
+  const auto bound = dynamics::model_band_outputs(m, bq, bt, CT::exact, &c_bound, VT::bound, &v);
+  ASSERT_EQ(v.size(), static_cast<std::size_t>(n));
+  EXPECT_TRUE(c_exact.empty());
+  EXPECT_TRUE(c_bound.empty());
+  EXPECT_EQ(v, dynamics::velocity_term_bounds(m, dynamics::model_band_velocity_terms(m, bq)));
+  std::vector<double> none{1.0};
+  (void)dynamics::model_band_outputs(m, bq, bt, CT::exact, nullptr, VT::exact, &none);
+  EXPECT_TRUE(none.empty());
+  for (double x : v) EXPECT_GT(x, 0.0);
+  // Fewer operations: the Coriolis and centrifugal coefficients are gone.
+  EXPECT_LT(emit::count_ops(*m.graph, bound).total(), emit::count_ops(*m.graph, exact).total());
+  std::vector<expr::Ex> both = exact;
+  both.insert(both.end(), bound.begin(), bound.end());
+  expr::Evaluator ev(*m.graph, both);
+  std::mt19937_64 rng(13);
+  for (int s = 0; s < 2000 + (1 << n); ++s) {
+    const auto x = state(m.robot, rng, s, 2000);
+    const auto b = ev.run(x);
+    const Eigen::VectorXd vel = velocity_part(m, bq, std::vector<double>(x.begin(), x.begin() + n));
+    for (int j = 0; j < n; ++j) {
+      const double be = b[static_cast<std::size_t>(j)], bb = b[static_cast<std::size_t>(n + j)];
+      ASSERT_GE(v[static_cast<std::size_t>(j)], vel(j)) << "joint " << j << " state " << s;
+      ASSERT_GE(bb, be) << "joint " << j << " state " << s;
+      ASSERT_NEAR(bb - be, v[static_cast<std::size_t>(j)] - vel(j), 1e-9) << "joint " << j << " state " << s;
+    }
+  }
+}
+
+// Only the velocity part changes with velocity_terms: with B_Q of the velocity components
+// zero, the bound and the exact graphs are the same nodes (and V_j = 0).
+TEST(ModelBandGraph, VelocityBoundIsZeroWithoutVelocityBounds) {
+  auto m = dynamics::derive(puma());
+  const int n = m.robot.dof();
+  auto bq = load(kPumaBand, m.base.independent.size()).b_q();
+  for (std::size_t k = 0; k < bq.size(); ++k) {
+    if (m.piece_factors[k].kind != 0) bq[k] = 0;
+  }
+  const std::vector<double> bt(m.base.independent.size(), 0.0);
+  using VT = robot::ModelBand::VelocityTerms;
+  std::vector<double> v;
+  const auto exact = dynamics::model_band_outputs(m, bq, bt);
+  const auto bound = dynamics::model_band_outputs(m, bq, bt, robot::ModelBand::CrossTerm::bound, nullptr, VT::bound, &v);
+  ASSERT_EQ(v, std::vector<double>(static_cast<std::size_t>(n), 0.0));
+  for (int j = 0; j < n; ++j) EXPECT_EQ(exact[static_cast<std::size_t>(j)].id(), bound[static_cast<std::size_t>(j)].id()) << j;
+  // And what is left is sum_i |M_ji| B_qdd_i, read from the mass matrix.
+  const auto& mass = m.function("mass_matrix").outputs;
+  std::vector<expr::Ex> all = exact;
+  all.insert(all.end(), mass.begin(), mass.end());
+  expr::Evaluator ev(*m.graph, all);
+  std::mt19937_64 rng(17);
+  for (int s = 0; s < 200; ++s) {
+    const auto r = ev.run(state(m.robot, rng, s, 200));
+    for (int j = 0; j < n; ++j) {
+      double want = 0;
+      for (int i = 0; i < n; ++i) want += std::abs(r[static_cast<std::size_t>(n + j * n + i)]) * bq[static_cast<std::size_t>(i)];
+      ASSERT_NEAR(r[static_cast<std::size_t>(j)], want, 1e-12 * want) << "joint " << j << " state " << s;
+    }
+  }
+}
+
+// The qdd part reads the mass matrix, not the pieces, and the B_theta part the base
+// regressor: the band is no larger than mass_matrix + base_regressor + 3 operations (|x|,
+// the constant multiply, the add) per mass matrix and regressor entry + the constants.
+// Summing Y_k theta_b from the pieces instead costs about twice the mass matrix (they share
+// almost nothing with the regressor), so this fails if the band went back to them.
+TEST(ModelBandGraph, BoundBandCostsNoMoreThanMassMatrixAndRegressorAndThreePerEntry) {
+  for (const std::string name : {"lwr4", "puma560"}) {
+    auto m = dynamics::derive(test::shipped_robot(name));
+    dynamics::add_model_band(m, robot::load_model_band(test::source_path("robots/" + name + "_model_band.yaml"), m.robot,
+                                                       m.base.independent.size()));
+    const int n = m.robot.dof();
+    const auto& g = *m.graph;
+    std::vector<expr::Ex> parts = m.function("mass_matrix").outputs;
+    const auto& yb = m.function("base_regressor").outputs;
+    parts.insert(parts.end(), yb.begin(), yb.end());
+    const int budget = emit::count_ops(g, parts).total() + 3 * static_cast<int>(parts.size()) + 2 * n;
+    const int band = emit::count_ops(g, m.function("model_band").outputs).total();
+    EXPECT_LE(band, budget) << name;
+    RecordProperty(name + "_model_band_ops", band);
+  }
 }

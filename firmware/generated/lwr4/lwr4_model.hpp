@@ -1,7 +1,7 @@
 // GENERATED FILE - DO NOT EDIT.
 // Generator: tauguard-gen 1 (codegen/)
 // Input: robots/lwr4.yaml (FNV-1a 64: 36d3628440e77171)
-// Model band: robots/lwr4_model_band.yaml (FNV-1a 64: 943c09a0eea36ee8)
+// Model band: robots/lwr4_model_band.yaml (FNV-1a 64: 54e150f010ea2dcb)
 // Regenerate: tauguard-gen --robot robots/lwr4.yaml --model-band robots/lwr4_model_band.yaml --out firmware/generated (all robots: cmake --build --preset release --target regenerate)
 // Robot 'lwr4': 7 revolute joints, modified_dh kinematics, 48 base parameters.
 //
@@ -760,6 +760,11 @@ inline constexpr double kModelBandBTheta[kNumBaseParameters] = {
 // position ranges (interval range analysis, rounded outwards): cross_term: bound.
 inline constexpr bool kModelBandCrossTermIsBound = true;
 inline constexpr double kModelBandCrossTermBound[kDof] = {0.0730876494465625, 0.0658078071661446, 0.02233625621997814, 0.018112836174590672, 0.0013842412096628524, 0.0002581115194943733, 5.413589358705922e-06,};
+// The velocity terms sum over k = qd_i qd_j, qd_i^2 of |Y_kj(q) theta_b| B_Q[k] of eq. 3.36 are replaced in
+// model_band by the constant kModelBandVelocityTermBound[j] (N m), their proven upper bound over
+// the declared position ranges (interval range analysis, rounded outwards): velocity_terms: bound.
+inline constexpr bool kModelBandVelocityTermIsBound = true;
+inline constexpr double kModelBandVelocityTermBound[kDof] = {0.0026518816307693222, 0.002311282878791171, 0.0008639269402039624, 0.0006927886171390589, 6.23052671349255e-05, 8.544592642440895e-06, 9.637128148396782e-08,};
 
 // Limits and friction of every joint, from robots/lwr4.yaml (the firmware's compile-time copy).
 // rad, lower position limit (joints[i].limits); robots/lwr4.yaml.
@@ -833,8 +838,8 @@ void coriolis_transpose_regressor(const double (&q)[7], const double (&qd)[7], d
 // Operations: 6195 add, 11029 mul, 1010 neg, 6 sin, 6 cos.
 void regressor_pieces(const double (&q)[7], double (&out)[3490]);
 
-// collision threshold B_c(q, qd, qdd) of eq. 3.36 less its run-time constants, with B_Q, B_theta and theta_b folded in and the cross term replaced by its bound kModelBandCrossTermBound.
-// Operations: 6190 add, 9253 mul, 0 neg, 6 sin, 6 cos, 363 abs.
+// collision threshold B_c(q, qd, qdd) of eq. 3.36 less its run-time constants, with B_Q, B_theta and theta_b folded in, the velocity terms replaced by their bound kModelBandVelocityTermBound, the cross term replaced by its bound kModelBandCrossTermBound.
+// Operations: 1073 add, 1447 mul, 0 neg, 6 sin, 6 cos, 191 abs.
 void model_band(const double (&q)[7], const double (&qd)[7], const double (&qdd)[7], double (&out)[7]);
 
 }  // namespace tauguard::generated::lwr4

@@ -1,7 +1,7 @@
 // GENERATED FILE - DO NOT EDIT.
 // Generator: tauguard-gen 1 (codegen/), fixed-point emission
 // Input: robots/lwr4.yaml (FNV-1a 64: 36d3628440e77171)
-// Model band: robots/lwr4_model_band.yaml (FNV-1a 64: 943c09a0eea36ee8)
+// Model band: robots/lwr4_model_band.yaml (FNV-1a 64: 54e150f010ea2dcb)
 // Regenerate: tauguard-gen --robot robots/lwr4.yaml --model-band robots/lwr4_model_band.yaml --out firmware/generated (all robots: cmake --build --preset release --target regenerate)
 //
 // Integer-only model functions of robot 'lwr4': int32 values in the Q formats below, int64
@@ -354,11 +354,11 @@ inline constexpr std::int8_t k_regressor_pieces_frac[3490] = {
 };
 void regressor_pieces_fx(const std::int32_t (&q_q28)[7], std::int32_t (&out)[3490], fx::Status& st);
 
-// collision threshold B_c(q, qd, qdd) of eq. 3.36 less its run-time constants, with B_Q, B_theta and theta_b folded in and the cross term replaced by its bound kModelBandCrossTermBound.
-// Operations: 6190 add, 9253 mul, 0 neg, 0 rescale, 6 sincos, 363 abs; int64 products.
-// Proven: outputs within +-7.646520914322075, |error| <= 7.718597211306577e-07 on every output (per output: lwr4_model_fx_report.json).
+// collision threshold B_c(q, qd, qdd) of eq. 3.36 less its run-time constants, with B_Q, B_theta and theta_b folded in, the velocity terms replaced by their bound kModelBandVelocityTermBound, the cross term replaced by its bound kModelBandCrossTermBound.
+// Operations: 1073 add, 1447 mul, 0 neg, 1 rescale, 6 sincos, 191 abs; int64 products.
+// Proven: outputs within +-15.340120230621741, |error| <= 2.4663371562278914e-06 on every output (per output: lwr4_model_fx_report.json).
 inline constexpr std::int8_t k_model_band_frac[7] = {
-    27, 27, 28, 28, 32, 35, 41,
+    26, 26, 27, 27, 32, 34, 41,
 };
 void model_band_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[7], const std::int32_t (&qdd)[7], std::int32_t (&out)[7], fx::Status& st);
 

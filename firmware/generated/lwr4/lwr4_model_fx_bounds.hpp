@@ -1,7 +1,7 @@
 // GENERATED FILE - DO NOT EDIT.
 // Generator: tauguard-gen 1 (codegen/), fixed-point emission
 // Input: robots/lwr4.yaml (FNV-1a 64: 36d3628440e77171)
-// Model band: robots/lwr4_model_band.yaml (FNV-1a 64: 943c09a0eea36ee8)
+// Model band: robots/lwr4_model_band.yaml (FNV-1a 64: 54e150f010ea2dcb)
 // Regenerate: tauguard-gen --robot robots/lwr4.yaml --model-band robots/lwr4_model_band.yaml --out firmware/generated (all robots: cmake --build --preset release --target regenerate)
 //
 // HOST-ONLY: proven output ranges and error bounds of the fixed-point functions, for
@@ -744,7 +744,7 @@ inline constexpr double k_regressor_pieces_bound[3490] = {
     1.5160382358221087e-06, 1.5160382358221087e-06, 2.370443278998636e-06, 2.370443278998636e-06,
 };
 inline constexpr double k_model_band_bound[7] = {
-    7.718597211306577e-07, 5.661951068390391e-07, 1.9038191723716423e-07, 1.2681333443276666e-07, 1.1080875440826288e-08, 1.5146900096189389e-09,
-    2.3534521519786976e-11,
+    2.4663371562278914e-06, 1.93787263595483e-06, 4.916777450605052e-07, 4.092147344937574e-07, 1.4146432289841154e-08, 3.7473756037547e-09,
+    2.034782138923956e-11,
 };
 }  // namespace tauguard::generated::lwr4::fx_bounds

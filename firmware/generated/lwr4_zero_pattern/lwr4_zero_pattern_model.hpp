@@ -1,7 +1,7 @@
 // GENERATED FILE - DO NOT EDIT.
 // Generator: tauguard-gen 1 (codegen/)
 // Input: robots/lwr4_zero_pattern.yaml (FNV-1a 64: e279f1242df902f9)
-// Model band: robots/lwr4_zero_pattern_model_band.yaml (FNV-1a 64: 6dd90f189f629140)
+// Model band: robots/lwr4_zero_pattern_model_band.yaml (FNV-1a 64: 32c680700b1fa9b3)
 // Regenerate: tauguard-gen --robot robots/lwr4_zero_pattern.yaml --model-band robots/lwr4_zero_pattern_model_band.yaml --out firmware/generated (all robots: cmake --build --preset release --target regenerate)
 // Robot 'lwr4_zero_pattern': 7 revolute joints, modified_dh kinematics, 25 base parameters.
 //
@@ -457,6 +457,11 @@ inline constexpr double kModelBandBTheta[kNumBaseParameters] = {
 // position ranges (interval range analysis, rounded outwards): cross_term: bound.
 inline constexpr bool kModelBandCrossTermIsBound = true;
 inline constexpr double kModelBandCrossTermBound[kDof] = {0.07308747426301702, 0.06580766845068789, 0.022336166375873538, 0.018112796544952996, 0.0013842061008041452, 0.0002581101326691077, 5.413589358705922e-06,};
+// The velocity terms sum over k = qd_i qd_j, qd_i^2 of |Y_kj(q) theta_b| B_Q[k] of eq. 3.36 are replaced in
+// model_band by the constant kModelBandVelocityTermBound[j] (N m), their proven upper bound over
+// the declared position ranges (interval range analysis, rounded outwards): velocity_terms: bound.
+inline constexpr bool kModelBandVelocityTermIsBound = true;
+inline constexpr double kModelBandVelocityTermBound[kDof] = {0.0026516489568303076, 0.002310111505332826, 0.0008637703102957071, 0.0006921423043123135, 6.230371886903882e-05, 8.544493630645372e-06, 9.637128148396782e-08,};
 
 // Limits and friction of every joint, from robots/lwr4_zero_pattern.yaml (the firmware's compile-time copy).
 // rad, lower position limit (joints[i].limits); robots/lwr4_zero_pattern.yaml.
@@ -530,8 +535,8 @@ void coriolis_transpose_regressor(const double (&q)[7], const double (&qd)[7], d
 // Operations: 3559 add, 6790 mul, 614 neg, 6 sin, 6 cos.
 void regressor_pieces(const double (&q)[7], double (&out)[1978]);
 
-// collision threshold B_c(q, qd, qdd) of eq. 3.36 less its run-time constants, with B_Q, B_theta and theta_b folded in and the cross term replaced by its bound kModelBandCrossTermBound.
-// Operations: 3783 add, 6051 mul, 0 neg, 6 sin, 6 cos, 302 abs.
+// collision threshold B_c(q, qd, qdd) of eq. 3.36 less its run-time constants, with B_Q, B_theta and theta_b folded in, the velocity terms replaced by their bound kModelBandVelocityTermBound, the cross term replaced by its bound kModelBandCrossTermBound.
+// Operations: 755 add, 1092 mul, 0 neg, 6 sin, 6 cos, 132 abs.
 void model_band(const double (&q)[7], const double (&qd)[7], const double (&qdd)[7], double (&out)[7]);
 
 }  // namespace tauguard::generated::lwr4_zero_pattern

@@ -1,7 +1,7 @@
 // GENERATED FILE - DO NOT EDIT.
 // Generator: tauguard-gen 1 (codegen/), fixed-point emission
 // Input: robots/lwr4_zero_pattern.yaml (FNV-1a 64: e279f1242df902f9)
-// Model band: robots/lwr4_zero_pattern_model_band.yaml (FNV-1a 64: 6dd90f189f629140)
+// Model band: robots/lwr4_zero_pattern_model_band.yaml (FNV-1a 64: 32c680700b1fa9b3)
 // Regenerate: tauguard-gen --robot robots/lwr4_zero_pattern.yaml --model-band robots/lwr4_zero_pattern_model_band.yaml --out firmware/generated (all robots: cmake --build --preset release --target regenerate)
 //
 // Integer-only model functions of robot 'lwr4_zero_pattern': int32 values in the Q formats below, int64
@@ -239,11 +239,11 @@ inline constexpr std::int8_t k_regressor_pieces_frac[1978] = {
 };
 void regressor_pieces_fx(const std::int32_t (&q_q28)[7], std::int32_t (&out)[1978], fx::Status& st);
 
-// collision threshold B_c(q, qd, qdd) of eq. 3.36 less its run-time constants, with B_Q, B_theta and theta_b folded in and the cross term replaced by its bound kModelBandCrossTermBound.
-// Operations: 3783 add, 6051 mul, 0 neg, 0 rescale, 6 sincos, 302 abs; int64 products.
-// Proven: outputs within +-7.642684590815096, |error| <= 6.985163063755598e-07 on every output (per output: lwr4_zero_pattern_model_fx_report.json).
+// collision threshold B_c(q, qd, qdd) of eq. 3.36 less its run-time constants, with B_Q, B_theta and theta_b folded in, the velocity terms replaced by their bound kModelBandVelocityTermBound, the cross term replaced by its bound kModelBandCrossTermBound.
+// Operations: 755 add, 1092 mul, 0 neg, 0 rescale, 6 sincos, 132 abs; int64 products.
+// Proven: outputs within +-15.070482464212365, |error| <= 2.336021315400912e-06 on every output (per output: lwr4_zero_pattern_model_fx_report.json).
 inline constexpr std::int8_t k_model_band_frac[7] = {
-    27, 27, 28, 28, 32, 35, 41,
+    26, 26, 27, 27, 32, 34, 41,
 };
 void model_band_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[7], const std::int32_t (&qdd)[7], std::int32_t (&out)[7], fx::Status& st);
 

@@ -1,7 +1,7 @@
 // GENERATED FILE - DO NOT EDIT.
 // Generator: tauguard-gen 1 (codegen/), fixed-point emission
 // Input: robots/lwr4_zero_pattern.yaml (FNV-1a 64: e279f1242df902f9)
-// Model band: robots/lwr4_zero_pattern_model_band.yaml (FNV-1a 64: 6dd90f189f629140)
+// Model band: robots/lwr4_zero_pattern_model_band.yaml (FNV-1a 64: 32c680700b1fa9b3)
 // Regenerate: tauguard-gen --robot robots/lwr4_zero_pattern.yaml --model-band robots/lwr4_zero_pattern_model_band.yaml --out firmware/generated (all robots: cmake --build --preset release --target regenerate)
 //
 // HOST-ONLY: proven output ranges and error bounds of the fixed-point functions, for
@@ -440,7 +440,7 @@ inline constexpr double k_regressor_pieces_bound[1978] = {
     4.287040905513129e-06, 1.3505992695694164e-06, 1.5160382358221087e-06, 2.370443278998636e-06,
 };
 inline constexpr double k_model_band_bound[7] = {
-    6.985163063755598e-07, 5.028326778816814e-07, 1.6895541279959964e-07, 1.1008795961699187e-07, 1.0309058443391425e-08, 1.4800175913455832e-09,
-    2.3534521519786976e-11,
+    2.336021315400912e-06, 1.8085735153229987e-06, 4.4426224548923175e-07, 3.743154820738299e-07, 1.3266817728451733e-08, 3.6565693443627895e-09,
+    2.034782138923956e-11,
 };
 }  // namespace tauguard::generated::lwr4_zero_pattern::fx_bounds

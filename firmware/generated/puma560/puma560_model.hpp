@@ -1,7 +1,7 @@
 // GENERATED FILE - DO NOT EDIT.
 // Generator: tauguard-gen 1 (codegen/)
 // Input: robots/puma560.yaml (FNV-1a 64: 2eb7dd8e0ba82040)
-// Model band: robots/puma560_model_band.yaml (FNV-1a 64: 77c84562687e12f8)
+// Model band: robots/puma560_model_band.yaml (FNV-1a 64: f1bf002507e8175d)
 // Regenerate: tauguard-gen --robot robots/puma560.yaml --model-band robots/puma560_model_band.yaml --out firmware/generated (all robots: cmake --build --preset release --target regenerate)
 // Robot 'puma560': 6 revolute joints, standard_dh kinematics, 40 base parameters.
 //
@@ -489,6 +489,11 @@ inline constexpr double kModelBandBTheta[kNumBaseParameters] = {
 // position ranges (interval range analysis, rounded outwards): cross_term: bound.
 inline constexpr bool kModelBandCrossTermIsBound = true;
 inline constexpr double kModelBandCrossTermBound[kDof] = {0.9827244711080447, 0.8285650674293218, 0.47325942800998216, 0.012238952653337945, 0.010235479595628693, 0.010997218338700876,};
+// The velocity terms sum over k = qd_i qd_j, qd_i^2 of |Y_kj(q) theta_b| B_Q[k] of eq. 3.36 are replaced in
+// model_band by the constant kModelBandVelocityTermBound[j] (N m), their proven upper bound over
+// the declared position ranges (interval range analysis, rounded outwards): velocity_terms: bound.
+inline constexpr bool kModelBandVelocityTermIsBound = true;
+inline constexpr double kModelBandVelocityTermBound[kDof] = {0.0026449485762595113, 0.0015499826412732533, 0.0009058287589449891, 0.00016558398212393723, 4.374845593453176e-06, 2.39246723774055e-08,};
 
 // Limits and friction of every joint, from robots/puma560.yaml (the firmware's compile-time copy).
 // rad, lower position limit (joints[i].limits); robots/puma560.yaml.
@@ -562,8 +567,8 @@ void coriolis_transpose_regressor(const double (&q)[6], const double (&qd)[6], d
 // Operations: 3295 add, 5174 mul, 288 neg, 5 sin, 5 cos.
 void regressor_pieces(const double (&q)[6], double (&out)[1981]);
 
-// collision threshold B_c(q, qd, qdd) of eq. 3.36 less its run-time constants, with B_Q, B_theta and theta_b folded in and the cross term replaced by its bound kModelBandCrossTermBound.
-// Operations: 1612 add, 2201 mul, 0 neg, 5 sin, 5 cos, 167 abs.
+// collision threshold B_c(q, qd, qdd) of eq. 3.36 less its run-time constants, with B_Q, B_theta and theta_b folded in, the velocity terms replaced by their bound kModelBandVelocityTermBound, the cross term replaced by its bound kModelBandCrossTermBound.
+// Operations: 578 add, 771 mul, 0 neg, 5 sin, 5 cos, 87 abs.
 void model_band(const double (&q)[6], const double (&qd)[6], const double (&qdd)[6], double (&out)[6]);
 
 }  // namespace tauguard::generated::puma560

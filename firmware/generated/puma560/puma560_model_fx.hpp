@@ -1,7 +1,7 @@
 // GENERATED FILE - DO NOT EDIT.
 // Generator: tauguard-gen 1 (codegen/), fixed-point emission
 // Input: robots/puma560.yaml (FNV-1a 64: 2eb7dd8e0ba82040)
-// Model band: robots/puma560_model_band.yaml (FNV-1a 64: 77c84562687e12f8)
+// Model band: robots/puma560_model_band.yaml (FNV-1a 64: f1bf002507e8175d)
 // Regenerate: tauguard-gen --robot robots/puma560.yaml --model-band robots/puma560_model_band.yaml --out firmware/generated (all robots: cmake --build --preset release --target regenerate)
 //
 // Integer-only model functions of robot 'puma560': int32 values in the Q formats below, int64
@@ -246,9 +246,9 @@ inline constexpr std::int8_t k_regressor_pieces_frac[1981] = {
 };
 void regressor_pieces_fx(const std::int32_t (&q_q28)[6], std::int32_t (&out)[1981], fx::Status& st);
 
-// collision threshold B_c(q, qd, qdd) of eq. 3.36 less its run-time constants, with B_Q, B_theta and theta_b folded in and the cross term replaced by its bound kModelBandCrossTermBound.
-// Operations: 1612 add, 2201 mul, 0 neg, 1 rescale, 5 sincos, 167 abs; int64 products.
-// Proven: outputs within +-105.48887304263043, |error| <= 1.0484511514941147e-05 on every output (per output: puma560_model_fx_report.json).
+// collision threshold B_c(q, qd, qdd) of eq. 3.36 less its run-time constants, with B_Q, B_theta and theta_b folded in, the velocity terms replaced by their bound kModelBandVelocityTermBound, the cross term replaced by its bound kModelBandCrossTermBound.
+// Operations: 578 add, 771 mul, 0 neg, 0 rescale, 5 sincos, 87 abs; int64 products.
+// Proven: outputs within +-107.63561091204474, |error| <= 1.0534588776409943e-05 on every output (per output: puma560_model_fx_report.json).
 inline constexpr std::int8_t k_model_band_frac[6] = {
     23, 23, 24, 27, 31, 31,
 };

@@ -1,7 +1,7 @@
 // GENERATED FILE - DO NOT EDIT.
 // Generator: tauguard-gen 1 (codegen/), fixed-point emission
 // Input: robots/puma560.yaml (FNV-1a 64: 2eb7dd8e0ba82040)
-// Model band: robots/puma560_model_band.yaml (FNV-1a 64: 77c84562687e12f8)
+// Model band: robots/puma560_model_band.yaml (FNV-1a 64: f1bf002507e8175d)
 // Regenerate: tauguard-gen --robot robots/puma560.yaml --model-band robots/puma560_model_band.yaml --out firmware/generated (all robots: cmake --build --preset release --target regenerate)
 //
 // HOST-ONLY: proven output ranges and error bounds of the fixed-point functions, for
@@ -453,6 +453,6 @@ inline constexpr double k_regressor_pieces_bound[1981] = {
     1.6042264804217002e-06,
 };
 inline constexpr double k_model_band_bound[6] = {
-    1.0484511514941147e-05, 4.8958740944214085e-06, 2.9720018432113048e-06, 3.819189200724481e-07, 1.1118745713166558e-08, 1.5888344065796723e-09,
+    1.0534588776409943e-05, 4.861543295609742e-06, 2.876693455459967e-06, 3.8113109151399247e-07, 1.0646805309509814e-08, 1.1231723399805263e-09,
 };
 }  // namespace tauguard::generated::puma560::fx_bounds
