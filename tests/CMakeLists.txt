@@ -97,7 +97,10 @@ if(TARGET tauguard_models_double)
   # symbol check can fail.
   add_library(detector_integer_only OBJECT firmware/detector_integer_only.cpp)
   target_link_libraries(detector_integer_only PRIVATE tauguard_detector)
-  target_compile_options(detector_integer_only PRIVATE -mgeneral-regs-only -fno-exceptions -fno-rtti)
+  # Without sanitizers even in the asan build: the check is about the firmware's own code,
+  # not the sanitizer runtime's hooks.
+  target_compile_options(detector_integer_only PRIVATE -mgeneral-regs-only -fno-exceptions -fno-rtti
+                         -fno-sanitize=all)
   add_library(detector_uses_heap OBJECT firmware/uses_heap.cpp)
   add_test(NAME firmware_detector_has_no_heap_exceptions_rtti_stdio
            COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DOBJECT=$<TARGET_OBJECTS:detector_integer_only>

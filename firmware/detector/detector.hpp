@@ -141,8 +141,9 @@ class Detector {
         const S us = A::sub(A::add(in.tau_s[j], model, st), out_.tau_fr_link[j], st);
         out_.r_s[j] = sensor_observer_[j].step(phi, w, kp, p[j], us, st);
       }
-      // Lags of the thresholds' friction terms (computed whether or not a family uses
-      // them, so that enabling a family never changes another's numbers).
+      // Lags of the thresholds' friction and table terms, stepped every cycle whichever
+      // families are enabled: a lag's value is its whole history, so every family's band
+      // edges in Output stay meaningful, and the cycle's cost does not depend on them.
       friction_lag_[j].step(phi, w, out_.tau_fr[j], st);
       sign_lag_[j].step(phi, w, A::unit(A::sign(out_.qd[j])), st);
       const int bin = velocity_bin(out_.qd[j], st);

@@ -1,20 +1,32 @@
 # Fails when an object file refers to the heap, exceptions, RTTI or stdio: the firmware's
 # safety subset. Run as: cmake -DNM=<nm> -DOBJECT=<file.o> -P check_firmware_symbols.cmake
 # The undefined symbols are what the object needs from outside: any of these means the
-# code allocates, throws, uses typeid/dynamic_cast or prints.
+# code allocates, throws, uses typeid/dynamic_cast or prints. Whole (demangled) symbol
+# names are compared, so that e.g. a sanitizer's __asan_stack_malloc_1 is not taken for
+# malloc.
 execute_process(COMMAND ${NM} -C -u ${OBJECT} OUTPUT_VARIABLE undefined RESULT_VARIABLE rc)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "nm failed on ${OBJECT}")
 endif()
-set(forbidden "operator new" "operator delete" "malloc" "calloc" "realloc" "free"
-              "__cxa_allocate_exception" "__cxa_throw" "__cxa_begin_catch" "__gxx_personality"
-              "typeinfo" "__dynamic_cast" "printf" "puts" "fwrite" "std::cout" "fopen")
+set(forbidden_regex
+    "^(malloc|calloc|realloc|free|aligned_alloc|posix_memalign)$"
+    "^operator (new|delete)"
+    "^__cxa_(allocate_exception|throw|begin_catch|rethrow)$"
+    "^__gxx_personality"
+    "^typeinfo "
+    "^__dynamic_cast$"
+    "^(printf|fprintf|sprintf|snprintf|puts|putchar|fputs|fwrite|fopen|fclose)$"
+    "^std::(cout|cerr|clog)$")
+string(REPLACE "\n" ";" lines "${undefined}")
 set(found "")
-foreach(sym IN LISTS forbidden)
-  string(FIND "${undefined}" "${sym}" at)
-  if(NOT at EQUAL -1)
-    list(APPEND found "${sym}")
-  endif()
+foreach(line IN LISTS lines)
+  # nm -u prints "                 U name"; keep the name.
+  string(REGEX REPLACE "^ *U +" "" sym "${line}")
+  foreach(re IN LISTS forbidden_regex)
+    if(sym MATCHES "${re}")
+      list(APPEND found "${sym}")
+    endif()
+  endforeach()
 endforeach()
 if(found)
   message(FATAL_ERROR "${OBJECT} uses forbidden symbols: ${found}")
