@@ -88,6 +88,7 @@ if(TARGET tauguard_models_double)
     tauguard_test(test_detector_${suite} firmware/test_detector_${suite}.cpp)
     target_link_libraries(test_detector_${suite} PRIVATE tauguard_detector)
   endforeach()
+  target_link_libraries(test_detector_signals PRIVATE tauguard_filters)
   add_executable(bench_detector benchmarks/bench_detector.cpp)
   target_link_libraries(bench_detector PRIVATE tauguard_test_support tauguard_detector benchmark::benchmark)
 

@@ -150,19 +150,21 @@ SosDesign butterworth_design(int order, double cutoff_hz, double rate_hz) {
   return d;
 }
 
-double magnitude_at(const SosDesign& d, double f_hz, double rate_hz) {
+std::complex<double> response_at(const SosDesign& d, double f_hz, double rate_hz) {
   check_design(d);
   if (!std::isfinite(rate_hz) || !(rate_hz > 0))
     throw std::invalid_argument("sample rate rate_hz = " + text(rate_hz) + " must be finite and > 0");
   if (!std::isfinite(f_hz)) throw std::invalid_argument("frequency f_hz = " + text(f_hz) + " must be finite");
   const std::complex<double> w = std::polar(1.0, -2 * std::numbers::pi * f_hz / rate_hz);
-  double m = 1;
+  std::complex<double> h = 1;
   for (int i = 0; i < d.sections; ++i) {
     const SosSection& s = d.section[i];
-    m *= std::abs(poly(s.b0, s.b1, s.b2, w)) / std::abs(poly(1, s.a1, s.a2, w));
+    h *= poly(s.b0, s.b1, s.b2, w) / poly(1, s.a1, s.a2, w);
   }
-  return m;
+  return h;
 }
+
+double magnitude_at(const SosDesign& d, double f_hz, double rate_hz) { return std::abs(response_at(d, f_hz, rate_hz)); }
 
 double dc_gain(const SosDesign& d) {
   check_design(d);

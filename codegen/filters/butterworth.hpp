@@ -5,6 +5,7 @@
 // shipped designs; the tauguard-filter tool emits them as constants.
 #pragma once
 
+#include <complex>
 #include <cstdint>
 #include <vector>
 
@@ -43,7 +44,8 @@ detector::SosSectionQ29 quantize_section_q29(const detector::SosSection& s);
 // that Q29 cannot resolve the poles' distance from the unit circle).
 detector::SosDesign butterworth_design(int order, double cutoff_hz, double rate_hz);
 
-// |H(e^{i 2 pi f / rate})| of the double-precision cascade.
+// H(e^{i 2 pi f / rate}) of the double-precision cascade, and its magnitude.
+std::complex<double> response_at(const detector::SosDesign& d, double f_hz, double rate_hz);
 double magnitude_at(const detector::SosDesign& d, double f_hz, double rate_hz);
 
 // H(1) of the double-precision cascade, and of the Q29 cascade computed exactly from the

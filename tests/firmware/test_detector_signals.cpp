@@ -12,6 +12,7 @@
 #include "detector/config.hpp"
 #include "detector/friction.hpp"
 #include "detector/sos_filter.hpp"
+#include "filters/butterworth.hpp"
 #include "filters/butterworth5_20hz_1khz.hpp"
 #include "support/detector_harness.hpp"
 
@@ -25,17 +26,6 @@ TYPED_TEST_SUITE(Signals, Arithmetics);
 
 constexpr double kT = 1e-3;
 
-// The designed cascade's frequency response, from its double coefficients.
-std::complex<double> response(const SosDesign& d, double f_hz) {
-  const std::complex<double> z = std::polar(1.0, -2 * M_PI * f_hz * kT);  // z^-1
-  std::complex<double> h = 1;
-  for (int i = 0; i < d.sections; ++i) {
-    const SosSection& s = d.section[i];
-    h *= (s.b0 + s.b1 * z + s.b2 * z * z) / (1.0 + s.a1 * z + s.a2 * z * z);
-  }
-  return h;
-}
-
 TYPED_TEST(Signals, VelocityFilterHasUnitDcGainAndItsDesignedResponse) {
   using A = TypeParam;
   const SosDesign& d = generated::filters::kButterworth5_20Hz1Khz;
@@ -43,7 +33,7 @@ TYPED_TEST(Signals, VelocityFilterHasUnitDcGainAndItsDesignedResponse) {
   SosFilter<A, 4> ramp{}, sine{};
   const double f = 5.0, amp = 0.8;
   double worst_ramp = 0, worst_sine = 0;
-  const std::complex<double> h = response(d, f);
+  const std::complex<double> h = codegen::filters::response_at(d, f, 1 / kT);
   for (int k = 0; k < 4000; ++k) {
     const double t = k * kT;
     const double v = test::to_double<A>(ramp.step(d, A::signal(0.5), st));

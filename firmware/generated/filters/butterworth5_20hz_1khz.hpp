@@ -6,7 +6,7 @@
 // Design: digital Butterworth low-pass, order 5, cutoff 20 Hz, sample rate 1000 Hz (period 1.000000 ms),
 //   bilinear transform with the cutoff prewarped: Omega = 2 fs tan(pi fc/fs) = 125.82933450729952 rad/s;
 //   3 section(s) (2 second-order, 1 first-order), each with unit DC gain, ordered by increasing pole radius.
-// -3 dB check: |H(f_c)| = 0.70710678118655201 (1/sqrt(2) = 0.70710678118654746), -3.010300 dB
+// -3 dB check: |H(f_c)| = 0.70710678118655179 (1/sqrt(2) = 0.70710678118654746), -3.010300 dB
 // DC gain: double cascade 1.0, Q29 cascade 1.0 (error 0.0)
 // Group delay at DC: 25.717913793083408 samples = 25.717914 ms (Q29 cascade: 25.717914805287318 samples)
 //

@@ -6,7 +6,7 @@
 // Design: digital Butterworth low-pass, order 5, cutoff 20 Hz, sample rate 333.3333333333333 Hz (period 3.000000 ms),
 //   bilinear transform with the cutoff prewarped: Omega = 2 fs tan(pi fc/fs) = 127.17346814571117 rad/s;
 //   3 section(s) (2 second-order, 1 first-order), each with unit DC gain, ordered by increasing pole radius.
-// -3 dB check: |H(f_c)| = 0.70710678118654724 (1/sqrt(2) = 0.70710678118654746), -3.010300 dB
+// -3 dB check: |H(f_c)| = 0.70710678118654702 (1/sqrt(2) = 0.70710678118654746), -3.010300 dB
 // DC gain: double cascade 1.0, Q29 cascade 1.0 (error 0.0)
 // Group delay at DC: 8.4820312095077597 samples = 25.446094 ms (Q29 cascade: 8.4820312492026684 samples)
 //
