@@ -78,6 +78,7 @@ struct Config {
   FrictionConfig<Arith> motor_friction[N] = {}, link_friction[N] = {};
 
   bool enabled[kNumFamilies][N] = {};
+  std::uint8_t enabled_families = 0;  // family bits enabled on at least one joint
   C contact_ratio[kNumFamilies] = {};
   bool contact_on[kNumFamilies] = {};
   S constant_beta[N] = {}, constant_sensor_beta[N] = {};
@@ -161,7 +162,10 @@ constexpr Config<Arith, N> quantize(const Parameters<N>& p) {
   for (int f = 0; f < kNumFamilies; ++f) {
     c.contact_ratio[f] = Arith::coef(p.contact_ratio[f]);
     c.contact_on[f] = p.contact_ratio[f] > 0;
-    for (int j = 0; j < N; ++j) c.enabled[f][j] = p.enabled[f][j];
+    for (int j = 0; j < N; ++j) {
+      c.enabled[f][j] = p.enabled[f][j];
+      if (p.enabled[f][j]) c.enabled_families = static_cast<std::uint8_t>(c.enabled_families | (1u << f));
+    }
   }
   c.inv_bin_width = Arith::coef(1.0 / p.velocity_bin_width);
   c.velocity_bins = p.velocity_bins;

@@ -151,7 +151,7 @@ class Detector {
       sfe_lag_[j].step(phi, w, cfg_.velocity_sensor_table[j].model_error[bin], st);
       bin_[j] = bin;
     }
-    if (any_enabled(Family::kModelBased)) {
+    if (cfg_.enabled_families & family_bit(Family::kModelBased)) {
       S tau[N];
       Model::inverse_dynamics(in.q, out_.qd, out_.qdd, tau, st);
       S band[N];
@@ -176,12 +176,6 @@ class Detector {
     return b;
   }
 
-  bool any_enabled(Family f) const {
-    for (int j = 0; j < N; ++j) {
-      if (cfg_.enabled[static_cast<int>(f)][j]) return true;
-    }
-    return false;
-  }
 
   void set_band(Family f, int j, S lower, S upper) {
     out_.lower[static_cast<int>(f)][j] = lower;
@@ -245,14 +239,9 @@ class Detector {
 
   void decide(std::uint32_t faults) {
     std::uint8_t crossing = 0;
-    std::uint8_t enabled = 0;
+    const std::uint8_t enabled = cfg_.enabled_families;
     out_.candidate_joint = -1;
-    for (int j = 0; j < N; ++j) {
-      crossing = static_cast<std::uint8_t>(crossing | out_.crossed[j]);
-      for (int f = 0; f < kNumFamilies; ++f) {
-        if (cfg_.enabled[f][j]) enabled = static_cast<std::uint8_t>(enabled | family_bit(static_cast<Family>(f)));
-      }
-    }
+    for (int j = 0; j < N; ++j) crossing = static_cast<std::uint8_t>(crossing | out_.crossed[j]);
     out_.families_crossing = crossing;
 
     std::uint8_t deciding = 0;  // the families whose verdict counts
