@@ -26,4 +26,5 @@ enable_testing()
 
 add_subdirectory(codegen)
 add_subdirectory(firmware)
+add_subdirectory(host_sim)
 add_subdirectory(tests)

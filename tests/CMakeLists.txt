@@ -112,3 +112,6 @@ if(TARGET tauguard_models_double)
   set_tests_properties(firmware_symbol_check_detects_heap PROPERTIES WILL_FAIL TRUE)
   add_dependencies(test_detector_decision detector_integer_only detector_uses_heap)
 endif()
+
+# host_sim/: plant, motion, contacts, scenes (one file per room).
+add_subdirectory(host_sim)

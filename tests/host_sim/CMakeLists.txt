@@ -1,0 +1,2 @@
+# Suites of host_sim/, one file per room.
+include(${CMAKE_CURRENT_SOURCE_DIR}/plant.cmake)
