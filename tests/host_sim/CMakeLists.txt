@@ -1,2 +1,3 @@
 # Suites of host_sim/, one file per room.
 include(${CMAKE_CURRENT_SOURCE_DIR}/plant.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/motion.cmake)
