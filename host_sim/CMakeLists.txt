@@ -2,3 +2,4 @@
 # the firmware detector. One folder per room; each has its own CMakeLists.txt.
 add_subdirectory(plant)
 add_subdirectory(motion)
+add_subdirectory(contact)
