@@ -3,3 +3,8 @@
 add_subdirectory(plant)
 add_subdirectory(motion)
 add_subdirectory(contact)
+if(TARGET tauguard_models_fixed)
+  # Scenes run the detector, which needs the generated models of firmware/generated/.
+  add_subdirectory(scene)
+  add_subdirectory(app)
+endif()

@@ -1,0 +1,219 @@
+// tauguard-sim: runs a scene (host_sim/scenes/*.yaml) through the simulated robot and the
+// firmware detector, and writes its results table (Markdown, CSV) and plots (PNG).
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <stdexcept>
+#include <vector>
+#include <string>
+
+#include "scene/campaign.hpp"
+#include "scene/plots.hpp"
+#include "scene/report.hpp"
+#include "scene/run_scene.hpp"
+#include "scene/scene_spec.hpp"
+
+namespace {
+
+constexpr const char* kUsage = R"(Usage: tauguard-sim SCENE.yaml [options]
+       tauguard-sim CAMPAIGN.yaml [options]
+
+Runs a tauguard-scene-1 scene (host_sim/scenes/) end to end: the simulated robot (its own
+rigid-body dynamics, friction, sensors) under its controller follows the scene's trajectory,
+the scene's collisions push on it, and the firmware detector (fixed point unless --double)
+watches the sensor data at the control rate. Every threshold family is scored against the
+true contacts: detections, misses, false alarms, delays and the isolated link.
+A tauguard-campaign-1 file instead runs many randomised collisions on random motion, plus
+collision-free runs, as independent scenes spread over the cores, scored as one.
+
+Options:
+  --out DIR         where the results go (default: sim-results/<scene name>)
+  --seed N          override the scene's seed (model error, sensor noise, random motion)
+  --duration S      simulate S seconds instead of the scene's duration
+  --reaction R      none, stop or gravity: what the controller does after a detection
+  --double          run the detector's double-precision twin instead of the fixed point
+  --no-plots        do not draw the PNGs (gnuplot is then not needed)
+  --quiet           no progress line, only the file list
+  --jobs N          campaigns: runs in parallel (default: one per hardware thread)
+  --help            this text
+
+Writes DIR/<scene>_results.md, <scene>_summary.csv (one row per family),
+<scene>_events.csv (one row per collision and family), and <scene>_<family>.png with
+<scene>_trace.dat and <scene>_plots.gp (rerun: gnuplot <scene>_plots.gp). Prints the
+results table, the files, and the simulation speed (simulated s per wall s). A campaign
+writes the same three tables (no plots) under the campaign's name.
+Exit status: 0 done, 1 a run-time failure, 2 a bad command line or scene file.
+)";
+
+int usage_error(const std::string& what) {
+  std::fprintf(stderr, "tauguard-sim: %s\nRun 'tauguard-sim --help' for usage.\n", what.c_str());
+  return 2;
+}
+
+bool write_file(const std::string& path, const std::string& text) {
+  std::ofstream f(path);
+  f << text;
+  return static_cast<bool>(f);
+}
+
+int run_campaign_command(const std::string& path, std::string out_dir, tauguard::sim::RunOptions opt,
+                         std::optional<unsigned long long> seed, int jobs, bool quiet) {
+  using namespace tauguard::sim;
+  CampaignSpec campaign;
+  try {
+    campaign = load_campaign(path);
+    if (seed) campaign.seed = *seed;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "tauguard-sim: %s\n", e.what());
+    return 2;
+  }
+  if (out_dir.empty()) out_dir = "sim-results/" + campaign.name;
+  try {
+    std::filesystem::create_directories(out_dir);
+    const auto progress = [&](int done, int total, double simulated, double wall) {
+      if (quiet) return;
+      std::fprintf(stderr, "  %s: run %d of %d done, %.0f s simulated in %.1f s wall (%.1fx real time)\n",
+                   campaign.name.c_str(), done, total, simulated, wall, wall > 0 ? simulated / wall : 0.0);
+    };
+    const CampaignResult r = run_campaign(campaign, opt, jobs, progress);
+    const ReportHeader header{campaign.name, campaign.file, campaign.base.robot, campaign.seed,
+                              opt.fixed_point ? "fixed" : "double"};
+    const std::string md = results_markdown(header, r.score);
+    const std::string base = out_dir + "/" + campaign.name;
+    const std::vector<std::string> files = {base + "_results.md", base + "_summary.csv", base + "_events.csv"};
+    if (!write_file(files[0], md) || !write_file(files[1], summary_csv(r.score)) ||
+        !write_file(files[2], events_csv(r.score))) {
+      throw std::runtime_error("cannot write the results into " + out_dir);
+    }
+    if (!quiet) std::fputs(md.c_str(), stdout);
+    std::printf("\n%s: %zu runs, %.1f s simulated in %.2f s wall on %d threads: %.1f times real time "
+                "(%.1f per CPU second)\n",
+                campaign.name.c_str(), r.runs.size(), r.simulated_s, r.wall_s, r.jobs,
+                r.wall_s > 0 ? r.simulated_s / r.wall_s : 0.0, r.cpu_s > 0 ? r.simulated_s / r.cpu_s : 0.0);
+    if (r.faults_seen != 0) std::printf("detector faults seen: bits 0x%02x (docs/detector.md lists the codes)\n", r.faults_seen);
+    std::printf("results:\n");
+    for (const auto& f : files) std::printf("  %s\n", f.c_str());
+  } catch (const SceneError& e) {
+    std::fprintf(stderr, "tauguard-sim: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "tauguard-sim: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace tauguard::sim;
+  std::string scene_path, out_dir;
+  RunOptions opt;
+  bool plots = true, quiet = false;
+  int jobs = 0;
+  std::optional<unsigned long long> seed;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const auto value = [&](const char* name) -> std::string {
+      if (i + 1 >= argc) throw std::invalid_argument(std::string(name) + " needs a value");
+      return argv[++i];
+    };
+    try {
+      if (a == "--help" || a == "-h") {
+        std::fputs(kUsage, stdout);
+        return 0;
+      } else if (a == "--out") {
+        out_dir = value("--out");
+      } else if (a == "--seed") {
+        const std::string v = value("--seed");
+        std::size_t used = 0;
+        seed = std::stoull(v, &used);
+        if (used != v.size()) throw std::invalid_argument("--seed: not a whole number: '" + v + "'");
+      } else if (a == "--duration") {
+        const std::string v = value("--duration");
+        std::size_t used = 0;
+        opt.duration_s = std::stod(v, &used);
+        if (used != v.size() || !(opt.duration_s > 0)) throw std::invalid_argument("--duration: not a positive number: '" + v + "'");
+      } else if (a == "--reaction") {
+        opt.reaction = value("--reaction");
+        if (opt.reaction != "none" && opt.reaction != "stop" && opt.reaction != "gravity") {
+          throw std::invalid_argument("--reaction must be none, stop or gravity, got '" + opt.reaction + "'");
+        }
+      } else if (a == "--jobs") {
+        const std::string v = value("--jobs");
+        std::size_t used = 0;
+        jobs = std::stoi(v, &used);
+        if (used != v.size() || jobs < 1) throw std::invalid_argument("--jobs: not a whole number >= 1: '" + v + "'");
+      } else if (a == "--double") {
+        opt.fixed_point = false;
+      } else if (a == "--no-plots") {
+        plots = false;
+      } else if (a == "--quiet") {
+        quiet = true;
+      } else if (!a.empty() && a[0] == '-') {
+        return usage_error("unknown option '" + a + "'");
+      } else if (scene_path.empty()) {
+        scene_path = a;
+      } else {
+        return usage_error("more than one scene file: '" + scene_path + "' and '" + a + "'");
+      }
+    } catch (const std::exception& e) {
+      return usage_error(e.what());
+    }
+  }
+  if (scene_path.empty()) return usage_error("no scene file given");
+  opt.progress = !quiet;
+  opt.record_trace = plots;
+
+  if (is_campaign_file(scene_path)) return run_campaign_command(scene_path, out_dir, opt, seed, jobs, quiet);
+
+  SceneSpec scene;
+  try {
+    scene = load_scene(scene_path);
+    if (seed) scene.seed = *seed;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "tauguard-sim: %s\n", e.what());
+    return 2;
+  }
+  if (out_dir.empty()) out_dir = "sim-results/" + scene.name;
+  try {
+    std::filesystem::create_directories(out_dir);
+    RunResult run = run_scene(scene, opt);
+    const ReportHeader header{scene.name, scene.file, run.robot, scene.seed, opt.fixed_point ? "fixed" : "double"};
+    const std::string md = results_markdown(header, run.score);
+    const std::string base = out_dir + "/" + scene.name;
+    std::vector<std::string> files = {base + "_results.md", base + "_summary.csv", base + "_events.csv"};
+    if (!write_file(files[0], md) || !write_file(files[1], summary_csv(run.score)) ||
+        !write_file(files[2], events_csv(run.score))) {
+      throw std::runtime_error("cannot write the results into " + out_dir);
+    }
+    if (plots) {
+      run.plot.out_dir = out_dir;
+      run.plot.scene = scene.name;
+      for (const auto& png : write_plots(run.plot, run.trace, run.score)) files.push_back(png);
+    }
+    if (!quiet) std::fputs(md.c_str(), stdout);
+    std::printf("\n%s: %.1f s simulated in %.2f s wall: %.1f times real time (%llu cycles%s)\n", scene.name.c_str(),
+                run.simulated_s, run.wall_s, run.wall_s > 0 ? run.simulated_s / run.wall_s : 0.0,
+                static_cast<unsigned long long>(run.cycles), opt.fixed_point ? ", fixed-point detector" : ", double detector");
+    if (run.faults_seen != 0) {
+      std::printf("detector faults seen: bits 0x%02x in %llu cycles (docs/detector.md lists the codes)\n",
+                  run.faults_seen, static_cast<unsigned long long>(run.fault_cycles));
+    }
+    if (run.reacted) std::printf("reaction '%s' at %.3f s\n", (opt.reaction.empty() ? scene.reaction : opt.reaction).c_str(), run.reaction_time_s);
+    std::printf("peak contact force: %.1f N\n", run.peak_contact_force_N);
+    std::printf("results:\n");
+    for (const auto& f : files) std::printf("  %s\n", f.c_str());
+  } catch (const SceneError& e) {
+    std::fprintf(stderr, "tauguard-sim: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "tauguard-sim: %s\n", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -1,0 +1,124 @@
+#include "scene/plots.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <stdexcept>
+
+namespace tauguard::sim {
+
+int family_residual(int family) {
+  switch (family) {
+    case 1:  // constant_sensor
+    case 4:  // velocity_sensor
+      return 1;
+    case 2:  // model_based
+      return 2;
+    default:
+      return 0;
+  }
+}
+
+const char* residual_name(int residual) {
+  static constexpr const char* kNames[3] = {"r (motor torque, eq. 4.4)", "r_s (torque sensor, eq. 4.9)",
+                                            "tau_c (direct estimate, eq. 3.16)"};
+  return kNames[residual];
+}
+
+namespace {
+
+constexpr int kFieldsPerJoint = 16;  // r, r_s, tau_c, tau_ext, lower[6], upper[6]
+
+// 1-based gnuplot column of field k of joint j.
+int column(int j, int k) { return 2 + kFieldsPerJoint * j + k; }
+
+void write_data(const std::string& path, const Trace& trace) {
+  std::ofstream f(path);
+  if (!f) throw std::runtime_error("cannot write " + path);
+  f << "# t";
+  for (int j = 0; j < trace.dof(); ++j) {
+    f << " r" << j + 1 << " r_s" << j + 1 << " tau_c" << j + 1 << " tau_ext" << j + 1;
+    for (int b = 0; b < 2; ++b) {
+      for (int fam = 0; fam < 6; ++fam) f << (b == 0 ? " lower" : " upper") << fam << "_" << j + 1;
+    }
+  }
+  f << "\n";
+  char buf[32];
+  for (const TraceSample& s : trace.samples()) {
+    std::snprintf(buf, sizeof buf, "%.4f", s.t);
+    f << buf;
+    for (int j = 0; j < trace.dof(); ++j) {
+      const auto u = static_cast<std::size_t>(j);
+      for (float v : {s.r[u], s.r_s[u], s.tau_c[u], s.tau_ext[u]}) {
+        std::snprintf(buf, sizeof buf, " %.5g", static_cast<double>(v));
+        f << buf;
+      }
+      for (const auto* band : {&s.lower, &s.upper}) {
+        for (int fam = 0; fam < 6; ++fam) {
+          std::snprintf(buf, sizeof buf, " %.5g", static_cast<double>((*band)[static_cast<std::size_t>(fam)][u]));
+          f << buf;
+        }
+      }
+    }
+    f << "\n";
+  }
+}
+
+}  // namespace
+
+std::vector<std::string> write_plots(const PlotRequest& req, const Trace& trace, const ScoreResult& score) {
+  const std::string base = req.out_dir + "/" + req.scene;
+  const std::string data = base + "_trace.dat";
+  const std::string script = base + "_plots.gp";
+  write_data(data, trace);
+
+  std::vector<std::string> pngs;
+  std::ofstream g(script);
+  if (!g) throw std::runtime_error("cannot write " + script);
+  g << "# Plots of scene " << req.scene << ", written by tauguard-sim; rerun with: gnuplot " << script << "\n";
+  g << "datafile = '" << data << "'\n";
+  g << "set grid\nset key top right horizontal font ',9'\nset xlabel 'time (s)'\nset ylabel 'N m'\n";
+  // The true contact intervals, shaded in every panel.
+  std::string rects;
+  for (const CollisionEvent& e : score.events) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "set object rect from %.4f, graph 0 to %.4f, graph 1 fc rgb '#ffd0d0' fs solid 1.0 noborder behind\n",
+                  e.start_s, e.end_s);
+    rects += buf;
+  }
+  for (int fam = 0; fam < 6; ++fam) {
+    std::vector<int> joints;
+    for (int j = 0; j < trace.dof(); ++j) {
+      if (req.joints_per_family[static_cast<std::size_t>(fam)][static_cast<std::size_t>(j)]) joints.push_back(j);
+    }
+    if (joints.empty()) continue;
+    const std::string png = base + "_" + column_name(fam) + ".png";
+    pngs.push_back(png);
+    const int res = family_residual(fam);
+    g << "\n# family " << column_name(fam) << "\n";
+    g << "set terminal pngcairo size 1400," << 80 + 260 * static_cast<int>(joints.size()) << " font ',10'\n";
+    g << "set output '" << png << "'\n";
+    g << "unset object\n" << rects;
+    g << "set multiplot layout " << joints.size() << ",1 title '" << req.scene << ": " << column_name(fam)
+      << " band on " << residual_name(res) << "; shaded: true contact'\n";
+    for (int j : joints) {
+      g << "set title 'joint " << j + 1 << "'\n";
+      g << "plot datafile using 1:" << column(j, 3) << " with lines lc rgb '#999999' title 'true external torque', \\\n"
+        << "     '' using 1:" << column(j, res) << " with lines lc rgb '#0044cc' title 'residual', \\\n"
+        << "     '' using 1:" << column(j, 4 + fam) << " with lines lc rgb '#cc2200' dt 2 title 'band', \\\n"
+        << "     '' using 1:" << column(j, 10 + fam) << " with lines lc rgb '#cc2200' dt 2 notitle\n";
+    }
+    g << "unset multiplot\nset output\n";
+  }
+  g.close();
+  if (pngs.empty()) return pngs;
+  if (std::system("command -v gnuplot >/dev/null 2>&1") != 0) {
+    throw std::runtime_error("gnuplot not found (Debian package gnuplot-nox; bash toolchain/install-deps.sh installs "
+                             "it); the data and script are in " + data + " and " + script);
+  }
+  const std::string cmd = "gnuplot '" + script + "'";
+  if (std::system(cmd.c_str()) != 0) throw std::runtime_error("plotting failed: " + cmd);
+  return pngs;
+}
+
+}  // namespace tauguard::sim

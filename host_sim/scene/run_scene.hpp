@@ -1,0 +1,50 @@
+// Running a scene: the plant under its controller follows the trajectory, the collisions
+// push on it, and the firmware detector (the same sources as the MCU build, fed through the
+// same Input structure at the control rate) watches the quantised sensor data. Every cycle
+// is scored against the ground truth (scene/score.hpp) and, decimated, traced for plots.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "motion/trajectory.hpp"
+#include "scene/plots.hpp"
+#include "scene/scene_spec.hpp"
+#include "scene/score.hpp"
+#include "scene/trace.hpp"
+
+namespace tauguard::sim {
+
+struct RunOptions {
+  bool fixed_point = true;   // false: the detector's double-precision twin
+  bool record_trace = true;
+  int trace_points = 20000;  // at most about this many traced cycles
+  bool progress = true;      // a progress line on stderr for runs longer than a few seconds
+  double duration_s = 0;     // > 0 overrides the scene's duration
+  std::string reaction;      // non-empty overrides the scene's reaction
+  // Non-null: this trajectory instead of the scene's file (campaigns draw one per run).
+  const Trajectory* trajectory = nullptr;
+};
+
+struct RunResult {
+  ScoreResult score;
+  Trace trace;
+  PlotRequest plot;          // which joints each family watches (out_dir, scene unset)
+  std::string robot;
+  double simulated_s = 0;
+  double wall_s = 0;
+  std::uint64_t cycles = 0;
+  std::uint32_t faults_seen = 0;  // OR of the detector's fault bits over the run
+  std::uint64_t fault_cycles = 0; // cycles with any fault bit
+  double peak_contact_force_N = 0;
+  bool reacted = false;            // the reaction was triggered
+  double reaction_time_s = 0;
+};
+
+// Throws SceneError (bad scene) or std::runtime_error (e.g. a robot without a detector).
+RunResult run_scene(const SceneSpec& scene, const RunOptions& options);
+
+// Robots that have a generated detector model (firmware/detector/models/).
+const char* supported_robots();
+
+}  // namespace tauguard::sim

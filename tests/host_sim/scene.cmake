@@ -1,0 +1,20 @@
+# tests of host_sim/scene/ and the tauguard-sim program.
+tauguard_test(test_scene_score test_scene_score.cpp)
+target_link_libraries(test_scene_score PRIVATE tauguard_sim_scene)
+tauguard_test(test_scene_file test_scene_file.cpp)
+target_link_libraries(test_scene_file PRIVATE tauguard_sim_scene)
+tauguard_test(test_scene_run test_scene_run.cpp)
+target_link_libraries(test_scene_run PRIVATE tauguard_sim_scene)
+
+# The program as a user runs it: --help, a bad scene's message, and the CI scene end to end
+# (its tables and plots written).
+add_test(NAME sim_help COMMAND $<TARGET_FILE:tauguard-sim> --help)
+set_tests_properties(sim_help PROPERTIES PASS_REGULAR_EXPRESSION "Usage: tauguard-sim SCENE.yaml")
+add_test(NAME sim_rejects_unknown_option COMMAND $<TARGET_FILE:tauguard-sim> --frobnicate)
+set_tests_properties(sim_rejects_unknown_option PROPERTIES WILL_FAIL TRUE)
+add_test(NAME sim_runs_ci_scene
+         COMMAND $<TARGET_FILE:tauguard-sim> host_sim/scenes/ci-short-lwr.yaml --quiet
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/sim_ci_scene
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(sim_runs_ci_scene PROPERTIES
+                     PASS_REGULAR_EXPRESSION "ci-short-lwr_constant.png")

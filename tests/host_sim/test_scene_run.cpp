@@ -1,0 +1,159 @@
+// Scenes end to end (host_sim/scene/run_scene.hpp): the CI regression scene, determinism per
+// seed, and the ground-truth contact intervals against the forces the scene applies.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include <filesystem>
+#include <fstream>
+
+#include "scene/campaign.hpp"
+#include "scene/run_scene.hpp"
+#include "scene/scene_spec.hpp"
+
+namespace tauguard::sim {
+namespace {
+
+const std::string kRoot = TAUGUARD_SOURCE_DIR;
+
+RunOptions quiet() {
+  RunOptions o;
+  o.progress = false;
+  return o;
+}
+
+// Loose margins on purpose: this catches a broken detector, plant or scoring, not a
+// change of a few per cent in a delay.
+TEST(SceneRun, CiSceneHasNoFalseAlarmOfTheConstantThresholdAndDetectsTheLargePush) {
+  const SceneSpec s = load_scene(kRoot + "/host_sim/scenes/ci-short-lwr.yaml");
+  const RunResult r = run_scene(s, quiet());
+  ASSERT_EQ(r.score.events.size(), 1u);
+  const auto& constant = r.score.summary[0];
+  EXPECT_EQ(constant.false_alarms, 0);
+  EXPECT_EQ(constant.detected, 1);
+  ASSERT_TRUE(constant.delay_max_s.has_value());
+  EXPECT_LT(*constant.delay_max_s, 0.3);
+  EXPECT_EQ(r.score.summary[kCombinedColumn].detected, 1);
+  EXPECT_EQ(r.score.results[0][0].candidate_joint, 4);  // the push is on link 4
+  EXPECT_EQ(r.faults_seen, 0u) << "the detector's monitors fired in a scene that should not trip them";
+  EXPECT_GT(r.score.collision_free_s, 8.0);
+}
+
+TEST(SceneRun, SameSeedSameRunOtherSeedOtherRun) {
+  SceneSpec s = load_scene(kRoot + "/host_sim/scenes/ci-short-lwr.yaml");
+  RunOptions o = quiet();
+  o.duration_s = 2.0;
+  const RunResult a = run_scene(s, o);
+  const RunResult b = run_scene(s, o);
+  ASSERT_EQ(a.trace.samples().size(), b.trace.samples().size());
+  ASSERT_GT(a.trace.samples().size(), 100u);
+  double diff_same = 0;
+  for (std::size_t i = 0; i < a.trace.samples().size(); ++i) {
+    for (int j = 0; j < 7; ++j) {
+      diff_same = std::max(diff_same, double(std::fabs(a.trace.samples()[i].r[j] - b.trace.samples()[i].r[j])));
+      diff_same = std::max(diff_same, double(std::fabs(a.trace.samples()[i].r_s[j] - b.trace.samples()[i].r_s[j])));
+    }
+  }
+  EXPECT_EQ(diff_same, 0.0);
+  s.seed += 1;  // other model error, other sensor noise, other random motion
+  const RunResult c = run_scene(s, o);
+  double diff_other = 0;
+  for (std::size_t i = 0; i < a.trace.samples().size(); ++i) {
+    for (int j = 0; j < 7; ++j) {
+      diff_other = std::max(diff_other, double(std::fabs(a.trace.samples()[i].r_s[j] - c.trace.samples()[i].r_s[j])));
+    }
+  }
+  EXPECT_GT(diff_other, 1e-3);
+}
+
+TEST(SceneRun, GroundTruthIntervalsAgreeWithTheAppliedForces) {
+  SceneSpec s = load_scene(kRoot + "/host_sim/scenes/ci-short-lwr.yaml");
+  ASSERT_EQ(s.collisions.size(), 1u);
+  // Add a half-sine impulse and a clamp to the scene's ramp; each has a known interval.
+  CollisionSpec impulse = s.collisions[0];
+  impulse.kind = "impulse";
+  impulse.peak_N = 25;
+  impulse.duration_s = 0.2;
+  impulse.start_s = 3.0;
+  CollisionSpec clamp = s.collisions[0];
+  clamp.kind = "clamp";
+  clamp.peak_N = 30;
+  clamp.rise_s = 0.1;
+  clamp.start_s = 5.0;
+  clamp.release_s = 5.6;
+  s.collisions.push_back(impulse);
+  s.collisions.push_back(clamp);
+  RunOptions o = quiet();
+  o.record_trace = false;
+  const RunResult r = run_scene(s, o);
+  ASSERT_EQ(r.score.events.size(), 3u);  // sorted by start
+  const double T = s.control_period_s;
+  const auto& e_imp = r.score.events[0];
+  const auto& e_clamp = r.score.events[1];
+  const auto& e_ramp = r.score.events[2];
+  EXPECT_EQ(e_imp.kind, "impulse");
+  EXPECT_NEAR(e_imp.start_s, 3.0, T + 1e-9);
+  EXPECT_NEAR(e_imp.end_s, 3.2, T + 1e-9);
+  EXPECT_NEAR(e_imp.peak_force_N, 25.0, 25.0 * 1e-3);  // sampled at the control rate
+  EXPECT_EQ(e_clamp.kind, "clamp");
+  EXPECT_NEAR(e_clamp.start_s, 5.0, T + 1e-9);
+  EXPECT_NEAR(e_clamp.end_s, 5.6, T + 1e-9);
+  EXPECT_DOUBLE_EQ(e_clamp.peak_force_N, 30.0);
+  EXPECT_EQ(e_ramp.kind, "ramp");
+  EXPECT_NEAR(e_ramp.start_s, 8.5, T + 1e-9);
+  EXPECT_NEAR(e_ramp.end_s, 8.5 + 0.1 + 0.3 + 0.1, T + 1e-9);
+  EXPECT_DOUBLE_EQ(e_ramp.peak_force_N, 40.0);
+  // 40 N across link 4 at 0.2 m from joint 4's axis: 8 N m on joint 4, more on joint 1's
+  // longer lever; the recorded peak is the largest over the joints.
+  EXPECT_GE(e_ramp.peak_joint_torque_Nm, 8.0 * 0.99);
+}
+
+// A small campaign: its runs are drawn from the seed, scored as one, and the result does not
+// depend on how many threads ran it.
+TEST(SceneRun, CampaignIsTheSumOfItsRunsWhateverTheThreads) {
+  const std::string path = kRoot + "/host_sim/scenes/.test_campaign.yaml";
+  {
+    std::ofstream f(path);
+    f << "format: tauguard-campaign-1\nname: test-campaign\nscene: ci-short-lwr.yaml\nseed: 2\nruns: 2\n"
+         "run_duration_s: 9\ncollisions_per_run: 2\ncollision_free_runs: 1\n"
+         "motion: {joints: [1, 2], margin_deg: 40, speed_fraction: 0.3, min_segment_s: 2}\n"
+         "collisions: {kinds: [ramp, impulse], links: [2, 4], peak_N: [20, 60], length_s: [0.2, 0.4], "
+         "first_s: 2, spacing_s: 3}\n";
+  }
+  const CampaignSpec c = load_campaign(path);
+  std::filesystem::remove(path);
+  const auto runs = campaign_runs(c);
+  ASSERT_EQ(runs.size(), 3u);
+  EXPECT_EQ(runs[0].scene.collisions.size(), 2u);
+  EXPECT_EQ(runs[2].scene.collisions.size(), 0u);  // the collision-free run
+  EXPECT_EQ(runs[0].scene.model_seed, runs[1].scene.model_seed);  // one robot
+  EXPECT_NE(runs[0].scene.seed, runs[1].scene.seed);             // its own noise per run
+  for (const auto& r : runs) {
+    for (const auto& k : r.scene.collisions) {
+      EXPECT_GE(k.peak_N, 20.0);
+      EXPECT_LE(k.peak_N, 60.0);
+      EXPECT_GE(k.start_s, 2.0);
+      EXPECT_TRUE(k.link == 2 || k.link == 4);
+    }
+  }
+  const CampaignResult one = run_campaign(c, quiet(), 1, {});
+  const CampaignResult two = run_campaign(c, quiet(), 2, {});
+  EXPECT_NEAR(one.simulated_s, 27.0, 1e-9);
+  ASSERT_EQ(one.score.events.size(), two.score.events.size());
+  int events = 0, false_alarms = 0;
+  for (const auto& r : one.runs) {
+    events += static_cast<int>(r.events.size());
+    false_alarms += r.summary[0].false_alarms;
+  }
+  EXPECT_EQ(static_cast<int>(one.score.events.size()), events);
+  EXPECT_EQ(one.score.summary[0].false_alarms, false_alarms);
+  for (int col = 0; col < kScoredColumns; ++col) {
+    EXPECT_EQ(one.score.summary[col].detected, two.score.summary[col].detected) << column_name(col);
+    EXPECT_EQ(one.score.summary[col].false_alarms, two.score.summary[col].false_alarms) << column_name(col);
+    EXPECT_EQ(one.score.summary[col].delay_median_s, two.score.summary[col].delay_median_s) << column_name(col);
+  }
+}
+
+}  // namespace
+}  // namespace tauguard::sim
