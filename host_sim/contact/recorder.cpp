@@ -28,12 +28,13 @@ void ContactRecorder::record(int contact, double t, double force_magnitude) {
     throw std::invalid_argument("ContactRecorder: contact " + std::to_string(contact) + " does not exist (0.." +
                                 std::to_string(contacts() - 1) + ")");
   State& s = state_[static_cast<std::size_t>(contact)];
-  const std::string who = "ContactRecorder: contact " + std::to_string(contact) + " at t = " + num(t) + " s: ";
-  if (!std::isfinite(t)) throw std::invalid_argument(who + "time is not finite");
+  // The message prefix is built only on failure: record() runs every cycle for every contact.
+  const auto who = [&] { return "ContactRecorder: contact " + std::to_string(contact) + " at t = " + num(t) + " s: "; };
+  if (!std::isfinite(t)) throw std::invalid_argument(who() + "time is not finite");
   if (s.any && t < s.last_t)
-    throw std::invalid_argument(who + "time goes back (previous sample at " + num(s.last_t) + " s)");
+    throw std::invalid_argument(who() + "time goes back (previous sample at " + num(s.last_t) + " s)");
   if (!(force_magnitude >= 0) || !std::isfinite(force_magnitude))
-    throw std::invalid_argument(who + "force magnitude " + num(force_magnitude) + " N is not a finite value >= 0");
+    throw std::invalid_argument(who() + "force magnitude " + num(force_magnitude) + " N is not a finite value >= 0");
   s.any = true;
   s.last_t = t;
   const bool contact_now = force_magnitude > threshold_;
