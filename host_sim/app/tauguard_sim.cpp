@@ -1,5 +1,6 @@
 // tauguard-sim: runs a scene (host_sim/scenes/*.yaml) through the simulated robot and the
 // firmware detector, and writes its results table (Markdown, CSV) and plots (PNG).
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
@@ -74,8 +75,11 @@ int run_campaign_command(const std::string& path, std::string out_dir, tauguard:
   if (out_dir.empty()) out_dir = "sim-results/" + campaign.name;
   try {
     std::filesystem::create_directories(out_dir);
+    // About ten progress lines however many runs (every run when there are few).
     const auto progress = [&](int done, int total, double simulated, double wall) {
       if (quiet) return;
+      const int every = std::max(1, total / 10);
+      if (done % every != 0 && done != total) return;
       std::fprintf(stderr, "  %s: run %d of %d done, %.0f s simulated in %.1f s wall (%.1fx real time)\n",
                    campaign.name.c_str(), done, total, simulated, wall, wall > 0 ? simulated / wall : 0.0);
     };
