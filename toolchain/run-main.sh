@@ -1,22 +1,15 @@
 #!/usr/bin/env bash
-# The main job: installs what is missing, builds the generator and runs it on the KUKA
-# LWR IV+ (with the thesis's zero pattern, then with the full CAD inertia), printing the
-# model summary: base parameters with their closed forms, operation counts, and where the
-# generated code went. Each robot's model band (robots/<robot>_model_band.yaml: the bounds
-# of the model-based collision threshold, eq. 3.36) is passed with --model-band.
-# (Until host_sim exists, this is tauguard's main job.)
+# The main job: installs what is missing, builds the simulator and runs the thesis's
+# Section 5.5 scene (host_sim/scenes/ch5-lwr.yaml) end to end: the simulated KUKA LWR IV+
+# on the Table 5.8 trajectory, pushed 10 times on link 2, watched by the fixed-point
+# firmware detector with constant and time-variant thresholds. Prints the results table
+# (in the style of the thesis's Table 5.9) and where the tables and plots were written.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash toolchain/install-deps.sh
 cmake --preset release >/dev/null
-cmake --build --preset release --target tauguard-gen
-out=build/release/generated
-for robot in lwr4_zero_pattern lwr4; do
-  band=()
-  if [ -f "robots/${robot}_model_band.yaml" ]; then band=(--model-band "robots/${robot}_model_band.yaml"); fi
-  echo
-  echo "==== tauguard-gen --robot robots/$robot.yaml ${band[*]} --out $out"
-  ./build/release/codegen/tauguard-gen --robot "robots/$robot.yaml" "${band[@]}" --out "$out"
-  ./build/release/codegen/tauguard-gen --quiet --robot "robots/$robot.yaml" "${band[@]}" --out firmware/generated --check &&
-    echo "the checked-in copy in firmware/generated/$robot is up to date"
-done
+cmake --build --preset release --target tauguard-sim
+out=build/results/ch5-lwr
+echo
+echo "==== tauguard-sim host_sim/scenes/ch5-lwr.yaml --out $out"
+./build/release/host_sim/app/tauguard-sim host_sim/scenes/ch5-lwr.yaml --out "$out"
