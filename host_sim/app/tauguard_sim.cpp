@@ -61,6 +61,19 @@ bool write_file(const std::string& path, const std::string& text) {
   return static_cast<bool>(f);
 }
 
+// The three tables of a scored run into out_dir, named after it; returns their paths.
+std::vector<std::string> write_tables(const std::string& out_dir, const tauguard::sim::ReportHeader& header,
+                                      const tauguard::sim::ScoreResult& score, const std::string& markdown) {
+  using namespace tauguard::sim;
+  const std::string base = out_dir + "/" + header.scene;
+  std::vector<std::string> files = {base + "_results.md", base + "_summary.csv", base + "_events.csv"};
+  if (!write_file(files[0], markdown) || !write_file(files[1], summary_csv(score)) ||
+      !write_file(files[2], events_csv(score))) {
+    throw std::runtime_error("cannot write the results into " + out_dir);
+  }
+  return files;
+}
+
 int run_campaign_command(const std::string& path, std::string out_dir, tauguard::sim::RunOptions opt,
                          std::optional<unsigned long long> seed, int jobs, bool quiet) {
   using namespace tauguard::sim;
@@ -87,12 +100,7 @@ int run_campaign_command(const std::string& path, std::string out_dir, tauguard:
     const ReportHeader header{campaign.name, campaign.file, campaign.base.robot, campaign.seed,
                               opt.fixed_point ? "fixed" : "double"};
     const std::string md = results_markdown(header, r.score);
-    const std::string base = out_dir + "/" + campaign.name;
-    const std::vector<std::string> files = {base + "_results.md", base + "_summary.csv", base + "_events.csv"};
-    if (!write_file(files[0], md) || !write_file(files[1], summary_csv(r.score)) ||
-        !write_file(files[2], events_csv(r.score))) {
-      throw std::runtime_error("cannot write the results into " + out_dir);
-    }
+    const std::vector<std::string> files = write_tables(out_dir, header, r.score, md);
     if (!quiet) std::fputs(md.c_str(), stdout);
     std::printf("\n%s: %zu runs, %.1f s simulated in %.2f s wall on %d threads: %.1f times real time "
                 "(%.1f per CPU second)\n",
@@ -189,12 +197,7 @@ int main(int argc, char** argv) {
     RunResult run = run_scene(scene, opt);
     const ReportHeader header{scene.name, scene.file, run.robot, scene.seed, opt.fixed_point ? "fixed" : "double"};
     const std::string md = results_markdown(header, run.score);
-    const std::string base = out_dir + "/" + scene.name;
-    std::vector<std::string> files = {base + "_results.md", base + "_summary.csv", base + "_events.csv"};
-    if (!write_file(files[0], md) || !write_file(files[1], summary_csv(run.score)) ||
-        !write_file(files[2], events_csv(run.score))) {
-      throw std::runtime_error("cannot write the results into " + out_dir);
-    }
+    std::vector<std::string> files = write_tables(out_dir, header, run.score, md);
     if (plots) {
       run.plot.out_dir = out_dir;
       run.plot.scene = scene.name;

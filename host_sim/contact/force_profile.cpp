@@ -2,22 +2,16 @@
 
 #include <cmath>
 #include <numbers>
-#include <sstream>
 #include <stdexcept>
+
+#include "common/text.hpp"
 
 namespace tauguard::sim {
 
 namespace {
 
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
-
 void require(bool ok, const std::string& who, const std::string& what, double value, const char* rule) {
-  if (!ok) throw std::invalid_argument(who + what + " = " + num(value) + " " + rule);
+  if (!ok) throw std::invalid_argument(who + what + " = " + format_number(value) + " " + rule);
 }
 
 }  // namespace
@@ -56,7 +50,7 @@ ForceProfile ForceProfile::clamp(std::string name, ContactSite site, const Eigen
   const std::string who = "ForceProfile '" + name + "': ";
   require(rise_s > 0 && std::isfinite(rise_s), who, "rise", rise_s, "s must be positive");
   require(t_release >= t_start + rise_s && std::isfinite(t_release), who, "release", t_release,
-          ("s must be finite and at or after t_start + rise = " + num(t_start + rise_s) + " s").c_str());
+          ("s must be finite and at or after t_start + rise = " + format_number(t_start + rise_s) + " s").c_str());
   return ForceProfile(std::move(name), std::move(site), Shape::clamp, direction, peak_n, t_start, rise_s, t_release,
                       0);
 }

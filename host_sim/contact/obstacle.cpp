@@ -1,19 +1,11 @@
 #include "contact/obstacle.hpp"
 
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
-namespace tauguard::sim {
+#include "common/text.hpp"
 
-namespace {
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
-}  // namespace
+namespace tauguard::sim {
 
 PlaneObstacle::PlaneObstacle(std::string name, ContactSite site, PlaneObstacleSpec spec)
     : ContactModel(std::move(name), std::move(site)), spec_(std::move(spec)) {
@@ -21,15 +13,15 @@ PlaneObstacle::PlaneObstacle(std::string name, ContactSite site, PlaneObstacleSp
   if (!spec_.point.allFinite()) throw std::invalid_argument(who + "point is not finite");
   const double len = spec_.normal.norm();
   if (!(len > 1e-12) || !std::isfinite(len))
-    throw std::invalid_argument(who + "normal has length " + num(len) + " (needs a direction)");
+    throw std::invalid_argument(who + "normal has length " + format_number(len) + " (needs a direction)");
   spec_.normal /= len;
   if (!(spec_.stiffness > 0) || !std::isfinite(spec_.stiffness))
-    throw std::invalid_argument(who + "stiffness = " + num(spec_.stiffness) + " N/m must be positive");
+    throw std::invalid_argument(who + "stiffness = " + format_number(spec_.stiffness) + " N/m must be positive");
   if (!(spec_.damping >= 0) || !std::isfinite(spec_.damping))
-    throw std::invalid_argument(who + "damping = " + num(spec_.damping) + " N s/m must be >= 0");
+    throw std::invalid_argument(who + "damping = " + format_number(spec_.damping) + " N s/m must be >= 0");
   if (std::isnan(spec_.t_start) || std::isnan(spec_.t_end) || !(spec_.t_end > spec_.t_start))
-    throw std::invalid_argument(who + "t_end = " + num(spec_.t_end) + " s is not after t_start = " +
-                                num(spec_.t_start) + " s");
+    throw std::invalid_argument(who + "t_end = " + format_number(spec_.t_end) + " s is not after t_start = " +
+                                format_number(spec_.t_start) + " s");
   if (this->site().link < 0)
     throw std::invalid_argument(who + "site.link = " + std::to_string(this->site().link) + " is negative");
 }
@@ -47,8 +39,8 @@ Eigen::Vector3d PlaneObstacle::force(double t, const Eigen::Vector3d& p, const E
 
 double damping_for_ratio(double stiffness_n_per_m, double mass_kg, double damping_ratio) {
   if (!(stiffness_n_per_m > 0) || !(mass_kg > 0) || !(damping_ratio >= 0))
-    throw std::invalid_argument("damping_for_ratio: stiffness = " + num(stiffness_n_per_m) + " N/m, mass = " +
-                                num(mass_kg) + " kg, ratio = " + num(damping_ratio) +
+    throw std::invalid_argument("damping_for_ratio: stiffness = " + format_number(stiffness_n_per_m) + " N/m, mass = " +
+                                format_number(mass_kg) + " kg, ratio = " + format_number(damping_ratio) +
                                 " (need K > 0, m > 0, ratio >= 0)");
   return 2.0 * damping_ratio * std::sqrt(stiffness_n_per_m * mass_kg);
 }

@@ -2,24 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 #include <stdexcept>
 
-namespace tauguard::sim {
+#include "common/text.hpp"
 
-namespace {
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(10);
-  s << v;
-  return s.str();
-}
-}  // namespace
+namespace tauguard::sim {
 
 ContactRecorder::ContactRecorder(int contacts, double threshold_n) : threshold_(threshold_n) {
   if (contacts < 0) throw std::invalid_argument("ContactRecorder: contacts = " + std::to_string(contacts) + " is negative");
   if (!(threshold_n >= 0) || !std::isfinite(threshold_n))
-    throw std::invalid_argument("ContactRecorder: threshold = " + num(threshold_n) + " N must be >= 0");
+    throw std::invalid_argument("ContactRecorder: threshold = " + format_number(threshold_n) + " N must be >= 0");
   state_.resize(static_cast<std::size_t>(contacts));
 }
 
@@ -29,12 +21,12 @@ void ContactRecorder::record(int contact, double t, double force_magnitude) {
                                 std::to_string(contacts() - 1) + ")");
   State& s = state_[static_cast<std::size_t>(contact)];
   // The message prefix is built only on failure: record() runs every cycle for every contact.
-  const auto who = [&] { return "ContactRecorder: contact " + std::to_string(contact) + " at t = " + num(t) + " s: "; };
+  const auto who = [&] { return "ContactRecorder: contact " + std::to_string(contact) + " at t = " + format_number(t) + " s: "; };
   if (!std::isfinite(t)) throw std::invalid_argument(who() + "time is not finite");
   if (s.any && t < s.last_t)
-    throw std::invalid_argument(who() + "time goes back (previous sample at " + num(s.last_t) + " s)");
+    throw std::invalid_argument(who() + "time goes back (previous sample at " + format_number(s.last_t) + " s)");
   if (!(force_magnitude >= 0) || !std::isfinite(force_magnitude))
-    throw std::invalid_argument(who() + "force magnitude " + num(force_magnitude) + " N is not a finite value >= 0");
+    throw std::invalid_argument(who() + "force magnitude " + format_number(force_magnitude) + " N is not a finite value >= 0");
   s.any = true;
   s.last_t = t;
   const bool contact_now = force_magnitude > threshold_;

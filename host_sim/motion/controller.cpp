@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "motion/text.hpp"
+#include "common/text.hpp"
 
 namespace tauguard::sim {
 

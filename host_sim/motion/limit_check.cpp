@@ -6,7 +6,7 @@
 #include <numbers>
 #include <stdexcept>
 
-#include "motion/text.hpp"
+#include "common/text.hpp"
 
 namespace tauguard::sim {
 

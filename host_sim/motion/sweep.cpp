@@ -6,7 +6,7 @@
 #include <string>
 
 #include "motion/quintic.hpp"
-#include "motion/text.hpp"
+#include "common/text.hpp"
 
 namespace tauguard::sim {
 

@@ -12,7 +12,7 @@
 
 #include "motion/random_quintic.hpp"
 #include "motion/sweep.hpp"
-#include "motion/text.hpp"
+#include "common/text.hpp"
 #include "motion/via_points.hpp"
 
 namespace tauguard::sim {

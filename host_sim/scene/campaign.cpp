@@ -14,19 +14,17 @@
 #include <thread>
 
 #include "motion/random_quintic.hpp"
+#include "common/text.hpp"
 #include "robot/load.hpp"
 #include "robot/yaml_fields.hpp"
+#include "scene/yaml_file.hpp"
 
 namespace tauguard::sim {
 namespace {
 
 using robot::Field;
 
-double positive(const Field& f) {
-  const double v = f.number();
-  if (!(v > 0)) f.fail("must be > 0, got " + std::to_string(v));
-  return v;
-}
+using yaml_file::positive;
 
 int whole(const Field& f, int min) {
   const double v = f.number();
@@ -94,7 +92,7 @@ CampaignSpec parse(const YAML::Node& doc, const std::string& path) {
     const double slot = (c.run_duration_s - c.first_s) / c.collisions_per_run;
     if (slot < c.spacing_s || slot < c.length_max_s + c.base.grace_s) {
       root["collisions_per_run"].fail(std::to_string(c.collisions_per_run) + " collisions in " +
-                                      std::to_string(c.run_duration_s) + " s leave " + std::to_string(slot) +
+                                      format_number(c.run_duration_s) + " s leave " + format_number(slot) +
                                       " s each, less than spacing_s or the longest collision plus the grace time");
     }
   }
@@ -103,21 +101,7 @@ CampaignSpec parse(const YAML::Node& doc, const std::string& path) {
 
 }  // namespace
 
-CampaignSpec load_campaign(const std::string& path) {
-  YAML::Node doc;
-  try {
-    doc = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw SceneError(path + ": cannot read the campaign file");
-  } catch (const YAML::Exception& e) {
-    throw SceneError(path + ": not valid YAML: " + e.what());
-  }
-  try {
-    return parse(doc, path);
-  } catch (const robot::DescriptionError& e) {
-    throw SceneError(e.what());
-  }
-}
+CampaignSpec load_campaign(const std::string& path) { return yaml_file::parse(path, "campaign file", parse); }
 
 bool is_campaign_file(const std::string& path) {
   try {

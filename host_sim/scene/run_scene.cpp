@@ -8,6 +8,7 @@
 #include <memory>
 #include <stdexcept>
 
+#include "common/text.hpp"
 #include "contact/body_regions.hpp"
 #include "contact/force_profile.hpp"
 #include "contact/free_body.hpp"
@@ -238,8 +239,8 @@ std::vector<SceneContact> make_contacts(const SceneSpec& s, const RigidBody& bod
       const Eigen::Vector3d p0 = body.point_position(r.q, site.link, site.point);
       const Eigen::Vector3d v0 = body.point_velocity(r.q, r.qd, site.link, site.point);
       if (v0.norm() < 1e-3) {
-        scene_fail(s, where + ": the contact point moves at " + std::to_string(v0.norm()) +
-                          " m/s on the reference at start_s = " + std::to_string(c.start_s) +
+        scene_fail(s, where + ": the contact point moves at " + format_number(v0.norm()) +
+                          " m/s on the reference at start_s = " + format_number(c.start_s) +
                           " s; an obstacle is placed across the point's motion, so it needs motion there");
       }
       const BodyRegion* region = nullptr;

@@ -5,7 +5,9 @@
 #include <filesystem>
 #include <set>
 
+#include "common/text.hpp"
 #include "robot/yaml_fields.hpp"
+#include "scene/yaml_file.hpp"
 
 namespace tauguard::sim {
 namespace {
@@ -18,17 +20,8 @@ std::string resolve(const std::string& scene_file, const std::string& rel) {
   return (std::filesystem::path(scene_file).parent_path() / p).lexically_normal().string();
 }
 
-double positive(const Field& f) {
-  const double v = f.number();
-  if (!(v > 0)) f.fail("must be > 0, got " + std::to_string(v));
-  return v;
-}
-
-double non_negative(const Field& f) {
-  const double v = f.number();
-  if (!(v >= 0)) f.fail("must be >= 0, got " + std::to_string(v));
-  return v;
-}
+using yaml_file::non_negative;
+using yaml_file::positive;
 
 std::vector<double> number_list(const Field& f) {
   if (!f.is_sequence()) f.fail("expected a list of numbers");
@@ -69,14 +62,14 @@ CollisionSpec collision(const Field& c) {
       s.rise_s = positive(c["rise_s"]);
       s.release_s = positive(c["release_s"]);
       if (s.release_s <= s.start_s + s.rise_s) {
-        c["release_s"].fail("must come after start_s + rise_s = " + std::to_string(s.start_s + s.rise_s));
+        c["release_s"].fail("must come after start_s + rise_s = " + format_number(s.start_s + s.rise_s));
       }
     }
   } else if (s.kind == "obstacle" || s.kind == "strike") {
     c.only_keys({"kind", "link", "point_m", "start_s", "region", "end_s"});
     s.region = c["region"].text();
     s.end_s = positive(c["end_s"]);
-    if (s.end_s <= s.start_s) c["end_s"].fail("must come after start_s = " + std::to_string(s.start_s));
+    if (s.end_s <= s.start_s) c["end_s"].fail("must come after start_s = " + format_number(s.start_s));
   } else {
     c["kind"].fail("unknown collision kind '" + s.kind + "' (impulse, ramp, clamp, obstacle or strike)");
   }
@@ -134,7 +127,7 @@ SceneSpec parse(const YAML::Node& doc, const std::string& path) {
     if (p.has("motor_inertia_kgm2")) {
       s.motor_inertia_kgm2 = number_list(p["motor_inertia_kgm2"]);
       for (double v : s.motor_inertia_kgm2) {
-        if (!(v >= 0)) p["motor_inertia_kgm2"].fail("inertias must be >= 0, got " + std::to_string(v));
+        if (!(v >= 0)) p["motor_inertia_kgm2"].fail("inertias must be >= 0, got " + format_number(v));
       }
     }
     if (p.has("payload")) {
@@ -181,7 +174,7 @@ SceneSpec parse(const YAML::Node& doc, const std::string& path) {
         }
         std::vector<int> js;
         for (double v : number_list(joints)) {
-          if (v < 1 || v != static_cast<int>(v)) joints.fail("joints are numbers >= 1, got " + std::to_string(v));
+          if (v < 1 || v != static_cast<int>(v)) joints.fail("joints are numbers >= 1, got " + format_number(v));
           js.push_back(static_cast<int>(v));
         }
         s.families[name] = js;
@@ -214,20 +207,6 @@ SceneSpec parse(const YAML::Node& doc, const std::string& path) {
 
 }  // namespace
 
-SceneSpec load_scene(const std::string& path) {
-  YAML::Node doc;
-  try {
-    doc = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw SceneError(path + ": cannot read the scene file");
-  } catch (const YAML::Exception& e) {
-    throw SceneError(path + ": not valid YAML: " + e.what());
-  }
-  try {
-    return parse(doc, path);
-  } catch (const robot::DescriptionError& e) {
-    throw SceneError(e.what());
-  }
-}
+SceneSpec load_scene(const std::string& path) { return yaml_file::parse(path, "scene file", parse); }
 
 }  // namespace tauguard::sim
