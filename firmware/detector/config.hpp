@@ -75,6 +75,7 @@ struct Config {
   SosDesign velocity_filter{}, acceleration_filter{};
   bool use_module_velocity = false, use_module_acceleration = false;
   bool has_torque_sensors = false;
+  bool model_based_uses_sensor = false;  // tau_L of eq. 3.16 from the torque sensors
   FrictionConfig<Arith> motor_friction[N] = {}, link_friction[N] = {};
 
   bool enabled[kNumFamilies][N] = {};
@@ -159,6 +160,7 @@ constexpr Config<Arith, N> quantize(const Parameters<N>& p) {
   c.use_module_velocity = p.use_module_velocity;
   c.use_module_acceleration = p.use_module_acceleration;
   c.has_torque_sensors = p.has_torque_sensors;
+  c.model_based_uses_sensor = p.model_based_uses_sensor && p.has_torque_sensors;
   for (int f = 0; f < kNumFamilies; ++f) {
     c.contact_ratio[f] = Arith::coef(p.contact_ratio[f]);
     c.contact_on[f] = p.contact_ratio[f] > 0;

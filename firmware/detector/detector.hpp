@@ -156,8 +156,13 @@ class Detector {
       Model::inverse_dynamics(in.q, out_.qd, out_.qdd, tau, st);
       S band[N];
       Model::model_band(in.q, out_.qd, out_.qdd, band, st);
+      // Eq. 3.16: tau_c = Y theta - tau_L + tau_fr, tau_L measured by the torque sensors
+      // (then with the link-side friction) or taken as the motor torque.
+      const bool sensor = cfg_.model_based_uses_sensor;
       for (int j = 0; j < N; ++j) {
-        out_.tau_c[j] = A::add(A::sub(tau[j], in.tau_m[j], st), out_.tau_fr[j], st);
+        const S tau_l = sensor ? in.tau_s[j] : in.tau_m[j];
+        const S fr = sensor ? out_.tau_fr_link[j] : out_.tau_fr[j];
+        out_.tau_c[j] = A::add(A::sub(tau[j], tau_l, st), fr, st);
         model_band_[j] = A::add(band[j], cfg_.model_band_constant[j], st);
       }
     }

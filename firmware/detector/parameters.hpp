@@ -74,6 +74,10 @@ struct Parameters {
   // Model-based: B_c,j = model_band_j(q, qd, qdd) (generated, eq. 3.36 without the
   // constant terms) + band_constant_j = |tau_L err| + |tau_fr err| + B_d.
   double model_band_constant[N] = {};  // N m
+  // The tau_L of eq. 3.16: the joint torque sensors with the link-side friction (as in the
+  // thesis's Chapter 3 experiment on the LWR), instead of the motor torque with the
+  // motor-side friction. Only with has_torque_sensors (quantize() ignores it otherwise).
+  bool model_based_uses_sensor = false;
 
   double velocity_bin_width = 0.06;  // rad/s (thesis section 4.5.2)
   int velocity_bins = kMaxVelocityBins;  // odd, <= kMaxVelocityBins

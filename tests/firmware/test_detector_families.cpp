@@ -255,6 +255,32 @@ TEST(DetectorFamilies, DirectEstimateMatchesEquation3_16) {
   }
 }
 
+// With model_based_uses_sensor, tau_L is the torque sensor and tau_fr the link-side
+// friction (the thesis's Chapter 3 setup on the LWR).
+TEST(DetectorFamilies, DirectEstimateFromTheTorqueSensors) {
+  const auto& rec = recording();
+  Parameters<kN> p = *rec.params;
+  p.model_based_uses_sensor = true;
+  const auto cfg = std::make_unique<Config<DoubleArith, kN>>(quantize<DoubleArith>(p));
+  Det det(*cfg);
+  double max_diff_from_motor = 0;
+  for (int k = 0; k < kCycles; ++k) {
+    const auto& in = rec.inputs[k];
+    const auto& o = det.step(in);
+    double tau[kN];
+    generated::lwr4::inverse_dynamics(in.q, in.qd, in.qdd, tau);
+    for (int j = 0; j < kN; ++j) {
+      const double expected = tau[j] - in.tau_s[j] + coulomb(p.link_friction[j], in.qd[j]);
+      ASSERT_NEAR(o.tau_c[j], expected, 1e-9 * (1 + std::abs(expected)));
+      max_diff_from_motor = std::max(max_diff_from_motor, std::abs(o.tau_c[j] - rec.outputs[k].tau_c[j]));
+    }
+  }
+  EXPECT_GT(max_diff_from_motor, 0.1);  // the two choices really differ on this recording
+  // Without torque sensors the flag has no effect.
+  p.has_torque_sensors = false;
+  EXPECT_FALSE(quantize<DoubleArith>(p).model_based_uses_sensor);
+}
+
 // The run must exercise the bands: per family, crossings and samples inside on some joints.
 TEST(DetectorFamilies, RecordingExercisesEveryFamily) {
   const auto& rec = recording();

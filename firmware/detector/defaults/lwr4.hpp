@@ -64,6 +64,9 @@ constexpr Parameters<7> lwr4_parameters() {
     // + B_d; disabled by default (its generated band is the most expensive part of a step).
     p.model_band_constant[j] = 0.5;
   }
+  // Section 3.6.2: the LWR's joint torque sensors give the tau_L of eq. 3.16 (the motor
+  // torque would add the rotor inertia and the motor-side friction to the estimate's error).
+  p.model_based_uses_sensor = true;
   set_monitor_limits(p, gen::kPositionMin, gen::kPositionMax, gen::kTorqueLimit, gen::kVelocityLimit,
                      gen::kAccelerationLimit);
   p.combination = Combination::kAny;
