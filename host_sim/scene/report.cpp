@@ -34,7 +34,8 @@ std::string results_markdown(const ReportHeader& h, const ScoreResult& s) {
   }
   if (!s.events.empty()) {
     o << "\nPer collision: detection delay in ms, or `missed`; in brackets the candidate joint when it is not "
-         "the struck link.\n\n";
+         "the one a right isolation names (the struck link's joint, or the most distal watched joint before "
+         "it).\n\n";
     o << "| # | link | kind | start (s) | length (s) | peak force (N) | peak joint torque (N m) |";
     for (int c = 0; c < kScoredColumns; ++c) {
       if (s.summary[static_cast<std::size_t>(c)].enabled) o << " " << column_name(c) << " |";
@@ -56,7 +57,7 @@ std::string results_markdown(const ReportHeader& h, const ScoreResult& s) {
           o << " missed |";
         } else {
           o << " " << fmt("%.0f", r.delay_s * 1e3);
-          if (r.candidate_joint != ev.link) o << " (" << r.candidate_joint << ")";
+          if (r.candidate_joint != r.expected_joint) o << " (" << r.candidate_joint << ")";
           o << " |";
         }
       }

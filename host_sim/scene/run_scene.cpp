@@ -400,6 +400,13 @@ RunResult run_typed(const SceneSpec& s, const RunOptions& o, const det::Paramete
   const int stride = o.record_trace ? static_cast<int>(std::max<std::uint64_t>(1, cycles / std::max(1, o.trace_points))) : 0;
   result.trace = Trace(N, stride > 0 ? stride : 1);
   Scorer scorer(N, T, s.grace_s, enabled_mask);
+  for (int f = 0; f < det::kNumFamilies; ++f) {
+    std::uint32_t joints = 0;
+    for (int j = 0; j < N; ++j) {
+      if (params->enabled[f][j]) joints |= 1u << j;
+    }
+    if (joints != 0) scorer.watch(f, joints);
+  }
   Progress progress(o.progress, s.name, static_cast<double>(cycles) * T);
 
   const Reference r0 = traj->at(0.0);

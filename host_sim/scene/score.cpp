@@ -18,6 +18,18 @@ Scorer::Scorer(int dof, double sample_time_s, double grace_s, std::uint8_t enabl
   if (dof < 1 || dof > 8) throw std::invalid_argument("Scorer: dof " + std::to_string(dof) + " outside 1..8");
   if (!(sample_time_s > 0)) throw std::invalid_argument("Scorer: sample time must be positive");
   if (!(grace_s >= 0)) throw std::invalid_argument("Scorer: grace time must be >= 0");
+  watched_.fill((1u << dof) - 1u);
+}
+
+void Scorer::watch(int family, std::uint32_t joint_bits) {
+  if (family < 0 || family >= kCombinedColumn) throw std::out_of_range("Scorer::watch: no family " + std::to_string(family));
+  watched_[static_cast<std::size_t>(family)] = joint_bits;
+  // The decision watches what any enabled family watches.
+  std::uint32_t all = 0;
+  for (int f = 0; f < kCombinedColumn; ++f) {
+    if (enabled_ & (1u << f)) all |= watched_[static_cast<std::size_t>(f)];
+  }
+  watched_[kCombinedColumn] = all;
 }
 
 void Scorer::cycle(double t, const std::uint8_t* crossed, bool decision, int decision_joint) {
@@ -66,12 +78,6 @@ ScoreResult Scorer::finish(std::vector<CollisionEvent> events) const {
     reach = std::max(reach, w.second);
   }
   out.collision_free_s = std::max(0.0, out.duration_s - covered);
-  const auto in_window = [&](double t) {
-    for (const auto& w : windows) {
-      if (t >= w.first && t <= w.second) return true;
-    }
-    return false;
-  };
 
   for (int col = 0; col < kScoredColumns; ++col) {
     const std::uint8_t bit = static_cast<std::uint8_t>(1u << col);
@@ -79,8 +85,18 @@ ScoreResult Scorer::finish(std::vector<CollisionEvent> events) const {
     s.enabled = col == kCombinedColumn || (enabled_ & bit) != 0;
     auto& res = out.results[static_cast<std::size_t>(col)];
     res.assign(events.size(), EventResult{});
+    for (std::size_t e = 0; e < events.size(); ++e) {
+      for (int j = 1; j <= std::min(events[e].link, dof_); ++j) {
+        if (watched_[static_cast<std::size_t>(col)] & (1u << (j - 1))) res[e].expected_joint = j;
+      }
+    }
+    // An episode is a run of consecutive crossing cycles. It detects the events whose
+    // windows it begins in; one already running when a window opens detects nothing (the
+    // family was in alarm before the contact). It is a false alarm if it begins outside
+    // every window, or if it outlasts the windows it began in.
     std::uint64_t previous_k = 0;
-    bool have_previous = false;
+    bool have_previous = false, previous_inside = false, began_inside = false;
+    std::vector<bool> origin(events.size(), false);  // the windows the episode began in
     for (const Cycle& c : crossing_cycles_) {
       if (!(c.any & bit)) continue;
       const bool episode_start = !have_previous || c.k != previous_k + 1;
@@ -88,15 +104,22 @@ ScoreResult Scorer::finish(std::vector<CollisionEvent> events) const {
       have_previous = true;
       bool inside = false;
       for (std::size_t e = 0; e < events.size(); ++e) {
-        if (c.t < windows[e].first || c.t > windows[e].second) continue;
-        inside = true;
+        const bool in_e = c.t >= windows[e].first && c.t <= windows[e].second;
+        if (episode_start) origin[e] = in_e;
+        inside = inside || in_e;
+        if (!in_e || !origin[e]) continue;
         if (!res[e].detected) {
           res[e].detected = true;
           res[e].delay_s = c.t - events[e].start_s;
         }
         res[e].candidate_joint = std::max(res[e].candidate_joint, c.distal[col] + 1);
       }
-      if (!inside && episode_start && !in_window(c.t)) ++s.false_alarms;
+      if (episode_start) began_inside = inside;
+      if (!inside && (episode_start || (previous_inside && began_inside))) {
+        ++s.false_alarms;
+        began_inside = false;  // counted once, however many windows it crosses later
+      }
+      previous_inside = inside;
     }
   }
   summarize(out);
@@ -113,7 +136,7 @@ void summarize(ScoreResult& out) {
       if (res[e].detected) {
         ++s.detected;
         delays.push_back(res[e].delay_s);
-        if (res[e].candidate_joint == out.events[e].link) ++s.isolated;
+        if (res[e].expected_joint > 0 && res[e].candidate_joint == res[e].expected_joint) ++s.isolated;
       } else {
         ++s.missed;
       }

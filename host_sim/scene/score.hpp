@@ -10,12 +10,16 @@
 //   accelerations the model knows only approximately).
 // - A family detects the event when any joint crosses its band inside the window; the
 //   delay is from the contact's start to the first crossing cycle; the isolation is right
-//   when the most distal joint that crosses in the window is the struck link's joint (a
-//   force on link k moves joints 1..k only; the proximal joints, with the longer lever,
-//   often cross first).
-// - A false alarm is a cycle, outside every window, in which a family goes from no
-//   crossing to a crossing (one per episode, however long). Its rate is per hour of
-//   collision-free time (the total minus the windows).
+//   when the most distal joint that crosses in the window is the most distal joint the
+//   family watches up to the struck link (the struck link's own joint when watched: a force
+//   on link k moves joints 1..k only; the proximal joints, with the longer lever, often
+//   cross first).
+// - An episode is a run of consecutive crossing cycles. It detects only the events in
+//   whose windows it begins: a family already in alarm when a contact starts has not
+//   detected it.
+// - A false alarm is an episode that begins outside every window, or one that began in a
+//   window and outlasts it (counted once). Its rate is per hour of collision-free time
+//   (the total minus the windows).
 #pragma once
 
 #include <array>
@@ -45,6 +49,7 @@ struct EventResult {
   bool detected = false;
   double delay_s = 0;
   int candidate_joint = 0;  // 1-based, the most distal joint crossing in the window
+  int expected_joint = 0;   // 1-based, the joint a right isolation names (0: none watched)
 };
 
 struct ColumnSummary {
@@ -80,6 +85,8 @@ class Scorer {
   // crossed[j]: family bits joint j crosses now; decision: the detector's collision_now;
   // decision_joint: its candidate joint (0-based, -1 none).
   void cycle(double t, const std::uint8_t* crossed, bool decision, int decision_joint);
+  // The joints (bit j: joint j + 1) a family watches, for the isolation; default all.
+  void watch(int family, std::uint32_t joint_bits);
   ScoreResult finish(std::vector<CollisionEvent> events) const;
 
  private:
@@ -94,6 +101,7 @@ class Scorer {
   int dof_;
   double sample_time_, grace_;
   std::uint8_t enabled_;
+  std::array<std::uint32_t, kScoredColumns> watched_;
   std::vector<Cycle> crossing_cycles_;
   std::uint64_t cycles_ = 0;
   double last_t_ = 0;

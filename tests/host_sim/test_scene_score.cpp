@@ -68,7 +68,7 @@ TEST(SceneScore, DetectionDelayIsFromContactStartToFirstCrossing) {
 TEST(SceneScore, FalseAlarmsCountEpisodesOutsideWindowsPerHourOfCollisionFreeTime) {
   // Two episodes outside any window (one cycle, then 100 cycles), one inside the window's
   // grace time (not a false alarm), and an episode that starts inside the window and runs
-  // past its end (one episode, counted as the detection only).
+  // past its end (the detection, and a false alarm once it outlasts the window).
   const auto r = run(10000, [](int k, std::uint8_t* c) {
     if (k == 500) c[0] |= kTv;
     if (k >= 2000 && k < 2100) c[2] |= kTv;
@@ -76,14 +76,24 @@ TEST(SceneScore, FalseAlarmsCountEpisodesOutsideWindowsPerHourOfCollisionFreeTim
     if (k >= 8050 && k < 8500) c[0] |= kTv;  // starts in [8.0, 8.1 + 0.1], ends at 8.5 s
   }, {event(1, 1, 5.0, 5.1), event(2, 1, 8.0, 8.1)});
   const auto& tv = r.summary[5];
-  EXPECT_EQ(tv.false_alarms, 2);
+  EXPECT_EQ(tv.false_alarms, 3);
   // Event 1's crossing is in its grace time, which counts as its detection.
   EXPECT_EQ(tv.detected, 2);
   EXPECT_NEAR(r.results[5][0].delay_s, 0.150, 1e-9);
   EXPECT_NEAR(r.duration_s, 10.0, 1e-12);
   EXPECT_NEAR(r.collision_free_s, 10.0 - 2 * 0.2, 1e-9);
-  EXPECT_NEAR(tv.false_alarms_per_hour, 2 * 3600.0 / r.collision_free_s, 1e-9);
+  EXPECT_NEAR(tv.false_alarms_per_hour, 3 * 3600.0 / r.collision_free_s, 1e-9);
   EXPECT_EQ(r.summary[0].false_alarms, 0);
+}
+
+// A family already in alarm when a contact starts has not detected it: the alarm began
+// outside every window (one false alarm), and it continues through the window.
+TEST(SceneScore, AnAlarmRunningBeforeTheContactDetectsNothing) {
+  const auto r = run(3000, [](int k, std::uint8_t* c) {
+    if (k >= 900 && k < 1500) c[0] |= kConst;
+  }, {event(1, 1, 1.0, 1.1)});
+  EXPECT_EQ(r.summary[0].detected, 0);
+  EXPECT_EQ(r.summary[0].false_alarms, 1);
 }
 
 TEST(SceneScore, MedianOfAnEvenNumberOfDelaysIsTheMeanOfTheMiddleTwo) {
@@ -102,6 +112,23 @@ TEST(SceneScore, OverlappingWindowsAreCountedOnceInTheCollisionFreeTime) {
   const auto r = run(5000, [](int, std::uint8_t*) {}, {event(1, 1, 1.0, 1.5), event(2, 1, 1.2, 2.0)});
   EXPECT_NEAR(r.collision_free_s, 5.0 - (2.1 - 1.0), 1e-9);
   EXPECT_EQ(r.summary[0].missed, 2);
+}
+
+// A family that does not watch the struck link's joint isolates right when it names the
+// most distal joint it watches before that link.
+TEST(SceneScore, IsolationCountsOnlyWatchedJoints) {
+  Scorer s(3, kT, 0.1, kConst);
+  s.watch(0, 0b101);  // joints 1 and 3
+  for (int k = 0; k < 2000; ++k) {
+    std::uint8_t crossed[3] = {0, 0, 0};
+    if (k >= 1010 && k < 1100) crossed[0] = kConst;  // joint 1 (joint 3 beyond link 2: never)
+    s.cycle(k * kT, crossed, crossed[0] != 0, crossed[0] ? 0 : -1);
+  }
+  const auto r = s.finish({event(1, 2, 1.0, 1.1)});
+  EXPECT_EQ(r.results[0][0].expected_joint, 1);
+  EXPECT_EQ(r.results[0][0].candidate_joint, 1);
+  EXPECT_EQ(r.summary[0].isolated, 1);
+  EXPECT_THROW(s.watch(6, 1), std::out_of_range);  // the decision is not a family
 }
 
 TEST(SceneScore, RejectsBadArguments) {
