@@ -109,6 +109,32 @@ TEST(SceneRun, GroundTruthIntervalsAgreeWithTheAppliedForces) {
   EXPECT_GE(e_ramp.peak_joint_torque_Nm, 8.0 * 0.99);
 }
 
+// Every shipped scene and campaign loads, and every scene runs (briefly): a scene file that
+// names a missing trajectory, an unknown preset or a collision the robot cannot have fails
+// here, not in a user's hands.
+TEST(SceneRun, EveryShippedSceneLoadsAndRuns) {
+  int scenes = 0, campaigns = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(kRoot + "/host_sim/scenes")) {
+    const std::string path = entry.path().string();
+    if (entry.path().extension() != ".yaml" || entry.path().filename().string()[0] == '.') continue;
+    if (is_campaign_file(path)) {
+      const CampaignSpec c = load_campaign(path);
+      EXPECT_FALSE(campaign_runs(c).empty()) << path;
+      ++campaigns;
+      continue;
+    }
+    const SceneSpec s = load_scene(path);
+    RunOptions o = quiet();
+    o.duration_s = 0.3;
+    o.record_trace = false;
+    const RunResult r = run_scene(s, o);
+    EXPECT_EQ(r.cycles, static_cast<std::uint64_t>(std::llround(0.3 / s.control_period_s))) << path;
+    ++scenes;
+  }
+  EXPECT_GE(scenes, 8);  // ch3-lwr-1..3, ch4-lwr, ch5-lwr, ch5-puma, ci-short-lwr, bench
+  EXPECT_GE(campaigns, 1);
+}
+
 // A small campaign: its runs are drawn from the seed, scored as one, and the result does not
 // depend on how many threads ran it.
 TEST(SceneRun, CampaignIsTheSumOfItsRunsWhateverTheThreads) {
