@@ -109,6 +109,32 @@ TEST(SceneRun, GroundTruthIntervalsAgreeWithTheAppliedForces) {
   EXPECT_GE(e_ramp.peak_joint_torque_Nm, 8.0 * 0.99);
 }
 
+// The reaction after a detection lowers the force of a clamping contact: without it the
+// robot keeps pushing into the chest to follow its path; 'stop' holds where the collision
+// was declared, 'gravity' lets the arm give way.
+TEST(SceneRun, ReactionLowersTheClampingForce) {
+  const SceneSpec s = load_scene(kRoot + "/host_sim/scenes/reaction-lwr.yaml");
+  RunOptions o = quiet();
+  o.record_trace = false;
+  o.reaction = "none";
+  const RunResult none = run_scene(s, o);
+  o.reaction = "stop";
+  const RunResult stop = run_scene(s, o);
+  o.reaction = "gravity";
+  const RunResult gravity = run_scene(s, o);
+  ASSERT_EQ(none.score.events.size(), 1u);
+  EXPECT_FALSE(none.reacted);
+  ASSERT_TRUE(stop.reacted);
+  EXPECT_GT(stop.reaction_time_s, none.score.events[0].start_s);
+  EXPECT_LT(stop.reaction_time_s, none.score.events[0].start_s + 0.1);
+  EXPECT_LT(stop.peak_contact_force_N, 0.6 * none.peak_contact_force_N);
+  EXPECT_LT(gravity.peak_contact_force_N, 0.6 * none.peak_contact_force_N);
+  // Under gravity compensation only, the arm is pushed off the chest at once.
+  ASSERT_EQ(gravity.score.events.size(), 1u);
+  EXPECT_LT(gravity.score.events[0].end_s - gravity.score.events[0].start_s, 0.5);
+  EXPECT_GT(none.score.events[0].end_s - none.score.events[0].start_s, 3.0);
+}
+
 // Every shipped scene and campaign loads, and every scene runs (briefly): a scene file that
 // names a missing trajectory, an unknown preset or a collision the robot cannot have fails
 // here, not in a user's hands.
@@ -131,7 +157,7 @@ TEST(SceneRun, EveryShippedSceneLoadsAndRuns) {
     EXPECT_EQ(r.cycles, static_cast<std::uint64_t>(std::llround(0.3 / s.control_period_s))) << path;
     ++scenes;
   }
-  EXPECT_GE(scenes, 8);  // ch3-lwr-1..3, ch4-lwr, ch5-lwr, ch5-puma, ci-short-lwr, bench
+  EXPECT_GE(scenes, 9);  // ch3-lwr-1..3, ch4-lwr, ch5-lwr, ch5-puma, ci-short-lwr, reaction, bench
   EXPECT_GE(campaigns, 1);
 }
 
