@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 
 #include "common/text.hpp"
@@ -348,7 +349,25 @@ RunResult run_typed(const SceneSpec& s, const RunOptions& o, const det::Paramete
     }
     po.link_coulomb = Eigen::Map<const Eigen::VectorXd>(s.link_coulomb_Nm.data(), N);
   }
-  Plant plant(truth, po);
+  if (s.flexible) {
+    const auto vec = [&](const std::vector<double>& v, const char* field) {
+      if (static_cast<int>(v.size()) != N) {
+        scene_fail(s, std::string("plant.flexible.") + field + ": expected " + std::to_string(N) + " values, got " +
+                          std::to_string(v.size()));
+      }
+      return Vec(Eigen::Map<const Eigen::VectorXd>(v.data(), N));
+    };
+    po.flexible = FlexibleJoints{vec(s.flexible->stiffness, "stiffness_Nm_per_rad"),
+                                 vec(s.flexible->damping, "damping_Nms_per_rad"),
+                                 vec(s.flexible->motor_inertia, "motor_inertia_kgm2")};
+  }
+  std::optional<Plant> plant_storage;
+  try {
+    plant_storage.emplace(truth, po);
+  } catch (const std::invalid_argument& e) {
+    scene_fail(s, std::string("plant: ") + e.what());
+  }
+  Plant& plant = *plant_storage;
 
   std::unique_ptr<Trajectory> loaded;
   if (o.trajectory == nullptr) {

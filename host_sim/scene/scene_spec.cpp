@@ -109,7 +109,7 @@ SceneSpec parse(const YAML::Node& doc, const std::string& path) {
   if (root.has("plant")) {
     const Field p = root["plant"];
     p.only_keys({"substeps", "encoder_counts_per_rev", "torque_sensor", "link_coulomb_Nm", "motor_inertia_kgm2",
-                 "payload"});
+                 "flexible", "payload"});
     if (p.has("substeps")) {
       const double n = positive(p["substeps"]);
       if (n != static_cast<int>(n)) p["substeps"].fail("must be a whole number, got " + p["substeps"].text());
@@ -129,6 +129,21 @@ SceneSpec parse(const YAML::Node& doc, const std::string& path) {
       for (double v : s.motor_inertia_kgm2) {
         if (!(v >= 0)) p["motor_inertia_kgm2"].fail("inertias must be >= 0, got " + format_number(v));
       }
+    }
+    if (p.has("flexible")) {
+      const Field f = p["flexible"];
+      f.only_keys({"stiffness_Nm_per_rad", "damping_Nms_per_rad", "motor_inertia_kgm2"});
+      SceneSpec::Flexible flex;
+      flex.stiffness = number_list(f["stiffness_Nm_per_rad"]);
+      flex.damping = number_list(f["damping_Nms_per_rad"]);
+      flex.motor_inertia = number_list(f["motor_inertia_kgm2"]);
+      if (flex.damping.size() != flex.stiffness.size() || flex.motor_inertia.size() != flex.stiffness.size()) {
+        f.fail("stiffness, damping and motor inertia need one value per joint each");
+      }
+      if (p.has("motor_inertia_kgm2")) {
+        f.fail("with flexible joints the motor inertia is flexible.motor_inertia_kgm2; remove plant.motor_inertia_kgm2");
+      }
+      s.flexible = flex;
     }
     if (p.has("payload")) {
       const Field pl = p["payload"];

@@ -60,6 +60,12 @@ struct SceneSpec {
   // Extra rotor inertia of the true plant (link side, kg m^2), on the motor side of the
   // torque sensor, that the detector's model does not know (the LWR's is not published).
   std::vector<double> motor_inertia_kgm2;
+  // Flexible joints of the true plant (eq. 2.1): per joint stiffness K (N m/rad), damping D
+  // (N m s/rad) and motor inertia B (kg m^2, link side, replacing the rotor inertia).
+  struct Flexible {
+    std::vector<double> stiffness, damping, motor_inertia;
+  };
+  std::optional<Flexible> flexible;
   std::optional<double> payload_kg;     // point mass at payload_point_m of the last link
   std::array<double, 3> payload_point_m{};
 

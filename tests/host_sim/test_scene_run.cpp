@@ -135,6 +135,45 @@ TEST(SceneRun, ReactionLowersTheClampingForce) {
   EXPECT_GT(none.score.events[0].end_s - none.score.events[0].start_s, 3.0);
 }
 
+// Flexible joints (eq. 2.1) from the scene file: the CI scene with joint springs between
+// motors and links still detects its push without a false alarm; a sub-step too long for
+// the springs is refused with the count that would do.
+TEST(SceneRun, FlexibleJointsFromTheSceneFile) {
+  std::ifstream in(kRoot + "/host_sim/scenes/ci-short-lwr.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string rigid = "  motor_inertia_kgm2: [1.0, 1.0, 0.4, 0.4, 0.2, 0.1, 0.1]\n";
+  ASSERT_NE(text.find(rigid), std::string::npos);
+  text.replace(text.find(rigid), rigid.size(),
+               "  flexible:\n"
+               "    stiffness_Nm_per_rad: [10000, 10000, 5000, 5000, 2000, 2000, 2000]\n"
+               "    damping_Nms_per_rad: [20, 20, 10, 10, 0.05, 0.05, 0.01]\n"
+               "    motor_inertia_kgm2: [1.0, 1.0, 0.4, 0.4, 0.2, 0.1, 0.1]\n");
+  const std::string path = kRoot + "/host_sim/scenes/.test_flexible.yaml";
+  const auto write = [&](const std::string& t) {
+    std::ofstream f(path);
+    f << t;
+  };
+  const std::string one_step = "  substeps: 1\n";
+  ASSERT_NE(text.find(one_step), std::string::npos);
+  write(text);
+  try {
+    run_scene(load_scene(path), quiet());
+    ADD_FAILURE() << "one RK4 step per ms is too long for the joint springs";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("substeps >="), std::string::npos) << e.what();
+  }
+  text.replace(text.find(one_step), one_step.size(), "  substeps: 4\n");
+  write(text);
+  RunOptions o = quiet();
+  o.record_trace = false;
+  const RunResult r = run_scene(load_scene(path), o);
+  std::filesystem::remove(path);
+  ASSERT_EQ(r.score.events.size(), 1u);
+  EXPECT_EQ(r.score.summary[1].detected, 1);  // constant band on r_s
+  EXPECT_EQ(r.score.summary[1].false_alarms, 0);
+  EXPECT_EQ(r.score.summary[0].false_alarms, 0);
+}
+
 // Every shipped scene and campaign loads, and every scene runs (briefly): a scene file that
 // names a missing trajectory, an unknown preset or a collision the robot cannot have fails
 // here, not in a user's hands.
