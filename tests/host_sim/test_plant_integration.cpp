@@ -58,7 +58,7 @@ TEST(NoHeap, ForwardDynamicsAndStepDoNotAllocate) {
 // Computed torque (with the plant's own M, c, g but no friction compensation) along a
 // sinusoid through zero velocity, where friction is stiffest, default friction, at the
 // scenes' control periods. Returns the final state for comparison between sub-steps.
-Eigen::VectorXd run_swing(const char* name, double period, int substeps, double eps) {
+Eigen::VectorXd run_swing(const char* name, double period, int substeps, double eps, double duration = 1.5) {
   const auto robot = test::shipped_robot(name);
   const int n = robot.dof();
   PlantOptions o;
@@ -67,7 +67,7 @@ Eigen::VectorXd run_swing(const char* name, double period, int substeps, double 
   o.friction.coulomb_velocity_eps = eps;
   Plant plant(robot, o);
   plant.reset(Vec::Zero(n), Vec::Zero(n));
-  for (int k = 0; k < static_cast<int>(std::lround(3.0 / period)); ++k) {
+  for (int k = 0; k < static_cast<int>(std::lround(duration / period)); ++k) {
     const double t = plant.time();
     Vec qr(n), qdr(n), qddr(n);
     for (int i = 0; i < n; ++i) {
@@ -85,14 +85,15 @@ Eigen::VectorXd run_swing(const char* name, double period, int substeps, double 
 }
 
 TEST(Stability, DefaultSubstepsAtSceneControlPeriods) {
-  // The same motion at the default sub-step and at a 10x finer one (the Coulomb
-  // regularisation fixed at a value both accept, so that the model is the same).
+  // The same motion at the default sub-step and at a 4x finer one (RK4: 256 times less
+  // error), the Coulomb regularisation fixed at a value both accept, so that the model is
+  // the same. 1.5 s of tracking keeps the test short under the sanitizers.
   for (const auto& [name, period, eps] : {std::tuple{"lwr4", 1e-3, 0.5}, std::tuple{"puma560", 3e-3, 0.01}}) {
     const Eigen::VectorXd coarse = run_swing(name, period, kDefaultSubsteps, eps);
-    const Eigen::VectorXd fine = run_swing(name, period, 10 * kDefaultSubsteps, eps);
+    const Eigen::VectorXd fine = run_swing(name, period, 4 * kDefaultSubsteps, eps);
     ASSERT_TRUE(coarse.allFinite()) << name;
     const double diff = (coarse - fine).cwiseAbs().maxCoeff();
-    std::printf("%s at %.0f ms, 3 s of tracking: default vs 10x finer sub-step differ by %.3g (rad, rad/s)\n", name,
+    std::printf("%s at %.0f ms, 1.5 s of tracking: default vs 4x finer sub-step differ by %.3g (rad, rad/s)\n", name,
                 period * 1e3, diff);
     EXPECT_LT(diff, 1e-6) << name;
   }

@@ -207,10 +207,10 @@ TEST(SceneRun, CampaignIsTheSumOfItsRunsWhateverTheThreads) {
   {
     std::ofstream f(path);
     f << "format: tauguard-campaign-1\nname: test-campaign\nscene: ci-short-lwr.yaml\nseed: 2\nruns: 2\n"
-         "run_duration_s: 9\ncollisions_per_run: 2\ncollision_free_runs: 1\n"
+         "run_duration_s: 6\ncollisions_per_run: 2\ncollision_free_runs: 1\n"
          "motion: {joints: [1, 2], margin_deg: 40, speed_fraction: 0.3, min_segment_s: 2}\n"
          "collisions: {kinds: [ramp, impulse], links: [2, 4], peak_N: [20, 60], length_s: [0.2, 0.4], "
-         "first_s: 2, spacing_s: 3}\n";
+         "first_s: 2, spacing_s: 1.5}\n";
   }
   const CampaignSpec c = load_campaign(path);
   std::filesystem::remove(path);
@@ -230,7 +230,7 @@ TEST(SceneRun, CampaignIsTheSumOfItsRunsWhateverTheThreads) {
   }
   const CampaignResult one = run_campaign(c, quiet(), 1, {});
   const CampaignResult two = run_campaign(c, quiet(), 2, {});
-  EXPECT_NEAR(one.simulated_s, 27.0, 1e-9);
+  EXPECT_NEAR(one.simulated_s, 18.0, 1e-9);
   ASSERT_EQ(one.score.events.size(), two.score.events.size());
   int events = 0, false_alarms = 0;
   for (const auto& r : one.runs) {
