@@ -115,3 +115,13 @@ endif()
 
 # host_sim/: plant, motion, contacts, scenes (one file per room).
 add_subdirectory(host_sim)
+
+# Benchmarks measure the release build: the sanitizer build compiles them only when asked
+# (it is CI's longest step).
+if(TAUGUARD_SANITIZE)
+  foreach(bench bench_model fixed_accuracy bench_detector)
+    if(TARGET ${bench})
+      set_target_properties(${bench} PROPERTIES EXCLUDE_FROM_ALL TRUE)
+    endif()
+  endforeach()
+endif()

@@ -10,3 +10,6 @@ target_link_libraries(test_plant_integration PRIVATE tauguard_sim_plant)
 add_executable(bench_plant ${PROJECT_SOURCE_DIR}/tests/benchmarks/bench_plant.cpp)
 target_link_libraries(bench_plant PRIVATE tauguard_sim_plant benchmark::benchmark)
 target_compile_definitions(bench_plant PRIVATE TAUGUARD_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(TAUGUARD_SANITIZE)
+  set_target_properties(bench_plant PROPERTIES EXCLUDE_FROM_ALL TRUE)  # timings mean nothing there
+endif()
