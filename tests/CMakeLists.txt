@@ -14,6 +14,7 @@ endfunction()
 
 tauguard_test(test_expr codegen/test_expr.cpp)
 tauguard_test(test_robot_description codegen/test_robot_description.cpp)
+tauguard_test(test_robot_tool codegen/test_robot_tool.cpp)
 tauguard_test(test_urdf codegen/test_urdf.cpp)
 tauguard_test(test_model_vs_kdl codegen/test_model_vs_kdl.cpp)
 tauguard_test(test_base_parameters codegen/test_base_parameters.cpp)

@@ -91,6 +91,32 @@ std::array<double, kParamsPerLink> Link::classical() const {
   return {I(0, 0), I(0, 1), I(0, 2), I(1, 1), I(1, 2), I(2, 2), h.x(), h.y(), h.z(), mass, rotor_inertia};
 }
 
+RigidBodyInertia moved(const RigidBodyInertia& b, const Transform& b_to_a) {
+  return {b.mass, b_to_a.R * b.com + b_to_a.p, b_to_a.R * b.inertia_com * b_to_a.R.transpose()};
+}
+
+RigidBodyInertia combined(const RigidBodyInertia& a, const RigidBodyInertia& b) {
+  const double m = a.mass + b.mass;
+  if (m == 0) {
+    // Massless bodies (a lumped link with inertia only) have no COM to weigh; their inertia
+    // is about a point that does not matter for a zero mass, so it adds as it is.
+    return {0, Eigen::Vector3d::Zero(), a.inertia_com + b.inertia_com};
+  }
+  const Eigen::Vector3d c = (a.mass * a.com + b.mass * b.com) / m;
+  auto about_c = [&c](const RigidBodyInertia& x) -> Eigen::Matrix3d {
+    const Eigen::Vector3d d = x.com - c;
+    return x.inertia_com + x.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
+  };
+  return {m, c, about_c(a) + about_c(b)};
+}
+
+void attach(Link& link, const RigidBodyInertia& body) {
+  const RigidBodyInertia merged = combined({link.mass, link.com, link.inertia_com}, body);
+  link.mass = merged.mass;
+  link.com = merged.com;
+  link.inertia_com = merged.inertia_com;
+}
+
 Eigen::VectorXd RobotDescription::classical_parameters() const {
   Eigen::VectorXd theta(kParamsPerLink * dof());
   for (int i = 0; i < dof(); ++i) {
@@ -159,28 +185,43 @@ void validate(const RobotDescription& r) {
     }
 
     const std::string lw = jw + ".link";
-    if (!std::isfinite(l.mass) || l.mass < 0) fail(lw + ".mass", "negative or not finite: " + fmt(l.mass));
-    if (l.mass == 0 && !l.lumped_reason) {
-      fail(lw + ".mass", "zero mass is not a rigid body; declare 'lumped: <reason>' if the inertia is lumped");
-    }
-    if (!l.com.allFinite()) fail(lw + ".com", "not finite");
     if (!(l.rotor_inertia >= 0)) fail(lw + ".rotor_inertia", "must be >= 0, got " + fmt(l.rotor_inertia));
-    const Eigen::Matrix3d& I = l.inertia_com;
-    if (!I.allFinite()) fail(lw + ".inertia_com", "not finite");
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(I);
-    const Eigen::Vector3d ev = eig.eigenvalues();  // ascending
-    const std::string evs = "principal moments " + fmt(ev(0)) + ", " + fmt(ev(1)) + ", " + fmt(ev(2));
-    const double tol = 1e-12 * std::max(1.0, ev.cwiseAbs().maxCoeff());
     if (l.lumped_reason) {
-      if (ev(0) < -tol) fail(lw + ".inertia_com", "not positive semi-definite (" + evs + ")");
+      if (!std::isfinite(l.mass) || l.mass < 0) fail(lw + ".mass", "negative or not finite: " + fmt(l.mass));
+      if (!l.com.allFinite()) fail(lw + ".com", "not finite");
+      if (!l.inertia_com.allFinite()) fail(lw + ".inertia_com", "not finite");
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(l.inertia_com);
+      const Eigen::Vector3d ev = eig.eigenvalues();  // ascending
+      if (ev(0) < -1e-12 * std::max(1.0, ev.cwiseAbs().maxCoeff())) {
+        fail(lw + ".inertia_com", "not positive semi-definite (principal moments " + fmt(ev(0)) + ", " + fmt(ev(1)) +
+                                      ", " + fmt(ev(2)) + ")");
+      }
       continue;
     }
-    if (ev(0) <= tol) fail(lw + ".inertia_com", "not positive-definite (" + evs + ")");
-    if (ev(0) + ev(1) < ev(2) - tol) {
-      fail(lw + ".inertia_com", "violates the triangle inequality (" + evs + ": " + fmt(ev(0)) + " + " + fmt(ev(1)) +
-                                    " < " + fmt(ev(2)) + "); declare 'lumped: <reason>' if this is intended");
+    if (const auto problem = rigid_body_problem({l.mass, l.com, l.inertia_com})) {
+      const bool can_lump = problem->field != "com" && problem->what.find("not finite") == std::string::npos;
+      fail(lw + "." + problem->field,
+           problem->what + (can_lump ? "; declare 'lumped: <reason>' if this is intended" : ""));
     }
   }
+}
+
+std::optional<BodyProblem> rigid_body_problem(const RigidBodyInertia& b) {
+  if (!std::isfinite(b.mass) || b.mass < 0) return BodyProblem{"mass", "negative or not finite: " + fmt(b.mass)};
+  if (b.mass == 0) return BodyProblem{"mass", "zero mass is not a rigid body"};
+  if (!b.com.allFinite()) return BodyProblem{"com", "not finite"};
+  const Eigen::Matrix3d& I = b.inertia_com;
+  if (!I.allFinite()) return BodyProblem{"inertia_com", "not finite"};
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(I);
+  const Eigen::Vector3d ev = eig.eigenvalues();  // ascending
+  const std::string evs = "principal moments " + fmt(ev(0)) + ", " + fmt(ev(1)) + ", " + fmt(ev(2));
+  const double tol = 1e-12 * std::max(1.0, ev.cwiseAbs().maxCoeff());
+  if (ev(0) <= tol) return BodyProblem{"inertia_com", "not positive-definite (" + evs + ")"};
+  if (ev(0) + ev(1) < ev(2) - tol) {
+    return BodyProblem{"inertia_com", "violates the triangle inequality (" + evs + ": " + fmt(ev(0)) + " + " +
+                                          fmt(ev(1)) + " < " + fmt(ev(2)) + ")"};
+  }
+  return std::nullopt;
 }
 
 }  // namespace tauguard::robot

@@ -79,6 +79,29 @@ struct Link {
   std::array<double, kParamsPerLink> classical() const;
 };
 
+// A rigid body's inertia expressed in some frame: mass, centre of mass and the inertia
+// about the centre of mass with that frame's axes. Used to merge bodies into a link (a
+// URDF's fixed children, a tool held at the flange).
+struct RigidBodyInertia {
+  double mass = 0;
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d inertia_com = Eigen::Matrix3d::Zero();
+};
+// `b` given in frame B, expressed in frame A, where `b_to_a` maps B coordinates to A.
+RigidBodyInertia moved(const RigidBodyInertia& b, const Transform& b_to_a);
+// The two bodies as one (both in the same frame): the mass adds, the COM is the weighted
+// mean and each inertia moves to the common COM by the parallel-axis theorem.
+RigidBodyInertia combined(const RigidBodyInertia& a, const RigidBodyInertia& b);
+// Adds `body` (in the link's frame) to the link's mass, COM and inertia.
+void attach(Link& link, const RigidBodyInertia& body);
+// Why `b` is not a physically consistent rigid body (finite, m > 0, inertia about the COM
+// positive-definite and satisfying the triangle inequality I1 + I2 >= I3): the field
+// ("mass", "com" or "inertia_com") and the reason; nothing if it is one.
+struct BodyProblem {
+  std::string field, what;
+};
+std::optional<BodyProblem> rigid_body_problem(const RigidBodyInertia& b);
+
 struct Joint {
   std::string name;
   Transform pre;          // parent link frame -> joint frame before the rotation

@@ -21,15 +21,9 @@ Transform to_transform(const urdf::Pose& pose) {
   return t;
 }
 
-// A rigid body's inertia, expressed in some frame: mass, COM and inertia about the COM.
-struct Body {
-  double mass = 0;
-  Eigen::Vector3d com = Eigen::Vector3d::Zero();
-  Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();
-};
-
-Body body_of(const urdf::Link& link) {
-  Body b;
+// A URDF link's <inertial>, in the link's own frame.
+RigidBodyInertia body_of(const urdf::Link& link) {
+  RigidBodyInertia b;
   if (!link.inertial) return b;
   const Transform t = to_transform(link.inertial->origin);
   const urdf::Inertial& in = *link.inertial;
@@ -37,24 +31,8 @@ Body body_of(const urdf::Link& link) {
   I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
   b.mass = in.mass;
   b.com = t.p;
-  b.inertia = t.R * I * t.R.transpose();
+  b.inertia_com = t.R * I * t.R.transpose();
   return b;
-}
-
-// `b` (in frame B) seen from frame A, where t maps B to A.
-Body moved(const Body& b, const Transform& t) {
-  return {b.mass, t.R * b.com + t.p, t.R * b.inertia * t.R.transpose()};
-}
-
-Body combined(const Body& a, const Body& b) {
-  const double m = a.mass + b.mass;
-  if (m == 0) return {};
-  const Eigen::Vector3d c = (a.mass * a.com + b.mass * b.com) / m;
-  auto shift = [&c](const Body& x) -> Eigen::Matrix3d {
-    const Eigen::Vector3d d = x.com - c;
-    return x.inertia + x.mass * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose());
-  };
-  return {m, c, shift(a) + shift(b)};
 }
 
 std::string identifier(const std::string& s) {
@@ -130,10 +108,7 @@ RobotDescription load_urdf_string(const std::string& xml, const std::string& fil
       if (moving_link >= 0) {
         Link& l = r.links[static_cast<std::size_t>(moving_link)];
         const Transform to_moving = pending;  // child frame -> moving link frame
-        const Body merged = combined(Body{l.mass, l.com, l.inertia_com}, moved(body_of(*child), to_moving));
-        l.mass = merged.mass;
-        l.com = merged.com;
-        l.inertia_com = merged.inertia;
+        attach(l, moved(body_of(*child), to_moving));
       }
       link = child;
       continue;
@@ -177,12 +152,12 @@ RobotDescription load_urdf_string(const std::string& xml, const std::string& fil
       if (j.pre.p(c) != 0) r.lengths.push_back({j.name + "." + axis_names[c], index, false, c});
     }
     r.joints.push_back(j);
-    const Body b = body_of(*child);
+    const RigidBodyInertia b = body_of(*child);
     Link l;
     l.name = child->name;
     l.mass = b.mass;
     l.com = b.com;
-    l.inertia_com = b.inertia;
+    l.inertia_com = b.inertia_com;
     r.links.push_back(l);
     moving_link = index;
     pending = Transform{};

@@ -95,19 +95,85 @@ void read_known_zero(const Field& f, RobotDescription& r) {
   }
 }
 
-RobotDescription parse(const YAML::Node& root_node, const std::string& file) {
-  const Field root(root_node, "", &file);
-  root.only_keys({"format", "name", "description", "sources", "gravity", "convention", "joints", "known_zero"});
-  const std::string format = root["format"].text();
-  if (format != "tauguard-robot-1") root["format"].fail("unsupported format '" + format + "' (expected tauguard-robot-1)");
-  RobotDescription r;
-  r.file = file;
+// A tool held at the flange: a rigid body in the last link's frame, merged into that link.
+void attach_tool(const Field& f, RobotDescription& r) {
+  f.only_keys({"name", "mass", "com", "inertia_com", "source"});
+  RigidBodyInertia tool;
+  tool.mass = f["mass"].number();
+  const auto c = f["com"].numbers(3);
+  tool.com = {c[0], c[1], c[2]};
+  const Field I = f["inertia_com"];
+  I.only_keys({"xx", "yy", "zz", "xy", "xz", "yz"});
+  const double xx = I["xx"].number(), yy = I["yy"].number(), zz = I["zz"].number();
+  const double xy = I["xy"].number(), xz = I["xz"].number(), yz = I["yz"].number();
+  tool.inertia_com << xx, xy, xz, xy, yy, yz, xz, yz, zz;
+  // A tool is a real body: it may not be lumped, so it is checked on its own before it is
+  // hidden inside the link.
+  if (const auto problem = rigid_body_problem(tool)) f[problem->field].fail(problem->what);
+  attach(r.links.back(), tool);
+}
+
+void read_name(const Field& root, RobotDescription& r) {
   r.name = root["name"].text();
   for (char ch : r.name) {
     if (!(std::isalnum(static_cast<unsigned char>(ch)) || ch == '_')) {
       root["name"].fail("must be a C++ identifier (letters, digits, '_'), got '" + r.name + "'");
     }
   }
+}
+
+void check_format(const Field& root) {
+  const std::string format = root["format"].text();
+  if (format != "tauguard-robot-1") root["format"].fail("unsupported format '" + format + "' (expected tauguard-robot-1)");
+}
+
+// 'extends' chains deeper than this are taken for a cycle.
+constexpr int kMaxExtendsDepth = 8;
+
+RobotDescription load_yaml_at(const std::string& path, int depth);
+
+// A description that is another one plus a tool ('extends: base.yaml', relative to this
+// file): the robot holding a known payload, without copying the robot's data.
+RobotDescription parse_extension(const Field& root, const std::string& file, int depth) {
+  root.only_keys({"format", "name", "description", "sources", "extends", "tool"});
+  check_format(root);
+  const Field extends = root["extends"];
+  if (depth >= kMaxExtendsDepth) {
+    extends.fail("more than " + std::to_string(kMaxExtendsDepth) + " levels of 'extends' (a cycle?)");
+  }
+  const std::string base = extends.text();
+  if (base.ends_with(".urdf")) {
+    extends.fail("'" + base + "' is a URDF; 'extends' takes a tauguard YAML description (in a URDF, a tool is a "
+                 "fixed child link)");
+  }
+  const auto slash = file.find_last_of('/');
+  const std::string base_path = base.starts_with('/') || slash == std::string::npos ? base : file.substr(0, slash + 1) + base;
+  RobotDescription r;
+  try {
+    r = load_yaml_at(base_path, depth + 1);
+  } catch (const DescriptionError& e) {
+    extends.fail(std::string("in the base description: ") + e.what());
+  }
+  const std::string base_name = r.name;
+  read_name(root, r);
+  if (r.name == base_name) {
+    root["name"].fail("must differ from the base description's name '" + base_name +
+                      "' (generated files and namespaces are named after it)");
+  }
+  r.file = file;
+  if (root.has("tool")) attach_tool(root["tool"], r);
+  validate(r);
+  return r;
+}
+
+RobotDescription parse(const YAML::Node& root_node, const std::string& file, int depth) {
+  const Field root(root_node, "", &file);
+  if (root.has("extends")) return parse_extension(root, file, depth);
+  root.only_keys({"format", "name", "description", "sources", "gravity", "convention", "joints", "known_zero", "tool"});
+  check_format(root);
+  RobotDescription r;
+  r.file = file;
+  read_name(root, r);
   const auto g = root["gravity"].numbers(3);
   r.gravity = {g[0], g[1], g[2]};
   r.convention = root["convention"].text();
@@ -157,29 +223,38 @@ RobotDescription parse(const YAML::Node& root_node, const std::string& file) {
     r.links.push_back(read_link(jf["link"], i));
   }
   if (root.has("known_zero")) read_known_zero(root["known_zero"], r);
+  if (root.has("tool")) attach_tool(root["tool"], r);
   validate(r);
   return r;
+}
+
+YAML::Node parse_text(const std::string& text, const std::string& file) {
+  try {
+    return YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw DescriptionError(file + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+  }
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw DescriptionError(path + ": cannot open the robot description");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+RobotDescription load_yaml_at(const std::string& path, int depth) {
+  return parse(parse_text(read_text(path), path), path, depth);
 }
 
 }  // namespace
 
 RobotDescription load_yaml_string(const std::string& text, const std::string& file) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(text);
-  } catch (const YAML::Exception& e) {
-    throw DescriptionError(file + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
-  }
-  return parse(root, file);
+  return parse(parse_text(text, file), file, 0);
 }
 
-RobotDescription load_yaml(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw DescriptionError(path + ": cannot open the robot description");
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return load_yaml_string(ss.str(), path);
-}
+RobotDescription load_yaml(const std::string& path) { return load_yaml_at(path, 0); }
 
 RobotDescription load(const std::string& path) {
   if (path.size() >= 5 && path.substr(path.size() - 5) == ".urdf") return load_urdf(path);
