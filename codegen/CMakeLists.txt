@@ -17,7 +17,7 @@ add_executable(tauguard-gen tools/tauguard_gen.cpp)
 target_link_libraries(tauguard-gen PRIVATE tauguard_codegen)
 
 # Every shipped robot and its generated model in firmware/generated/<robot>/.
-set(TAUGUARD_ROBOTS lwr4 lwr4_zero_pattern puma560 CACHE INTERNAL "robots with checked-in generated models")
+set(TAUGUARD_ROBOTS lwr4 lwr4_zero_pattern puma560 puma560_shaft CACHE INTERNAL "robots with checked-in generated models")
 set(regen_commands)
 # A robot's model band (robots/<robot>_model_band.yaml), when it has one, is passed
 # explicitly; one added after configuring is still found by tauguard-gen's default (the

@@ -17,9 +17,11 @@
 #include "contact/recorder.hpp"
 #include "detector/defaults/lwr4.hpp"
 #include "detector/defaults/puma560.hpp"
+#include "detector/defaults/puma560_shaft.hpp"
 #include "detector/detector.hpp"
 #include "detector/models/lwr4.hpp"
 #include "detector/models/puma560.hpp"
+#include "detector/models/puma560_shaft.hpp"
 #include "filters/butterworth5_20hz_1khz.hpp"
 #include "filters/butterworth5_20hz_333hz.hpp"
 #include "motion/controller.hpp"
@@ -536,13 +538,16 @@ RunResult dispatch(const SceneSpec& s, const RunOptions& o) {
   if (s.robot == "puma560") {
     return run_typed<Arith, det::models::puma560::Model<Arith>>(s, o, det::defaults::kPuma560Defaults);
   }
+  if (s.robot == "puma560_shaft") {
+    return run_typed<Arith, det::models::puma560_shaft::Model<Arith>>(s, o, det::defaults::kPuma560ShaftDefaults);
+  }
   scene_fail(s, "robot: no detector is built for robot '" + s.robot + "' (from " + s.robot_file + "); supported: " +
                     supported_robots());
 }
 
 }  // namespace
 
-const char* supported_robots() { return "lwr4, puma560"; }
+const char* supported_robots() { return "lwr4, puma560, puma560_shaft"; }
 
 RunResult run_scene(const SceneSpec& scene, const RunOptions& options) {
   return options.fixed_point ? dispatch<det::FixedArith>(scene, options) : dispatch<det::DoubleArith>(scene, options);

@@ -41,7 +41,7 @@ struct SceneSpec {
   std::string name;
   std::string description;
   std::string robot_file;  // resolved path
-  std::string robot;       // robot name (lwr4 or puma560: a detector must exist for it)
+  std::string robot;       // robot name (one run_scene has a detector for: supported_robots())
   double control_period_s = 1e-3;
   double duration_s = 0;  // 0: the trajectory's duration plus 1 s
   unsigned long long seed = 1;  // sensor noise, and the model error unless model_seed is set

@@ -8,9 +8,8 @@
 # Our choices: the thesis's collision forces were recorded by an ATI sensor and are not
 # printed; here they are half-sine impulses of 0.15 s at 0.1 m along link 6's axis, of 8 to
 # 50 N in a fixed mixed order and directions, chosen before running. 1 kHz (the thesis does
-# not give the simulation's step). The two human-arm strikes of Section 5.4.2 need the
-# 2.86 kg shaft in the detector's model too (a payload the compiled model does not know
-# would be a 20 N m model error); they are not in this scene yet.
+# not give the simulation's step). The two human-arm strikes of Section 5.4.2, with the
+# 2.86 kg shaft in the detector's model too, are the scene ch5-puma-shaft.yaml.
 format: tauguard-scene-1
 name: ch5-puma
 description: Table 5.1 trajectory, 9 end-effector impulses, time-variant vs constant thresholds (Table 5.4)

@@ -19,12 +19,16 @@
 #include "puma560/puma560_model.hpp"
 #include "puma560/puma560_model_fx.hpp"
 #include "puma560/puma560_model_fx_bounds.hpp"
+#include "puma560_shaft/puma560_shaft_model.hpp"
+#include "puma560_shaft/puma560_shaft_model_fx.hpp"
+#include "puma560_shaft/puma560_shaft_model_fx_bounds.hpp"
 #include "support/fixed_models.hpp"
 #include "support/robots.hpp"
 
 TAUGUARD_FIXED_API(lwr4)
 TAUGUARD_FIXED_API(lwr4_zero_pattern)
 TAUGUARD_FIXED_API(puma560)
+TAUGUARD_FIXED_API(puma560_shaft)
 
 using namespace tauguard;
 
@@ -38,7 +42,8 @@ constexpr int kScale = 1;
 
 template <class Api>
 class FixedModel : public ::testing::Test {};
-using Apis = ::testing::Types<test::lwr4_fx_api, test::lwr4_zero_pattern_fx_api, test::puma560_fx_api>;
+using Apis = ::testing::Types<test::lwr4_fx_api, test::lwr4_zero_pattern_fx_api, test::puma560_fx_api,
+                                  test::puma560_shaft_fx_api>;
 TYPED_TEST_SUITE(FixedModel, Apis);
 
 }  // namespace

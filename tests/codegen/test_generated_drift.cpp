@@ -91,4 +91,4 @@ TEST(GeneratedDrift, ChangedModelBandChangesTheOutput) {
             std::string::npos);
 }
 
-INSTANTIATE_TEST_SUITE_P(ShippedRobots, GeneratedDrift, ::testing::Values("lwr4", "lwr4_zero_pattern", "puma560"));
+INSTANTIATE_TEST_SUITE_P(ShippedRobots, GeneratedDrift, ::testing::Values("lwr4", "lwr4_zero_pattern", "puma560", "puma560_shaft"));

@@ -92,7 +92,7 @@ TEST(ModelBandFile, AbsoluteBThetaIsTakenAsGiven) {
 }
 
 TEST(ModelBandFile, ShippedFilesLoadWithTheThesisValues) {
-  for (const std::string name : {"lwr4", "lwr4_zero_pattern", "puma560"}) {
+  for (const std::string name : {"lwr4", "lwr4_zero_pattern", "puma560", "puma560_shaft"}) {
     const auto r = test::shipped_robot(name);
     const auto m = dynamics::derive(r);
     const auto b = robot::load_model_band(test::source_path("robots/" + name + "_model_band.yaml"), r,
@@ -103,7 +103,7 @@ TEST(ModelBandFile, ShippedFilesLoadWithTheThesisValues) {
     EXPECT_EQ(bq[0], 0.37725) << name;  // Table 3.1, joint 1, largest of the trajectories
     EXPECT_EQ(bq.back(), 0.0);
     EXPECT_TRUE(b.theta_is_relative);
-    EXPECT_EQ(b.theta_relative, name == "puma560" ? 0.15 : 0.02) << name;  // eq. 3.40; thesis 5.4
+    EXPECT_EQ(b.theta_relative, name.starts_with("puma560") ? 0.15 : 0.02) << name;  // eq. 3.40; thesis 5.4
     EXPECT_FALSE(b.source.empty());
   }
 }
@@ -117,7 +117,7 @@ TEST(ModelBandFile, CrossTermIsExactOrBoundAndBoundByDefault) {
   expect_names(error_of(kPumaBand + "cross_term: Exact\n"), {"band_test.yaml", "cross_term", "'Exact'"});
   expect_names(error_of(kPumaBand + "cross_term: [exact]\n"), {"band_test.yaml", "cross_term", "'exact' or 'bound'"});
   expect_names(error_of(kPumaBand + "cross_term:\n"), {"band_test.yaml", "cross_term"});
-  for (const std::string name : {"lwr4", "lwr4_zero_pattern", "puma560"}) {
+  for (const std::string name : {"lwr4", "lwr4_zero_pattern", "puma560", "puma560_shaft"}) {
     const auto r = test::shipped_robot(name);
     const auto b = robot::load_model_band(test::source_path("robots/" + name + "_model_band.yaml"), r, 1000);
     EXPECT_EQ(b.cross_term, robot::ModelBand::CrossTerm::bound) << name;
@@ -139,7 +139,7 @@ TEST(ModelBandFile, VelocityTermsAreExactOrBoundAndBoundByDefault) {
   expect_names(error_of(kPumaBand + "velocity_terms: {a: 1}\n"), {"band_test.yaml", "velocity_terms"});
   expect_names(error_of(kPumaBand + "velocity_terms:\n"), {"band_test.yaml", "velocity_terms"});
   expect_names(error_of(kPumaBand + "velocity_term: bound\n"), {"band_test.yaml", "velocity_term"});
-  for (const std::string name : {"lwr4", "lwr4_zero_pattern", "puma560"}) {
+  for (const std::string name : {"lwr4", "lwr4_zero_pattern", "puma560", "puma560_shaft"}) {
     const auto r = test::shipped_robot(name);
     const auto b = robot::load_model_band(test::source_path("robots/" + name + "_model_band.yaml"), r, 1000);
     EXPECT_EQ(b.velocity_terms, robot::ModelBand::VelocityTerms::bound) << name;

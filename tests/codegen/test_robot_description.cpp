@@ -74,10 +74,10 @@ TEST(RobotDescription, ValidArmLoadsWithExactRightAngles) {
 }
 
 TEST(RobotDescription, ShippedRobotsLoad) {
-  for (const char* name : {"lwr4", "lwr4_zero_pattern", "puma560"}) {
+  for (const char* name : {"lwr4", "lwr4_zero_pattern", "puma560", "puma560_shaft"}) {
     const RobotDescription r = tauguard::test::shipped_robot(name);
     EXPECT_EQ(r.name, name);
-    EXPECT_EQ(r.dof(), std::string(name) == "puma560" ? 6 : 7);
+    EXPECT_EQ(r.dof(), std::string(name).starts_with("puma560") ? 6 : 7);
   }
 }
 

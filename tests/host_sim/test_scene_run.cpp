@@ -135,6 +135,30 @@ TEST(SceneRun, ReactionLowersTheClampingForce) {
   EXPECT_GT(none.score.events[0].end_s - none.score.events[0].start_s, 3.0);
 }
 
+// The PUMA holding the 2.86 kg shaft (section 5.4.2): the detector runs the model that
+// knows the shaft, so before any contact its residual on joint 2 stays far below the
+// shaft's own gravity moment about that joint (which a model without it would show in
+// full), and the faster of the two strikes is the harder one.
+TEST(SceneRun, ShaftSceneRunsTheModelThatHoldsTheShaft) {
+  const SceneSpec s = load_scene(kRoot + "/host_sim/scenes/ch5-puma-shaft.yaml");
+  EXPECT_EQ(s.robot, "puma560_shaft");
+  RunOptions o = quiet();
+  const RunResult r = run_scene(s, o);
+  ASSERT_EQ(r.score.events.size(), 2u);
+  const double first_contact = r.score.events[0].start_s;
+  // The shaft's COM is 0.33 m along the level link 6 axis, whose wrist centre is 0.74 m
+  // from joint 2's axis in the scene's pose: its moment about joint 2 is m g (0.74 + 0.33).
+  const double shaft_moment = 2.86 * 9.81 * (0.7366 + 0.33);
+  double worst = 0;
+  for (const TraceSample& x : r.trace.samples()) {
+    if (x.t > 0.3 && x.t < first_contact) worst = std::max(worst, std::abs(static_cast<double>(x.r[1])));
+  }
+  EXPECT_LT(worst, 0.1 * shaft_moment);
+  EXPECT_GT(worst, 0.0);  // the residual was traced at all
+  EXPECT_EQ(r.score.events[0].kind, "strike");
+  EXPECT_GT(r.score.events[1].peak_force_N, r.score.events[0].peak_force_N);
+}
+
 // Flexible joints (eq. 2.1) from the scene file: the CI scene with joint springs between
 // motors and links still detects its push without a false alarm; a sub-step too long for
 // the springs is refused with the count that would do.
@@ -196,7 +220,7 @@ TEST(SceneRun, EveryShippedSceneLoadsAndRuns) {
     EXPECT_EQ(r.cycles, static_cast<std::uint64_t>(std::llround(0.3 / s.control_period_s))) << path;
     ++scenes;
   }
-  EXPECT_GE(scenes, 9);  // ch3-lwr-1..3, ch4-lwr, ch5-lwr, ch5-puma, ci-short-lwr, reaction, bench
+  EXPECT_GE(scenes, 10);  // ch3-lwr-1..3, ch4-lwr, ch5-lwr, ch5-puma, ch5-puma-shaft, ci-short-lwr, reaction, bench
   EXPECT_GE(campaigns, 1);
 }
 

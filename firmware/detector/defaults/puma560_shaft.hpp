@@ -1,0 +1,41 @@
+// Documented default parameters of the detector for the PUMA 560 holding the shaft (robot
+// 'puma560_shaft', robots/puma560_shaft.yaml): the thesis's section 5.4.2 uses "the same
+// values of gamma, eps_fr and alpha as given in Table 5.3", so these are the PUMA's own
+// defaults (defaults/puma560.hpp). They read friction and limits from the PUMA's
+// generated constants; the shaft changes only link 6's inertia, and the checks below fail
+// the build if the two generated models ever disagree on anything else they use.
+//
+//   kPuma560ShaftDefaults   Parameters<6>;   kPuma560ShaftFixedConfig   its quantisation
+#pragma once
+
+#include "detector/defaults/puma560.hpp"
+#include "puma560_shaft/puma560_shaft_model.hpp"
+
+namespace tauguard::detector::defaults {
+
+namespace puma560_shaft_check {
+namespace a = ::tauguard::generated::puma560;
+namespace b = ::tauguard::generated::puma560_shaft;
+template <class T>
+constexpr bool same(const T (&x)[6], const T (&y)[6]) {
+  for (int j = 0; j < 6; ++j) {
+    if (x[j] != y[j]) return false;
+  }
+  return true;
+}
+static_assert(same(a::kCoulombPositive, b::kCoulombPositive) && same(a::kCoulombNegative, b::kCoulombNegative) &&
+              same(a::kViscous, b::kViscous));
+static_assert(same(a::kHasLuGre, b::kHasLuGre));
+static_assert(same(a::kLuGreSigma0, b::kLuGreSigma0) && same(a::kLuGreSigma1, b::kLuGreSigma1) &&
+              same(a::kLuGreSigma2, b::kLuGreSigma2) && same(a::kLuGreCoulomb, b::kLuGreCoulomb) &&
+              same(a::kLuGreStiction, b::kLuGreStiction) &&
+              same(a::kLuGreStribeckVelocity, b::kLuGreStribeckVelocity));
+static_assert(same(a::kPositionMin, b::kPositionMin) && same(a::kPositionMax, b::kPositionMax) &&
+              same(a::kTorqueLimit, b::kTorqueLimit) && same(a::kVelocityLimit, b::kVelocityLimit) &&
+              same(a::kAccelerationLimit, b::kAccelerationLimit));
+}  // namespace puma560_shaft_check
+
+inline constexpr Parameters<6> kPuma560ShaftDefaults = kPuma560Defaults;
+inline constexpr Config<FixedArith, 6> kPuma560ShaftFixedConfig = quantize<FixedArith>(kPuma560ShaftDefaults);
+
+}  // namespace tauguard::detector::defaults
