@@ -117,6 +117,9 @@ endif()
 # host_sim/: plant, motion, contacts, scenes (one file per room).
 add_subdirectory(host_sim)
 
+# calibration/: logs, fits and the trajectory metric.
+add_subdirectory(calibration)
+
 # Benchmarks measure the release build: the sanitizer build compiles them only when asked
 # (it is CI's longest step).
 if(TAUGUARD_SANITIZE)

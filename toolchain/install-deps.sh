@@ -7,7 +7,7 @@ set -euo pipefail
 # One list for the host build and its tests; every entry is a Debian 12 package name.
 packages=(
   g++ cmake ninja-build pkg-config
-  libeigen3-dev libginac-dev liborocos-kdl-dev liburdfdom-dev libyaml-cpp-dev
+  libeigen3-dev libginac-dev liborocos-kdl-dev liburdfdom-dev libyaml-cpp-dev libssl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
 )

@@ -37,6 +37,10 @@ Options:
   --duration S      simulate S seconds instead of the scene's duration
   --reaction R      none, stop or gravity: what the controller does after a detection
   --double          run the detector's double-precision twin instead of the fixed point
+  --calibration F   apply this tauguard-calibration-1 file (from tauguard-calibrate) after the
+                    robot's defaults, instead of the scene's detector.calibration
+  --log FILE        scenes: write what the detector's Input receives every cycle (t, q,
+                    tau_m, tau_s) to FILE as a tauguard-log-1 CSV, for tauguard-calibrate
   --no-plots        do not draw the PNGs (gnuplot is then not needed)
   --quiet           no progress line, only the file list
   --jobs N          campaigns: runs in parallel (default: one per hardware thread)
@@ -75,12 +79,13 @@ std::vector<std::string> write_tables(const std::string& out_dir, const tauguard
 }
 
 int run_campaign_command(const std::string& path, std::string out_dir, tauguard::sim::RunOptions opt,
-                         std::optional<unsigned long long> seed, int jobs, bool quiet) {
+                         std::optional<unsigned long long> seed, int jobs, bool quiet, const std::string& calibration) {
   using namespace tauguard::sim;
   CampaignSpec campaign;
   try {
     campaign = load_campaign(path);
     if (seed) campaign.seed = *seed;
+    if (!calibration.empty()) campaign.base.calibration_file = calibration;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "tauguard-sim: %s\n", e.what());
     return 2;
@@ -123,7 +128,7 @@ int run_campaign_command(const std::string& path, std::string out_dir, tauguard:
 
 int main(int argc, char** argv) {
   using namespace tauguard::sim;
-  std::string scene_path, out_dir;
+  std::string scene_path, out_dir, calibration;
   RunOptions opt;
   bool plots = true, quiet = false;
   int jobs = 0;
@@ -160,6 +165,10 @@ int main(int argc, char** argv) {
         std::size_t used = 0;
         jobs = std::stoi(v, &used);
         if (used != v.size() || jobs < 1) throw std::invalid_argument("--jobs: not a whole number >= 1: '" + v + "'");
+      } else if (a == "--calibration") {
+        calibration = value("--calibration");
+      } else if (a == "--log") {
+        opt.log_file = value("--log");
       } else if (a == "--double") {
         opt.fixed_point = false;
       } else if (a == "--no-plots") {
@@ -181,12 +190,16 @@ int main(int argc, char** argv) {
   opt.progress = !quiet;
   opt.record_trace = plots;
 
-  if (is_campaign_file(scene_path)) return run_campaign_command(scene_path, out_dir, opt, seed, jobs, quiet);
+  if (is_campaign_file(scene_path)) {
+    if (!opt.log_file.empty()) return usage_error("--log is for scenes: a campaign's runs would share one log");
+    return run_campaign_command(scene_path, out_dir, opt, seed, jobs, quiet, calibration);
+  }
 
   SceneSpec scene;
   try {
     scene = load_scene(scene_path);
     if (seed) scene.seed = *seed;
+    if (!calibration.empty()) scene.calibration_file = calibration;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "tauguard-sim: %s\n", e.what());
     return 2;
@@ -215,6 +228,7 @@ int main(int argc, char** argv) {
     std::printf("peak contact force: %.1f N\n", run.peak_contact_force_N);
     std::printf("results:\n");
     for (const auto& f : files) std::printf("  %s\n", f.c_str());
+    if (!opt.log_file.empty()) std::printf("log: %s\n", opt.log_file.c_str());
   } catch (const SceneError& e) {
     std::fprintf(stderr, "tauguard-sim: %s\n", e.what());
     return 2;

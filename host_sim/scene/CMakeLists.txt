@@ -5,3 +5,6 @@ add_library(tauguard_sim_scene STATIC
 target_include_directories(tauguard_sim_scene PUBLIC ${PROJECT_SOURCE_DIR}/host_sim)
 target_link_libraries(tauguard_sim_scene PUBLIC tauguard_sim_plant tauguard_sim_motion tauguard_sim_contact
                       tauguard_detector tauguard_codegen yaml-cpp)
+# The log writer and the calibration file: leaf libraries of calibration/fit/ that depend on
+# neither the fits nor host_sim.
+target_link_libraries(tauguard_sim_scene PUBLIC tauguard_cal_log tauguard_cal_file)

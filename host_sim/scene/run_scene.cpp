@@ -15,15 +15,12 @@
 #include "contact/free_body.hpp"
 #include "contact/obstacle.hpp"
 #include "contact/recorder.hpp"
-#include "detector/defaults/lwr4.hpp"
-#include "detector/defaults/puma560.hpp"
-#include "detector/defaults/puma560_shaft.hpp"
 #include "detector/detector.hpp"
-#include "detector/models/lwr4.hpp"
-#include "detector/models/puma560.hpp"
-#include "detector/models/puma560_shaft.hpp"
+#include "detector/shipped_robots.hpp"
+#include "file/calibration_apply.hpp"
 #include "filters/butterworth5_20hz_1khz.hpp"
 #include "filters/butterworth5_20hz_333hz.hpp"
+#include "log/log_writer.hpp"
 #include "motion/controller.hpp"
 #include "motion/gains.hpp"
 #include "motion/trajectory_file.hpp"
@@ -50,6 +47,17 @@ int family_index(const std::string& name) {
 template <int N>
 void apply_detector_settings(const SceneSpec& s, det::Parameters<N>& p) {
   p.sample_time = s.control_period_s;
+  // A fitted calibration replaces the defaults' thresholds; the scene's own parameters
+  // below still win, and the result must be at the period and K_I it was fitted for.
+  std::optional<calibration::Calibration> cal;
+  try {
+    if (!s.calibration_file.empty()) {
+      cal = calibration::load_calibration(s.calibration_file);
+      calibration::apply_calibration(*cal, s.robot, p);
+    }
+  } catch (const calibration::CalibrationError& e) {
+    scene_fail(s, std::string("detector.calibration: ") + e.what());
+  }
   if (!s.velocity_filter.empty()) {
     if (s.velocity_filter == "butterworth5_20hz_1khz") {
       p.velocity_filter = p.acceleration_filter = ::tauguard::generated::filters::kButterworth5_20Hz1Khz;
@@ -107,6 +115,30 @@ void apply_detector_settings(const SceneSpec& s, det::Parameters<N>& p) {
   if (sensor_family && !p.has_torque_sensors) {
     scene_fail(s, "detector.families: a torque-sensor family is enabled but the robot's detector has no torque sensors");
   }
+  try {
+    if (cal) calibration::check_calibration_matches(*cal, p);
+  } catch (const calibration::CalibrationError& e) {
+    scene_fail(s, "detector.calibration: " + s.calibration_file + ": " + e.what());
+  }
+}
+
+// The log of what the detector's Input receives (tauguard-log-1), with what a replay needs
+// to set the detector up the same way: its K_I and, if the scene chose one, its filter.
+template <int N>
+std::unique_ptr<calibration::LogWriter> open_log(const SceneSpec& s, const RunOptions& o, const det::Parameters<N>& p,
+                                                 bool sensors) {
+  calibration::LogHeader h;
+  h.robot = s.robot;
+  h.control_period_s = s.control_period_s;
+  h.dof = N;
+  h.has_tau_s = sensors;
+  std::string gains;
+  for (int j = 0; j < N; ++j) gains += (j ? "," : "") + format_number(p.observer_gain[j]);
+  h.metadata = {{"source", "tauguard-sim " + s.file}, {"scene", s.name}, {"seed", std::to_string(s.seed)},
+                {"observer_gain", gains}};
+  if (!s.velocity_filter.empty()) h.metadata.emplace_back("velocity_filter", s.velocity_filter);
+  if (!s.collisions.empty()) h.metadata.emplace_back("collisions", std::to_string(s.collisions.size()) + " (not collision-free)");
+  return std::make_unique<calibration::LogWriter>(o.log_file, h);
 }
 
 // ---- the controller ------------------------------------------------------------------------
@@ -433,6 +465,8 @@ RunResult run_typed(const SceneSpec& s, const RunOptions& o, const det::Paramete
   const Reference r0 = traj->at(0.0);
   plant.reset(r0.q, r0.qd);
   Vec q_previous = plant.measure().q_encoder;
+  const std::unique_ptr<calibration::LogWriter> log =
+      o.log_file.empty() ? nullptr : open_log(s, o, *params, plant.measure().tau_s.has_value());
   Vec hold_q = r0.q;
   typename Det::InputT in;
   for (std::uint64_t k = 0; k < cycles; ++k) {
@@ -445,6 +479,7 @@ RunResult run_typed(const SceneSpec& s, const RunOptions& o, const det::Paramete
       in.tau_s[j] = Arith::signal(m.tau_s ? (*m.tau_s)[j] : 0.0);
     }
     const auto& out = detector->step(in);
+    if (log) log->row(t, m.q_encoder.data(), m.tau_m.data(), m.tau_s ? m.tau_s->data() : nullptr);
     scorer.cycle(t, out.crossed, out.collision_now, out.candidate_joint);
     if (out.faults != 0) {
       result.faults_seen |= out.faults;
@@ -504,6 +539,7 @@ RunResult run_typed(const SceneSpec& s, const RunOptions& o, const det::Paramete
     }
   }
   progress.finish();
+  if (log) log->close();
 
   // One event per collision of the scene, from its first to its last sample in contact.
   std::vector<CollisionEvent> events;
@@ -534,20 +570,17 @@ RunResult run_typed(const SceneSpec& s, const RunOptions& o, const det::Paramete
 
 template <class Arith>
 RunResult dispatch(const SceneSpec& s, const RunOptions& o) {
-  if (s.robot == "lwr4") return run_typed<Arith, det::models::lwr4::Model<Arith>>(s, o, det::defaults::kLwr4Defaults);
-  if (s.robot == "puma560") {
-    return run_typed<Arith, det::models::puma560::Model<Arith>>(s, o, det::defaults::kPuma560Defaults);
-  }
-  if (s.robot == "puma560_shaft") {
-    return run_typed<Arith, det::models::puma560_shaft::Model<Arith>>(s, o, det::defaults::kPuma560ShaftDefaults);
-  }
+#define TAUGUARD_RUN(name, defaults) \
+  if (s.robot == #name) return run_typed<Arith, det::models::name::Model<Arith>>(s, o, defaults);
+  TAUGUARD_SHIPPED_ROBOTS(TAUGUARD_RUN)
+#undef TAUGUARD_RUN
   scene_fail(s, "robot: no detector is built for robot '" + s.robot + "' (from " + s.robot_file + "); supported: " +
                     supported_robots());
 }
 
 }  // namespace
 
-const char* supported_robots() { return "lwr4, puma560, puma560_shaft"; }
+const char* supported_robots() { return det::kShippedRobotNames; }
 
 RunResult run_scene(const SceneSpec& scene, const RunOptions& options) {
   return options.fixed_point ? dispatch<det::FixedArith>(scene, options) : dispatch<det::DoubleArith>(scene, options);

@@ -22,6 +22,9 @@ struct RunOptions {
   bool progress = true;      // a progress line on stderr for runs longer than a few seconds
   double duration_s = 0;     // > 0 overrides the scene's duration
   std::string reaction;      // non-empty overrides the scene's reaction
+  // Non-empty: write what the detector's Input receives each cycle to this tauguard-log-1
+  // file (calibration/fit/log/log_format.hpp). Scenes only: campaign runs would share it.
+  std::string log_file;
   // Non-null: this trajectory instead of the scene's file (campaigns draw one per run).
   const Trajectory* trajectory = nullptr;
 };

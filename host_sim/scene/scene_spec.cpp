@@ -175,8 +175,9 @@ SceneSpec parse(const YAML::Node& doc, const std::string& path) {
   }
   if (root.has("detector")) {
     const Field d = root["detector"];
-    d.only_keys({"velocity_filter", "families", "parameters", "combination"});
+    d.only_keys({"velocity_filter", "families", "parameters", "combination", "calibration"});
     if (d.has("velocity_filter")) s.velocity_filter = d["velocity_filter"].text();
+    if (d.has("calibration")) s.calibration_file = resolve(path, d["calibration"].text());
     if (d.has("families")) {
       const Field f = d["families"];
       if (!f.is_map()) f.fail("expected a mapping family -> list of joints");

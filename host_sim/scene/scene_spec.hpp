@@ -81,6 +81,9 @@ struct SceneSpec {
   std::map<std::string, std::vector<int>> families;  // family -> joints (1-based); empty: defaults
   std::map<std::string, std::vector<double>> family_parameters;  // e.g. constant_beta -> per joint
   std::string combination = "any";
+  // detector.calibration: a tauguard-calibration-1 file (resolved path; empty: none), applied
+  // after the robot's defaults and before the scene's own detector.parameters.
+  std::string calibration_file;
   std::string reaction = "none";  // none | stop | gravity
   double grace_s = 1.0;  // s after a contact ends in which crossings still count as its detection
 

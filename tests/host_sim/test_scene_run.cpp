@@ -159,6 +159,28 @@ TEST(SceneRun, ShaftSceneRunsTheModelThatHoldsTheShaft) {
   EXPECT_GT(r.score.events[1].peak_force_N, r.score.events[0].peak_force_N);
 }
 
+// A scene picks its detector by the robot's name from detector/shipped_robots.hpp; a robot
+// with a description but no detector model is refused with the list that is built.
+TEST(SceneRun, RobotWithoutADetectorIsRefusedNamingTheBuiltOnes) {
+  EXPECT_STREQ(supported_robots(), "lwr4, puma560, puma560_shaft");
+  std::ifstream in(kRoot + "/host_sim/scenes/ci-short-lwr.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string robot = "robot: ../../robots/lwr4.yaml\n";
+  ASSERT_NE(text.find(robot), std::string::npos);
+  text.replace(text.find(robot), robot.size(), "robot: ../../robots/lwr4_zero_pattern.yaml\n");
+  const std::string path = kRoot + "/host_sim/scenes/.test_no_detector.yaml";
+  std::ofstream(path) << text;
+  try {
+    run_scene(load_scene(path), quiet());
+    ADD_FAILURE() << "lwr4_zero_pattern has no detector binding";
+  } catch (const SceneError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("'lwr4_zero_pattern'"), std::string::npos) << m;
+    EXPECT_NE(m.find("supported: lwr4, puma560, puma560_shaft"), std::string::npos) << m;
+  }
+  std::filesystem::remove(path);
+}
+
 // Flexible joints (eq. 2.1) from the scene file: the CI scene with joint springs between
 // motors and links still detects its push without a false alarm; a sub-step too long for
 // the springs is refused with the count that would do.

@@ -38,6 +38,11 @@ if(NOT OROCOS_KDL_FOUND)
   tauguard_missing("orocos KDL >= 1.5" "liborocos-kdl-dev")
 endif()
 
+pkg_check_modules(LIBCRYPTO QUIET IMPORTED_TARGET libcrypto>=3.0)
+if(NOT LIBCRYPTO_FOUND)
+  tauguard_missing("OpenSSL's libcrypto >= 3.0 (SHA-256 of calibration logs)" "libssl-dev")
+endif()
+
 find_package(GTest 1.12 QUIET)
 if(NOT GTest_FOUND)
   tauguard_missing("GoogleTest" "libgtest-dev")

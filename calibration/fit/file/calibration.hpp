@@ -1,0 +1,51 @@
+// A calibration: the fitted threshold parameters of one robot, per joint and family, with
+// the logs they came from. Stored as a tauguard-calibration-1 YAML file
+// (docs/calibration.md), read back by scenes and by tauguard-calibrate --emit-header.
+// Values that are absent were not fitted (e.g. a joint that never moved): applying the
+// calibration leaves the robot's defaults there.
+#pragma once
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace tauguard::calibration {
+
+inline constexpr const char* kCalibrationFormat = "tauguard-calibration-1";
+
+class CalibrationError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+struct JointCalibration {
+  std::optional<double> constant_beta;         // N m, eq. 5.32 (r)
+  std::optional<double> constant_sensor_beta;  // N m, the same on r_s
+  // Time-variant, eq. 5.33 (eps_fr) or, with tv_lwr_variant, eq. 5.39 (C).
+  std::optional<bool> tv_lwr_variant;
+  std::optional<double> tv_alpha, tv_gamma, tv_eps_fr, tv_lwr_c;
+};
+
+struct SourceLog {
+  std::string file;    // as given to tauguard-calibrate
+  std::string sha256;  // of the file's bytes
+  long rows = 0;
+};
+
+struct Calibration {
+  std::string robot;
+  double control_period_s = 0;      // the fits hold for this sample time ...
+  std::vector<double> observer_gain;  // ... and these K_I only (thesis section 5.3.3)
+  double margin = 0;                // the fraction added to the covering beta and alpha
+  std::vector<SourceLog> sources;
+  std::vector<JointCalibration> joints;  // one per joint of the robot
+  std::vector<std::string> notes;        // warnings of the fit, kept with the result
+};
+
+// YAML text of a calibration, and the file read back (errors name the file, line, field).
+std::string calibration_yaml(const Calibration& c);
+void save_calibration(const std::string& path, const Calibration& c);
+Calibration load_calibration(const std::string& path);
+
+}  // namespace tauguard::calibration

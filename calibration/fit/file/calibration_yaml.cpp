@@ -1,0 +1,195 @@
+// The tauguard-calibration-1 YAML form of a Calibration. Numbers are written as the shortest
+// text that reads back to the same double, so a file, the values it applies and the header
+// emitted from it agree bit for bit.
+#include <yaml-cpp/yaml.h>
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <set>
+
+#include "file/calibration.hpp"
+
+namespace tauguard::calibration {
+namespace {
+
+std::string num(double v) {
+  char b[32];
+  return std::string(b, std::to_chars(b, b + sizeof b, v).ptr);
+}
+
+std::string quoted(const std::string& s) {
+  std::string out = "\"";
+  for (char c : s) {
+    if (c == '"' || c == '\\') out += '\\';
+    out += c;
+  }
+  return out + "\"";
+}
+
+// ---- reading: every error names the file, the line and the field --------------------------
+
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  [[noreturn]] void fail(const YAML::Node& n, const std::string& field, const std::string& what) const {
+    const int line = n.IsDefined() && n.Mark().line >= 0 ? n.Mark().line + 1 : 0;
+    throw CalibrationError(file_ + ":" + std::to_string(line) + ": " + field + ": " + what);
+  }
+
+  YAML::Node need(const YAML::Node& parent, const char* key, const std::string& where) const {
+    const YAML::Node n = parent[key];
+    if (!n) fail(parent, where.empty() ? key : where + "." + key, "missing");
+    return n;
+  }
+
+  double number(const YAML::Node& n, const std::string& field) const {
+    if (!n.IsScalar()) fail(n, field, "expected a number");
+    double v = 0;
+    const std::string s = n.Scalar();
+    const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+    if (r.ec != std::errc() || r.ptr != s.data() + s.size() || !std::isfinite(v)) {
+      fail(n, field, "expected a finite number, got '" + s + "'");
+    }
+    return v;
+  }
+
+  void only_keys(const YAML::Node& map, const std::set<std::string>& keys, const std::string& field) const {
+    if (!map.IsMap()) fail(map, field, "expected a mapping");
+    for (const auto& kv : map) {
+      const std::string k = kv.first.as<std::string>();
+      if (!keys.count(k)) fail(kv.first, field.empty() ? k : field + "." + k, "unknown field");
+    }
+  }
+
+ private:
+  std::string file_;
+};
+
+JointCalibration read_joint(const Reader& rd, const YAML::Node& n, std::size_t index) {
+  const std::string where = "joints[" + std::to_string(index) + "]";
+  rd.only_keys(n, {"joint", "constant", "constant_sensor", "time_variant"}, where);
+  const double joint = rd.number(rd.need(n, "joint", where), where + ".joint");
+  if (joint != static_cast<double>(index + 1)) {
+    rd.fail(n["joint"], where + ".joint", "expected " + std::to_string(index + 1) + " (joints in order), got " + num(joint));
+  }
+  JointCalibration j;
+  const auto beta = [&](const char* family, std::optional<double>& out) {
+    if (!n[family]) return;
+    const std::string f = where + "." + family;
+    rd.only_keys(n[family], {"beta"}, f);
+    out = rd.number(rd.need(n[family], "beta", f), f + ".beta");
+  };
+  beta("constant", j.constant_beta);
+  beta("constant_sensor", j.constant_sensor_beta);
+  if (const YAML::Node tv = n["time_variant"]) {
+    const std::string f = where + ".time_variant";
+    rd.only_keys(tv, {"variant", "alpha", "gamma", "eps_fr", "C"}, f);
+    if (tv["variant"]) {
+      const std::string v = tv["variant"].as<std::string>();
+      if (v != "eps_fr" && v != "lwr") rd.fail(tv["variant"], f + ".variant", "expected eps_fr or lwr, got '" + v + "'");
+      j.tv_lwr_variant = v == "lwr";
+    }
+    const auto value = [&](const char* key, std::optional<double>& out) {
+      if (tv[key]) out = rd.number(tv[key], f + "." + key);
+    };
+    value("alpha", j.tv_alpha);
+    value("gamma", j.tv_gamma);
+    value("eps_fr", j.tv_eps_fr);
+    value("C", j.tv_lwr_c);
+    if (j.tv_alpha && !(*j.tv_alpha >= 0)) rd.fail(tv["alpha"], f + ".alpha", "must be >= 0");
+  }
+  if (j.constant_beta && !(*j.constant_beta >= 0)) rd.fail(n["constant"], where + ".constant.beta", "must be >= 0");
+  return j;
+}
+
+}  // namespace
+
+std::string calibration_yaml(const Calibration& c) {
+  std::string y = "# tauguard-calibrate's fit of the detector's thresholds to collision-free logs;\n"
+                  "# docs/calibration.md describes every field. Absent values were not fitted.\n";
+  y += std::string("format: ") + kCalibrationFormat + "\nrobot: " + c.robot + "\ncontrol_period_s: " +
+       num(c.control_period_s) + "\nobserver_gain: [";
+  for (std::size_t j = 0; j < c.observer_gain.size(); ++j) y += (j ? ", " : "") + num(c.observer_gain[j]);
+  y += "]\nmargin: " + num(c.margin) + "\nsources:\n";
+  for (const auto& s : c.sources) {
+    y += "  - {file: " + quoted(s.file) + ", sha256: " + s.sha256 + ", rows: " + std::to_string(s.rows) + "}\n";
+  }
+  if (c.sources.empty()) y.replace(y.size() - 1, 1, " []\n");
+  y += "notes:";
+  y += c.notes.empty() ? " []\n" : "\n";
+  for (const auto& n : c.notes) y += "  - " + quoted(n) + "\n";
+  y += "joints:\n";
+  for (std::size_t i = 0; i < c.joints.size(); ++i) {
+    const JointCalibration& j = c.joints[i];
+    y += "  - joint: " + std::to_string(i + 1) + "\n";
+    if (j.constant_beta) y += "    constant: {beta: " + num(*j.constant_beta) + "}\n";
+    if (j.constant_sensor_beta) y += "    constant_sensor: {beta: " + num(*j.constant_sensor_beta) + "}\n";
+    std::string tv;
+    const auto add = [&](const char* key, const std::string& v) { tv += (tv.empty() ? "" : ", ") + std::string(key) + ": " + v; };
+    if (j.tv_lwr_variant) add("variant", *j.tv_lwr_variant ? "lwr" : "eps_fr");
+    if (j.tv_alpha) add("alpha", num(*j.tv_alpha));
+    if (j.tv_gamma) add("gamma", num(*j.tv_gamma));
+    if (j.tv_eps_fr) add("eps_fr", num(*j.tv_eps_fr));
+    if (j.tv_lwr_c) add("C", num(*j.tv_lwr_c));
+    if (!tv.empty()) y += "    time_variant: {" + tv + "}\n";
+  }
+  return y;
+}
+
+void save_calibration(const std::string& path, const Calibration& c) {
+  std::ofstream f(path);
+  f << calibration_yaml(c);
+  f.close();
+  if (!f) throw std::runtime_error("cannot write the calibration " + path);
+}
+
+Calibration load_calibration(const std::string& path) {
+  YAML::Node doc;
+  try {
+    doc = YAML::LoadFile(path);
+  } catch (const YAML::BadFile&) {
+    throw CalibrationError(path + ": cannot read the calibration file");
+  } catch (const YAML::Exception& e) {
+    throw CalibrationError(path + ": not valid YAML: " + e.what());
+  }
+  const Reader rd(path);
+  try {
+    rd.only_keys(doc, {"format", "robot", "control_period_s", "observer_gain", "margin", "sources", "notes", "joints"}, "");
+    const YAML::Node fmt = rd.need(doc, "format", "");
+    if (fmt.as<std::string>() != kCalibrationFormat) {
+      rd.fail(fmt, "format", "expected '" + std::string(kCalibrationFormat) + "', got '" + fmt.as<std::string>() + "'");
+    }
+    Calibration c;
+    c.robot = rd.need(doc, "robot", "").as<std::string>();
+    c.control_period_s = rd.number(rd.need(doc, "control_period_s", ""), "control_period_s");
+    if (!(c.control_period_s > 0)) rd.fail(doc["control_period_s"], "control_period_s", "must be > 0");
+    const YAML::Node gains = rd.need(doc, "observer_gain", "");
+    if (!gains.IsSequence()) rd.fail(gains, "observer_gain", "expected a list of K_I per joint");
+    for (std::size_t j = 0; j < gains.size(); ++j) c.observer_gain.push_back(rd.number(gains[j], "observer_gain"));
+    if (doc["margin"]) c.margin = rd.number(doc["margin"], "margin");
+    if (const YAML::Node s = doc["sources"]) {
+      for (std::size_t i = 0; i < s.size(); ++i) {
+        const std::string where = "sources[" + std::to_string(i) + "]";
+        rd.only_keys(s[i], {"file", "sha256", "rows"}, where);
+        c.sources.push_back({rd.need(s[i], "file", where).as<std::string>(), rd.need(s[i], "sha256", where).as<std::string>(),
+                             static_cast<long>(rd.number(rd.need(s[i], "rows", where), where + ".rows"))});
+      }
+    }
+    if (const YAML::Node n = doc["notes"]) {
+      for (std::size_t i = 0; i < n.size(); ++i) c.notes.push_back(n[i].as<std::string>());
+    }
+    const YAML::Node joints = rd.need(doc, "joints", "");
+    if (!joints.IsSequence() || joints.size() == 0) rd.fail(joints, "joints", "expected a list with one entry per joint");
+    for (std::size_t i = 0; i < joints.size(); ++i) c.joints.push_back(read_joint(rd, joints[i], i));
+    if (c.observer_gain.size() != c.joints.size()) {
+      rd.fail(gains, "observer_gain", std::to_string(c.observer_gain.size()) + " gains for " + std::to_string(c.joints.size()) + " joints");
+    }
+    return c;
+  } catch (const YAML::Exception& e) {
+    throw CalibrationError(path + ": " + e.what());
+  }
+}
+
+}  // namespace tauguard::calibration

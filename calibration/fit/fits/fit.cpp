@@ -1,0 +1,82 @@
+// The fits per joint, the calibration made from them, and the band check of a replay.
+#include "fits/fit.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tauguard::calibration {
+
+void fit_constant(const std::vector<Series>& training, double margin, JointFit& out);
+void fit_time_variant(const std::vector<Series>& training, const JointCalibration& defaults, const FitOptions& o,
+                      JointFit& out, std::vector<std::string>& warnings);
+
+FitResult fit(const std::vector<Series>& training, const RobotDefaults& d, const FitOptions& o) {
+  if (training.empty()) throw std::invalid_argument("no training logs");
+  for (const Series& s : training) {
+    if (s.dof != d.dof) throw std::invalid_argument(s.file + ": " + std::to_string(s.dof) + " joints, robot has " + std::to_string(d.dof));
+  }
+  for (int j : o.joints) {
+    if (j < 0 || j >= d.dof) throw std::invalid_argument("joint " + std::to_string(j + 1) + " outside 1.." + std::to_string(d.dof));
+  }
+  const bool any_lwr = std::any_of(d.joints.begin(), d.joints.end(), [](const JointCalibration& k) { return k.tv_lwr_variant.value_or(false); });
+  const bool lwr = o.variant == TvVariant::kLwr || (o.variant == TvVariant::kAuto && any_lwr);
+  FitResult r;
+  for (int j = 0; j < d.dof; ++j) {
+    JointFit jf;
+    jf.joint = j;
+    jf.lwr = lwr;
+    jf.fitted = o.joints.empty() || std::find(o.joints.begin(), o.joints.end(), j) != o.joints.end();
+    if (jf.fitted) {
+      fit_constant(training, o.margin, jf);
+      jf.has_sensor = std::all_of(training.begin(), training.end(), [](const Series& s) { return s.has_r_s; });
+      fit_time_variant(training, d.joints[static_cast<std::size_t>(j)], o, jf, r.warnings);
+    }
+    r.joints.push_back(jf);
+  }
+  return r;
+}
+
+Calibration make_calibration(const FitResult& fit, const RobotDefaults& d, double control_period_s,
+                             const std::vector<double>& observer_gain, double margin) {
+  Calibration c;
+  c.robot = d.robot;
+  c.control_period_s = control_period_s;
+  c.observer_gain = observer_gain;
+  c.margin = margin;
+  c.notes = fit.warnings;
+  for (const JointFit& f : fit.joints) {
+    JointCalibration k;
+    if (f.fitted) {
+      k.constant_beta = f.beta;
+      if (f.has_sensor) k.constant_sensor_beta = f.beta_s;
+      k.tv_lwr_variant = f.lwr;
+      k.tv_alpha = f.alpha;
+      // Unidentified parameters are left out: the robot's default stays in force.
+      if (f.gamma_fitted) k.tv_gamma = f.gamma;
+      if (f.theta_fitted) (f.lwr ? k.tv_lwr_c : k.tv_eps_fr) = f.theta;
+    }
+    c.joints.push_back(k);
+  }
+  return c;
+}
+
+std::vector<std::vector<BandCheck>> check_bands(const Series& s) {
+  std::vector<std::vector<BandCheck>> out(static_cast<std::size_t>(s.dof), std::vector<BandCheck>(kNumBands));
+  for (int j = 0; j < s.dof; ++j) {
+    for (int b = 0; b < kNumBands; ++b) {
+      if (static_cast<Band>(b) == Band::kConstantSensor && !s.has_r_s) continue;
+      const std::vector<double>& x = static_cast<Band>(b) == Band::kConstantSensor ? s.r_s : s.r;
+      BandCheck& c = out[static_cast<std::size_t>(j)][static_cast<std::size_t>(b)];
+      for (int k = 0; k < s.rows; ++k) {
+        const double lo = s.at(s.lower[b], k, j), hi = s.at(s.upper[b], k, j), v = s.at(x, k, j);
+        const double half = (hi - lo) / 2, dist = std::fabs(v - (hi + lo) / 2);
+        c.peak_ratio = std::max(c.peak_ratio, half > 0 ? dist / half : (dist > 0 ? INFINITY : 0.0));
+        if (v > hi || v < lo) ++c.outside;  // the detector's rule: outside when hi < x or x < lo
+        ++c.cycles;
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace tauguard::calibration

@@ -1,0 +1,65 @@
+// The fits of section 5.3.3 on collision-free replays (docs/calibration.md derives them):
+//   constant      beta_j = (1 + margin) max_k |r_j[k]|                          (eq. 5.32)
+//   time-variant  r_j[k] = gamma_j h_j[k] + theta_j x_j[k] + e_j[k], least squares in
+//                 (gamma_j, theta_j); x_j = K_I/(s+K_I) tau_fr (theta = eps_fr, eq. 5.33) or
+//                 -K_I/(s+K_I) sgn(qd) (theta = C, eq. 5.39); then alpha_j is the smallest
+//                 half-width that covers the fit's error, times (1 + margin).
+// A parameter whose regressor the logs do not excite keeps the robot's default, with a
+// warning naming the joint and the parameter.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "file/calibration.hpp"
+#include "replay/replay.hpp"
+
+namespace tauguard::calibration {
+
+enum class TvVariant { kAuto, kEpsFr, kLwr };
+
+struct FitOptions {
+  double margin = 0.1;          // added to the covering beta and alpha: 10 %
+  double min_motion_rad = 0.02; // a joint whose angle spans less has not moved: no friction term
+  double min_h_range_Nm = 0.01; // h spanning less cannot separate gamma from alpha
+  double max_correlation = 0.999;  // |corr(h, x)| above: gamma and theta are not separable
+  TvVariant variant = TvVariant::kAuto;  // auto: eq. 5.39 if the robot's defaults use it anywhere
+  std::vector<int> joints;      // 0-based joints to fit; empty: all
+};
+
+struct JointFit {
+  int joint = 0;  // 0-based
+  bool fitted = false;  // in FitOptions::joints
+  double r_peak = 0, beta = 0;       // max |r|, and beta = (1 + margin) r_peak
+  bool has_sensor = false;
+  double r_s_peak = 0, beta_s = 0;
+  bool lwr = false;                  // eq. 5.39 (theta = C) instead of 5.33 (theta = eps_fr)
+  double gamma = 0, theta = 0;       // fitted or the defaults'
+  bool gamma_fitted = false, theta_fitted = false;
+  double error_rms = 0;              // rms of e = r - gamma h - theta x
+  double alpha_cover = 0, alpha = 0; // max |e|, and alpha = (1 + margin) alpha_cover
+  long samples = 0;
+};
+
+struct FitResult {
+  std::vector<JointFit> joints;
+  std::vector<std::string> warnings;
+};
+
+// The fits over every training replay (each started at its own t = 0).
+FitResult fit(const std::vector<Series>& training, const RobotDefaults& defaults, const FitOptions& options);
+
+// The calibration file's content from a fit: fitted joints only, values as fitted.
+Calibration make_calibration(const FitResult& fit, const RobotDefaults& defaults, double control_period_s,
+                             const std::vector<double>& observer_gain, double margin);
+
+// How a replay with the calibration in force sits in its bands, per joint and band.
+struct BandCheck {
+  double peak_ratio = 0;  // max_k |x - centre| / half-width: above 1 is outside
+  long outside = 0;       // cycles outside the band (the detector's crossing rule)
+  long cycles = 0;
+};
+// [joint][band]; the residual is r for constant and time-variant, r_s for constant_sensor.
+std::vector<std::vector<BandCheck>> check_bands(const Series& replayed);
+
+}  // namespace tauguard::calibration

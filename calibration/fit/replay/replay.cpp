@@ -1,0 +1,171 @@
+#include "replay/replay.hpp"
+
+#include <memory>
+#include <sstream>
+
+#include "detector/detector.hpp"
+#include "detector/lag.hpp"
+#include "file/calibration_apply.hpp"
+#include "filters/butterworth5_20hz_1khz.hpp"
+#include "filters/butterworth5_20hz_333hz.hpp"
+#include "replay/robots.hpp"
+
+namespace tauguard::calibration {
+namespace {
+
+namespace det = ::tauguard::detector;
+using A = det::DoubleArith;
+
+// The generated filters by the names scenes use (detector.velocity_filter).
+const det::SosDesign& filter_named(const std::string& name) {
+  if (name == "butterworth5_20hz_1khz") return ::tauguard::generated::filters::kButterworth5_20Hz1Khz;
+  if (name == "butterworth5_20hz_333hz") return ::tauguard::generated::filters::kButterworth5_20Hz333Hz;
+  throw std::invalid_argument("unknown velocity filter '" + name + "' (butterworth5_20hz_1khz, butterworth5_20hz_333hz)");
+}
+
+std::vector<double> gains_from_text(const std::string& text, int dof, const std::string& where) {
+  std::istringstream in(text);
+  std::vector<double> g;
+  std::string item;
+  while (std::getline(in, item, ',')) g.push_back(std::stod(item));
+  if (static_cast<int>(g.size()) != dof) {
+    throw std::invalid_argument(where + ": observer_gain: " + std::to_string(g.size()) + " values for " + std::to_string(dof) + " joints");
+  }
+  return g;
+}
+
+template <class Model>
+Series replay_typed(const Log& log, const det::Parameters<Model::kDof>& defaults, const Calibration* cal,
+                    const ReplayOptions& o, ReplaySetup* setup) {
+  constexpr int N = Model::kDof;
+  if (log.dof() != N) {
+    throw std::invalid_argument(log.file + ": " + std::to_string(log.dof()) + " joints in the log, robot '" + log.header.robot +
+                                "' has " + std::to_string(N));
+  }
+  auto p = std::make_unique<det::Parameters<N>>(defaults);
+  p->sample_time = log.header.control_period_s;
+  const std::string filter = !o.velocity_filter.empty() ? o.velocity_filter : log.header.meta("velocity_filter");
+  if (!filter.empty()) p->velocity_filter = p->acceleration_filter = filter_named(filter);
+  std::vector<double> gains = o.observer_gain;
+  if (gains.empty() && !log.header.meta("observer_gain").empty()) {
+    gains = gains_from_text(log.header.meta("observer_gain"), N, log.file);
+  }
+  if (!gains.empty()) {
+    if (static_cast<int>(gains.size()) != N) throw std::invalid_argument("observer_gain: expected " + std::to_string(N) + " values");
+    for (int j = 0; j < N; ++j) p->observer_gain[j] = gains[static_cast<std::size_t>(j)];
+  }
+  // No family decides here: the band edges are computed for every family anyway, and the
+  // model-based band (the expensive part of a step) is skipped when it is disabled.
+  for (auto& row : p->enabled) {
+    for (bool& e : row) e = false;
+  }
+  if (cal != nullptr) {
+    apply_calibration(*cal, log.header.robot, *p);
+    check_calibration_matches(*cal, *p);
+  }
+  if (setup != nullptr) {
+    setup->sample_time = p->sample_time;
+    setup->observer_gain.assign(p->observer_gain, p->observer_gain + N);
+    setup->velocity_filter = filter;
+  }
+  const auto config = std::make_unique<det::Config<A, N>>(det::quantize<A>(*p));
+  auto detector = std::make_unique<det::Detector<A, Model>>(*config);
+  // The thresholds' lags as the detector steps them (detector.hpp, run_observers): the
+  // same recursion and constants on the same per-cycle inputs, kept here because Output
+  // carries only their weighted sum.
+  det::Lag<A> friction_lag[N] = {}, sign_lag[N] = {};
+
+  Series s;
+  s.file = log.file;
+  s.has_r_s = p->has_torque_sensors && log.header.has_tau_s;
+  s.resize(log.rows(), N);
+  typename det::Detector<A, Model>::InputT in;
+  fx::Status st{};
+  for (int k = 0; k < log.rows(); ++k) {
+    in.sequence = static_cast<std::uint32_t>(k + 1);
+    for (int j = 0; j < N; ++j) {
+      const auto i = static_cast<std::size_t>(k * N + j);
+      in.q[j] = log.q[i];
+      in.tau_m[j] = log.tau_m[i];
+      in.tau_s[j] = log.header.has_tau_s ? log.tau_s[i] : 0.0;
+    }
+    const auto& out = detector->step(in);
+    s.t[static_cast<std::size_t>(k)] = log.t[static_cast<std::size_t>(k)];
+    for (int j = 0; j < N; ++j) {
+      const auto i = static_cast<std::size_t>(k * N + j);
+      s.q[i] = log.q[i];
+      s.qd[i] = out.qd[j];
+      s.r[i] = out.r[j];
+      s.r_s[i] = out.r_s[j];
+      s.h[i] = out.h[j];
+      s.tau_fr[i] = out.tau_fr[j];
+      s.friction_lag[i] = friction_lag[j].step(config->lag_phi[j], config->lag_input[j], out.tau_fr[j], st);
+      s.sign_lag[i] = sign_lag[j].step(config->lag_phi[j], config->lag_input[j], A::unit(A::sign(out.qd[j])), st);
+      for (Band b : {Band::kConstant, Band::kConstantSensor, Band::kTimeVariant}) {
+        const int f = static_cast<int>(b == Band::kConstant         ? det::Family::kConstant
+                                       : b == Band::kConstantSensor ? det::Family::kConstantSensor
+                                                                    : det::Family::kTimeVariant);
+        s.lower[static_cast<int>(b)][i] = out.lower[f][j];
+        s.upper[static_cast<int>(b)][i] = out.upper[f][j];
+      }
+    }
+  }
+  return s;
+}
+
+}  // namespace
+
+const char* band_name(Band b) {
+  switch (b) {
+    case Band::kConstant:
+      return "constant";
+    case Band::kConstantSensor:
+      return "constant_sensor";
+    case Band::kTimeVariant:
+      return "time_variant";
+  }
+  return "?";
+}
+
+void Series::resize(int n_rows, int n_dof) {
+  rows = n_rows;
+  dof = n_dof;
+  const auto n = static_cast<std::size_t>(n_rows * n_dof);
+  t.assign(static_cast<std::size_t>(n_rows), 0.0);
+  for (auto* v : {&q, &qd, &r, &r_s, &h, &tau_fr, &friction_lag, &sign_lag}) v->assign(n, 0.0);
+  for (int b = 0; b < kNumBands; ++b) {
+    lower[b].assign(n, 0.0);
+    upper[b].assign(n, 0.0);
+  }
+}
+
+RobotDefaults robot_defaults(const std::string& robot) {
+  return visit_robot(robot, [&](auto model, const auto& p) {
+    constexpr int N = decltype(model)::type::kDof;
+    RobotDefaults d;
+    d.robot = robot;
+    d.dof = N;
+    d.has_torque_sensors = p.has_torque_sensors;
+    for (int j = 0; j < N; ++j) {
+      d.observer_gain.push_back(p.observer_gain[j]);
+      JointCalibration k;
+      k.constant_beta = p.constant_beta[j];
+      k.constant_sensor_beta = p.constant_sensor_beta[j];
+      k.tv_lwr_variant = p.tv_lwr_variant[j];
+      k.tv_alpha = p.tv_alpha[j];
+      k.tv_gamma = p.tv_gamma[j];
+      k.tv_eps_fr = p.tv_eps_fr[j];
+      k.tv_lwr_c = p.tv_lwr_c[j];
+      d.joints.push_back(k);
+    }
+    return d;
+  });
+}
+
+Series replay(const Log& log, const Calibration* calibration, const ReplayOptions& options, ReplaySetup* setup) {
+  return visit_robot(log.header.robot, [&](auto model, const auto& defaults) {
+    return replay_typed<typename decltype(model)::type>(log, defaults, calibration, options, setup);
+  });
+}
+
+}  // namespace tauguard::calibration

@@ -1,0 +1,59 @@
+// Replaying a log through the firmware detector (its double-precision twin: the same
+// sources, detector/detector.hpp with the robot's generated model) to get per cycle what
+// the thresholds see: r (eq. 4.4), r_s (4.9), h (5.30), the friction estimate, the lags
+// K_I/(s+K_I) of the friction estimate and of sgn(qd) (eq. 5.33, 5.39), and the band edges
+// of the constant and time-variant families with the parameters in force.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "file/calibration.hpp"
+#include "log/log_reader.hpp"
+
+namespace tauguard::calibration {
+
+// The bands the calibration fits and judges.
+enum class Band { kConstant = 0, kConstantSensor, kTimeVariant };
+inline constexpr int kNumBands = 3;
+const char* band_name(Band b);  // constant, constant_sensor, time_variant
+
+// Per cycle and joint, row-major [k * dof + j].
+struct Series {
+  std::string file;
+  int dof = 0, rows = 0;
+  bool has_r_s = false;  // the robot has torque sensors and the log their readings
+  std::vector<double> t, q, qd, r, r_s, h, tau_fr, friction_lag, sign_lag;
+  std::vector<double> lower[kNumBands], upper[kNumBands];
+
+  double at(const std::vector<double>& v, int k, int j) const { return v[static_cast<std::size_t>(k * dof + j)]; }
+  void resize(int n_rows, int n_dof);
+};
+
+// What the robot's defaults say, in the N-independent form the fits use.
+struct RobotDefaults {
+  std::string robot;
+  int dof = 0;
+  bool has_torque_sensors = false;
+  std::vector<double> observer_gain;
+  std::vector<JointCalibration> joints;  // every field set, from the defaults
+};
+RobotDefaults robot_defaults(const std::string& robot);  // throws std::invalid_argument
+
+struct ReplayOptions {
+  std::string velocity_filter;        // overrides the log's '# velocity_filter:' (else the defaults')
+  std::vector<double> observer_gain;  // overrides the log's '# observer_gain:' (else the defaults')
+};
+
+// The detector's setup of a replay: the robot's defaults at the log's control period,
+// with the log's (or the options') filter and K_I, and the calibration if given.
+struct ReplaySetup {
+  double sample_time = 0;
+  std::vector<double> observer_gain;
+  std::string velocity_filter;  // empty: the defaults'
+};
+
+// Throws std::invalid_argument (unknown robot, filter, bad metadata) or CalibrationError.
+Series replay(const Log& log, const Calibration* calibration, const ReplayOptions& options, ReplaySetup* setup = nullptr);
+
+}  // namespace tauguard::calibration

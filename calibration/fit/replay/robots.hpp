@@ -1,0 +1,30 @@
+// The robots the replay can run the detector for: those of detector/shipped_robots.hpp,
+// the one list that knows them.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <type_traits>
+
+#include "detector/arith.hpp"
+#include "detector/shipped_robots.hpp"
+
+namespace tauguard::calibration {
+
+// The robots' names, comma separated, for messages.
+inline std::string replay_robots() { return ::tauguard::detector::kShippedRobotNames; }
+
+// Calls visit(std::type_identity<Model<DoubleArith>>{}, defaults) for the robot named.
+template <class Visit>
+decltype(auto) visit_robot(const std::string& robot, Visit&& visit) {
+#define TAUGUARD_VISIT(name, defaults)                                                                    \
+  if (robot == #name) {                                                                                   \
+    return visit(std::type_identity<::tauguard::detector::models::name::Model<::tauguard::detector::DoubleArith>>{}, \
+                 defaults);                                                                               \
+  }
+  TAUGUARD_SHIPPED_ROBOTS(TAUGUARD_VISIT)
+#undef TAUGUARD_VISIT
+  throw std::invalid_argument("no detector model is built for robot '" + robot + "' (supported: " + replay_robots() + ")");
+}
+
+}  // namespace tauguard::calibration

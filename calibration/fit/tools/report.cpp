@@ -1,0 +1,82 @@
+#include "tools/report.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <stdexcept>
+
+namespace tauguard::calibration {
+namespace {
+
+std::string f(const char* format, double v) {
+  char b[64];
+  std::snprintf(b, sizeof b, format, v);
+  return b;
+}
+
+// Over a set of logs: the largest peak ratio and the cycles outside of all cycles.
+BandCheck combined(const std::vector<LogCheck>& logs, int joint, int band) {
+  BandCheck c;
+  for (const LogCheck& l : logs) {
+    const BandCheck& b = l.bands[static_cast<std::size_t>(joint)][static_cast<std::size_t>(band)];
+    c.peak_ratio = std::max(c.peak_ratio, b.peak_ratio);
+    c.outside += b.outside;
+    c.cycles += b.cycles;
+  }
+  return c;
+}
+
+}  // namespace
+
+std::string fit_table(const FitResult& fit, const std::vector<LogCheck>& training, const std::vector<LogCheck>& evaluation) {
+  std::string t = "| joint | family | fitted | train peak/band | train outside | eval peak/band | eval outside (cycles) |\n"
+                  "|---|---|---|---|---|---|---|\n";
+  for (const JointFit& j : fit.joints) {
+    if (!j.fitted) continue;
+    for (int b = 0; b < kNumBands; ++b) {
+      const Band band = static_cast<Band>(b);
+      std::string values;
+      if (band == Band::kConstant) {
+        values = "beta " + f("%.4f", j.beta) + " (max |r| " + f("%.4f", j.r_peak) + ")";
+      } else if (band == Band::kConstantSensor) {
+        if (!j.has_sensor) continue;
+        values = "beta_s " + f("%.4f", j.beta_s) + " (max |r_s| " + f("%.4f", j.r_s_peak) + ")";
+      } else {
+        values = "alpha " + f("%.4f", j.alpha) + " (cover " + f("%.4f", j.alpha_cover) + "), gamma " + f("%.5g", j.gamma) +
+                 (j.gamma_fitted ? "" : " (default)") + ", " + (j.lwr ? "C " : "eps_fr ") + f("%.4g", j.theta) +
+                 (j.theta_fitted ? "" : " (default)") + ", rms e " + f("%.4f", j.error_rms);
+      }
+      const BandCheck tr = combined(training, j.joint, b);
+      std::string eval_peak = "-", eval_out = "-";
+      if (!evaluation.empty()) {
+        const BandCheck ev = combined(evaluation, j.joint, b);
+        eval_peak = f("%.3f", ev.peak_ratio);
+        eval_out = std::to_string(ev.outside) + " of " + std::to_string(ev.cycles);
+      }
+      t += "| " + std::to_string(j.joint + 1) + " | " + band_name(band) + " | " + values + " | " + f("%.3f", tr.peak_ratio) +
+           " | " + std::to_string(tr.outside) + " | " + eval_peak + " | " + eval_out + " |\n";
+    }
+  }
+  return t;
+}
+
+std::string defaults_table(const FitResult& fit, const RobotDefaults& defaults) {
+  std::string t = "Fitted against the robot's defaults (firmware/detector/defaults/" + defaults.robot +
+                  ".hpp, which name their sources: for the shipped robots, the thesis's tables):\n\n"
+                  "| joint | alpha fitted | alpha default | gamma fitted | gamma default | eps_fr or C fitted | "
+                  "eps_fr or C default | beta fitted | beta default | alpha/beta fitted | alpha/beta default |\n"
+                  "|---|---|---|---|---|---|---|---|---|---|---|\n";
+  for (const JointFit& j : fit.joints) {
+    if (!j.fitted) continue;
+    const JointCalibration& d = defaults.joints[static_cast<std::size_t>(j.joint)];
+    const double a = d.tv_alpha.value_or(0), g = d.tv_gamma.value_or(0), b = d.constant_beta.value_or(0);
+    const double th = (j.lwr ? d.tv_lwr_c : d.tv_eps_fr).value_or(0);
+    const std::string name = j.lwr ? "C " : "eps_fr ";
+    t += "| " + std::to_string(j.joint + 1) + " | " + f("%.4f", j.alpha) + " | " + f("%.4f", a) + " | " + f("%.4g", j.gamma) +
+         " | " + f("%.4g", g) + " | " + name + f("%.4g", j.theta) + " | " + name + f("%.4g", th) + " | " + f("%.4f", j.beta) +
+         " | " + f("%.4f", b) + " | " + f("%.3f", j.beta > 0 ? j.alpha / j.beta : 0) + " | " +
+         (b > 0 ? f("%.3f", a / b) : std::string("-")) + " |\n";
+  }
+  return t;
+}
+
+}  // namespace tauguard::calibration

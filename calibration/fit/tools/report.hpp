@@ -1,0 +1,23 @@
+// The tables tauguard-calibrate prints: the fitted values with their band checks on the
+// training and evaluation logs, and the fitted values next to the robot's defaults.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "fits/fit.hpp"
+
+namespace tauguard::calibration {
+
+struct LogCheck {
+  std::string file;
+  std::vector<std::vector<BandCheck>> bands;  // [joint][band]
+};
+
+std::string fit_table(const FitResult& fit, const std::vector<LogCheck>& training, const std::vector<LogCheck>& evaluation);
+
+// The robot's default values (detector/defaults/<robot>.hpp: Table 5.3 and section 5.4.1
+// for puma560, Table 5.7 for lwr4) beside the fitted ones, for the fitted joints.
+std::string defaults_table(const FitResult& fit, const RobotDefaults& defaults);
+
+}  // namespace tauguard::calibration

@@ -1,0 +1,263 @@
+// tauguard-calibrate: fits the detector's constant and time-variant thresholds to
+// collision-free logs (thesis eq. 5.32, 5.33, 5.39; docs/calibration.md), checks the
+// bands on training and evaluation logs, and writes the calibration file and its C++ header.
+#include <cstdio>
+#include <exception>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "file/calibration.hpp"
+#include "file/emit_header.hpp"
+#include "file/sha256.hpp"
+#include "fits/fit.hpp"
+#include "log/log_reader.hpp"
+#include "replay/replay.hpp"
+#include "tools/report.hpp"
+
+namespace {
+
+using namespace tauguard::calibration;
+
+constexpr const char* kUsage = R"(Usage: tauguard-calibrate --train LOG.csv [LOG.csv ...] [--eval LOG.csv ...] --out CAL.yaml [options]
+       tauguard-calibrate --calibration CAL.yaml --emit-header FILE.hpp
+
+Fits the detector's threshold parameters to collision-free tauguard-log-1 logs (written by
+tauguard-sim --log, or by the FRI shim): each log is replayed through the firmware
+detector's double-precision twin with the robot's defaults, then per joint
+  constant      beta = (1 + margin) max |r|  (eq. 5.32; beta_s likewise on r_s with sensors)
+  time-variant  gamma and eps_fr (eq. 5.33) or gamma and C (eq. 5.39) by least squares of r
+                on h and the lagged friction regressor, alpha the smallest half-width that
+                covers the rest, times (1 + margin).
+The evaluation logs are replayed with the fitted values: the table reports per joint and
+family the peak |residual - centre| / half-width on the training and evaluation logs, and
+the cycles outside the band (false alarms) on the evaluation logs.
+
+Options:
+  --train LOG...          training logs (collision-free)
+  --eval LOG...           evaluation logs (collision-free), not used by the fit
+  --out FILE              the calibration file to write (tauguard-calibration-1 YAML)
+  --emit-header FILE      also write the C++ header (constexpr apply() for the MCU build)
+  --calibration FILE      with --emit-header alone: the header of an existing calibration
+  --robot NAME            the logs must be for this robot (default: the first log's)
+  --joints LIST           joints to fit, e.g. 1,2,3 (default: all); the others keep defaults
+  --margin F              fraction added to the covering beta and alpha (default 0.1)
+  --tv-variant V          auto, eps_fr or lwr (default auto: eq. 5.39 where the robot's
+                          defaults use it on any joint, else eq. 5.33)
+  --min-motion RAD        a joint spanning less has not moved: its friction term keeps the
+                          default (default 0.02)
+  --min-h-range NM        h spanning less leaves gamma at its default (default 0.01)
+  --period-tolerance F    a log's time step may differ from its period by F of it (default 0.1)
+  --min-rows N            fewer rows in a log is an error (default 100)
+  --velocity-filter NAME  the detector's velocity filter (default: the log's, else the defaults')
+  --observer-gain LIST    K_I per joint (default: the log's, else the defaults')
+  --quiet                 no tables, only warnings and the files written
+  --help                  this text
+
+Exit status: 0 done, 1 a run-time failure, 2 a bad command line, log or calibration file.
+)";
+
+struct UsageError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+std::vector<int> joint_list(const std::string& text) {
+  std::vector<int> out;
+  std::istringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    std::size_t used = 0;
+    int j = 0;
+    try {
+      j = std::stoi(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != item.size() || j < 1) throw UsageError("--joints: not a joint number >= 1: '" + item + "'");
+    out.push_back(j - 1);
+  }
+  return out;
+}
+
+double number(const std::string& text, const char* option) {
+  std::size_t used = 0;
+  double v = 0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size()) throw UsageError(std::string(option) + ": not a number: '" + text + "'");
+  return v;
+}
+
+std::vector<double> number_list(const std::string& text, const char* option) {
+  std::vector<double> out;
+  std::istringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) out.push_back(number(item, option));
+  return out;
+}
+
+
+void write_text(const std::string& path, const std::string& text) {
+  std::ofstream f(path);
+  f << text;
+  f.close();
+  if (!f) throw std::runtime_error("cannot write " + path);
+}
+
+struct Args {
+  std::vector<std::string> train, eval;
+  std::string out, header, calibration, robot;
+  FitOptions fit;
+  LogReadOptions read;
+  ReplayOptions replay;
+  bool quiet = false;
+};
+
+Args parse(int argc, char** argv) {
+  Args a;
+  std::vector<std::string>* list = nullptr;  // --train / --eval take every following non-option
+  for (int i = 1; i < argc; ++i) {
+    const std::string s = argv[i];
+    const auto value = [&]() -> std::string {
+      if (i + 1 >= argc) throw UsageError(s + " needs a value");
+      return argv[++i];
+    };
+    if (s.empty() || s[0] != '-') {
+      if (list == nullptr) throw UsageError("unexpected argument '" + s + "' (logs follow --train or --eval)");
+      list->push_back(s);
+      continue;
+    }
+    list = nullptr;
+    if (s == "--train") list = &a.train;
+    else if (s == "--eval") list = &a.eval;
+    else if (s == "--out") a.out = value();
+    else if (s == "--emit-header") a.header = value();
+    else if (s == "--calibration") a.calibration = value();
+    else if (s == "--robot") a.robot = value();
+    else if (s == "--joints") a.fit.joints = joint_list(value());
+    else if (s == "--margin") {
+      a.fit.margin = number(value(), "--margin");
+      if (!(a.fit.margin >= 0)) throw UsageError("--margin must be >= 0");
+    } else if (s == "--tv-variant") {
+      const std::string v = value();
+      if (v == "auto") a.fit.variant = TvVariant::kAuto;
+      else if (v == "eps_fr") a.fit.variant = TvVariant::kEpsFr;
+      else if (v == "lwr") a.fit.variant = TvVariant::kLwr;
+      else throw UsageError("--tv-variant must be auto, eps_fr or lwr, got '" + v + "'");
+    } else if (s == "--min-motion") a.fit.min_motion_rad = number(value(), "--min-motion");
+    else if (s == "--min-h-range") a.fit.min_h_range_Nm = number(value(), "--min-h-range");
+    else if (s == "--period-tolerance") a.read.period_tolerance = number(value(), "--period-tolerance");
+    else if (s == "--min-rows") a.read.min_rows = static_cast<int>(number(value(), "--min-rows"));
+    else if (s == "--velocity-filter") a.replay.velocity_filter = value();
+    else if (s == "--observer-gain") a.replay.observer_gain = number_list(value(), "--observer-gain");
+    else if (s == "--quiet") a.quiet = true;
+    else throw UsageError("unknown option '" + s + "'");
+  }
+  if (!a.calibration.empty()) {
+    if (a.header.empty() || !a.train.empty()) throw UsageError("--calibration goes with --emit-header alone");
+    return a;
+  }
+  if (a.train.empty()) throw UsageError("no training logs (--train)");
+  if (a.out.empty()) throw UsageError("no calibration file to write (--out)");
+  return a;
+}
+
+std::vector<Log> read_logs(const std::vector<std::string>& files, LogReadOptions& options) {
+  std::vector<Log> logs;
+  for (const auto& f : files) {
+    logs.push_back(read_log(f, options));
+    if (options.robot.empty()) options.robot = logs.back().header.robot;  // the rest must agree
+    if (logs.back().header.control_period_s != logs.front().header.control_period_s) {
+      throw LogError(f + ": control period " + std::to_string(logs.back().header.control_period_s) + " s, but " + files.front() +
+                     " has " + std::to_string(logs.front().header.control_period_s) + " s");
+    }
+  }
+  return logs;
+}
+
+int run(const Args& a) {
+  if (!a.calibration.empty()) {
+    const Calibration c = load_calibration(a.calibration);
+    write_text(a.header, calibration_header(c, a.calibration + " (sha256 " + sha256_file(a.calibration) + ")"));
+    std::printf("header: %s\n", a.header.c_str());
+    return 0;
+  }
+  LogReadOptions read = a.read;
+  read.robot = a.robot;
+  const std::vector<Log> train_logs = read_logs(a.train, read);
+  const std::vector<Log> eval_logs = read_logs(a.eval, read);
+  if (!eval_logs.empty() && eval_logs.front().header.control_period_s != train_logs.front().header.control_period_s) {
+    throw LogError(a.eval.front() + ": another control period than the training logs'");
+  }
+  const RobotDefaults defaults = robot_defaults(read.robot);
+
+  std::vector<Series> training;
+  ReplaySetup setup;
+  for (const Log& l : train_logs) training.push_back(replay(l, nullptr, a.replay, &setup));
+  const FitResult fitted = fit(training, defaults, a.fit);
+  for (const auto& w : fitted.warnings) std::fprintf(stderr, "tauguard-calibrate: warning: %s\n", w.c_str());
+
+  Calibration cal = make_calibration(fitted, defaults, setup.sample_time, setup.observer_gain, a.fit.margin);
+  for (std::size_t i = 0; i < train_logs.size(); ++i) {
+    cal.sources.push_back({a.train[i], sha256_file(a.train[i]), train_logs[i].rows()});
+  }
+  save_calibration(a.out, cal);
+
+  // The bands with the calibration in force, as the detector computes them.
+  const auto check = [&](const std::vector<Log>& logs) {
+    std::vector<LogCheck> out;
+    for (const Log& l : logs) out.push_back({l.file, check_bands(replay(l, &cal, a.replay))});
+    return out;
+  };
+  const std::vector<LogCheck> train_check = check(train_logs), eval_check = check(eval_logs);
+  if (!a.quiet) {
+    std::printf("Robot %s, %zu training log(s), %zu evaluation log(s), margin %.3g, K_I %.3g, T %.4g s.\n\n",
+                read.robot.c_str(), train_logs.size(), eval_logs.size(), a.fit.margin, setup.observer_gain.front(),
+                setup.sample_time);
+    std::fputs(fit_table(fitted, train_check, eval_check).c_str(), stdout);
+    std::printf("\n%s", defaults_table(fitted, defaults).c_str());
+  }
+  std::printf("\ncalibration: %s\n", a.out.c_str());
+  if (!a.header.empty()) {
+    write_text(a.header, calibration_header(cal, a.out + " (sha256 " + sha256_file(a.out) + ")"));
+    std::printf("header: %s\n", a.header.c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  for (int i = 1; i < argc; ++i) {
+    if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") {
+      std::fputs(kUsage, stdout);
+      return 0;
+    }
+  }
+  Args args;
+  try {
+    args = parse(argc, argv);
+  } catch (const std::exception& e) {  // UsageError, or std::stod's invalid_argument
+    std::fprintf(stderr, "tauguard-calibrate: %s\nRun 'tauguard-calibrate --help' for usage.\n", e.what());
+    return 2;
+  }
+  try {
+    return run(args);
+  } catch (const LogError& e) {
+    std::fprintf(stderr, "tauguard-calibrate: %s\n", e.what());
+    return 2;
+  } catch (const CalibrationError& e) {
+    std::fprintf(stderr, "tauguard-calibrate: %s\n", e.what());
+    return 2;
+  } catch (const std::invalid_argument& e) {  // an unknown robot or filter, bad metadata
+    std::fprintf(stderr, "tauguard-calibrate: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "tauguard-calibrate: %s\n", e.what());
+    return 1;
+  }
+}

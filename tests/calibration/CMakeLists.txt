@@ -1,0 +1,3 @@
+# Suites of calibration/, one file per room.
+include(${CMAKE_CURRENT_SOURCE_DIR}/metric.cmake)
+include(${CMAKE_CURRENT_SOURCE_DIR}/fit.cmake)

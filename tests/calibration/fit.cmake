@@ -1,0 +1,37 @@
+# calibration/fit/: the log format, the fits, the calibration file and header, the replay
+# and the whole chain from a host_sim run to a calibrated scene.
+tauguard_test(test_calibration_log ${CMAKE_CURRENT_SOURCE_DIR}/test_calibration_log.cpp)
+target_link_libraries(test_calibration_log PRIVATE tauguard_cal_log)
+
+tauguard_test(test_calibration_fit ${CMAKE_CURRENT_SOURCE_DIR}/test_calibration_fit.cpp)
+target_link_libraries(test_calibration_fit PRIVATE tauguard_cal_fit)
+
+# The header emitted from a fixed calibration file, compiled into the test that compares
+# it with the file applied at run time.
+set(cal_fixture ${CMAKE_CURRENT_SOURCE_DIR}/data/puma560_calibration.yaml)
+set(cal_header_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
+add_custom_command(OUTPUT ${cal_header_dir}/puma560_calibration.hpp
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${cal_header_dir}
+  COMMAND $<TARGET_FILE:tauguard-calibrate> --calibration ${cal_fixture} --emit-header ${cal_header_dir}/puma560_calibration.hpp
+  DEPENDS tauguard-calibrate ${cal_fixture}
+  COMMENT "tauguard-calibrate --emit-header (test fixture)")
+tauguard_test(test_calibration_file ${CMAKE_CURRENT_SOURCE_DIR}/test_calibration_file.cpp ${cal_header_dir}/puma560_calibration.hpp)
+target_include_directories(test_calibration_file PRIVATE ${cal_header_dir})
+target_compile_definitions(test_calibration_file PRIVATE TAUGUARD_CAL_FIXTURE="${cal_fixture}")
+target_link_libraries(test_calibration_file PRIVATE tauguard_cal_file)
+
+if(TARGET tauguard_sim_scene)
+  tauguard_test(test_calibration_end_to_end ${CMAKE_CURRENT_SOURCE_DIR}/test_calibration_end_to_end.cpp)
+  target_link_libraries(test_calibration_end_to_end PRIVATE tauguard_cal_fit tauguard_sim_scene)
+endif()
+
+# The program's exit status: 2 and the message for a bad log (named with its line, column
+# and value) or a bad command line.
+add_test(NAME calibrate_exit_status_bad_log
+         COMMAND ${CMAKE_COMMAND} -DSTATUS=2 "-DTEXT=bad_log_nan.csv:5: column 2 (q1): value 'nan' is not finite"
+                 "-DCOMMAND=$<TARGET_FILE:tauguard-calibrate>|--train|${CMAKE_CURRENT_SOURCE_DIR}/data/bad_log_nan.csv|--out|${CMAKE_CURRENT_BINARY_DIR}/bad_log_nan.yaml"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_status.cmake)
+add_test(NAME calibrate_exit_status_bad_option
+         COMMAND ${CMAKE_COMMAND} -DSTATUS=2 -DTEXT=--margin
+                 "-DCOMMAND=$<TARGET_FILE:tauguard-calibrate>|--train|x.csv|--out|y.yaml|--margin|lots"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_status.cmake)
