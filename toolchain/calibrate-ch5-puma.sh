@@ -6,7 +6,10 @@
 #   2. tauguard-calibrate fits beta, alpha, gamma and eps_fr of joints 1-3 on the first,
 #      checks them on the second, and prints them beside the robot's defaults (the
 #      thesis's Table 5.3 and section 5.4.1: firmware/detector/defaults/puma560.hpp);
-#   3. ch5-puma, with its nine collisions, rerun with the calibration and with the defaults.
+#   3. ch5-puma, with its nine collisions, rerun with the calibration and with the defaults;
+#   4. Section 5.4.2: the PUMA holding the shaft (robot puma560_shaft) fitted on its
+#      collision-free joint-1 swing (ch5-puma-shaft-free.yaml), and ch5-puma-shaft, with the
+#      two human-arm strikes, rerun with that calibration (Table 5.5).
 # BUILD_DIR (default build/release, configured with the release preset if missing) can be set.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -39,4 +42,14 @@ echo
 echo "==== the same with the defaults (Table 5.3, section 5.4.1), for comparison"
 "$sim" host_sim/scenes/ch5-puma.yaml --no-plots --quiet --out "$out/ch5-puma-defaults" >/dev/null
 sed -n '/^| family/,/^$/p' "$out/ch5-puma-defaults/ch5-puma_results.md"
+
+echo
+echo "==== Section 5.4.2: tauguard-calibrate on ch5-puma-shaft-free, then ch5-puma-shaft"
+"$sim" host_sim/scenes/ch5-puma-shaft-free.yaml --quiet --no-plots --out "$out/shaft-free" \
+  --log "$out/ch5-puma-shaft-free.csv" | tail -1
+"$cal" --robot puma560_shaft --train "$out/ch5-puma-shaft-free.csv" --joints 1,2,3 \
+  --out "$out/ch5-puma-shaft-calibration.yaml"
+"$sim" host_sim/scenes/ch5-puma-shaft.yaml --no-plots --quiet --out "$out/ch5-puma-shaft-calibrated" \
+  --calibration "$out/ch5-puma-shaft-calibration.yaml" >/dev/null
+sed -n '/^| family/,$p' "$out/ch5-puma-shaft-calibrated/ch5-puma-shaft_results.md"
 echo "results under $out"
