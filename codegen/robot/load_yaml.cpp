@@ -55,6 +55,16 @@ Friction read_friction(const Field& f) {
   return fr;
 }
 
+// {xx, yy, zz, xy, xz, yz}, kg m^2: a symmetric inertia matrix.
+Eigen::Matrix3d read_inertia(const Field& I) {
+  I.only_keys({"xx", "yy", "zz", "xy", "xz", "yz"});
+  const double xx = I["xx"].number(), yy = I["yy"].number(), zz = I["zz"].number();
+  const double xy = I["xy"].number(), xz = I["xz"].number(), yz = I["yz"].number();
+  Eigen::Matrix3d m;
+  m << xx, xy, xz, xy, yy, yz, xz, yz, zz;
+  return m;
+}
+
 Link read_link(const Field& f, std::size_t index) {
   f.only_keys({"name", "mass", "com", "inertia_com", "rotor_inertia", "lumped", "source"});
   Link l;
@@ -62,11 +72,7 @@ Link read_link(const Field& f, std::size_t index) {
   l.mass = f["mass"].number();
   const auto c = f["com"].numbers(3);
   l.com = {c[0], c[1], c[2]};
-  const Field I = f["inertia_com"];
-  I.only_keys({"xx", "yy", "zz", "xy", "xz", "yz"});
-  const double xx = I["xx"].number(), yy = I["yy"].number(), zz = I["zz"].number();
-  const double xy = I["xy"].number(), xz = I["xz"].number(), yz = I["yz"].number();
-  l.inertia_com << xx, xy, xz, xy, yy, yz, xz, yz, zz;
+  l.inertia_com = read_inertia(f["inertia_com"]);
   l.rotor_inertia = f.has("rotor_inertia") ? f["rotor_inertia"].number() : 0.0;
   if (f.has("lumped")) l.lumped_reason = f["lumped"].text();
   return l;
@@ -102,11 +108,7 @@ void attach_tool(const Field& f, RobotDescription& r) {
   tool.mass = f["mass"].number();
   const auto c = f["com"].numbers(3);
   tool.com = {c[0], c[1], c[2]};
-  const Field I = f["inertia_com"];
-  I.only_keys({"xx", "yy", "zz", "xy", "xz", "yz"});
-  const double xx = I["xx"].number(), yy = I["yy"].number(), zz = I["zz"].number();
-  const double xy = I["xy"].number(), xz = I["xz"].number(), yz = I["yz"].number();
-  tool.inertia_com << xx, xy, xz, xy, yy, yz, xz, yz, zz;
+  tool.inertia_com = read_inertia(f["inertia_com"]);
   // A tool is a real body: it may not be lumped, so it is checked on its own before it is
   // hidden inside the link.
   if (const auto problem = rigid_body_problem(tool)) f[problem->field].fail(problem->what);
