@@ -5,3 +5,4 @@
 #            calibration file: tauguard-calibrate (host_sim links its log and file parts)
 add_subdirectory(metric)
 add_subdirectory(fit)
+add_subdirectory(band)  # the model-based band measured: tauguard-band

@@ -13,7 +13,8 @@ target_include_directories(tauguard_cal_file PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tauguard_cal_file PUBLIC yaml-cpp tauguard_detector PRIVATE PkgConfig::LIBCRYPTO)
 
 # The replay through the firmware detector (double twin) and the fits.
-add_library(tauguard_cal_fit STATIC replay/replay.cpp fits/constant_fit.cpp fits/time_variant_fit.cpp fits/fit.cpp
+add_library(tauguard_cal_fit STATIC replay/replay.cpp fits/constant_fit.cpp fits/time_variant_fit.cpp fits/velocity_fit.cpp
+            fits/streaming_lsq.cpp fits/fit.cpp
             tools/report.cpp)
 target_include_directories(tauguard_cal_fit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tauguard_cal_fit PUBLIC tauguard_cal_log tauguard_cal_file tauguard_detector Eigen3::Eigen yaml-cpp)

@@ -16,10 +16,9 @@
 #include "contact/obstacle.hpp"
 #include "contact/recorder.hpp"
 #include "detector/detector.hpp"
+#include "detector/shipped_filters.hpp"
 #include "detector/shipped_robots.hpp"
 #include "file/calibration_apply.hpp"
-#include "filters/butterworth5_20hz_1khz.hpp"
-#include "filters/butterworth5_20hz_333hz.hpp"
 #include "log/log_writer.hpp"
 #include "motion/controller.hpp"
 #include "motion/gains.hpp"
@@ -59,15 +58,14 @@ void apply_detector_settings(const SceneSpec& s, det::Parameters<N>& p) {
     scene_fail(s, std::string("detector.calibration: ") + e.what());
   }
   if (!s.velocity_filter.empty()) {
-    if (s.velocity_filter == "butterworth5_20hz_1khz") {
-      p.velocity_filter = p.acceleration_filter = ::tauguard::generated::filters::kButterworth5_20Hz1Khz;
-    } else if (s.velocity_filter == "butterworth5_20hz_333hz") {
-      p.velocity_filter = p.acceleration_filter = ::tauguard::generated::filters::kButterworth5_20Hz333Hz;
-    } else {
-      scene_fail(s, "detector.velocity_filter: unknown filter '" + s.velocity_filter +
-                        "' (butterworth5_20hz_1khz, butterworth5_20hz_333hz: firmware/generated/filters/)");
+    const det::SosDesign* design = det::shipped_filter(s.velocity_filter);
+    if (!design) {
+      scene_fail(s, "detector.velocity_filter: unknown filter '" + s.velocity_filter + "' (" +
+                        std::string(det::kShippedFilterNames) + ": firmware/generated/filters/)");
     }
+    p.velocity_filter = p.acceleration_filter = *design;
   }
+
   if (!s.families.empty()) {
     for (auto& row : p.enabled) {
       for (bool& e : row) e = false;

@@ -9,7 +9,8 @@
 #   along the link, of 8 to 40 N in a fixed mixed order chosen before running.
 # Compared: constant thresholds on r (eq. 4.4) and on r_s (eq. 4.9), and the time-variant
 # ones. The velocity-based thresholds of Chapter 4 need velocity-indexed tables fitted to
-# collision-free data (issue 6's calibration); until then they are not enabled here.
+# collision-free data, so they are not enabled here: toolchain/calibrate-ch4-lwr.sh fits
+# them to ch4-lwr-free.yaml and reruns this scene with them (docs/calibration.md).
 format: tauguard-scene-1
 name: ch4-lwr
 description: random quintic motion, 6 head strikes and 18 pushes on link 2 (Tables 4.3, 4.4)

@@ -35,3 +35,27 @@ add_test(NAME calibrate_exit_status_bad_option
          COMMAND ${CMAKE_COMMAND} -DSTATUS=2 -DTEXT=--margin
                  "-DCOMMAND=$<TARGET_FILE:tauguard-calibrate>|--train|x.csv|--out|y.yaml|--margin|lots"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_status.cmake)
+
+# The velocity-based fit (eq. 4.45, 4.46, 4.21) on synthetic replays with known answers.
+tauguard_test(test_calibration_velocity_fit ${CMAKE_CURRENT_SOURCE_DIR}/test_calibration_velocity_fit.cpp)
+target_link_libraries(test_calibration_velocity_fit PRIVATE tauguard_cal_fit)
+
+# The calibration file's velocity-based keys, and the header emitted from a fixture that has
+# them, compiled into the test that compares it with the file applied at run time.
+set(cal_velocity_fixture ${CMAKE_CURRENT_SOURCE_DIR}/data/lwr4_velocity_calibration.yaml)
+add_custom_command(OUTPUT ${cal_header_dir}/lwr4_velocity_calibration.hpp
+  COMMAND ${CMAKE_COMMAND} -E make_directory ${cal_header_dir}
+  COMMAND $<TARGET_FILE:tauguard-calibrate> --calibration ${cal_velocity_fixture} --emit-header ${cal_header_dir}/lwr4_velocity_calibration.hpp
+  DEPENDS tauguard-calibrate ${cal_velocity_fixture}
+  COMMENT "tauguard-calibrate --emit-header (velocity test fixture)")
+tauguard_test(test_calibration_velocity_file ${CMAKE_CURRENT_SOURCE_DIR}/test_calibration_velocity_file.cpp
+              ${cal_header_dir}/lwr4_velocity_calibration.hpp)
+target_include_directories(test_calibration_velocity_file PRIVATE ${cal_header_dir})
+target_compile_definitions(test_calibration_velocity_file PRIVATE TAUGUARD_CAL_VELOCITY_FIXTURE="${cal_velocity_fixture}"
+                           TAUGUARD_CAL_OLD_FIXTURE="${cal_fixture}")
+target_link_libraries(test_calibration_velocity_file PRIVATE tauguard_cal_file)
+
+if(TARGET tauguard_sim_scene)
+  tauguard_test(test_calibration_velocity_end_to_end ${CMAKE_CURRENT_SOURCE_DIR}/test_calibration_velocity_end_to_end.cpp)
+  target_link_libraries(test_calibration_velocity_end_to_end PRIVATE tauguard_cal_fit tauguard_sim_scene)
+endif()

@@ -91,7 +91,9 @@ TEST(CalibrationEndToEnd, CalibratedBandsCoverTrainingAndCh5RaisesNoFalseAlarm) 
   FitOptions fo;
   fo.joints = {0, 1, 2};
   const FitResult f = fit({train.series}, d, fo);
-  EXPECT_TRUE(f.warnings.empty()) << f.warnings.front();
+  // 5 s leave most velocity bins short of samples: the velocity-based fit says so (one
+  // warning per joint, test_calibration_velocity_fit checks them); nothing else may warn.
+  for (const std::string& w : f.warnings) EXPECT_NE(w.find(": velocity tables: "), std::string::npos) << w;
   const Calibration cal = make_calibration(f, d, 0.001, d.observer_gain, fo.margin);
   const std::string cal_path = temp_path("ch5.yaml");
   save_calibration(cal_path, cal);

@@ -19,12 +19,29 @@ class CalibrationError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// One velocity-based family of one joint (eq. 4.35, 4.36 on r, or eq. 4.38, 4.39 on r_s):
+// gamma (or gamma_s) and the velocity-indexed tables, one entry per bin of the
+// calibration's layout (Calibration::velocity_bins). Empty tables were not fitted.
+struct VelocityCalibration {
+  std::optional<double> gamma;
+  std::vector<double> model_error;  // tau_fme(qd) on r, tau_sfe(qd) on r_s, N m
+  std::vector<double> lower, upper; // L(qd), U(qd), N m
+};
+
+// The bins the velocity tables refer to (detector Parameters::velocity_bin_width, _bins).
+struct VelocityBins {
+  double width = 0;  // rad/s
+  int count = 0;     // odd, bin count / 2 is qd = 0
+};
+
 struct JointCalibration {
   std::optional<double> constant_beta;         // N m, eq. 5.32 (r)
   std::optional<double> constant_sensor_beta;  // N m, the same on r_s
   // Time-variant, eq. 5.33 (eps_fr) or, with tv_lwr_variant, eq. 5.39 (C).
   std::optional<bool> tv_lwr_variant;
   std::optional<double> tv_alpha, tv_gamma, tv_eps_fr, tv_lwr_c;
+  // Velocity-based (eq. 4.45, 4.46): on r and on r_s.
+  std::optional<VelocityCalibration> velocity, velocity_sensor;
 };
 
 struct SourceLog {
@@ -38,6 +55,7 @@ struct Calibration {
   double control_period_s = 0;      // the fits hold for this sample time ...
   std::vector<double> observer_gain;  // ... and these K_I only (thesis section 5.3.3)
   double margin = 0;                // the fraction added to the covering beta and alpha
+  std::optional<VelocityBins> velocity_bins;  // required when any joint has velocity tables
   std::vector<SourceLog> sources;
   std::vector<JointCalibration> joints;  // one per joint of the robot
   std::vector<std::string> notes;        // warnings of the fit, kept with the result

@@ -32,17 +32,45 @@ void apply_calibration(const Calibration& c, const std::string& robot, detector:
     set(k.tv_gamma, p.tv_gamma[j]);
     set(k.tv_eps_fr, p.tv_eps_fr[j]);
     set(k.tv_lwr_c, p.tv_lwr_c[j]);
+    const auto velocity = [&](const std::optional<VelocityCalibration>& v, double& gamma, detector::VelocityTable& t) {
+      if (!v) return;
+      set(v->gamma, gamma);
+      if (v->model_error.empty()) return;
+      if (!c.velocity_bins || static_cast<int>(v->model_error.size()) != c.velocity_bins->count ||
+          v->lower.size() != v->model_error.size() || v->upper.size() != v->model_error.size() ||
+          c.velocity_bins->count > detector::kMaxVelocityBins) {
+        throw CalibrationError("joint " + std::to_string(j + 1) + ": velocity tables do not match the calibration's velocity_bins");
+      }
+      for (std::size_t b = 0; b < v->model_error.size(); ++b) {
+        t.model_error[b] = v->model_error[b];
+        t.lower[b] = v->lower[b];
+        t.upper[b] = v->upper[b];
+      }
+    };
+    velocity(k.velocity, p.velocity_gamma[j], p.velocity_table[j]);
+    velocity(k.velocity_sensor, p.velocity_sensor_gamma[j], p.velocity_sensor_table[j]);
+  }
+  // The tables index bins of this layout: it comes with them.
+  if (c.velocity_bins) {
+    p.velocity_bin_width = c.velocity_bins->width;
+    p.velocity_bins = c.velocity_bins->count;
   }
 }
 
 // The fitted values are only valid at the sample time and observer gains they were fitted
-// with (alpha and gamma scale with K_I, eq. 5.33): throws CalibrationError otherwise.
+// with (alpha and gamma scale with K_I, eq. 5.33), and velocity tables only on their bin
+// layout: throws CalibrationError otherwise.
 template <int N>
 void check_calibration_matches(const Calibration& c, const detector::Parameters<N>& p) {
   const auto differs = [](double a, double b) { return std::fabs(a - b) > 1e-9 * std::fabs(b); };
   if (differs(p.sample_time, c.control_period_s)) {
     throw CalibrationError("the calibration was fitted at a control period of " + std::to_string(c.control_period_s) +
                            " s; the detector runs at " + std::to_string(p.sample_time) + " s");
+  }
+  if (c.velocity_bins && (p.velocity_bins != c.velocity_bins->count || differs(p.velocity_bin_width, c.velocity_bins->width))) {
+    throw CalibrationError("the calibration's velocity tables have " + std::to_string(c.velocity_bins->count) + " bins of " +
+                           std::to_string(c.velocity_bins->width) + " rad/s; the detector uses " + std::to_string(p.velocity_bins) +
+                           " of " + std::to_string(p.velocity_bin_width));
   }
   for (int j = 0; j < N && j < static_cast<int>(c.observer_gain.size()); ++j) {
     if (differs(p.observer_gain[j], c.observer_gain[static_cast<std::size_t>(j)])) {

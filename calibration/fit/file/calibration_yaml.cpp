@@ -8,6 +8,7 @@
 #include <fstream>
 #include <set>
 
+#include "detector/parameters.hpp"
 #include "file/calibration.hpp"
 
 namespace tauguard::calibration {
@@ -67,9 +68,35 @@ class Reader {
   std::string file_;
 };
 
+// A velocity-based family: gamma, and the three tables together or none of them (a table
+// alone would leave the band's edges or centre at the defaults' zeros). Their length is
+// checked against velocity_bins once the whole file is read.
+VelocityCalibration read_velocity(const Reader& rd, const YAML::Node& n, const std::string& f) {
+  rd.only_keys(n, {"gamma", "model_error", "lower", "upper"}, f);
+  VelocityCalibration v;
+  if (n["gamma"]) v.gamma = rd.number(n["gamma"], f + ".gamma");
+  const bool any = n["model_error"] || n["lower"] || n["upper"];
+  if (!any) return v;
+  const auto table = [&](const char* key, std::vector<double>& out) {
+    const YAML::Node t = rd.need(n, key, f);
+    if (!t.IsSequence()) rd.fail(t, f + "." + key, "expected a list, one value per velocity bin");
+    for (std::size_t b = 0; b < t.size(); ++b) out.push_back(rd.number(t[b], f + "." + key + "[" + std::to_string(b) + "]"));
+  };
+  table("model_error", v.model_error);
+  table("lower", v.lower);
+  table("upper", v.upper);
+  if (v.lower.size() != v.model_error.size() || v.upper.size() != v.model_error.size()) {
+    rd.fail(n, f, "model_error, lower and upper must have the same length");
+  }
+  for (std::size_t b = 0; b < v.lower.size(); ++b) {
+    if (!(v.lower[b] <= v.upper[b])) rd.fail(n["lower"], f + ".lower[" + std::to_string(b) + "]", "above upper");
+  }
+  return v;
+}
+
 JointCalibration read_joint(const Reader& rd, const YAML::Node& n, std::size_t index) {
   const std::string where = "joints[" + std::to_string(index) + "]";
-  rd.only_keys(n, {"joint", "constant", "constant_sensor", "time_variant"}, where);
+  rd.only_keys(n, {"joint", "constant", "constant_sensor", "time_variant", "velocity", "velocity_sensor"}, where);
   const double joint = rd.number(rd.need(n, "joint", where), where + ".joint");
   if (joint != static_cast<double>(index + 1)) {
     rd.fail(n["joint"], where + ".joint", "expected " + std::to_string(index + 1) + " (joints in order), got " + num(joint));
@@ -100,6 +127,8 @@ JointCalibration read_joint(const Reader& rd, const YAML::Node& n, std::size_t i
     value("C", j.tv_lwr_c);
     if (j.tv_alpha && !(*j.tv_alpha >= 0)) rd.fail(tv["alpha"], f + ".alpha", "must be >= 0");
   }
+  if (n["velocity"]) j.velocity = read_velocity(rd, n["velocity"], where + ".velocity");
+  if (n["velocity_sensor"]) j.velocity_sensor = read_velocity(rd, n["velocity_sensor"], where + ".velocity_sensor");
   if (j.constant_beta && !(*j.constant_beta >= 0)) rd.fail(n["constant"], where + ".constant.beta", "must be >= 0");
   return j;
 }
@@ -112,7 +141,11 @@ std::string calibration_yaml(const Calibration& c) {
   y += std::string("format: ") + kCalibrationFormat + "\nrobot: " + c.robot + "\ncontrol_period_s: " +
        num(c.control_period_s) + "\nobserver_gain: [";
   for (std::size_t j = 0; j < c.observer_gain.size(); ++j) y += (j ? ", " : "") + num(c.observer_gain[j]);
-  y += "]\nmargin: " + num(c.margin) + "\nsources:\n";
+  y += "]\nmargin: " + num(c.margin) + "\n";
+  if (c.velocity_bins) {
+    y += "velocity_bins: {width_rad_s: " + num(c.velocity_bins->width) + ", count: " + std::to_string(c.velocity_bins->count) + "}\n";
+  }
+  y += "sources:\n";
   for (const auto& s : c.sources) {
     y += "  - {file: " + quoted(s.file) + ", sha256: " + s.sha256 + ", rows: " + std::to_string(s.rows) + "}\n";
   }
@@ -134,6 +167,22 @@ std::string calibration_yaml(const Calibration& c) {
     if (j.tv_eps_fr) add("eps_fr", num(*j.tv_eps_fr));
     if (j.tv_lwr_c) add("C", num(*j.tv_lwr_c));
     if (!tv.empty()) y += "    time_variant: {" + tv + "}\n";
+    const auto velocity = [&](const char* family, const std::optional<VelocityCalibration>& v) {
+      if (!v) return;
+      y += "    " + std::string(family) + ":\n";
+      if (v->gamma) y += "      gamma: " + num(*v->gamma) + "\n";
+      if (v->model_error.empty()) return;
+      const auto table = [&](const char* key, const std::vector<double>& t) {
+        y += "      " + std::string(key) + ": [";
+        for (std::size_t b = 0; b < t.size(); ++b) y += (b ? ", " : "") + num(t[b]);
+        y += "]\n";
+      };
+      table("model_error", v->model_error);
+      table("lower", v->lower);
+      table("upper", v->upper);
+    };
+    velocity("velocity", j.velocity);
+    velocity("velocity_sensor", j.velocity_sensor);
   }
   return y;
 }
@@ -156,7 +205,8 @@ Calibration load_calibration(const std::string& path) {
   }
   const Reader rd(path);
   try {
-    rd.only_keys(doc, {"format", "robot", "control_period_s", "observer_gain", "margin", "sources", "notes", "joints"}, "");
+    rd.only_keys(doc, {"format", "robot", "control_period_s", "observer_gain", "margin", "velocity_bins", "sources", "notes", "joints"},
+                 "");
     const YAML::Node fmt = rd.need(doc, "format", "");
     if (fmt.as<std::string>() != kCalibrationFormat) {
       rd.fail(fmt, "format", "expected '" + std::string(kCalibrationFormat) + "', got '" + fmt.as<std::string>() + "'");
@@ -169,6 +219,19 @@ Calibration load_calibration(const std::string& path) {
     if (!gains.IsSequence()) rd.fail(gains, "observer_gain", "expected a list of K_I per joint");
     for (std::size_t j = 0; j < gains.size(); ++j) c.observer_gain.push_back(rd.number(gains[j], "observer_gain"));
     if (doc["margin"]) c.margin = rd.number(doc["margin"], "margin");
+    if (const YAML::Node vb = doc["velocity_bins"]) {
+      rd.only_keys(vb, {"width_rad_s", "count"}, "velocity_bins");
+      VelocityBins b;
+      b.width = rd.number(rd.need(vb, "width_rad_s", "velocity_bins"), "velocity_bins.width_rad_s");
+      const double count = rd.number(rd.need(vb, "count", "velocity_bins"), "velocity_bins.count");
+      if (!(b.width > 0)) rd.fail(vb["width_rad_s"], "velocity_bins.width_rad_s", "must be > 0");
+      if (count != std::floor(count) || count < 1 || count > detector::kMaxVelocityBins || std::fmod(count, 2) != 1) {
+        rd.fail(vb["count"], "velocity_bins.count",
+                "expected an odd whole number from 1 to " + std::to_string(detector::kMaxVelocityBins) + ", got " + num(count));
+      }
+      b.count = static_cast<int>(count);
+      c.velocity_bins = b;
+    }
     if (const YAML::Node s = doc["sources"]) {
       for (std::size_t i = 0; i < s.size(); ++i) {
         const std::string where = "sources[" + std::to_string(i) + "]";
@@ -182,7 +245,18 @@ Calibration load_calibration(const std::string& path) {
     }
     const YAML::Node joints = rd.need(doc, "joints", "");
     if (!joints.IsSequence() || joints.size() == 0) rd.fail(joints, "joints", "expected a list with one entry per joint");
-    for (std::size_t i = 0; i < joints.size(); ++i) c.joints.push_back(read_joint(rd, joints[i], i));
+    for (std::size_t i = 0; i < joints.size(); ++i) {
+      c.joints.push_back(read_joint(rd, joints[i], i));
+      for (const auto* v : {&c.joints.back().velocity, &c.joints.back().velocity_sensor}) {
+        if (!*v || (*v)->model_error.empty()) continue;
+        const std::string f = "joints[" + std::to_string(i) + "]." + (v == &c.joints.back().velocity ? "velocity" : "velocity_sensor");
+        if (!c.velocity_bins) rd.fail(joints[i], f, "velocity tables need the file's velocity_bins");
+        if (static_cast<int>((*v)->model_error.size()) != c.velocity_bins->count) {
+          rd.fail(joints[i], f, std::to_string((*v)->model_error.size()) + " table entries for " +
+                                    std::to_string(c.velocity_bins->count) + " velocity bins");
+        }
+      }
+    }
     if (c.observer_gain.size() != c.joints.size()) {
       rd.fail(gains, "observer_gain", std::to_string(c.observer_gain.size()) + " gains for " + std::to_string(c.joints.size()) + " joints");
     }

@@ -2,6 +2,8 @@
 
 #include <cctype>
 #include <charconv>
+#include <tuple>
+#include <utility>
 
 namespace tauguard::calibration {
 namespace {
@@ -40,8 +42,35 @@ std::string calibration_header(const Calibration& c, const std::string& source) 
   h += "};\n\n// The values were fitted at this sample time and these K_I only.\nconstexpr bool fitted_for(const " + params +
        "& p) {\n  if (p.sample_time != kControlPeriod) return false;\n  for (int j = 0; j < kDof; ++j) {\n"
        "    if (p.observer_gain[j] != kObserverGain[j]) return false;\n  }\n  return true;\n}\n\n";
+  // The velocity tables as arrays at namespace scope, copied by loops in apply(): one line
+  // per table rather than one assignment per entry.
+  const auto table_name = [](std::size_t joint, const char* family, const char* table) {
+    return std::string("kJoint") + std::to_string(joint + 1) + family + table;
+  };
+  const auto array = [&](const std::string& name, const std::vector<double>& t) {
+    h += "inline constexpr double " + name + "[" + std::to_string(t.size()) + "] = {";
+    for (std::size_t b = 0; b < t.size(); ++b) h += (b ? ", " : "") + num(t[b]);
+    h += "};\n";
+  };
+  bool any_table = false;
+  for (std::size_t i = 0; i < c.joints.size(); ++i) {
+    const JointCalibration& j = c.joints[i];
+    for (const auto& [family, v] : {std::pair{"Velocity", &j.velocity}, std::pair{"VelocitySensor", &j.velocity_sensor}}) {
+      if (!*v || (*v)->model_error.empty()) continue;
+      if (!c.velocity_bins) throw CalibrationError("velocity tables without velocity_bins");
+      any_table = true;
+      array(table_name(i, family, "ModelError"), (*v)->model_error);
+      array(table_name(i, family, "Lower"), (*v)->lower);
+      array(table_name(i, family, "Upper"), (*v)->upper);
+    }
+  }
+  if (any_table) h += "\n";
   h += "// p with the calibration applied; values that were not fitted keep p's.\nconstexpr " + params + " apply(" + params +
        " p) {\n";
+  if (c.velocity_bins) {
+    h += "  // The bins the velocity tables refer to.\n  p.velocity_bin_width = " + num(c.velocity_bins->width) +
+         ";\n  p.velocity_bins = " + std::to_string(c.velocity_bins->count) + ";\n";
+  }
   for (std::size_t i = 0; i < c.joints.size(); ++i) {
     const JointCalibration& j = c.joints[i];
     const std::string at = "[" + std::to_string(i) + "] = ";
@@ -56,6 +85,17 @@ std::string calibration_header(const Calibration& c, const std::string& source) 
     line("tv_gamma", j.tv_gamma);
     line("tv_eps_fr", j.tv_eps_fr);
     line("tv_lwr_c", j.tv_lwr_c);
+    for (const auto& [family, v, gamma, table] :
+         {std::tuple{"Velocity", &j.velocity, "velocity_gamma", "velocity_table"},
+          std::tuple{"VelocitySensor", &j.velocity_sensor, "velocity_sensor_gamma", "velocity_sensor_table"}}) {
+      if (!*v) continue;
+      line(gamma, (*v)->gamma);
+      if ((*v)->model_error.empty()) continue;
+      const std::string t = "p." + std::string(table) + "[" + std::to_string(i) + "].";
+      h += "  for (int b = 0; b < " + std::to_string((*v)->model_error.size()) + "; ++b) {\n    " + t + "model_error[b] = " +
+           table_name(i, family, "ModelError") + "[b];\n    " + t + "lower[b] = " + table_name(i, family, "Lower") + "[b];\n    " +
+           t + "upper[b] = " + table_name(i, family, "Upper") + "[b];\n  }\n";
+    }
   }
   h += "  return p;\n}\n\n}  // namespace tauguard::calibration::generated::" + c.robot + "\n";
   return h;

@@ -21,6 +21,7 @@ FitResult fit(const std::vector<Series>& training, const RobotDefaults& d, const
   const bool any_lwr = std::any_of(d.joints.begin(), d.joints.end(), [](const JointCalibration& k) { return k.tv_lwr_variant.value_or(false); });
   const bool lwr = o.variant == TvVariant::kLwr || (o.variant == TvVariant::kAuto && any_lwr);
   FitResult r;
+  r.velocity_bins = {training.front().velocity_bin_width, training.front().velocity_bins};
   for (int j = 0; j < d.dof; ++j) {
     JointFit jf;
     jf.joint = j;
@@ -30,6 +31,12 @@ FitResult fit(const std::vector<Series>& training, const RobotDefaults& d, const
       fit_constant(training, o.margin, jf);
       jf.has_sensor = std::all_of(training.begin(), training.end(), [](const Series& s) { return s.has_r_s; });
       fit_time_variant(training, d.joints[static_cast<std::size_t>(j)], o, jf, r.warnings);
+      // Replays always carry the bin layout; a series built without one (only the
+      // constant and time-variant inputs) has nothing for the velocity-based fit.
+      if (training.front().velocity_bins > 0) {
+        jf.velocity = fit_velocity(training, j, d.joints[static_cast<std::size_t>(j)], o.velocity, o.margin,
+                                   o.min_h_range_Nm, r.warnings);
+      }
     }
     r.joints.push_back(jf);
   }
@@ -54,6 +61,18 @@ Calibration make_calibration(const FitResult& fit, const RobotDefaults& d, doubl
       // Unidentified parameters are left out: the robot's default stays in force.
       if (f.gamma_fitted) k.tv_gamma = f.gamma;
       if (f.theta_fitted) (f.lwr ? k.tv_lwr_c : k.tv_eps_fr) = f.theta;
+      const auto velocity = [&](const VelocityFamilyFit& v, std::optional<VelocityCalibration>& out) {
+        if (!v.fitted) return;
+        VelocityCalibration vc;
+        if (v.gamma_fitted) vc.gamma = v.gamma;
+        vc.model_error = v.model_error;
+        vc.lower = v.lower;
+        vc.upper = v.upper;
+        out = vc;
+        c.velocity_bins = fit.velocity_bins;
+      };
+      velocity(f.velocity.motor, k.velocity);
+      velocity(f.velocity.sensor, k.velocity_sensor);
     }
     c.joints.push_back(k);
   }
@@ -64,8 +83,8 @@ std::vector<std::vector<BandCheck>> check_bands(const Series& s) {
   std::vector<std::vector<BandCheck>> out(static_cast<std::size_t>(s.dof), std::vector<BandCheck>(kNumBands));
   for (int j = 0; j < s.dof; ++j) {
     for (int b = 0; b < kNumBands; ++b) {
-      if (static_cast<Band>(b) == Band::kConstantSensor && !s.has_r_s) continue;
-      const std::vector<double>& x = static_cast<Band>(b) == Band::kConstantSensor ? s.r_s : s.r;
+      if (band_uses_sensor(static_cast<Band>(b)) && !s.has_r_s) continue;
+      const std::vector<double>& x = band_uses_sensor(static_cast<Band>(b)) ? s.r_s : s.r;
       BandCheck& c = out[static_cast<std::size_t>(j)][static_cast<std::size_t>(b)];
       for (int k = 0; k < s.rows; ++k) {
         const double lo = s.at(s.lower[b], k, j), hi = s.at(s.upper[b], k, j), v = s.at(x, k, j);

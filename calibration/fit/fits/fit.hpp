@@ -4,6 +4,8 @@
 //                 (gamma_j, theta_j); x_j = K_I/(s+K_I) tau_fr (theta = eps_fr, eq. 5.33) or
 //                 -K_I/(s+K_I) sgn(qd) (theta = C, eq. 5.39); then alpha_j is the smallest
 //                 half-width that covers the fit's error, times (1 + margin).
+//   velocity-based gamma, gamma_s and the velocity tables (eq. 4.45, 4.46, 4.21):
+//                 fits/velocity_fit.hpp.
 // A parameter whose regressor the logs do not excite keeps the robot's default, with a
 // warning naming the joint and the parameter.
 #pragma once
@@ -12,6 +14,7 @@
 #include <vector>
 
 #include "file/calibration.hpp"
+#include "fits/velocity_fit.hpp"
 #include "replay/replay.hpp"
 
 namespace tauguard::calibration {
@@ -25,6 +28,7 @@ struct FitOptions {
   double max_correlation = 0.999;  // |corr(h, x)| above: gamma and theta are not separable
   TvVariant variant = TvVariant::kAuto;  // auto: eq. 5.39 if the robot's defaults use it anywhere
   std::vector<int> joints;      // 0-based joints to fit; empty: all
+  VelocityFitOptions velocity;  // bins and the problem of the velocity-based fit
 };
 
 struct JointFit {
@@ -39,10 +43,12 @@ struct JointFit {
   double error_rms = 0;              // rms of e = r - gamma h - theta x
   double alpha_cover = 0, alpha = 0; // max |e|, and alpha = (1 + margin) alpha_cover
   long samples = 0;
+  VelocityJointFit velocity;         // the velocity-based families (r and, with sensors, r_s)
 };
 
 struct FitResult {
   std::vector<JointFit> joints;
+  VelocityBins velocity_bins;  // the layout the velocity tables were fitted on
   std::vector<std::string> warnings;
 };
 
@@ -59,7 +65,8 @@ struct BandCheck {
   long outside = 0;       // cycles outside the band (the detector's crossing rule)
   long cycles = 0;
 };
-// [joint][band]; the residual is r for constant and time-variant, r_s for constant_sensor.
+// [joint][band]; the residual is r, or r_s for constant_sensor and velocity_sensor (those
+// are left empty without torque sensors).
 std::vector<std::vector<BandCheck>> check_bands(const Series& replayed);
 
 }  // namespace tauguard::calibration

@@ -6,8 +6,7 @@
 #include "detector/detector.hpp"
 #include "detector/lag.hpp"
 #include "file/calibration_apply.hpp"
-#include "filters/butterworth5_20hz_1khz.hpp"
-#include "filters/butterworth5_20hz_333hz.hpp"
+#include "detector/shipped_filters.hpp"
 #include "replay/robots.hpp"
 
 namespace tauguard::calibration {
@@ -18,9 +17,8 @@ using A = det::DoubleArith;
 
 // The generated filters by the names scenes use (detector.velocity_filter).
 const det::SosDesign& filter_named(const std::string& name) {
-  if (name == "butterworth5_20hz_1khz") return ::tauguard::generated::filters::kButterworth5_20Hz1Khz;
-  if (name == "butterworth5_20hz_333hz") return ::tauguard::generated::filters::kButterworth5_20Hz333Hz;
-  throw std::invalid_argument("unknown velocity filter '" + name + "' (butterworth5_20hz_1khz, butterworth5_20hz_333hz)");
+  if (const det::SosDesign* d = det::shipped_filter(name)) return *d;
+  throw std::invalid_argument("unknown velocity filter '" + name + "' (" + std::string(det::kShippedFilterNames) + ")");
 }
 
 std::vector<double> gains_from_text(const std::string& text, int dof, const std::string& where) {
@@ -32,6 +30,38 @@ std::vector<double> gains_from_text(const std::string& text, int dof, const std:
     throw std::invalid_argument(where + ": observer_gain: " + std::to_string(g.size()) + " values for " + std::to_string(dof) + " joints");
   }
   return g;
+}
+
+// The detector's family behind each band the calibration judges.
+det::Family family_of(Band b) {
+  switch (b) {
+    case Band::kConstant:
+      return det::Family::kConstant;
+    case Band::kConstantSensor:
+      return det::Family::kConstantSensor;
+    case Band::kTimeVariant:
+      return det::Family::kTimeVariant;
+    case Band::kVelocity:
+      return det::Family::kVelocity;
+    case Band::kVelocitySensor:
+      return det::Family::kVelocitySensor;
+  }
+  return det::Family::kConstant;
+}
+
+// The detector's lookup (Detector::velocity_bin, detector.hpp): the nearest bin of qd,
+// clamped to the table, in the same arithmetic on the same constants. A test checks that
+// the detector's velocity band equals the one rebuilt from these bins.
+template <int N>
+int velocity_bin(const det::Config<A, N>& c, double qd) {
+  fx::Status st{};
+  const int half = c.velocity_bins / 2;
+  const A::Signal limit = A::from_int(half + 1);
+  A::Signal x = A::scale(qd, c.inv_bin_width, st);
+  if (A::less(limit, x)) x = limit;
+  if (A::less(x, A::neg(limit, st))) x = A::neg(limit, st);
+  const int b = A::round_index(x) + half;
+  return b < 0 ? 0 : (b > c.velocity_bins - 1 ? c.velocity_bins - 1 : b);
 }
 
 template <class Model>
@@ -79,6 +109,10 @@ Series replay_typed(const Log& log, const det::Parameters<Model::kDof>& defaults
   s.file = log.file;
   s.has_r_s = p->has_torque_sensors && log.header.has_tau_s;
   s.resize(log.rows(), N);
+  s.velocity_bins = p->velocity_bins;
+  s.velocity_bin_width = p->velocity_bin_width;
+  s.lag_phi.assign(config->lag_phi, config->lag_phi + N);
+  s.lag_input.assign(config->lag_input, config->lag_input + N);
   typename det::Detector<A, Model>::InputT in;
   fx::Status st{};
   for (int k = 0; k < log.rows(); ++k) {
@@ -101,12 +135,12 @@ Series replay_typed(const Log& log, const det::Parameters<Model::kDof>& defaults
       s.tau_fr[i] = out.tau_fr[j];
       s.friction_lag[i] = friction_lag[j].step(config->lag_phi[j], config->lag_input[j], out.tau_fr[j], st);
       s.sign_lag[i] = sign_lag[j].step(config->lag_phi[j], config->lag_input[j], A::unit(A::sign(out.qd[j])), st);
-      for (Band b : {Band::kConstant, Band::kConstantSensor, Band::kTimeVariant}) {
-        const int f = static_cast<int>(b == Band::kConstant         ? det::Family::kConstant
-                                       : b == Band::kConstantSensor ? det::Family::kConstantSensor
-                                                                    : det::Family::kTimeVariant);
-        s.lower[static_cast<int>(b)][i] = out.lower[f][j];
-        s.upper[static_cast<int>(b)][i] = out.upper[f][j];
+      s.bin[i] = velocity_bin(*config, out.qd[j]);
+      if (s.has_r_s) s.sensor_motor_gap[i] = (log.tau_s[i] - out.tau_fr_link[j]) - (log.tau_m[i] - out.tau_fr[j]);
+      for (int b = 0; b < kNumBands; ++b) {
+        const int f = static_cast<int>(family_of(static_cast<Band>(b)));
+        s.lower[b][i] = out.lower[f][j];
+        s.upper[b][i] = out.upper[f][j];
       }
     }
   }
@@ -114,6 +148,8 @@ Series replay_typed(const Log& log, const det::Parameters<Model::kDof>& defaults
 }
 
 }  // namespace
+
+bool band_uses_sensor(Band b) { return b == Band::kConstantSensor || b == Band::kVelocitySensor; }
 
 const char* band_name(Band b) {
   switch (b) {
@@ -123,6 +159,10 @@ const char* band_name(Band b) {
       return "constant_sensor";
     case Band::kTimeVariant:
       return "time_variant";
+    case Band::kVelocity:
+      return "velocity";
+    case Band::kVelocitySensor:
+      return "velocity_sensor";
   }
   return "?";
 }
@@ -132,7 +172,8 @@ void Series::resize(int n_rows, int n_dof) {
   dof = n_dof;
   const auto n = static_cast<std::size_t>(n_rows * n_dof);
   t.assign(static_cast<std::size_t>(n_rows), 0.0);
-  for (auto* v : {&q, &qd, &r, &r_s, &h, &tau_fr, &friction_lag, &sign_lag}) v->assign(n, 0.0);
+  for (auto* v : {&q, &qd, &r, &r_s, &h, &tau_fr, &friction_lag, &sign_lag, &sensor_motor_gap}) v->assign(n, 0.0);
+  bin.assign(n, 0);
   for (int b = 0; b < kNumBands; ++b) {
     lower[b].assign(n, 0.0);
     upper[b].assign(n, 0.0);
@@ -156,6 +197,8 @@ RobotDefaults robot_defaults(const std::string& robot) {
       k.tv_gamma = p.tv_gamma[j];
       k.tv_eps_fr = p.tv_eps_fr[j];
       k.tv_lwr_c = p.tv_lwr_c[j];
+      k.velocity = VelocityCalibration{p.velocity_gamma[j], {}, {}, {}};
+      k.velocity_sensor = VelocityCalibration{p.velocity_sensor_gamma[j], {}, {}, {}};
       d.joints.push_back(k);
     }
     return d;

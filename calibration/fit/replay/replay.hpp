@@ -1,8 +1,9 @@
 // Replaying a log through the firmware detector (its double-precision twin: the same
 // sources, detector/detector.hpp with the robot's generated model) to get per cycle what
 // the thresholds see: r (eq. 4.4), r_s (4.9), h (5.30), the friction estimate, the lags
-// K_I/(s+K_I) of the friction estimate and of sgn(qd) (eq. 5.33, 5.39), and the band edges
-// of the constant and time-variant families with the parameters in force.
+// K_I/(s+K_I) of the friction estimate and of sgn(qd) (eq. 5.33, 5.39), the velocity bin
+// and the measured sum of eq. 4.21, and the band edges of the constant, time-variant and
+// velocity-based families with the parameters in force.
 #pragma once
 
 #include <string>
@@ -14,9 +15,10 @@
 namespace tauguard::calibration {
 
 // The bands the calibration fits and judges.
-enum class Band { kConstant = 0, kConstantSensor, kTimeVariant };
-inline constexpr int kNumBands = 3;
-const char* band_name(Band b);  // constant, constant_sensor, time_variant
+enum class Band { kConstant = 0, kConstantSensor, kTimeVariant, kVelocity, kVelocitySensor };
+inline constexpr int kNumBands = 5;
+const char* band_name(Band b);  // constant, constant_sensor, time_variant, velocity, velocity_sensor
+bool band_uses_sensor(Band b);  // watches r_s (constant_sensor, velocity_sensor)
 
 // Per cycle and joint, row-major [k * dof + j].
 struct Series {
@@ -24,7 +26,17 @@ struct Series {
   int dof = 0, rows = 0;
   bool has_r_s = false;  // the robot has torque sensors and the log their readings
   std::vector<double> t, q, qd, r, r_s, h, tau_fr, friction_lag, sign_lag;
+  // The velocity tables' bin of qd as the detector looks it up (0 .. velocity_bins - 1), and
+  // eq. 4.21's measured right-hand side with M_s = M (eq. 4.47):
+  // (tau_s - tau_fr,L) - (tau_m - tau_fr), which estimates tau_sfe(qd) + tau_fme(qd).
+  std::vector<int> bin;
+  std::vector<double> sensor_motor_gap;
   std::vector<double> lower[kNumBands], upper[kNumBands];
+  // Per joint: the detector's lag constants (y[k] = phi y[k-1] + w (x[k] + x[k-1]), lag.hpp),
+  // so that a fit can lag its own regressors exactly as the detector lags the tables.
+  std::vector<double> lag_phi, lag_input;
+  int velocity_bins = 0;          // the table layout the bins refer to
+  double velocity_bin_width = 0;  // rad/s
 
   double at(const std::vector<double>& v, int k, int j) const { return v[static_cast<std::size_t>(k * dof + j)]; }
   void resize(int n_rows, int n_dof);

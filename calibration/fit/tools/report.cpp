@@ -40,6 +40,15 @@ std::string fit_table(const FitResult& fit, const std::vector<LogCheck>& trainin
       } else if (band == Band::kConstantSensor) {
         if (!j.has_sensor) continue;
         values = "beta_s " + f("%.4f", j.beta_s) + " (max |r_s| " + f("%.4f", j.r_s_peak) + ")";
+      } else if (band == Band::kVelocity || band == Band::kVelocitySensor) {
+        const bool on_s = band == Band::kVelocitySensor;
+        const VelocityFamilyFit& v = on_s ? j.velocity.sensor : j.velocity.motor;
+        if (!v.fitted) continue;
+        values = std::string(on_s ? "gamma_s " : "gamma ") + f("%.5g", v.gamma) + (v.gamma_fitted ? "" : " (default)") +
+                 (j.velocity.combined ? " (combined, eq. 4.21)" : "") + ", " + std::to_string(j.velocity.bins_filled) +
+                 " bins (" + std::to_string(j.velocity.bins_sparse) + " sparse merged), qd " + f("%.2f", j.velocity.qd_low) +
+                 " to " + f("%.2f", j.velocity.qd_high) + ", half-width " + f("%.4f", v.half_min) + " to " + f("%.4f", v.half_max) +
+                 ", rms e " + f("%.4f", v.error_rms);
       } else {
         values = "alpha " + f("%.4f", j.alpha) + " (cover " + f("%.4f", j.alpha_cover) + "), gamma " + f("%.5g", j.gamma) +
                  (j.gamma_fitted ? "" : " (default)") + ", " + (j.lwr ? "C " : "eps_fr ") + f("%.4g", j.theta) +
@@ -57,6 +66,30 @@ std::string fit_table(const FitResult& fit, const std::vector<LogCheck>& trainin
     }
   }
   return t;
+}
+
+std::string velocity_defaults_table(const FitResult& fit, const RobotDefaults& defaults) {
+  std::string t = "Velocity-based gamma (eq. 4.25, 4.27) against the robot's defaults (for lwr4: the thesis's Table 4.2, "
+                  "gamma = gamma_s):\n\n| joint | gamma fitted | gamma_s fitted | gamma default | gamma_s default | "
+                  "tau_fme range (N m) | tau_sfe range (N m) |\n|---|---|---|---|---|---|---|\n";
+  const auto range = [](const VelocityFamilyFit& v) {
+    if (!v.fitted) return std::string("-");
+    const auto [lo, hi] = std::minmax_element(v.model_error.begin(), v.model_error.end());
+    return f("%.4f", *lo) + " to " + f("%.4f", *hi);
+  };
+  bool any = false;
+  for (const JointFit& j : fit.joints) {
+    if (!j.fitted || !j.velocity.fitted) continue;
+    any = true;
+    const JointCalibration& d = defaults.joints[static_cast<std::size_t>(j.joint)];
+    const double g = d.velocity ? d.velocity->gamma.value_or(0) : 0;
+    const double gs = d.velocity_sensor ? d.velocity_sensor->gamma.value_or(0) : 0;
+    const VelocityJointFit& v = j.velocity;
+    t += "| " + std::to_string(j.joint + 1) + " | " + f("%.4g", v.motor.gamma) + " | " +
+         (v.sensor.fitted ? f("%.4g", v.sensor.gamma) : std::string("-")) + " | " + f("%.4g", g) + " | " + f("%.4g", gs) + " | " +
+         range(v.motor) + " | " + range(v.sensor) + " |\n";
+  }
+  return any ? t : std::string();
 }
 
 std::string defaults_table(const FitResult& fit, const RobotDefaults& defaults) {

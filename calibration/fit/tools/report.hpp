@@ -20,4 +20,8 @@ std::string fit_table(const FitResult& fit, const std::vector<LogCheck>& trainin
 // for puma560, Table 5.7 for lwr4) beside the fitted ones, for the fitted joints.
 std::string defaults_table(const FitResult& fit, const RobotDefaults& defaults);
 
+// The velocity-based gamma and gamma_s beside the defaults' (Table 4.2 for lwr4), with the
+// range of each fitted model-error table; empty when no joint has a velocity-based fit.
+std::string velocity_defaults_table(const FitResult& fit, const RobotDefaults& defaults);
+
 }  // namespace tauguard::calibration

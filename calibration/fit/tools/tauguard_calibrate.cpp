@@ -1,5 +1,6 @@
-// tauguard-calibrate: fits the detector's constant and time-variant thresholds to
-// collision-free logs (thesis eq. 5.32, 5.33, 5.39; docs/calibration.md), checks the
+// tauguard-calibrate: fits the detector's constant, time-variant and velocity-based
+// thresholds to collision-free logs (thesis eq. 5.32, 5.33, 5.39, 4.45, 4.46, 4.21;
+// docs/calibration.md), checks the
 // bands on training and evaluation logs, and writes the calibration file and its C++ header.
 #include <cstdio>
 #include <exception>
@@ -30,6 +31,11 @@ detector's double-precision twin with the robot's defaults, then per joint
   time-variant  gamma and eps_fr (eq. 5.33) or gamma and C (eq. 5.39) by least squares of r
                 on h and the lagged friction regressor, alpha the smallest half-width that
                 covers the rest, times (1 + margin).
+  velocity      gamma and tau_fme(qd) per velocity bin by least squares of r on h and the
+                lagged bin indicators (eq. 4.45); with torque sensors also gamma_s and
+                tau_sfe(qd) on r_s (eq. 4.46), by default as one problem with gamma = gamma_s
+                and the measured sum of eq. 4.21; L(qd), U(qd) the extreme errors per bin,
+                widened about their middle by the margin.
 The evaluation logs are replayed with the fitted values: the table reports per joint and
 family the peak |residual - centre| / half-width on the training and evaluation logs, and
 the cycles outside the band (false alarms) on the evaluation logs.
@@ -48,6 +54,10 @@ Options:
   --min-motion RAD        a joint spanning less has not moved: its friction term keeps the
                           default (default 0.02)
   --min-h-range NM        h spanning less leaves gamma at its default (default 0.01)
+  --min-bin-samples N     a velocity bin with fewer training cycles takes the values of the
+                          nearest bin that has enough (default 100)
+  --velocity-problem P    auto, combined or separate (default auto: combined through eq.
+                          4.21 where the logs have torque sensors)
   --period-tolerance F    a log's time step may differ from its period by F of it (default 0.1)
   --min-rows N            fewer rows in a log is an error (default 100)
   --velocity-filter NAME  the detector's velocity filter (default: the log's, else the defaults')
@@ -150,7 +160,17 @@ Args parse(int argc, char** argv) {
       else throw UsageError("--tv-variant must be auto, eps_fr or lwr, got '" + v + "'");
     } else if (s == "--min-motion") a.fit.min_motion_rad = number(value(), "--min-motion");
     else if (s == "--min-h-range") a.fit.min_h_range_Nm = number(value(), "--min-h-range");
-    else if (s == "--period-tolerance") a.read.period_tolerance = number(value(), "--period-tolerance");
+    else if (s == "--min-bin-samples") {
+      const double n = number(value(), "--min-bin-samples");
+      if (!(n >= 1) || n != static_cast<double>(static_cast<int>(n))) throw UsageError("--min-bin-samples must be a whole number >= 1");
+      a.fit.velocity.min_bin_samples = static_cast<int>(n);
+    } else if (s == "--velocity-problem") {
+      const std::string v = value();
+      if (v == "auto") a.fit.velocity.problem = VelocityProblem::kAuto;
+      else if (v == "combined") a.fit.velocity.problem = VelocityProblem::kCombined;
+      else if (v == "separate") a.fit.velocity.problem = VelocityProblem::kSeparate;
+      else throw UsageError("--velocity-problem must be auto, combined or separate, got '" + v + "'");
+    } else if (s == "--period-tolerance") a.read.period_tolerance = number(value(), "--period-tolerance");
     else if (s == "--min-rows") a.read.min_rows = static_cast<int>(number(value(), "--min-rows"));
     else if (s == "--velocity-filter") a.replay.velocity_filter = value();
     else if (s == "--observer-gain") a.replay.observer_gain = number_list(value(), "--observer-gain");
@@ -220,6 +240,8 @@ int run(const Args& a) {
                 setup.sample_time);
     std::fputs(fit_table(fitted, train_check, eval_check).c_str(), stdout);
     std::printf("\n%s", defaults_table(fitted, defaults).c_str());
+    const std::string velocity = velocity_defaults_table(fitted, defaults);
+    if (!velocity.empty()) std::printf("\n%s", velocity.c_str());
   }
   std::printf("\ncalibration: %s\n", a.out.c_str());
   if (!a.header.empty()) {
