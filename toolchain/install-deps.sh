@@ -4,12 +4,17 @@
 # nothing and does not touch the network.
 set -euo pipefail
 
-# One list for the host build and its tests; every entry is a Debian 12 package name.
+# One list for the host build, the Cortex-M images and their tests; every entry is a
+# Debian 12 package name.
 packages=(
   g++ cmake ninja-build pkg-config
   libeigen3-dev libginac-dev liborocos-kdl-dev liburdfdom-dev libyaml-cpp-dev libssl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
+  # The Cortex-M images and their emulator (docs/mcu.md): the cross compiler, newlib (C
+  # library and, through libstdc++-arm-none-eabi-newlib, the C++ headers the firmware
+  # includes), and QEMU's mps2 boards.
+  gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib qemu-system-arm
 )
 
 missing=()

@@ -1,0 +1,115 @@
+# The Cortex-M images (docs/mcu.md): a separate CMake project, configured with one of the
+# toolchain files of toolchain/cmake/ (one build directory per core):
+#   cmake -S toolchain/mcu -B build/mcu-m4f -G Ninja --toolchain toolchain/cmake/cortex-m4f.cmake
+#   ninja -C build/mcu-m4f
+# The host build does exactly this for all three cores (tests/mcu/CMakeLists.txt, as an
+# ExternalProject), so that ctest has the images.
+#
+# Targets:
+#   tauguard-replay        the LWR detector image (toolchain/replay/replay_main.cpp), with its
+#                          map file, checked by check_image.cmake after every link
+#   tauguard-replay-stages the same, timing the generated model's functions inside each step
+#   tauguard-bad-heap      (not built by default) the same image plus an object that
+#   tauguard-bad-float     allocates, resp. converts a double: their builds must fail, which
+#                          the host build's ctest checks (tests/mcu/CMakeLists.txt)
+cmake_minimum_required(VERSION 3.25)
+project(tauguard_mcu LANGUAGES C CXX)
+
+if(NOT TAUGUARD_MCU_BOARD)
+  message(FATAL_ERROR "tauguard_mcu: configure with a toolchain file of toolchain/cmake/ "
+                      "(cortex-m3.cmake, cortex-m4f.cmake, cortex-m7.cmake)")
+endif()
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+# -O2 as for the host's generated model (firmware/CMakeLists.txt); -g costs no target memory
+# (debug sections are not loaded) and lets the map and a debugger name every byte.
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -g -DNDEBUG")
+set(CMAKE_C_FLAGS_RELEASE "-O2 -g -DNDEBUG")
+
+get_filename_component(repo ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
+add_compile_options(-Wall -Wextra -Wpedantic -fstack-usage)
+
+# The firmware: the LWR's generated integer-only model and the header-only detector.
+# -mgeneral-regs-only: any floating-point type in an expression evaluated at run time is a
+# compile error (the configuration's doubles are folded by the compiler, config.hpp).
+# Only the model functions the detector calls are compiled (keep_model_functions.awk says
+# why and how); -Wno-unused-function for the static parts of the others, left unreferenced.
+set(model_functions observer_terms_fx inverse_dynamics_fx model_band_fx)
+set(model_source ${repo}/firmware/generated/lwr4/lwr4_model_fx.cpp)
+set(model_kept ${CMAKE_CURRENT_BINARY_DIR}/lwr4_model_fx_detector.cpp)
+string(REPLACE ";" " " model_functions_arg "${model_functions}")
+add_custom_command(OUTPUT ${model_kept}
+                   COMMAND awk -v "keep=${model_functions_arg}" -v "out=${model_kept}"
+                           -f ${CMAKE_CURRENT_SOURCE_DIR}/keep_model_functions.awk ${model_source}
+                   DEPENDS ${model_source} ${CMAKE_CURRENT_SOURCE_DIR}/keep_model_functions.awk
+                   COMMENT "lwr4_model_fx.cpp: the functions the detector calls"
+                   VERBATIM)
+add_library(firmware_lwr4 STATIC ${model_kept})
+target_include_directories(firmware_lwr4 PUBLIC ${repo}/firmware ${repo}/firmware/generated
+                           PRIVATE ${repo}/firmware/generated/lwr4)
+# -g0: debug info's variable tracking over these long straight-line functions multiplied the
+# compile time (more than ten minutes per image); the map file still names every function.
+target_compile_options(firmware_lwr4 PRIVATE -mgeneral-regs-only -Wno-unused-function -g0)
+
+# The board: startup code and the mps2 port (UART, timer), semihosting.
+add_library(board_mps2 STATIC startup/reset.cpp startup/vectors.cpp ${repo}/hal/mps2/cmsdk_uart.cpp
+            ${repo}/hal/mps2/cmsdk_timer.cpp ${repo}/hal/semihosting/semihosting.cpp)
+target_include_directories(board_mps2 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${repo}/hal)
+target_compile_definitions(board_mps2 PUBLIC TAUGUARD_MCU_BOARD_NAME="${TAUGUARD_MCU_BOARD}"
+                                             TAUGUARD_MCU_CORE_NAME="${TAUGUARD_MCU_CORE}")
+target_compile_options(board_mps2 PRIVATE -mgeneral-regs-only)
+
+# The heap is not part of the firmware: every allocation entry point is wrapped to a symbol
+# that exists nowhere, so an object that allocates fails the link ("undefined reference to
+# `__wrap_malloc'"). Mangled names: operator new/delete for the 32-bit size_t of AAPCS.
+set(heap_symbols malloc calloc realloc free memalign aligned_alloc posix_memalign _malloc_r _calloc_r
+    _realloc_r _free_r _sbrk _sbrk_r _Znwj _Znaj _ZnwjRKSt9nothrow_t _ZnajRKSt9nothrow_t _ZnwjSt11align_val_t
+    _ZnajSt11align_val_t _ZdlPv _ZdaPv _ZdlPvj _ZdaPvj)
+set(no_heap_flags)
+foreach(s IN LISTS heap_symbols)
+  list(APPEND no_heap_flags "-Wl,--wrap=${s}")
+endforeach()
+
+# One image: sources, board, linker script, map file, and the symbol check after linking.
+function(tauguard_image name)
+  add_executable(${name} ${ARGN})
+  set_target_properties(${name} PROPERTIES SUFFIX ".elf")
+  target_include_directories(${name} PRIVATE ${repo}/toolchain)
+  target_link_libraries(${name} PRIVATE firmware_lwr4 board_mps2)
+  target_link_options(${name} PRIVATE -L${CMAKE_CURRENT_SOURCE_DIR}/linker
+                      -T${CMAKE_CURRENT_SOURCE_DIR}/linker/${TAUGUARD_MCU_BOARD}.ld
+                      -Wl,-Map=${CMAKE_CURRENT_BINARY_DIR}/${name}.map -Wl,--cref ${no_heap_flags})
+  set_property(TARGET ${name} APPEND PROPERTY LINK_DEPENDS
+               ${CMAKE_CURRENT_SOURCE_DIR}/linker/${TAUGUARD_MCU_BOARD}.ld
+               ${CMAKE_CURRENT_SOURCE_DIR}/linker/cortex_m_sections.ld)
+  add_custom_command(TARGET ${name} POST_BUILD
+                     COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DOBJDUMP=${CMAKE_OBJDUMP} -DIMAGE=$<TARGET_FILE:${name}>
+                             -P ${CMAKE_CURRENT_SOURCE_DIR}/check_image.cmake
+                     COMMAND ${TAUGUARD_MCU_SIZE} $<TARGET_FILE:${name}>
+                     VERBATIM)
+endfunction()
+
+set(replay_sources ${repo}/toolchain/replay/replay_main.cpp ${repo}/toolchain/replay/step_timed.cpp)
+tauguard_image(tauguard-replay ${replay_sources})
+# The same over a model binding that times the generated model's functions inside the step
+# (toolchain/replay/timed_model.hpp): the per-stage figures of bench-icount.sh.
+tauguard_image(tauguard-replay-stages ${replay_sources})
+target_compile_definitions(tauguard-replay-stages PRIVATE TAUGUARD_REPLAY_STAGES=1)
+# The image's sources cannot take -mgeneral-regs-only: on ARM it rejects every function
+# with a double in its signature, constexpr or not, and the detector's headers declare
+# DoubleArith and the constexpr quantisation. check_image.cmake finds floating point in
+# the linked image instead: helper routines by name, FPU instructions in the disassembly.
+
+# Positive controls of the two checks (tests/mcu/bad/): built only when asked. The bad
+# objects hook themselves into the image through a static constructor, so that nothing in
+# the replay sources has to know about them and --gc-sections keeps them.
+tauguard_image(tauguard-bad-heap ${replay_sources} ${repo}/tests/mcu/bad/uses_heap.cpp)
+tauguard_image(tauguard-bad-float ${replay_sources} ${repo}/tests/mcu/bad/uses_float_helper.cpp)
+foreach(bad tauguard-bad-heap tauguard-bad-float)
+  set_target_properties(${bad} PROPERTIES EXCLUDE_FROM_ALL TRUE)
+endforeach()

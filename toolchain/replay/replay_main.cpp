@@ -1,0 +1,178 @@
+// The replay image: the LWR's fixed-point detector (the same firmware/detector sources and
+// generated model as host_sim's) stepped over a recorded input stream that it reads from the
+// host by semihosting, writing every cycle's Output and the timer ticks of that step back.
+// Run by toolchain/mcu/run-replay.sh:
+//   qemu-system-arm -M <board> -kernel tauguard-replay.elf
+//     -semihosting-config enable=on,target=native,arg=replay,arg=IN.tgin,arg=OUT.tgout
+// Exit codes (QEMU's own, through SYS_EXIT_EXTENDED): 0 done, 2 bad command line, 3 a file
+// would not open, 4 not this build's format or layout, 5 short input, 6 short write,
+// 7 an unexpected exception.
+#include <cstdint>
+
+#include "detector/detector.hpp"
+#include "detector/models/lwr4.hpp"
+#include "mps2/board.hpp"
+#include "mps2/cmsdk_timer.hpp"
+#include "mps2/cmsdk_uart.hpp"
+#include "replay/replay_format.hpp"
+#include "replay/step_timed.hpp"
+#include "semihosting/semihosting.hpp"
+#include "startup/startup.hpp"
+
+namespace {
+
+namespace sh = tauguard::hal::semihosting;
+namespace mps2 = tauguard::hal::mps2;
+namespace rp = tauguard::replay;
+
+enum Exit : int { kDone = 0, kBadCommandLine = 2, kOpenFailed = 3, kBadFormat = 4, kShortRead = 5, kShortWrite = 6, kFault = 7 };
+
+// All state is static: the configuration as received, the detector referring to it
+// (constant-initialised: constinit fails the build if a constructor would have to run), and
+// the I/O batches (a semihosting call per batch, not per cycle, keeps QEMU's trap cost low).
+rp::ConfigT g_config;
+constinit tauguard::replay::Lwr4Detector g_detector(g_config);
+constexpr int kBatch = 64;
+std::uint8_t g_header[rp::kOutputHeaderBytes];
+std::uint8_t g_inputs[kBatch * rp::kInputBytes];
+std::uint8_t g_outputs[kBatch * rp::kOutputRecordBytes];
+char g_command_line[512];
+
+mps2::CmsdkUart g_uart(mps2::kUart0Base);
+mps2::CmsdkTimer g_timer(mps2::kTimer0Base);
+
+// The UART carries the human-readable log; semihosting carries the data.
+void say(const char* text) { tauguard::hal::write_text(g_uart, text); }
+
+void say_number(std::uint32_t n) {
+  char digits[11];
+  int i = 0;
+  do {
+    digits[i++] = static_cast<char>('0' + n % 10);
+    n /= 10;
+  } while (n != 0);
+  while (i > 0) g_uart.write(static_cast<std::uint8_t>(digits[--i]));
+}
+
+[[noreturn]] void fail(Exit code, const char* why) {
+  say("tauguard-replay: ");
+  say(why);
+  say("\n");
+  sh::exit(code);
+}
+
+// "replay IN OUT": splits the command line in place; false unless it has three words.
+bool split_arguments(char* line, const char* (&words)[3]) {
+  int n = 0;
+  for (char* p = line; *p != '\0';) {
+    while (*p == ' ') *p++ = '\0';
+    if (*p == '\0') break;
+    if (n == 3) return false;
+    words[n++] = p;
+    while (*p != '\0' && *p != ' ') ++p;
+  }
+  return n == 3;
+}
+
+// The stack's high-water mark, measured: main paints the unused stack below its own frame
+// with a pattern, and what is no longer the pattern at the end has been used. A measurement
+// over the replayed inputs, not a bound (docs/mcu.md).
+constexpr std::uint32_t kStackPaint = 0x5AC3A55Au;
+
+void paint_stack() {
+  auto* p = reinterpret_cast<volatile std::uint32_t*>(&__stack_limit__);
+  // 256 bytes below this frame: room for the calls this function makes.
+  auto* const end = reinterpret_cast<volatile std::uint32_t*>(__builtin_frame_address(0)) - 64;
+  for (; p < end; ++p) *p = kStackPaint;
+}
+
+std::uint32_t stack_used() {
+  auto* p = reinterpret_cast<const volatile std::uint32_t*>(&__stack_limit__);
+  auto* const top = reinterpret_cast<const volatile std::uint32_t*>(&__stack_top__);
+  while (p < top && *p == kStackPaint) ++p;
+  return static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(top) - reinterpret_cast<std::uintptr_t>(p));
+}
+
+bool read_exact(int fd, void* buffer, std::size_t size) { return sh::read(fd, buffer, size) == size; }
+
+}  // namespace
+
+extern "C" [[noreturn]] void tauguard_on_exit(int code) { sh::exit(code); }
+
+extern "C" [[noreturn]] void tauguard_on_fault(unsigned exception_number) {
+  say("tauguard-replay: unexpected exception ");
+  say_number(exception_number);
+  say("\n");
+  sh::exit(kFault);
+}
+
+int main() {
+  paint_stack();
+  g_uart.init(115200);
+  g_timer.start();
+
+  const char* args[3] = {};
+  if (!sh::command_line(g_command_line, sizeof g_command_line) || !split_arguments(g_command_line, args)) {
+    fail(kBadCommandLine, "expected the semihosting arguments: replay IN.tgin OUT.tgout");
+  }
+  const int in = sh::open(args[1], sh::OpenMode::kReadBinary);
+  if (in < 0) fail(kOpenFailed, "cannot open the input file");
+  const int out = sh::open(args[2], sh::OpenMode::kWriteBinary);
+  if (out < 0) fail(kOpenFailed, "cannot open the output file");
+
+  rp::Header header;
+  if (!read_exact(in, g_header, rp::kInputHeaderBytes) || !rp::decode_header(rp::kInputMagic, g_header, false, header)) {
+    fail(kBadFormat, "the input file is not a replay input of this build (magic, version or Config layout differ)");
+  }
+  // The Config's object bytes (replay_format.hpp: same layout on both ABIs, checked above).
+  if (!read_exact(in, &g_config, sizeof g_config)) fail(kShortRead, "the input file ends inside the configuration");
+
+  // The cost of the measurement itself (two timer reads around an empty call), for the
+  // instruction counts to subtract.
+  const std::uint32_t overhead = tauguard::replay::measure_empty(g_timer);
+  for (int i = 0; i < static_cast<int>(rp::kBoardNameBytes) - 1 && mps2::kBoardName[i] != '\0'; ++i) {
+    header.board[i] = mps2::kBoardName[i];
+  }
+  header.timer_overhead = overhead;
+  const std::size_t header_bytes = rp::encode_header(rp::kOutputMagic, header, true, g_header);
+  if (sh::write(out, g_header, header_bytes) != header_bytes) fail(kShortWrite, "cannot write the output header");
+
+  say("tauguard-replay on ");
+  say(mps2::kBoardName);
+  say(" (");
+  say(mps2::kCoreName);
+  say("): ");
+  say_number(header.cycles);
+  say(" cycles\n");
+
+  for (std::uint32_t done = 0; done < header.cycles;) {
+    const std::uint32_t n = header.cycles - done < kBatch ? header.cycles - done : kBatch;
+    if (!read_exact(in, g_inputs, n * rp::kInputBytes)) fail(kShortRead, "the input file ends before its last cycle");
+    for (std::uint32_t i = 0; i < n; ++i) {
+      rp::InputT input;
+      rp::decode(g_inputs + i * rp::kInputBytes, input);
+      rp::StepTicks ticks;
+#if TAUGUARD_REPLAY_STAGES
+      rp::stage_ticks = {};
+#endif
+      const rp::OutputT& output = tauguard::replay::step_timed(g_detector, input, g_timer, ticks.step);
+#if TAUGUARD_REPLAY_STAGES
+      ticks.observer_terms = rp::stage_ticks.observer_terms;
+      ticks.inverse_dynamics = rp::stage_ticks.inverse_dynamics;
+      ticks.model_band = rp::stage_ticks.model_band;
+#endif
+      rp::encode(output, ticks, g_outputs + i * rp::kOutputRecordBytes);
+    }
+    const std::size_t bytes = n * rp::kOutputRecordBytes;
+    if (sh::write(out, g_outputs, bytes) != bytes) fail(kShortWrite, "cannot write the outputs");
+    done += n;
+  }
+  sh::close(in);
+  sh::close(out);
+  say("tauguard-replay: done; stack used ");
+  say_number(stack_used());
+  say(" of ");
+  say_number(static_cast<std::uint32_t>(&__stack_top__ - &__stack_limit__));
+  say(" bytes\n");
+  return kDone;
+}

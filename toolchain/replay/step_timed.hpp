@@ -1,0 +1,58 @@
+// One detector step between two timer reads, for the replay image's instruction counts.
+// The step is called through a function the compiler may not inline (step_timed.cpp), with
+// compiler barriers on both sides: otherwise parts of the step could be scheduled before
+// the first or after the second (volatile) timer read.
+#pragma once
+
+#include <cstdint>
+
+#include "detector/detector.hpp"
+#include "detector/models/lwr4.hpp"
+#include "mps2/cmsdk_timer.hpp"
+#include "replay/replay_format.hpp"
+#if TAUGUARD_REPLAY_STAGES
+#include "replay/timed_model.hpp"
+#endif
+
+namespace tauguard::replay {
+
+// The plain image steps exactly the binding host_sim uses; the stages image the same
+// detector over the timing wrapper of that binding (timed_model.hpp).
+#if TAUGUARD_REPLAY_STAGES
+using Lwr4Detector = detector::Detector<Arith, TimedLwr4Model>;
+#else
+using Lwr4Detector = detector::Detector<Arith, detector::models::lwr4::Model<Arith>>;
+#endif
+
+// The step, out of line (step_timed.cpp).
+const OutputT& step_out_of_line(Lwr4Detector& d, const InputT& in);
+// An empty call with the same shape, for the measurement's own cost.
+void empty_out_of_line();
+
+inline void barrier() { __asm__ volatile("" ::: "memory"); }
+
+inline const OutputT& step_timed(Lwr4Detector& d, const InputT& in, const hal::mps2::CmsdkTimer& timer,
+                                 std::uint32_t& ticks) {
+  barrier();
+  const std::uint32_t t0 = timer.now();
+  barrier();
+  const OutputT& out = step_out_of_line(d, in);
+  barrier();
+  const std::uint32_t t1 = timer.now();
+  barrier();
+  ticks = hal::elapsed(t0, t1);
+  return out;
+}
+
+inline std::uint32_t measure_empty(const hal::mps2::CmsdkTimer& timer) {
+  barrier();
+  const std::uint32_t t0 = timer.now();
+  barrier();
+  empty_out_of_line();
+  barrier();
+  const std::uint32_t t1 = timer.now();
+  barrier();
+  return hal::elapsed(t0, t1);
+}
+
+}  // namespace tauguard::replay

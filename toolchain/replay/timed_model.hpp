@@ -1,0 +1,57 @@
+// A model binding that times the generated model's three functions inside the detector's
+// step: the same calls as detector/models/lwr4.hpp (it forwards to that binding), each
+// between two timer reads, the ticks added to stage_ticks. The detector template takes its
+// model binding as a parameter, so the image splits a step's cost into the model's part and
+// the detector's own without a line changed in firmware/. Used by the stages image
+// (tauguard-replay-stages, toolchain/mcu/CMakeLists.txt); its outputs are checked bit-exact
+// like the plain image's.
+#pragma once
+
+#include <cstdint>
+
+#include "detector/models/lwr4.hpp"
+#include "mps2/board.hpp"
+#include "mps2/cmsdk_timer.hpp"
+#include "replay/replay_format.hpp"
+
+namespace tauguard::replay {
+
+// Ticks of the current step, per stage; the image clears them before each step.
+struct StageTicks {
+  std::uint32_t observer_terms = 0;    // p, C'qd, g: every observer, every cycle
+  std::uint32_t inverse_dynamics = 0;  // the eq. 3.16 estimate (model-based family)
+  std::uint32_t model_band = 0;        // the generated band (model-based family)
+};
+inline StageTicks stage_ticks;
+
+inline std::uint32_t stage_clock() {
+  __asm__ volatile("" ::: "memory");
+  const std::uint32_t t = hal::mps2::CmsdkTimer(hal::mps2::kTimer0Base).now();
+  __asm__ volatile("" ::: "memory");
+  return t;
+}
+
+struct TimedLwr4Model {
+  using Inner = detector::models::lwr4::Model<Arith>;
+  static constexpr int kDof = Inner::kDof;
+  using A = std::int32_t[kDof];
+  using V = Arith::Signal[kDof];
+
+  static void observer_terms(const A& q, const V& qd, V& p, V& ctqd, V& g, fx::Status& st) {
+    const std::uint32_t t0 = stage_clock();
+    Inner::observer_terms(q, qd, p, ctqd, g, st);
+    stage_ticks.observer_terms += stage_clock() - t0;
+  }
+  static void inverse_dynamics(const A& q, const V& qd, const V& qdd, V& tau, fx::Status& st) {
+    const std::uint32_t t0 = stage_clock();
+    Inner::inverse_dynamics(q, qd, qdd, tau, st);
+    stage_ticks.inverse_dynamics += stage_clock() - t0;
+  }
+  static void model_band(const A& q, const V& qd, const V& qdd, V& band, fx::Status& st) {
+    const std::uint32_t t0 = stage_clock();
+    Inner::model_band(q, qd, qdd, band, st);
+    stage_ticks.model_band += stage_clock() - t0;
+  }
+};
+
+}  // namespace tauguard::replay
