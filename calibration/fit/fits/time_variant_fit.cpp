@@ -6,18 +6,9 @@
 #include <sstream>
 
 #include "fits/fit.hpp"
+#include "fits/warning_text.hpp"
 
 namespace tauguard::calibration {
-namespace {
-
-std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(4);
-  s << v;
-  return s.str();
-}
-
-}  // namespace
 
 void fit_time_variant(const std::vector<Series>& training, const JointCalibration& defaults, const FitOptions& o,
                       JointFit& out, std::vector<std::string>& warnings) {
@@ -47,22 +38,22 @@ void fit_time_variant(const std::vector<Series>& training, const JointCalibratio
   const double motion = q_max - q_min;
   out.theta_fitted = motion >= o.min_motion_rad && x.cwiseAbs().maxCoeff() > 0;
   if (!out.theta_fitted) {
-    warnings.push_back(name + ": moves only " + fmt(motion) + " rad (< " + fmt(o.min_motion_rad) + "): " + theta_name +
-                       " cannot be identified from these logs; it keeps its default " + fmt(theta_default));
+    warnings.push_back(name + ": moves only " + warning_number(motion) + " rad (< " + warning_number(o.min_motion_rad) + "): " + theta_name +
+                       " cannot be identified from these logs; it keeps its default " + warning_number(theta_default));
   }
   const double h_range = h.maxCoeff() - h.minCoeff();
   out.gamma_fitted = h_range >= o.min_h_range_Nm;
   if (!out.gamma_fitted) {
-    warnings.push_back(name + ": h spans only " + fmt(h_range) + " N m (< " + fmt(o.min_h_range_Nm) +
-                       "): gamma cannot be identified from these logs; it keeps its default " + fmt(gamma_default));
+    warnings.push_back(name + ": h spans only " + warning_number(h_range) + " N m (< " + warning_number(o.min_h_range_Nm) +
+                       "): gamma cannot be identified from these logs; it keeps its default " + warning_number(gamma_default));
   }
   if (out.gamma_fitted && out.theta_fitted) {
     const double cosine = std::fabs(h.dot(x)) / (h.norm() * x.norm());
     if (cosine > o.max_correlation) {
       out.theta_fitted = false;
-      warnings.push_back(name + ": h and the friction regressor are collinear (|cos| = " + fmt(cosine) + " > " +
-                         fmt(o.max_correlation) + "): " + theta_name + " cannot be separated from gamma; it keeps its default " +
-                         fmt(theta_default));
+      warnings.push_back(name + ": h and the friction regressor are collinear (|cos| = " + warning_number(cosine) + " > " +
+                         warning_number(o.max_correlation) + "): " + theta_name + " cannot be separated from gamma; it keeps its default " +
+                         warning_number(theta_default));
     }
   }
   out.gamma = gamma_default;

@@ -8,16 +8,10 @@
 #include <stdexcept>
 
 #include "fits/streaming_lsq.hpp"
+#include "fits/warning_text.hpp"
 
 namespace tauguard::calibration {
 namespace {
-
-std::string fmt(double v) {
-  std::ostringstream s;
-  s.precision(4);
-  s << v;
-  return s.str();
-}
 
 // The detector's lag (detector/lag.hpp) on a scalar: y[0] = 0, then
 // y[k] = phi y[k-1] + w (x[k] + x[k-1]). Linear in x, so the lag of a table's value is the
@@ -119,8 +113,8 @@ VelocityJointFit fit_velocity(const std::vector<Series>& training, int j, const 
   const int unvisited = bins - out.bins_filled - out.bins_sparse;
   if (out.bins_sparse > 0 || unvisited > 0) {
     warnings.push_back(name + ": velocity tables: " + std::to_string(out.bins_filled) + " of " + std::to_string(bins) +
-                       " bins have >= " + std::to_string(o.min_bin_samples) + " samples (qd " + fmt(out.qd_low) + " to " +
-                       fmt(out.qd_high) + " rad/s); " + std::to_string(out.bins_sparse) + " visited bins with fewer and " +
+                       " bins have >= " + std::to_string(o.min_bin_samples) + " samples (qd " + warning_number(out.qd_low) + " to " +
+                       warning_number(out.qd_high) + " rad/s); " + std::to_string(out.bins_sparse) + " visited bins with fewer and " +
                        std::to_string(unvisited) + " unvisited ones take the values of the nearest of those");
   }
   const std::vector<int> group = groups_of(filled, bins);
@@ -131,9 +125,9 @@ VelocityJointFit fit_velocity(const std::vector<Series>& training, int j, const 
   const double gamma_default = defaults.velocity ? defaults.velocity->gamma.value_or(0) : 0;
   const double gamma_s_default = defaults.velocity_sensor ? defaults.velocity_sensor->gamma.value_or(0) : 0;
   if (!L.gamma) {
-    warnings.push_back(name + ": h spans only " + fmt(h_max - h_min) + " N m (< " + fmt(min_h_range) +
+    warnings.push_back(name + ": h spans only " + warning_number(h_max - h_min) + " N m (< " + warning_number(min_h_range) +
                        "): the velocity-based gamma cannot be identified from these logs; it keeps its default " +
-                       fmt(gamma_default) + (out.has_sensor ? " (gamma_s " + fmt(gamma_s_default) + ")" : ""));
+                       warning_number(gamma_default) + (out.has_sensor ? " (gamma_s " + warning_number(gamma_s_default) + ")" : ""));
   }
   L.motor_table = L.gamma ? 1 : 0;
   L.sensor_table = out.combined ? L.motor_table + L.groups : L.motor_table;
