@@ -1,6 +1,8 @@
 # tests of host_sim/scene/ and the tauguard-sim program.
 tauguard_test(test_scene_score test_scene_score.cpp)
 target_link_libraries(test_scene_score PRIVATE tauguard_sim_scene)
+tauguard_test(test_scene_model_error test_scene_model_error.cpp)
+target_link_libraries(test_scene_model_error PRIVATE tauguard_sim_scene)
 tauguard_test(test_scene_file test_scene_file.cpp)
 target_link_libraries(test_scene_file PRIVATE tauguard_sim_scene)
 tauguard_test(test_scene_run test_scene_run.cpp)
