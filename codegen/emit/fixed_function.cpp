@@ -133,11 +133,11 @@ std::string fixed_definition(const expr::Graph& g, const fixed::FixedPlan& plan,
         break;
       }
       case Op::Neg:
-        rhs = "fx::neg<" + std::to_string(p.frac) + ", " + std::to_string(F(n.a)) + ">(" + ref(n.a) + ", st)";
+        rhs = "fx::proven::neg<" + std::to_string(p.frac) + ", " + std::to_string(F(n.a)) + ">(" + ref(n.a) + ")";
         ++ops.neg;
         break;
       case Op::Abs:
-        rhs = "fx::abs<" + std::to_string(p.frac) + ", " + std::to_string(F(n.a)) + ">(" + ref(n.a) + ", st)";
+        rhs = "fx::proven::abs<" + std::to_string(p.frac) + ", " + std::to_string(F(n.a)) + ">(" + ref(n.a) + ")";
         ++ops.abs;
         break;
       case Op::Add:
@@ -146,24 +146,24 @@ std::string fixed_definition(const expr::Graph& g, const fixed::FixedPlan& plan,
         int fa = F(n.a), fb = F(n.b);
         // fx::add aligns at most 30 bits apart: round the finer operand first.
         if (fa - fb > 30) {
-          a = "fx::rescale<" + std::to_string(fb + 30) + ", " + std::to_string(fa) + ">(" + a + ", st)";
+          a = "fx::proven::rescale<" + std::to_string(fb + 30) + ", " + std::to_string(fa) + ">(" + a + ")";
           fa = fb + 30;
           ++ops.rescale;
         } else if (fb - fa > 30) {
-          b = "fx::rescale<" + std::to_string(fa + 30) + ", " + std::to_string(fb) + ">(" + b + ", st)";
+          b = "fx::proven::rescale<" + std::to_string(fa + 30) + ", " + std::to_string(fb) + ">(" + b + ")";
           fb = fa + 30;
           ++ops.rescale;
         }
         if (p.frac - std::max(fa, fb) >= 32) throw std::logic_error(f.name + ": sum format too fine");
-        rhs = std::string(n.op == Op::Add ? "fx::add<" : "fx::sub<") + std::to_string(p.frac) + ", " + std::to_string(fa) +
-              ", " + std::to_string(fb) + ">(" + a + ", " + b + ", st)";
+        rhs = std::string(n.op == Op::Add ? "fx::proven::add<" : "fx::proven::sub<") + std::to_string(p.frac) + ", " +
+              std::to_string(fa) + ", " + std::to_string(fb) + ">(" + a + ", " + b + ")";
         ++ops.add;
         break;
       }
       case Op::Mul:
         if (F(n.a) + F(n.b) - p.frac <= -32) throw std::logic_error(f.name + ": product format too fine");
-        rhs = "fx::mul<" + std::to_string(p.frac) + ", " + std::to_string(F(n.a)) + ", " + std::to_string(F(n.b)) + ">(" +
-              ref(n.a) + ", " + ref(n.b) + ", st)";
+        rhs = "fx::proven::mul<" + std::to_string(p.frac) + ", " + std::to_string(F(n.a)) + ", " + std::to_string(F(n.b)) +
+              ">(" + ref(n.a) + ", " + ref(n.b) + ")";
         ++ops.mul;
         break;
     }
@@ -192,13 +192,14 @@ std::string fixed_definition(const expr::Graph& g, const fixed::FixedPlan& plan,
   for (std::size_t c = 0; c < chunks.size(); ++c) {
     // flatten: every fx:: operation (and what it calls) is inlined into the part, so that
     // its formats are compile-time constants. Without it GCC stops inlining once a long
-    // part outgrows its inline limits and calls mul_dyn/add_dyn out of line with the formats
-    // as run-time arguments (a call and variable shifts per operation: 2 to 4x slower).
-    // The arithmetic and the saturation of every store are the same functions either way.
+    // part outgrows its inline limits and calls the operations out of line (a call per
+    // operation: 2 to 4x slower).
+    // The parts compute with fx::proven:: operations, which round like the saturating ones
+    // but do not clamp: the plan proves that no value after the clamped inputs can leave
+    // int32 (fixed/fixed_plan.hpp), so the only flags a function raises are its inputs'.
     os << "[[gnu::noinline, gnu::flatten]] static void " << f.name << "_part" << c << "(std::int32_t (&t)[" << slots_s
-       << "], std::int32_t (&out)[" << n_out << "], fx::Status& status) {\n  (void)out;\n"
-       << "  fx::Status st;  // local, so the flag can stay in a register\n"
-       << chunks[c] << "  status.saturated = status.saturated | st.saturated;\n}\n\n";
+       << "], std::int32_t (&out)[" << n_out << "]) {\n  (void)out;\n"
+       << chunks[c] << "}\n\n";
   }
   os << "// Operations: " << ops.text() << "; " << slots << " live int32 values at most.\n"
      << fixed_signature(f, dof) << " {\n  (void)q_q28;\n";
@@ -232,7 +233,7 @@ std::string fixed_definition(const expr::Graph& g, const fixed::FixedPlan& plan,
     if (g.node(f.outputs[k].id()).op == Op::Const) os << "  out[" << k << "] = " << ref(f.outputs[k].id()) << ";\n";
   }
   os << entry.str();
-  for (std::size_t c = 0; c < chunks.size(); ++c) os << "  " << f.name << "_part" << c << "(t, out, st);\n";
+  for (std::size_t c = 0; c < chunks.size(); ++c) os << "  " << f.name << "_part" << c << "(t, out);\n";
   os << "}\n";
   return os.str();
 }

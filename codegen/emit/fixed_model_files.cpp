@@ -59,8 +59,9 @@ FixedModelFiles emit_fixed_model_files(const dynamics::DerivedModel& m, const Pr
 
   std::ostringstream h, c, b, j;
   h << banner.str() << "//\n// Integer-only model functions of robot '" << m.robot.name
-    << "': int32 values in the Q formats below, int64\n// products, round-to-nearest, saturation into st "
-       "(firmware/fixed/q_format.hpp). Inputs outside\n// their declared ranges are clamped and raise st.saturated.\n"
+    << "': int32 values in the Q formats below, int64\n// products, round-to-nearest (firmware/fixed/q_format.hpp). Inputs outside their declared\n"
+       "// ranges are clamped and raise st.saturated; no value computed from clamped inputs can\n"
+       "// leave its format (the plan's proof), so the operations after them do not saturate.\n"
     << "#pragma once\n\n#include <cstdint>\n\n#include \"fixed/q_format.hpp\"\n\nnamespace " << ns << " {\n\n"
     << "// Input formats: joint angles in Q" << fixed::kAngleFrac << " rad; qd[i] in Q(kQdFrac[i]) rad/s; qdd[i] in "
     << "Q(kQddFrac[i]) rad/s^2.\n"

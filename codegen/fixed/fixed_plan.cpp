@@ -39,6 +39,12 @@ FixedPlan plan_fixed(const expr::Graph& g, const std::vector<expr::Ex>& outputs,
     p.range = ranges[static_cast<std::size_t>(id)];
     const double R = p.range.magnitude();
     p.frac = frac_for(R);
+    if (std::ldexp(R, p.frac) >= std::ldexp(1.0, 30)) {
+      // frac_for clamps at kMinFrac: a range this large has no format with the headroom
+      // that the generated code's unsaturated operations rely on (fx::proven).
+      throw std::runtime_error("fixed plan: node " + std::to_string(id) + " has range " + std::to_string(R) +
+                               ", too large for an int32 format with at least Q" + std::to_string(kMinFrac));
+    }
     switch (n.op) {
       case Op::Const: {
         const long double scaled = std::ldexp(static_cast<long double>(n.value), p.frac);

@@ -159,6 +159,78 @@ constexpr std::int32_t clamp_input(std::int32_t v, std::int32_t lo, std::int32_t
   return v;
 }
 
+// Operations on values whose range is proven, for generated code only.
+//
+// The generator's plan (codegen/fixed/fixed_plan.hpp) gives every computed value a format
+// in which its proven magnitude R plus its proven error e stays below 2^31 raw units (R
+// takes at most half of int32 and e < R), once the inputs are clamped to their declared
+// ranges. For such a value the saturating store above can never clamp, so these skip it:
+// the same rounding, bit for bit, without the clamp and the flag (half the instructions
+// of a generated function). They are not for hand-written code, where no proof exists:
+// there a value out of range would wrap instead of saturating. tests/codegen checks the
+// proof on sampled inputs (the plan interpreter, which saturates, never raises its flag)
+// and that generated code and interpreter agree bit for bit.
+namespace proven {
+
+// The int64 result, known to fit int32, as int32.
+constexpr std::int32_t narrow(std::int64_t v) { return static_cast<std::int32_t>(v); }
+
+// v / 2^n rounded half away from zero for any n (n <= 0: exact multiply, known to fit).
+constexpr std::int64_t round_shift_any(std::int64_t v, int n) {
+  if (n <= 0) return v * (std::int64_t{1} << -n);
+  if (n <= 62) return round_shift_small(v, n);
+  return round_shift(v, n);
+}
+
+template <int To, int From>
+constexpr std::int32_t rescale(std::int32_t a) {
+  static_assert(To - From < 32 && From - To < 64, "rescale: shift too large");
+  return narrow(round_shift_any(a, From - To));
+}
+
+template <int Fo, int Fa, int Fb>
+constexpr std::int32_t mul(std::int32_t a, std::int32_t b) {
+  static_assert(Fa + Fb - Fo > -32, "mul: output format too fine for the operands");
+  return narrow(round_shift_any(static_cast<std::int64_t>(a) * b, Fa + Fb - Fo));
+}
+
+template <int Fo, int Fa, int Fb, bool Subtract>
+constexpr std::int32_t add_or_sub(std::int32_t a, std::int32_t b) {
+  static_assert(Fa - Fb <= 30 && Fb - Fa <= 30, "add: operand formats too far apart");
+  constexpr int f = Fa > Fb ? Fa : Fb;
+  static_assert(Fo - f < 32, "add: output format too fine");
+  const std::int64_t x = static_cast<std::int64_t>(a) * (std::int64_t{1} << (f - Fa));
+  const std::int64_t y = static_cast<std::int64_t>(b) * (std::int64_t{1} << (f - Fb));
+  return narrow(round_shift_any(Subtract ? x - y : x + y, f - Fo));
+}
+
+template <int Fo, int Fa, int Fb>
+constexpr std::int32_t add(std::int32_t a, std::int32_t b) {
+  return add_or_sub<Fo, Fa, Fb, false>(a, b);
+}
+
+template <int Fo, int Fa, int Fb>
+constexpr std::int32_t sub(std::int32_t a, std::int32_t b) {
+  return add_or_sub<Fo, Fa, Fb, true>(a, b);
+}
+
+// -a and |a| in format Fo: formed in int64, so -INT32_MIN exists before the rescale.
+template <int Fo, int Fa>
+constexpr std::int32_t neg(std::int32_t a) {
+  static_assert(Fo - Fa < 32 && Fa - Fo < 64, "neg: format change too large");
+  return narrow(round_shift_any(-static_cast<std::int64_t>(a), Fa - Fo));
+}
+
+template <int Fo, int Fa>
+constexpr std::int32_t abs(std::int32_t a) {
+  static_assert(Fo - Fa < 32 && Fa - Fo < 64, "abs: format change too large");
+  const std::int64_t v = a;
+  const std::int64_t m = v >> 63;
+  return narrow(round_shift_any((v ^ m) - m, Fa - Fo));
+}
+
+}  // namespace proven
+
 // Typed wrappers for hand-written firmware code.
 template <int Fo, int Fa, int Fb>
 constexpr Q<Fo> operator_mul(Q<Fa> a, Q<Fb> b, Status& st) {

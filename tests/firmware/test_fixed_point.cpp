@@ -167,3 +167,75 @@ TEST(FixedPoint, TypedWrappersCarryTheirFormats) {
   EXPECT_EQ(back.raw, 3 << 29);
   EXPECT_FALSE(st.saturated);
 }
+
+// fx::proven:: (generated code, values in range by proof) rounds exactly like the
+// saturating operations wherever those do not clamp, over random operands whose results
+// land anywhere in int32, in formats like the generator's (shifts below 0, 1..62 and 63+).
+template <int Fo, int Fa, int Fb>
+void expect_proven_matches_saturating(std::mt19937_64& rng, int& compared) {
+  std::uniform_int_distribution<std::int32_t> any(INT32_MIN, INT32_MAX);
+  for (int i = 0; i < 4000; ++i) {
+    // Operands of every magnitude: a random bit length, so results are not all clamped.
+    const std::int32_t a = any(rng) >> (rng() % 32), b = any(rng) >> (rng() % 32);
+    Status st;
+    const std::int32_t m = mul<Fo, Fa, Fb>(a, b, st);
+    if (!st.saturated) {
+      ASSERT_EQ((proven::mul<Fo, Fa, Fb>(a, b)), m) << a << " * " << b;
+      ++compared;
+    }
+    if constexpr (Fa - Fb <= 30 && Fb - Fa <= 30) {
+      Status s2, s3;
+      const std::int32_t s = add<Fo, Fa, Fb>(a, b, s2);
+      if (!s2.saturated) {
+        ASSERT_EQ((proven::add<Fo, Fa, Fb>(a, b)), s) << a << " + " << b;
+        ++compared;
+      }
+      const std::int32_t d = sub<Fo, Fa, Fb>(a, b, s3);
+      if (!s3.saturated) {
+        ASSERT_EQ((proven::sub<Fo, Fa, Fb>(a, b)), d) << a << " - " << b;
+        ++compared;
+      }
+    }
+    if constexpr (Fo - Fa < 32 && Fa - Fo < 64) {
+      Status s4, s5, s6;
+      const std::int32_t n = neg<Fo, Fa>(a, s4);
+      if (!s4.saturated) {
+        ASSERT_EQ((proven::neg<Fo, Fa>(a)), n) << "-" << a;
+        ++compared;
+      }
+      const std::int32_t v = abs<Fo, Fa>(a, s5);
+      if (!s5.saturated) {
+        ASSERT_EQ((proven::abs<Fo, Fa>(a)), v) << "|" << a << "|";
+        ++compared;
+      }
+      const std::int32_t r = rescale<Fo, Fa>(a, s6);
+      if (!s6.saturated) {
+        ASSERT_EQ((proven::rescale<Fo, Fa>(a)), r) << a;
+        ++compared;
+      }
+    }
+  }
+}
+
+TEST(FixedPoint, ProvenOperationsRoundLikeTheSaturatingOnesWhereTheseDoNotClamp) {
+  std::mt19937_64 rng(11);
+  int compared = 0;
+  expect_proven_matches_saturating<29, 29, 30>(rng, compared);   // the generator's usual shift: 30
+  expect_proven_matches_saturating<27, 28, 29>(rng, compared);
+  expect_proven_matches_saturating<20, 20, 20>(rng, compared);
+  expect_proven_matches_saturating<30, 10, 12>(rng, compared);   // product shift < 0: exact multiply
+  expect_proven_matches_saturating<0, 31, 31>(rng, compared);    // shift 62
+  expect_proven_matches_saturating<-20, 60, 30>(rng, compared);  // shift 110: rounds to 0 or +-1
+  expect_proven_matches_saturating<41, 40, 10>(rng, compared);   // add: 30 bits apart, finer output
+  expect_proven_matches_saturating<-5, 26, 0>(rng, compared);    // add/neg: coarser by 31 bits
+  EXPECT_GT(compared, 100000);  // the comparison ran on many unclamped results
+}
+
+TEST(FixedPoint, ProvenOperationsDoNotClampOutsideTheirProof) {
+  // What the saturating operations are for: outside a proven range, proven:: wraps (its
+  // callers must not get there), while mul clamps and raises the flag.
+  Status st;
+  EXPECT_EQ((mul<30, 30, 30>(kMax, kMax, st)), kMax);
+  EXPECT_TRUE(st.saturated);
+  EXPECT_NE((proven::mul<30, 30, 30>(kMax, kMax)), kMax);
+}

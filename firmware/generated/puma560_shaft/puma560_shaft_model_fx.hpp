@@ -5,8 +5,9 @@
 // Regenerate: tauguard-gen --robot robots/puma560_shaft.yaml --model-band robots/puma560_shaft_model_band.yaml --out firmware/generated (all robots: cmake --build --preset release --target regenerate)
 //
 // Integer-only model functions of robot 'puma560_shaft': int32 values in the Q formats below, int64
-// products, round-to-nearest, saturation into st (firmware/fixed/q_format.hpp). Inputs outside
-// their declared ranges are clamped and raise st.saturated.
+// products, round-to-nearest (firmware/fixed/q_format.hpp). Inputs outside their declared
+// ranges are clamped and raise st.saturated; no value computed from clamped inputs can
+// leave its format (the plan's proof), so the operations after them do not saturate.
 #pragma once
 
 #include <cstdint>
