@@ -26,6 +26,7 @@ enable_testing()
 
 add_subdirectory(codegen)
 add_subdirectory(firmware)
+add_subdirectory(hal)
 add_subdirectory(host_sim)
 add_subdirectory(calibration)
 add_subdirectory(tests)

@@ -119,6 +119,8 @@ add_subdirectory(host_sim)
 
 # calibration/: logs, fits and the trajectory metric.
 add_subdirectory(calibration)
+
+add_subdirectory(hal)  # CAN joint-module protocol, SocketCAN, in-process bus (docs/can-protocol.md)
 add_subdirectory(mcu)  # Cortex-M images under QEMU, bit-exact with the host (docs/mcu.md)
 
 # Benchmarks measure the release build: the sanitizer build compiles them only when asked
