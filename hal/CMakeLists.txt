@@ -29,3 +29,9 @@ if(CMAKE_SYSTEM_NAME STREQUAL "Linux")
   target_link_libraries(tauguard_inprocess_can PUBLIC tauguard_socketcan)
 endif()
 
+# The LWR's Fast Research Interface: the datagram codec (fri/) and tauguard-fri-shim
+# (fri_shim/), docs/fri-shim.md.
+add_subdirectory(fri)
+if(TARGET tauguard_detector)  # the shim runs the detector (generated models needed)
+  add_subdirectory(fri_shim)
+endif()

@@ -3,6 +3,9 @@
 add_subdirectory(plant)
 add_subdirectory(motion)
 add_subdirectory(contact)
+if(TARGET tauguard_fri)
+  add_subdirectory(fri_krc)  # the fake KRC for the FRI shim (hal/fri/)
+endif()
 if(TARGET tauguard_models_fixed)
   # Scenes run the detector, which needs the generated models of firmware/generated/.
   add_subdirectory(scene)

@@ -120,6 +120,11 @@ add_subdirectory(host_sim)
 # calibration/: logs, fits and the trajectory metric.
 add_subdirectory(calibration)
 
+# hal/fri/, hal/fri_shim/ and host_sim/fri_krc/: the LWR's FRI (docs/fri-shim.md).
+if(TARGET tauguard_fri)
+  add_subdirectory(fri)
+endif()
+
 add_subdirectory(hal)  # CAN joint-module protocol, SocketCAN, in-process bus (docs/can-protocol.md)
 add_subdirectory(mcu)  # Cortex-M images under QEMU, bit-exact with the host (docs/mcu.md)
 

@@ -11,6 +11,9 @@ packages=(
   libeigen3-dev libginac-dev liborocos-kdl-dev liburdfdom-dev libyaml-cpp-dev libssl-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
+  # libFuzzer targets (tests/fri/fuzz/): Debian's clang and its compiler-rt (libFuzzer,
+  # ASan and UBSan runtimes).
+  clang-14 libclang-rt-14-dev
   # The Cortex-M images and their emulator (docs/mcu.md): the cross compiler, newlib (C
   # library and, through libstdc++-arm-none-eabi-newlib, the C++ headers the firmware
   # includes), and QEMU's mps2 boards.

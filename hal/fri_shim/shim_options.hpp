@@ -1,0 +1,24 @@
+// The command line of tauguard-fri-shim (docs/fri-shim.md lists every option).
+#pragma once
+
+#include <string>
+
+#include "shim_processor.hpp"
+
+namespace tauguard::fri {
+
+struct ShimOptions {
+  std::string address = "0.0.0.0";
+  int port = 49938;
+  ShimConfig shim;
+  std::string calibration_file;
+  double stats_every_s = 0;  // > 0: print the counters periodically
+  bool help = false;
+};
+
+// Throws std::invalid_argument naming the option and the value ("--port: 'abc' is not ...").
+ShimOptions parse_shim_options(int argc, const char* const* argv);
+
+const char* shim_usage();
+
+}  // namespace tauguard::fri
