@@ -125,6 +125,8 @@ if(TARGET tauguard_fri)
   add_subdirectory(fri)
 endif()
 
+# identification/: base parameters and friction from data.
+add_subdirectory(identification)
 add_subdirectory(hal)  # CAN joint-module protocol, SocketCAN, in-process bus (docs/can-protocol.md)
 add_subdirectory(mcu)  # Cortex-M images under QEMU, bit-exact with the host (docs/mcu.md)
 

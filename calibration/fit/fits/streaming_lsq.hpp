@@ -26,6 +26,15 @@ class StreamingLeastSquares {
   // (the dependent columns' unknowns at zero) and a rank below unknowns().
   Solution solve();
 
+  // The (unknowns + 1)-square upper triangle R of [X y] so far (pending rows folded first):
+  // R^T R = [X y]^T [X y], so it carries everything the rows say about any subset of the
+  // unknowns, and the triangles of separate row sets combine by adding one's rows to the
+  // other (the identification's refits and segment meta-analysis, identification/).
+  const Eigen::MatrixXd& triangle() {
+    reduce();
+    return r_;
+  }
+
   int unknowns() const { return p_; }
   long rows() const { return rows_; }
 

@@ -1,0 +1,62 @@
+#include "excitation/quintic_excitation.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+namespace tauguard::identification {
+
+std::vector<robot::JointLimits> model_limits(const RobotModel& robot) {
+  std::vector<robot::JointLimits> l(static_cast<std::size_t>(robot.dof));
+  for (std::size_t j = 0; j < l.size(); ++j) {
+    l[j].position_min = robot.position_min[j];
+    l[j].position_max = robot.position_max[j];
+    l[j].velocity = robot.velocity_limit[j];
+    l[j].acceleration = robot.acceleration_limit[j];
+    l[j].torque = robot.torque_limit[j];
+  }
+  return l;
+}
+
+QuinticSearchResult search_quintic_excitation(const RobotModel& robot, const ColumnLayout& layout, const QuinticSearch& s) {
+  QuinticSearchResult r;
+  const auto limits = model_limits(robot);
+  sim::RandomQuinticOptions o;
+  o.duration = s.duration_s;
+  o.margin = s.margin_rad;
+  o.speed_fraction = s.speed_fraction;
+  o.start = sim::Vec::Zero(robot.dof);
+  // Start in the middle of every range (zero is outside some of the PUMA's shrunk ranges).
+  for (int j = 0; j < robot.dof; ++j) o.start[j] = 0.5 * (robot.position_min[j] + robot.position_max[j]);
+  o.moving_joints = s.joints;
+  if (o.moving_joints.empty()) {
+    for (int j = 0; j < robot.dof; ++j) o.moving_joints.push_back(j);
+  }
+  for (int k = 0; k < s.candidates; ++k) {
+    o.seed = s.first_seed + static_cast<std::uint64_t>(k);
+    const sim::RandomQuinticTrajectory t(limits, o);
+    r.candidates.push_back({o.seed, excitation_quality(robot, layout, t, s.sample_dt)});
+    if (r.candidates.back().quality.condition_number < r.candidates[r.best].quality.condition_number) r.best = r.candidates.size() - 1;
+  }
+  r.options = o;
+  r.options.seed = r.candidates[r.best].seed;
+  return r;
+}
+
+std::string quintic_trajectory_file(const RobotModel& robot, const QuinticSearchResult& r) {
+  const auto& o = r.options;
+  std::ostringstream y;
+  y.precision(17);
+  y << "# Excitation for identification (tauguard-excitation): random quintics, seed " << o.seed
+    << " the best of " << r.candidates.size() << " by the condition number of the column-scaled regressor ("
+    << r.candidates[r.best].quality.condition_number << ").\n";
+  y << "format: tauguard-trajectory-1\nkind: random_quintic\nrobot: " << robot.name << "\n";
+  y << "random_quintic:\n  seed: " << o.seed << "\n  duration_s: " << o.duration << "\n  joints: [";
+  for (std::size_t i = 0; i < o.moving_joints.size(); ++i) y << (i ? ", " : "") << o.moving_joints[i] + 1;
+  y << "]\n  start_rad: [";
+  for (int j = 0; j < robot.dof; ++j) y << (j ? ", " : "") << o.start[j];
+  y << "]\n  margin_rad: " << o.margin << "\n  speed_fraction: " << o.speed_fraction << "\n";
+  return y.str();
+}
+
+}  // namespace tauguard::identification
