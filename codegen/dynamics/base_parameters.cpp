@@ -158,7 +158,9 @@ BaseParameterSet find_base_parameters(const robot::RobotDescription& robot, cons
   live.insert(live.end(), set.dropped.begin(), set.dropped.end());
   Eigen::MatrixXd Yl = select_columns(Y, live);
   for (Eigen::Index c = 0; c < Yl.cols(); ++c) Yl.col(c).normalize();
-  const Eigen::VectorXd sv = Yl.bdcSvd().singularValues();
+  // JacobiSVD (after Eigen's column-pivoting QR of the tall matrix): as accurate as BDCSVD
+  // for these few dozen columns, and its template costs a third of BDCSVD's compile time.
+  const Eigen::VectorXd sv = Yl.jacobiSvd().singularValues();
   set.numeric_rank = static_cast<int>((sv.array() > opt.tolerance * sv(0)).count());
 
   for (std::size_t k = 0; k < set.independent.size(); ++k) {
