@@ -5,8 +5,9 @@
 //   Monitor -> StateEstimate -> Friction -> Observers -> Thresholds -> Decision
 //
 // Arith is FixedArith (the MCU build) or DoubleArith (its twin on the host); Model is the
-// robot's binding (model_binding.hpp). Config is referenced, not copied: on the MCU it is
-// an inline constexpr object in flash. docs/detector.md derives every formula used here.
+// robot's binding (model_binding.hpp); Probe marks the end of each stage for measurements
+// (stage_probe.hpp; the default does nothing). Config is referenced, not copied: on the MCU
+// it is an inline constexpr object in flash. docs/detector.md derives every formula used here.
 #pragma once
 
 #include <cstdint>
@@ -18,10 +19,11 @@
 #include "detector/io.hpp"
 #include "detector/lag.hpp"
 #include "detector/sos_filter.hpp"
+#include "detector/stage_probe.hpp"
 
 namespace tauguard::detector {
 
-template <class Arith, class Model>
+template <class Arith, class Model, class Probe = NoStageProbe>
 class Detector {
  public:
   static constexpr int N = Model::kDof;
@@ -38,6 +40,7 @@ class Detector {
   const OutputT& output() const { return out_; }
 
   const OutputT& step(const InputT& in) {
+    Probe::begin();
     fx::Status st{};
     std::uint32_t faults = 0;
     ++out_.cycle;
@@ -60,16 +63,20 @@ class Detector {
     }
     last_sequence_ = in.sequence;
     faults |= check_raw(in);
+    Probe::end(Stage::kMonitor);
 
     if (fresh) {
       estimate_state(in, st);
       faults |= check_estimate();
+      Probe::end(Stage::kStateEstimate);
       run_observers(in, st);
+      Probe::end(Stage::kObservers);
       evaluate_families(st);
       primed_ = true;
     }
     if (st.saturated) faults |= kFaultSaturation;
     decide(faults);
+    Probe::end(Stage::kDecision);
     return out_;
   }
 
@@ -187,13 +194,17 @@ class Detector {
     out_.upper[static_cast<int>(f)][j] = upper;
   }
 
-  // Band edges of every family on every joint (eq. numbers in families.hpp).
+  // Band edges of every family on every joint (eq. numbers in families.hpp), one stage
+  // per family (or pair of families) so that a probe can tell their costs apart.
   void evaluate_families(fx::Status& st) {
     for (int j = 0; j < N; ++j) {
       set_band(Family::kConstant, j, A::neg(cfg_.constant_beta[j], st), cfg_.constant_beta[j]);
       set_band(Family::kConstantSensor, j, A::neg(cfg_.constant_sensor_beta[j], st), cfg_.constant_sensor_beta[j]);
-      set_band(Family::kModelBased, j, A::neg(model_band_[j], st), model_band_[j]);
-
+    }
+    Probe::end(Stage::kConstantBands);
+    for (int j = 0; j < N; ++j) set_band(Family::kModelBased, j, A::neg(model_band_[j], st), model_band_[j]);
+    Probe::end(Stage::kModelBasedBand);
+    for (int j = 0; j < N; ++j) {
       const VelocityTableConfig<Arith>& vt = cfg_.velocity_table[j];
       const S shift = A::add(A::scale(out_.h[j], cfg_.velocity_gamma[j], st), fme_lag_[j].y, st);
       set_band(Family::kVelocity, j, A::add(vt.lower[bin_[j]], shift, st), A::add(vt.upper[bin_[j]], shift, st));
@@ -201,12 +212,15 @@ class Detector {
       const VelocityTableConfig<Arith>& vs = cfg_.velocity_sensor_table[j];
       const S shift_s = A::sub(A::scale(out_.h[j], cfg_.velocity_sensor_gamma[j], st), sfe_lag_[j].y, st);
       set_band(Family::kVelocitySensor, j, A::add(vs.lower[bin_[j]], shift_s, st), A::add(vs.upper[bin_[j]], shift_s, st));
-
+    }
+    Probe::end(Stage::kVelocityBands);
+    for (int j = 0; j < N; ++j) {
       const S friction = cfg_.tv_lwr_variant[j] ? A::neg(A::scale(sign_lag_[j].y, cfg_.tv_lwr_c[j], st), st)
                                                 : A::scale(friction_lag_[j].y, cfg_.tv_eps_fr[j], st);
       const S centre = A::add(A::scale(out_.h[j], cfg_.tv_gamma[j], st), friction, st);
       set_band(Family::kTimeVariant, j, A::sub(centre, cfg_.tv_alpha[j], st), A::add(centre, cfg_.tv_alpha[j], st));
     }
+    Probe::end(Stage::kTimeVariantBand);
     for (int f = 0; f < kNumFamilies; ++f) {
       for (int j = 0; j < N; ++j) {
         const S lo = out_.lower[f][j], hi = out_.upper[f][j];
@@ -225,6 +239,7 @@ class Detector {
         out_.contact[j] = static_cast<std::uint8_t>(contact ? (out_.contact[j] | bit) : (out_.contact[j] & ~bit));
       }
     }
+    Probe::end(Stage::kCrossings);
   }
 
   S residual_of(Family f, int j) const {

@@ -8,7 +8,7 @@
 # Targets:
 #   tauguard-replay        the LWR detector image (toolchain/replay/replay_main.cpp), with its
 #                          map file, checked by check_image.cmake after every link
-#   tauguard-replay-stages the same, timing the generated model's functions inside each step
+#   tauguard-replay-stages the same, timing the generated model's functions and the detector's stages inside each step
 #   tauguard-bad-heap      (not built by default) the same image plus an object that
 #   tauguard-bad-float     allocates, resp. converts a double: their builds must fail, which
 #                          the host build's ctest checks (tests/mcu/CMakeLists.txt)

@@ -5,7 +5,11 @@
 // (../shared/design/ARCHITECTURE.md), less the measurement's own cost (the header's
 // timer_overhead, an empty call timed the same way). Prints one line per file: the whole
 // step's min, median, p99, max and mean; for the stages image also the medians of the
-// generated model's three functions and of the rest of the step (the detector's own code).
+// generated model's three functions and of the rest of the step (the detector's own code),
+// and a second line with the medians of the detector's stages (detector/stage_probe.hpp;
+// "observers" there is its own code, the three model functions taken out). A stage's
+// ticks include one timer read (a few instructions); the stages image's whole step is the
+// plain image's plus those reads.
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -56,6 +60,7 @@ int main(int argc, char** argv) {
         return ticks == 0 ? 0.0 : (static_cast<double>(ticks) - overhead) * per_tick;
       };
       std::vector<double> step, obs, inv, band, rest;
+      std::vector<double> stage[tauguard::detector::kNumStages];
       bool stages = false;
       for (const StepTicks& t : f.ticks) {
         step.push_back(insns(t.step));
@@ -64,6 +69,11 @@ int main(int argc, char** argv) {
         band.push_back(insns(t.model_band));
         rest.push_back(step.back() - obs.back() - inv.back() - band.back());
         stages = stages || t.observer_terms != 0;
+        for (int k = 0; k < tauguard::detector::kNumStages; ++k) {
+          double v = static_cast<double>(t.stage[k]) * per_tick;
+          if (k == static_cast<int>(tauguard::detector::Stage::kObservers)) v -= obs.back() + inv.back() + band.back();
+          stage[k].push_back(v);
+        }
       }
       const Summary s = summarise(step);
       std::printf("%-12s %8zu %9.0f %9.0f %9.0f %9.0f %9.0f |", f.header.board, step.size(), s.min, s.median, s.p99,
@@ -73,6 +83,16 @@ int main(int argc, char** argv) {
                     summarise(rest).median);
       }
       std::printf("\n");
+      if (stages) {
+        static constexpr const char* kNames[tauguard::detector::kNumStages] = {
+            "monitor", "estimate", "observers", "constant", "model_based", "velocity", "time_variant", "crossings",
+            "decision"};
+        std::printf("%-12s   stage medians:", "");
+        for (int k = 0; k < tauguard::detector::kNumStages; ++k) {
+          std::printf(" %s %.0f", kNames[k], summarise(stage[k]).median);
+        }
+        std::printf("\n");
+      }
     }
   } catch (const std::exception& e) {
     std::fprintf(stderr, "tauguard-mcu-icount: %s\n", e.what());

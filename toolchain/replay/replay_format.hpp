@@ -26,6 +26,7 @@
 #include "detector/arith.hpp"
 #include "detector/config.hpp"
 #include "detector/io.hpp"
+#include "detector/stage_probe.hpp"
 
 namespace tauguard::replay {
 
@@ -36,7 +37,7 @@ using InputT = detector::Input<Arith, kJoints>;
 using OutputT = detector::Output<Arith, kJoints>;
 static_assert(std::is_trivially_copyable_v<ConfigT> && std::is_standard_layout_v<ConfigT>);
 
-inline constexpr std::uint32_t kVersion = 2;
+inline constexpr std::uint32_t kVersion = 3;  // 3: per-stage ticks in the output records
 inline constexpr char kInputMagic[8] = {'T', 'G', 'R', 'I', 'N', 0, 0, 1};
 inline constexpr char kOutputMagic[8] = {'T', 'G', 'R', 'O', 'U', 'T', 0, 1};
 
@@ -187,11 +188,13 @@ constexpr std::size_t output_bytes() {
 inline constexpr std::size_t kInputBytes = input_bytes();
 inline constexpr std::size_t kOutputBytes = output_bytes();
 // Timer ticks of one step: the whole step and, in the stages image, the generated model's
-// three functions within it (zero in the plain image and in the host's file).
+// three functions within it and the detector's stages (detector/stage_probe.hpp); zero in
+// the plain image and in the host's file.
 struct StepTicks {
   std::uint32_t step = 0, observer_terms = 0, inverse_dynamics = 0, model_band = 0;
+  std::uint32_t stage[detector::kNumStages] = {};
 };
-inline constexpr std::size_t kOutputRecordBytes = kOutputBytes + 16;
+inline constexpr std::size_t kOutputRecordBytes = kOutputBytes + 4 * (4 + detector::kNumStages);
 
 inline void encode(const InputT& in, std::uint8_t* p) { visit_input(in, Encoder{p}); }
 inline void decode(const std::uint8_t* p, InputT& in) { visit_input(in, Decoder{p}); }
@@ -199,6 +202,7 @@ inline void encode(const OutputT& out, const StepTicks& ticks, std::uint8_t* p) 
   Encoder e{p};
   visit_output(out, e);
   for (std::uint32_t t : {ticks.step, ticks.observer_terms, ticks.inverse_dynamics, ticks.model_band}) put(e.p, t);
+  for (std::uint32_t t : ticks.stage) put(e.p, t);
 }
 inline void decode(const std::uint8_t* p, OutputT& out, StepTicks& ticks) {
   Decoder d{p};
@@ -207,6 +211,7 @@ inline void decode(const std::uint8_t* p, OutputT& out, StepTicks& ticks) {
   ticks.observer_terms = get<std::uint32_t>(d.p);
   ticks.inverse_dynamics = get<std::uint32_t>(d.p);
   ticks.model_band = get<std::uint32_t>(d.p);
+  for (std::uint32_t& t : ticks.stage) t = get<std::uint32_t>(d.p);
 }
 
 // ---- headers ---------------------------------------------------------------------------

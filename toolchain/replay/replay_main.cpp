@@ -160,6 +160,7 @@ int main() {
       ticks.observer_terms = rp::stage_ticks.observer_terms;
       ticks.inverse_dynamics = rp::stage_ticks.inverse_dynamics;
       ticks.model_band = rp::stage_ticks.model_band;
+      for (int k = 0; k < tauguard::detector::kNumStages; ++k) ticks.stage[k] = rp::stage_ticks.stage[k];
 #endif
       rp::encode(output, ticks, g_outputs + i * rp::kOutputRecordBytes);
     }

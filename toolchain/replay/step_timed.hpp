@@ -17,9 +17,10 @@
 namespace tauguard::replay {
 
 // The plain image steps exactly the binding host_sim uses; the stages image the same
-// detector over the timing wrapper of that binding (timed_model.hpp).
+// detector over the timing wrapper of that binding and with the timing stage probe
+// (timed_model.hpp).
 #if TAUGUARD_REPLAY_STAGES
-using Lwr4Detector = detector::Detector<Arith, TimedLwr4Model>;
+using Lwr4Detector = detector::Detector<Arith, TimedLwr4Model, TimedStages>;
 #else
 using Lwr4Detector = detector::Detector<Arith, detector::models::lwr4::Model<Arith>>;
 #endif

@@ -1,8 +1,7 @@
 // A model binding that times the generated model's three functions inside the detector's
 // step: the same calls as detector/models/lwr4.hpp (it forwards to that binding), each
-// between two timer reads, the ticks added to stage_ticks. The detector template takes its
-// model binding as a parameter, so the image splits a step's cost into the model's part and
-// the detector's own without a line changed in firmware/. Used by the stages image
+// between two timer reads, the ticks added to stage_ticks; and a stage probe
+// (detector/stage_probe.hpp) that times the detector's own stages the same way. Used by the stages image
 // (tauguard-replay-stages, toolchain/mcu/CMakeLists.txt); its outputs are checked bit-exact
 // like the plain image's.
 #pragma once
@@ -10,6 +9,7 @@
 #include <cstdint>
 
 #include "detector/models/lwr4.hpp"
+#include "detector/stage_probe.hpp"
 #include "mps2/board.hpp"
 #include "mps2/cmsdk_timer.hpp"
 #include "replay/replay_format.hpp"
@@ -21,6 +21,7 @@ struct StageTicks {
   std::uint32_t observer_terms = 0;    // p, C'qd, g: every observer, every cycle
   std::uint32_t inverse_dynamics = 0;  // the eq. 3.16 estimate (model-based family)
   std::uint32_t model_band = 0;        // the generated band (model-based family)
+  std::uint32_t stage[detector::kNumStages] = {};  // the detector's stages (stage_probe.hpp)
 };
 inline StageTicks stage_ticks;
 
@@ -30,6 +31,18 @@ inline std::uint32_t stage_clock() {
   __asm__ volatile("" ::: "memory");
   return t;
 }
+
+// The detector's stage probe: the ticks since the previous mark go to the stage that just
+// ended. kObservers includes the three model functions above (timed inside it as well).
+struct TimedStages {
+  static inline std::uint32_t last = 0;
+  static void begin() { last = stage_clock(); }
+  static void end(detector::Stage s) {
+    const std::uint32_t now = stage_clock();
+    stage_ticks.stage[static_cast<int>(s)] += hal::elapsed(last, now);
+    last = now;
+  }
+};
 
 struct TimedLwr4Model {
   using Inner = detector::models::lwr4::Model<Arith>;
