@@ -5,6 +5,50 @@
 # has them and ctest runs them; the host halves (recorder, compare, instruction counts) are
 # ordinary host programs. Only in the plain build: the sanitizer build would build the same
 # images a second time and its instrumentation says nothing about them.
+
+# ---- tauguard-mcu-stack: the worst-case stack from the call graph ------------------------
+# A host program over text files: built and checked on its fixtures (tests/mcu/stack/, tiny
+# hand-written -fcallgraph-info files) in both builds, the sanitizer one included.
+set(replay_dir ${PROJECT_SOURCE_DIR}/toolchain/replay)
+add_executable(tauguard-mcu-stack ${replay_dir}/stack_bound.cpp ${replay_dir}/stack_graph.cpp
+               ${replay_dir}/stack_worst_path.cpp ${replay_dir}/callgraph_ci.cpp ${replay_dir}/disassembly_frames.cpp)
+target_include_directories(tauguard-mcu-stack PRIVATE ${PROJECT_SOURCE_DIR}/toolchain)
+set(stack_fixtures ${CMAKE_CURRENT_SOURCE_DIR}/stack)
+# Each test's output ends with the tool's exit status, so that the expected text and the
+# status are checked together (PASS_REGULAR_EXPRESSION alone ignores the status).
+function(mcu_stack_test name expected)
+  add_test(NAME mcu_stack_${name} COMMAND sh -c "\"$0\" \"$@\" 2>&1; echo \"exit status $?\"" $<TARGET_FILE:tauguard-mcu-stack> ${ARGN})
+  set_tests_properties(mcu_stack_${name} PROPERTIES PASS_REGULAR_EXPRESSION "${expected}")
+endfunction()
+# a -> b -> c and a -> d -> lib, a -> c; frames a 16, b 24, c 40 (dynamic,bounded), d 8:
+# with lib 32 the deepest chain is a b c, 16 + 24 + 40 = 80; with lib 100, a d lib = 124.
+mcu_stack_test(known_bound "from void a\\(\\): 80 bytes\n.*\n +16 +16  compiler +void a\\(\\).*\n +24 +40  compiler +void b\\(\\).*\n +40 +80  compiler +void c\\(\\).*dynamic,bounded.*assumed \\(--assume\\): 1 \\(lib 32\\).*exit status 0"
+               --root a --exception none --assume lib=32 ${stack_fixtures}/known_bound.ci)
+mcu_stack_test(known_bound_through_assumed "from void a\\(\\): 124 bytes\n.*\n +16 +16  compiler +void a\\(\\).*\n +8 +24  compiler +void d\\(\\).*\n +100 +124  assumed +lib.*exit status 0"
+               --root a --exception none --assume lib=100 ${stack_fixtures}/known_bound.ci)
+mcu_stack_test(refuses_unknown_callee "refused, no bound: no frame for lib \\(path a -> d -> lib\\).*exit status 1"
+               --root a --exception none ${stack_fixtures}/known_bound.ci)
+mcu_stack_test(refuses_recursion "refused, no bound: recursion: a -> b -> a.*exit status 1"
+               --root a --exception none ${stack_fixtures}/recursion.ci)
+mcu_stack_test(refuses_indirect_call "refused, no bound: indirect call in a at indirect.cpp:1:30.*exit status 1"
+               --root a --exception none ${stack_fixtures}/indirect.ci)
+mcu_stack_test(refuses_dynamic_frame "refused, no bound: unbounded frame in a: a dynamic stack allocation.*exit status 1"
+               --root a --exception none ${stack_fixtures}/dynamic.ci)
+# Frames from a disassembly (stack/library.dis, objdump's format): lib_a pushes 12, subtracts
+# 20 and pushes two d registers (48), calls lib_b (16 + 256 = 272) and tail-calls lib_c (8),
+# which falls through into lib_d (400): a lib_a lib_c lib_d = 8 + 48 + 8 + 400 = 464.
+mcu_stack_test(disassembly_bound "from void a\\(\\): 464 bytes\n.*\n +8 +8  compiler +void a\\(\\).*\n +48 +56  disassembly lib_a .*\n +8 +64  disassembly lib_c .*\n +400 +464  disassembly lib_d .*from the disassembly: 4 \\(lib_a 48, lib_b 272, lib_c 8, lib_d 400\\).*exit status 0"
+               --root a --exception none --disassembly ${stack_fixtures}/library.dis ${stack_fixtures}/calls_library.ci)
+# g's .ci lists no call, but the linked code calls lib_d: the call is added, 8 + 400.
+mcu_stack_test(adds_calls_seen_only_in_disassembly "from void g\\(\\): 408 bytes.*do not list \\(added\\): 1; g -> lib_d.*exit status 0"
+               --root g --exception none --disassembly ${stack_fixtures}/library.dis ${stack_fixtures}/calls_library.ci)
+mcu_stack_test(refuses_indirect_call_in_disassembly "refused, no bound: indirect call in lib_e at 316: blx r3.*exit status 1"
+               --root e --exception none --disassembly ${stack_fixtures}/library.dis ${stack_fixtures}/calls_library.ci)
+mcu_stack_test(refuses_unbounded_sp_in_disassembly "refused, no bound: unbounded frame in lib_f: .*sub.w sp, sp, r2.*exit status 1"
+               --root f --exception none --disassembly ${stack_fixtures}/library.dis ${stack_fixtures}/calls_library.ci)
+mcu_stack_test(refuses_unknown_external "refused, no bound: no frame for ext \\(path a -> ext\\).*exit status 1"
+               --root a --exception none ${stack_fixtures}/unknown.ci)
+
 if(TAUGUARD_SANITIZE)
   return()
 endif()
@@ -22,7 +66,6 @@ if(NOT TAUGUARD_ARM_GXX OR NOT TAUGUARD_QEMU_ARM OR NOT EXISTS "${TAUGUARD_ARM_G
 endif()
 
 # ---- the host programs (toolchain/replay/) ----------------------------------------------
-set(replay_dir ${PROJECT_SOURCE_DIR}/toolchain/replay)
 add_library(tauguard_replay_file STATIC ${replay_dir}/replay_file.cpp ${replay_dir}/output_fields.cpp)
 target_include_directories(tauguard_replay_file PUBLIC ${PROJECT_SOURCE_DIR}/toolchain)
 target_link_libraries(tauguard_replay_file PUBLIC tauguard_detector)
@@ -108,7 +151,21 @@ foreach(core IN LISTS mcu_cores)
   add_test(NAME mcu_bitexact_ch4_lwr_short_all_families_${core}
            COMMAND bash ${replay_compare} $<TARGET_FILE:tauguard-mcu-compare> ${mcu_board_${core}} ${mcu_image_${core}}
                    ${work}/ch4-short.tgin ${work}/ch4-short.expected.tgout ${work}/ch4-short.${core}.tgout)
-  set_tests_properties(mcu_bitexact_ch4_lwr_short_all_families_${core} PROPERTIES FIXTURES_REQUIRED mcu_ch4_short)
+  set_tests_properties(mcu_bitexact_ch4_lwr_short_all_families_${core} PROPERTIES FIXTURES_REQUIRED mcu_ch4_short
+                       FIXTURES_SETUP mcu_stack_log_${core})
+endforeach()
+
+# The worst-case stack from the call graph (tauguard-mcu-stack) bounds what each image
+# measured on the all-family run above (its log: "stack used N of M bytes"); no QEMU run of
+# its own. The exception entry pushes the FP extended frame where there is an FPU.
+set(mcu_exception_frame_m3 36)
+set(mcu_exception_frame_m4f 108)
+set(mcu_exception_frame_m7 108)
+foreach(core IN LISTS mcu_cores)
+  add_test(NAME mcu_stack_bound_${core}_covers_measured
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/stack_bound_vs_measured.sh $<TARGET_FILE:tauguard-mcu-stack>
+                   ${CMAKE_BINARY_DIR}/mcu/${core} ${mcu_exception_frame_${core}} ${work}/ch4-short.${core}.tgout.log)
+  set_tests_properties(mcu_stack_bound_${core}_covers_measured PROPERTIES FIXTURES_REQUIRED mcu_stack_log_${core})
 endforeach()
 
 # The stages image (the model binding timed, toolchain/replay/timed_model.hpp) computes the

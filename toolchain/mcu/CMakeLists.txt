@@ -32,7 +32,9 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O2 -g -DNDEBUG")
 set(CMAKE_C_FLAGS_RELEASE "-O2 -g -DNDEBUG")
 
 get_filename_component(repo ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
-add_compile_options(-Wall -Wextra -Wpedantic -fstack-usage)
+# -fstack-usage: each function's frame (*.su); -fcallgraph-info=su: the same frames with each
+# function's callees (*.ci, VCG), which tauguard-mcu-stack sums into the worst-case stack.
+add_compile_options(-Wall -Wextra -Wpedantic -fstack-usage -fcallgraph-info=su)
 
 # The firmware: the LWR's generated integer-only model and the header-only detector.
 # -mgeneral-regs-only: any floating-point type in an expression evaluated at run time is a
