@@ -9,13 +9,16 @@ target_include_directories(tauguard_fixed INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 set(model_sources)
 foreach(robot IN LISTS TAUGUARD_ROBOTS)
   set(src ${CMAKE_CURRENT_SOURCE_DIR}/generated/${robot}/${robot}_model.cpp)
-  if(NOT EXISTS ${src} OR NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/generated/${robot}/${robot}_model_fx.cpp)
+  if(NOT EXISTS ${src} OR NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/generated/${robot}/${robot}_model_fx_aux.cpp)
     # Only while bootstrapping a new robot: the generator must be built before its output.
     message(WARNING "tauguard: ${src} is missing; build the 'regenerate' target, then reconfigure")
     return()
   endif()
   list(APPEND model_sources ${src})
-  list(APPEND model_fx_sources ${CMAKE_CURRENT_SOURCE_DIR}/generated/${robot}/${robot}_model_fx.cpp)
+  # _fx.cpp: the functions the detector calls (what a firmware image compiles); _fx_aux.cpp:
+  # the others, for tests and host tools.
+  list(APPEND model_fx_sources ${CMAKE_CURRENT_SOURCE_DIR}/generated/${robot}/${robot}_model_fx.cpp
+       ${CMAKE_CURRENT_SOURCE_DIR}/generated/${robot}/${robot}_model_fx_aux.cpp)
 endforeach()
 add_library(tauguard_models_double STATIC ${model_sources})
 target_include_directories(tauguard_models_double PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/generated)

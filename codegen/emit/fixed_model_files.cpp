@@ -36,6 +36,18 @@ std::map<int, fixed::Interval> fixed_input_ranges(const robot::RobotDescription&
 
 namespace {
 
+// The generated functions the detector calls (firmware/detector/model_binding.hpp): they go
+// to <robot>_model_fx.cpp, the one file a firmware image compiles; the rest to _aux.cpp.
+constexpr const char* kDetectorFunctions[] = {"observer_terms", "inverse_dynamics", "model_band"};
+constexpr const char* kDetectorFunctionList = "observer_terms_fx, inverse_dynamics_fx, model_band_fx";
+
+bool is_detector_function(const std::string& name) {
+  for (const char* d : kDetectorFunctions) {
+    if (name == d) return true;
+  }
+  return false;
+}
+
 // Shortest text that reads back to exactly v: a printed bound is the proven bound.
 std::string g17(double v) { return literal(v); }
 
@@ -57,7 +69,7 @@ FixedModelFiles emit_fixed_model_files(const dynamics::DerivedModel& m, const Pr
          << input_lines(prov)
          << "// Regenerate: " << prov.command << "\n";
 
-  std::ostringstream h, c, b, j;
+  std::ostringstream h, c, aux, b, j;
   h << banner.str() << "//\n// Integer-only model functions of robot '" << m.robot.name
     << "': int32 values in the Q formats below, int64\n// products, round-to-nearest (firmware/fixed/q_format.hpp). Inputs outside their declared\n"
        "// ranges are clamped and raise st.saturated; no value computed from clamped inputs can\n"
@@ -77,8 +89,12 @@ FixedModelFiles emit_fixed_model_files(const dynamics::DerivedModel& m, const Pr
   frac_array("kQddFrac", 2 * n);
   h << "\n";
 
-  c << banner.str() << "\n#include \"" << base << ".hpp\"\n\n#include \"fixed/trig.hpp\"\n\nnamespace " << ns
-    << " {\n\n";
+  c << banner.str() << "//\n// The functions the detector calls every cycle: " << kDetectorFunctionList
+    << ".\n// A firmware image compiles this file only; the others are in " << base << "_aux.cpp.\n"
+    << "\n#include \"" << base << ".hpp\"\n\n#include \"fixed/trig.hpp\"\n\nnamespace " << ns << " {\n\n";
+  aux << banner.str() << "//\n// The functions the detector does not call (separate observer terms, mass matrix,\n"
+      << "// regressors), for tests and host tools; integer-only like the others.\n"
+      << "\n#include \"" << base << ".hpp\"\n\n#include \"fixed/trig.hpp\"\n\nnamespace " << ns << " {\n\n";
   b << banner.str() << "//\n// HOST-ONLY: proven output ranges and error bounds of the fixed-point functions, for\n"
     << "// tests and tools (floating-point constants; not part of the firmware build).\n#pragma once\n\nnamespace "
     << ns << "::fx_bounds {\n\n";
@@ -117,7 +133,7 @@ FixedModelFiles emit_fixed_model_files(const dynamics::DerivedModel& m, const Pr
       << "inline constexpr std::int8_t k_" << f.name << "_frac[" << f.outputs.size() << "] = {";
     for (std::size_t k = 0; k < rep.outputs.size(); ++k) h << (k % 16 == 0 ? "\n    " : " ") << rep.outputs[k].frac << ",";
     h << "\n};\n" << fixed_signature(spec, n) << ";\n\n";
-    c << def << "\n";
+    (is_detector_function(f.name) ? c : aux) << def << "\n";
     b << "inline constexpr double k_" << f.name << "_bound[" << f.outputs.size() << "] = {";
     for (std::size_t k = 0; k < rep.outputs.size(); ++k) b << (k % 6 == 0 ? "\n    " : " ") << literal(rep.outputs[k].bound) << ",";
     b << "\n};\n";
@@ -157,9 +173,10 @@ FixedModelFiles emit_fixed_model_files(const dynamics::DerivedModel& m, const Pr
   j << "]\n}\n";
   h << "}  // namespace " << ns << "\n";
   c << "}  // namespace " << ns << "\n";
+  aux << "}  // namespace " << ns << "\n";
   b << "}  // namespace " << ns << "::fx_bounds\n";
-  out.files = {{base + ".hpp", h.str()}, {base + ".cpp", c.str()}, {base + "_bounds.hpp", b.str()},
-               {base + "_report.json", j.str()}};
+  out.files = {{base + ".hpp", h.str()}, {base + ".cpp", c.str()}, {base + "_aux.cpp", aux.str()},
+               {base + "_bounds.hpp", b.str()}, {base + "_report.json", j.str()}};
   return out;
 }
 

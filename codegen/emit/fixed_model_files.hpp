@@ -1,5 +1,6 @@
 // The generated fixed-point model files of one robot: <robot>_model_fx.hpp (formats and
-// declarations, integer-only), <robot>_model_fx.cpp (the functions), and
+// declarations, integer-only), <robot>_model_fx.cpp (the functions the detector calls:
+// what a firmware image compiles), <robot>_model_fx_aux.cpp (the others), and
 // <robot>_model_fx_report.json plus <robot>_model_fx_bounds.hpp (host-only: the proven
 // ranges, formats and error bounds of every output, for tests and tools).
 #pragma once

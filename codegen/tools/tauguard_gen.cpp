@@ -40,8 +40,10 @@ options:
                          banner, so --check reports a changed band file as drift.
   --no-model-band        no model band, even when X_model_band.yaml exists
   --out DIR              write DIR/<robot>/<robot>_model.{hpp,cpp} (double),
-                         <robot>_model_fx.{hpp,cpp} (fixed point), <robot>_model_fx_report.json
-                         and <robot>_model_fx_bounds.hpp (host-only bounds)
+                         <robot>_model_fx.{hpp,cpp} (fixed point: the .cpp has the functions
+                         the detector calls, <robot>_model_fx_aux.cpp the others),
+                         <robot>_model_fx_report.json and <robot>_model_fx_bounds.hpp
+                         (host-only bounds)
   --check                with --out: write nothing, exit 1 if the files in DIR differ
                          from what would be generated (drift check)
   --source-root DIR      record input paths relative to DIR in the banner (default: .)

@@ -37,24 +37,16 @@ add_compile_options(-Wall -Wextra -Wpedantic -fstack-usage)
 # The firmware: the LWR's generated integer-only model and the header-only detector.
 # -mgeneral-regs-only: any floating-point type in an expression evaluated at run time is a
 # compile error (the configuration's doubles are folded by the compiler, config.hpp).
-# Only the model functions the detector calls are compiled (keep_model_functions.awk says
-# why and how); -Wno-unused-function for the static parts of the others, left unreferenced.
-set(model_functions observer_terms_fx inverse_dynamics_fx model_band_fx)
-set(model_source ${repo}/firmware/generated/lwr4/lwr4_model_fx.cpp)
-set(model_kept ${CMAKE_CURRENT_BINARY_DIR}/lwr4_model_fx_detector.cpp)
-string(REPLACE ";" " " model_functions_arg "${model_functions}")
-add_custom_command(OUTPUT ${model_kept}
-                   COMMAND awk -v "keep=${model_functions_arg}" -v "out=${model_kept}"
-                           -f ${CMAKE_CURRENT_SOURCE_DIR}/keep_model_functions.awk ${model_source}
-                   DEPENDS ${model_source} ${CMAKE_CURRENT_SOURCE_DIR}/keep_model_functions.awk
-                   COMMENT "lwr4_model_fx.cpp: the functions the detector calls"
-                   VERBATIM)
-add_library(firmware_lwr4 STATIC ${model_kept})
+# The generator puts the model functions the detector calls (observer_terms_fx,
+# inverse_dynamics_fx, model_band_fx) in lwr4_model_fx.cpp and the others (regressors and
+# the like, three quarters of the code) in lwr4_model_fx_aux.cpp, which an image does not
+# compile.
+add_library(firmware_lwr4 STATIC ${repo}/firmware/generated/lwr4/lwr4_model_fx.cpp)
 target_include_directories(firmware_lwr4 PUBLIC ${repo}/firmware ${repo}/firmware/generated
                            PRIVATE ${repo}/firmware/generated/lwr4)
 # -g0: debug info's variable tracking over these long straight-line functions multiplied the
 # compile time (more than ten minutes per image); the map file still names every function.
-target_compile_options(firmware_lwr4 PRIVATE -mgeneral-regs-only -Wno-unused-function -g0)
+target_compile_options(firmware_lwr4 PRIVATE -mgeneral-regs-only -g0)
 
 # The board: startup code and the mps2 port (UART, timer), semihosting.
 add_library(board_mps2 STATIC startup/reset.cpp startup/vectors.cpp ${repo}/hal/mps2/cmsdk_uart.cpp
