@@ -202,7 +202,7 @@ TEST(ExprAbs, ErrorPassesThroughAndTheInterpreterAndEmitterAgree) {
   emit::FixedOpCount ops;
   const std::string code = emit::fixed_definition(g, plan, spec, 2, declared, ops);
   EXPECT_EQ(ops.abs, 1);
-  EXPECT_NE(code.find("fx::abs<" + std::to_string(pa.frac) + ", " + std::to_string(pd.frac) + ">("), std::string::npos)
+  EXPECT_NE(code.find("fx::proven::abs<" + std::to_string(pa.frac) + ", " + std::to_string(pd.frac) + ">("), std::string::npos)
       << code;
   EXPECT_NE(ops.text().find("1 abs"), std::string::npos);
 }
