@@ -1,12 +1,15 @@
 // Instantiates the header-only CAN templates (the joint bus into the fixed-point detector's
-// Input, the stop output) over a statically allocated channel, so that the MCU check
-// (check_can_mcu.cmake) compiles them for the Cortex-M4 like the .cpp files of hal/can/.
+// Input, the stop output) over a statically allocated channel, and the telemetry ring
+// (hal/telemetry/ring_sink.hpp), so that the MCU check (check_can_mcu.cmake) compiles them
+// for the Cortex-M4 like the .cpp files of hal/can/.
 #include <cstdint>
 
 #include "can/can_joint_bus.hpp"
 #include "can/can_stop_output.hpp"
 #include "detector/arith.hpp"
 #include "detector/io.hpp"
+#include "interfaces/telemetry_sink.hpp"
+#include "telemetry/ring_sink.hpp"
 
 namespace tauguard::hal::can {
 namespace {
@@ -32,6 +35,12 @@ RingChannel channel;
 CanJointBus<RingChannel> joint_bus(channel, kConfig, 0xC0DE);
 CanStopOutput<RingChannel> stop(channel, 0xC0DE);
 
+struct BusRecord {
+  std::uint32_t cycle, code;
+};
+RingSink<BusRecord, 64> telemetry;
+static_assert(TelemetrySink<RingSink<BusRecord, 64>, BusRecord>);
+
 }  // namespace
 
 std::uint32_t mcu_check_cycle(std::uint32_t cycle, std::uint64_t now_us, detector::Input<detector::FixedArith, 7>& in,
@@ -44,6 +53,7 @@ std::uint32_t mcu_check_cycle(std::uint32_t cycle, std::uint64_t now_us, detecto
     stop.assert_stop(r);
   }
   stop.broadcast(cycle);
+  telemetry.publish(BusRecord{cycle, code});
   return code;
 }
 
