@@ -7,6 +7,7 @@ if(TARGET tauguard_fri)
   add_subdirectory(fri_krc)  # the fake KRC for the FRI shim (hal/fri/)
 endif()
 if(TARGET tauguard_models_fixed)
+  add_subdirectory(can_link)  # the sensor data over the CAN joint-module protocol
   # Scenes run the detector, which needs the generated models of firmware/generated/.
   add_subdirectory(scene)
   add_subdirectory(app)

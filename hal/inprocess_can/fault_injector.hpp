@@ -14,7 +14,7 @@
 //                        counter but other data, sealed by another node
 //   addressing           the frame delivered under another joint's (or the other kind's) identifier
 //
-// Host code for tests and benchmarks (tests/hal/can_fault_campaign.*).
+// Host code for host_sim and the tests (host_sim/can_link/can_sensor_link.hpp).
 #pragma once
 
 #include <cstdint>

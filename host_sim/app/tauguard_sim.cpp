@@ -13,6 +13,7 @@
 #include <string>
 
 #include "scene/campaign.hpp"
+#include "scene/can_fault_runs.hpp"
 #include "scene/plots.hpp"
 #include "scene/report.hpp"
 #include "scene/run_scene.hpp"
@@ -41,6 +42,16 @@ Options:
                     robot's defaults, instead of the scene's detector.calibration
   --log FILE        scenes: write what the detector's Input receives every cycle (t, q,
                     tau_m, tau_s) to FILE as a tauguard-log-1 CSV, for tauguard-calibrate
+  --bus B           direct (default) or can: the sensor data reaches the detector through
+                    emulated joint modules on the in-process CAN bus (docs/can-protocol.md),
+                    in the protocol's formats, and the controller's reaction follows the
+                    modules' stop broadcast
+  --can-faults N    scenes: inject each of the eight IEC 61784-3 communication errors N
+                    times at random cycles into the CAN traffic (implies --bus can; the
+                    reaction is off and the detector is reset after each), rerunning the
+                    scene with the next seed until all are in; checks every cycle, prints
+                    the counts, writes DIR/<scene>_can_faults.txt; exit 1 if a check failed
+  --fault-seed S    the injections' random times and order (default 1)
   --no-plots        do not draw the PNGs (gnuplot is then not needed)
   --quiet           no progress line, only the file list
   --jobs N          campaigns: runs in parallel (default: one per hardware thread)
@@ -124,6 +135,40 @@ int run_campaign_command(const std::string& path, std::string out_dir, tauguard:
   return 0;
 }
 
+// --can-faults: the fault-injection campaign in the running scene (scene/can_fault_runs.hpp).
+int run_can_faults_command(const tauguard::sim::SceneSpec& scene, const std::string& out_dir,
+                           tauguard::sim::RunOptions opt, int per_kind, unsigned long long fault_seed, bool quiet) {
+  using namespace tauguard::sim;
+  try {
+    std::filesystem::create_directories(out_dir);
+    opt.record_trace = false;  // many runs: the tables, no plots
+    opt.progress = false;
+    const CanFaultRuns r = run_can_fault_campaign(scene, opt, per_kind, fault_seed);
+    const ReportHeader header{scene.name, scene.file, scene.robot, scene.seed, opt.fixed_point ? "fixed" : "double"};
+    const std::string md = results_markdown(header, r.score);
+    std::vector<std::string> files = write_tables(out_dir, header, r.score, md);
+    const std::string table = format_can_fault_campaign(r.campaign);
+    const bool ok = r.campaign.all_passed();
+    const std::string verdict = ok ? "PASS: every injected error detected and stopped in the promised cycle, no "
+                                     "corrupted payload reached the observer\n"
+                                   : "FAIL: see the counts above\n";
+    files.push_back(out_dir + "/" + scene.name + "_can_faults.txt");
+    if (!write_file(files.back(), table + verdict)) throw std::runtime_error("cannot write " + files.back());
+    if (!quiet) std::fputs(md.c_str(), stdout);
+    std::printf("\n%s: CAN fault injection, %d per error, fault seed %llu, %.1f s simulated\n%s%s",
+                scene.name.c_str(), per_kind, fault_seed, r.simulated_s, table.c_str(), verdict.c_str());
+    std::printf("results:\n");
+    for (const auto& f : files) std::printf("  %s\n", f.c_str());
+    return ok ? 0 : 1;
+  } catch (const SceneError& e) {
+    std::fprintf(stderr, "tauguard-sim: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "tauguard-sim: %s\n", e.what());
+    return 1;
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -132,6 +177,8 @@ int main(int argc, char** argv) {
   RunOptions opt;
   bool plots = true, quiet = false;
   int jobs = 0;
+  int can_faults = 0;
+  unsigned long long fault_seed = 1;
   std::optional<unsigned long long> seed;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -169,6 +216,33 @@ int main(int argc, char** argv) {
         calibration = value("--calibration");
       } else if (a == "--log") {
         opt.log_file = value("--log");
+      } else if (a == "--bus") {
+        const std::string v = value("--bus");
+        if (v == "can") {
+          opt.bus = SensorBus::kCan;
+        } else if (v != "direct") {
+          throw std::invalid_argument("--bus must be direct or can, got '" + v + "'");
+        }
+      } else if (a == "--can-faults") {
+        const std::string v = value("--can-faults");
+        std::size_t used = 0;
+        long n = -1;
+        try {
+          n = std::stol(v, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used != v.size() || n < 1 || n > 1000000) throw std::invalid_argument("--can-faults: not a whole number in 1..1000000: '" + v + "'");
+        can_faults = static_cast<int>(n);
+      } else if (a == "--fault-seed") {
+        const std::string v = value("--fault-seed");
+        std::size_t used = 0;
+        try {
+          fault_seed = std::stoull(v, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used != v.size() || used == 0) throw std::invalid_argument("--fault-seed: not a whole number: '" + v + "'");
       } else if (a == "--double") {
         opt.fixed_point = false;
       } else if (a == "--no-plots") {
@@ -192,6 +266,7 @@ int main(int argc, char** argv) {
 
   if (is_campaign_file(scene_path)) {
     if (!opt.log_file.empty()) return usage_error("--log is for scenes: a campaign's runs would share one log");
+    if (can_faults > 0) return usage_error("--can-faults is for scenes, not campaign files");
     return run_campaign_command(scene_path, out_dir, opt, seed, jobs, quiet, calibration);
   }
 
@@ -205,6 +280,10 @@ int main(int argc, char** argv) {
     return 2;
   }
   if (out_dir.empty()) out_dir = "sim-results/" + scene.name;
+  if (can_faults > 0) {
+    if (!opt.log_file.empty()) return usage_error("--log and --can-faults: the runs would share one log");
+    return run_can_faults_command(scene, out_dir, opt, can_faults, fault_seed, quiet);
+  }
   try {
     std::filesystem::create_directories(out_dir);
     RunResult run = run_scene(scene, opt);
@@ -223,6 +302,10 @@ int main(int argc, char** argv) {
     if (run.faults_seen != 0) {
       std::printf("detector faults seen: bits 0x%02x in %llu cycles (docs/detector.md lists the codes)\n",
                   run.faults_seen, static_cast<unsigned long long>(run.fault_cycles));
+    }
+    if (opt.bus == SensorBus::kCan) {
+      std::printf("over the CAN bus: %llu joint frames, %llu cycles with a receiver fault code\n",
+                  static_cast<unsigned long long>(run.can_frames), static_cast<unsigned long long>(run.can_fault_cycles));
     }
     if (run.reacted) std::printf("reaction '%s' at %.3f s\n", (opt.reaction.empty() ? scene.reaction : opt.reaction).c_str(), run.reaction_time_s);
     std::printf("peak contact force: %.1f N\n", run.peak_contact_force_N);

@@ -1,10 +1,11 @@
 # Scenes: the scene file, the model error, the run loop around the firmware detector, the
 # scoring against ground truth, the results tables and the plots.
 add_library(tauguard_sim_scene STATIC
-  scene_spec.cpp detector_settings.cpp model_error.cpp run_scene.cpp score.cpp report.cpp plots.cpp campaign.cpp)
+  scene_spec.cpp detector_settings.cpp model_error.cpp run_scene.cpp score.cpp report.cpp plots.cpp campaign.cpp
+  can_fault_runs.cpp)
 target_include_directories(tauguard_sim_scene PUBLIC ${PROJECT_SOURCE_DIR}/host_sim)
 target_link_libraries(tauguard_sim_scene PUBLIC tauguard_sim_plant tauguard_sim_motion tauguard_sim_contact
-                      tauguard_detector tauguard_codegen yaml-cpp)
+                      tauguard_detector tauguard_codegen yaml-cpp tauguard_sim_can_link)
 # The log writer and the calibration file: leaf libraries of calibration/fit/ that depend on
 # neither the fits nor host_sim.
 target_link_libraries(tauguard_sim_scene PUBLIC tauguard_cal_log tauguard_cal_file)

@@ -9,6 +9,8 @@
 #include <optional>
 #include <stdexcept>
 
+#include "can_link/can_sensor_link.hpp"
+#include "can_link/fault_campaign.hpp"
 #include "common/text.hpp"
 #include "contact/body_regions.hpp"
 #include "contact/force_profile.hpp"
@@ -243,12 +245,38 @@ class Progress {
 };
 
 template <class Arith>
-float to_float(typename Arith::Signal s) {
+double to_double(typename Arith::Signal s) {
   if constexpr (Arith::kIsFixed) {
-    return static_cast<float>(std::ldexp(static_cast<double>(s.raw), -Arith::kSignalFrac));
+    return std::ldexp(static_cast<double>(s.raw), -Arith::kSignalFrac);
   } else {
-    return static_cast<float>(s);
+    return s;
   }
+}
+
+template <class Arith>
+float to_float(typename Arith::Signal s) {
+  return static_cast<float>(to_double<Arith>(s));
+}
+
+template <class Arith>
+double angle_to_double(typename Arith::Angle a) {
+  if constexpr (Arith::kIsFixed) {
+    return std::ldexp(static_cast<double>(a), -Arith::kAngleFrac);
+  } else {
+    return a;
+  }
+}
+
+// The log row of what the Input carries (bus kCan: the transmitted values, not the plant's).
+template <class Arith, int N>
+void log_input(calibration::LogWriter& log, double t, const detector::Input<Arith, N>& in, bool sensors) {
+  double q[N], tau_m[N], tau_s[N];
+  for (int j = 0; j < N; ++j) {
+    q[j] = angle_to_double<Arith>(in.q[j]);
+    tau_m[j] = to_double<Arith>(in.tau_m[j]);
+    tau_s[j] = to_double<Arith>(in.tau_s[j]);
+  }
+  log.row(t, q, tau_m, sensors ? tau_s : nullptr);
 }
 
 // ---- the run -------------------------------------------------------------------------------
@@ -360,7 +388,14 @@ RunResult run_typed(const SceneSpec& s, const RunOptions& o, const det::Paramete
   const double T = s.control_period_s;
   const double duration = o.duration_s > 0 ? o.duration_s : (s.duration_s > 0 ? s.duration_s : traj->duration() + 1.0);
   const auto cycles = static_cast<std::uint64_t>(std::llround(duration / T));
-  const std::string reaction = o.reaction.empty() ? s.reaction : o.reaction;
+  const std::string reaction = o.can_faults != nullptr ? "none" : (o.reaction.empty() ? s.reaction : o.reaction);
+  if (o.can_faults != nullptr && o.bus != SensorBus::kCan) scene_fail(s, "fault injection needs the CAN bus");
+  std::unique_ptr<CanSensorLink<Arith, N>> link;
+  if (o.bus == SensorBus::kCan) {
+    CanLinkConfig lc = can_link_config_for(T, s.seed);
+    lc.reseal_corruption = o.can_faults != nullptr && o.can_faults->reseal_control();
+    link = std::make_unique<CanSensorLink<Arith, N>>(lc);
+  }
   const int stride = o.record_trace ? static_cast<int>(std::max<std::uint64_t>(1, cycles / std::max(1, o.trace_points))) : 0;
   result.trace = Trace(N, stride > 0 ? stride : 1);
   Scorer scorer(N, T, s.grace_s, enabled_mask);
@@ -380,17 +415,49 @@ RunResult run_typed(const SceneSpec& s, const RunOptions& o, const det::Paramete
       o.log_file.empty() ? nullptr : open_log(s, o, *params, plant.measure().tau_s.has_value());
   Vec hold_q = r0.q;
   typename Det::InputT in;
+  if (o.can_faults != nullptr) o.can_faults->begin_run(T);
   for (std::uint64_t k = 0; k < cycles; ++k) {
     const double t = static_cast<double>(k) * T;
     const Measurement& m = plant.measure();
-    in.sequence = static_cast<std::uint32_t>(k + 1);
-    for (int j = 0; j < N; ++j) {
-      in.q[j] = Arith::angle(m.q_encoder[j]);
-      in.tau_m[j] = Arith::signal(m.tau_m[j]);
-      in.tau_s[j] = Arith::signal(m.tau_s ? (*m.tau_s)[j] : 0.0);
+    std::uint32_t bus_code = 0;
+    std::int64_t reaches = -1;
+    if (link) {
+      const hal::inprocess::CommError* inject = o.can_faults != nullptr ? o.can_faults->before_cycle(k) : nullptr;
+      bus_code = link->exchange(k, m, in, inject, reaches);
+      in.reset = o.can_faults != nullptr && o.can_faults->reset_now(k);
+      if (bus_code != 0) ++result.can_fault_cycles;
+    } else {
+      in.sequence = static_cast<std::uint32_t>(k + 1);
+      for (int j = 0; j < N; ++j) {
+        in.q[j] = Arith::angle(m.q_encoder[j]);
+        in.tau_m[j] = Arith::signal(m.tau_m[j]);
+        in.tau_s[j] = Arith::signal(m.tau_s ? (*m.tau_s)[j] : 0.0);
+      }
     }
     const auto& out = detector->step(in);
-    if (log) log->row(t, m.q_encoder.data(), m.tau_m.data(), m.tau_s ? m.tau_s->data() : nullptr);
+    if (link) {
+      link->publish(out);
+      if (o.can_faults != nullptr) {
+        CanCycleObservation ob;
+        ob.code = bus_code;
+        ob.reaches = reaches;
+        ob.fresh = in.sequence == static_cast<std::uint32_t>(k + 1);
+        ob.payload_ok = link->payload_matches(in);
+        ob.safe_output = out.safe_output;
+        ob.faults_latched_hal = (out.latched_faults & det::kFaultHalCheck) != 0;
+        ob.latched_faults = out.latched_faults;
+        ob.collision_now = out.collision_now;
+        ob.stop_heard = link->stop_heard();
+        o.can_faults->after_step(k, ob);
+      }
+    }
+    if (log) {
+      if (link) {
+        log_input(*log, t, in, m.tau_s.has_value());
+      } else {
+        log->row(t, m.q_encoder.data(), m.tau_m.data(), m.tau_s ? m.tau_s->data() : nullptr);
+      }
+    }
     scorer.cycle(t, out.crossed, out.collision_now, out.candidate_joint);
     if (out.faults != 0) {
       result.faults_seen |= out.faults;
@@ -412,7 +479,10 @@ RunResult run_typed(const SceneSpec& s, const RunOptions& o, const det::Paramete
       }
       result.trace.add(ts);
     }
-    if (!result.reacted && out.collision && reaction != "none") {
+    // The reaction: on the detector's collision; over CAN, when the joint modules took the
+    // stop broadcast (one cycle later, and for a fault as well: the drives brake on any stop).
+    const bool stop_now = link ? link->stop_heard() : out.collision;
+    if (!result.reacted && stop_now && reaction != "none") {
       result.reacted = true;
       result.reaction_time_s = t;
       hold_q = m.q_encoder;
@@ -451,6 +521,8 @@ RunResult run_typed(const SceneSpec& s, const RunOptions& o, const det::Paramete
   }
   progress.finish();
   if (log) log->close();
+  if (o.can_faults != nullptr) o.can_faults->end_run();
+  if (link) result.can_frames = link->frames_forwarded();
 
   // One event per collision of the scene, from its first to its last sample in contact.
   std::vector<CollisionEvent> events;

@@ -15,6 +15,15 @@
 
 namespace tauguard::sim {
 
+class CanFaultSchedule;
+
+// How the sensor data reaches the detector.
+enum class SensorBus {
+  kDirect,  // the Input filled from the plant's measurement, quantised to the detector's formats
+  kCan,     // emulated joint modules on the in-process CAN bus (host_sim/can_link/): the
+            // protocol's frames, checks and formats (Q28 rad, Q7 N m), and the stop broadcast
+};
+
 struct RunOptions {
   bool fixed_point = true;   // false: the detector's double-precision twin
   bool record_trace = true;
@@ -27,6 +36,11 @@ struct RunOptions {
   std::string log_file;
   // Non-null: this trajectory instead of the scene's file (campaigns draw one per run).
   const Trajectory* trajectory = nullptr;
+  SensorBus bus = SensorBus::kDirect;
+  // Non-null (bus kCan): inject the schedule's communication errors into the CAN traffic and
+  // check every cycle (can_link/fault_campaign.hpp). The reaction is then "none": the robot
+  // keeps moving, and the detector is reset after each injection's window.
+  CanFaultSchedule* can_faults = nullptr;
 };
 
 struct RunResult {
@@ -40,8 +54,10 @@ struct RunResult {
   std::uint32_t faults_seen = 0;  // OR of the detector's fault bits over the run
   std::uint64_t fault_cycles = 0; // cycles with any fault bit
   double peak_contact_force_N = 0;
-  bool reacted = false;            // the reaction was triggered
+  bool reacted = false;            // the reaction was triggered (bus kCan: by the modules' stop)
   double reaction_time_s = 0;
+  std::uint64_t can_frames = 0;    // bus kCan: joint frames the gateway passed to the co-processor
+  std::uint64_t can_fault_cycles = 0;  // bus kCan: cycles with a non-zero receiver fault code
 };
 
 // Throws SceneError (bad scene) or std::runtime_error (e.g. a robot without a detector).

@@ -56,21 +56,6 @@ else()
   set_tests_properties(can_codec_builds_for_cortex_m4 PROPERTIES SKIP_REGULAR_EXPRESSION "SKIPPED:")
 endif()
 
-# Fault injection (docs/can-protocol.md): the campaign, its test, and the benchmark run.
-if(TARGET tauguard_inprocess_can AND TARGET tauguard_models_double)
-  add_library(tauguard_can_campaign STATIC can_fault_campaign.cpp)
-  target_include_directories(tauguard_can_campaign PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-  target_link_libraries(tauguard_can_campaign PUBLIC tauguard_test_support tauguard_inprocess_can tauguard_can_emulator
-                        tauguard_can_detector tauguard_detector)
-  tauguard_test(test_can_fault_injection test_can_fault_injection.cpp)
-  target_link_libraries(test_can_fault_injection PRIVATE tauguard_can_campaign)
-  add_executable(bench_can_faults bench_can_faults.cpp)
-  target_link_libraries(bench_can_faults PRIVATE tauguard_can_campaign)
-  if(TAUGUARD_SANITIZE)
-    set_target_properties(bench_can_faults PROPERTIES EXCLUDE_FROM_ALL TRUE)
-  else()
-    add_test(NAME bench_can_faults_help COMMAND bench_can_faults --help)
-    set_tests_properties(bench_can_faults_help PROPERTIES PASS_REGULAR_EXPRESSION "--per-kind N")
-  endif()
-endif()
+# Fault injection into a running host_sim scene: tests/host_sim/test_scene_can.cpp and
+# tauguard-sim --can-faults (docs/can-protocol.md).
 include(${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz.cmake)

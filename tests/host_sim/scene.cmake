@@ -7,6 +7,9 @@ tauguard_test(test_scene_file test_scene_file.cpp)
 target_link_libraries(test_scene_file PRIVATE tauguard_sim_scene)
 tauguard_test(test_scene_run test_scene_run.cpp)
 target_link_libraries(test_scene_run PRIVATE tauguard_sim_scene)
+# The scene over the CAN joint-module protocol, and the fault injection in a running scene.
+tauguard_test(test_scene_can test_scene_can.cpp)
+target_link_libraries(test_scene_can PRIVATE tauguard_sim_scene)
 
 # The program as a user runs it: --help, a bad scene's message, and the CI scene end to end
 # (its tables and plots written).
@@ -20,3 +23,14 @@ add_test(NAME sim_runs_ci_scene
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(sim_runs_ci_scene PROPERTIES
                      PASS_REGULAR_EXPRESSION "ci-short-lwr_constant.png")
+
+# The CAN fault-injection campaign as a user runs it (docs/can-protocol.md): a few per error
+# on the CI scene, the PASS line printed; and a bad --bus refused.
+add_test(NAME sim_can_faults_ci_scene
+         COMMAND $<TARGET_FILE:tauguard-sim> host_sim/scenes/ci-short-lwr.yaml --can-faults 5 --quiet
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/sim_can_faults
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(sim_can_faults_ci_scene PROPERTIES PASS_REGULAR_EXPRESSION "PASS: every injected error detected")
+add_test(NAME sim_rejects_unknown_bus COMMAND $<TARGET_FILE:tauguard-sim> host_sim/scenes/ci-short-lwr.yaml --bus lin
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(sim_rejects_unknown_bus PROPERTIES PASS_REGULAR_EXPRESSION "--bus must be direct or can")
