@@ -4,6 +4,8 @@
 //   phi_j        = exp(-K_I,j T)        pole of the first-order lag K_I/(s + K_I)
 //   lag_input_j  = (1 - phi_j) / 2      weight of (x[k] + x[k-1]) in the lag
 //   obs_p_gain_j = (1 - phi_j) / T      weight of p[k] - p[k-1] in the observer
+// and the same over a gap of d periods (lost samples, 2 <= d <= kMaxBridgedGap): 1/(dT),
+// phi_j^d, (1 - phi_j^d) / 2 and (1 - phi_j^d) / (dT).
 // quantize() is constexpr: `inline constexpr auto kCfg = quantize<FixedArith>(kParams);`
 // evaluates it in the compiler, so the fixed-point build contains only its integers.
 #pragma once
@@ -63,6 +65,12 @@ struct VelocityTableConfig {
   S upper[kMaxVelocityBins] = {};
 };
 
+// The longest gap between fresh samples that the estimates step over exactly (a sequence
+// jump of d = last + 2 .. last + kMaxBridgedGap: d - 1 samples lost). A longer or backward
+// jump is stepped as one period. Either is a sequence-jump fault (docs/detector.md, "Lost
+// samples").
+inline constexpr int kMaxBridgedGap = 4;
+
 template <class Arith, int N>
 struct Config {
   using S = typename Arith::Signal;
@@ -71,6 +79,14 @@ struct Config {
 
   C inv_sample_time{};
   C lag_phi[N] = {}, lag_input[N] = {}, obs_p_gain[N] = {};
+  // Over a gap of d periods, index d - 2.
+  C gap_inv_sample_time[kMaxBridgedGap - 1] = {};
+  // The acceleration differentiates two velocity estimates, each the mean over its own
+  // interval, so they lie (d_prev + d) / 2 periods apart: 2 / ((d_prev + d) T), index
+  // d_prev + d - 2 (index 0: 1/T).
+  C accel_inv_time[2 * kMaxBridgedGap - 1] = {};
+  C gap_lag_phi[kMaxBridgedGap - 1][N] = {}, gap_lag_input[kMaxBridgedGap - 1][N] = {},
+      gap_obs_p_gain[kMaxBridgedGap - 1][N] = {};
 
   SosDesign velocity_filter{}, acceleration_filter{};
   bool use_module_velocity = false, use_module_acceleration = false;
@@ -154,7 +170,16 @@ constexpr Config<Arith, N> quantize(const Parameters<N>& p) {
     c.lag_phi[j] = Arith::coef(phi);
     c.lag_input[j] = Arith::coef((1.0 - phi) / 2.0);
     c.obs_p_gain[j] = Arith::coef((1.0 - phi) / t);
+    double phi_d = phi;
+    for (int d = 2; d <= kMaxBridgedGap; ++d) {
+      phi_d *= phi;
+      c.gap_lag_phi[d - 2][j] = Arith::coef(phi_d);
+      c.gap_lag_input[d - 2][j] = Arith::coef((1.0 - phi_d) / 2.0);
+      c.gap_obs_p_gain[d - 2][j] = Arith::coef((1.0 - phi_d) / (d * t));
+    }
   }
+  for (int d = 2; d <= kMaxBridgedGap; ++d) c.gap_inv_sample_time[d - 2] = Arith::coef(1.0 / (d * t));
+  for (int i = 0; i < 2 * kMaxBridgedGap - 1; ++i) c.accel_inv_time[i] = Arith::coef(2.0 / ((i + 2) * t));
   c.velocity_filter = p.velocity_filter;
   c.acceleration_filter = p.acceleration_filter;
   c.use_module_velocity = p.use_module_velocity;

@@ -50,14 +50,21 @@ class Detector {
     if (in.hal_fault != 0) faults |= kFaultHalCheck;
 
     // Monitor: freshness and sequence. A repeated sample is not processed (the observers
-    // must not integrate one sample twice); more than stale_cycles repeats is a fault.
+    // must not integrate one sample twice); more than stale_cycles repeats is a fault. A
+    // jump is a fault too; when it is short (samples lost on the bus), the estimates step
+    // over the whole gap, so that they are right again once the fault is reset.
     bool fresh = true;
+    int gap = 1;  // periods since the last fresh sample
     if (primed_) {
       if (in.sequence == last_sequence_) {
         fresh = false;
         if (++stale_count_ > cfg_.stale_cycles) faults |= kFaultStaleInput;
       } else {
-        if (in.sequence != last_sequence_ + 1u) faults |= kFaultSequenceJump;
+        const std::uint32_t d = in.sequence - last_sequence_;
+        if (d != 1u) {
+          faults |= kFaultSequenceJump;
+          if (d <= static_cast<std::uint32_t>(kMaxBridgedGap)) gap = static_cast<int>(d);
+        }
         stale_count_ = 0;
       }
     }
@@ -66,10 +73,10 @@ class Detector {
     Probe::end(Stage::kMonitor);
 
     if (fresh) {
-      estimate_state(in, st);
+      estimate_state(in, gap, st);
       faults |= check_estimate();
       Probe::end(Stage::kStateEstimate);
-      run_observers(in, st);
+      run_observers(in, gap, st);
       Probe::end(Stage::kObservers);
       evaluate_families(st);
       primed_ = true;
@@ -108,21 +115,25 @@ class Detector {
 
   // Velocity: differentiated angles through the velocity filter, or the module's value.
   // Acceleration: the filtered velocity differentiated, through the acceleration filter, or
-  // the module's value. On the first sample the filters start at rest.
-  void estimate_state(const InputT& in, fx::Status& st) {
+  // the module's value. On the first sample the filters start at rest. Over a gap of
+  // `gap` periods the differences are divided by the time they span (the filters step once).
+  void estimate_state(const InputT& in, int gap, fx::Status& st) {
+    const C inv_t = gap == 1 ? cfg_.inv_sample_time : cfg_.gap_inv_sample_time[gap - 2];
+    const C inv_t_acc = cfg_.accel_inv_time[last_gap_ + gap - 2];
+    last_gap_ = gap;
     for (int j = 0; j < N; ++j) {
       S qd{};
       if (cfg_.use_module_velocity) {
         qd = in.qd[j];
       } else {
-        const S raw = primed_ ? A::angle_difference_scaled(in.q[j], q_prev_[j], cfg_.inv_sample_time, st) : A::zero();
+        const S raw = primed_ ? A::angle_difference_scaled(in.q[j], q_prev_[j], inv_t, st) : A::zero();
         qd = velocity_filter_[j].step(cfg_.velocity_filter, raw, st);
       }
       S qdd{};
       if (cfg_.use_module_acceleration) {
         qdd = in.qdd[j];
       } else {
-        const S raw = primed_ ? A::scale(A::sub(qd, out_.qd[j], st), cfg_.inv_sample_time, st) : A::zero();
+        const S raw = primed_ ? A::scale(A::sub(qd, out_.qd[j], st), inv_t_acc, st) : A::zero();
         qdd = acceleration_filter_[j].step(cfg_.acceleration_filter, raw, st);
       }
       q_prev_[j] = in.q[j];
@@ -132,15 +143,19 @@ class Detector {
   }
 
   // Friction, model terms, the observers r (4.4), r_s (4.9), h (5.30, = h-hat of 4.26) and
-  // the direct estimate tau_c (3.16), and the lags the thresholds need.
-  void run_observers(const InputT& in, fx::Status& st) {
+  // the direct estimate tau_c (3.16), and the lags the thresholds need. Over a gap the lags
+  // step over its whole length (exact for inputs linear over it); friction steps once.
+  void run_observers(const InputT& in, int gap, fx::Status& st) {
     S p[N], ctqd[N], g[N];
     Model::observer_terms(in.q, out_.qd, p, ctqd, g, st);
     for (int j = 0; j < N; ++j) {
       out_.tau_fr[j] = friction_step(cfg_.motor_friction[j], motor_friction_[j], out_.qd[j], st);
       const S model = A::sub(ctqd[j], g[j], st);  // C' qd - g
       const S u = A::sub(A::add(in.tau_m[j], model, st), out_.tau_fr[j], st);
-      const C phi = cfg_.lag_phi[j], w = cfg_.lag_input[j], kp = cfg_.obs_p_gain[j];
+      const bool bridged = gap != 1;
+      const C phi = bridged ? cfg_.gap_lag_phi[gap - 2][j] : cfg_.lag_phi[j];
+      const C w = bridged ? cfg_.gap_lag_input[gap - 2][j] : cfg_.lag_input[j];
+      const C kp = bridged ? cfg_.gap_obs_p_gain[gap - 2][j] : cfg_.obs_p_gain[j];
       out_.r[j] = motor_observer_[j].step(phi, w, kp, p[j], u, st);
       out_.h[j] = model_observer_[j].step(phi, w, kp, p[j], model, st);
       if (cfg_.has_torque_sensors) {
@@ -317,6 +332,7 @@ class Detector {
   bool primed_ = false;
   std::uint32_t last_sequence_ = 0;
   int stale_count_ = 0;
+  int last_gap_ = 1;  // periods the last velocity difference spanned
   typename Arith::Angle q_prev_[N] = {};
   SosFilter<Arith, 4> velocity_filter_[N] = {};
   SosFilter<Arith, 0> acceleration_filter_[N] = {};

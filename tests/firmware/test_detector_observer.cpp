@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <vector>
 
@@ -202,6 +203,50 @@ TYPED_TEST(ObserverTest, ModelErrorResidualMatchesEquation4_12) {
   }
   EXPECT_GT(peak, 1.0) << "the model error should be visible";
   EXPECT_LT(worst, 0.01 * peak);
+}
+
+// Samples lost on the bus (a sequence jump of 2 to kMaxBridgedGap periods): a fault, and
+// the estimates (differentiated velocity and acceleration, the observers' lags) step over
+// the whole gap, so that afterwards the residual is what it would have been without the
+// loss. The control: the same samples numbered consecutively, so that the detector steps
+// each gap as one period, leave an error many times larger.
+TYPED_TEST(ObserverTest, LostSamplesAreSteppedOverTheWholeGap) {
+  const auto robot = test::shipped_robot("lwr4");
+  auto p = test::base_parameters_for<kN>(robot, kT, kKI);
+  p->use_module_velocity = false;  // differentiated angles, as over the CAN bus
+  p->use_module_acceleration = false;
+  Run<TypeParam> full(*p), lossy(*p), unaware(*p);
+  const test::SineTrajectory tr = lwr_trajectory();
+  const double none[kN] = {};
+  const auto lost = [](int k) { return k == 700 || k == 1200 || k == 1201 || (k >= 1700 && k <= 1702); };
+  double worst_bridged = 0, worst_unaware = 0;
+  std::uint32_t unaware_sequence = 0;
+  int jumps = 0;
+  for (int k = 0; k <= 2500; ++k) {
+    const auto in = exact_input<TypeParam>(tr, k * kT, none, static_cast<std::uint32_t>(k + 1));
+    const auto& f = full.det->step(in);
+    if (lost(k)) continue;
+    const auto& l = lossy.det->step(in);
+    auto renumbered = in;
+    renumbered.sequence = ++unaware_sequence;
+    const auto& u = unaware.det->step(renumbered);
+    const bool after_loss = lost(k - 1);
+    EXPECT_EQ((l.faults & kFaultSequenceJump) != 0, after_loss) << "cycle " << k;
+    jumps += after_loss ? 1 : 0;
+    if (k < 100) continue;  // the differentiators start from rest: implausible at first
+    ASSERT_EQ(l.faults & ~kFaultSequenceJump, 0u) << "cycle " << k;  // (the unaware one sees implausible
+                                                                       // accelerations after a gap)
+    for (int j = 0; j < kN; ++j) {
+      const double r_full = test::to_double<TypeParam>(f.r[j]);
+      worst_bridged = std::max(worst_bridged, std::abs(test::to_double<TypeParam>(l.r[j]) - r_full));
+      worst_unaware = std::max(worst_unaware, std::abs(test::to_double<TypeParam>(u.r[j]) - r_full));
+    }
+  }
+  EXPECT_EQ(jumps, 3);
+  std::printf("lost samples: residual error %.4f N m stepped over the gap, %.4f N m stepped as one period\n",
+              worst_bridged, worst_unaware);
+  EXPECT_LT(worst_bridged, 0.05);
+  EXPECT_GT(worst_unaware, 10 * worst_bridged);
 }
 
 }  // namespace
