@@ -114,6 +114,16 @@ if(TARGET tauguard_models_double)
   add_dependencies(test_detector_decision detector_integer_only detector_uses_heap)
 endif()
 
+# The firmware never includes the HAL (docs/can-protocol.md, hal/README.md); the fixture
+# that does is refused (the positive control).
+add_test(NAME firmware_includes_no_hal
+         COMMAND ${CMAKE_COMMAND} -DDIR=${PROJECT_SOURCE_DIR}/firmware -DHAL=${PROJECT_SOURCE_DIR}/hal
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/firmware/check_no_hal_includes.cmake)
+add_test(NAME firmware_hal_include_check_detects_a_backend
+         COMMAND ${CMAKE_COMMAND} -DDIR=${CMAKE_CURRENT_SOURCE_DIR}/firmware/hal_include_fixture
+                 -DHAL=${PROJECT_SOURCE_DIR}/hal -P ${CMAKE_CURRENT_SOURCE_DIR}/firmware/check_no_hal_includes.cmake)
+set_tests_properties(firmware_hal_include_check_detects_a_backend PROPERTIES WILL_FAIL TRUE)
+
 # host_sim/: plant, motion, contacts, scenes (one file per room).
 add_subdirectory(host_sim)
 

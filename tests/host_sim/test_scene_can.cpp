@@ -122,6 +122,19 @@ TEST(SceneCanFaults, NoCorruptedPayloadReachesTheObserver) {
   EXPECT_GE(campaign().score.summary[kCombinedColumn].detected, 1);
 }
 
+// Every error costs the detector one sample, and it steps its estimates over the gap
+// (docs/detector.md, "Lost samples"): the 320 errors leave the CI scene's detection as it is
+// without them, the push detected and not one false alarm.
+TEST(SceneCanFaults, LostSamplesDoNotBecomeFalseAlarms) {
+  const ScoreResult& s = campaign().score;
+  for (int col = 0; col < kScoredColumns; ++col) {
+    const ColumnSummary& c = s.summary[static_cast<std::size_t>(col)];
+    if (!c.enabled) continue;
+    EXPECT_EQ(c.false_alarms, 0) << column_name(col);
+    EXPECT_EQ(c.missed, 0) << column_name(col);
+  }
+}
+
 // Each error is caught by the check the protocol document names for it.
 TEST(SceneCanFaults, EachErrorIsCaughtByItsCheck) {
   using namespace hal::can;
