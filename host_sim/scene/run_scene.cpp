@@ -369,6 +369,16 @@ RunResult run_typed(const SceneSpec& s, const RunOptions& o, const det::Paramete
   apply_detector_settings(s, *params);
   auto config = std::make_unique<det::Config<Arith, N>>(det::quantize<Arith>(*params));
   auto detector = std::make_unique<Det>(*config);
+  DetectorTap<Arith, N>* tap = nullptr;
+  if (o.detector_tap != nullptr) {
+    tap = dynamic_cast<DetectorTap<Arith, N>*>(o.detector_tap);
+    if (tap == nullptr) {
+      throw std::runtime_error(s.file + ": the detector tap is not one for the " +
+                               std::string(Arith::kIsFixed ? "fixed-point" : "double") + " detector of " +
+                               std::to_string(N) + " joints this run has");
+    }
+    tap->configured(*config);
+  }
   std::uint8_t enabled_mask = 0;
   RunResult result;
   result.robot = s.robot;
@@ -435,6 +445,7 @@ RunResult run_typed(const SceneSpec& s, const RunOptions& o, const det::Paramete
       }
     }
     const auto& out = detector->step(in);
+    if (tap != nullptr) tap->cycle(in, out);
     if (link) {
       link->publish(out);
       if (o.can_faults != nullptr) {

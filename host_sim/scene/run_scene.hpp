@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <string>
 
+#include "detector/config.hpp"
+#include "detector/io.hpp"
 #include "motion/trajectory.hpp"
 #include "scene/plots.hpp"
 #include "scene/scene_spec.hpp"
@@ -16,6 +18,22 @@
 namespace tauguard::sim {
 
 class CanFaultSchedule;
+
+// A view of the detector inside the run, cycle by cycle (the target-in-the-loop recorder of
+// toolchain/replay/ records the scene's own Config, Inputs and Outputs with it): configured()
+// once with the quantised Config before the first cycle, then cycle() after every step. The
+// tap given in RunOptions must be a DetectorTap of the run's arithmetic and the robot's
+// joint count; run_scene refuses any other.
+class DetectorTapBase {
+ public:
+  virtual ~DetectorTapBase() = default;
+};
+template <class Arith, int N>
+class DetectorTap : public DetectorTapBase {
+ public:
+  virtual void configured(const detector::Config<Arith, N>& config) = 0;
+  virtual void cycle(const detector::Input<Arith, N>& in, const detector::Output<Arith, N>& out) = 0;
+};
 
 // How the sensor data reaches the detector.
 enum class SensorBus {
@@ -41,6 +59,7 @@ struct RunOptions {
   // check every cycle (can_link/fault_campaign.hpp). The reaction is then "none": the robot
   // keeps moving, and the detector is reset after each injection's window.
   CanFaultSchedule* can_faults = nullptr;
+  DetectorTapBase* detector_tap = nullptr;  // non-null: see DetectorTap
 };
 
 struct RunResult {

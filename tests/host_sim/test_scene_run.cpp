@@ -294,3 +294,52 @@ TEST(SceneRun, CampaignIsTheSumOfItsRunsWhateverTheThreads) {
 
 }  // namespace
 }  // namespace tauguard::sim
+
+namespace tauguard::sim {
+namespace {
+
+// The detector tap (run_scene.hpp) sees the quantised Config once and every cycle's Input
+// and Output, in order; a tap of another joint count or arithmetic is refused.
+struct CountingTap final : DetectorTap<detector::FixedArith, 7> {
+  void configured(const detector::Config<detector::FixedArith, 7>& c) override {
+    ++configs;
+    sample_time_inverse_raw = c.inv_sample_time.raw;
+  }
+  void cycle(const detector::Input<detector::FixedArith, 7>& in, const detector::Output<detector::FixedArith, 7>& out) override {
+    if (in.sequence != cycles + 1 || out.cycle != cycles + 1) ++out_of_order;
+    if (out.collision_now) ++collision_cycles;
+    ++cycles;
+  }
+  int configs = 0;
+  std::int64_t sample_time_inverse_raw = 0;
+  std::uint32_t cycles = 0, out_of_order = 0, collision_cycles = 0;
+};
+
+struct WrongTap final : DetectorTap<detector::FixedArith, 6> {
+  void configured(const detector::Config<detector::FixedArith, 6>&) override {}
+  void cycle(const detector::Input<detector::FixedArith, 6>&, const detector::Output<detector::FixedArith, 6>&) override {}
+};
+
+TEST(SceneRun, DetectorTapSeesTheConfigAndEveryCycle) {
+  const SceneSpec s = load_scene(std::string(TAUGUARD_SOURCE_DIR) + "/host_sim/scenes/ci-short-lwr.yaml");
+  RunOptions o;
+  o.progress = false;
+  o.record_trace = false;
+  CountingTap tap;
+  o.detector_tap = &tap;
+  const RunResult r = run_scene(s, o);
+  EXPECT_EQ(tap.configs, 1);
+  EXPECT_NE(tap.sample_time_inverse_raw, 0);
+  EXPECT_EQ(tap.cycles, r.cycles);
+  EXPECT_EQ(tap.out_of_order, 0u);
+  EXPECT_GT(tap.collision_cycles, 0u);  // the scene's push
+  WrongTap wrong;
+  o.detector_tap = &wrong;
+  EXPECT_THROW(run_scene(s, o), std::runtime_error);
+  o.detector_tap = &tap;
+  o.fixed_point = false;  // the double twin: a fixed-point tap does not fit
+  EXPECT_THROW(run_scene(s, o), std::runtime_error);
+}
+
+}  // namespace
+}  // namespace tauguard::sim

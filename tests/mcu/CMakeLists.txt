@@ -70,7 +70,7 @@ add_library(tauguard_replay_file STATIC ${replay_dir}/replay_file.cpp ${replay_d
 target_include_directories(tauguard_replay_file PUBLIC ${PROJECT_SOURCE_DIR}/toolchain)
 target_link_libraries(tauguard_replay_file PUBLIC tauguard_detector)
 
-add_executable(tauguard-mcu-record ${replay_dir}/record_scene.cpp ${replay_dir}/scene_parameters.cpp)
+add_executable(tauguard-mcu-record ${replay_dir}/record_scene.cpp)
 target_link_libraries(tauguard-mcu-record PRIVATE tauguard_replay_file tauguard_sim_scene tauguard_cal_log)
 foreach(tool compare:compare_outputs corrupt:corrupt_output icount:icount_stats)
   string(REPLACE ":" ";" parts ${tool})
@@ -141,6 +141,12 @@ add_test(NAME mcu_record_ch4_lwr_short_all_families
                  --duration 3 --all-families
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(mcu_record_ch4_lwr_short_all_families PROPERTIES FIXTURES_SETUP mcu_ch4_short)
+add_test(NAME mcu_record_help COMMAND tauguard-mcu-record --help)
+set_tests_properties(mcu_record_help PROPERTIES PASS_REGULAR_EXPRESSION "detector tap")
+add_test(NAME mcu_record_rejects_other_robots
+         COMMAND tauguard-mcu-record host_sim/scenes/ch5-puma.yaml ${work}/puma.tgin ${work}/puma.tgout
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(mcu_record_rejects_other_robots PROPERTIES PASS_REGULAR_EXPRESSION "carries the LWR's detector, not 'puma560'")
 
 # Bit-exact: ch5-lwr whole on the M4F; the short all-family ch4-lwr on every core.
 add_test(NAME mcu_bitexact_ch5_lwr_m4f

@@ -1,61 +1,62 @@
 // tauguard-mcu-record SCENE.yaml INPUTS.tgin EXPECTED.tgout [--duration S] [--all-families]
 // The host half of the target-in-the-loop check (docs/mcu.md): runs a scene through host_sim
-// (run_scene, with its tauguard-log-1 log of what the detector's Input receives each cycle),
-// rebuilds each cycle's Input from the log exactly as run_scene fills it, steps the host
-// build of the fixed-point LWR detector over them, and writes
-//   INPUTS.tgin     the quantised Config and every Input, for the image (replay_main.cpp)
+// and takes, through run_scene's detector tap, the scene's own quantised Config and every
+// cycle's Input and Output of host_sim's fixed-point LWR detector, and writes
+//   INPUTS.tgin     the Config and every Input, for the image (replay_main.cpp)
 //   EXPECTED.tgout  every Output of the host build, for tauguard-mcu-compare
-// The log's numbers are written shortest-round-trip (std::to_chars), so the doubles read
-// back are the ones run_scene quantised and the Inputs are bit for bit the scene's.
+// --all-families runs the scene with every family watching every joint.
 #include <cstdio>
 #include <cstdlib>
 #include <exception>
-#include <filesystem>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "detector/config.hpp"
-#include "detector/detector.hpp"
-#include "detector/models/lwr4.hpp"
-#include "log/log_reader.hpp"
+#include "detector/families.hpp"
 #include "replay/replay_file.hpp"
-#include "replay/scene_parameters.hpp"
 #include "scene/run_scene.hpp"
 #include "scene/scene_spec.hpp"
+#include "scene/score.hpp"
 
 namespace {
 
 namespace rp = tauguard::replay;
 namespace det = tauguard::detector;
-using Detector = det::Detector<rp::Arith, det::models::lwr4::Model<rp::Arith>>;
 
-// The Inputs of run_scene's loop (host_sim/scene/run_scene.cpp): sequence k + 1, the encoder
-// angles in Q28, the motor torques and (if fitted) the joint torque sensors in Q20.
-std::vector<rp::InputT> inputs_from_log(const tauguard::calibration::Log& log) {
-  std::vector<rp::InputT> inputs(static_cast<std::size_t>(log.rows()));
-  const int n = log.dof();
-  for (int k = 0; k < log.rows(); ++k) {
-    rp::InputT& in = inputs[static_cast<std::size_t>(k)];
-    in.sequence = static_cast<std::uint32_t>(k + 1);
-    for (int j = 0; j < n; ++j) {
-      const auto i = static_cast<std::size_t>(k * n + j);
-      in.q[j] = rp::Arith::angle(log.q[i]);
-      in.tau_m[j] = rp::Arith::signal(log.tau_m[i]);
-      in.tau_s[j] = rp::Arith::signal(log.tau_s.empty() ? 0.0 : log.tau_s[i]);
-    }
+class Recorder final : public tauguard::sim::DetectorTap<rp::Arith, 7> {
+ public:
+  void configured(const rp::ConfigT& c) override { config = std::make_unique<rp::ConfigT>(c); }
+  void cycle(const rp::InputT& in, const rp::OutputT& out) override {
+    inputs.push_back(in);
+    outputs.push_back(out);
   }
-  return inputs;
-}
+  std::unique_ptr<rp::ConfigT> config;
+  std::vector<rp::InputT> inputs;
+  std::vector<rp::OutputT> outputs;
+};
+
+constexpr const char* kUsage =
+    "usage: tauguard-mcu-record SCENE.yaml INPUTS.tgin EXPECTED.tgout [--duration S] [--all-families]\n"
+    "  Runs an LWR scene through host_sim and records, through run_scene's detector tap, the\n"
+    "  scene's quantised Config and every cycle's Input (INPUTS.tgin, for the firmware image)\n"
+    "  and the host build's Output (EXPECTED.tgout, for tauguard-mcu-compare; docs/mcu.md).\n"
+    "  --duration S     simulate S seconds instead of the scene's duration\n"
+    "  --all-families   every threshold family watches every joint\n";
 
 int usage() {
-  std::fprintf(stderr, "usage: tauguard-mcu-record SCENE.yaml INPUTS.tgin EXPECTED.tgout [--duration S] [--all-families]\n");
+  std::fputs(kUsage, stderr);
   return 2;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc == 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")) {
+    std::fputs(kUsage, stdout);
+    return 0;
+  }
   if (argc < 4) return usage();
   const std::string scene_path = argv[1], inputs_path = argv[2], expected_path = argv[3];
   double duration = 0;
@@ -63,7 +64,12 @@ int main(int argc, char** argv) {
   for (int a = 4; a < argc; ++a) {
     const std::string arg = argv[a];
     if (arg == "--duration" && a + 1 < argc) {
-      duration = std::atof(argv[++a]);
+      char* end = nullptr;
+      duration = std::strtod(argv[++a], &end);
+      if (end == argv[a] || *end != '\0' || !(duration > 0)) {
+        std::fprintf(stderr, "tauguard-mcu-record: --duration: not a positive number: '%s'\n", argv[a]);
+        return 2;
+      }
     } else if (arg == "--all-families") {
       all_families = true;
     } else {
@@ -71,28 +77,22 @@ int main(int argc, char** argv) {
     }
   }
   try {
-    const tauguard::sim::SceneSpec scene = tauguard::sim::load_scene(scene_path);
-    auto params = std::make_unique<det::Parameters<7>>(rp::scene_parameters(scene, all_families));
-    const std::string log_path = inputs_path + ".log.csv";
+    tauguard::sim::SceneSpec scene = tauguard::sim::load_scene(scene_path);
+    if (scene.robot != "lwr4") throw std::runtime_error(scene.file + ": the replay image carries the LWR's detector, not '" + scene.robot + "'");
+    if (all_families) {
+      scene.families.clear();
+      for (int f = 0; f < det::kNumFamilies; ++f) scene.families[tauguard::sim::column_name(f)] = {1, 2, 3, 4, 5, 6, 7};
+    }
+    Recorder recorder;
     tauguard::sim::RunOptions options;
     options.record_trace = false;
     options.progress = false;
     options.duration_s = duration;
-    options.log_file = log_path;
+    options.detector_tap = &recorder;
     tauguard::sim::run_scene(scene, options);
-
-    tauguard::calibration::LogReadOptions read_options;
-    read_options.robot = "lwr4";
-    read_options.min_rows = 1;
-    const tauguard::calibration::Log log = tauguard::calibration::read_log(log_path, read_options);
-    std::filesystem::remove(log_path);
-    const std::vector<rp::InputT> inputs = inputs_from_log(log);
-
-    const auto config = std::make_unique<rp::ConfigT>(det::quantize<rp::Arith>(*params));
-    const auto detector = std::make_unique<Detector>(*config);
-    std::vector<rp::OutputT> outputs;
-    outputs.reserve(inputs.size());
-    for (const rp::InputT& in : inputs) outputs.push_back(detector->step(in));
+    const rp::ConfigT* config = recorder.config.get();
+    const std::vector<rp::InputT>& inputs = recorder.inputs;
+    const std::vector<rp::OutputT>& outputs = recorder.outputs;
 
     rp::write_inputs(inputs_path, *config, inputs);
     rp::write_outputs(expected_path, rp::make_header(static_cast<std::uint32_t>(outputs.size())), outputs, {});
