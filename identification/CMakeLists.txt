@@ -27,3 +27,7 @@ target_link_libraries(tauguard_identification_excitation PUBLIC tauguard_identif
 
 add_executable(tauguard-excitation tools/tauguard_excitation.cpp)
 target_link_libraries(tauguard-excitation PRIVATE tauguard_identification_excitation)
+
+# Friction from constant-velocity sweeps (Tables 2.2, 2.3): the friction/ library as a command.
+add_executable(tauguard-friction tools/tauguard_friction.cpp)
+target_link_libraries(tauguard-friction PRIVATE tauguard_identification)

@@ -18,3 +18,11 @@ if(TARGET tauguard_identification_excitation)
   tauguard_test(test_identification_excitation ${CMAKE_CURRENT_SOURCE_DIR}/test_identification_excitation.cpp)
   target_link_libraries(test_identification_excitation PRIVATE tauguard_identification_excitation)
 endif()
+
+# tauguard-friction on a short simulated sweep of the LWR's A1 (host_sim writes the log).
+if(TARGET tauguard-friction AND TARGET tauguard_sim_scene)
+  tauguard_test(test_friction_command ${CMAKE_CURRENT_SOURCE_DIR}/test_friction_command.cpp)
+  target_link_libraries(test_friction_command PRIVATE tauguard_sim_scene yaml-cpp)
+  target_compile_definitions(test_friction_command PRIVATE TAUGUARD_FRICTION_EXE="$<TARGET_FILE:tauguard-friction>")
+  add_dependencies(test_friction_command tauguard-friction)
+endif()
