@@ -22,8 +22,11 @@ target_link_libraries(tauguard-identify PRIVATE tauguard_identification)
 
 # Excitation trajectories through host_sim's motion library (which links the robot
 # description of codegen/): a library of its own so that the estimation does not depend on it.
-add_library(tauguard_identification_excitation STATIC excitation/excitation_quality.cpp excitation/quintic_excitation.cpp)
-target_link_libraries(tauguard_identification_excitation PUBLIC tauguard_identification tauguard_sim_motion)
+# NLopt (Debian libnlopt-cxx-dev) optimises the Fourier series' coefficients.
+add_library(tauguard_identification_excitation STATIC excitation/excitation_quality.cpp excitation/quintic_excitation.cpp
+            excitation/fourier_excitation.cpp)
+target_link_libraries(tauguard_identification_excitation PUBLIC tauguard_identification tauguard_sim_motion
+                      PRIVATE NLopt::nlopt)
 
 add_executable(tauguard-excitation tools/tauguard_excitation.cpp)
 target_link_libraries(tauguard-excitation PRIVATE tauguard_identification_excitation)

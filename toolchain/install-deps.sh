@@ -9,6 +9,7 @@ set -euo pipefail
 packages=(
   g++ cmake ninja-build pkg-config
   libeigen3-dev libginac-dev liborocos-kdl-dev liburdfdom-dev libyaml-cpp-dev libssl-dev
+  libnlopt-cxx-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
   # libFuzzer targets (tests/fri/fuzz/): Debian's clang and its compiler-rt (libFuzzer,

@@ -10,6 +10,7 @@
 #include <sstream>
 #include <vector>
 
+#include "motion/fourier.hpp"
 #include "motion/random_quintic.hpp"
 #include "motion/sweep.hpp"
 #include "common/text.hpp"
@@ -219,6 +220,44 @@ std::unique_ptr<Trajectory> sweep(const Node& s, int dof) {
   }
 }
 
+// a and b: one row per joint, the same number of harmonics in each, rad/s.
+std::vector<std::vector<double>> coefficient_rows(const Node& n, int dof) {
+  if (static_cast<int>(n.size()) != dof)
+    n.fail("has " + std::to_string(n.size()) + " joint rows, the robot has " + std::to_string(dof) + " joints");
+  std::vector<std::vector<double>> rows;
+  for (int j = 0; j < dof; ++j) {
+    const Node row = n.at(static_cast<std::size_t>(j));
+    rows.push_back(row.numbers());
+    if (rows.back().empty()) row.fail("no harmonics");
+    if (rows.back().size() != rows.front().size())
+      row.fail("joint " + std::to_string(j + 1) + " has " + std::to_string(rows.back().size()) +
+               " harmonics, joint 1 has " + std::to_string(rows.front().size()));
+  }
+  return rows;
+}
+
+std::unique_ptr<Trajectory> fourier(const Node& s, int dof) {
+  s.only_keys({"base_frequency_hz", "periods", "q0_deg", "q0_rad", "a", "b"});
+  FourierOptions o;
+  o.base_frequency_hz = s["base_frequency_hz"].number();
+  if (!(o.base_frequency_hz > 0))
+    s["base_frequency_hz"].fail("frequency " + format_number(o.base_frequency_hz) + " Hz must be positive");
+  const long periods = s["periods"].integer();
+  if (periods < 1 || periods > 100000) s["periods"].fail("periods " + std::to_string(periods) + " is not in 1..100000");
+  o.periods = static_cast<int>(periods);
+  const auto [q0, f] = s.angle("q0");
+  o.q0 = joint_vector(q0, f, dof);
+  o.a = coefficient_rows(s["a"], dof);
+  o.b = coefficient_rows(s["b"], dof);
+  if (o.b[0].size() != o.a[0].size())
+    s["b"].fail("has " + std::to_string(o.b[0].size()) + " harmonics per joint, a has " + std::to_string(o.a[0].size()));
+  try {
+    return std::make_unique<FourierTrajectory>(std::move(o));
+  } catch (const std::invalid_argument& e) {
+    s.fail(e.what());  // e.g. coefficients that do not start at rest
+  }
+}
+
 }  // namespace
 
 std::unique_ptr<Trajectory> load_trajectory_string(const std::string& text, const std::string& name_for_errors,
@@ -231,20 +270,21 @@ std::unique_ptr<Trajectory> load_trajectory_string(const std::string& text, cons
   }
   const Node root(doc, "", name_for_errors);
   if (!doc.IsMap()) root.fail("expected a mapping with 'format: " + std::string(kFormat) + "'");
-  root.only_keys({"format", "robot", "description", "kind", "via_points", "random_quintic", "sweep"});
+  root.only_keys({"format", "robot", "description", "kind", "via_points", "random_quintic", "sweep", "fourier"});
   const std::string format = root["format"].text();
   if (format != kFormat) root["format"].fail("unknown format '" + format + "' (expected '" + kFormat + "')");
   if (root.has("robot") && root["robot"].text() != robot.name)
     root["robot"].fail("the file is for robot '" + root["robot"].text() + "', it was loaded for '" + robot.name + "'");
   const Node kind = root["kind"];
   const std::string k = kind.text();
-  for (const char* other : {"via_points", "random_quintic", "sweep"})
+  for (const char* other : {"via_points", "random_quintic", "sweep", "fourier"})
     if (other != k && root.has(other))
       root[other].fail("section '" + std::string(other) + "' given but kind is '" + k + "'");
   if (k == "via_points") return via_points(root["via_points"], robot.dof());
   if (k == "random_quintic") return random_quintic(root["random_quintic"], robot);
   if (k == "sweep") return sweep(root["sweep"], robot.dof());
-  kind.fail("unknown kind '" + k + "' (valid: via_points, random_quintic, sweep)");
+  if (k == "fourier") return fourier(root["fourier"], robot.dof());
+  kind.fail("unknown kind '" + k + "' (valid: via_points, random_quintic, sweep, fourier)");
 }
 
 std::unique_ptr<Trajectory> load_trajectory(const std::string& path, const robot::RobotDescription& robot) {

@@ -1,5 +1,5 @@
 // Trajectory files (YAML, format tauguard-trajectory-1; see README.md for the fields). A
-// file names one kind (via_points, random_quintic or sweep) and carries that kind's section.
+// file names one kind (via_points, random_quintic, sweep or fourier) and carries that kind's section.
 // Joints are numbered from 1 in files (as in the thesis and the robot files) and from 0 in
 // C++. Every error names the file, the line, the field and the value.
 #pragma once

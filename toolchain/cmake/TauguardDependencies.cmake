@@ -33,6 +33,14 @@ if(NOT URDFDOM_FOUND)
   tauguard_missing("urdfdom" "liburdfdom-dev")
 endif()
 
+# NLopt: the C library's CMake package, and the C++ header nlopt.hpp (an inline wrapper
+# of the C API) from libnlopt-cxx-dev, which depends on libnlopt-dev.
+find_package(NLopt 2.7 QUIET CONFIG)
+find_file(TAUGUARD_NLOPT_HPP nlopt.hpp)
+if(NOT NLopt_FOUND OR NOT TARGET NLopt::nlopt OR NOT TAUGUARD_NLOPT_HPP)
+  tauguard_missing("NLopt 2.7 with its C++ header nlopt.hpp" "libnlopt-cxx-dev")
+endif()
+
 pkg_check_modules(OROCOS_KDL QUIET IMPORTED_TARGET orocos-kdl>=1.5)
 if(NOT OROCOS_KDL_FOUND)
   tauguard_missing("orocos KDL >= 1.5" "liborocos-kdl-dev")
