@@ -34,3 +34,8 @@ target_link_libraries(tauguard-excitation PRIVATE tauguard_identification_excita
 # Friction from constant-velocity sweeps (Tables 2.2, 2.3): the friction/ library as a command.
 add_executable(tauguard-friction tools/tauguard_friction.cpp)
 target_link_libraries(tauguard-friction PRIVATE tauguard_identification)
+
+# The validation against the truth of simulated data (docs/identification.md, "Validation").
+add_executable(tauguard-identify-validate tools/tauguard_identify_validate.cpp)
+# tauguard_codegen: the robot description (its friction, LuGre included, is the truth).
+target_link_libraries(tauguard-identify-validate PRIVATE tauguard_identification tauguard_codegen yaml-cpp)

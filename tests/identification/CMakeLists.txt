@@ -10,8 +10,9 @@ endif()
 if(TARGET tauguard-identify)
   tauguard_test(test_identify_command ${CMAKE_CURRENT_SOURCE_DIR}/test_identify_command.cpp)
   target_link_libraries(test_identify_command PRIVATE tauguard_identification)
-  target_compile_definitions(test_identify_command PRIVATE TAUGUARD_IDENTIFY_EXE="$<TARGET_FILE:tauguard-identify>")
-  add_dependencies(test_identify_command tauguard-identify)
+  target_compile_definitions(test_identify_command PRIVATE TAUGUARD_IDENTIFY_EXE="$<TARGET_FILE:tauguard-identify>"
+                             TAUGUARD_VALIDATE_EXE="$<TARGET_FILE:tauguard-identify-validate>")
+  add_dependencies(test_identify_command tauguard-identify tauguard-identify-validate)
 endif()
 
 if(TARGET tauguard_identification_excitation)

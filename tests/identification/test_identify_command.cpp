@@ -26,7 +26,7 @@ namespace fs = std::filesystem;
 
 // PUMA following sums of sines for `seconds` at 1 kHz, torque sensors = model + friction
 // + noise; `clip_row` >= 0 puts joint 1 at its torque limit on that row.
-void write_log(const std::string& path, double seconds, int clip_row) {
+void write_log(const std::string& path, double seconds, int clip_row, double t0 = 0) {
   const RobotModel& robot = robot_model("puma560");
   calibration::LogHeader h;
   h.robot = robot.name;
@@ -39,7 +39,7 @@ void write_log(const std::string& path, double seconds, int clip_row) {
   const int n = robot.dof;
   std::vector<double> q(n), qd(n), qdd(n), tau(n), tau_s(n);
   for (int k = 0; k < static_cast<int>(seconds * 1000); ++k) {
-    const double t = k * 1e-3;
+    const double t = k * 1e-3, tm = t0 + t;  // tm: the motion's time (t0 > 0: other motion)
     for (int j = 0; j < n; ++j) {
       const double mid = 0.5 * (robot.position_min[j] + robot.position_max[j]);
       const double amp = 0.12 * (robot.position_max[j] - robot.position_min[j]);
@@ -48,9 +48,9 @@ void write_log(const std::string& path, double seconds, int clip_row) {
       for (int hh = 0; hh < 3; ++hh) {
         const double om = 2 * std::numbers::pi * (0.1 + 0.13 * hh + 0.03 * j);
         const double ph = 0.7 * hh + 1.3 * j;
-        q[j] += amp / (hh + 1) * std::sin(om * t + ph);
-        qd[j] += amp / (hh + 1) * om * std::cos(om * t + ph);
-        qdd[j] -= amp / (hh + 1) * om * om * std::sin(om * t + ph);
+        q[j] += amp / (hh + 1) * std::sin(om * tm + ph);
+        qd[j] += amp / (hh + 1) * om * std::cos(om * tm + ph);
+        qdd[j] -= amp / (hh + 1) * om * om * std::sin(om * tm + ph);
       }
     }
     robot.inverse_dynamics(q.data(), qd.data(), qdd.data(), tau.data());
@@ -121,6 +121,54 @@ TEST(IdentifyCommand, WritesTheParameterFileAndTheReport) {
   EXPECT_NE(read(out).find("--cutoff-hz: 'x' is not a number"), std::string::npos) << read(out);
   EXPECT_EQ(run("--help", out), 0);
   EXPECT_NE(read(out).find("Usage: tauguard-identify"), std::string::npos);
+  fs::remove_all(dir);
+}
+
+int validate(const std::string& args, const std::string& out) {
+  const std::string cmd = std::string(TAUGUARD_VALIDATE_EXE) + " " + args + " > " + out + " 2>&1";
+  const int status = std::system(cmd.c_str());
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+// tauguard-identify-validate on the result: the table against the truth with its coverage
+// count, and the held-out prediction error near the noise (0.1 N m) on the rows the fit
+// uses; a wrong truth (another robot's sensor bias) shows as friction outside the bounds.
+TEST(IdentifyCommand, ValidateComparesWithTheTruthAndPredictsHeldOutTorque) {
+  const fs::path dir = fs::temp_directory_path() / ("tauguard_validate_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string log = (dir / "puma.csv").string(), heldout = (dir / "heldout.csv").string(),
+                    params = (dir / "params.yaml").string(), out = (dir / "out.txt").string();
+  write_log(log, 30.0, -1);
+  write_log(heldout, 10.0, -1, 1000.0);
+  ASSERT_EQ(run("--robot puma560 --t-threshold 5 --quiet --out " + params + " " + log, out), 0) << read(out);
+  // This log's torque "sensor" carries the shipped friction (written so above).
+  ASSERT_EQ(validate("--parameters " + params + " --friction-truth motor+link --heldout " + heldout, out), 0) << read(out);
+  const std::string v = read(out);
+  EXPECT_NE(v.find("base parameters (truth: the shipped model)"), std::string::npos) << v;
+  EXPECT_NE(v.find("held-out " + heldout + ": "), std::string::npos) << v;
+  // The friction of this log is the shipped one: inside the bounds for at least 15 of 18.
+  const auto pos = v.find("friction (truth: the scene's)");
+  ASSERT_NE(pos, std::string::npos) << v;
+  const auto line = v.find("18 parameters", pos);
+  ASSERT_NE(line, std::string::npos) << v;
+  int kept = 0, within = 0;
+  ASSERT_EQ(std::sscanf(v.c_str() + line, "18 parameters, %d kept; truth within the bound for %d of 18", &kept, &within), 2);
+  EXPECT_GE(within, 15) << v.substr(pos);
+  double rms = 0;
+  const auto fit_rows = v.find("all joints", v.find("on the rows the fit uses"));
+  ASSERT_EQ(std::sscanf(v.c_str() + fit_rows, "all joints %lf", &rms), 1) << v;
+  EXPECT_LT(rms, 0.2);  // noise 0.1 N m, filtered
+  EXPECT_GT(rms, 0.005);
+  // The check can fail: a bias of 1 N m that the data do not have puts every Coulomb level out.
+  ASSERT_EQ(validate("--parameters " + params + " --friction-truth motor+link --sensor-bias 1", out), 0);
+  const std::string biased = read(out);
+  const auto bl = biased.find("18 parameters", biased.find("friction (truth"));
+  ASSERT_EQ(std::sscanf(biased.c_str() + bl, "18 parameters, %d kept; truth within the bound for %d of 18", &kept, &within), 2);
+  EXPECT_LE(within, 6);
+  EXPECT_EQ(validate("--parameters " + params + " --link-coulomb 1,2", out), 2);
+  EXPECT_NE(read(out).find("--link-coulomb: 2 values, puma560 has 6 joints"), std::string::npos) << read(out);
+  EXPECT_EQ(validate("--parameters " + log, out), 2);
+  EXPECT_NE(read(out).find("not a tauguard-identification-1 file"), std::string::npos) << read(out);
   fs::remove_all(dir);
 }
 
