@@ -65,6 +65,37 @@ writes the same three tables (no plots) under the campaign's name.
 Exit status: 0 done, 1 a run-time failure, 2 a bad command line or scene file.
 )";
 
+// A whole number in [min, max] for an option; std::invalid_argument naming it otherwise.
+unsigned long long whole_number(const std::string& flag, const std::string& v, unsigned long long min,
+                                unsigned long long max) {
+  std::size_t used = 0;
+  unsigned long long n = 0;
+  try {
+    if (!v.empty() && v[0] != '-') n = std::stoull(v, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != v.size() || n < min || n > max) {
+    throw std::invalid_argument(flag + ": not a whole number in " + std::to_string(min) + ".." + std::to_string(max) +
+                                ": '" + v + "'");
+  }
+  return n;
+}
+
+// The exit status of a command's body: a bad scene is 2, any other failure 1.
+template <class Body>
+int with_exit_status(Body&& body) {
+  try {
+    return body();
+  } catch (const tauguard::sim::SceneError& e) {
+    std::fprintf(stderr, "tauguard-sim: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "tauguard-sim: %s\n", e.what());
+    return 1;
+  }
+}
+
 int usage_error(const std::string& what) {
   std::fprintf(stderr, "tauguard-sim: %s\nRun 'tauguard-sim --help' for usage.\n", what.c_str());
   return 2;
@@ -102,7 +133,7 @@ int run_campaign_command(const std::string& path, std::string out_dir, tauguard:
     return 2;
   }
   if (out_dir.empty()) out_dir = "sim-results/" + campaign.name;
-  try {
+  return with_exit_status([&] {
     std::filesystem::create_directories(out_dir);
     // About ten progress lines however many runs (every run when there are few).
     const auto progress = [&](int done, int total, double simulated, double wall) {
@@ -125,21 +156,15 @@ int run_campaign_command(const std::string& path, std::string out_dir, tauguard:
     if (r.faults_seen != 0) std::printf("detector faults seen: bits 0x%02x (docs/detector.md lists the codes)\n", r.faults_seen);
     std::printf("results:\n");
     for (const auto& f : files) std::printf("  %s\n", f.c_str());
-  } catch (const SceneError& e) {
-    std::fprintf(stderr, "tauguard-sim: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "tauguard-sim: %s\n", e.what());
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }
 
 // --can-faults: the fault-injection campaign in the running scene (scene/can_fault_runs.hpp).
 int run_can_faults_command(const tauguard::sim::SceneSpec& scene, const std::string& out_dir,
                            tauguard::sim::RunOptions opt, int per_kind, unsigned long long fault_seed, bool quiet) {
   using namespace tauguard::sim;
-  try {
+  return with_exit_status([&] {
     std::filesystem::create_directories(out_dir);
     opt.record_trace = false;  // many runs: the tables, no plots
     opt.progress = false;
@@ -160,13 +185,7 @@ int run_can_faults_command(const tauguard::sim::SceneSpec& scene, const std::str
     std::printf("results:\n");
     for (const auto& f : files) std::printf("  %s\n", f.c_str());
     return ok ? 0 : 1;
-  } catch (const SceneError& e) {
-    std::fprintf(stderr, "tauguard-sim: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "tauguard-sim: %s\n", e.what());
-    return 1;
-  }
+  });
 }
 
 }  // namespace
@@ -193,10 +212,7 @@ int main(int argc, char** argv) {
       } else if (a == "--out") {
         out_dir = value("--out");
       } else if (a == "--seed") {
-        const std::string v = value("--seed");
-        std::size_t used = 0;
-        seed = std::stoull(v, &used);
-        if (used != v.size()) throw std::invalid_argument("--seed: not a whole number: '" + v + "'");
+        seed = whole_number(a, value("--seed"), 0, ~0ull);
       } else if (a == "--duration") {
         const std::string v = value("--duration");
         std::size_t used = 0;
@@ -208,10 +224,7 @@ int main(int argc, char** argv) {
           throw std::invalid_argument("--reaction must be none, stop or gravity, got '" + opt.reaction + "'");
         }
       } else if (a == "--jobs") {
-        const std::string v = value("--jobs");
-        std::size_t used = 0;
-        jobs = std::stoi(v, &used);
-        if (used != v.size() || jobs < 1) throw std::invalid_argument("--jobs: not a whole number >= 1: '" + v + "'");
+        jobs = static_cast<int>(whole_number(a, value("--jobs"), 1, 4096));
       } else if (a == "--calibration") {
         calibration = value("--calibration");
       } else if (a == "--log") {
@@ -224,25 +237,9 @@ int main(int argc, char** argv) {
           throw std::invalid_argument("--bus must be direct or can, got '" + v + "'");
         }
       } else if (a == "--can-faults") {
-        const std::string v = value("--can-faults");
-        std::size_t used = 0;
-        long n = -1;
-        try {
-          n = std::stol(v, &used);
-        } catch (const std::exception&) {
-          used = 0;
-        }
-        if (used != v.size() || n < 1 || n > 1000000) throw std::invalid_argument("--can-faults: not a whole number in 1..1000000: '" + v + "'");
-        can_faults = static_cast<int>(n);
+        can_faults = static_cast<int>(whole_number(a, value("--can-faults"), 1, 1000000));
       } else if (a == "--fault-seed") {
-        const std::string v = value("--fault-seed");
-        std::size_t used = 0;
-        try {
-          fault_seed = std::stoull(v, &used);
-        } catch (const std::exception&) {
-          used = 0;
-        }
-        if (used != v.size() || used == 0) throw std::invalid_argument("--fault-seed: not a whole number: '" + v + "'");
+        fault_seed = whole_number(a, value("--fault-seed"), 0, ~0ull);
       } else if (a == "--double") {
         opt.fixed_point = false;
       } else if (a == "--no-plots") {
@@ -284,7 +281,7 @@ int main(int argc, char** argv) {
     if (!opt.log_file.empty()) return usage_error("--log and --can-faults: the runs would share one log");
     return run_can_faults_command(scene, out_dir, opt, can_faults, fault_seed, quiet);
   }
-  try {
+  return with_exit_status([&] {
     std::filesystem::create_directories(out_dir);
     RunResult run = run_scene(scene, opt);
     const ReportHeader header{scene.name, scene.file, run.robot, scene.seed, opt.fixed_point ? "fixed" : "double"};
@@ -312,12 +309,6 @@ int main(int argc, char** argv) {
     std::printf("results:\n");
     for (const auto& f : files) std::printf("  %s\n", f.c_str());
     if (!opt.log_file.empty()) std::printf("log: %s\n", opt.log_file.c_str());
-  } catch (const SceneError& e) {
-    std::fprintf(stderr, "tauguard-sim: %s\n", e.what());
-    return 2;
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "tauguard-sim: %s\n", e.what());
-    return 1;
-  }
-  return 0;
+    return 0;
+  });
 }

@@ -5,6 +5,8 @@
 //   commanded torque: C+- = motor C+- +- link Coulomb;  sensor: C+- = +- link Coulomb + bias.
 #include <gtest/gtest.h>
 
+#include "command_runner.hpp"
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -27,18 +29,8 @@ constexpr double kMotorCoulombPos = 0.2508, kMotorCoulombNeg = -0.2591;  // robo
 constexpr double kLinkCoulomb = 0.9661;                                    // the scene's link_coulomb_Nm[0]
 constexpr double kSensorBias = 0.1;
 
-int run(const std::string& args, const std::string& out) {
-  const std::string cmd = std::string(TAUGUARD_FRICTION_EXE) + " " + args + " > " + out + " 2>&1";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string read(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+int run(const std::string& args, const std::string& out) { return test::run_command(TAUGUARD_FRICTION_EXE, args, out); }
+std::string read(const std::string& path) { return test::read_text(path); }
 
 // The sweep's log, written once for all tests.
 const std::string& sweep_log() {

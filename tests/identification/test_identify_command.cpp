@@ -3,6 +3,8 @@
 // for a clipped log and a bad option.
 #include <gtest/gtest.h>
 
+#include "command_runner.hpp"
+
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -64,18 +66,8 @@ void write_log(const std::string& path, double seconds, int clip_row, double t0 
   w.close();
 }
 
-int run(const std::string& args, const std::string& out) {
-  const std::string cmd = std::string(TAUGUARD_IDENTIFY_EXE) + " " + args + " > " + out + " 2>&1";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-}
-
-std::string read(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+int run(const std::string& args, const std::string& out) { return test::run_command(TAUGUARD_IDENTIFY_EXE, args, out); }
+std::string read(const std::string& path) { return test::read_text(path); }
 
 TEST(IdentifyCommand, WritesTheParameterFileAndTheReport) {
   const fs::path dir = fs::temp_directory_path() / ("tauguard_identify_" + std::to_string(::getpid()));
@@ -125,9 +117,7 @@ TEST(IdentifyCommand, WritesTheParameterFileAndTheReport) {
 }
 
 int validate(const std::string& args, const std::string& out) {
-  const std::string cmd = std::string(TAUGUARD_VALIDATE_EXE) + " " + args + " > " + out + " 2>&1";
-  const int status = std::system(cmd.c_str());
-  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return test::run_command(TAUGUARD_VALIDATE_EXE, args, out);
 }
 
 // tauguard-identify-validate on the result: the table against the truth with its coverage
