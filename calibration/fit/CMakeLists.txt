@@ -13,8 +13,14 @@ target_include_directories(tauguard_cal_file PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tauguard_cal_file PUBLIC yaml-cpp tauguard_detector PRIVATE PkgConfig::LIBCRYPTO)
 
 # The replay through the firmware detector (double twin) and the fits.
+# fits/decompositions.cpp: Eigen's dense decompositions on MatrixXd (JacobiSVD, the QRs, the
+# symmetric eigensolver, LDLT, the inverse) behind plain functions, for the fits, for
+# identification/ and for their tests. They are large templates, instantiated and optimised
+# again in every translation unit that used one; in the asan build (CPU seconds, GCC 12)
+# test_identification_core.cpp took 100 s, relative_weights.cpp 37, least_squares_fit.cpp
+# 31, identifiability.cpp 30, streaming_lsq.cpp 24; decompositions.cpp takes 55, once.
 add_library(tauguard_cal_fit STATIC replay/replay.cpp fits/constant_fit.cpp fits/time_variant_fit.cpp fits/velocity_fit.cpp
-            fits/streaming_lsq.cpp fits/fit.cpp
+            fits/streaming_lsq.cpp fits/decompositions.cpp fits/fit.cpp
             tools/report.cpp)
 target_include_directories(tauguard_cal_fit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tauguard_cal_fit PUBLIC tauguard_cal_log tauguard_cal_file tauguard_detector Eigen3::Eigen yaml-cpp)

@@ -5,6 +5,8 @@
 #include <limits>
 #include <sstream>
 
+#include "fits/decompositions.hpp"
+
 namespace tauguard::identification {
 
 std::string Identifiability::message() const {
@@ -41,8 +43,8 @@ Identifiability check_identifiability(const Eigen::MatrixXd& a, const std::vecto
       scaled.col(c) /= norms[c];
     }
   }
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(scaled, Eigen::ComputeFullV);
-  const Eigen::VectorXd& s = svd.singularValues();
+  const linalg::Svd svd = linalg::jacobi_svd(scaled, Eigen::ComputeFullV);
+  const Eigen::VectorXd& s = svd.singular_values;
   const double smax = s.size() ? s[0] : 0.0;
   d.rank = 0;
   for (Eigen::Index k = 0; k < s.size(); ++k) {
@@ -55,7 +57,7 @@ Identifiability check_identifiability(const Eigen::MatrixXd& a, const std::vecto
     if (sk > smax * options.min_relative_singular_value) continue;
     WeakDirection w;
     w.relative_singular_value = smax > 0 ? sk / smax : 0.0;
-    const Eigen::VectorXd v = svd.matrixV().col(k);
+    const Eigen::VectorXd v = svd.v.col(k);
     bool only_unexcited = true;
     std::vector<std::pair<double, Eigen::Index>> order;
     for (Eigen::Index c = 0; c < p; ++c) {

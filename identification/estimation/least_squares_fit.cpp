@@ -4,6 +4,8 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "fits/decompositions.hpp"
+
 namespace tauguard::identification {
 
 LeastSquaresFit fit_least_squares(RegressionAccumulator& data, const std::vector<int>& columns,
@@ -31,18 +33,14 @@ LeastSquaresFit fit_least_squares(RegressionAccumulator& data, const std::vector
   if (!f.identifiability.identifiable) throw IdentifiabilityError(f.identifiability);
 
   // Column-pivoting QR: a = Q R_a P^T. Full rank is established above.
-  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(a);
-  f.estimate = qr.solve(b);
+  const linalg::PivotedLeastSquares qr = linalg::pivoted_least_squares(a, b);
+  f.estimate = qr.x;
   f.rows = data.rows();
   f.residual_sum_of_squares = (a * f.estimate - b).squaredNorm();
   f.residual_variance = f.residual_sum_of_squares / static_cast<double>(data.rows() - s);
 
   // (a^T a)^-1 = P R_a^-1 R_a^-T P^T.
-  const Eigen::MatrixXd ra = qr.matrixR().topLeftCorner(s, s).triangularView<Eigen::Upper>();
-  const Eigen::MatrixXd rinv = ra.triangularView<Eigen::Upper>().solve(Eigen::MatrixXd::Identity(s, s));
-  const Eigen::MatrixXd inv_perm = rinv * rinv.transpose();
-  const auto& perm = qr.colsPermutation();
-  f.covariance = f.residual_variance * (perm * inv_perm * perm.transpose());
+  f.covariance = f.residual_variance * qr.gram_inverse;
   f.standard_error = f.covariance.diagonal().cwiseSqrt();
   f.t_statistic = f.estimate.cwiseQuotient(f.standard_error);
 

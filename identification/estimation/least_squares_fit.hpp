@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 
 #include "estimation/identifiability.hpp"
 #include "estimation/relative_weights.hpp"

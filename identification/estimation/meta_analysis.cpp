@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "fits/decompositions.hpp"
+
 namespace tauguard::identification {
 
 SegmentFits meta_analysis(std::vector<RegressionAccumulator>& segments, const std::vector<std::string>& names,
@@ -36,19 +38,18 @@ CombinedEstimate combine_segment_fits(const std::vector<LeastSquaresFit>& fits) 
       throw std::invalid_argument("meta-analysis: segment fits of different parameters");
     }
     // sigma_i^2 Cov_i^-1, inverted through the (positive definite) covariance's LDLT.
-    a.push_back(f.residual_variance * f.covariance.ldlt().solve(Eigen::MatrixXd::Identity(p, p)));
+    a.push_back(f.residual_variance * linalg::ldlt_solve(f.covariance, Eigen::MatrixXd(Eigen::MatrixXd::Identity(p, p))));
     info += a.back();
     rhs += a.back() * f.estimate;
     c.residual_sum_of_squares += f.residual_sum_of_squares;
     c.rows += f.rows;
   }
-  const Eigen::LDLT<Eigen::MatrixXd> ldlt(info);
-  c.estimate = ldlt.solve(rhs);
+  c.estimate = linalg::ldlt_solve(info, rhs);
   for (std::size_t i = 0; i < fits.size(); ++i) {
     const Eigen::VectorXd d = fits[i].estimate - c.estimate;
     c.residual_sum_of_squares += d.dot(a[i] * d);
   }
-  c.covariance = c.residual_sum_of_squares / static_cast<double>(c.rows - p) * ldlt.solve(Eigen::MatrixXd::Identity(p, p));
+  c.covariance = c.residual_sum_of_squares / static_cast<double>(c.rows - p) * linalg::ldlt_solve(info, Eigen::MatrixXd(Eigen::MatrixXd::Identity(p, p)));
   return c;
 }
 

@@ -4,14 +4,16 @@
 #include <stdexcept>
 #include <vector>
 
+#include "fits/decompositions.hpp"
+
 namespace tauguard::identification {
 
 RelativeWeights relative_weights(const Eigen::MatrixXd& rxx, const Eigen::VectorXd& rxy) {
   const Eigen::Index p = rxx.rows();
   if (rxx.cols() != p || rxy.size() != p) throw std::invalid_argument("relative weights: correlation sizes differ");
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eig(rxx);
-  const Eigen::VectorXd lambda = eig.eigenvalues();
-  const Eigen::MatrixXd& v = eig.eigenvectors();
+  const linalg::SymmetricEigen eig = linalg::symmetric_eigen(rxx);
+  const Eigen::VectorXd lambda = eig.values;
+  const Eigen::MatrixXd& v = eig.vectors;
   const double lmax = lambda.size() ? lambda.maxCoeff() : 0.0;
   Eigen::VectorXd sqrt_l(p), inv_sqrt_l(p);
   for (Eigen::Index k = 0; k < p; ++k) {

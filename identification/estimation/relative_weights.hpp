@@ -8,7 +8,7 @@
 // gets eps_j = sum_k Lambda_jk^2 beta_k^2. sum_j eps_j = R^2.
 #pragma once
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 
 namespace tauguard::identification {
 

@@ -6,6 +6,8 @@
 #include <Eigen/Dense>
 #include <unsupported/Eigen/NonLinearOptimization>
 
+#include "fits/decompositions.hpp"
+
 namespace tauguard::identification {
 
 CoulombViscousFit fit_coulomb_viscous(const std::vector<FrictionPoint>& points) {
@@ -24,8 +26,7 @@ CoulombViscousFit fit_coulomb_viscous(const std::vector<FrictionPoint>& points) 
     a(i, 2) = p.velocity;
     b[i] = p.torque;
   }
-  const Eigen::HouseholderQR<Eigen::MatrixXd> qr(a);
-  const Eigen::Vector3d x = qr.solve(b);
+  const Eigen::Vector3d x = linalg::qr_solve(a, b);
   const double rss = (a * x - b).squaredNorm();
   CoulombViscousFit f;
   f.coulomb_positive = x[0];
@@ -33,7 +34,7 @@ CoulombViscousFit fit_coulomb_viscous(const std::vector<FrictionPoint>& points) 
   f.viscous = x[2];
   f.residual_rms = std::sqrt(rss / static_cast<double>(m));
   if (m > 3) {
-    const Eigen::Matrix3d r = qr.matrixQR().topRows(3).triangularView<Eigen::Upper>();
+    const Eigen::Matrix3d r = linalg::qr_triangle(a);
     const Eigen::Matrix3d rinv = r.triangularView<Eigen::Upper>().solve(Eigen::Matrix3d::Identity());
     const Eigen::Matrix3d cov = rss / static_cast<double>(m - 3) * rinv * rinv.transpose();
     f.se_coulomb_positive = std::sqrt(cov(0, 0));

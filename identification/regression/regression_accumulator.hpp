@@ -7,7 +7,7 @@
 // accumulators of separate segments merge exactly into the accumulator of all the data.
 #pragma once
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 
 #include "fits/streaming_lsq.hpp"
 

@@ -3,9 +3,10 @@
 // |r| times (1 + margin); a joint that never moves gets a warning and keeps its defaults.
 #include <gtest/gtest.h>
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 #include <cmath>
 
+#include "fits/decompositions.hpp"
 #include "fits/fit.hpp"
 
 namespace tauguard::calibration {
@@ -53,7 +54,7 @@ Series synthetic(int rows, bool lwr, const Truth& truth) {
   }
   Eigen::MatrixXd X(rows, 2);
   X << h, x;
-  d -= X * X.colPivHouseholderQr().solve(d);  // orthogonal to both regressors
+  d -= X * linalg::pivoted_qr_solve(X, d);  // orthogonal to both regressors
   d *= truth.alpha / d.cwiseAbs().maxCoeff();
   const Eigen::VectorXd r = truth.gamma * h + truth.theta * x + d;
   for (int k = 0; k < rows; ++k) {

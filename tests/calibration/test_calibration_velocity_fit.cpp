@@ -9,6 +9,7 @@
 #include <map>
 #include <utility>
 
+#include "fits/decompositions.hpp"
 #include "fits/fit.hpp"
 #include "fits/streaming_lsq.hpp"
 #include "fits/velocity_fit.hpp"
@@ -137,7 +138,7 @@ TEST(VelocityFit, StreamingLeastSquaresMatchesADirectSolve) {
     ls.add(row.data(), y[k]);
   }
   const auto sol = ls.solve();
-  const Eigen::VectorXd direct = X.colPivHouseholderQr().solve(y);
+  const Eigen::VectorXd direct = linalg::pivoted_qr_solve(X, y);
   EXPECT_EQ(sol.rank, p);
   EXPECT_LT((sol.theta - direct).norm(), 1e-10 * direct.norm());
   EXPECT_NEAR(sol.residual_norm, (X * direct - y).norm(), 1e-9);

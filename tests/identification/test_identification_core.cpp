@@ -11,6 +11,7 @@
 #include "estimation/least_squares_fit.hpp"
 #include "estimation/meta_analysis.hpp"
 #include "estimation/relative_weights.hpp"
+#include "fits/decompositions.hpp"
 #include "synthetic_data.hpp"
 #include "model/robot_model.hpp"
 #include "output/table_report.hpp"
@@ -39,7 +40,7 @@ TEST(IdentificationCore, RecoversLwrBaseParametersAndFrictionWithinTheirStandard
   const LeastSquaresFit fit = fit_least_squares(acc, layout.names);
 
   // The estimate is the QR least-squares solution of the whole stacked data.
-  const Eigen::VectorXd dense = data.w.householderQr().solve(data.y);
+  const Eigen::VectorXd dense = linalg::qr_solve(data.w, data.y);
   EXPECT_LT(relative_difference(fit.estimate, dense), 1e-9);
   // Residual variance close to the noise's; every parameter within 5 standard errors.
   EXPECT_NEAR(fit.residual_variance / (sigma * sigma), 1.0, 0.06);
@@ -49,7 +50,7 @@ TEST(IdentificationCore, RecoversLwrBaseParametersAndFrictionWithinTheirStandard
   }
   // The covariance is the analytic sigma^2 (W^T W)^-1 (computed here from the dense W).
   const Eigen::MatrixXd analytic =
-      fit.residual_variance * (data.w.transpose() * data.w).inverse();
+      fit.residual_variance * linalg::inverse(data.w.transpose() * data.w);
   EXPECT_LT(relative_difference(fit.covariance, analytic), 1e-6);
   const double rss = (data.w * dense - data.y).squaredNorm();
   EXPECT_NEAR(fit.residual_sum_of_squares, rss, 1e-9 * rss);
@@ -97,8 +98,8 @@ Eigen::VectorXd relative_weights_by_definition(const Eigen::MatrixXd& x, const E
   };
   const Eigen::MatrixXd xs = standardize(x);
   const Eigen::VectorXd ys = standardize(y);
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(xs, Eigen::ComputeThinU | Eigen::ComputeThinV);
-  const Eigen::MatrixXd z = svd.matrixU() * svd.matrixV().transpose();
+  const linalg::Svd svd = linalg::jacobi_svd(xs, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  const Eigen::MatrixXd z = svd.u * svd.v.transpose();
   const Eigen::VectorXd beta = z.transpose() * ys;    // y on the orthonormal Z
   const Eigen::MatrixXd lambda = z.transpose() * xs;  // X on Z (columns: X's)
   Eigen::VectorXd eps = Eigen::VectorXd::Zero(x.cols());
@@ -135,7 +136,7 @@ TEST(IdentificationCore, RelativeWeightsMatchTheirDefinitionOnThreeCorrelatedReg
   // They partition R^2 of the regression with an intercept.
   Eigen::MatrixXd x1(rows, 4);
   x1 << x, Eigen::VectorXd::Ones(rows);
-  const Eigen::VectorXd b = x1.householderQr().solve(y);
+  const Eigen::VectorXd b = linalg::qr_solve(x1, y);
   const double r2 = 1.0 - (x1 * b - y).squaredNorm() / (y.array() - y.mean()).square().sum();
   EXPECT_NEAR(w.r_squared, r2, 1e-10);
   EXPECT_NEAR(w.percent.sum(), 100.0, 1e-9);
@@ -192,7 +193,7 @@ TEST(IdentificationCore, EliminationDropsWeakInsignificantColumnsAndRefitsTheRes
   // The final estimate is the least-squares fit on the kept columns alone.
   Eigen::MatrixXd kept(rows, 3);
   kept << x.col(0), x.col(2), x.col(4);
-  const Eigen::VectorXd b = kept.householderQr().solve(y);
+  const Eigen::VectorXd b = linalg::qr_solve(kept, y);
   EXPECT_NEAR(res.final_estimate[0], b[0], 1e-10);
   EXPECT_NEAR(res.final_estimate[2], b[1], 1e-10);
   EXPECT_NEAR(res.final_estimate[4], b[2], 1e-10);

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "fits/decompositions.hpp"
+
 namespace tauguard::calibration {
 
 StreamingLeastSquares::StreamingLeastSquares(int unknowns, int block_rows)
@@ -24,8 +26,7 @@ void StreamingLeastSquares::reduce() {
   Eigen::MatrixXd stacked(p_ + 1 + pending_, p_ + 1);
   stacked.topRows(p_ + 1) = r_;
   stacked.bottomRows(pending_) = block_.topRows(pending_);
-  const Eigen::HouseholderQR<Eigen::MatrixXd> qr(stacked);
-  r_ = qr.matrixQR().topRows(p_ + 1).triangularView<Eigen::Upper>();
+  r_ = linalg::qr_triangle(stacked);
   pending_ = 0;
 }
 
@@ -33,10 +34,10 @@ StreamingLeastSquares::Solution StreamingLeastSquares::solve() {
   reduce();
   const Eigen::MatrixXd a = r_.topLeftCorner(p_, p_);
   const Eigen::VectorXd b = r_.col(p_).head(p_);
-  const Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(a);
   Solution s;
-  s.theta = qr.solve(b);
-  s.rank = static_cast<int>(qr.rank());
+  Eigen::Index rank = 0;
+  s.theta = linalg::pivoted_qr_solve(a, b, &rank);
+  s.rank = static_cast<int>(rank);
   // |X theta - y|^2 = |R_a theta - b|^2 + r_(p,p)^2: the part of y no combination reaches.
   s.residual_norm = std::sqrt((a * s.theta - b).squaredNorm() + r_(p_, p_) * r_(p_, p_));
   return s;

@@ -6,7 +6,7 @@
 // square of X's), and memory is one block plus R whatever the row count.
 #pragma once
 
-#include <Eigen/Dense>
+#include <Eigen/Core>
 
 namespace tauguard::calibration {
 

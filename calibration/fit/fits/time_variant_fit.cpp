@@ -1,10 +1,11 @@
 // The time-variant bands (eq. 5.33, 5.39) by least squares, section 5.3.3: collision-free,
 // r = r_e, and the band's centre gamma h + theta x is the part of r_e that the model torque
 // h and the friction regressor x explain; what is left, e, is bounded by alpha.
-#include <Eigen/Dense>
+#include <Eigen/Core>
 #include <cmath>
 #include <sstream>
 
+#include "fits/decompositions.hpp"
 #include "fits/fit.hpp"
 #include "fits/warning_text.hpp"
 
@@ -69,7 +70,7 @@ void fit_time_variant(const std::vector<Series>& training, const JointCalibratio
     else target -= gamma_default * h;
     if (out.theta_fitted) X.col(c++) = x;
     else target -= theta_default * x;
-    const Eigen::VectorXd sol = X.colPivHouseholderQr().solve(target);
+    const Eigen::VectorXd sol = linalg::pivoted_qr_solve(X, target);
     c = 0;
     if (out.gamma_fitted) out.gamma = sol[c++];
     if (out.theta_fitted) out.theta = sol[c++];
