@@ -109,6 +109,27 @@ TEST(CalibrationFit, BetaIsPeakResidualTimesOnePlusMargin) {
   EXPECT_FALSE(c.joints[0].constant_sensor_beta.has_value());  // no torque sensors
 }
 
+// Per-family margins (the sensitivity study widens each family until it is free of false
+// alarms on validation data): each family takes its own, the others keep --margin.
+TEST(CalibrationFit, FamilyMarginsReplaceTheMarginPerFamily) {
+  const Truth truth{-0.0456, -1.74, 0.2212};
+  Series s = synthetic(3000, false, truth);
+  s.has_r_s = true;
+  s.r_s.assign(s.r.size(), 0.0);
+  s.r_s[static_cast<std::size_t>(2 * 100)] = 2.0;  // the r_s peak of joint 1
+  FitOptions o;
+  o.variant = TvVariant::kEpsFr;
+  o.margin = 0.1;
+  o.family_margin["constant_sensor"] = 1.0;
+  o.family_margin["time_variant"] = 0.5;
+  const FitResult f = fit({s}, two_joints(false), o);
+  const JointFit& j = f.joints[0];
+  EXPECT_DOUBLE_EQ(j.beta, 1.1 * j.r_peak);        // constant: the common margin
+  EXPECT_DOUBLE_EQ(j.beta_s, 2.0 * 2.0);           // constant_sensor: 1.0
+  EXPECT_NEAR(j.alpha, 1.5 * truth.alpha, 1e-10);  // time_variant: 0.5
+  EXPECT_DOUBLE_EQ(o.margin_for("velocity"), 0.1);
+}
+
 TEST(CalibrationFit, JointThatNeverMovesKeepsItsDefaultsWithAWarning) {
   FitOptions o;
   o.variant = TvVariant::kEpsFr;

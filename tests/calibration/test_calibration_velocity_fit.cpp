@@ -172,6 +172,23 @@ TEST(VelocityFit, RecoversBothTablesApartAndCombinedThroughEq421) {
   EXPECT_EQ(combined.rank, combined.unknowns);
 }
 
+// sensor_margin widens the family on r_s alone: its half-widths scale by (1 + 1) / (1 + 0.1)
+// against the common margin's, the family on r is unchanged.
+TEST(VelocityFit, SensorMarginWidensOnlyTheSensorFamily) {
+  Truth truth;
+  truth.noise = 0.05;
+  const Series s = synthetic(12000, truth);
+  std::vector<std::string> w;
+  const VelocityJointFit common = fit_velocity({s}, 0, defaults(), {}, 0.1, 0.01, w);
+  VelocityFitOptions o;
+  o.sensor_margin = 1.0;
+  const VelocityJointFit apart = fit_velocity({s}, 0, defaults(), o, 0.1, 0.01, w);
+  ASSERT_TRUE(common.fitted && apart.fitted);
+  EXPECT_DOUBLE_EQ(apart.motor.half_max, common.motor.half_max);
+  EXPECT_NEAR(apart.sensor.half_max, common.sensor.half_max * 2.0 / 1.1, 1e-9);
+  EXPECT_NEAR(apart.sensor.half_min, common.sensor.half_min * 2.0 / 1.1, 1e-9);
+}
+
 TEST(VelocityFit, LowerAndUpperBoundEveryTrainingErrorOfTheirBinAndAreTight) {
   Truth truth;
   truth.noise = 0.05;

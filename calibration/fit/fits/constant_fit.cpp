@@ -5,7 +5,7 @@
 
 namespace tauguard::calibration {
 
-void fit_constant(const std::vector<Series>& training, double margin, JointFit& out) {
+void fit_constant(const std::vector<Series>& training, double margin, double margin_sensor, JointFit& out) {
   const int j = out.joint;
   for (const Series& s : training) {
     out.has_sensor = s.has_r_s;
@@ -15,7 +15,7 @@ void fit_constant(const std::vector<Series>& training, double margin, JointFit& 
     }
   }
   out.beta = (1 + margin) * out.r_peak;
-  out.beta_s = (1 + margin) * out.r_s_peak;
+  out.beta_s = (1 + margin_sensor) * out.r_s_peak;
 }
 
 }  // namespace tauguard::calibration

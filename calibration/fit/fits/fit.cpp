@@ -6,7 +6,7 @@
 
 namespace tauguard::calibration {
 
-void fit_constant(const std::vector<Series>& training, double margin, JointFit& out);
+void fit_constant(const std::vector<Series>& training, double margin, double margin_sensor, JointFit& out);
 void fit_time_variant(const std::vector<Series>& training, const JointCalibration& defaults, const FitOptions& o,
                       JointFit& out, std::vector<std::string>& warnings);
 
@@ -28,13 +28,15 @@ FitResult fit(const std::vector<Series>& training, const RobotDefaults& d, const
     jf.lwr = lwr;
     jf.fitted = o.joints.empty() || std::find(o.joints.begin(), o.joints.end(), j) != o.joints.end();
     if (jf.fitted) {
-      fit_constant(training, o.margin, jf);
+      fit_constant(training, o.margin_for("constant"), o.margin_for("constant_sensor"), jf);
       jf.has_sensor = std::all_of(training.begin(), training.end(), [](const Series& s) { return s.has_r_s; });
       fit_time_variant(training, d.joints[static_cast<std::size_t>(j)], o, jf, r.warnings);
       // Replays always carry the bin layout; a series built without one (only the
       // constant and time-variant inputs) has nothing for the velocity-based fit.
       if (training.front().velocity_bins > 0) {
-        jf.velocity = fit_velocity(training, j, d.joints[static_cast<std::size_t>(j)], o.velocity, o.margin,
+        VelocityFitOptions vo = o.velocity;
+        vo.sensor_margin = o.margin_for("velocity_sensor");
+        jf.velocity = fit_velocity(training, j, d.joints[static_cast<std::size_t>(j)], vo, o.margin_for("velocity"),
                                    o.min_h_range_Nm, r.warnings);
       }
     }

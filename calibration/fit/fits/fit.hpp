@@ -10,6 +10,7 @@
 // warning naming the joint and the parameter.
 #pragma once
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -23,6 +24,14 @@ enum class TvVariant { kAuto, kEpsFr, kLwr };
 
 struct FitOptions {
   double margin = 0.1;          // added to the covering beta and alpha: 10 %
+  // Per-family margins that replace `margin` for that family ("constant", "constant_sensor",
+  // "time_variant", "velocity", "velocity_sensor"): a study that widens each family until
+  // it is free of false alarms on validation data needs them apart.
+  std::map<std::string, double> family_margin;
+  double margin_for(const std::string& family) const {
+    const auto it = family_margin.find(family);
+    return it == family_margin.end() ? margin : it->second;
+  }
   double min_motion_rad = 0.02; // a joint whose angle spans less has not moved: no friction term
   double min_h_range_Nm = 0.01; // h spanning less cannot separate gamma from alpha
   double max_correlation = 0.999;  // |corr(h, x)| above: gamma and theta are not separable

@@ -79,7 +79,7 @@ void fit_time_variant(const std::vector<Series>& training, const JointCalibratio
   const Eigen::VectorXd e = y - out.gamma * h - out.theta * x;
   out.alpha_cover = n > 0 ? e.cwiseAbs().maxCoeff() : 0;
   out.error_rms = n > 0 ? std::sqrt(e.squaredNorm() / static_cast<double>(n)) : 0;
-  out.alpha = (1 + o.margin) * out.alpha_cover;
+  out.alpha = (1 + o.margin_for("time_variant")) * out.alpha_cover;
 }
 
 }  // namespace tauguard::calibration

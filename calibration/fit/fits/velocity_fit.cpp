@@ -214,7 +214,8 @@ VelocityJointFit fit_velocity(const std::vector<Series>& training, int j, const 
     for (std::size_t c = 0; c < tau.size(); ++c) {
       // The margin widens each bin's band about its own middle, as it widens the symmetric
       // bands: the training peak sits at 1/(1 + margin) of the half-width.
-      const double mid = (lo[c] + hi[c]) / 2, halfwidth = (1 + margin) * (hi[c] - lo[c]) / 2;
+      const double m = on_sensor && o.sensor_margin ? *o.sensor_margin : margin;
+      const double mid = (lo[c] + hi[c]) / 2, halfwidth = (1 + m) * (hi[c] - lo[c]) / 2;
       lo[c] = mid - halfwidth;
       hi[c] = mid + halfwidth;
       f.half_min = std::min(f.half_min, halfwidth);

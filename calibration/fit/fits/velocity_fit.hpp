@@ -11,6 +11,7 @@
 // of the nearest bin that has enough, which then also covers their samples.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +25,10 @@ enum class VelocityProblem { kAuto, kCombined, kSeparate };  // auto: combined w
 struct VelocityFitOptions {
   int min_bin_samples = 100;  // a bin with fewer cycles is not given its own values
   VelocityProblem problem = VelocityProblem::kAuto;
+  // The margin of the family on r_s when it differs from the one on r (the margin argument
+  // of fit_velocity): each family is widened until it raises no false alarm on validation
+  // data, and the two need not need the same (FitOptions::family_margin).
+  std::optional<double> sensor_margin;
 };
 
 // One family (on r or on r_s) of one joint.

@@ -2,6 +2,7 @@
 // thresholds to collision-free logs (thesis eq. 5.32, 5.33, 5.39, 4.45, 4.46, 4.21;
 // docs/calibration.md), checks the
 // bands on training and evaluation logs, and writes the calibration file and its C++ header.
+#include <algorithm>
 #include <cstdio>
 #include <exception>
 #include <fstream>
@@ -49,6 +50,9 @@ Options:
   --robot NAME            the logs must be for this robot (default: the first log's)
   --joints LIST           joints to fit, e.g. 1,2,3 (default: all); the others keep defaults
   --margin F              fraction added to the covering beta and alpha (default 0.1)
+  --family-margin FAM=F   this family's margin instead (repeatable; FAM: constant,
+                          constant_sensor, time_variant, velocity, velocity_sensor); the
+                          file's margin stays --margin and its notes list these
   --tv-variant V          auto, eps_fr or lwr (default auto: eq. 5.39 where the robot's
                           defaults use it on any joint, else eq. 5.33)
   --min-motion RAD        a joint spanning less has not moved: its friction term keeps the
@@ -152,6 +156,18 @@ Args parse(int argc, char** argv) {
     else if (s == "--margin") {
       a.fit.margin = number(value(), "--margin");
       if (!(a.fit.margin >= 0)) throw UsageError("--margin must be >= 0");
+    } else if (s == "--family-margin") {
+      const std::string v = value();
+      const std::size_t eq = v.find('=');
+      const std::string family = v.substr(0, eq);
+      static const char* const kFamilies[] = {"constant", "constant_sensor", "time_variant", "velocity", "velocity_sensor"};
+      if (eq == std::string::npos || std::find(std::begin(kFamilies), std::end(kFamilies), family) == std::end(kFamilies)) {
+        throw UsageError("--family-margin expects FAMILY=F with FAMILY constant, constant_sensor, time_variant, velocity "
+                         "or velocity_sensor, got '" + v + "'");
+      }
+      const double m = number(v.substr(eq + 1), "--family-margin");
+      if (!(m >= 0)) throw UsageError("--family-margin " + family + " must be >= 0, got '" + v.substr(eq + 1) + "'");
+      a.fit.family_margin[family] = m;
     } else if (s == "--tv-variant") {
       const std::string v = value();
       if (v == "auto") a.fit.variant = TvVariant::kAuto;
@@ -222,6 +238,12 @@ int run(const Args& a) {
   for (const auto& w : fitted.warnings) std::fprintf(stderr, "tauguard-calibrate: warning: %s\n", w.c_str());
 
   Calibration cal = make_calibration(fitted, defaults, setup.sample_time, setup.observer_gain, a.fit.margin);
+  // The file has one margin field; per-family margins are recorded where a reader sees them.
+  for (const auto& [family, m] : a.fit.family_margin) {
+    char note[128];
+    std::snprintf(note, sizeof note, "margin of the %s family: %.6g (--family-margin), not %.6g", family.c_str(), m, a.fit.margin);
+    cal.notes.emplace_back(note);
+  }
   for (std::size_t i = 0; i < train_logs.size(); ++i) {
     cal.sources.push_back({a.train[i], sha256_file(a.train[i]), train_logs[i].rows()});
   }
