@@ -40,7 +40,7 @@ std::pair<double, double> range(const Field& f) {
 
 CampaignSpec parse(const YAML::Node& doc, const std::string& path) {
   const Field root(doc, "", &path);
-  root.only_keys({"format", "name", "description", "scene", "seed", "runs", "run_duration_s", "collisions_per_run",
+  root.only_keys({"format", "name", "description", "scene", "seed", "robot_seed", "runs", "run_duration_s", "collisions_per_run",
                   "collision_free_runs", "motion", "collisions"});
   if (root["format"].text() != "tauguard-campaign-1") {
     root["format"].fail("expected 'tauguard-campaign-1', got '" + root["format"].text() + "'");
@@ -56,10 +56,12 @@ CampaignSpec parse(const YAML::Node& doc, const std::string& path) {
     root["scene"].fail(std::string("the base scene does not load: ") + e.what());
   }
   if (root.has("seed")) c.seed = static_cast<unsigned long long>(whole(root["seed"], 0));
-  c.runs = whole(root["runs"], 1);
+  if (root.has("robot_seed")) c.robot_seed = static_cast<unsigned long long>(whole(root["robot_seed"], 0));
+  c.runs = whole(root["runs"], 0);
   c.run_duration_s = positive(root["run_duration_s"]);
   c.collisions_per_run = whole(root["collisions_per_run"], 0);
   if (root.has("collision_free_runs")) c.collision_free_runs = whole(root["collision_free_runs"], 0);
+  if (c.runs + c.collision_free_runs == 0) root["runs"].fail("runs and collision_free_runs are both 0: nothing to run");
 
   const Field m = root["motion"];
   m.only_keys({"joints", "margin_deg", "speed_fraction", "min_segment_s"});
@@ -133,7 +135,7 @@ std::vector<CampaignRun> campaign_runs(const CampaignSpec& c) {
     run.scene.name = c.name + "-run" + std::to_string(i + 1);
     run.scene.duration_s = c.run_duration_s;
     run.scene.seed = c.seed * 100003ull + static_cast<unsigned long long>(i);  // noise per run
-    run.scene.model_seed = c.seed;  // one robot: the same model error in every run
+    run.scene.model_seed = c.robot_seed.value_or(c.seed);  // one robot: the same model error in every run
     run.motion_seed = c.seed * 7919ull + static_cast<unsigned long long>(i);
     run.scene.collisions.clear();
     if (i < c.runs) {
@@ -169,8 +171,13 @@ std::vector<CampaignRun> campaign_runs(const CampaignSpec& c) {
   return runs;
 }
 
+std::string free_run_log_path(const std::string& dir, const CampaignRun& run) {
+  return (std::filesystem::path(dir) / (run.scene.name + ".csv")).string();
+}
+
 CampaignResult run_campaign(const CampaignSpec& c, const RunOptions& options, int jobs,
-                            const std::function<void(int, int, double, double)>& progress) {
+                            const std::function<void(int, int, double, double)>& progress,
+                            const std::string& free_run_log_dir) {
   const std::vector<CampaignRun> runs = campaign_runs(c);
   const robot::RobotDescription nominal = robot::load(c.base.robot_file);
   const std::vector<robot::JointLimits> limits = joint_limits(nominal);
@@ -205,6 +212,8 @@ CampaignResult run_campaign(const CampaignSpec& c, const RunOptions& options, in
         o.trajectory = &motion;
         o.progress = false;
         o.record_trace = false;
+        o.log_file.clear();
+        if (!free_run_log_dir.empty() && runs[i].scene.collisions.empty()) o.log_file = free_run_log_path(free_run_log_dir, runs[i]);
         const RunResult r = run_scene(runs[i].scene, o);
         std::lock_guard<std::mutex> lock(mu);
         out.runs[i] = r.score;

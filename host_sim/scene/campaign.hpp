@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -21,7 +22,11 @@ struct CampaignSpec {
   std::string description;
   SceneSpec base;  // from `scene:`, relative to the campaign file
   unsigned long long seed = 1;
-  int runs = 1;                 // runs with collisions
+  // The model error's seed (one robot); default: seed. Set, it keeps the robot when seed
+  // (noise, motion, collisions) changes, so a calibration fitted on one campaign's
+  // collision-free runs can be evaluated on another's motion of the same robot.
+  std::optional<unsigned long long> robot_seed;
+  int runs = 1;                 // runs with collisions (0: a collision-free campaign)
   double run_duration_s = 60;
   int collisions_per_run = 5;
   int collision_free_runs = 0;  // runs without collisions, of run_duration_s each
@@ -58,8 +63,14 @@ struct CampaignResult {
 };
 
 // jobs <= 0: one per hardware thread. progress: called after each finished run.
+// free_run_log_dir: when not empty, each collision-free run writes its tauguard-log-1 CSV
+// there as <run name>.csv (the runs with collisions are not logged: their logs would not
+// be collision-free training data).
 CampaignResult run_campaign(const CampaignSpec& campaign, const RunOptions& options, int jobs,
-                            const std::function<void(int done, int total, double simulated_s, double wall_s)>& progress);
+                            const std::function<void(int done, int total, double simulated_s, double wall_s)>& progress,
+                            const std::string& free_run_log_dir = "");
+// The log file of a collision-free run under free_run_log_dir.
+std::string free_run_log_path(const std::string& dir, const CampaignRun& run);
 
 // Campaign files begin with `format: tauguard-campaign-1`.
 bool is_campaign_file(const std::string& path);
