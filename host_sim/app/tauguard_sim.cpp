@@ -18,6 +18,7 @@
 #include "scene/report.hpp"
 #include "scene/run_scene.hpp"
 #include "scene/scene_spec.hpp"
+#include "scene/sensitivity.hpp"
 
 namespace {
 
@@ -41,7 +42,9 @@ Options:
   --calibration F   apply this tauguard-calibration-1 file (from tauguard-calibrate) after the
                     robot's defaults, instead of the scene's detector.calibration
   --log FILE        scenes: write what the detector's Input receives every cycle (t, q,
-                    tau_m, tau_s) to FILE as a tauguard-log-1 CSV, for tauguard-calibrate
+                    tau_m, tau_s) to FILE as a tauguard-log-1 CSV, for tauguard-calibrate;
+                    campaigns: FILE is a directory, and each collision-free run writes
+                    FILE/<campaign>-run<k>.csv (runs with collisions are not logged)
   --bus B           direct (default) or can: the sensor data reaches the detector through
                     emulated joint modules on the in-process CAN bus (docs/can-protocol.md),
                     in the protocol's formats, and the controller's reaction follows the
@@ -55,6 +58,14 @@ Options:
   --no-plots        do not draw the PNGs (gnuplot is then not needed)
   --quiet           no progress line, only the file list
   --jobs N          campaigns: runs in parallel (default: one per hardware thread)
+  --sensitivity     campaigns: also the sensitivity table (docs/sensitivity.md): per family
+                    the detection rate and median delay per bin of true peak joint torque,
+                    and T95, the smallest peak joint torque T such that at least 95 % of the
+                    collisions at or above T are detected (over at least --min-tail of them),
+                    counted only when the family raised no false alarm; writes
+                    DIR/<campaign>_sensitivity.md and .csv and prints the table
+  --bins E1,E2,...  the bin edges in N m, increasing (default 1,2,4,8,16,30)
+  --min-tail N      collisions at or above a torque needed before it can be T95 (default 20)
   --help            this text
 
 Writes DIR/<scene>_results.md, <scene>_summary.csv (one row per family),
@@ -62,6 +73,8 @@ Writes DIR/<scene>_results.md, <scene>_summary.csv (one row per family),
 <scene>_trace.dat and <scene>_plots.gp (rerun: gnuplot <scene>_plots.gp). Prints the
 results table, the files, and the simulation speed (simulated s per wall s). A campaign
 writes the same three tables (no plots) under the campaign's name.
+toolchain/sensitivity-lwr.sh runs the issue 6 study end to end (collision-free logs,
+tauguard-calibrate, the campaign with the calibration and --sensitivity).
 Exit status: 0 done, 1 a run-time failure, 2 a bad command line or scene file.
 )";
 
@@ -90,7 +103,8 @@ std::vector<std::string> write_tables(const std::string& out_dir, const tauguard
 }
 
 int run_campaign_command(const std::string& path, std::string out_dir, tauguard::sim::RunOptions opt,
-                         std::optional<unsigned long long> seed, int jobs, bool quiet, const std::string& calibration) {
+                         std::optional<unsigned long long> seed, int jobs, bool quiet, const std::string& calibration,
+                         const std::optional<tauguard::sim::SensitivityOptions>& sensitivity) {
   using namespace tauguard::sim;
   CampaignSpec campaign;
   try {
@@ -104,6 +118,9 @@ int run_campaign_command(const std::string& path, std::string out_dir, tauguard:
   if (out_dir.empty()) out_dir = "sim-results/" + campaign.name;
   try {
     std::filesystem::create_directories(out_dir);
+    const std::string log_dir = opt.log_file;
+    opt.log_file.clear();
+    if (!log_dir.empty()) std::filesystem::create_directories(log_dir);
     // About ten progress lines however many runs (every run when there are few).
     const auto progress = [&](int done, int total, double simulated, double wall) {
       if (quiet) return;
@@ -112,12 +129,27 @@ int run_campaign_command(const std::string& path, std::string out_dir, tauguard:
       std::fprintf(stderr, "  %s: run %d of %d done, %.0f s simulated in %.1f s wall (%.1fx real time)\n",
                    campaign.name.c_str(), done, total, simulated, wall, wall > 0 ? simulated / wall : 0.0);
     };
-    const CampaignResult r = run_campaign(campaign, opt, jobs, progress);
+    const CampaignResult r = run_campaign(campaign, opt, jobs, progress, log_dir);
     const ReportHeader header{campaign.name, campaign.file, campaign.base.robot, campaign.seed,
                               opt.fixed_point ? "fixed" : "double"};
     const std::string md = results_markdown(header, r.score);
-    const std::vector<std::string> files = write_tables(out_dir, header, r.score, md);
+    std::vector<std::string> files = write_tables(out_dir, header, r.score, md);
     if (!quiet) std::fputs(md.c_str(), stdout);
+    if (sensitivity) {
+      const SensitivityResult sr = analyse_sensitivity(r.score, *sensitivity);
+      const std::string smd = sensitivity_markdown(header, sr);
+      files.push_back(out_dir + "/" + campaign.name + "_sensitivity.md");
+      files.push_back(out_dir + "/" + campaign.name + "_sensitivity.csv");
+      if (!write_file(files[files.size() - 2], smd) || !write_file(files.back(), sensitivity_csv(sr))) {
+        throw std::runtime_error("cannot write the sensitivity tables into " + out_dir);
+      }
+      std::printf("\n%s", smd.c_str());
+    }
+    if (!log_dir.empty()) {
+      int logged = 0;
+      for (const CampaignRun& run : campaign_runs(campaign)) logged += run.scene.collisions.empty() ? 1 : 0;
+      std::printf("\nlogs: %d collision-free runs in %s\n", logged, log_dir.c_str());
+    }
     std::printf("\n%s: %zu runs, %.1f s simulated in %.2f s wall on %d threads: %.1f times real time "
                 "(%.1f per CPU second)\n",
                 campaign.name.c_str(), r.runs.size(), r.simulated_s, r.wall_s, r.jobs,
@@ -180,6 +212,8 @@ int main(int argc, char** argv) {
   int can_faults = 0;
   unsigned long long fault_seed = 1;
   std::optional<unsigned long long> seed;
+  bool sensitivity = false, sensitivity_options_given = false;
+  SensitivityOptions sensitivity_options;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     const auto value = [&](const char* name) -> std::string {
@@ -243,6 +277,42 @@ int main(int argc, char** argv) {
           used = 0;
         }
         if (used != v.size() || used == 0) throw std::invalid_argument("--fault-seed: not a whole number: '" + v + "'");
+      } else if (a == "--sensitivity") {
+        sensitivity = true;
+      } else if (a == "--bins") {
+        const std::string v = value("--bins");
+        sensitivity_options.bin_edges_Nm.clear();
+        std::size_t at = 0;
+        while (at <= v.size()) {
+          const std::size_t comma = std::min(v.find(',', at), v.size());
+          const std::string item = v.substr(at, comma - at);
+          std::size_t used = 0;
+          double e = 0;
+          try {
+            e = std::stod(item, &used);
+          } catch (const std::exception&) {
+            used = 0;
+          }
+          if (used == 0 || used != item.size()) throw std::invalid_argument("--bins: not a number: '" + item + "' in '" + v + "'");
+          sensitivity_options.bin_edges_Nm.push_back(e);
+          at = comma + 1;
+        }
+        check_sensitivity_options(sensitivity_options);
+        sensitivity_options_given = true;
+      } else if (a == "--min-tail") {
+        const std::string v = value("--min-tail");
+        std::size_t used = 0;
+        long n = 0;
+        try {
+          n = std::stol(v, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used == 0 || used != v.size() || n < 1 || n > 1000000) {
+          throw std::invalid_argument("--min-tail: not a whole number in 1..1000000: '" + v + "'");
+        }
+        sensitivity_options.min_tail_count = static_cast<int>(n);
+        sensitivity_options_given = true;
       } else if (a == "--double") {
         opt.fixed_point = false;
       } else if (a == "--no-plots") {
@@ -264,11 +334,14 @@ int main(int argc, char** argv) {
   opt.progress = !quiet;
   opt.record_trace = plots;
 
+  if (sensitivity_options_given && !sensitivity) return usage_error("--bins and --min-tail need --sensitivity");
   if (is_campaign_file(scene_path)) {
-    if (!opt.log_file.empty()) return usage_error("--log is for scenes: a campaign's runs would share one log");
     if (can_faults > 0) return usage_error("--can-faults is for scenes, not campaign files");
-    return run_campaign_command(scene_path, out_dir, opt, seed, jobs, quiet, calibration);
+    std::optional<SensitivityOptions> sens;
+    if (sensitivity) sens = sensitivity_options;
+    return run_campaign_command(scene_path, out_dir, opt, seed, jobs, quiet, calibration, sens);
   }
+  if (sensitivity) return usage_error("--sensitivity is for campaign files: '" + scene_path + "' is a scene");
 
   SceneSpec scene;
   try {

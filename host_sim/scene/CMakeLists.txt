@@ -2,6 +2,7 @@
 # scoring against ground truth, the results tables and the plots.
 add_library(tauguard_sim_scene STATIC
   scene_spec.cpp detector_settings.cpp model_error.cpp run_scene.cpp score.cpp report.cpp plots.cpp campaign.cpp
+  sensitivity.cpp
   can_fault_runs.cpp)
 target_include_directories(tauguard_sim_scene PUBLIC ${PROJECT_SOURCE_DIR}/host_sim)
 target_link_libraries(tauguard_sim_scene PUBLIC tauguard_sim_plant tauguard_sim_motion tauguard_sim_contact
