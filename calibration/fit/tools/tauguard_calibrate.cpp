@@ -6,6 +6,7 @@
 #include <cstdio>
 #include <exception>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -53,6 +54,11 @@ Options:
   --family-margin FAM=F   this family's margin instead (repeatable; FAM: constant,
                           constant_sensor, time_variant, velocity, velocity_sensor); the
                           file's margin stays --margin and its notes list these
+  --choose-margins LIST   e.g. 0.1,0.25,0.5,1,2: for each family the smallest of these
+                          margins at which the --eval logs (collision-free, not used by
+                          the fit) have no cycle outside its band on the fitted joints;
+                          a family outside at every one takes the last, with a warning.
+                          Replaces --margin and --family-margin (needs --eval)
   --tv-variant V          auto, eps_fr or lwr (default auto: eq. 5.39 where the robot's
                           defaults use it on any joint, else eq. 5.33)
   --min-motion RAD        a joint spanning less has not moved: its friction term keeps the
@@ -129,6 +135,7 @@ struct Args {
   LogReadOptions read;
   ReplayOptions replay;
   bool quiet = false;
+  std::vector<double> choose_margins;  // --choose-margins: the ladder, increasing
 };
 
 Args parse(int argc, char** argv) {
@@ -168,6 +175,14 @@ Args parse(int argc, char** argv) {
       const double m = number(v.substr(eq + 1), "--family-margin");
       if (!(m >= 0)) throw UsageError("--family-margin " + family + " must be >= 0, got '" + v.substr(eq + 1) + "'");
       a.fit.family_margin[family] = m;
+    } else if (s == "--choose-margins") {
+      a.choose_margins = number_list(value(), "--choose-margins");
+      for (std::size_t k = 0; k < a.choose_margins.size(); ++k) {
+        if (!(a.choose_margins[k] >= 0) || (k > 0 && !(a.choose_margins[k] > a.choose_margins[k - 1]))) {
+          throw UsageError("--choose-margins must be increasing margins >= 0");
+        }
+      }
+      if (a.choose_margins.empty()) throw UsageError("--choose-margins needs at least one margin");
     } else if (s == "--tv-variant") {
       const std::string v = value();
       if (v == "auto") a.fit.variant = TvVariant::kAuto;
@@ -199,6 +214,12 @@ Args parse(int argc, char** argv) {
   }
   if (a.train.empty()) throw UsageError("no training logs (--train)");
   if (a.out.empty()) throw UsageError("no calibration file to write (--out)");
+  if (!a.choose_margins.empty() && a.eval.empty()) {
+    throw UsageError("--choose-margins needs --eval logs: the margins are chosen on data the fit has not seen");
+  }
+  if (!a.choose_margins.empty() && !a.fit.family_margin.empty()) {
+    throw UsageError("--choose-margins and --family-margin: choose the margins or give them, not both");
+  }
   return a;
 }
 
@@ -213,6 +234,53 @@ std::vector<Log> read_logs(const std::vector<std::string>& files, LogReadOptions
     }
   }
   return logs;
+}
+
+// --choose-margins: for each margin of the ladder, fit with it and replay the evaluation
+// logs with that calibration; each family takes the first margin at which no evaluation
+// cycle of a fitted joint is outside its band (on collision-free logs every such cycle
+// would be a false alarm). The result goes into fit.family_margin.
+void choose_margins(const Args& a, FitOptions& fit_options, const std::vector<Series>& training,
+                    const std::vector<Log>& eval_logs, const RobotDefaults& defaults, const ReplaySetup& setup) {
+  std::map<std::string, double> chosen;
+  if (!a.quiet) std::printf("Margins chosen on the evaluation logs (cycles outside each band, fitted joints):\n");
+  for (const double m : a.choose_margins) {
+    FitOptions o = fit_options;
+    o.margin = m;
+    o.family_margin.clear();
+    const FitResult f = fit(training, defaults, o);
+    const Calibration c = make_calibration(f, defaults, setup.sample_time, setup.observer_gain, m);
+    long outside[kNumBands] = {};
+    for (const Log& l : eval_logs) {
+      const auto checks = check_bands(replay(l, &c, a.replay));
+      for (std::size_t j = 0; j < checks.size(); ++j) {
+        if (!f.joints[j].fitted) continue;
+        for (std::size_t b = 0; b < checks[j].size() && b < kNumBands; ++b) outside[b] += checks[j][b].outside;
+      }
+    }
+    if (!a.quiet) std::printf("  margin %-6g", m);
+    for (int b = 0; b < kNumBands; ++b) {
+      const std::string name = band_name(static_cast<Band>(b));
+      if (!a.quiet) std::printf("  %s %ld", name.c_str(), outside[b]);
+      if (outside[b] == 0 && chosen.find(name) == chosen.end()) chosen[name] = m;
+    }
+    if (!a.quiet) std::printf("\n");
+    if (static_cast<int>(chosen.size()) == kNumBands) break;
+  }
+  for (int b = 0; b < kNumBands; ++b) {
+    const std::string name = band_name(static_cast<Band>(b));
+    if (chosen.find(name) == chosen.end()) {
+      chosen[name] = a.choose_margins.back();
+      std::fprintf(stderr, "tauguard-calibrate: warning: %s: outside its band on the evaluation logs at every margin up to %g; it takes %g\n",
+                   name.c_str(), a.choose_margins.back(), a.choose_margins.back());
+    }
+  }
+  if (!a.quiet) {
+    std::printf("  chosen:");
+    for (const auto& [name, m] : chosen) std::printf(" %s %g", name.c_str(), m);
+    std::printf("\n\n");
+  }
+  fit_options.family_margin = chosen;
 }
 
 int run(const Args& a) {
@@ -234,14 +302,17 @@ int run(const Args& a) {
   std::vector<Series> training;
   ReplaySetup setup;
   for (const Log& l : train_logs) training.push_back(replay(l, nullptr, a.replay, &setup));
-  const FitResult fitted = fit(training, defaults, a.fit);
+  FitOptions fit_options = a.fit;
+  if (!a.choose_margins.empty()) choose_margins(a, fit_options, training, eval_logs, defaults, setup);
+  const FitResult fitted = fit(training, defaults, fit_options);
   for (const auto& w : fitted.warnings) std::fprintf(stderr, "tauguard-calibrate: warning: %s\n", w.c_str());
 
   Calibration cal = make_calibration(fitted, defaults, setup.sample_time, setup.observer_gain, a.fit.margin);
   // The file has one margin field; per-family margins are recorded where a reader sees them.
-  for (const auto& [family, m] : a.fit.family_margin) {
-    char note[128];
-    std::snprintf(note, sizeof note, "margin of the %s family: %.6g (--family-margin), not %.6g", family.c_str(), m, a.fit.margin);
+  for (const auto& [family, m] : fit_options.family_margin) {
+    char note[160];
+    std::snprintf(note, sizeof note, "margin of the %s family: %.6g (%s), not %.6g", family.c_str(), m,
+                  a.choose_margins.empty() ? "--family-margin" : "--choose-margins, on the evaluation logs", a.fit.margin);
     cal.notes.emplace_back(note);
   }
   for (std::size_t i = 0; i < train_logs.size(); ++i) {
