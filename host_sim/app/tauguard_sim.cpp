@@ -62,7 +62,8 @@ Options:
                     the detection rate and median delay per bin of true peak joint torque,
                     and T95, the smallest peak joint torque T such that at least 95 % of the
                     collisions at or above T are detected (over at least --min-tail of them),
-                    counted only when the family raised no false alarm; writes
+                    counted only when the family raised no false alarm in the
+                    campaign's collision-free runs (all runs if it has none); writes
                     DIR/<campaign>_sensitivity.md and .csv and prints the table
   --bins E1,E2,...  the bin edges in N m, increasing (default 1,2,4,8,16,30)
   --min-tail N      collisions at or above a torque needed before it can be T95 (default 20)
@@ -136,7 +137,13 @@ int run_campaign_command(const std::string& path, std::string out_dir, tauguard:
     std::vector<std::string> files = write_tables(out_dir, header, r.score, md);
     if (!quiet) std::fputs(md.c_str(), stdout);
     if (sensitivity) {
-      const SensitivityResult sr = analyse_sensitivity(r.score, *sensitivity);
+      // The zero-false-alarm rule is judged on the collision-free runs (the hour).
+      std::vector<ScoreResult> free_runs;
+      for (const ScoreResult& run : r.runs) {
+        if (run.events.empty()) free_runs.push_back(run);
+      }
+      const ScoreResult free = merge_scores(free_runs);
+      const SensitivityResult sr = analyse_sensitivity(r.score, *sensitivity, free_runs.empty() ? nullptr : &free);
       const std::string smd = sensitivity_markdown(header, sr);
       files.push_back(out_dir + "/" + campaign.name + "_sensitivity.md");
       files.push_back(out_dir + "/" + campaign.name + "_sensitivity.csv");

@@ -79,12 +79,17 @@ void check_sensitivity_options(const SensitivityOptions& o) {
   }
 }
 
-SensitivityResult analyse_sensitivity(const ScoreResult& score, const SensitivityOptions& o) {
+SensitivityResult analyse_sensitivity(const ScoreResult& score, const SensitivityOptions& o, const ScoreResult* free_runs) {
   check_sensitivity_options(o);
   SensitivityResult r;
   r.options = o;
   r.duration_s = score.duration_s;
   r.collision_free_s = score.collision_free_s;
+  if (free_runs) {
+    if (!free_runs->events.empty()) throw std::invalid_argument("sensitivity: the collision-free runs have collisions");
+    r.free_runs_given = true;
+    r.free_runs_s = free_runs->duration_s;
+  }
   const std::vector<double>& edges = o.bin_edges_Nm;
   for (int c = 0; c < kScoredColumns; ++c) {
     const ColumnSummary& m = score.summary[static_cast<std::size_t>(c)];
@@ -99,6 +104,8 @@ SensitivityResult analyse_sensitivity(const ScoreResult& score, const Sensitivit
     f.column = c;
     f.false_alarms = m.false_alarms;
     f.false_alarms_per_hour = m.false_alarms_per_hour;
+    f.false_alarms_collision_free = free_runs ? free_runs->summary[static_cast<std::size_t>(c)].false_alarms : m.false_alarms;
+    f.false_alarms_with_collisions = m.false_alarms - (free_runs ? f.false_alarms_collision_free : 0);
     std::vector<Sample> samples;
     for (std::size_t e = 0; e < score.events.size(); ++e) {
       samples.push_back({score.events[e].peak_joint_torque_Nm, results[e].detected, results[e].delay_s});
@@ -121,7 +128,7 @@ SensitivityResult analyse_sensitivity(const ScoreResult& score, const Sensitivit
         if (s.detected && s.torque >= *f.t95_ignoring_false_alarms_Nm) tail.push_back(s.delay);
       }
       f.median_delay_tail_s = median(tail);
-      if (f.false_alarms == 0) f.t95_Nm = f.t95_ignoring_false_alarms_Nm;
+      if (f.false_alarms_collision_free == 0) f.t95_Nm = f.t95_ignoring_false_alarms_Nm;
     }
 
     // Bins: below the first edge, between edges, at or above the last. The open ones are
@@ -164,25 +171,30 @@ std::string sensitivity_markdown(const ReportHeader& h, const SensitivityResult&
   s << "# " << h.scene << ": sensitivity\n\n";
   s << "Campaign `" << h.scene_file << "`, robot `" << h.robot << "`, seed " << h.seed << ", " << h.arithmetic
     << "-point detector. " << fmt("%.1f", r.duration_s) << " s simulated, " << fmt("%.1f", r.collision_free_s)
-    << " s of it collision-free.\n\n";
+    << " s of it collision-free";
+  if (r.free_runs_given) s << fmt(", %.1f s in collision-free runs", r.free_runs_s);
+  s << ".\n\n";
   s << "T" << pct << ": the smallest peak joint torque T such that the family detects at least " << pct
     << " % of the collisions with peak joint torque >= T, over at least " << o.min_tail_count
-    << " collisions; it counts only at zero false alarms (docs/sensitivity.md).\n\n";
+    << " collisions; it counts only at zero false alarms "
+    << (r.free_runs_given ? "in the collision-free runs" : "") << " (docs/sensitivity.md).\n\n";
   const FamilySensitivity* constant = find_family(r, "constant");
   const FamilySensitivity* constant_s = find_family(r, "constant_sensor");
   const auto ratio = [](const FamilySensitivity& f, const FamilySensitivity* base) -> std::string {
     if (!f.t95_Nm || !base || !base->t95_Nm) return "-";
     return fmt("%.2f", *f.t95_Nm / *base->t95_Nm);
   };
-  s << "| family | collisions | detected | false alarms | per hour | T" << pct << " (N m) | T" << pct
+  s << "| family | collisions | detected | false alarms, collision-free runs | false alarms, runs with collisions | T" << pct << " (N m) | T" << pct
     << " ignoring false alarms (N m) | detected at or above it | median delay at or above (ms) | median delay, all "
        "detected (ms) | T"
     << pct << " / constant's | T" << pct << " / constant_sensor's |\n";
   s << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const FamilySensitivity& f : r.families) {
-    s << "| " << column_name(f.column) << " | " << f.collisions << " | " << f.detected << " | " << f.false_alarms
-      << " | " << fmt("%.1f", f.false_alarms_per_hour) << " | "
-      << (f.t95_Nm ? nm(f.t95_Nm) : (f.false_alarms > 0 ? std::string("n/a (false alarms)") : std::string("not reached")))
+    s << "| " << column_name(f.column) << " | " << f.collisions << " | " << f.detected << " | "
+      << f.false_alarms_collision_free << " | " << (r.free_runs_given ? std::to_string(f.false_alarms_with_collisions) : "-")
+      << " | "
+      << (f.t95_Nm ? nm(f.t95_Nm)
+                   : (f.false_alarms_collision_free > 0 ? std::string("n/a (false alarms)") : std::string("not reached")))
       << " | " << nm(f.t95_ignoring_false_alarms_Nm) << " | "
       << (f.t95_ignoring_false_alarms_Nm ? std::to_string(f.tail_detected) + " of " + std::to_string(f.tail_collisions)
                                          : std::string("-"))
@@ -239,7 +251,7 @@ std::string sensitivity_markdown(const ReportHeader& h, const SensitivityResult&
 
 std::string sensitivity_csv(const SensitivityResult& r) {
   std::ostringstream s;
-  s << "family,bin_lo_Nm,bin_hi_Nm,collisions,detected,rate,median_delay_s,false_alarms,false_alarms_per_hour,"
+  s << "family,bin_lo_Nm,bin_hi_Nm,collisions,detected,rate,median_delay_s,false_alarms,false_alarms_collision_free,"
        "t95_Nm,t95_ignoring_false_alarms_Nm,tail_collisions,tail_detected,median_delay_tail_s\n";
   const auto opt = [](const std::optional<double>& v) { return v ? num(v.value()) : std::string(); };
   const auto opt6 = [](const std::optional<double>& v) { return v ? fmt("%.6f", *v) : std::string(); };
@@ -247,7 +259,7 @@ std::string sensitivity_csv(const SensitivityResult& r) {
     const std::string name = column_name(f.column);
     s << name << ",all,all," << f.collisions << "," << f.detected << ","
       << (f.collisions > 0 ? fmt("%.6f", static_cast<double>(f.detected) / f.collisions) : std::string()) << ","
-      << opt6(f.median_delay_s) << "," << f.false_alarms << "," << fmt("%.6f", f.false_alarms_per_hour) << ","
+      << opt6(f.median_delay_s) << "," << f.false_alarms << "," << f.false_alarms_collision_free << ","
       << opt(f.t95_Nm) << "," << opt(f.t95_ignoring_false_alarms_Nm) << "," << f.tail_collisions << ","
       << f.tail_detected << "," << opt6(f.median_delay_tail_s) << "\n";
     for (const SensitivityBin& b : f.bins) {

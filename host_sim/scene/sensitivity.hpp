@@ -13,8 +13,11 @@
 //   a handful of the largest collisions cannot decide it). Undefined when no T qualifies.
 //   It is a tail rate: a miss above T95 is allowed as long as the tail's rate holds.
 // - At zero false alarms: T95 counts (t95_Nm) only when the family raised no false alarm
+//   in the collision-free runs (the collision-free hour) when those are given, else
 //   in the whole scored time; otherwise t95_Nm is empty and t95_ignoring_false_alarms_Nm
-//   says what it would have been.
+//   says what it would have been. The false alarms of the runs with collisions (episodes
+//   between their collisions or outlasting a window) are reported beside, not counted: they
+//   include the arm's recovery after a collision, which the 1 s grace does not always cover.
 #pragma once
 
 #include <optional>
@@ -42,8 +45,10 @@ struct SensitivityBin {
 struct FamilySensitivity {
   int column = 0;  // score column (column_name)
   int collisions = 0, detected = 0;
-  int false_alarms = 0;
+  int false_alarms = 0;             // over the whole scored time
   double false_alarms_per_hour = 0;
+  int false_alarms_collision_free = 0;  // in the collision-free runs (= false_alarms without them)
+  int false_alarms_with_collisions = 0; // the rest: in the runs with collisions
   std::optional<double> t95_ignoring_false_alarms_Nm;
   std::optional<double> t95_Nm;  // only with zero false alarms
   int tail_collisions = 0, tail_detected = 0;  // at or above T95 (ignoring false alarms)
@@ -55,12 +60,17 @@ struct FamilySensitivity {
 struct SensitivityResult {
   SensitivityOptions options;
   double duration_s = 0, collision_free_s = 0;
+  bool free_runs_given = false;
+  double free_runs_s = 0;  // length of the collision-free runs
   std::vector<FamilySensitivity> families;  // enabled columns, in column order
 };
 
 // Throws std::invalid_argument for bad options (naming the option and value).
 void check_sensitivity_options(const SensitivityOptions& options);
-SensitivityResult analyse_sensitivity(const ScoreResult& score, const SensitivityOptions& options);
+// free_runs: the collision-free runs merged (merge_scores), whose false alarms decide the
+// zero-false-alarm rule; nullptr: every false alarm of score counts.
+SensitivityResult analyse_sensitivity(const ScoreResult& score, const SensitivityOptions& options,
+                                      const ScoreResult* free_runs = nullptr);
 
 // The family's entry, or nullptr if it is not in the result.
 const FamilySensitivity* find_family(const SensitivityResult& result, const std::string& name);

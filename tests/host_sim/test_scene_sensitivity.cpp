@@ -107,6 +107,29 @@ TEST(Sensitivity, FalseAlarmsMakeT95NotApplicable) {
   EXPECT_NE(md.find("Cannot be judged: the constant family has no T95 at zero false alarms"), std::string::npos) << md;
 }
 
+// Given the collision-free runs, only their false alarms decide; those of the runs with
+// collisions are reported beside.
+TEST(Sensitivity, CollisionFreeRunsDecideTheFalseAlarmRule) {
+  const ScoreResult s = make_score(one_to(40), [](int, double t) { return t >= 10; }, 3, 2);
+  ScoreResult free;
+  free.duration_s = 3600;
+  free.summary[kConstant].false_alarms = 0;
+  free.summary[kTimeVariant].false_alarms = 2;
+  const SensitivityResult r = analyse_sensitivity(s, {}, &free);
+  const FamilySensitivity& k = family(r, "constant");
+  EXPECT_TRUE(k.t95_Nm.has_value());
+  EXPECT_EQ(k.false_alarms_collision_free, 0);
+  EXPECT_EQ(k.false_alarms_with_collisions, 3);
+  const FamilySensitivity& tv = family(r, "time_variant");
+  EXPECT_FALSE(tv.t95_Nm.has_value());
+  EXPECT_EQ(tv.false_alarms_collision_free, 2);
+  EXPECT_EQ(tv.false_alarms_with_collisions, 0);
+  // Without them every false alarm counts.
+  EXPECT_FALSE(family(analyse_sensitivity(s, {}), "constant").t95_Nm.has_value());
+  // Collision-free runs with collisions are a caller's mistake.
+  EXPECT_THROW(analyse_sensitivity(s, {}, &s), std::invalid_argument);
+}
+
 TEST(Sensitivity, EveryCollisionMissed) {
   const ScoreResult s = make_score(one_to(40), [](int, double) { return false; });
   const SensitivityResult r = analyse_sensitivity(s, {});
