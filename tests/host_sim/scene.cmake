@@ -34,3 +34,30 @@ set_tests_properties(sim_can_faults_ci_scene PROPERTIES PASS_REGULAR_EXPRESSION 
 add_test(NAME sim_rejects_unknown_bus COMMAND $<TARGET_FILE:tauguard-sim> host_sim/scenes/ci-short-lwr.yaml --bus lin
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(sim_rejects_unknown_bus PROPERTIES PASS_REGULAR_EXPRESSION "--bus must be direct or can")
+
+# The sensitivity analysis (issue 6) on constructed scores, and the campaign fields it uses.
+tauguard_test(test_scene_sensitivity test_scene_sensitivity.cpp)
+target_link_libraries(test_scene_sensitivity PRIVATE tauguard_sim_scene)
+
+# The sensitivity chain as a user runs it (toolchain/sensitivity-lwr.sh: logs, margin ladder,
+# calibration, campaign with --sensitivity) on seconds of motion; and bad input refused.
+add_test(NAME sensitivity_chain_short
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sensitivity_chain_test.sh ${PROJECT_BINARY_DIR}
+                 ${CMAKE_CURRENT_BINARY_DIR}/sensitivity_chain)
+add_test(NAME sim_sensitivity_needs_campaign
+         COMMAND $<TARGET_FILE:tauguard-sim> host_sim/scenes/ci-short-lwr.yaml --sensitivity
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(sim_sensitivity_needs_campaign PROPERTIES PASS_REGULAR_EXPRESSION "--sensitivity is for campaign files")
+add_test(NAME sim_sensitivity_bad_bins
+         COMMAND $<TARGET_FILE:tauguard-sim> host_sim/scenes/campaign-lwr.yaml --sensitivity --bins 1,4,2
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(sim_sensitivity_bad_bins PROPERTIES PASS_REGULAR_EXPRESSION "edges must increase, got 4 then 2")
+add_test(NAME sim_sensitivity_bins_not_number
+         COMMAND $<TARGET_FILE:tauguard-sim> host_sim/scenes/campaign-lwr.yaml --sensitivity --bins 1,x
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(sim_sensitivity_bins_not_number PROPERTIES PASS_REGULAR_EXPRESSION "--bins: not a number: 'x'")
+add_test(NAME sensitivity_script_bad_margins
+         COMMAND ${CMAKE_COMMAND} -E env NO_BUILD=1 BUILD_DIR=${PROJECT_BINARY_DIR} "MARGINS=0.5 0.1"
+                 OUT=${CMAKE_CURRENT_BINARY_DIR}/sensitivity_bad bash toolchain/sensitivity-lwr.sh
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(sensitivity_script_bad_margins PROPERTIES PASS_REGULAR_EXPRESSION "MARGINS must be increasing")
