@@ -67,6 +67,8 @@ Options:
                     DIR/<campaign>_sensitivity.md and .csv and prints the table
   --bins E1,E2,...  the bin edges in N m, increasing (default 1,2,4,8,16,30)
   --min-tail N      collisions at or above a torque needed before it can be T95 (default 20)
+  --rate F          the detection rate of the threshold torque instead of 0.95 (e.g. 0.8
+                    for T80: a comparison of families that never reach 95 %)
   --help            this text
 
 Writes DIR/<scene>_results.md, <scene>_summary.csv (one row per family),
@@ -320,6 +322,20 @@ int main(int argc, char** argv) {
         }
         sensitivity_options.min_tail_count = static_cast<int>(n);
         sensitivity_options_given = true;
+      } else if (a == "--rate") {
+        const std::string v = value("--rate");
+        std::size_t used = 0;
+        double rate = 0;
+        try {
+          rate = std::stod(v, &used);
+        } catch (const std::exception&) {
+          used = 0;
+        }
+        if (used == 0 || used != v.size() || !(rate > 0 && rate <= 1)) {
+          throw std::invalid_argument("--rate: not a number in (0, 1]: '" + v + "'");
+        }
+        sensitivity_options.target_rate = rate;
+        sensitivity_options_given = true;
       } else if (a == "--double") {
         opt.fixed_point = false;
       } else if (a == "--no-plots") {
@@ -341,7 +357,7 @@ int main(int argc, char** argv) {
   opt.progress = !quiet;
   opt.record_trace = plots;
 
-  if (sensitivity_options_given && !sensitivity) return usage_error("--bins and --min-tail need --sensitivity");
+  if (sensitivity_options_given && !sensitivity) return usage_error("--bins, --min-tail and --rate need --sensitivity");
   if (is_campaign_file(scene_path)) {
     if (can_faults > 0) return usage_error("--can-faults is for scenes, not campaign files");
     std::optional<SensitivityOptions> sens;

@@ -252,7 +252,7 @@ std::string sensitivity_markdown(const ReportHeader& h, const SensitivityResult&
 std::string sensitivity_csv(const SensitivityResult& r) {
   std::ostringstream s;
   s << "family,bin_lo_Nm,bin_hi_Nm,collisions,detected,rate,median_delay_s,false_alarms,false_alarms_collision_free,"
-       "t95_Nm,t95_ignoring_false_alarms_Nm,tail_collisions,tail_detected,median_delay_tail_s\n";
+       "target_rate,threshold_Nm,threshold_ignoring_false_alarms_Nm,tail_collisions,tail_detected,median_delay_tail_s\n";
   const auto opt = [](const std::optional<double>& v) { return v ? num(v.value()) : std::string(); };
   const auto opt6 = [](const std::optional<double>& v) { return v ? fmt("%.6f", *v) : std::string(); };
   for (const FamilySensitivity& f : r.families) {
@@ -260,11 +260,11 @@ std::string sensitivity_csv(const SensitivityResult& r) {
     s << name << ",all,all," << f.collisions << "," << f.detected << ","
       << (f.collisions > 0 ? fmt("%.6f", static_cast<double>(f.detected) / f.collisions) : std::string()) << ","
       << opt6(f.median_delay_s) << "," << f.false_alarms << "," << f.false_alarms_collision_free << ","
-      << opt(f.t95_Nm) << "," << opt(f.t95_ignoring_false_alarms_Nm) << "," << f.tail_collisions << ","
+      << num(r.options.target_rate) << "," << opt(f.t95_Nm) << "," << opt(f.t95_ignoring_false_alarms_Nm) << "," << f.tail_collisions << ","
       << f.tail_detected << "," << opt6(f.median_delay_tail_s) << "\n";
     for (const SensitivityBin& b : f.bins) {
       s << name << "," << opt(b.lo_Nm) << "," << opt(b.hi_Nm) << "," << b.collisions << "," << b.detected << ","
-        << opt6(b.rate) << "," << opt6(b.median_delay_s) << ",,,,,,,\n";
+        << opt6(b.rate) << "," << opt6(b.median_delay_s) << ",,,,,,,,\n";
     }
   }
   return s.str();

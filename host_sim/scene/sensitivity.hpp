@@ -77,6 +77,7 @@ const FamilySensitivity* find_family(const SensitivityResult& result, const std:
 
 std::string sensitivity_markdown(const ReportHeader& header, const SensitivityResult& result);
 // One row per family and bin (bin "all" first); empty cells where a value is undefined.
+// threshold_Nm is T95 (or the torque of options.target_rate, in the column beside).
 std::string sensitivity_csv(const SensitivityResult& result);
 
 }  // namespace tauguard::sim

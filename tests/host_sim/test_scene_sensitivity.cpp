@@ -84,6 +84,18 @@ TEST(Sensitivity, TailRuleOnKnownDetections) {
   EXPECT_NE(md.find("Best: time_variant, T95 = 3.00 N m against 9.00 N m: ratio 0.33, met"), std::string::npos) << md;
 }
 
+// Another target rate: T80 of the same detections is 3 (31 of 38 = 0.816; 31 of 39 = 0.795).
+TEST(Sensitivity, OtherTargetRate) {
+  const ScoreResult s = make_score(one_to(40), [](int, double t) { return t >= 10; });
+  SensitivityOptions o;
+  o.target_rate = 0.8;
+  const SensitivityResult r = analyse_sensitivity(s, o);
+  EXPECT_DOUBLE_EQ(*family(r, "constant").t95_Nm, 3);
+  EXPECT_NE(sensitivity_markdown({"x", "x.yaml", "lwr4", 1, "fixed"}, r).find("| T80 (N m) |"), std::string::npos);
+  EXPECT_NE(sensitivity_csv(r).find("constant,all,all,40,31,0.775000,0.025000,0,0,0.8,3,3,38,31,"), std::string::npos)
+      << sensitivity_csv(r);
+}
+
 TEST(Sensitivity, GoalNotMetWhenTheBestIsMoreThanHalf) {
   const ScoreResult s = make_score(one_to(40), [](int c, double t) { return c == kConstant ? t >= 10 : t >= 7; });
   const SensitivityResult r = analyse_sensitivity(s, {});
