@@ -2,9 +2,10 @@
 # it end to end): the evaluation runs. 20 runs of 90 s random quintic motion of joints 1-4,
 # each with 15 collisions (ramps and half-sine impulses of 0.1-0.5 s at the centre of mass
 # of a random link 2-7, in a random direction), plus 40 collision-free runs of 90 s (one
-# hour). The force is drawn log-uniform in [4, 120] N: at the centres of mass of links 2-7
-# that gives peak joint torques of about 0.5 to 60 N m (the analysis bins by the true
-# recorded peak joint torque, not by the force). robot_seed keeps the robot (the model
+# hour). The force is drawn log-uniform in [4, 120] N: at the centres of mass of links 2-7,
+# in random directions, that gave peak joint torques of 0.06 to 96 N m, 241 of the 300
+# within 1-30 N m (the analysis bins by the true recorded peak joint torque, not by the
+# force). robot_seed keeps the robot (the model
 # error) of sensitivity-lwr-train.yaml, on whose other motion the thresholds are fitted.
 format: tauguard-campaign-1
 name: sensitivity-lwr
