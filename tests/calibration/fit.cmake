@@ -59,3 +59,18 @@ if(TARGET tauguard_sim_scene)
   tauguard_test(test_calibration_velocity_end_to_end ${CMAKE_CURRENT_SOURCE_DIR}/test_calibration_velocity_end_to_end.cpp)
   target_link_libraries(test_calibration_velocity_end_to_end PRIVATE tauguard_cal_fit tauguard_sim_scene)
 endif()
+
+# --choose-margins and --family-margin (the sensitivity study, docs/sensitivity.md): bad use
+# is refused with exit status 2 and the option named.
+add_test(NAME calibrate_choose_margins_needs_eval
+         COMMAND ${CMAKE_COMMAND} -DSTATUS=2 "-DTEXT=--choose-margins needs --eval logs"
+                 "-DCOMMAND=$<TARGET_FILE:tauguard-calibrate>|--train|x.csv|--out|y.yaml|--choose-margins|0.1,1"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_status.cmake)
+add_test(NAME calibrate_choose_margins_increasing
+         COMMAND ${CMAKE_COMMAND} -DSTATUS=2 "-DTEXT=--choose-margins must be increasing"
+                 "-DCOMMAND=$<TARGET_FILE:tauguard-calibrate>|--train|x.csv|--eval|z.csv|--out|y.yaml|--choose-margins|1,0.1"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_status.cmake)
+add_test(NAME calibrate_family_margin_unknown_family
+         COMMAND ${CMAKE_COMMAND} -DSTATUS=2 "-DTEXT=--family-margin expects FAMILY=F"
+                 "-DCOMMAND=$<TARGET_FILE:tauguard-calibrate>|--train|x.csv|--out|y.yaml|--family-margin|model_based=1"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_status.cmake)
