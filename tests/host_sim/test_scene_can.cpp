@@ -91,14 +91,14 @@ TEST(SceneOverCan, TheModulesStopReachesTheRobot) {
 
 constexpr int kPerKind = 40;
 
-const CanFaultRuns& campaign() {
-  static const CanFaultRuns r = run_can_fault_campaign(ci_scene(), quiet_can(), kPerKind, 20261215);
-  return r;
-}
-
-TEST(SceneCanFaults, EveryErrorDetectedAndStoppedInTheSameCycle) {
-  const CanFaultCampaignResult& r = campaign().campaign;
+// The campaign on the CI scene, checked in one test: each ctest case is its own process,
+// and the campaign is most of the suite's time (half a minute under the sanitizers).
+TEST(SceneCanFaults, CampaignInTheCiScene) {
+  const CanFaultRuns runs = run_can_fault_campaign(ci_scene(), quiet_can(), kPerKind, 20261215);
+  const CanFaultCampaignResult& r = runs.campaign;
   std::printf("%s", format_can_fault_campaign(r).c_str());
+
+  // Every error detected and stopped in the cycle it reaches the receiver.
   for (int e = 0; e < hal::inprocess::kNumCommErrors; ++e) {
     const CanFaultKindResult& k = r.kind[e];
     const char* name = hal::inprocess::comm_error_name(static_cast<CommError>(e));
@@ -108,37 +108,28 @@ TEST(SceneCanFaults, EveryErrorDetectedAndStoppedInTheSameCycle) {
     EXPECT_EQ(k.modules_stopped, k.injected) << name;
     EXPECT_EQ(k.max_latency_cycles, 0u) << name;
   }
-}
 
-TEST(SceneCanFaults, NoCorruptedPayloadReachesTheObserver) {
-  const CanFaultCampaignResult& r = campaign().campaign;
+  // No corrupted payload reaches the observer, no fault without an injection.
   EXPECT_GT(r.cycles, 8u * kPerKind * 5);
   EXPECT_EQ(r.payload_mismatches, 0u);
   EXPECT_EQ(r.faults_without_injection, 0u);
   EXPECT_EQ(r.stop_mismatches, 0u);
   EXPECT_EQ(r.not_released, 0u);
   EXPECT_TRUE(r.all_passed());
-  // The robot was moving and was pushed: the scene's collision still detected.
-  EXPECT_GE(campaign().score.summary[kCombinedColumn].detected, 1);
-}
 
-// Every error costs the detector one sample, and it steps its estimates over the gap
-// (docs/detector.md, "Lost samples"): the 320 errors leave the CI scene's detection as it is
-// without them, the push detected and not one false alarm.
-TEST(SceneCanFaults, LostSamplesDoNotBecomeFalseAlarms) {
-  const ScoreResult& s = campaign().score;
+  // Every error costs the detector one sample, and it steps its estimates over the gap
+  // (docs/detector.md, "Lost samples"): the 320 errors leave the CI scene's detection as it
+  // is without them, the push detected by every family and not one false alarm.
   for (int col = 0; col < kScoredColumns; ++col) {
-    const ColumnSummary& c = s.summary[static_cast<std::size_t>(col)];
+    const ColumnSummary& c = runs.score.summary[static_cast<std::size_t>(col)];
     if (!c.enabled) continue;
     EXPECT_EQ(c.false_alarms, 0) << column_name(col);
     EXPECT_EQ(c.missed, 0) << column_name(col);
+    EXPECT_GE(c.detected, 1) << column_name(col);
   }
-}
 
-// Each error is caught by the check the protocol document names for it.
-TEST(SceneCanFaults, EachErrorIsCaughtByItsCheck) {
+  // Each error is caught by the check the protocol document names for it.
   using namespace hal::can;
-  const CanFaultCampaignResult& r = campaign().campaign;
   auto seen = [&](CommError e) { return r.kind[static_cast<int>(e)].codes_seen; };
   EXPECT_TRUE(seen(CommError::kCorruption) & kCanFaultCrc);
   EXPECT_TRUE(seen(CommError::kRepetition) & kCanFaultDuplicate);

@@ -211,7 +211,8 @@ TEST(Sensitivity, ExactlyTheTargetRateWithTies) {
   std::vector<double> torques(20, 5.0);
   int k = 0;
   const ScoreResult s = make_score(torques, [&](int, double) { return (k++ % 20) != 0; });
-  const FamilySensitivity& f = family(analyse_sensitivity(s, {}), "constant");
+  const SensitivityResult r = analyse_sensitivity(s, {});  // f refers into it
+  const FamilySensitivity& f = family(r, "constant");
   ASSERT_TRUE(f.t95_Nm.has_value());
   EXPECT_DOUBLE_EQ(*f.t95_Nm, 5);
   EXPECT_EQ(f.tail_collisions, 20);

@@ -58,41 +58,46 @@ YAML::Node fit(const std::string& torque) {
   return f["joints"][0];
 }
 
-TEST(FrictionCommand, CommandedTorqueGivesMotorAndLinkFriction) {
-  const YAML::Node j = fit("commanded");
-  EXPECT_NEAR(j["coulomb_pos"].as<double>(), kMotorCoulombPos + kLinkCoulomb, 0.05);
-  EXPECT_NEAR(j["coulomb_neg"].as<double>(), kMotorCoulombNeg - kLinkCoulomb, 0.05);
-  EXPECT_NEAR(j["viscous"].as<double>(), 0.0, 0.1);  // the scene has no viscous friction
-}
-
-TEST(FrictionCommand, SensorTorqueGivesLinkFrictionAndTheSensorBias) {
-  const YAML::Node j = fit("sensor");
-  const double cp = j["coulomb_pos"].as<double>(), cn = j["coulomb_neg"].as<double>();
-  EXPECT_NEAR(cp, kLinkCoulomb + kSensorBias, 0.03);
-  EXPECT_NEAR(cn, -kLinkCoulomb + kSensorBias, 0.03);
-  // A constant sensor bias shifts both levels alike: it is their mean.
-  EXPECT_NEAR(0.5 * (cp + cn), kSensorBias, 0.01);
-  EXPECT_LT(j["standard_error"]["coulomb_pos"].as<double>(), 0.02);
-}
-
-TEST(FrictionCommand, AJointThatWasNotSweptIsAFailureNamingIt) {
+// One test for everything that needs the simulated sweep: each ctest case is its own
+// process, and the sweep is most of its time.
+TEST(FrictionCommand, SweepGivesBothTorquesFrictionAndNamesAJointNotSwept) {
+  {  // commanded torque: the motor side and the link side
+    const YAML::Node j = fit("commanded");
+    EXPECT_NEAR(j["coulomb_pos"].as<double>(), kMotorCoulombPos + kLinkCoulomb, 0.05);
+    EXPECT_NEAR(j["coulomb_neg"].as<double>(), kMotorCoulombNeg - kLinkCoulomb, 0.05);
+    EXPECT_NEAR(j["viscous"].as<double>(), 0.0, 0.1);  // the scene has no viscous friction
+  }
+  {  // torque sensor: the link side and the sensor's bias
+    const YAML::Node j = fit("sensor");
+    const double cp = j["coulomb_pos"].as<double>(), cn = j["coulomb_neg"].as<double>();
+    EXPECT_NEAR(cp, kLinkCoulomb + kSensorBias, 0.03);
+    EXPECT_NEAR(cn, -kLinkCoulomb + kSensorBias, 0.03);
+    // A constant sensor bias shifts both levels alike: it is their mean.
+    EXPECT_NEAR(0.5 * (cp + cn), kSensorBias, 0.01);
+    EXPECT_LT(j["standard_error"]["coulomb_pos"].as<double>(), 0.02);
+  }
+  // A joint that was not swept: a failure naming it.
   const std::string text = sweep_log() + ".j3.txt";
   EXPECT_EQ(run("--robot lwr4 --joint 3 " + sweep_log(), text), 1);
   EXPECT_NE(read(text).find("joint 3: 0 plateau(s) found"), std::string::npos) << read(text);
 }
 
+// The command line is checked before any log is read: no sweep needed.
 TEST(FrictionCommand, BadCommandLinesAreRefusedWithTheirReason) {
-  const std::string text = sweep_log() + ".bad.txt";
-  EXPECT_EQ(run("--robot lwr4 " + sweep_log(), text), 2);
+  const fs::path dir = fs::temp_directory_path() / ("tauguard_friction_bad_" + std::to_string(::getpid()));
+  fs::create_directories(dir);
+  const std::string text = (dir / "bad.txt").string(), log = (dir / "never-read.csv").string();
+  EXPECT_EQ(run("--robot lwr4 " + log, text), 2);
   EXPECT_NE(read(text).find("--joint is required"), std::string::npos) << read(text);
-  EXPECT_EQ(run("--robot lwr4 --joint 9 " + sweep_log(), text), 2);
+  EXPECT_EQ(run("--robot lwr4 --joint 9 " + log, text), 2);
   EXPECT_NE(read(text).find("lwr4 has 7 joints"), std::string::npos) << read(text);
-  EXPECT_EQ(run("--robot lwr4 --joint 1 --torque both " + sweep_log(), text), 2);
+  EXPECT_EQ(run("--robot lwr4 --joint 1 --torque both " + log, text), 2);
   EXPECT_NE(read(text).find("--torque must be sensor or commanded"), std::string::npos) << read(text);
   EXPECT_EQ(run("--robot lwr4 --joint 1 /nonexistent/log.csv", text), 2);
   EXPECT_NE(read(text).find("/nonexistent/log.csv"), std::string::npos) << read(text);
   EXPECT_EQ(run("--help", text), 0);
   EXPECT_NE(read(text).find("Usage: tauguard-friction"), std::string::npos);
+  fs::remove_all(dir);
 }
 
 }  // namespace
