@@ -1,3 +1,4 @@
+#include "scene/median.hpp"
 #include "scene/score.hpp"
 
 #include <algorithm>
@@ -52,12 +53,6 @@ void Scorer::cycle(double t, const std::uint8_t* crossed, bool decision, int dec
 
 namespace {
 
-std::optional<double> median(std::vector<double> v) {
-  if (v.empty()) return std::nullopt;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 }  // namespace
 

@@ -1,3 +1,4 @@
+#include "scene/median.hpp"
 #include "scene/sensitivity.hpp"
 
 #include <algorithm>
@@ -10,12 +11,6 @@
 namespace tauguard::sim {
 namespace {
 
-std::optional<double> median(std::vector<double> v) {
-  if (v.empty()) return std::nullopt;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 std::string fmt(const char* f, double v) {
   char buf[64];
