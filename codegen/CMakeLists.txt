@@ -2,6 +2,7 @@
 add_library(tauguard_codegen STATIC
   expr/graph.cpp expr/evaluate.cpp expr/calculus.cpp
   robot/description.cpp robot/yaml_fields.cpp robot/load_yaml.cpp robot/load_urdf.cpp robot/model_band.cpp
+  robot/identified_parameters.cpp dynamics/identified_model.cpp
   dynamics/vec3.cpp dynamics/symbolic_model.cpp dynamics/base_parameters.cpp
   dynamics/closed_form.cpp dynamics/regressor_pieces.cpp dynamics/derived_model.cpp
   dynamics/model_band.cpp
@@ -17,22 +18,43 @@ add_executable(tauguard-gen tools/tauguard_gen.cpp)
 target_link_libraries(tauguard-gen PRIVATE tauguard_codegen)
 
 # Every shipped robot and its generated model in firmware/generated/<robot>/.
-set(TAUGUARD_ROBOTS lwr4 lwr4_zero_pattern puma560 puma560_shaft CACHE INTERNAL "robots with checked-in generated models")
-set(regen_commands)
-# A robot's model band (robots/<robot>_model_band.yaml), when it has one, is passed
+set(TAUGUARD_ROBOTS lwr4 lwr4_identified lwr4_zero_pattern puma560 puma560_shaft
+    CACHE INTERNAL "robots with checked-in generated models")
+# Robots whose detector model comes from an identification, NAME=DESCRIPTION: the model of
+# robots/DESCRIPTION.yaml with the base parameters of robots/identified/NAME.yaml
+# (tauguard-identify's output; tauguard-gen --parameters, docs/identification.md).
+set(TAUGUARD_IDENTIFIED_ROBOTS "lwr4_identified=lwr4" CACHE INTERNAL "identified robot models and their descriptions")
+# tauguard_generator_inputs(robot args_var): the tauguard-gen arguments that name a shipped
+# robot's inputs (the regenerate target and the drift checks in tests/ use the same). A
+# robot's model band (robots/<description>_model_band.yaml), when it has one, is passed
 # explicitly; one added after configuring is still found by tauguard-gen's default (the
 # file beside the description), so the generated files never silently lack it.
-foreach(robot IN LISTS TAUGUARD_ROBOTS)
-  set(band_args)
-  if(EXISTS ${PROJECT_SOURCE_DIR}/robots/${robot}_model_band.yaml)
-    set(band_args --model-band robots/${robot}_model_band.yaml)
+function(tauguard_generator_inputs robot args_var)
+  set(description ${robot})
+  set(identified)
+  foreach(entry IN LISTS TAUGUARD_IDENTIFIED_ROBOTS)
+    string(REPLACE "=" ";" pair "${entry}")
+    list(GET pair 0 name)
+    if(name STREQUAL robot)
+      list(GET pair 1 description)
+      set(identified --parameters robots/identified/${robot}.yaml --name ${robot})
+    endif()
+  endforeach()
+  set(args --robot robots/${description}.yaml ${identified})
+  if(EXISTS ${PROJECT_SOURCE_DIR}/robots/${description}_model_band.yaml)
+    list(APPEND args --model-band robots/${description}_model_band.yaml)
   endif()
-  list(APPEND regen_commands COMMAND $<TARGET_FILE:tauguard-gen> --quiet --robot robots/${robot}.yaml ${band_args}
-       --out firmware/generated --source-root .)
+  set(${args_var} ${args} PARENT_SCOPE)
+endfunction()
+set(regen_commands)
+foreach(robot IN LISTS TAUGUARD_ROBOTS)
+  tauguard_generator_inputs(${robot} inputs)
+  list(APPEND regen_commands COMMAND $<TARGET_FILE:tauguard-gen> --quiet ${inputs} --out firmware/generated
+       --source-root .)
 endforeach()
 add_custom_target(regenerate ${regen_commands}
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-  COMMENT "Regenerating firmware/generated from robots/*.yaml (with their *_model_band.yaml)"
+  COMMENT "Regenerating firmware/generated from robots/*.yaml (with their *_model_band.yaml and robots/identified/)"
   VERBATIM)
 
 # The detector's low-pass filters (codegen/filters, docs/filters.md): no CAS, so the tool

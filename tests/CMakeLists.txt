@@ -20,6 +20,7 @@ tauguard_test(test_model_vs_kdl codegen/test_model_vs_kdl.cpp)
 tauguard_test(test_base_parameters codegen/test_base_parameters.cpp)
 tauguard_test(test_abs codegen/test_abs.cpp)
 tauguard_test(test_model_band codegen/test_model_band.cpp)
+tauguard_test(test_identified_model codegen/test_identified_model.cpp)
 tauguard_test(test_fixed_point firmware/test_fixed_point.cpp)
 target_link_libraries(test_fixed_point PRIVATE tauguard_fixed)
 tauguard_test(test_trig firmware/test_trig.cpp)
@@ -61,9 +62,9 @@ if(TARGET tauguard_models_double)
 
   # The generator's own drift check, as a user runs it.
   foreach(robot IN LISTS TAUGUARD_ROBOTS)
+    tauguard_generator_inputs(${robot} inputs)
     add_test(NAME generator_check_${robot}
-             COMMAND $<TARGET_FILE:tauguard-gen> --quiet --check --robot robots/${robot}.yaml
-                     --out firmware/generated --source-root .
+             COMMAND $<TARGET_FILE:tauguard-gen> --quiet --check ${inputs} --out firmware/generated --source-root .
              WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   endforeach()
   # The model band is part of the checked input: without it the LWR's files are stale.
@@ -73,6 +74,13 @@ if(TARGET tauguard_models_double)
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(generator_check_needs_model_band PROPERTIES
                        PASS_REGULAR_EXPRESSION "lwr4_model.hpp is out of date with robots/lwr4.yaml;")
+  # An identified parameter file is refused for another robot, naming the file and field.
+  add_test(NAME generator_parameters_for_another_robot
+           COMMAND $<TARGET_FILE:tauguard-gen> --quiet --robot robots/puma560.yaml
+                   --parameters robots/identified/lwr4_identified.yaml
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(generator_parameters_for_another_robot PROPERTIES PASS_REGULAR_EXPRESSION
+                       "robots/identified/lwr4_identified.yaml: robot: 'lwr4', but the description robots/puma560.yaml is 'puma560'")
   add_test(NAME generator_help_describes_model_band COMMAND $<TARGET_FILE:tauguard-gen> --help)
   set_tests_properties(generator_help_describes_model_band PROPERTIES PASS_REGULAR_EXPRESSION "--model-band FILE")
 

@@ -100,6 +100,7 @@ FixedModelFiles emit_fixed_model_files(const dynamics::DerivedModel& m, const Pr
     << ns << "::fx_bounds {\n\n";
   j << "{\n  \"robot\": \"" << m.robot.name << "\",\n  \"input\": \"" << prov.input_label << "\",\n";
   if (!prov.band_label.empty()) j << "  \"model_band_input\": \"" << prov.band_label << "\",\n";
+  if (!prov.parameters_label.empty()) j << "  \"parameters_input\": \"" << prov.parameters_label << "\",\n";
   j << "  \"angle_frac\": " << fixed::kAngleFrac << ",\n  \"sincos_error_bound\": " << fixed::kSinCosError
     << ",\n  \"functions\": [\n";
 

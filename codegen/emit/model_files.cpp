@@ -85,14 +85,20 @@ std::string robot_constants(const dynamics::DerivedModel& m, const Provenance& p
 }  // namespace
 
 std::string regenerate_command(const std::string& input_label, const std::string& band_label,
-                               const std::string& out_label) {
-  return "tauguard-gen --robot " + input_label + (band_label.empty() ? "" : " --model-band " + band_label) + " --out " +
+                               const std::string& out_label, const std::string& parameters_label,
+                               const std::string& name) {
+  return "tauguard-gen --robot " + input_label + (band_label.empty() ? "" : " --model-band " + band_label) +
+         (parameters_label.empty() ? "" : " --parameters " + parameters_label) +
+         (name.empty() ? "" : " --name " + name) + " --out " +
          out_label + " (all robots: cmake --build --preset release --target regenerate)";
 }
 
 std::string input_lines(const Provenance& p) {
   std::string s = "// Input: " + p.input_label + " (FNV-1a 64: " + p.input_digest + ")\n";
   if (!p.band_label.empty()) s += "// Model band: " + p.band_label + " (FNV-1a 64: " + p.band_digest + ")\n";
+  if (!p.parameters_label.empty()) {
+    s += "// Identified parameters: " + p.parameters_label + " (FNV-1a 64: " + p.parameters_digest + ")\n";
+  }
   return s;
 }
 

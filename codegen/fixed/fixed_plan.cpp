@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 
 namespace tauguard::fixed {
@@ -96,8 +97,10 @@ FixedPlan plan_fixed(const expr::Graph& g, const std::vector<expr::Ex>& outputs,
     if (n.op != Op::Const && R > 0 && !(p.error < R)) {
       // Only when a node's error could reach its own size could the stored value leave
       // the range its format was chosen for.
-      throw std::runtime_error("fixed plan: node " + std::to_string(id) + " has error bound " +
-                               std::to_string(p.error) + " not below its range " + std::to_string(R));
+      char what[160];
+      std::snprintf(what, sizeof what, " has error bound %.3g not below its range %.3g (op %d, operands %d %d)", p.error,
+                    R, static_cast<int>(n.op), n.a, n.b);
+      throw std::runtime_error("fixed plan: node " + std::to_string(id) + what);
     }
   }
   return plan;

@@ -84,6 +84,7 @@ std::optional<int> param_from_name(const std::string& s) {
 }
 
 std::array<double, kParamsPerLink> Link::classical() const {
+  if (identified_classical) return *identified_classical;
   // Inertia about the link origin by the parallel-axis theorem: I_O = I_c + m (c'c 1 - c c').
   const Eigen::Matrix3d I =
       inertia_com + mass * (com.squaredNorm() * Eigen::Matrix3d::Identity() - com * com.transpose());

@@ -74,6 +74,11 @@ struct Link {
   // Set when the description declares this link's inertia lumped (not a rigid body):
   // then only m >= 0 and a positive semi-definite inertia are required.
   std::optional<std::string> lumped_reason;
+  // Set for a model made from identified base parameters (dynamics/identified_model.hpp):
+  // the classical parameters exactly as solved, which classical() then returns as they are
+  // (mass, com and inertia_com hold their rigid-body reading; converting back and forth
+  // would leave 1e-19 where the identification has an exact zero).
+  std::optional<std::array<double, kParamsPerLink>> identified_classical;
 
   // The 11 classical parameters [XX XY XZ YY YZ ZZ MX MY MZ M Ia].
   std::array<double, kParamsPerLink> classical() const;

@@ -1,17 +1,21 @@
 // tauguard-gen: robot description -> base parameters, model summary and generated C++.
+#include <cctype>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "dynamics/derived_model.hpp"
+#include "dynamics/identified_model.hpp"
 #include "emit/fixed_model_files.hpp"
 #include "emit/model_files.hpp"
 #include "emit/summary.hpp"
 #include "dynamics/model_band.hpp"
+#include "robot/identified_parameters.hpp"
 #include "robot/load.hpp"
 #include "robot/model_band.hpp"
 
@@ -39,6 +43,18 @@ options:
                          file exists (none for URDF). The file and its digest go into the
                          banner, so --check reports a changed band file as drift.
   --no-model-band        no model band, even when X_model_band.yaml exists
+  --parameters FILE      the detector's model from an identification (tauguard-identify's
+                         tauguard-identification-1 file for this robot) instead of the
+                         description's parameters: the regrouped, unidentifiable and
+                         known-zero classical parameters keep the description's values and
+                         the others are solved so that the base parameters are the file's
+                         (docs/identification.md, "From the parameter file to the
+                         detector"); a 'commanded' fit's friction replaces the description's.
+                         The model band file is still the description's (its B_theta
+                         applies to the identified values). The file and its digest go into
+                         the banner.
+  --name NAME            the generated robot's name (namespace, folder, file names); with
+                         --parameters the default is <robot>_identified
   --out DIR              write DIR/<robot>/<robot>_model.{hpp,cpp} (double),
                          <robot>_model_fx.{hpp,cpp} (fixed point: the .cpp has the functions
                          the detector calls, <robot>_model_fx_aux.cpp the others),
@@ -64,7 +80,7 @@ std::string read_file(const fs::path& p) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string robot_path, overrides, out_dir, source_root = ".", band_path;
+  std::string robot_path, overrides, out_dir, source_root = ".", band_path, parameters_path, name;
   bool check = false, quiet = false, no_band = false;
   std::vector<std::string> args(argv + 1, argv + argc);
   for (std::size_t i = 0; i < args.size(); ++i) {
@@ -85,6 +101,10 @@ int main(int argc, char** argv) {
       overrides = value();
     } else if (a == "--model-band") {
       band_path = value();
+    } else if (a == "--parameters") {
+      parameters_path = value();
+    } else if (a == "--name") {
+      name = value();
     } else if (a == "--no-model-band") {
       no_band = true;
     } else if (a == "--out") {
@@ -112,17 +132,40 @@ int main(int argc, char** argv) {
     const std::string beside = robot::default_model_band_path(robot_path);
     if (!beside.empty() && fs::exists(beside)) band_path = beside;
   }
+  if (!name.empty()) {
+    bool ok = std::isalpha(static_cast<unsigned char>(name[0])) != 0;
+    for (char c : name) ok = ok && (std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_');
+    if (!ok) {
+      std::cerr << "tauguard-gen: --name '" << name << "': a C++ identifier is needed (letters, digits, _)\n";
+      return 2;
+    }
+  }
   if (check && out_dir.empty()) {
     std::cerr << "tauguard-gen: --check needs --out\n";
     return 2;
   }
   try {
     const bool urdf = robot_path.size() > 5 && robot_path.substr(robot_path.size() - 5) == ".urdf";
-    const robot::RobotDescription robot = urdf ? robot::load_urdf(robot_path, overrides) : robot::load_yaml(robot_path);
+    robot::RobotDescription robot = urdf ? robot::load_urdf(robot_path, overrides) : robot::load_yaml(robot_path);
     dynamics::DerivedModel model = dynamics::derive(robot);
-    if (!band_path.empty()) {
-      const robot::ModelBand band = robot::load_model_band(band_path, robot, model.base.independent.size());
-      dynamics::add_model_band(model, band);
+    // The band file belongs to the description (its robot field names it), whichever
+    // parameters the model is made with.
+    std::optional<robot::ModelBand> band;
+    if (!band_path.empty()) band = robot::load_model_band(band_path, robot, model.base.independent.size());
+    if (!parameters_path.empty()) {
+      if (name.empty()) name = robot.name + "_identified";
+      const dynamics::IdentifiedModel identified = dynamics::with_identified_parameters(
+          robot, model.base, robot::load_identified_parameters(parameters_path), name);
+      for (const auto& w : identified.warnings) std::cerr << "tauguard-gen: " << parameters_path << ": " << w << "\n";
+      robot = identified.robot;
+      model = dynamics::derive(robot);
+    } else if (!name.empty()) {
+      robot.name = name;
+      model.robot.name = name;
+    }
+    if (band) {
+      band->robot = robot.name;  // checked against the description above; the model may be renamed
+      dynamics::add_model_band(model, *band);
     }
     if (!quiet) {
       emit::print_summary(std::cout, model);
@@ -147,7 +190,12 @@ int main(int argc, char** argv) {
       prov.band_label = label(band_path);
       prov.band_digest = emit::fnv1a64_hex(read_file(band_path));
     }
-    prov.command = emit::regenerate_command(prov.input_label, prov.band_label, label(out_dir));
+    if (!parameters_path.empty()) {
+      prov.parameters_label = label(parameters_path);
+      prov.parameters_digest = emit::fnv1a64_hex(read_file(parameters_path));
+    }
+    prov.command = emit::regenerate_command(prov.input_label, prov.band_label, label(out_dir), prov.parameters_label,
+                                            name.empty() ? "" : robot.name);
     const emit::ModelFiles files = emit::emit_model_files(model, prov);
     const emit::FixedModelFiles fixed_files = emit::emit_fixed_model_files(model, prov);
     const fs::path dir = fs::path(out_dir) / robot.name;
@@ -161,7 +209,8 @@ int main(int argc, char** argv) {
         const fs::path p = dir / name;
         if (!fs::exists(p) || read_file(p) != *text) {
           std::cerr << "tauguard-gen: " << p.generic_string() << " is out of date with " << robot_path
-                    << (band_path.empty() ? std::string() : " and " + band_path) << "; regenerate with: cmake --build --preset release --target regenerate\n";
+                    << (band_path.empty() ? std::string() : " and " + band_path)
+                    << (parameters_path.empty() ? std::string() : " and " + parameters_path) << "; regenerate with: cmake --build --preset release --target regenerate\n";
           ++stale;
         }
       }

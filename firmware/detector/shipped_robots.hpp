@@ -8,14 +8,17 @@
 #pragma once
 
 #include "detector/defaults/lwr4.hpp"
+#include "detector/defaults/lwr4_identified.hpp"
 #include "detector/defaults/puma560.hpp"
 #include "detector/defaults/puma560_shaft.hpp"
 #include "detector/models/lwr4.hpp"
+#include "detector/models/lwr4_identified.hpp"
 #include "detector/models/puma560.hpp"
 #include "detector/models/puma560_shaft.hpp"
 
 #define TAUGUARD_SHIPPED_ROBOTS(X)                                 \
   X(lwr4, ::tauguard::detector::defaults::kLwr4Defaults)          \
+  X(lwr4_identified, ::tauguard::detector::defaults::kLwr4IdentifiedDefaults) \
   X(puma560, ::tauguard::detector::defaults::kPuma560Defaults)    \
   X(puma560_shaft, ::tauguard::detector::defaults::kPuma560ShaftDefaults)
 

@@ -57,7 +57,7 @@ TEST_P(GeneratedDrift, CheckedInFilesEqualFreshOutput) {
 TEST(GeneratedDrift, ChangedInputChangesTheOutput) {
   // The check can fail: a perturbed mass must give different code.
   auto robot = robot::load_yaml(test::source_path("robots/puma560.yaml"));
-  emit::Provenance p{"robots/puma560.yaml", "x", "y", "", ""};
+  emit::Provenance p{"robots/puma560.yaml", "x", "y", "", "", "", ""};
   const auto before = emit::emit_model_files(dynamics::derive(robot), p);
   robot.links[2].mass *= 1.01;
   const auto after = emit::emit_model_files(dynamics::derive(robot), p);
@@ -74,7 +74,7 @@ TEST(GeneratedDrift, ChangedModelBandChangesTheOutput) {
     auto m = dynamics::derive(robot);
     dynamics::add_model_band(m, robot::load_model_band_string(band_text, path, robot, m.base.independent.size()));
     emit::Provenance p{"robots/puma560.yaml", "x", "y", "robots/puma560_model_band.yaml",
-                       emit::fnv1a64_hex(band_text)};
+                       emit::fnv1a64_hex(band_text), "", ""};
     return std::make_pair(emit::emit_model_files(m, p), emit::emit_fixed_model_files(m, p));
   };
   const auto before = emit_with(text);

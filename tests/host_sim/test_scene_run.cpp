@@ -162,7 +162,7 @@ TEST(SceneRun, ShaftSceneRunsTheModelThatHoldsTheShaft) {
 // A scene picks its detector by the robot's name from detector/shipped_robots.hpp; a robot
 // with a description but no detector model is refused with the list that is built.
 TEST(SceneRun, RobotWithoutADetectorIsRefusedNamingTheBuiltOnes) {
-  EXPECT_STREQ(supported_robots(), "lwr4, puma560, puma560_shaft");
+  EXPECT_STREQ(supported_robots(), "lwr4, lwr4_identified, puma560, puma560_shaft");
   std::ifstream in(kRoot + "/host_sim/scenes/ci-short-lwr.yaml");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const std::string robot = "robot: ../../robots/lwr4.yaml\n";
@@ -176,9 +176,46 @@ TEST(SceneRun, RobotWithoutADetectorIsRefusedNamingTheBuiltOnes) {
   } catch (const SceneError& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find("'lwr4_zero_pattern'"), std::string::npos) << m;
-    EXPECT_NE(m.find("supported: lwr4, puma560, puma560_shaft"), std::string::npos) << m;
+    EXPECT_NE(m.find("supported: lwr4, lwr4_identified, puma560, puma560_shaft"), std::string::npos) << m;
   }
   std::filesystem::remove(path);
+}
+
+// detector.model (tauguard-sim --detector-model): the plant from the scene's robot, the
+// detector from another generated model. On the true LWR (no model error), in the first 8
+// collision-free seconds of the CI scene, the identified model's r_s is within the
+// identification's few-hundredths of a newton metre of the true model's, and far closer
+// to it than a 2 % error in every inertial parameter makes it.
+TEST(SceneRun, DetectorModelRunsTheIdentifiedModelOnTheTruePlant) {
+  SceneSpec s = load_scene(kRoot + "/host_sim/scenes/ci-short-lwr.yaml");
+  RunOptions o = quiet();
+  o.duration_s = 8.0;
+  auto worst_gap = [&](const SceneSpec& a, const SceneSpec& b) {
+    const RunResult ra = run_scene(a, o), rb = run_scene(b, o);
+    EXPECT_EQ(ra.trace.samples().size(), rb.trace.samples().size());
+    double worst = 0;
+    for (std::size_t k = 0; k < std::min(ra.trace.samples().size(), rb.trace.samples().size()); ++k) {
+      if (ra.trace.samples()[k].t < 0.3) continue;  // the observers' start
+      for (int j = 0; j < 7; ++j) {
+        worst = std::max(worst, std::abs(static_cast<double>(ra.trace.samples()[k].r_s[static_cast<std::size_t>(j)]) -
+                                         rb.trace.samples()[k].r_s[static_cast<std::size_t>(j)]));
+      }
+    }
+    return worst;
+  };
+  SceneSpec truth = s;
+  truth.inertial_error = 0;
+  truth.friction_error = 0;
+  SceneSpec identified = truth;
+  identified.robot = "lwr4_identified";
+  SceneSpec erroneous = s;  // the scene's own 2 % model error, in the plant
+  erroneous.friction_error = 0;
+  const double identified_gap = worst_gap(truth, identified), error_gap = worst_gap(truth, erroneous);
+  EXPECT_GT(identified_gap, 0.0);  // a different model ran
+  EXPECT_LT(identified_gap, 0.05);  // 0.0053 N m when written
+  EXPECT_LT(identified_gap, 0.1 * error_gap) << identified_gap << " vs " << error_gap;  // 0.58 N m
+  std::printf("[          ] largest r_s difference to the true model: identified %.4f N m, 2 %% error %.4f N m\n",
+              identified_gap, error_gap);
 }
 
 // Flexible joints (eq. 2.1) from the scene file: the CI scene with joint springs between

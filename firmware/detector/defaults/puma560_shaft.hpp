@@ -9,6 +9,7 @@
 #pragma once
 
 #include "detector/defaults/puma560.hpp"
+#include "detector/defaults/same_constants.hpp"
 #include "puma560_shaft/puma560_shaft_model.hpp"
 
 namespace tauguard::detector::defaults {
@@ -16,23 +17,21 @@ namespace tauguard::detector::defaults {
 namespace puma560_shaft_check {
 namespace a = ::tauguard::generated::puma560;
 namespace b = ::tauguard::generated::puma560_shaft;
-template <class T>
-constexpr bool same(const T (&x)[6], const T (&y)[6]) {
-  for (int j = 0; j < 6; ++j) {
-    if (x[j] != y[j]) return false;
-  }
-  return true;
-}
-static_assert(same(a::kCoulombPositive, b::kCoulombPositive) && same(a::kCoulombNegative, b::kCoulombNegative) &&
-              same(a::kViscous, b::kViscous));
-static_assert(same(a::kHasLuGre, b::kHasLuGre));
-static_assert(same(a::kLuGreSigma0, b::kLuGreSigma0) && same(a::kLuGreSigma1, b::kLuGreSigma1) &&
-              same(a::kLuGreSigma2, b::kLuGreSigma2) && same(a::kLuGreCoulomb, b::kLuGreCoulomb) &&
-              same(a::kLuGreStiction, b::kLuGreStiction) &&
-              same(a::kLuGreStribeckVelocity, b::kLuGreStribeckVelocity));
-static_assert(same(a::kPositionMin, b::kPositionMin) && same(a::kPositionMax, b::kPositionMax) &&
-              same(a::kTorqueLimit, b::kTorqueLimit) && same(a::kVelocityLimit, b::kVelocityLimit) &&
-              same(a::kAccelerationLimit, b::kAccelerationLimit));
+static_assert(same_constants(a::kCoulombPositive, b::kCoulombPositive));
+static_assert(same_constants(a::kCoulombNegative, b::kCoulombNegative));
+static_assert(same_constants(a::kViscous, b::kViscous));
+static_assert(same_constants(a::kHasLuGre, b::kHasLuGre));
+static_assert(same_constants(a::kLuGreSigma0, b::kLuGreSigma0));
+static_assert(same_constants(a::kLuGreSigma1, b::kLuGreSigma1));
+static_assert(same_constants(a::kLuGreSigma2, b::kLuGreSigma2));
+static_assert(same_constants(a::kLuGreCoulomb, b::kLuGreCoulomb));
+static_assert(same_constants(a::kLuGreStiction, b::kLuGreStiction));
+static_assert(same_constants(a::kLuGreStribeckVelocity, b::kLuGreStribeckVelocity));
+static_assert(same_constants(a::kPositionMin, b::kPositionMin));
+static_assert(same_constants(a::kPositionMax, b::kPositionMax));
+static_assert(same_constants(a::kTorqueLimit, b::kTorqueLimit));
+static_assert(same_constants(a::kVelocityLimit, b::kVelocityLimit));
+static_assert(same_constants(a::kAccelerationLimit, b::kAccelerationLimit));
 }  // namespace puma560_shaft_check
 
 inline constexpr Parameters<6> kPuma560ShaftDefaults = kPuma560Defaults;
