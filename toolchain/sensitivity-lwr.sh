@@ -23,6 +23,8 @@
 #                  double twin, the arithmetic tauguard-calibrate replays when it chooses
 #                  the margins; SIM_ARGS= evaluates the fixed-point build, docs/sensitivity.md
 #                  says what changes)
+#   DETECTOR_MODEL if set, the generated model the detector runs in all three campaigns
+#                  (tauguard-sim --detector-model; e.g. lwr4_identified: docs/identification.md)
 #   NO_BUILD=1     do not build (the programs must exist)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -34,6 +36,7 @@ validate=${VALIDATE:-host_sim/scenes/sensitivity-lwr-validate.yaml}
 validate_seed=(${VALIDATE_SEED:+--seed "$VALIDATE_SEED"})
 margins=${MARGINS:-0.1 0.2 0.3 0.5 1 2 4}
 read -r -a sim_args <<<"${SIM_ARGS---double}"
+model_args=(${DETECTOR_MODEL:+--detector-model "$DETECTOR_MODEL"})
 if [ -z "${NO_BUILD:-}" ]; then
   if [ "$build" = build/release ] && [ ! -f build/release/build.ninja ]; then
     bash toolchain/install-deps.sh
@@ -56,12 +59,12 @@ rm -rf "$out"
 mkdir -p "$out"
 
 echo "==== 1. training logs: $train (its own seed), collision-free runs"
-"$sim" "$train" --quiet --no-plots --out "$out/train" --log "$out/train-logs" | grep -E "^logs:|times real time"
+"$sim" "$train" "${model_args[@]}" --quiet --no-plots --out "$out/train" --log "$out/train-logs" | grep -E "^logs:|times real time"
 logs=("$out"/train-logs/*.csv)
 
 echo
 echo "==== 2. validation logs: $validate ${validate_seed[*]} (other motion and noise, the same robot)"
-"$sim" "$validate" "${validate_seed[@]}" --quiet --no-plots --out "$out/validate" --log "$out/validate-logs" |
+"$sim" "$validate" "${validate_seed[@]}" "${model_args[@]}" --quiet --no-plots --out "$out/validate" --log "$out/validate-logs" |
   grep -E "^logs:|times real time"
 validation=("$out"/validate-logs/*.csv)
 
@@ -75,6 +78,6 @@ grep "outside its band on the evaluation logs at every margin" "$out/sensitivity
 
 echo
 echo "==== 4. evaluation: $eval_campaign --calibration ... --sensitivity"
-"$sim" "$eval_campaign" --calibration "$out/sensitivity-calibration.yaml" --sensitivity --quiet --no-plots \
+"$sim" "$eval_campaign" "${model_args[@]}" --calibration "$out/sensitivity-calibration.yaml" --sensitivity --quiet --no-plots \
   --out "$out/eval" "${sim_args[@]}" | sed -n '/: sensitivity$/,$p'
 echo "results under $out"

@@ -7,10 +7,17 @@
 #   3. tauguard-identify on the 30 minutes, with the thesis's relative-weight elimination and
 #      as plain least squares (--no-elimination);
 #   4. tauguard-identify-validate on both: every parameter against the truth, whether the
-#      truth lies in the reported bound, and the torque prediction error on the held-out log.
+#      truth lies in the reported bound, and the torque prediction error on the held-out log;
+#   5. the detection campaign with the identified model: the LWR's elimination fit is the
+#      checked-in robots/identified/lwr4_identified.yaml, from which tauguard-gen made the
+#      detector model lwr4_identified (the script says whether this run's fit still equals
+#      it); the study of toolchain/sensitivity-lwr.sh on host_sim/scenes/identified-lwr*.yaml
+#      (no model error: the plant is the truth) runs once with the true model in the
+#      detector and once with the identified one, each calibrated on its own logs.
 # The PUMA from its commanded torque (its rotor inertias and friction sit on the motor side
 # of host_sim's torque sensor), the LWR from its torque sensors (Table 2.3 link friction plus
-# the 0.1 N m bias). BUILD_DIR (default build/release) can be set. A few minutes on 2 cores.
+# the 0.1 N m bias). BUILD_DIR (default build/release) can be set; CAMPAIGN=0 skips step 5.
+# About 4 minutes on 2 cores, and 10 more for step 5.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build=${BUILD_DIR:-build/release}
@@ -18,7 +25,7 @@ if [ "$build" = build/release ] && [ ! -f build/release/build.ninja ]; then
   bash toolchain/install-deps.sh
   cmake --preset release >/dev/null
 fi
-cmake --build "$build" --target tauguard-sim tauguard-identify tauguard-identify-validate >/dev/null
+cmake --build "$build" --target tauguard-sim tauguard-identify tauguard-identify-validate tauguard-calibrate >/dev/null
 skip_sim=${SKIP_SIM:-0}  # 1: reuse the logs of a previous run
 out=build/results/validate-identification
 mkdir -p "$out"
@@ -48,3 +55,19 @@ for r in puma lwr; do
   done
 done
 echo "tables: $out/*-validation.txt"
+
+shipped=robots/identified/lwr4_identified.yaml
+if cmp -s "$out/lwr-elimination.yaml" "$shipped"; then
+  echo "==== this run's LWR fit ($out/lwr-elimination.yaml) equals $shipped, the detector model lwr4_identified"
+else
+  echo "==== NOTE: this run's LWR fit differs from $shipped, from which lwr4_identified was generated;"
+  echo "     to ship it: cp $out/lwr-elimination.yaml $shipped and cmake --build $build --target regenerate"
+fi
+[ "${CAMPAIGN:-1}" = 0 ] && exit 0
+for model in lwr4 lwr4_identified; do
+  echo
+  echo "==== detection campaign, detector model $model (host_sim/scenes/identified-lwr.yaml)"
+  DETECTOR_MODEL=$model NO_BUILD=1 BUILD_DIR="$build" OUT="$out/campaign-$model" \
+    TRAIN=host_sim/scenes/identified-lwr-train.yaml VALIDATE=host_sim/scenes/identified-lwr-validate.yaml \
+    EVAL=host_sim/scenes/identified-lwr.yaml bash toolchain/sensitivity-lwr.sh | sed -n '/^==== 4/,$p'
+done

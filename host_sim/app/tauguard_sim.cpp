@@ -41,6 +41,9 @@ Options:
   --double          run the detector's double-precision twin instead of the fixed point
   --calibration F   apply this tauguard-calibration-1 file (from tauguard-calibrate) after the
                     robot's defaults, instead of the scene's detector.calibration
+  --detector-model M  the generated model the detector runs (one of the shipped robots, e.g.
+                    lwr4_identified), instead of the scene's detector.model or its robot
+                    file's; the plant is still the scene's robot
   --log FILE        scenes: write what the detector's Input receives every cycle (t, q,
                     tau_m, tau_s) to FILE as a tauguard-log-1 CSV, for tauguard-calibrate;
                     campaigns: FILE is a directory, and each collision-free run writes
@@ -138,6 +141,7 @@ std::vector<std::string> write_tables(const std::string& out_dir, const tauguard
 
 int run_campaign_command(const std::string& path, std::string out_dir, tauguard::sim::RunOptions opt,
                          std::optional<unsigned long long> seed, int jobs, bool quiet, const std::string& calibration,
+                         const std::string& detector_model,
                          const std::optional<tauguard::sim::SensitivityOptions>& sensitivity) {
   using namespace tauguard::sim;
   CampaignSpec campaign;
@@ -145,6 +149,7 @@ int run_campaign_command(const std::string& path, std::string out_dir, tauguard:
     campaign = load_campaign(path);
     if (seed) campaign.seed = *seed;
     if (!calibration.empty()) campaign.base.calibration_file = calibration;
+    if (!detector_model.empty()) campaign.base.robot = detector_model;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "tauguard-sim: %s\n", e.what());
     return 2;
@@ -233,7 +238,7 @@ int run_can_faults_command(const tauguard::sim::SceneSpec& scene, const std::str
 
 int main(int argc, char** argv) {
   using namespace tauguard::sim;
-  std::string scene_path, out_dir, calibration;
+  std::string scene_path, out_dir, calibration, detector_model;
   RunOptions opt;
   bool plots = true, quiet = false;
   int jobs = 0;
@@ -270,6 +275,12 @@ int main(int argc, char** argv) {
         jobs = static_cast<int>(whole_number(a, value("--jobs"), 1, 4096));
       } else if (a == "--calibration") {
         calibration = value("--calibration");
+      } else if (a == "--detector-model") {
+        detector_model = value("--detector-model");
+        if (!is_shipped_robot(detector_model)) {
+          throw std::invalid_argument("--detector-model: no detector is built for '" + detector_model +
+                                      "'; supported: " + supported_robots());
+        }
       } else if (a == "--log") {
         opt.log_file = value("--log");
       } else if (a == "--bus") {
@@ -348,7 +359,7 @@ int main(int argc, char** argv) {
     if (can_faults > 0) return usage_error("--can-faults is for scenes, not campaign files");
     std::optional<SensitivityOptions> sens;
     if (sensitivity) sens = sensitivity_options;
-    return run_campaign_command(scene_path, out_dir, opt, seed, jobs, quiet, calibration, sens);
+    return run_campaign_command(scene_path, out_dir, opt, seed, jobs, quiet, calibration, detector_model, sens);
   }
   if (sensitivity) return usage_error("--sensitivity is for campaign files: '" + scene_path + "' is a scene");
 
@@ -357,6 +368,7 @@ int main(int argc, char** argv) {
     scene = load_scene(scene_path);
     if (seed) scene.seed = *seed;
     if (!calibration.empty()) scene.calibration_file = calibration;
+    if (!detector_model.empty()) scene.robot = detector_model;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "tauguard-sim: %s\n", e.what());
     return 2;

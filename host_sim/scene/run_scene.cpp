@@ -576,6 +576,14 @@ RunResult dispatch(const SceneSpec& s, const RunOptions& o) {
 
 const char* supported_robots() { return det::kShippedRobotNames; }
 
+bool is_shipped_robot(const std::string& name) {
+#define TAUGUARD_IS(robot, defaults) \
+  if (name == #robot) return true;
+  TAUGUARD_SHIPPED_ROBOTS(TAUGUARD_IS)
+#undef TAUGUARD_IS
+  return false;
+}
+
 RunResult run_scene(const SceneSpec& scene, const RunOptions& options) {
   return options.fixed_point ? dispatch<det::FixedArith>(scene, options) : dispatch<det::DoubleArith>(scene, options);
 }

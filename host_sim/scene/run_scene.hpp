@@ -84,5 +84,7 @@ RunResult run_scene(const SceneSpec& scene, const RunOptions& options);
 
 // Robots that have a generated detector model (firmware/detector/models/).
 const char* supported_robots();
+// Whether run_scene has a detector for the robot (detector model) `name`.
+bool is_shipped_robot(const std::string& name);
 
 }  // namespace tauguard::sim

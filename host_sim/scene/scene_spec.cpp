@@ -175,7 +175,10 @@ SceneSpec parse(const YAML::Node& doc, const std::string& path) {
   }
   if (root.has("detector")) {
     const Field d = root["detector"];
-    d.only_keys({"velocity_filter", "families", "parameters", "combination", "calibration"});
+    d.only_keys({"model", "velocity_filter", "families", "parameters", "combination", "calibration"});
+    // The generated model the detector runs, when it is not the robot file's own (an
+    // identified one, say: tauguard-gen --parameters); the plant is still made from `robot`.
+    if (d.has("model")) s.robot = d["model"].text();
     if (d.has("velocity_filter")) s.velocity_filter = d["velocity_filter"].text();
     if (d.has("calibration")) s.calibration_file = resolve(path, d["calibration"].text());
     if (d.has("families")) {

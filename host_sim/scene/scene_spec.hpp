@@ -41,7 +41,9 @@ struct SceneSpec {
   std::string name;
   std::string description;
   std::string robot_file;  // resolved path
-  std::string robot;       // robot name (one run_scene has a detector for: supported_robots())
+  // The detector's model (one run_scene has a detector for: supported_robots()): the robot
+  // file's stem, or detector.model.
+  std::string robot;
   double control_period_s = 1e-3;
   double duration_s = 0;  // 0: the trajectory's duration plus 1 s
   unsigned long long seed = 1;  // sensor noise, and the model error unless model_seed is set
