@@ -189,8 +189,9 @@ void Plant::reset(const Vec& q0, const Vec& qd0) {
   derivative(t_, State{q_, qd_, z_, theta_, theta_d_}, nullptr, d, out);
   qdd_ = out.qdd;
   tau_J_ = out.tau_J;
+  tau_sensed_ = out.tau_sensed;
   tau_ext_end_ = out.tau_ext;
-  torque_sensor_.reset(tau_J_);
+  torque_sensor_.reset(tau_sensed_);
   sample_measurement();
 }
 
@@ -218,7 +219,9 @@ void Plant::derivative(double t, const State& s, ExternalTorque* ext, Derivative
   d.qd = s.qd;
   d.zdot = zdot;
   if (flexible_) {
-    out.tau_J = K_.cwiseProduct(s.theta - s.q) + D_.cwiseProduct(s.theta_d - s.qd);
+    const Vec spring = K_.cwiseProduct(s.theta - s.q);
+    out.tau_J = spring + D_.cwiseProduct(s.theta_d - s.qd);
+    out.tau_sensed = options_.flexible->sensor == FlexibleJoints::Sensor::kSpring ? spring : out.tau_J;
     out.qdd = model_.forward_dynamics(s.q, s.qd, out.tau_J - tau_fL + out.tau_ext);
     d.theta_d = s.theta_d;
     d.theta_dd = (tau_m_ - out.tau_J - tau_f).cwiseQuotient(B_);
@@ -226,6 +229,7 @@ void Plant::derivative(double t, const State& s, ExternalTorque* ext, Derivative
     out.qdd = model_.forward_dynamics(s.q, s.qd, tau_m_ - tau_f - tau_fL + out.tau_ext);
     // The sensor sits between the rotor (with its inertia and friction) and the link.
     out.tau_J = tau_m_ - rotor_inertia_.cwiseProduct(out.qdd) - tau_f;
+    out.tau_sensed = out.tau_J;
     d.theta_d = s.qd;
     d.theta_dd = out.qdd;
   }
@@ -276,6 +280,7 @@ void Plant::step(const Vec& tau_command, ExternalTorque* ext) {
   derivative(t_, s, ext, d, out);
   qdd_ = out.qdd;
   tau_J_ = out.tau_J;
+  tau_sensed_ = out.tau_sensed;
   tau_ext_end_ = out.tau_ext;
   sample_measurement();
 }
@@ -288,7 +293,7 @@ void Plant::sample_measurement() {
   for (int i = 0; i < n; ++i) measurement_.q_encoder(i) = quantise_angle(q_(i), cpr);
   measurement_.tau_m = motor_.measure(tau_m_);
   if (torque_sensor_.enabled()) {
-    measurement_.tau_s = torque_sensor_.read(tau_J_);
+    measurement_.tau_s = torque_sensor_.read(tau_sensed_);
   } else {
     measurement_.tau_s.reset();
   }

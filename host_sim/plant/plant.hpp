@@ -10,6 +10,9 @@
 //     B theta_dd + tau_J + tau_fr(theta_d, z) = tau_m
 //     M(q) qdd + c + g + tau_fL(qd)           = tau_J + tau_ext
 //     tau_J = K (theta - q) + D (theta_d - qd)
+//   the torque sensor reads that whole tau_J (the thesis's tau_L of eq. 2.1c), or with
+//   FlexibleJoints::sensor = kSpring only the spring K (theta - q) (the thesis's tau_J, so
+//   that tau_L = tau_J + D K^-1 d/dt tau_J and eq. 2.12's elasticity term is in the data).
 //
 // tau_fL is an optional extra link-side Coulomb friction (PlantOptions::link_coulomb).
 #pragma once
@@ -36,6 +39,10 @@ struct FlexibleJoints {
   Vec stiffness;      // K per joint, N m/rad, > 0
   Vec damping;        // D per joint, N m s/rad, >= 0
   Vec motor_inertia;  // B per joint (link side), kg m^2, > 0; replaces the description's Ia
+  // What the joint torque sensor measures: the spring and the damper (the torque that
+  // drives the link), or the spring alone (eq. 2.1's tau_J).
+  enum class Sensor { kSpringAndDamper, kSpring };
+  Sensor sensor = Sensor::kSpringAndDamper;
 };
 
 struct SensorOptions {
@@ -97,7 +104,7 @@ class Plant {
   const Vec& q() const { return q_; }
   const Vec& qd() const { return qd_; }
   const Vec& qdd() const { return qdd_; }          // at the end of the last step
-  const Vec& tau_J() const { return tau_J_; }      // true joint (sensor-side) torque, end of step
+  const Vec& tau_J() const { return tau_J_; }      // true joint torque on the link side, end of step
   const Vec& tau_m() const { return tau_m_; }      // delivered motor torque held in the last step
   const Vec& lugre_z() const { return z_; }        // bristle states (0 for non-LuGre joints)
   const Vec& theta() const { return theta_; }      // motor position (= q when rigid)
@@ -125,7 +132,7 @@ class Plant {
     Vec qd, qdd, zdot, theta_d, theta_dd;
   };
   struct Outputs {
-    Vec tau_J, tau_ext, qdd;
+    Vec tau_J, tau_sensed, tau_ext, qdd;
   };
   void derivative(double t, const State& s, ExternalTorque* ext, Derivative& d, Outputs& out) const;
   void sample_measurement();
@@ -146,6 +153,7 @@ class Plant {
 
   double t_ = 0;
   Vec q_, qd_, qdd_, z_, theta_, theta_d_, tau_J_, tau_m_, tau_ext_end_, tau_ext_mean_;
+  Vec tau_sensed_;  // what the torque sensor sees: tau_J_, or the spring alone (FlexibleJoints::sensor)
   Measurement measurement_;
 };
 

@@ -332,7 +332,9 @@ RunResult run_typed(const SceneSpec& s, const RunOptions& o, const det::Paramete
     };
     po.flexible = FlexibleJoints{vec(s.flexible->stiffness, "stiffness_Nm_per_rad"),
                                  vec(s.flexible->damping, "damping_Nms_per_rad"),
-                                 vec(s.flexible->motor_inertia, "motor_inertia_kgm2")};
+                                 vec(s.flexible->motor_inertia, "motor_inertia_kgm2"),
+                                 s.flexible->sensor_reads_spring_only ? FlexibleJoints::Sensor::kSpring
+                                                                      : FlexibleJoints::Sensor::kSpringAndDamper};
   }
   std::optional<Plant> plant_storage;
   try {

@@ -132,8 +132,13 @@ SceneSpec parse(const YAML::Node& doc, const std::string& path) {
     }
     if (p.has("flexible")) {
       const Field f = p["flexible"];
-      f.only_keys({"stiffness_Nm_per_rad", "damping_Nms_per_rad", "motor_inertia_kgm2"});
+      f.only_keys({"stiffness_Nm_per_rad", "damping_Nms_per_rad", "motor_inertia_kgm2", "sensor"});
       SceneSpec::Flexible flex;
+      if (f.has("sensor")) {
+        const std::string v = f["sensor"].text();
+        if (v != "spring_and_damper" && v != "spring") f["sensor"].fail("must be spring_and_damper or spring, got '" + v + "'");
+        flex.sensor_reads_spring_only = v == "spring";
+      }
       flex.stiffness = number_list(f["stiffness_Nm_per_rad"]);
       flex.damping = number_list(f["damping_Nms_per_rad"]);
       flex.motor_inertia = number_list(f["motor_inertia_kgm2"]);

@@ -66,6 +66,7 @@ struct SceneSpec {
   // (N m s/rad) and motor inertia B (kg m^2, link side, replacing the rotor inertia).
   struct Flexible {
     std::vector<double> stiffness, damping, motor_inertia;
+    bool sensor_reads_spring_only = false;  // plant.flexible.sensor: spring (eq. 2.1's tau_J)
   };
   std::optional<Flexible> flexible;
   std::optional<double> payload_kg;     // point mass at payload_point_m of the last link

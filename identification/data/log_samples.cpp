@@ -69,7 +69,7 @@ Samples prepare_samples(const calibration::Log& log, const RobotModel& robot, co
   Samples s;
   s.source = log.file;
   s.dof = n;
-  std::vector<std::vector<double>> q(n), qd(n), qdd(n), tau(n);
+  std::vector<std::vector<double>> q(n), qd(n), qdd(n), tau(n), tau_dot(n);
   std::vector<double> column(static_cast<std::size_t>(rows));
   for (int j = 0; j < n; ++j) {
     for (int k = 0; k < rows; ++k) column[static_cast<std::size_t>(k)] = log.q[static_cast<std::size_t>(k * n + j)];
@@ -79,6 +79,9 @@ Samples prepare_samples(const calibration::Log& log, const RobotModel& robot, co
     qdd[j] = d.qdd;
     for (int k = 0; k < rows; ++k) column[static_cast<std::size_t>(k)] = tau_raw[static_cast<std::size_t>(k * n + j)];
     tau[j] = zero_phase_filter(column, lp);
+    // d/dt of the filtered torque, for eq. 2.12's elasticity columns (the same central
+    // difference as qd, so that it stays aligned with q's derivatives).
+    tau_dot[j] = central_differences(tau[j], log.header.control_period_s).qd;
   }
   for (int k = edge; k < rows - edge; k += o.downsample) {
     s.t.push_back(log.t[static_cast<std::size_t>(k)]);
@@ -87,6 +90,7 @@ Samples prepare_samples(const calibration::Log& log, const RobotModel& robot, co
       s.qd.push_back(qd[j][static_cast<std::size_t>(k - 1)]);  // derivatives start at sample 1
       s.qdd.push_back(qdd[j][static_cast<std::size_t>(k - 1)]);
       s.tau.push_back(tau[j][static_cast<std::size_t>(k)]);
+      s.tau_dot.push_back(tau_dot[j][static_cast<std::size_t>(k - 1)]);
     }
   }
   return s;

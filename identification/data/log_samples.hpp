@@ -2,7 +2,7 @@
 // source chosen (joint torque sensors tau_s, or the commanded tau_m), raw torques checked
 // for clipping at the robot's limits, then q and the torques zero-phase filtered with the
 // same low-pass (so that they stay aligned), qd and qdd by central differences of the
-// filtered q, the ends dropped (where the filter had no data on one side) and the rest
+// filtered q (and d/dt tau of the filtered torque), the ends dropped (where the filter had no data on one side) and the rest
 // down-sampled. Every rejection names the file, the line, the column and the value.
 #pragma once
 
@@ -32,6 +32,7 @@ struct Samples {
   int dof = 0;
   std::vector<double> t;                // s
   std::vector<double> q, qd, qdd, tau;  // row-major [k * dof + j]
+  std::vector<double> tau_dot;          // d/dt of the filtered tau, same layout (eq. 2.12)
   int count() const { return static_cast<int>(t.size()); }
 };
 

@@ -78,6 +78,17 @@ std::string parameter_file_text(const ParameterFileInput& in) {
     }
   }
   y << YAML::EndSeq;
+  if (l.elasticity) {
+    // Eq. 2.12's D_j / K_j in s: the joint's damping over its stiffness.
+    y << YAML::Key << "elasticity" << YAML::Value << YAML::BeginSeq;
+    for (int j = 0; j < l.dof; ++j) {
+      y << YAML::BeginMap << YAML::Key << "joint" << YAML::Value << j + 1;
+      y << YAML::Key << "damping_over_stiffness" << YAML::Value << YAML::BeginMap;
+      value_entry(y, r, l.elasticity_column(j), in.confidence_sigmas);
+      y << YAML::EndMap << YAML::EndMap;
+    }
+    y << YAML::EndSeq;
+  }
   y << YAML::EndMap;
   return std::string(y.c_str()) + "\n";
 }

@@ -1,6 +1,7 @@
 #include "regression/column_layout.hpp"
 
 #include <cmath>
+#include <stdexcept>
 
 namespace tauguard::identification {
 
@@ -17,17 +18,21 @@ int ColumnLayout::coulomb_negative_column(int j) const {
 int ColumnLayout::viscous_column(int j) const {
   return friction.viscous ? base + j * per_joint(*this) + (friction.coulomb ? 2 : 0) : -1;
 }
+int ColumnLayout::elasticity_column(int j) const { return elasticity ? base + dof * per_joint(*this) + j : -1; }
+
 int ColumnLayout::friction_joint(int column) const {
   const int k = per_joint(*this);
-  if (column < base || k == 0) return -1;
+  if (column < base) return -1;
+  if (column >= base + dof * k) return elasticity && column < base + dof * (k + 1) ? column - base - dof * k : -1;
   return (column - base) / k;
 }
 
-ColumnLayout make_layout(const RobotModel& robot, const FrictionColumns& friction) {
+ColumnLayout make_layout(const RobotModel& robot, const FrictionColumns& friction, bool elasticity) {
   ColumnLayout l;
   l.dof = robot.dof;
   l.base = robot.base_parameters;
   l.friction = friction;
+  l.elasticity = elasticity;
   l.names = robot.base_names;
   for (int j = 1; j <= robot.dof; ++j) {
     if (friction.coulomb) {
@@ -36,11 +41,17 @@ ColumnLayout make_layout(const RobotModel& robot, const FrictionColumns& frictio
     }
     if (friction.viscous) l.names.push_back("Fv" + std::to_string(j));
   }
+  if (elasticity) {
+    for (int j = 1; j <= robot.dof; ++j) l.names.push_back("DK" + std::to_string(j));
+  }
   return l;
 }
 
 void regressor_rows(const RobotModel& robot, const ColumnLayout& layout, const double* q, const double* qd,
-                    const double* qdd, double* out) {
+                    const double* qdd, double* out, const double* tau_dot) {
+  if (layout.elasticity && tau_dot == nullptr) {
+    throw std::invalid_argument("regressor_rows: the elasticity columns need d/dt tau_J");
+  }
   const int n = layout.dof, nb = layout.base, p = layout.columns();
   // Y_b is written compactly first, then spread to the wider rows from the last row back
   // (row r of Y_b never overlaps a later row's new place).
@@ -58,6 +69,7 @@ void regressor_rows(const RobotModel& robot, const ColumnLayout& layout, const d
       if (qd[j] < -layout.friction.velocity_deadband) row[layout.coulomb_negative_column(j)] = 1.0;
     }
     if (layout.friction.viscous) row[layout.viscous_column(j)] = qd[j];
+    if (layout.elasticity) row[layout.elasticity_column(j)] = -tau_dot[j];
   }
 }
 

@@ -41,7 +41,10 @@ Options:
   --deadband V            |qd| at or below V rad/s selects no Coulomb column (default 0.001)
   --min-speed V           a joint's equations slower than V rad/s are left out: its
                           filtered Coulomb step follows no model there (default 0.1)
-  --keep-friction         never eliminate friction columns
+  --elasticity            the joint-elasticity term of eq. 2.12: a column D_j / K_j (s)
+                          per joint times -d/dt of the filtered joint torque, for the
+                          torque sensors of flexible joints (needs --torque sensor)
+  --keep-friction         never eliminate friction (and elasticity) columns
   --confidence-sigmas K   bounds in the file are K standard errors (default 3)
   --quiet                 no report, only the file
   --help                  this text
@@ -128,6 +131,8 @@ IdentifyOptions parse_identify_options(int argc, char** argv) {
       o.friction.velocity_deadband = number(a, value());
     } else if (a == "--min-speed") {
       o.rows.min_speed = number(a, value());
+    } else if (a == "--elasticity") {
+      o.elasticity = true;
     } else if (a == "--keep-friction") {
       o.keep_friction = true;
     } else if (a == "--confidence-sigmas") {
@@ -143,6 +148,9 @@ IdentifyOptions parse_identify_options(int argc, char** argv) {
   if (o.help) return o;
   if (o.robot.empty()) throw UsageError("--robot is required (lwr4 or puma560)");
   if (o.logs.empty()) throw UsageError("no log given");
+  if (o.elasticity && o.preparation.torque != TorqueSource::sensor) {
+    throw UsageError("--elasticity needs --torque sensor: eq. 2.12's term is d/dt of the joint torque sensor's reading");
+  }
   return o;
 }
 

@@ -28,6 +28,7 @@ struct IdentifyOptions {
   EliminationOptions elimination;
   bool eliminate = true;
   bool keep_friction = false;  // friction columns are never eliminated
+  bool elasticity = false;     // eq. 2.12's D_j / K_j columns (torque-sensor data only)
   double segment_s = 60.0;      // meta-analysis segment length (the thesis: one minute)
   double confidence_sigmas = 3.0;
   bool help = false;

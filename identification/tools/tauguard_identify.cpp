@@ -43,6 +43,8 @@ std::vector<RegressionAccumulator> segment_accumulators(const IdentifyOptions& o
         seg.qd.insert(seg.qd.end(), all.qd.begin() + static_cast<long>(at), all.qd.begin() + static_cast<long>(at + n));
         seg.qdd.insert(seg.qdd.end(), all.qdd.begin() + static_cast<long>(at), all.qdd.begin() + static_cast<long>(at + n));
         seg.tau.insert(seg.tau.end(), all.tau.begin() + static_cast<long>(at), all.tau.begin() + static_cast<long>(at + n));
+        seg.tau_dot.insert(seg.tau_dot.end(), all.tau_dot.begin() + static_cast<long>(at),
+                           all.tau_dot.begin() + static_cast<long>(at + n));
       }
       segments.emplace_back(layout.columns(), robot.dof);
       accumulate_samples(robot, layout, seg, segments.back(), o.rows);
@@ -53,7 +55,7 @@ std::vector<RegressionAccumulator> segment_accumulators(const IdentifyOptions& o
 
 int run(const IdentifyOptions& o) {
   const RobotModel& robot = robot_model(o.robot);
-  const ColumnLayout layout = make_layout(robot, o.friction);
+  const ColumnLayout layout = make_layout(robot, o.friction, o.elasticity);
   std::vector<RegressionAccumulator> segments = segment_accumulators(o, robot, layout);
 
   const SegmentFits meta = meta_analysis(segments, layout.names);

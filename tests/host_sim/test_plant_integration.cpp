@@ -233,5 +233,41 @@ TEST(Flexible, SettlesWithSpringCarryingGravity) {
   }
 }
 
+// The sensor of a flexible joint reads the spring and the damper by default (the torque
+// that drives the link, eq. 2.1c's tau_L) or, with Sensor::kSpring, the spring alone (eq.
+// 2.1's tau_J). The choice changes the reading only, never the motion.
+TEST(Flexible, SensorReadsTheSpringAloneWhenAsked) {
+  const auto robot = test::shipped_robot("lwr4");
+  Vec q0(7);
+  q0 << 0, 0.6, 0, -0.9, 0, 0.5, 0;
+  PlantOptions o;
+  o.sensors.encoder.counts_per_revolution = 0;
+  const Vec K = Vec::Constant(7, 5000.0);
+  const Mat M = RigidBody(robot).mass_matrix(q0);
+  Vec D(7);  // about half of critical damping on each joint's own inertia, as above
+  for (int i = 0; i < 7; ++i) D(i) = std::sqrt(K(i) * M(i, i));
+  o.flexible = FlexibleJoints{K, D, Vec::Constant(7, 0.5), FlexibleJoints::Sensor::kSpringAndDamper};
+  PlantOptions spring_only = o;
+  spring_only.flexible->sensor = FlexibleJoints::Sensor::kSpring;
+  Plant a(robot, o), b(robot, spring_only);
+  a.reset(q0, Vec::Zero(7));
+  b.reset(q0, Vec::Zero(7));
+  double damper_seen = 0;
+  for (int k = 0; k < 500; ++k) {
+    Vec u = a.model().gravity(a.q());
+    u(1) += 3.0 * std::sin(0.02 * k);  // keep joint 2 moving against its spring
+    a.step(u, nullptr);
+    b.step(u, nullptr);
+    ASSERT_EQ(a.q(), b.q());  // bit for bit the same motion
+    const Vec spring = K.cwiseProduct(b.theta() - b.q());
+    const Vec damper = D.cwiseProduct(b.theta_d() - b.qd());
+    EXPECT_LT((*b.measure().tau_s - spring).norm(), 1e-9);
+    EXPECT_LT((*a.measure().tau_s - spring - damper).norm(), 1e-9);
+    EXPECT_LT((a.tau_J() - spring - damper).norm(), 1e-9);  // tau_J() is the link's torque either way
+    damper_seen = std::max(damper_seen, damper.cwiseAbs().maxCoeff());
+  }
+  EXPECT_GT(damper_seen, 1e-3);  // the two readings really differed
+}
+
 }  // namespace
 }  // namespace tauguard::sim

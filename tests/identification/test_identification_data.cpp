@@ -60,7 +60,8 @@ TEST(IdentificationData, CentralDifferencesAreSecondOrderAccurate) {
 
 // A 1 kHz log of the PUMA following sums of sines, torques from the true model, friction
 // and noise.
-calibration::Log simulated_log(const RobotModel& robot, double seconds, double noise, unsigned seed) {
+calibration::Log simulated_log(const RobotModel& robot, double seconds, double noise, unsigned seed,
+                               bool friction = true) {
   calibration::Log log;
   log.file = "simulated.csv";
   log.header.robot = robot.name;
@@ -93,7 +94,8 @@ calibration::Log simulated_log(const RobotModel& robot, double seconds, double n
     robot.inverse_dynamics(q.data(), qd.data(), qdd.data(), tau.data());
     log.t.push_back(t);
     for (int j = 0; j < n; ++j) {
-      const double fr = (qd[j] > 0 ? robot.coulomb_positive[j] : robot.coulomb_negative[j]) + robot.viscous[j] * qd[j];
+      const double fr = !friction ? 0.0
+                        : (qd[j] > 0 ? robot.coulomb_positive[j] : robot.coulomb_negative[j]) + robot.viscous[j] * qd[j];
       log.q.push_back(q[j]);
       log.tau_m.push_back(tau[j] + fr);
       log.tau_s.push_back(tau[j] + fr + g(rng));
@@ -137,6 +139,90 @@ TEST(IdentificationData, SimulatedLogGivesTheTrueTorqueModel) {
   // Friction of the big joints to a few percent.
   EXPECT_NEAR(fit.estimate[layout.coulomb_positive_column(0)], robot.coulomb_positive[0], 0.02 * robot.coulomb_positive[0]);
   EXPECT_NEAR(fit.estimate[layout.viscous_column(1)], robot.viscous[1], 0.02 * robot.viscous[1]);
+}
+
+// The log's tau_s replaced by the torque a flexible joint's sensor reads (eq. 2.1): the
+// spring's tau_J, where the link is driven by tau_L = tau_J + D K^-1 d/dt tau_J (eq. 2.1c)
+// and tau_L is the log's noise-free tau_m. Solved exactly for tau_L linear within each
+// millisecond, with D_j / K_j = c[j], and 0.02 N m of noise added.
+void make_flexible_sensor(calibration::Log& log, const std::vector<double>& c, unsigned seed) {
+  const int n = log.header.dof;
+  const double T = log.header.control_period_s;
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> noise(0.0, 0.02);
+  std::vector<double> tau_J(log.tau_m.begin(), log.tau_m.begin() + n);  // starts in equilibrium
+  for (std::size_t k = 0; k < log.t.size(); ++k) {
+    for (int j = 0; j < n; ++j) {
+      const std::size_t at = k * static_cast<std::size_t>(n) + static_cast<std::size_t>(j);
+      if (k > 0) {
+        const double cj = c[static_cast<std::size_t>(j)], l0 = log.tau_m[at - static_cast<std::size_t>(n)],
+                     l1 = log.tau_m[at], slope = (l1 - l0) / T;
+        double& x = tau_J[static_cast<std::size_t>(j)];
+        x = l1 - cj * slope + (x - l0 + cj * slope) * std::exp(-T / cj);
+      }
+      log.tau_s[at] = tau_J[static_cast<std::size_t>(j)] + noise(rng);
+    }
+  }
+}
+
+// Eq. 2.12's elasticity columns recover D_j / K_j (2 to 8 ms here) from such data, and the
+// fit without them explains the torque far worse. Without friction in the data: to 2 % on
+// the arm (joints 1-3, tens of newton metres) and 12 % on the wrist (tenths). With the
+// PUMA's Coulomb friction, whose steps at velocity reversals the zero-phase filter spreads
+// into d/dt tau over about 3 / cut-off on either side: to 5 % on the arm once the rows
+// below 0.3 rad/s are left out (tauguard-identify --min-speed 0.3).
+TEST(IdentificationData, ElasticityColumnsRecoverDampingOverStiffness) {
+  const RobotModel& robot = robot_model("puma560");
+  const int n = robot.dof;
+  std::vector<double> c(static_cast<std::size_t>(n));
+  for (int j = 0; j < n; ++j) c[static_cast<std::size_t>(j)] = 0.002 + 0.0012 * j;
+  SamplePreparation prep;
+  prep.cutoff_hz = 15;
+  prep.downsample = 5;
+  auto fit = [&](const Samples& s, const FrictionColumns& friction, bool elasticity, double min_speed) {
+    const ColumnLayout layout = make_layout(robot, friction, elasticity);
+    RegressionAccumulator acc(layout.columns(), robot.dof);
+    RowSelection rows;
+    rows.min_speed = min_speed;
+    accumulate_samples(robot, layout, s, acc, rows);
+    return std::make_pair(layout, fit_least_squares(acc, layout.names));
+  };
+
+  calibration::Log clean = simulated_log(robot, 40.0, 0.0, 3, false);
+  make_flexible_sensor(clean, c, 5);
+  const Samples s = prepare_samples(clean, robot, prep);
+  ASSERT_EQ(s.tau_dot.size(), s.tau.size());
+  const FrictionColumns none{false, false, 1e-3};
+  const auto [layout, with] = fit(s, none, true, 0.1);
+  ASSERT_EQ(layout.names.back(), "DK6");
+  EXPECT_EQ(layout.friction_joint(layout.elasticity_column(4)), 4);
+  for (int j = 0; j < n; ++j) {
+    const double cj = c[static_cast<std::size_t>(j)];
+    EXPECT_NEAR(with.estimate[layout.elasticity_column(j)], cj, (j < 3 ? 0.02 : 0.12) * cj) << "joint " << j + 1;
+  }
+  const auto [rigid_layout, rigid] = fit(s, none, false, 0.1);
+  EXPECT_LT(with.residual_sum_of_squares, 0.05 * rigid.residual_sum_of_squares);  // 0.50 against 99 when written
+
+  calibration::Log rough = simulated_log(robot, 40.0, 0.0, 3, true);
+  make_flexible_sensor(rough, c, 5);
+  const Samples r = prepare_samples(rough, robot, prep);
+  const auto [friction_layout, friction_fit] = fit(r, FrictionColumns{}, true, 0.3);
+  for (int j = 0; j < 3; ++j) {
+    const double cj = c[static_cast<std::size_t>(j)];
+    EXPECT_NEAR(friction_fit.estimate[friction_layout.elasticity_column(j)], cj, 0.05 * cj) << "joint " << j + 1;
+  }
+
+  // The columns need the torque's derivative: samples without it are refused by name.
+  Samples bare = s;
+  bare.tau_dot.clear();
+  RegressionAccumulator acc(layout.columns(), robot.dof);
+  try {
+    accumulate_samples(robot, layout, bare, acc);
+    FAIL();
+  } catch (const DataError& e) {
+    EXPECT_NE(std::string(e.what()).find("simulated.csv: the elasticity columns need d/dt tau"), std::string::npos)
+        << e.what();
+  }
 }
 
 TEST(IdentificationData, ClippedTorquesMissingSensorsAndNaNAreNamed) {

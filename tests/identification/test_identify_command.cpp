@@ -27,8 +27,11 @@ namespace {
 namespace fs = std::filesystem;
 
 // PUMA following sums of sines for `seconds` at 1 kHz, torque sensors = model + friction
-// + noise; `clip_row` >= 0 puts joint 1 at its torque limit on that row.
-void write_log(const std::string& path, double seconds, int clip_row, double t0 = 0) {
+// + noise; `clip_row` >= 0 puts joint 1 at its torque limit on that row. With
+// `damping_over_stiffness` > 0 the sensors read a flexible joint's spring instead (eq. 2.1:
+// tau_J + D K^-1 d/dt tau_J = the model's torque, solved exactly for that torque linear
+// within each millisecond).
+void write_log(const std::string& path, double seconds, int clip_row, double t0 = 0, double damping_over_stiffness = 0) {
   const RobotModel& robot = robot_model("puma560");
   calibration::LogHeader h;
   h.robot = robot.name;
@@ -39,7 +42,7 @@ void write_log(const std::string& path, double seconds, int clip_row, double t0 
   std::mt19937_64 rng(6);
   std::normal_distribution<double> g(0.0, 0.1);
   const int n = robot.dof;
-  std::vector<double> q(n), qd(n), qdd(n), tau(n), tau_s(n);
+  std::vector<double> q(n), qd(n), qdd(n), tau(n), tau_s(n), tau_J, previous;
   for (int k = 0; k < static_cast<int>(seconds * 1000); ++k) {
     const double t = k * 1e-3, tm = t0 + t;  // tm: the motion's time (t0 > 0: other motion)
     for (int j = 0; j < n; ++j) {
@@ -58,8 +61,18 @@ void write_log(const std::string& path, double seconds, int clip_row, double t0 
     robot.inverse_dynamics(q.data(), qd.data(), qdd.data(), tau.data());
     for (int j = 0; j < n; ++j) {
       tau[j] += (qd[j] > 0 ? robot.coulomb_positive[j] : robot.coulomb_negative[j]) + robot.viscous[j] * qd[j];
-      tau_s[j] = tau[j] + g(rng);
     }
+    if (damping_over_stiffness > 0) {
+      // tau linear over the millisecond: the exact solution of c x' = tau - x.
+      const double c = damping_over_stiffness;
+      if (tau_J.empty()) tau_J = previous = tau;
+      for (int j = 0; j < n; ++j) {
+        const double slope = (tau[j] - previous[j]) / 1e-3;
+        tau_J[j] = tau[j] - c * slope + (tau_J[j] - previous[j] + c * slope) * std::exp(-1e-3 / c);
+      }
+      previous = tau;
+    }
+    for (int j = 0; j < n; ++j) tau_s[j] = (damping_over_stiffness > 0 ? tau_J[j] : tau[j]) + g(rng);
     if (k == clip_row) tau_s[0] = robot.torque_limit[0];
     w.row(t, q.data(), tau.data(), tau_s.data());
   }
@@ -108,6 +121,23 @@ TEST(IdentifyCommand, WritesTheParameterFileAndTheReport) {
   EXPECT_NE(err.find("column tau_s1: value 97.6"), std::string::npos) << err;
   // Line of data row 1200: after the 4 header lines (format, robot, period, columns).
   EXPECT_NE(err.find(":1205:"), std::string::npos) << err;
+
+  // Eq. 2.12's elasticity columns: the file gets D_j / K_j per joint; they need the
+  // torque sensor.
+  const std::string flexible = (dir / "flexible.csv").string();
+  write_log(flexible, 30.0, -1, 0, 0.004);
+  ASSERT_EQ(run("--robot puma560 --elasticity --min-speed 0.3 --no-elimination --out " + params + " " + flexible, out), 0)
+      << read(out);
+  const YAML::Node e = YAML::LoadFile(params)["elasticity"];
+  ASSERT_TRUE(e.IsSequence());
+  ASSERT_EQ(e.size(), 6u);
+  for (int j = 0; j < 3; ++j) {
+    EXPECT_EQ(e[j]["joint"].as<int>(), j + 1);
+    EXPECT_NEAR(e[j]["damping_over_stiffness"]["value"].as<double>(), 0.004, 0.0004) << "joint " << j + 1;
+  }
+  EXPECT_FALSE(YAML::LoadFile(params)["friction"].IsNull());
+  EXPECT_EQ(run("--robot puma560 --elasticity --torque commanded " + flexible, out), 2);
+  EXPECT_NE(read(out).find("--elasticity needs --torque sensor"), std::string::npos) << read(out);
 
   EXPECT_EQ(run("--robot puma560 --cutoff-hz x " + log, out), 2);
   EXPECT_NE(read(out).find("--cutoff-hz: 'x' is not a number"), std::string::npos) << read(out);
