@@ -4,6 +4,11 @@
 #include <sstream>
 
 namespace tauguard::sim {
+
+std::string detector_label(const ReportHeader& h) {
+  return h.arithmetic == "fixed" ? "fixed-point detector" : "double-precision detector";
+}
+
 namespace {
 
 std::string fmt(const char* f, double v) {
@@ -19,8 +24,8 @@ std::string ms(const std::optional<double>& s) { return s ? fmt("%.0f", *s * 1e3
 std::string results_markdown(const ReportHeader& h, const ScoreResult& s) {
   std::ostringstream o;
   o << "# " << h.scene << ": detection results\n\n";
-  o << "Scene `" << h.scene_file << "`, robot `" << h.robot << "`, seed " << h.seed << ", " << h.arithmetic
-    << "-point detector. " << fmt("%.1f", s.duration_s) << " s simulated, " << fmt("%.1f", s.collision_free_s)
+  o << "Scene `" << h.scene_file << "`, robot `" << h.robot << "`, seed " << h.seed << ", " << detector_label(h)
+    << ". " << fmt("%.1f", s.duration_s) << " s simulated, " << fmt("%.1f", s.collision_free_s)
     << " s of it collision-free; " << s.events.size() << " collisions.\n\n";
   o << "| family | detected | missed | false alarms | per hour | delay min (ms) | median (ms) | max (ms) | "
        "link isolated |\n";

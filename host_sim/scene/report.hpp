@@ -17,6 +17,9 @@ struct ReportHeader {
   std::string arithmetic;   // "fixed" or "double"
 };
 
+// "fixed-point detector" or "double-precision detector" for a header's arithmetic.
+std::string detector_label(const ReportHeader& h);
+
 std::string results_markdown(const ReportHeader& header, const ScoreResult& score);
 std::string summary_csv(const ScoreResult& score);
 std::string events_csv(const ScoreResult& score);

@@ -164,8 +164,8 @@ std::string sensitivity_markdown(const ReportHeader& h, const SensitivityResult&
   std::ostringstream s;
   const std::string pct = fmt("%.0f", o.target_rate * 100);
   s << "# " << h.scene << ": sensitivity\n\n";
-  s << "Campaign `" << h.scene_file << "`, robot `" << h.robot << "`, seed " << h.seed << ", " << h.arithmetic
-    << "-point detector. " << fmt("%.1f", r.duration_s) << " s simulated, " << fmt("%.1f", r.collision_free_s)
+  s << "Campaign `" << h.scene_file << "`, robot `" << h.robot << "`, seed " << h.seed << ", " << detector_label(h)
+    << ". " << fmt("%.1f", r.duration_s) << " s simulated, " << fmt("%.1f", r.collision_free_s)
     << " s of it collision-free";
   if (r.free_runs_given) s << fmt(", %.1f s in collision-free runs", r.free_runs_s);
   s << ".\n\n";
