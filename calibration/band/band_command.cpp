@@ -81,7 +81,7 @@ int run(const BandOptions& o, std::ostream& out) {
   if (!o.theta_bounds_path.empty()) {
     const dynamics::DerivedModel model = dynamics::derive(robot);
     try {
-      theta = load_theta_bounds(o.theta_bounds_path, robot.name, model.base.independent.size());
+      theta = load_theta_bounds(o.theta_bounds_path, robot.name, model.base.names);
     } catch (const ThetaBoundsError& e) {
       throw UsageError(std::string("--theta-bounds: ") + e.what());
     }

@@ -30,7 +30,8 @@ options:
                               transient for a trajectory that starts in motion, 0 at rest)
   --theta-relative R          B_Theta = R |theta_hat| (eq. 3.40; default 0.02)
   --theta-bounds FILE         B_Theta absolute, from a tauguard-theta-bounds-1 file of
-                              confidence-interval half-widths (instead of --theta-relative)
+                              confidence-interval half-widths, or from tauguard-identify's
+                              parameter file (its bounds; instead of --theta-relative)
   --friction-uncertainty U    relative uncertainty of every friction parameter (default 0.1)
   --friction-deadband D       rad/s, the detector's Coulomb dead band (default 0.01)
   --tau-l-error X[,X...]      |tau~_L| in N m, one for all joints or one per joint (default 0,

@@ -6,6 +6,9 @@
 #include <filesystem>
 #include <set>
 
+#include "robot/description.hpp"
+#include "robot/identified_parameters.hpp"
+
 namespace tauguard::calibration::band {
 namespace {
 
@@ -34,7 +37,40 @@ double number_of(const std::string& file, const YAML::Node& n, const std::string
 
 }  // namespace
 
-ThetaBounds load_theta_bounds(const std::string& path, const std::string& robot_name, std::size_t base_parameters) {
+// A tauguard-identification-1 file's bounds, in the model's order.
+ThetaBounds identification_bounds(const std::string& path, const std::string& robot_name,
+                                  const std::vector<std::string>& base_names) {
+  robot::IdentifiedParameters id;
+  try {
+    id = robot::load_identified_parameters(path);
+  } catch (const robot::DescriptionError& e) {
+    throw ThetaBoundsError(e.what());
+  }
+  if (id.robot != robot_name) {
+    throw ThetaBoundsError(path + ": robot: '" + id.robot + "' does not match the robot description's name '" +
+                           robot_name + "'");
+  }
+  if (id.base.size() != base_names.size()) {
+    throw ThetaBoundsError(path + ": base_parameters: " + std::to_string(id.base.size()) + " entries, the model has " +
+                           std::to_string(base_names.size()) + " base parameters");
+  }
+  ThetaBounds b;
+  b.file = path;
+  b.robot = id.robot;
+  for (std::size_t p = 0; p < id.base.size(); ++p) {
+    if (id.base[p].name != base_names[p]) {
+      throw ThetaBoundsError(path + ": base_parameters[" + std::to_string(p) + "].name: '" + id.base[p].name +
+                             "', expected '" + base_names[p] + "'");
+    }
+    b.half_width.push_back(id.base[p].bound);
+  }
+  b.source = "the bounds of tauguard-identify's " + id.method + " fit (" + id.torque + " torque) in " + path;
+  return b;
+}
+
+ThetaBounds load_theta_bounds(const std::string& path, const std::string& robot_name,
+                              const std::vector<std::string>& base_names) {
+  const std::size_t base_parameters = base_names.size();
   if (!std::filesystem::exists(path)) throw ThetaBoundsError(path + ": no such file");
   YAML::Node root;
   try {
@@ -43,6 +79,9 @@ ThetaBounds load_theta_bounds(const std::string& path, const std::string& robot_
     throw ThetaBoundsError(path + ":" + std::to_string(e.mark.line + 1) + ": not YAML: " + e.msg);
   }
   if (!root.IsMap()) throw ThetaBoundsError(path + ": expected a map of fields");
+  if (root["format"].IsDefined() && root["format"].IsScalar() && root["format"].Scalar() == "tauguard-identification-1") {
+    return identification_bounds(path, robot_name, base_names);
+  }
   const std::set<std::string> known = {"format", "robot", "confidence", "half_width", "source"};
   for (const auto& kv : root) {
     const std::string key = kv.first.as<std::string>();
@@ -52,7 +91,8 @@ ThetaBounds load_theta_bounds(const std::string& path, const std::string& robot_
   b.file = path;
   const std::string format = text_of(path, root, "format");
   if (format != "tauguard-theta-bounds-1") {
-    fail(path, root["format"], "format", "expected 'tauguard-theta-bounds-1', got '" + format + "'");
+    fail(path, root["format"], "format",
+         "expected 'tauguard-theta-bounds-1' (or tauguard-identification-1), got '" + format + "'");
   }
   b.robot = text_of(path, root, "robot");
   if (b.robot != robot_name) {

@@ -10,6 +10,12 @@
 //
 // half_width[p] is the half-width of parameter p's confidence interval, in its own unit; it
 // becomes B_Theta.absolute[p]. Unknown fields are errors.
+//
+// The file may also be tauguard-identify's parameter file (tauguard-identification-1,
+// docs/identification.md): then half_width[p] is base parameter p's `bound` (k standard
+// errors of the fit, or for an eliminated parameter its first |estimate| plus that), its
+// names checked against the model's. Those bounds are statistical: the validation on
+// simulated robots found systematic errors they do not cover.
 #pragma once
 
 #include <stdexcept>
@@ -31,8 +37,10 @@ struct ThetaBounds {
   std::string source;
 };
 
-// Checks the count against base_parameters; every value finite and >= 0. Errors name the
-// file, the line, the field and the value.
-ThetaBounds load_theta_bounds(const std::string& path, const std::string& robot_name, std::size_t base_parameters);
+// Checks the count (and, for a parameter file, the names) against the model's base
+// parameters; every value finite and >= 0. Errors name the file, the line, the field and
+// the value.
+ThetaBounds load_theta_bounds(const std::string& path, const std::string& robot_name,
+                              const std::vector<std::string>& base_names);
 
 }  // namespace tauguard::calibration::band

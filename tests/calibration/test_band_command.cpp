@@ -94,6 +94,46 @@ TEST(BandCommand, AbsoluteThetaFromConfidenceIntervals) {
   EXPECT_NE(bad.err.find(ci + ":3: half_width: expected a list of " + std::to_string(np)), std::string::npos) << bad.err;
 }
 
+// tauguard-identify's parameter file as --theta-bounds: B_Theta is every base parameter's
+// `bound`, the names checked against the model's.
+TEST(BandCommand, AbsoluteThetaFromAnIdentifiedParameterFile) {
+  const auto robot = tauguard::robot::load_yaml(kRoot + "/robots/puma560.yaml");
+  const auto names = tauguard::dynamics::derive(robot).base.names;
+  const std::string params = temp_path("puma_identified.yaml");
+  auto write = [&](std::size_t swap_at) {
+    std::ofstream f(params);
+    f << "format: tauguard-identification-1\nrobot: puma560\nsources: [a.csv]\ntorque: commanded\n"
+         "fit: {method: relative_weight_elimination}\nbase_parameters:\n";
+    for (std::size_t p = 0; p < names.size(); ++p) {
+      const std::string& name = p == swap_at ? names[p + 1] : names[p];
+      f << "  - {name: " << name << ", value: 1, standard_error: 0.001, bound: " << 0.002 * static_cast<double>(p + 1)
+        << ", significant: true}\n";
+    }
+  };
+  write(names.size());
+  const std::string out = temp_path("puma_band_identified.yaml");
+  const std::vector<std::string> args = {"--robot", kRoot + "/robots/puma560.yaml", "--trajectory",
+                                         kRoot + "/host_sim/trajectories/ch5_puma_table5_1.yaml", "--filter",
+                                         "butterworth5_20hz_333hz", "--theta-bounds", params, "--out", out};
+  const CommandRun r = run(args);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto b = tauguard::robot::load_model_band(out, robot, names.size());
+  ASSERT_FALSE(b.theta_is_relative);
+  for (std::size_t p = 0; p < names.size(); ++p) EXPECT_NEAR(b.theta_absolute[p], 0.002 * static_cast<double>(p + 1), 1e-9);
+  std::ifstream written(out);
+  const std::string text((std::istreambuf_iterator<char>(written)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("the bounds of tauguard-identify's relative_weight_elimination fit (commanded torque)"),
+            std::string::npos)
+      << text;
+  // Parameters out of the model's order: exit 2, the entry named.
+  write(2);
+  const CommandRun bad = run(args);
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_NE(bad.err.find(params + ": base_parameters[2].name: '" + names[3] + "', expected '" + names[2] + "'"),
+            std::string::npos)
+      << bad.err;
+}
+
 TEST(BandCommand, BadInputExits2NamingIt) {
   const std::string robot = kRoot + "/robots/lwr4.yaml";
   const std::string tr = kRoot + "/host_sim/trajectories/ch3_lwr_trajectory1.yaml";
