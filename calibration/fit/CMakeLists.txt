@@ -27,3 +27,18 @@ target_link_libraries(tauguard_cal_fit PUBLIC tauguard_cal_log tauguard_cal_file
 
 add_executable(tauguard-calibrate tools/tauguard_calibrate.cpp)
 target_link_libraries(tauguard-calibrate PRIVATE tauguard_cal_fit)
+
+# Shipped calibrations: robots/calibrations/<robot>.yaml and their C++ headers, checked in
+# under firmware/generated/calibrations/ (the calibrated MCU image compiles one; docs/mcu.md),
+# rewritten by the regenerate target and drift-checked by ctest calibration_header_<robot>_up_to_date.
+set(TAUGUARD_CALIBRATIONS lwr4 CACHE INTERNAL "robots with a shipped calibration and its checked-in header")
+set(cal_regen_commands)
+foreach(robot IN LISTS TAUGUARD_CALIBRATIONS)
+  list(APPEND cal_regen_commands COMMAND $<TARGET_FILE:tauguard-calibrate> --calibration robots/calibrations/${robot}.yaml
+       --emit-header firmware/generated/calibrations/${robot}_calibration.hpp)
+endforeach()
+add_custom_target(regenerate_calibrations ${cal_regen_commands}
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+  COMMENT "Regenerating firmware/generated/calibrations from robots/calibrations/*.yaml"
+  VERBATIM)
+add_dependencies(regenerate regenerate_calibrations)

@@ -55,6 +55,21 @@ target_compile_definitions(test_calibration_velocity_file PRIVATE TAUGUARD_CAL_V
                            TAUGUARD_CAL_OLD_FIXTURE="${cal_fixture}")
 target_link_libraries(test_calibration_velocity_file PRIVATE tauguard_cal_file)
 
+# Every shipped calibration's checked-in header is what tauguard-calibrate makes of its file
+# now; and the check can fail (a header of another calibration differs).
+set(cal_drift_dir ${CMAKE_CURRENT_BINARY_DIR}/calibration_drift)
+file(MAKE_DIRECTORY ${cal_drift_dir})
+foreach(robot IN LISTS TAUGUARD_CALIBRATIONS)
+  add_test(NAME calibration_header_${robot}_up_to_date
+           COMMAND sh -c "\"$1\" --calibration robots/calibrations/$2.yaml --emit-header \"$3/$2.hpp\" >/dev/null && cmp \"$3/$2.hpp\" firmware/generated/calibrations/$2_calibration.hpp"
+                   sh $<TARGET_FILE:tauguard-calibrate> ${robot} ${cal_drift_dir}
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endforeach()
+add_test(NAME calibration_header_drift_is_seen
+         COMMAND sh -c "\"$1\" --calibration tests/calibration/data/lwr4_velocity_calibration.yaml --emit-header \"$2/other.hpp\" >/dev/null && ! cmp -s \"$2/other.hpp\" firmware/generated/calibrations/lwr4_calibration.hpp"
+                 sh $<TARGET_FILE:tauguard-calibrate> ${cal_drift_dir}
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
 if(TARGET tauguard_sim_scene)
   tauguard_test(test_calibration_velocity_end_to_end ${CMAKE_CURRENT_SOURCE_DIR}/test_calibration_velocity_end_to_end.cpp)
   target_link_libraries(test_calibration_velocity_end_to_end PRIVATE tauguard_cal_fit tauguard_sim_scene)

@@ -100,9 +100,10 @@ foreach(core IN LISTS mcu_cores)
     BUILD_COMMAND ${CMAKE_COMMAND} --build ${dir} -- -j1
     BUILD_ALWAYS TRUE
     INSTALL_COMMAND ""
-    BUILD_BYPRODUCTS ${dir}/tauguard-replay.elf ${dir}/tauguard-replay-stages.elf)
+    BUILD_BYPRODUCTS ${dir}/tauguard-replay.elf ${dir}/tauguard-replay-stages.elf ${dir}/tauguard-replay-calibrated.elf)
   set(mcu_image_${core} ${dir}/tauguard-replay.elf)
   set(mcu_stages_image_${core} ${dir}/tauguard-replay-stages.elf)
+  set(mcu_calibrated_image_${core} ${dir}/tauguard-replay-calibrated.elf)
 endforeach()
 
 # ---- tests ------------------------------------------------------------------------------
@@ -173,6 +174,38 @@ foreach(core IN LISTS mcu_cores)
                    ${CMAKE_BINARY_DIR}/mcu/${core} ${mcu_exception_frame_${core}} ${work}/ch4-short.${core}.tgout.log)
   set_tests_properties(mcu_stack_bound_${core}_covers_measured PROPERTIES FIXTURES_REQUIRED mcu_stack_log_${core})
 endforeach()
+
+# The calibrated image (its Config in flash, from robots/calibrations/lwr4.yaml): bit-exact
+# with host_sim on the scene configured the same way, on every core; its Config is
+# read-only data; and it refuses a recording made with another configuration (exit 8).
+add_test(NAME mcu_record_calibrated_lwr
+         COMMAND tauguard-mcu-record host_sim/scenes/mcu-calibrated-lwr.yaml ${work}/calibrated.tgin
+                 ${work}/calibrated.expected.tgout
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(mcu_record_calibrated_lwr PROPERTIES FIXTURES_SETUP mcu_calibrated)
+foreach(core IN LISTS mcu_cores)
+  add_test(NAME mcu_bitexact_calibrated_lwr_${core}
+           COMMAND bash ${replay_compare} $<TARGET_FILE:tauguard-mcu-compare> ${mcu_board_${core}}
+                   ${mcu_calibrated_image_${core}} ${work}/calibrated.tgin ${work}/calibrated.expected.tgout
+                   ${work}/calibrated.${core}.tgout)
+  set_tests_properties(mcu_bitexact_calibrated_lwr_${core} PROPERTIES FIXTURES_REQUIRED mcu_calibrated
+                       PASS_REGULAR_EXPRESSION "bit-exact: [0-9]+ cycles")
+endforeach()
+# In flash: its address below the boards' RAM at 0x20000000 (toolchain/mcu/linker/); the
+# plain image's g_config, which it receives, is in RAM, and the check tells them apart.
+foreach(pair "kCalibratedConfig;${mcu_calibrated_image_m4f};lt" "g_config;${mcu_image_m4f};ge")
+  list(GET pair 0 symbol)
+  list(GET pair 1 image)
+  list(GET pair 2 op)
+  add_test(NAME mcu_${symbol}_address_${op}_ram
+           COMMAND bash -c "a=$(arm-none-eabi-nm -C \"$1\" | grep -E \" [A-Za-z] ([a-z:(). ]*::)?$2$\" | cut -d' ' -f1) && echo \"$2 at 0x$a\" && [ $((16#$a)) -$3 $((0x20000000)) ]"
+                   bash ${image} ${symbol} ${op})
+endforeach()
+add_test(NAME mcu_calibrated_image_refuses_other_config
+         COMMAND bash ${run_qemu} ${mcu_board_m4f} ${mcu_calibrated_image_m4f} ${work}/ch4-short.tgin
+                 ${work}/calibrated-refused.tgout)
+set_tests_properties(mcu_calibrated_image_refuses_other_config PROPERTIES FIXTURES_REQUIRED mcu_ch4_short
+                     PASS_REGULAR_EXPRESSION "the recording's configuration is not the one in flash")
 
 # The stages image (the model binding timed, toolchain/replay/timed_model.hpp) computes the
 # same outputs.

@@ -9,6 +9,7 @@
 #   tauguard-replay        the LWR detector image (toolchain/replay/replay_main.cpp), with its
 #                          map file, checked by check_image.cmake after every link
 #   tauguard-replay-stages the same, timing the generated model's functions and the detector's stages inside each step
+#   tauguard-replay-calibrated the same with the shipped calibration's Config in flash instead of received
 #   tauguard-bad-heap      (not built by default) the same image plus an object that
 #   tauguard-bad-float     allocates, resp. converts a double: their builds must fail, which
 #                          the host build's ctest checks (tests/mcu/CMakeLists.txt)
@@ -94,6 +95,10 @@ tauguard_image(tauguard-replay ${replay_sources})
 # (toolchain/replay/timed_model.hpp): the per-stage figures of bench-icount.sh.
 tauguard_image(tauguard-replay-stages ${replay_sources})
 target_compile_definitions(tauguard-replay-stages PRIVATE TAUGUARD_REPLAY_STAGES=1)
+# The product-like image: the calibration robots/calibrations/lwr4.yaml compiled in, its
+# Config a constant in flash (toolchain/replay/calibrated_config.hpp; docs/mcu.md).
+tauguard_image(tauguard-replay-calibrated ${replay_sources})
+target_compile_definitions(tauguard-replay-calibrated PRIVATE TAUGUARD_REPLAY_CALIBRATED=1)
 # The image's sources cannot take -mgeneral-regs-only: on ARM it rejects every function
 # with a double in its signature, constexpr or not, and the detector's headers declare
 # DoubleArith and the constexpr quantisation. check_image.cmake finds floating point in

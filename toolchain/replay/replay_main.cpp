@@ -6,7 +6,12 @@
 //     -semihosting-config enable=on,target=native,arg=replay,arg=IN.tgin,arg=OUT.tgout
 // Exit codes (QEMU's own, through SYS_EXIT_EXTENDED): 0 done, 2 bad command line, 3 a file
 // would not open, 4 not this build's format or layout, 5 short input, 6 short write,
-// 7 an unexpected exception.
+// 7 an unexpected exception, 8 (calibrated image) the recording's Config is not the one in
+// flash.
+//
+// Built with TAUGUARD_REPLAY_CALIBRATED (tauguard-replay-calibrated), the configuration is
+// not received but compiled in (replay/calibrated_config.hpp, in flash); the recording's is
+// only compared with it, byte for byte.
 #include <cstdint>
 
 #include "detector/detector.hpp"
@@ -16,6 +21,9 @@
 #include "mps2/cmsdk_uart.hpp"
 #include "replay/replay_format.hpp"
 #include "replay/step_timed.hpp"
+#if TAUGUARD_REPLAY_CALIBRATED
+#include "replay/calibrated_config.hpp"
+#endif
 #include "semihosting/semihosting.hpp"
 #include "startup/startup.hpp"
 
@@ -25,13 +33,26 @@ namespace sh = tauguard::hal::semihosting;
 namespace mps2 = tauguard::hal::mps2;
 namespace rp = tauguard::replay;
 
-enum Exit : int { kDone = 0, kBadCommandLine = 2, kOpenFailed = 3, kBadFormat = 4, kShortRead = 5, kShortWrite = 6, kFault = 7 };
+enum Exit : int {
+  kDone = 0,
+  kBadCommandLine = 2,
+  kOpenFailed = 3,
+  kBadFormat = 4,
+  kShortRead = 5,
+  kShortWrite = 6,
+  kFault = 7,
+  kOtherConfig = 8
+};
 
 // All state is static: the configuration as received, the detector referring to it
 // (constant-initialised: constinit fails the build if a constructor would have to run), and
 // the I/O batches (a semihosting call per batch, not per cycle, keeps QEMU's trap cost low).
+#if TAUGUARD_REPLAY_CALIBRATED
+constinit tauguard::replay::Lwr4Detector g_detector(rp::kCalibratedConfig);
+#else
 rp::ConfigT g_config;
 constinit tauguard::replay::Lwr4Detector g_detector(g_config);
+#endif
 constexpr int kBatch = 64;
 std::uint8_t g_header[rp::kOutputHeaderBytes];
 std::uint8_t g_inputs[kBatch * rp::kInputBytes];
@@ -125,7 +146,24 @@ int main() {
     fail(kBadFormat, "the input file is not a replay input of this build (magic, version or Config layout differ)");
   }
   // The Config's object bytes (replay_format.hpp: same layout on both ABIs, checked above).
+#if TAUGUARD_REPLAY_CALIBRATED
+  // Compared with the flashed one in pieces, through the input batch buffer (no second
+  // Config in RAM).
+  {
+    const auto* flashed = reinterpret_cast<const std::uint8_t*>(&rp::kCalibratedConfig);
+    bool same = true;
+    for (std::size_t at = 0; at < sizeof rp::kCalibratedConfig;) {
+      const std::size_t n = sizeof rp::kCalibratedConfig - at < sizeof g_inputs ? sizeof rp::kCalibratedConfig - at
+                                                                                 : sizeof g_inputs;
+      if (!read_exact(in, g_inputs, n)) fail(kShortRead, "the input file ends inside the configuration");
+      for (std::size_t i = 0; i < n; ++i) same = same && g_inputs[i] == flashed[at + i];
+      at += n;
+    }
+    if (!same) fail(kOtherConfig, "the recording's configuration is not the one in flash (replay/calibrated_config.hpp)");
+  }
+#else
   if (!read_exact(in, &g_config, sizeof g_config)) fail(kShortRead, "the input file ends inside the configuration");
+#endif
 
   // The cost of the measurement itself (two timer reads around an empty call), for the
   // instruction counts to subtract.
