@@ -19,7 +19,7 @@ target_link_libraries(tauguard_cal_file PUBLIC yaml-cpp tauguard_detector PRIVAT
 # again in every translation unit that used one; in the asan build (CPU seconds, GCC 12)
 # test_identification_core.cpp took 100 s, relative_weights.cpp 37, least_squares_fit.cpp
 # 31, identifiability.cpp 30, streaming_lsq.cpp 24; decompositions.cpp takes 55, once.
-add_library(tauguard_cal_fit STATIC replay/replay.cpp fits/constant_fit.cpp fits/time_variant_fit.cpp fits/velocity_fit.cpp
+add_library(tauguard_cal_fit STATIC replay/replay.cpp fits/constant_fit.cpp fits/model_based_fit.cpp fits/time_variant_fit.cpp fits/velocity_fit.cpp
             fits/streaming_lsq.cpp fits/decompositions.cpp fits/fit.cpp
             tools/report.cpp)
 target_include_directories(tauguard_cal_fit PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -70,6 +70,23 @@ add_test(NAME calibration_header_drift_is_seen
                  sh $<TARGET_FILE:tauguard-calibrate> ${cal_drift_dir}
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
+# --model-based as a user runs it: 3 s of the CI scene's collision-free motion logged by
+# host_sim, the model-based band's constant fitted per joint and written to the file.
+if(TARGET tauguard-sim)
+  set(cal_mb_dir ${CMAKE_CURRENT_BINARY_DIR}/model_based)
+  file(MAKE_DIRECTORY ${cal_mb_dir})
+  add_test(NAME calibrate_model_based_log
+           COMMAND $<TARGET_FILE:tauguard-sim> host_sim/scenes/ci-short-lwr.yaml --duration 3 --quiet --no-plots
+                   --out ${cal_mb_dir}/sim --log ${cal_mb_dir}/free.csv
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+  set_tests_properties(calibrate_model_based_log PROPERTIES FIXTURES_SETUP cal_model_based)
+  add_test(NAME calibrate_model_based_constant
+           COMMAND sh -c "\"$1\" --train \"$2/free.csv\" --model-based --out \"$2/cal.yaml\" && grep -c 'model_based: {constant: ' \"$2/cal.yaml\""
+                   sh $<TARGET_FILE:tauguard-calibrate> ${cal_mb_dir})
+  set_tests_properties(calibrate_model_based_constant PROPERTIES FIXTURES_REQUIRED cal_model_based
+                       PASS_REGULAR_EXPRESSION "\\| 1 \\| model_based \\| constant [0-9.]+ \\(max \\|tau_c\\| [0-9.]+\\) \\| 0\\.[0-9]+ \\| 0 \\|.*\n7\n")
+endif()
+
 if(TARGET tauguard_sim_scene)
   tauguard_test(test_calibration_velocity_end_to_end ${CMAKE_CURRENT_SOURCE_DIR}/test_calibration_velocity_end_to_end.cpp)
   target_link_libraries(test_calibration_velocity_end_to_end PRIVATE tauguard_cal_fit tauguard_sim_scene)
@@ -87,5 +104,5 @@ add_test(NAME calibrate_choose_margins_increasing
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_status.cmake)
 add_test(NAME calibrate_family_margin_unknown_family
          COMMAND ${CMAKE_COMMAND} -DSTATUS=2 "-DTEXT=--family-margin expects FAMILY=F"
-                 "-DCOMMAND=$<TARGET_FILE:tauguard-calibrate>|--train|x.csv|--out|y.yaml|--family-margin|model_based=1"
+                 "-DCOMMAND=$<TARGET_FILE:tauguard-calibrate>|--train|x.csv|--out|y.yaml|--family-margin|model=1"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_status.cmake)

@@ -43,6 +43,7 @@ TEST(CalibrationFile, EmittedHeaderAppliesTheSameValuesAsTheFile) {
     EXPECT_EQ(kCalibrated.tv_gamma[j], p->tv_gamma[j]) << j;
     EXPECT_EQ(kCalibrated.tv_eps_fr[j], p->tv_eps_fr[j]) << j;
     EXPECT_EQ(kCalibrated.tv_lwr_c[j], p->tv_lwr_c[j]) << j;
+    EXPECT_EQ(kCalibrated.model_band_constant[j], p->model_band_constant[j]) << j;
   }
   // And the values are the file's, where it has them, and the defaults' where it does not.
   EXPECT_EQ(p->constant_beta[0], 4.333333333333333);
@@ -52,6 +53,8 @@ TEST(CalibrationFile, EmittedHeaderAppliesTheSameValuesAsTheFile) {
   EXPECT_EQ(p->tv_eps_fr[1], det::defaults::kPuma560Defaults.tv_eps_fr[1]);
   EXPECT_EQ(p->tv_alpha[1], 0.3653);
   EXPECT_EQ(p->constant_beta[4], det::defaults::kPuma560Defaults.constant_beta[4]);
+  EXPECT_EQ(p->model_band_constant[1], 0.70000000000000007);
+  EXPECT_EQ(p->model_band_constant[0], det::defaults::kPuma560Defaults.model_band_constant[0]);
 }
 
 TEST(CalibrationFile, YamlRoundTrip) {
@@ -71,6 +74,7 @@ TEST(CalibrationFile, YamlRoundTrip) {
   c.joints[0].tv_lwr_c = 0.5654;
   c.joints[1].tv_lwr_variant = false;
   c.joints[1].tv_eps_fr = 1.98;
+  c.joints[2].model_band_constant = 0.1 + 0.2;
   const std::string path = temp_path("roundtrip.yaml");
   save_calibration(path, c);
   const Calibration r = load_calibration(path);
@@ -92,6 +96,7 @@ TEST(CalibrationFile, YamlRoundTrip) {
     EXPECT_EQ(r.joints[j].tv_gamma, c.joints[j].tv_gamma) << j;
     EXPECT_EQ(r.joints[j].tv_eps_fr, c.joints[j].tv_eps_fr) << j;
     EXPECT_EQ(r.joints[j].tv_lwr_c, c.joints[j].tv_lwr_c) << j;
+    EXPECT_EQ(r.joints[j].model_band_constant, c.joints[j].model_band_constant) << j;
   }
 }
 
@@ -117,6 +122,8 @@ TEST(CalibrationFile, BadFilesNameFileLineAndField) {
   EXPECT_NE(m.find("field.yaml:7: joints[0].time_variant.beta: unknown field"), std::string::npos) << m;
   m = load_error("number.yaml", head + "joints:\n  - joint: 1\n    constant: {beta: lots}\n");
   EXPECT_NE(m.find("number.yaml:7: joints[0].constant.beta: expected a finite number, got 'lots'"), std::string::npos) << m;
+  m = load_error("band.yaml", head + "joints:\n  - joint: 1\n    model_based: {constant: -0.5}\n");
+  EXPECT_NE(m.find("band.yaml:7: joints[0].model_based.constant: must be >= 0"), std::string::npos) << m;
 }
 
 TEST(CalibrationFile, ApplyRefusesAnotherRobotPeriodOrGain) {

@@ -131,6 +131,51 @@ TEST(CalibrationFit, FamilyMarginsReplaceTheMarginPerFamily) {
   EXPECT_DOUBLE_EQ(o.margin_for("velocity"), 0.1);
 }
 
+// The model-based band's constant (eq. 3.36's |tau~_L| + |tau~_fr| + B_d): the smallest
+// c >= 0 with which generated band + c covers (1 + margin) |tau_c| at every cycle. The
+// replay ran with the defaults' constant c0, so the generated band is B_c - c0. A joint whose
+// generated band already covers its tau_c gets 0; replays without the band fit nothing.
+TEST(CalibrationFit, ModelBasedConstantCoversTheDirectEstimateWithTheMargin) {
+  Series s = synthetic(3000, false, {0.1, 0.5, 0.3});
+  RobotDefaults d = two_joints(false);
+  const double c0 = 0.5;
+  for (auto& j : d.joints) j.model_band_constant = c0;
+  FitOptions o;
+  o.margin = 0.2;
+  EXPECT_FALSE(fit({s}, d, o).joints[0].model_based_fitted);  // not replayed with the band
+  s.has_model_band = true;
+  const auto mb = static_cast<std::size_t>(Band::kModelBased);
+  for (int k = 0; k < s.rows; ++k) {
+    const auto i0 = static_cast<std::size_t>(2 * k), i1 = i0 + 1;
+    const double generated = 1.0 + 0.5 * std::sin(0.9 * k * kT);
+    s.tau_c[i0] = 0.8 * std::cos(1.3 * k * kT);
+    s.upper[mb][i0] = generated + c0;
+    s.lower[mb][i0] = -(generated + c0);
+    s.tau_c[i1] = 0.1;  // well inside its band of 2 + c0
+    s.upper[mb][i1] = 2.0 + c0;
+    s.lower[mb][i1] = -(2.0 + c0);
+  }
+  s.tau_c[static_cast<std::size_t>(2 * 777)] = -2.5;  // the worst cycle of joint 1
+  const double generated_777 = 1.0 + 0.5 * std::sin(0.9 * 777 * kT);
+  const FitResult f = fit({s}, d, o);
+  ASSERT_TRUE(f.joints[0].model_based_fitted);
+  EXPECT_DOUBLE_EQ(f.joints[0].tau_c_peak, 2.5);
+  EXPECT_NEAR(f.joints[0].model_band_constant, 1.2 * 2.5 - generated_777, 1e-12);
+  EXPECT_EQ(f.joints[1].model_band_constant, 0.0);
+  // Into the calibration file, and the check with it in force: nothing outside.
+  const Calibration c = make_calibration(f, d, kT, {20, 20}, o.margin);
+  ASSERT_TRUE(c.joints[0].model_band_constant.has_value());
+  EXPECT_DOUBLE_EQ(*c.joints[0].model_band_constant, f.joints[0].model_band_constant);
+  for (int k = 0; k < s.rows; ++k) {
+    const auto i0 = static_cast<std::size_t>(2 * k);
+    s.upper[mb][i0] += f.joints[0].model_band_constant - c0;
+    s.lower[mb][i0] = -s.upper[mb][i0];
+  }
+  const auto checks = check_bands(s);
+  EXPECT_EQ(checks[0][mb].outside, 0);
+  EXPECT_NEAR(checks[0][mb].peak_ratio, 1 / 1.2, 1e-12);
+}
+
 TEST(CalibrationFit, JointThatNeverMovesKeepsItsDefaultsWithAWarning) {
   FitOptions o;
   o.variant = TvVariant::kEpsFr;

@@ -42,6 +42,9 @@ struct JointCalibration {
   std::optional<double> tv_alpha, tv_gamma, tv_eps_fr, tv_lwr_c;
   // Velocity-based (eq. 4.45, 4.46): on r and on r_s.
   std::optional<VelocityCalibration> velocity, velocity_sensor;
+  // Model-based (eq. 3.36): the per-joint constant |tau~_L| + |tau~_fr| + B_d added to the
+  // generated band, N m (the detector's model_band_constant).
+  std::optional<double> model_band_constant;
 };
 
 struct SourceLog {

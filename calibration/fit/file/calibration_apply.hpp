@@ -32,6 +32,7 @@ void apply_calibration(const Calibration& c, const std::string& robot, detector:
     set(k.tv_gamma, p.tv_gamma[j]);
     set(k.tv_eps_fr, p.tv_eps_fr[j]);
     set(k.tv_lwr_c, p.tv_lwr_c[j]);
+    set(k.model_band_constant, p.model_band_constant[j]);
     const auto velocity = [&](const std::optional<VelocityCalibration>& v, double& gamma, detector::VelocityTable& t) {
       if (!v) return;
       set(v->gamma, gamma);

@@ -96,7 +96,8 @@ VelocityCalibration read_velocity(const Reader& rd, const YAML::Node& n, const s
 
 JointCalibration read_joint(const Reader& rd, const YAML::Node& n, std::size_t index) {
   const std::string where = "joints[" + std::to_string(index) + "]";
-  rd.only_keys(n, {"joint", "constant", "constant_sensor", "time_variant", "velocity", "velocity_sensor"}, where);
+  rd.only_keys(n, {"joint", "constant", "constant_sensor", "time_variant", "velocity", "velocity_sensor", "model_based"},
+               where);
   const double joint = rd.number(rd.need(n, "joint", where), where + ".joint");
   if (joint != static_cast<double>(index + 1)) {
     rd.fail(n["joint"], where + ".joint", "expected " + std::to_string(index + 1) + " (joints in order), got " + num(joint));
@@ -129,6 +130,12 @@ JointCalibration read_joint(const Reader& rd, const YAML::Node& n, std::size_t i
   }
   if (n["velocity"]) j.velocity = read_velocity(rd, n["velocity"], where + ".velocity");
   if (n["velocity_sensor"]) j.velocity_sensor = read_velocity(rd, n["velocity_sensor"], where + ".velocity_sensor");
+  if (const YAML::Node mb = n["model_based"]) {
+    const std::string f = where + ".model_based";
+    rd.only_keys(mb, {"constant"}, f);
+    j.model_band_constant = rd.number(rd.need(mb, "constant", f), f + ".constant");
+    if (!(*j.model_band_constant >= 0)) rd.fail(mb["constant"], f + ".constant", "must be >= 0");
+  }
   if (j.constant_beta && !(*j.constant_beta >= 0)) rd.fail(n["constant"], where + ".constant.beta", "must be >= 0");
   return j;
 }
@@ -167,6 +174,7 @@ std::string calibration_yaml(const Calibration& c) {
     if (j.tv_eps_fr) add("eps_fr", num(*j.tv_eps_fr));
     if (j.tv_lwr_c) add("C", num(*j.tv_lwr_c));
     if (!tv.empty()) y += "    time_variant: {" + tv + "}\n";
+    if (j.model_band_constant) y += "    model_based: {constant: " + num(*j.model_band_constant) + "}\n";
     const auto velocity = [&](const char* family, const std::optional<VelocityCalibration>& v) {
       if (!v) return;
       y += "    " + std::string(family) + ":\n";

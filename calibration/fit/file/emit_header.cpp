@@ -85,6 +85,7 @@ std::string calibration_header(const Calibration& c, const std::string& source) 
     line("tv_gamma", j.tv_gamma);
     line("tv_eps_fr", j.tv_eps_fr);
     line("tv_lwr_c", j.tv_lwr_c);
+    line("model_band_constant", j.model_band_constant);
     for (const auto& [family, v, gamma, table] :
          {std::tuple{"Velocity", &j.velocity, "velocity_gamma", "velocity_table"},
           std::tuple{"VelocitySensor", &j.velocity_sensor, "velocity_sensor_gamma", "velocity_sensor_table"}}) {

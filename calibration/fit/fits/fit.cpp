@@ -9,6 +9,7 @@ namespace tauguard::calibration {
 void fit_constant(const std::vector<Series>& training, double margin, double margin_sensor, JointFit& out);
 void fit_time_variant(const std::vector<Series>& training, const JointCalibration& defaults, const FitOptions& o,
                       JointFit& out, std::vector<std::string>& warnings);
+void fit_model_based(const std::vector<Series>& training, double c0, double margin, JointFit& out);
 
 FitResult fit(const std::vector<Series>& training, const RobotDefaults& d, const FitOptions& o) {
   if (training.empty()) throw std::invalid_argument("no training logs");
@@ -39,6 +40,8 @@ FitResult fit(const std::vector<Series>& training, const RobotDefaults& d, const
         jf.velocity = fit_velocity(training, j, d.joints[static_cast<std::size_t>(j)], vo, o.margin_for("velocity"),
                                    o.min_h_range_Nm, r.warnings);
       }
+      fit_model_based(training, d.joints[static_cast<std::size_t>(j)].model_band_constant.value_or(0.0),
+                      o.margin_for("model_based"), jf);
     }
     r.joints.push_back(jf);
   }
@@ -75,6 +78,7 @@ Calibration make_calibration(const FitResult& fit, const RobotDefaults& d, doubl
       };
       velocity(f.velocity.motor, k.velocity);
       velocity(f.velocity.sensor, k.velocity_sensor);
+      if (f.model_based_fitted) k.model_band_constant = f.model_band_constant;
     }
     c.joints.push_back(k);
   }
@@ -85,8 +89,8 @@ std::vector<std::vector<BandCheck>> check_bands(const Series& s) {
   std::vector<std::vector<BandCheck>> out(static_cast<std::size_t>(s.dof), std::vector<BandCheck>(kNumBands));
   for (int j = 0; j < s.dof; ++j) {
     for (int b = 0; b < kNumBands; ++b) {
-      if (band_uses_sensor(static_cast<Band>(b)) && !s.has_r_s) continue;
-      const std::vector<double>& x = band_uses_sensor(static_cast<Band>(b)) ? s.r_s : s.r;
+      if (!s.has_band(static_cast<Band>(b))) continue;
+      const std::vector<double>& x = s.residual(static_cast<Band>(b));
       BandCheck& c = out[static_cast<std::size_t>(j)][static_cast<std::size_t>(b)];
       for (int k = 0; k < s.rows; ++k) {
         const double lo = s.at(s.lower[b], k, j), hi = s.at(s.upper[b], k, j), v = s.at(x, k, j);

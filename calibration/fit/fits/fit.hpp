@@ -6,6 +6,9 @@
 //                 half-width that covers the fit's error, times (1 + margin).
 //   velocity-based gamma, gamma_s and the velocity tables (eq. 4.45, 4.46, 4.21):
 //                 fits/velocity_fit.hpp.
+//   model-based   c_j = max(0, max_k ((1 + margin) |tau_c,j[k]| - B_gen,j[k])), the band's
+//                 per-joint constant of eq. 3.36 (fits/model_based_fit.cpp), from replays
+//                 made with ReplayOptions::model_based.
 // A parameter whose regressor the logs do not excite keeps the robot's default, with a
 // warning naming the joint and the parameter.
 #pragma once
@@ -53,6 +56,9 @@ struct JointFit {
   double alpha_cover = 0, alpha = 0; // max |e|, and alpha = (1 + margin) alpha_cover
   long samples = 0;
   VelocityJointFit velocity;         // the velocity-based families (r and, with sensors, r_s)
+  bool model_based_fitted = false;   // the replays had the model-based band
+  double tau_c_peak = 0;             // max |tau_c|
+  double model_band_constant = 0;    // the fitted constant c_j (>= 0)
 };
 
 struct FitResult {

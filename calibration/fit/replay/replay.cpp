@@ -45,6 +45,8 @@ det::Family family_of(Band b) {
       return det::Family::kVelocity;
     case Band::kVelocitySensor:
       return det::Family::kVelocitySensor;
+    case Band::kModelBased:
+      return det::Family::kModelBased;
   }
   return det::Family::kConstant;
 }
@@ -85,9 +87,13 @@ Series replay_typed(const Log& log, const det::Parameters<Model::kDof>& defaults
     for (int j = 0; j < N; ++j) p->observer_gain[j] = gains[static_cast<std::size_t>(j)];
   }
   // No family decides here: the band edges are computed for every family anyway, and the
-  // model-based band (the expensive part of a step) is skipped when it is disabled.
+  // model-based band (the expensive part of a step) is skipped when it is disabled, so it
+  // is enabled only when asked for (its crossings decide nothing in a replay either).
   for (auto& row : p->enabled) {
     for (bool& e : row) e = false;
+  }
+  if (o.model_based) {
+    for (int j = 0; j < N; ++j) p->enabled[static_cast<int>(det::Family::kModelBased)][j] = true;
   }
   if (cal != nullptr) {
     apply_calibration(*cal, log.header.robot, *p);
@@ -108,6 +114,7 @@ Series replay_typed(const Log& log, const det::Parameters<Model::kDof>& defaults
   Series s;
   s.file = log.file;
   s.has_r_s = p->has_torque_sensors && log.header.has_tau_s;
+  s.has_model_band = o.model_based;
   s.resize(log.rows(), N);
   s.velocity_bins = p->velocity_bins;
   s.velocity_bin_width = p->velocity_bin_width;
@@ -131,6 +138,7 @@ Series replay_typed(const Log& log, const det::Parameters<Model::kDof>& defaults
       s.qd[i] = out.qd[j];
       s.r[i] = out.r[j];
       s.r_s[i] = out.r_s[j];
+      s.tau_c[i] = out.tau_c[j];
       s.h[i] = out.h[j];
       s.tau_fr[i] = out.tau_fr[j];
       s.friction_lag[i] = friction_lag[j].step(config->lag_phi[j], config->lag_input[j], out.tau_fr[j], st);
@@ -151,6 +159,16 @@ Series replay_typed(const Log& log, const det::Parameters<Model::kDof>& defaults
 
 bool band_uses_sensor(Band b) { return b == Band::kConstantSensor || b == Band::kVelocitySensor; }
 
+const std::vector<double>& Series::residual(Band b) const {
+  if (b == Band::kModelBased) return tau_c;
+  return band_uses_sensor(b) ? r_s : r;
+}
+
+bool Series::has_band(Band b) const {
+  if (b == Band::kModelBased) return has_model_band;
+  return !band_uses_sensor(b) || has_r_s;
+}
+
 const char* band_name(Band b) {
   switch (b) {
     case Band::kConstant:
@@ -163,6 +181,8 @@ const char* band_name(Band b) {
       return "velocity";
     case Band::kVelocitySensor:
       return "velocity_sensor";
+    case Band::kModelBased:
+      return "model_based";
   }
   return "?";
 }
@@ -172,7 +192,7 @@ void Series::resize(int n_rows, int n_dof) {
   dof = n_dof;
   const auto n = static_cast<std::size_t>(n_rows * n_dof);
   t.assign(static_cast<std::size_t>(n_rows), 0.0);
-  for (auto* v : {&q, &qd, &r, &r_s, &h, &tau_fr, &friction_lag, &sign_lag, &sensor_motor_gap}) v->assign(n, 0.0);
+  for (auto* v : {&q, &qd, &r, &r_s, &tau_c, &h, &tau_fr, &friction_lag, &sign_lag, &sensor_motor_gap}) v->assign(n, 0.0);
   bin.assign(n, 0);
   for (int b = 0; b < kNumBands; ++b) {
     lower[b].assign(n, 0.0);
@@ -199,6 +219,7 @@ RobotDefaults robot_defaults(const std::string& robot) {
       k.tv_lwr_c = p.tv_lwr_c[j];
       k.velocity = VelocityCalibration{p.velocity_gamma[j], {}, {}, {}};
       k.velocity_sensor = VelocityCalibration{p.velocity_sensor_gamma[j], {}, {}, {}};
+      k.model_band_constant = p.model_band_constant[j];
       d.joints.push_back(k);
     }
     return d;

@@ -3,7 +3,8 @@
 // the thresholds see: r (eq. 4.4), r_s (4.9), h (5.30), the friction estimate, the lags
 // K_I/(s+K_I) of the friction estimate and of sgn(qd) (eq. 5.33, 5.39), the velocity bin
 // and the measured sum of eq. 4.21, and the band edges of the constant, time-variant and
-// velocity-based families with the parameters in force.
+// velocity-based families with the parameters in force; with ReplayOptions::model_based
+// also the model-based family's direct estimate tau_c (eq. 3.16) and its band B_c (eq. 3.36).
 #pragma once
 
 #include <string>
@@ -15,9 +16,10 @@
 namespace tauguard::calibration {
 
 // The bands the calibration fits and judges.
-enum class Band { kConstant = 0, kConstantSensor, kTimeVariant, kVelocity, kVelocitySensor };
-inline constexpr int kNumBands = 5;
-const char* band_name(Band b);  // constant, constant_sensor, time_variant, velocity, velocity_sensor
+enum class Band { kConstant = 0, kConstantSensor, kTimeVariant, kVelocity, kVelocitySensor, kModelBased };
+inline constexpr int kNumBands = 6;
+// constant, constant_sensor, time_variant, velocity, velocity_sensor, model_based
+const char* band_name(Band b);
 bool band_uses_sensor(Band b);  // watches r_s (constant_sensor, velocity_sensor)
 
 // Per cycle and joint, row-major [k * dof + j].
@@ -25,7 +27,9 @@ struct Series {
   std::string file;
   int dof = 0, rows = 0;
   bool has_r_s = false;  // the robot has torque sensors and the log their readings
+  bool has_model_band = false;  // replayed with ReplayOptions::model_based: tau_c and B_c are set
   std::vector<double> t, q, qd, r, r_s, h, tau_fr, friction_lag, sign_lag;
+  std::vector<double> tau_c;  // the model-based family's direct estimate (eq. 3.16), with has_model_band
   // The velocity tables' bin of qd as the detector looks it up (0 .. velocity_bins - 1), and
   // eq. 4.21's measured right-hand side with M_s = M (eq. 4.47):
   // (tau_s - tau_fr,L) - (tau_m - tau_fr), which estimates tau_sfe(qd) + tau_fme(qd).
@@ -39,6 +43,10 @@ struct Series {
   double velocity_bin_width = 0;  // rad/s
 
   double at(const std::vector<double>& v, int k, int j) const { return v[static_cast<std::size_t>(k * dof + j)]; }
+  // What band b watches: r, r_s (band_uses_sensor) or tau_c (model_based).
+  const std::vector<double>& residual(Band b) const;
+  // Whether this replay has band b at all (r_s needs torque sensors, model_based the option).
+  bool has_band(Band b) const;
   void resize(int n_rows, int n_dof);
 };
 
@@ -55,6 +63,9 @@ RobotDefaults robot_defaults(const std::string& robot);  // throws std::invalid_
 struct ReplayOptions {
   std::string velocity_filter;        // overrides the log's '# velocity_filter:' (else the defaults')
   std::vector<double> observer_gain;  // overrides the log's '# observer_gain:' (else the defaults')
+  // Also replay the model-based family (its generated band is the expensive part of a step,
+  // about twice the replay's time) for its band constant's fit.
+  bool model_based = false;
 };
 
 // The detector's setup of a replay: the robot's defaults at the log's control period,

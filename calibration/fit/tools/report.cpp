@@ -40,6 +40,9 @@ std::string fit_table(const FitResult& fit, const std::vector<LogCheck>& trainin
       } else if (band == Band::kConstantSensor) {
         if (!j.has_sensor) continue;
         values = "beta_s " + f("%.4f", j.beta_s) + " (max |r_s| " + f("%.4f", j.r_s_peak) + ")";
+      } else if (band == Band::kModelBased) {
+        if (!j.model_based_fitted) continue;
+        values = "constant " + f("%.4f", j.model_band_constant) + " (max |tau_c| " + f("%.4f", j.tau_c_peak) + ")";
       } else if (band == Band::kVelocity || band == Band::kVelocitySensor) {
         const bool on_s = band == Band::kVelocitySensor;
         const VelocityFamilyFit& v = on_s ? j.velocity.sensor : j.velocity.motor;

@@ -38,6 +38,10 @@ detector's double-precision twin with the robot's defaults, then per joint
                 tau_sfe(qd) on r_s (eq. 4.46), by default as one problem with gamma = gamma_s
                 and the measured sum of eq. 4.21; L(qd), U(qd) the extreme errors per bin,
                 widened about their middle by the margin.
+  model-based   with --model-based: the band's per-joint constant (eq. 3.36's |tau~_L| +
+                |tau~_fr| + B_d, the detector's model_band_constant), the smallest c >= 0
+                with which the generated band plus c covers (1 + margin) |tau_c| at every
+                training cycle.
 The evaluation logs are replayed with the fitted values: the table reports per joint and
 family the peak |residual - centre| / half-width on the training and evaluation logs, and
 the cycles outside the band (false alarms) on the evaluation logs.
@@ -52,13 +56,16 @@ Options:
   --joints LIST           joints to fit, e.g. 1,2,3 (default: all); the others keep defaults
   --margin F              fraction added to the covering beta and alpha (default 0.1)
   --family-margin FAM=F   this family's margin instead (repeatable; FAM: constant,
-                          constant_sensor, time_variant, velocity, velocity_sensor); the
+                          constant_sensor, time_variant, velocity, velocity_sensor,
+                          model_based); the
                           file's margin stays --margin and its notes list these
   --choose-margins LIST   e.g. 0.1,0.25,0.5,1,2: for each family the smallest of these
                           margins at which the --eval logs (collision-free, not used by
                           the fit) have no cycle outside its band on the fitted joints;
                           a family outside at every one takes the last, with a warning.
                           Replaces --margin and --family-margin (needs --eval)
+  --model-based           also replay the model-based family (about twice the replay time)
+                          and fit its band's per-joint constant
   --tv-variant V          auto, eps_fr or lwr (default auto: eq. 5.39 where the robot's
                           defaults use it on any joint, else eq. 5.33)
   --min-motion RAD        a joint spanning less has not moved: its friction term keeps the
@@ -167,10 +174,11 @@ Args parse(int argc, char** argv) {
       const std::string v = value();
       const std::size_t eq = v.find('=');
       const std::string family = v.substr(0, eq);
-      static const char* const kFamilies[] = {"constant", "constant_sensor", "time_variant", "velocity", "velocity_sensor"};
+      static const char* const kFamilies[] = {"constant", "constant_sensor", "time_variant", "velocity", "velocity_sensor",
+                                              "model_based"};
       if (eq == std::string::npos || std::find(std::begin(kFamilies), std::end(kFamilies), family) == std::end(kFamilies)) {
-        throw UsageError("--family-margin expects FAMILY=F with FAMILY constant, constant_sensor, time_variant, velocity "
-                         "or velocity_sensor, got '" + v + "'");
+        throw UsageError("--family-margin expects FAMILY=F with FAMILY constant, constant_sensor, time_variant, velocity, "
+                         "velocity_sensor or model_based, got '" + v + "'");
       }
       const double m = number(v.substr(eq + 1), "--family-margin");
       if (!(m >= 0)) throw UsageError("--family-margin " + family + " must be >= 0, got '" + v.substr(eq + 1) + "'");
@@ -206,6 +214,7 @@ Args parse(int argc, char** argv) {
     else if (s == "--velocity-filter") a.replay.velocity_filter = value();
     else if (s == "--observer-gain") a.replay.observer_gain = number_list(value(), "--observer-gain");
     else if (s == "--quiet") a.quiet = true;
+    else if (s == "--model-based") a.replay.model_based = true;
     else throw UsageError("unknown option '" + s + "'");
   }
   if (!a.calibration.empty()) {
@@ -243,6 +252,9 @@ std::vector<Log> read_logs(const std::vector<std::string>& files, LogReadOptions
 void choose_margins(const Args& a, FitOptions& fit_options, const std::vector<Series>& training,
                     const std::vector<Log>& eval_logs, const RobotDefaults& defaults, const ReplaySetup& setup) {
   std::map<std::string, double> chosen;
+  // The model-based band takes part only when it was replayed (--model-based).
+  const auto judged = [&](int b) { return static_cast<Band>(b) != Band::kModelBased || a.replay.model_based; };
+  const int judged_bands = a.replay.model_based ? kNumBands : kNumBands - 1;
   if (!a.quiet) std::printf("Margins chosen on the evaluation logs (cycles outside each band, fitted joints):\n");
   for (const double m : a.choose_margins) {
     FitOptions o = fit_options;
@@ -260,14 +272,16 @@ void choose_margins(const Args& a, FitOptions& fit_options, const std::vector<Se
     }
     if (!a.quiet) std::printf("  margin %-6g", m);
     for (int b = 0; b < kNumBands; ++b) {
+      if (!judged(b)) continue;
       const std::string name = band_name(static_cast<Band>(b));
       if (!a.quiet) std::printf("  %s %ld", name.c_str(), outside[b]);
       if (outside[b] == 0 && chosen.find(name) == chosen.end()) chosen[name] = m;
     }
     if (!a.quiet) std::printf("\n");
-    if (static_cast<int>(chosen.size()) == kNumBands) break;
+    if (static_cast<int>(chosen.size()) == judged_bands) break;
   }
   for (int b = 0; b < kNumBands; ++b) {
+    if (!judged(b)) continue;
     const std::string name = band_name(static_cast<Band>(b));
     if (chosen.find(name) == chosen.end()) {
       chosen[name] = a.choose_margins.back();

@@ -1,7 +1,8 @@
 # A fixed calibration for test_calibration_file: the header emitted from it must apply the
 # same values as the file does when read at run time. Values with long expansions check
 # that no digit is lost; joint 2 leaves gamma and eps_fr out (the defaults stay); joint 3
-# switches to the eq. 5.39 variant; joints 4-6 are not calibrated.
+# switches to the eq. 5.39 variant; joint 2 has a model-based band constant; joints 4-6 are
+# not calibrated.
 format: tauguard-calibration-1
 robot: puma560
 control_period_s: 0.001
@@ -18,6 +19,7 @@ joints:
   - joint: 2
     constant: {beta: 2.6}
     time_variant: {alpha: 0.36530000000000001}
+    model_based: {constant: 0.70000000000000007}
   - joint: 3
     constant: {beta: 1e-3}
     time_variant: {variant: lwr, alpha: 0.2311, gamma: 3.0e-20, C: 0.1}
