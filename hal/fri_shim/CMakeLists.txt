@@ -5,5 +5,10 @@ add_library(tauguard_fri_shim STATIC shim_processor.cpp udp_server.cpp shim_opti
 target_include_directories(tauguard_fri_shim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tauguard_fri_shim PUBLIC tauguard_fri tauguard_detector tauguard_cal_log tauguard_cal_file)
 
+# --play: trajectory files through host_sim's motion library (its loader and trajectory
+# kinds), apart from the processing library, which only indexes the sampled table.
+add_library(tauguard_fri_shim_play STATIC play_file.cpp)
+target_link_libraries(tauguard_fri_shim_play PUBLIC tauguard_fri_shim tauguard_sim_motion)
+
 add_executable(tauguard-fri-shim fri_shim.cpp)
-target_link_libraries(tauguard-fri-shim PRIVATE tauguard_fri_shim)
+target_link_libraries(tauguard-fri-shim PRIVATE tauguard_fri_shim tauguard_fri_shim_play)

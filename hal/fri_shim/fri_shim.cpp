@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <exception>
 
+#include "play_file.hpp"
 #include "report.hpp"
 #include "shim_options.hpp"
 #include "udp_server.hpp"
@@ -30,6 +31,18 @@ int main(int argc, char** argv) {
   if (o.help) {
     std::fputs(shim_usage(), stdout);
     return 0;
+  }
+  if (!o.play_file.empty()) {
+    try {
+      auto table = load_play_table(o.play_file, o.play_robot, o.play_period_s, o.shim.ranges);
+      table.start_tolerance_rad = static_cast<float>(o.play_start_tolerance_rad);
+      std::fprintf(stderr, "tauguard-fri-shim: --play %s: %zu positions at %g s\n", o.play_file.c_str(), table.q.size(),
+                   o.play_period_s);
+      o.shim.play = std::make_shared<const PlayTable>(std::move(table));
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "tauguard-fri-shim: %s\n", e.what());
+      return 2;
+    }
   }
   try {
     o.shim.parameters = shim_parameters(o.shim.commanded_torque, o.calibration_file);

@@ -21,6 +21,10 @@ std::string counters_report(const ShimProcessor& p, const UdpCounters& u) {
          std::snprintf(b, sizeof b, "%x", static_cast<unsigned>(out.latched_faults));
          return std::string(b);
        }();
+  if (p.config().play) {
+    s += "\n  play: " + std::string(play_state_name(p.play_state())) + ", " + std::to_string(p.played()) + " of " +
+         std::to_string(p.config().play->q.size()) + " positions commanded (" + p.config().play->file + ")";
+  }
   return s;
 }
 

@@ -17,7 +17,8 @@ int parse_int(const std::string& option, const std::string& v, int lo, int hi) {
   return x;
 }
 
-double parse_seconds(const std::string& option, const std::string& v) {
+// A finite number >= 0 in `unit` ("seconds", "rad").
+double parse_nonnegative(const std::string& option, const std::string& v, const char* unit) {
   std::size_t used = 0;
   double x = 0;
   try {
@@ -26,7 +27,7 @@ double parse_seconds(const std::string& option, const std::string& v) {
     used = 0;
   }
   if (used != v.size() || !std::isfinite(x) || x < 0) {
-    throw std::invalid_argument(option + ": '" + v + "' is not a number of seconds >= 0");
+    throw std::invalid_argument(option + ": '" + v + "' is not a number of " + unit + " >= 0");
   }
   return x;
 }
@@ -37,8 +38,9 @@ const char* shim_usage() {
   return "usage: tauguard-fri-shim [options]\n"
          "\n"
          "The FRI remote for a KUKA LWR IV+ (KRC 2, FRI 1.x): answers every measurement datagram\n"
-         "from the KRC with a command datagram that mirrors the KRC's own joint command and\n"
-         "carries the collision detector's verdict as KRL flags. docs/fri-shim.md has the details.\n"
+         "from the KRC with a command datagram that mirrors the KRC's own joint command (or, with\n"
+         "--play, commands a trajectory) and carries the collision detector's verdict as KRL flags.\n"
+         "docs/fri-shim.md has the details.\n"
          "\n"
          "  --port N                UDP port to listen on (default 49938; 0 = any free port)\n"
          "  --address A             IPv4 address to bind (default 0.0.0.0)\n"
@@ -53,6 +55,13 @@ const char* shim_usage() {
          "  --log FILE              write every accepted datagram as a tauguard-log-1 CSV file\n"
          "  --monitor-only          never raise a flag (KRL block stays zero); report only\n"
          "  --stats-every SECONDS   print the counters periodically (default 0 = only on exit)\n"
+         "  --play FILE             command this tauguard-trajectory-1 file (e.g. tauguard-excitation's)\n"
+         "                          in FRI command mode, one position per cycle, once the robot stands\n"
+         "                          at its start; a collision, a fault, a rejected datagram or leaving\n"
+         "                          command mode stops it for good (the last position is held)\n"
+         "  --play-robot FILE       the robot description the file is read for (default robots/lwr4.yaml)\n"
+         "  --play-period S         the FRI cycle it is sampled at, which the KRC must run (default 0.001)\n"
+         "  --play-start-tolerance R  rad: how close to the start every joint must be (default 0.005)\n"
          "  --help                  this text\n"
          "\n"
          "Stops cleanly on SIGINT or SIGTERM and prints the datagram counters by reason.\n";
@@ -98,7 +107,16 @@ ShimOptions parse_shim_options(int argc, const char* const* argv) {
     } else if (a == "--monitor-only") {
       o.shim.monitor_only = true;
     } else if (a == "--stats-every") {
-      o.stats_every_s = parse_seconds(a, value());
+      o.stats_every_s = parse_nonnegative(a, value(), "seconds");
+    } else if (a == "--play") {
+      o.play_file = value();
+    } else if (a == "--play-robot") {
+      o.play_robot = value();
+    } else if (a == "--play-period") {
+      o.play_period_s = parse_nonnegative(a, value(), "seconds");
+      if (!(o.play_period_s > 0)) throw std::invalid_argument(a + ": must be > 0");
+    } else if (a == "--play-start-tolerance") {
+      o.play_start_tolerance_rad = parse_nonnegative(a, value(), "rad");
     } else {
       throw std::invalid_argument(a + ": unknown option (see --help)");
     }

@@ -13,6 +13,10 @@ struct ShimOptions {
   ShimConfig shim;
   std::string calibration_file;
   double stats_every_s = 0;  // > 0: print the counters periodically
+  std::string play_file;     // --play: a tauguard-trajectory-1 file to command
+  std::string play_robot = "robots/lwr4.yaml";
+  double play_period_s = 1e-3;
+  double play_start_tolerance_rad = 0.005;
   bool help = false;
 };
 

@@ -82,10 +82,50 @@ ProcessOutcome ShimProcessor::process(const std::uint8_t* data, std::size_t size
   Command c = mirrored_reply(last_good_, ++send_seq_);
   c.head.refl_seq = m.head.send_seq;
   fill_flags(c, o);
+  if (config_.play) play(o.parse.ok() ? m : last_good_, o.parse.ok(), c, o);
   encode_command(c, reply);
   o.reply = true;
   ++replies_;
   return o;
+}
+
+void ShimProcessor::play(const Measurement& m, bool accepted, Command& c, ProcessOutcome& o) {
+  const PlayTable& t = *config_.play;
+  const bool command_mode = m.state == static_cast<std::uint16_t>(FriState::kCommand) && m.power == kAllDrivesPowered;
+  if (play_state_ == PlayState::kWaiting) {
+    bool at_start = accepted && command_mode && !t.q.empty() && !o.stop &&
+                    std::fabs(m.desired_cmd_sample_time - static_cast<float>(t.period_s)) <= 1e-6f;
+    for (int j = 0; j < kJoints && at_start; ++j) {
+      at_start = std::fabs(m.msr_jnt_pos[j] - t.q[0][static_cast<std::size_t>(j)]) <= t.start_tolerance_rad;
+    }
+    if (!at_start) return;  // keep mirroring
+    play_state_ = PlayState::kPlaying;
+  }
+  if (play_state_ == PlayState::kPlaying) {
+    if (!accepted || o.stop || !command_mode) {
+      play_state_ = PlayState::kStopped;  // hold where the robot was last sent
+    } else {
+      play_hold_ = t.q[play_index_];
+      if (++play_index_ == t.q.size()) play_state_ = PlayState::kDone;
+    }
+  }
+  if (!command_mode) return;  // the KRC ignores the command outside command mode: mirror
+  for (int j = 0; j < kJoints; ++j) c.jnt_pos[j] = play_hold_[static_cast<std::size_t>(j)];
+  o.commanded = true;
+}
+
+const char* play_state_name(PlayState s) {
+  switch (s) {
+    case PlayState::kWaiting:
+      return "waiting";
+    case PlayState::kPlaying:
+      return "playing";
+    case PlayState::kStopped:
+      return "stopped";
+    case PlayState::kDone:
+      return "done";
+  }
+  return "?";
 }
 
 void ShimProcessor::step_detector(const Measurement& m) {

@@ -7,6 +7,12 @@
 //                                               reaches the detector; the reply mirrors the
 //                                               last accepted datagram (none before the first)
 //   accepted                                    detector stepped; mirrored reply with flags
+//
+// With a PlayTable (--play) the reply commands the table's positions instead of mirroring,
+// from the first accepted datagram in command mode, all drives on, with the robot at the
+// table's first point, one entry per accepted datagram; a collision, a fault, a rejected
+// datagram or the end of command mode stops it for good (the last commanded position is
+// held), and the end of the table holds its last point (play_table.hpp).
 #pragma once
 
 #include <cstddef>
@@ -20,6 +26,7 @@
 #include "fri/command_codec.hpp"
 #include "fri/measurement_codec.hpp"
 #include "fri/sequence_tracker.hpp"
+#include "play_table.hpp"
 
 namespace tauguard::calibration {
 class LogWriter;
@@ -57,6 +64,7 @@ struct ShimConfig {
   PlausibleRanges ranges = lwr4_plausible_ranges();
   detector::Parameters<kJoints> parameters = {};  // from shim_parameters()
   std::string log_file;  // non-empty: tauguard-log-1 of every accepted datagram
+  std::shared_ptr<const PlayTable> play;  // set: command this trajectory (--play)
 };
 
 // The detector's parameters: the LWR's shipped defaults, then (if given) the calibration
@@ -72,6 +80,7 @@ struct ProcessOutcome {
   bool stop = false;
   int joint = 0;
   std::uint32_t fault_code = 0;
+  bool commanded = false;  // the reply commands the play table (or holds its position), not a mirror
 };
 
 class ShimProcessor {
@@ -93,11 +102,16 @@ class ShimProcessor {
   std::uint64_t replies() const { return replies_; }
   std::uint64_t lost() const { return sequence_.lost(); }
   const ShimConfig& config() const { return config_; }
+  PlayState play_state() const { return play_state_; }
+  std::size_t played() const { return play_index_; }  // table entries commanded so far
 
  private:
   void step_detector(const Measurement& m);
   void log_row(const Measurement& m);
   void fill_flags(Command& c, ProcessOutcome& o) const;
+  // The play table's command for this reply (play_table.hpp): writes c.jnt_pos, or leaves
+  // the mirror in place while waiting.
+  void play(const Measurement& m, bool accepted, Command& c, ProcessOutcome& o);
 
   ShimConfig config_;
   std::unique_ptr<detector::Config<Arith, kJoints>> det_config_;
@@ -115,6 +129,9 @@ class ShimProcessor {
   std::unique_ptr<calibration::LogWriter> log_;
   double log_period_ = 0;
   std::uint32_t log_first_seq_ = 0;
+  PlayState play_state_ = PlayState::kWaiting;
+  std::size_t play_index_ = 0;
+  std::array<float, kJoints> play_hold_{};  // the last commanded position
 };
 
 }  // namespace tauguard::fri

@@ -99,6 +99,10 @@ FakeKrcResult run_fake_krc(const FakeKrcOptions& o) {
   plant.reset(r0.q, r0.qd);
   Vec q_previous = plant.measure().q_encoder, hold;
   bool holding = false;
+  // follow_remote: the remote's joint command, first the start position (as the datagram's
+  // floats carry it, so that a mirrored reply does not count as a move).
+  Vec remote = r0.q.cast<float>().cast<double>();
+  Vec remote_previous = remote;
   std::uint16_t seq = o.first_seq;
   const auto wall0 = std::chrono::steady_clock::now();
   timespec next{};
@@ -107,8 +111,14 @@ FakeKrcResult run_fake_krc(const FakeKrcOptions& o) {
   for (std::uint64_t k = 0; k < cycles; ++k, ++seq) {
     const double t = static_cast<double>(k) * o.period_s;
     const Measurement& meas = plant.measure();
-    const Reference ref = holding ? Reference{hold, Vec::Zero(7), Vec::Zero(7)} : traj.at(t);
-    const fri::Measurement m = lwr_measurement(nominal_body, LwrState{meas.q_encoder, *meas.tau_s, ref.q}, seq, t, o.period_s);
+    Reference ref = holding ? Reference{hold, Vec::Zero(7), Vec::Zero(7)} : traj.at(t);
+    if (o.follow_remote && !holding) {
+      // The remote's command is the next cycle's reference; its rate is the difference.
+      ref = Reference{remote, (remote - remote_previous) / o.period_s, Vec::Zero(7)};
+      res.max_tracking_error_rad = std::max(res.max_tracking_error_rad, (meas.q_encoder - remote).cwiseAbs().maxCoeff());
+    }
+    fri::Measurement m = lwr_measurement(nominal_body, LwrState{meas.q_encoder, *meas.tau_s, ref.q}, seq, t, o.period_s);
+    if (o.follow_remote) m.state = static_cast<std::uint16_t>(fri::FriState::kCommand);
     if (res.contact_cycle < 0 && push.magnitude(t) > kContactThresholdN) res.contact_cycle = static_cast<std::int64_t>(k);
     if (o.keep_datagrams) res.sent.push_back(m);
     fri::encode_measurement(m, out);
@@ -145,10 +155,18 @@ FakeKrcResult run_fake_krc(const FakeKrcOptions& o) {
       ++res.replies;
       latencies.push_back(latency);
       if (latency > o.late_s) ++res.late;
-      for (int j = 0; j < 7; ++j) {
-        if (c.jnt_pos[j] != m.cmd_jnt_pos[j] + m.cmd_jnt_pos_fri_offset[j]) {
-          ++res.mirror_errors;
-          break;
+      if (o.follow_remote) {
+        Vec next(7);
+        for (int j = 0; j < 7; ++j) next[j] = c.jnt_pos[j];
+        if (next != remote) ++res.commands_moved;
+        remote_previous = remote;
+        remote = next;
+      } else {
+        for (int j = 0; j < 7; ++j) {
+          if (c.jnt_pos[j] != m.cmd_jnt_pos[j] + m.cmd_jnt_pos_fri_offset[j]) {
+            ++res.mirror_errors;
+            break;
+          }
         }
       }
       const auto fault = static_cast<std::uint32_t>(fri::krl_int(c.krl, o.fault_int));
@@ -170,6 +188,7 @@ FakeKrcResult run_fake_krc(const FakeKrcOptions& o) {
     q_previous = meas.q_encoder;
     plant.step(controller.update(ref, meas.q_encoder, qd_est), &push_torque);
   }
+  res.q_end = plant.measure().q_encoder;
   res.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
   res.latency_median_s = quantile(latencies, 0.5);
   res.latency_p99_s = quantile(latencies, 0.99);

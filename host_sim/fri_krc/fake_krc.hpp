@@ -6,6 +6,10 @@
 // When the collision flag comes it stops the motion (holds where it is), as the KRL
 // program would.
 //
+// With follow_remote the KRC is in FRI command mode instead (tauguard-fri-shim --play): its
+// controller follows the joint position of each reply (the reference of the next cycle),
+// holding its start until the first command, and no reply is expected to mirror.
+//
 // Timing never decides success: a reply is waited for up to reply_timeout_s (generous), a
 // reply slower than late_s is counted as late, a missing one as missed, and the latency
 // figures are reported. By default the cycles run as fast as the replies come (simulated
@@ -44,6 +48,7 @@ struct FakeKrcOptions {
   int collision_bool = 1, joint_int = 1, fault_int = 2;
   bool stop_on_flag = true;
   bool keep_datagrams = false;  // keep every measurement sent (tests replay them)
+  bool follow_remote = false;   // FRI command mode: track the replies' jntPos (see above)
 };
 
 struct FakeKrcResult {
@@ -53,7 +58,10 @@ struct FakeKrcResult {
   std::uint64_t late = 0;          // valid but slower than late_s
   std::uint64_t stale = 0;         // replies to an earlier datagram (after a miss), discarded
   std::uint64_t malformed = 0;     // wrong size, id, packetSize or non-finite
-  std::uint64_t mirror_errors = 0; // jntPos != cmdJntPos + cmdJntPosFriOffset
+  std::uint64_t mirror_errors = 0; // jntPos != cmdJntPos + cmdJntPosFriOffset (not with follow_remote)
+  std::uint64_t commands_moved = 0;  // follow_remote: replies whose jntPos differs from the previous one
+  double max_tracking_error_rad = 0; // follow_remote: max |q - commanded| over joints and cycles
+  Eigen::VectorXd q_end;             // the robot's (encoder) position after the last cycle
   std::int64_t contact_cycle = -1; // first cycle whose datagram carries the push
   std::int64_t flag_cycle = -1;    // first cycle whose reply has the collision flag
   int flag_joint = 0;              // the colliding joint in that reply

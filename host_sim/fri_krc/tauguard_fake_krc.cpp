@@ -32,6 +32,7 @@ const char* kUsage =
     "  --joint-int N        the shim's --joint-int (default 1)\n"
     "  --fault-int N        the shim's --fault-int (default 2)\n"
     "  --robot FILE         robot description (default robots/lwr4.yaml of the source tree)\n"
+    "  --follow-remote      FRI command mode: follow the replies' jntPos (tauguard-fri-shim --play)\n"
     "  --help               this text\n";
 
 double number(const std::string& opt, const std::string& v, double lo, double hi) {
@@ -96,6 +97,8 @@ int main(int argc, char** argv) {
         o.fault_int = integer(a, value(), 1, 16);
       } else if (a == "--robot") {
         o.robot_file = value();
+      } else if (a == "--follow-remote") {
+        o.follow_remote = true;
       } else {
         throw std::invalid_argument(a + ": unknown option (see --help)");
       }
@@ -115,6 +118,10 @@ int main(int argc, char** argv) {
     std::printf("reply latency: median %.1f us, 99th percentile %.1f us, max %.1f us (%.2f s wall for %.2f s simulated)\n",
                 r.latency_median_s * 1e6, r.latency_p99_s * 1e6, r.latency_max_s * 1e6, r.wall_s,
                 static_cast<double>(r.cycles) * o.period_s);
+    if (o.follow_remote) {
+      std::printf("command mode: %llu commands moved the robot, max tracking error %.4f rad\n",
+                  static_cast<unsigned long long>(r.commands_moved), r.max_tracking_error_rad);
+    }
     if (r.contact_cycle >= 0) std::printf("push from cycle %lld\n", static_cast<long long>(r.contact_cycle));
     if (r.flag_cycle >= 0) {
       std::printf("collision flag in the reply to cycle %lld (%.1f ms after the push starts), joint %d, fault code 0x%x\n",

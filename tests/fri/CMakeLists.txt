@@ -20,7 +20,7 @@ if(TARGET tauguard_fri_shim)
   # End to end: the fake KRC (host_sim/fri_krc/) against the shim's UDP server.
   if(TARGET tauguard_sim_fri_krc)
     tauguard_test(test_fri_end_to_end test_fri_end_to_end.cpp)
-    target_link_libraries(test_fri_end_to_end PRIVATE tauguard_fri_shim tauguard_sim_fri_krc)
+    target_link_libraries(test_fri_end_to_end PRIVATE tauguard_fri_shim tauguard_fri_shim_play tauguard_sim_fri_krc)
   endif()
 endif()
 
@@ -31,6 +31,12 @@ if(TARGET tauguard_fri_shim)
   # Every program has --help.
   add_test(NAME fri_shim_help COMMAND tauguard-fri-shim --help)
   set_tests_properties(fri_shim_help PROPERTIES PASS_REGULAR_EXPRESSION "--commanded-torque S")
+  # --play with a file that cannot be read: the program stops before listening, naming it.
+  add_test(NAME fri_shim_play_unreadable_file
+           COMMAND ${CMAKE_COMMAND} -DSTATUS=2 "-DTEXT=no/such/trajectory.yaml"
+                   "-DCOMMAND=$<TARGET_FILE:tauguard-fri-shim>|--port|0|--play|no/such/trajectory.yaml"
+                   -P ${PROJECT_SOURCE_DIR}/tests/calibration/expect_exit_status.cmake
+           WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})  # the default --play-robot, robots/lwr4.yaml
   if(TARGET tauguard-fake-krc)
     add_test(NAME fake_krc_help COMMAND tauguard-fake-krc --help)
     set_tests_properties(fake_krc_help PROPERTIES PASS_REGULAR_EXPRESSION "--real-time")

@@ -279,6 +279,54 @@ std::string error_of(std::vector<const char*> args) {
   return "";
 }
 
+// --play's state machine (play_table.hpp), datagram by datagram: mirroring until command
+// mode with the robot at the start, then one table entry per accepted datagram; a rejected
+// datagram stops it for good and the last commanded position is held.
+TEST(FriShimProcessor, PlayStartsInCommandModeAndARejectedDatagramStopsIt) {
+  RestingArm arm;
+  auto table = std::make_shared<PlayTable>();
+  table->file = "ramp";
+  for (int k = 0; k < 50; ++k) {
+    std::array<float, kJoints> q{};
+    for (int j = 0; j < kJoints; ++j) q[static_cast<std::size_t>(j)] = static_cast<float>(arm.q[j]);
+    q[0] += 1e-4f * static_cast<float>(k);
+    table->q.push_back(q);
+  }
+  ShimConfig c = config();
+  c.play = table;
+  ShimProcessor p(c);
+  std::uint16_t s = 1;
+  for (; s < 20; ++s) {  // monitor mode: mirrored
+    const Reply r = feed(p, test::encoded(arm.at(s)));
+    EXPECT_FALSE(r.outcome.commanded);
+    EXPECT_EQ(p.play_state(), PlayState::kWaiting);
+  }
+  for (int k = 0; k < 10; ++k, ++s) {  // command mode: the table, entry by entry
+    Measurement m = arm.at(s);
+    m.state = static_cast<std::uint16_t>(FriState::kCommand);
+    const Reply r = feed(p, test::encoded(m));
+    ASSERT_TRUE(r.outcome.commanded);
+    EXPECT_EQ(r.command.jnt_pos[0], table->q[static_cast<std::size_t>(k)][0]) << k;
+    EXPECT_EQ(p.play_state(), PlayState::kPlaying);
+  }
+  EXPECT_EQ(p.played(), 10u);
+  Measurement bad = arm.at(s++);
+  bad.state = static_cast<std::uint16_t>(FriState::kCommand);
+  bad.msr_jnt_pos[2] = std::numeric_limits<float>::quiet_NaN();
+  const Reply rejected = feed(p, test::encoded(bad));
+  ASSERT_FALSE(rejected.outcome.parse.ok());
+  EXPECT_EQ(p.play_state(), PlayState::kStopped);
+  EXPECT_EQ(rejected.command.jnt_pos[0], table->q[9][0]);  // held
+  for (int k = 0; k < 5; ++k, ++s) {
+    Measurement m = arm.at(s);
+    m.state = static_cast<std::uint16_t>(FriState::kCommand);
+    const Reply r = feed(p, test::encoded(m));
+    EXPECT_EQ(r.command.jnt_pos[0], table->q[9][0]);  // never resumed
+    EXPECT_EQ(p.play_state(), PlayState::kStopped);
+  }
+  EXPECT_EQ(p.played(), 10u);
+}
+
 TEST(FriShimOptions, ParsesEveryOption) {
   const ShimOptions o = parse_args({"--port", "50001", "--address", "127.0.0.1", "--collision-bool", "7", "--stop-bool",
                                     "8", "--joint-int", "9", "--fault-int", "10", "--reset-bool", "11",
@@ -297,6 +345,13 @@ TEST(FriShimOptions, ParsesEveryOption) {
   EXPECT_DOUBLE_EQ(o.stats_every_s, 2.5);
   EXPECT_EQ(o.calibration_file, "cal.yaml");
   EXPECT_EQ(parse_args({}).port, 49938);
+  const ShimOptions play = parse_args({"--play", "t.yaml", "--play-robot", "r.yaml", "--play-period", "0.002",
+                                       "--play-start-tolerance", "0.01"});
+  EXPECT_EQ(play.play_file, "t.yaml");
+  EXPECT_EQ(play.play_robot, "r.yaml");
+  EXPECT_DOUBLE_EQ(play.play_period_s, 0.002);
+  EXPECT_DOUBLE_EQ(play.play_start_tolerance_rad, 0.01);
+  EXPECT_EQ(parse_args({}).play_robot, "robots/lwr4.yaml");
 }
 
 TEST(FriShimOptions, ErrorsNameTheOptionAndTheValue) {
@@ -305,6 +360,8 @@ TEST(FriShimOptions, ErrorsNameTheOptionAndTheValue) {
   EXPECT_EQ(error_of({"--commanded-torque", "motor"}), "--commanded-torque: 'motor' is not sensor or gravity");
   EXPECT_EQ(error_of({"--stats-every", "-1"}), "--stats-every: '-1' is not a number of seconds >= 0");
   EXPECT_EQ(error_of({"--log"}), "--log: needs a value");
+  EXPECT_EQ(error_of({"--play-start-tolerance", "x"}), "--play-start-tolerance: 'x' is not a number of rad >= 0");
+  EXPECT_EQ(error_of({"--play-period", "0"}), "--play-period: must be > 0");
   EXPECT_EQ(error_of({"--frobnicate"}), "--frobnicate: unknown option (see --help)");
   EXPECT_EQ(error_of({"--collision-bool", "2"}), "--stop-bool: 2 is already --collision-bool");
 }
