@@ -37,5 +37,6 @@ target_link_libraries(tauguard-friction PRIVATE tauguard_identification)
 
 # The validation against the truth of simulated data (docs/identification.md, "Validation").
 add_executable(tauguard-identify-validate tools/tauguard_identify_validate.cpp)
-# tauguard_codegen: the robot description (its friction, LuGre included, is the truth).
-target_link_libraries(tauguard-identify-validate PRIVATE tauguard_identification tauguard_codegen yaml-cpp)
+# tauguard_codegen: the robot description (its friction, LuGre included, is the truth) and
+# the parameter file reader (robot/identified_parameters).
+target_link_libraries(tauguard-identify-validate PRIVATE tauguard_identification tauguard_codegen)

@@ -99,15 +99,15 @@ IdentifiedModel with_identified_parameters(const robot::RobotDescription& nomina
   }
 
   bool any_friction = false;
-  for (const auto& f : id.friction) any_friction = any_friction || f.coulomb_positive || f.coulomb_negative || f.viscous;
+  for (const auto& f : id.friction) any_friction = any_friction || f.any();
   if (any_friction && id.torque == "commanded") {
     for (int j = 0; j < static_cast<int>(id.friction.size()); ++j) {
       const auto& f = id.friction[static_cast<std::size_t>(j)];
-      if (!f.coulomb_positive && !f.coulomb_negative && !f.viscous) continue;
+      if (!f.any()) continue;
       robot::Friction& d = out.robot.joints[static_cast<std::size_t>(j)].friction;
-      d.coulomb_pos = f.coulomb_positive.value_or(0.0);
-      d.coulomb_neg = f.coulomb_negative.value_or(0.0);
-      d.viscous = f.viscous.value_or(0.0);
+      d.coulomb_pos = f.coulomb_positive ? f.coulomb_positive->value : 0.0;
+      d.coulomb_neg = f.coulomb_negative ? f.coulomb_negative->value : 0.0;
+      d.viscous = f.viscous ? f.viscous->value : 0.0;
       d.lugre.reset();
     }
     out.friction_replaced = true;

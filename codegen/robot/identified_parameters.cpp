@@ -26,6 +26,7 @@ IdentifiedParameter estimate(const Field& f, std::string name) {
 }
 
 IdentifiedParameters parse(const YAML::Node& node, const std::string& file) {
+  if (!node.IsMap()) throw DescriptionError(file + ": not a tauguard-identification-1 file (not a YAML mapping)");
   const Field root(node, "", &file);
   // elasticity (eq. 2.12's D / K per joint) is a property of the drive, not of the rigid-body
   // model the generator emits: accepted and not used.
@@ -57,10 +58,10 @@ IdentifiedParameters parse(const YAML::Node& node, const std::string& file) {
       const auto u = static_cast<std::size_t>(j) - 1;
       if (out.friction.size() <= u) out.friction.resize(u + 1);
       IdentifiedFriction& f = out.friction[u];
-      if (f.coulomb_positive || f.coulomb_negative || f.viscous) e["joint"].fail("joint " + e["joint"].text() + " twice");
-      if (e.has("coulomb_positive")) f.coulomb_positive = estimate(e["coulomb_positive"], "").value;
-      if (e.has("coulomb_negative")) f.coulomb_negative = estimate(e["coulomb_negative"], "").value;
-      if (e.has("viscous")) f.viscous = estimate(e["viscous"], "").value;
+      if (f.any()) e["joint"].fail("joint " + e["joint"].text() + " twice");
+      if (e.has("coulomb_positive")) f.coulomb_positive = estimate(e["coulomb_positive"], "");
+      if (e.has("coulomb_negative")) f.coulomb_negative = estimate(e["coulomb_negative"], "");
+      if (e.has("viscous")) f.viscous = estimate(e["viscous"], "");
     }
   }
   return out;

@@ -18,7 +18,9 @@ struct IdentifiedParameter {
 };
 
 struct IdentifiedFriction {
-  std::optional<double> coulomb_positive, coulomb_negative, viscous;  // N m, N m s/rad
+  // N m, N m s/rad; each with its bound, like a base parameter (name empty).
+  std::optional<IdentifiedParameter> coulomb_positive, coulomb_negative, viscous;
+  bool any() const { return coulomb_positive || coulomb_negative || viscous; }
 };
 
 struct IdentifiedParameters {
@@ -31,8 +33,10 @@ struct IdentifiedParameters {
 };
 
 // Reads and checks a parameter file: format, robot, a finite value and a bound >= 0 for
-// every base parameter, friction entries with joint numbers in 1..dof. Throws
-// DescriptionError naming the file, the line, the field and the value.
+// every base parameter and friction term, friction entries with joint numbers >= 1. Throws
+// DescriptionError naming the file, the line, the field and the value (for a document that
+// is not a mapping at all: "not a tauguard-identification-1 file"). The one reader of the
+// format: the generator, tauguard-band and tauguard-identify-validate use it.
 IdentifiedParameters load_identified_parameters(const std::string& path);
 IdentifiedParameters load_identified_parameters_string(const std::string& text, const std::string& file);
 

@@ -11,9 +11,9 @@
 #include <string>
 #include <vector>
 
-#include <yaml-cpp/yaml.h>
 
 #include "data/log_samples.hpp"
+#include "robot/identified_parameters.hpp"
 #include "robot/load.hpp"
 #include "log/log_reader.hpp"
 #include "model/robot_model.hpp"
@@ -80,15 +80,8 @@ std::vector<double> list(const std::string& flag, const std::string& text) {
   return out;
 }
 
-Estimate read_estimate(const YAML::Node& n, const std::string& name, double truth, const std::string& file) {
-  if (!n || !n["value"] || !n["bound"]) throw UsageError(file + ": " + name + ": missing value or bound");
-  Estimate e;
-  e.name = name;
-  e.truth = truth;
-  e.value = n["value"].as<double>();
-  e.bound = n["bound"].as<double>();
-  e.significant = n["significant"] && n["significant"].as<bool>();
-  return e;
+Estimate estimate_of(const tauguard::robot::IdentifiedParameter& p, const std::string& name, double truth) {
+  return {name, truth, p.value, p.bound, p.significant};
 }
 
 // A table of estimates and its summary; returns the number not covered by their bound.
@@ -167,17 +160,14 @@ int main(int argc, char** argv) {
     return 2;
   }
   try {
-    YAML::Node doc;
+    tauguard::robot::IdentifiedParameters id;
     try {
-      doc = YAML::LoadFile(parameters);
-    } catch (const YAML::Exception& e) {
-      throw UsageError(parameters + ": " + e.what());
+      id = tauguard::robot::load_identified_parameters(parameters);
+    } catch (const tauguard::robot::DescriptionError& e) {
+      throw UsageError(e.what());
     }
-    if (!doc.IsMap() || !doc["format"] || doc["format"].as<std::string>() != "tauguard-identification-1") {
-      throw UsageError(parameters + ": format: not a tauguard-identification-1 file");
-    }
-    const RobotModel& robot = robot_model(doc["robot"].as<std::string>());
-    const std::string torque = doc["torque"].as<std::string>();
+    const RobotModel& robot = robot_model(id.robot);
+    const std::string& torque = id.torque;
     if (torque != "sensor" && torque != "commanded") {
       throw UsageError(parameters + ": torque: '" + torque + "': only sensor or commanded data can be checked here");
     }
@@ -188,20 +178,19 @@ int main(int argc, char** argv) {
     }
 
     // Base parameters, in the robot's order.
-    const YAML::Node bp = doc["base_parameters"];
-    if (!bp || !bp.IsSequence() || bp.size() != robot.base_names.size()) {
+    if (id.base.size() != robot.base_names.size()) {
       throw UsageError(parameters + ": base_parameters: expected " + std::to_string(robot.base_names.size()) +
                        " entries for " + robot.name);
     }
     std::vector<Estimate> base;
     std::vector<double> theta;
-    for (std::size_t b = 0; b < bp.size(); ++b) {
-      const std::string name = bp[b]["name"].as<std::string>();
+    for (std::size_t b = 0; b < id.base.size(); ++b) {
+      const std::string& name = id.base[b].name;
       if (name != robot.base_names[b]) {
         throw UsageError(parameters + ": base_parameters[" + std::to_string(b) + "]: '" + name + "', expected '" +
                          robot.base_names[b] + "'");
       }
-      base.push_back(read_estimate(bp[b], name, robot.base_values[b], parameters));
+      base.push_back(estimate_of(id.base[b], name, robot.base_values[b]));
       theta.push_back(base.back().value);
     }
     // Friction.
@@ -230,35 +219,25 @@ int main(int argc, char** argv) {
     const double data_bias = sensor ? bias : 0.0;
     std::vector<Estimate> friction;
     std::vector<double> cp(static_cast<std::size_t>(robot.dof), 0.0), cn = cp, fv = cp;
-    const YAML::Node fr = doc["friction"];
     for (int j = 0; j < robot.dof; ++j) {
       const auto u = static_cast<std::size_t>(j);
       const double lc = link_coulomb[u];
       const double t_cp = (motor_side_in_data ? motor_cp[u] : 0.0) + lc + data_bias;
       const double t_cn = (motor_side_in_data ? motor_cn[u] : 0.0) - lc + data_bias;
       const double t_fv = motor_side_in_data ? motor_fv[u] : 0.0;
-      YAML::Node entry;
-      bool found = false;
-      if (fr && fr.IsSequence()) {
-        for (std::size_t i = 0; i < fr.size() && !found; ++i) {
-          if (fr[i]["joint"] && fr[i]["joint"].as<int>() == j + 1) {
-            entry = fr[i];
-            found = true;
-          }
-        }
-      }
-      if (!found) continue;  // friction columns off in the fit
+      if (u >= id.friction.size() || !id.friction[u].any()) continue;  // friction columns off in the fit
+      const tauguard::robot::IdentifiedFriction& entry = id.friction[u];
       const std::string jn = std::to_string(j + 1);
-      if (entry["coulomb_positive"]) friction.push_back(read_estimate(entry["coulomb_positive"], "Fc+" + jn, t_cp, parameters));
-      if (entry["coulomb_negative"]) friction.push_back(read_estimate(entry["coulomb_negative"], "Fc-" + jn, t_cn, parameters));
-      if (entry["viscous"]) friction.push_back(read_estimate(entry["viscous"], "Fv" + jn, t_fv, parameters));
-      cp[u] = entry["coulomb_positive"] ? entry["coulomb_positive"]["value"].as<double>() : 0.0;
-      cn[u] = entry["coulomb_negative"] ? entry["coulomb_negative"]["value"].as<double>() : 0.0;
-      fv[u] = entry["viscous"] ? entry["viscous"]["value"].as<double>() : 0.0;
+      if (entry.coulomb_positive) friction.push_back(estimate_of(*entry.coulomb_positive, "Fc+" + jn, t_cp));
+      if (entry.coulomb_negative) friction.push_back(estimate_of(*entry.coulomb_negative, "Fc-" + jn, t_cn));
+      if (entry.viscous) friction.push_back(estimate_of(*entry.viscous, "Fv" + jn, t_fv));
+      cp[u] = entry.coulomb_positive ? entry.coulomb_positive->value : 0.0;
+      cn[u] = entry.coulomb_negative ? entry.coulomb_negative->value : 0.0;
+      fv[u] = entry.viscous ? entry.viscous->value : 0.0;
     }
 
     std::printf("%s: %s (%s torque, %s)\n", parameters.c_str(), robot.name.c_str(), torque.c_str(),
-                doc["fit"]["method"] ? doc["fit"]["method"].as<std::string>().c_str() : "?");
+                id.method.c_str());
     report("base parameters (truth: the shipped model)", base);
     if (!friction.empty()) report("friction (truth: the scene's)", friction);
 

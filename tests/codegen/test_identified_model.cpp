@@ -209,5 +209,5 @@ TEST(IdentifiedParameterFile, BadFieldsNameTheFileAndField) {
   EXPECT_FALSE(ok.base[0].significant);
   ASSERT_EQ(ok.friction.size(), 2u);
   EXPECT_FALSE(ok.friction[0].viscous.has_value());
-  EXPECT_EQ(ok.friction[1].viscous.value(), 0.5);
+  EXPECT_EQ(ok.friction[1].viscous->value, 0.5);
 }
