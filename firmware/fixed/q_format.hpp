@@ -1,5 +1,5 @@
 // Fixed-point arithmetic of the tauguard firmware: Q formats on int32 with int64
-// intermediates, round-to-nearest (halves away from zero) and saturation on every store,
+// intermediates, round-to-nearest (ties toward +infinity) and saturation on every store,
 // recorded in a sticky flag. Integer-only: this header must compile with
 // -mgeneral-regs-only (tests/firmware builds it that way).
 //
@@ -45,23 +45,27 @@ constexpr std::int64_t shift_left_clamped(std::int64_t v, int n) {
   return v * (std::int64_t{1} << n);
 }
 
-// v / 2^n rounded to nearest, halves away from zero (symmetric about zero, so that
-// -x rounds to -(x rounded)). n <= 0 multiplies by 2^-n, clamped.
+// v / 2^n rounded to nearest, ties toward +infinity: floor(v / 2^n + 1/2). n <= 0
+// multiplies by 2^-n, clamped.
+//
+// Why ties go up and not away from zero (docs/fixed-point.md, "Rounding"): it is the rounding
+// of ARM's own rounding instructions (SMMULR, SQRDMULH) and of CMSIS-DSP's rounded shifts, it
+// has the same error bound (half a unit), and it is floor((v + 2^(n-1)) / 2^n) whatever the
+// sign: no sign correction, and a sum whose coarse operand is a multiple of 2^n rounds as its
+// fine operand alone (fx::proven::add), which halves the instructions of generated code on a
+// Cortex-M4. The price: -x rounds to -(x rounded) except at an exact tie, where the two differ
+// by one unit.
 constexpr std::int64_t round_shift(std::int64_t v, int n) {
   if (n <= 0) return shift_left_clamped(v, -n);
-  if (n >= 64) return 0;  // |v| < 2^63 <= 2^(n-1): rounds to zero
-  const std::uint64_t half = std::uint64_t{1} << (n - 1);
-  if (v >= 0) return static_cast<std::int64_t>((static_cast<std::uint64_t>(v) + half) >> n);
-  // Negate in unsigned arithmetic so that INT64_MIN is handled too.
-  const std::uint64_t m = (~static_cast<std::uint64_t>(v) + 1u + half) >> n;
-  return -static_cast<std::int64_t>(m);
+  if (n >= 64) return 0;  // -1/2 <= v / 2^n < 1/2: rounds to zero
+  // floor(v / 2^n) plus the first bit shifted out: no addition, so no overflow at INT64_MAX.
+  return (v >> n) + ((v >> (n - 1)) & 1);
 }
 
-// round_shift for |v| <= 2^62 and 1 <= n <= 62, without branches: floor((v + h - [v < 0])
-// / 2^n) with h = 2^(n-1) is v / 2^n rounded half away from zero (arithmetic shift).
+// round_shift for |v| <= 2^62 and 1 <= n <= 62, without branches (arithmetic shift).
 constexpr std::int64_t round_shift_small(std::int64_t v, int n) {
   const std::int64_t half = std::int64_t{1} << (n - 1);
-  return (v + half - static_cast<std::int64_t>(v < 0)) >> n;
+  return (v + half) >> n;
 }
 
 // The operations with their formats as arguments. The templates below call these with
@@ -172,36 +176,102 @@ constexpr std::int32_t clamp_input(std::int32_t v, std::int32_t lo, std::int32_t
 // and that generated code and interpreter agree bit for bit.
 namespace proven {
 
+// Every function here relies on the plan's proof: each operand is a proven value, so |raw| <
+// 2^31 (never INT32_MIN), and the exact result, rounded once, fits int32. Under that premise
+// the forms below compute bit for bit what the *_dyn functions above compute (the plan
+// interpreter's arithmetic), mostly in 32-bit registers: int32 arithmetic modulo 2^32 gives
+// the exact result when the exact result fits. tests/firmware/test_fixed_point.cpp checks
+// every form against the *_dyn functions.
+
 // The int64 result, known to fit int32, as int32.
 constexpr std::int32_t narrow(std::int64_t v) { return static_cast<std::int32_t>(v); }
 
-// v / 2^n rounded half away from zero for any n (n <= 0: exact multiply, known to fit).
+// v / 2^n rounded (ties up) for any n (n <= 0: exact multiply, known to fit).
 constexpr std::int64_t round_shift_any(std::int64_t v, int n) {
   if (n <= 0) return v * (std::int64_t{1} << -n);
   if (n <= 62) return round_shift_small(v, n);
   return round_shift(v, n);
 }
 
+// a / 2^N rounded (ties up) in int32, 1 <= N <= 31: floor(a / 2^N) plus the first bit
+// shifted out (no addition that could overflow).
+template <int N>
+constexpr std::int32_t round_shift32(std::int32_t a) {
+  static_assert(N >= 1 && N <= 31, "round_shift32: shift out of range");
+  return static_cast<std::int32_t>(static_cast<std::uint32_t>(a >> N) + (static_cast<std::uint32_t>(a >> (N - 1)) & 1u));
+}
+
+// a * 2^K modulo 2^32 (the caller knows the result fits), 0 <= K <= 31.
+template <int K>
+constexpr std::uint32_t shift_left32(std::int32_t a) {
+  static_assert(K >= 0 && K <= 31, "shift_left32: shift out of range");
+  return static_cast<std::uint32_t>(a) << K;
+}
+
+// a in format From, in format To (rounded when coarser).
+template <int To, int From>
+constexpr std::int32_t rescale_raw(std::int32_t a) {
+  constexpr int n = From - To;
+  if constexpr (n <= 0 && n > -32) {
+    return static_cast<std::int32_t>(shift_left32<-n>(a));
+  } else if constexpr (n >= 1 && n <= 31) {
+    return round_shift32<n>(a);
+  } else {
+    return narrow(round_shift_any(a, n));
+  }
+}
+
 template <int To, int From>
 constexpr std::int32_t rescale(std::int32_t a) {
   static_assert(To - From < 32 && From - To < 64, "rescale: shift too large");
-  return narrow(round_shift_any(a, From - To));
+  return rescale_raw<To, From>(a);
 }
 
+// The product is exact in int64; for 1 <= n <= 32 its low 32 bits after the rounded shift
+// are floor(p / 2^n) plus bit n-1 of p (on a Cortex-M4: SMULL, two shifts merged, UBFX, ADD).
 template <int Fo, int Fa, int Fb>
 constexpr std::int32_t mul(std::int32_t a, std::int32_t b) {
   static_assert(Fa + Fb - Fo > -32, "mul: output format too fine for the operands");
-  return narrow(round_shift_any(static_cast<std::int64_t>(a) * b, Fa + Fb - Fo));
+  constexpr int n = Fa + Fb - Fo;
+  const std::int64_t p = static_cast<std::int64_t>(a) * b;
+  if constexpr (n >= 1 && n <= 32) {
+    const auto u = static_cast<std::uint64_t>(p);
+    return static_cast<std::int32_t>(static_cast<std::uint32_t>(u >> n) + (static_cast<std::uint32_t>(u >> (n - 1)) & 1u));
+  } else {
+    return narrow(round_shift_any(p, n));
+  }
 }
 
+// a +- b in format Fo, equal to aligning both at the finer format f in int64 and rounding
+// once by n = f - Fo. When the coarser operand's alignment is at least n, it is a multiple
+// of 2^n and passes the rounding unchanged: the result is the finer operand rounded by n plus
+// the coarser one shifted (three or four instructions instead of about ten). For n = 1 and one
+// format: floor((a + b + 1) / 2) = (a >> 1) + (b >> 1) + ((a | b) & 1), and with - b the last
+// term is (a & ~b) & 1.
 template <int Fo, int Fa, int Fb, bool Subtract>
 constexpr std::int32_t add_or_sub(std::int32_t a, std::int32_t b) {
   static_assert(Fa - Fb <= 30 && Fb - Fa <= 30, "add: operand formats too far apart");
   constexpr int f = Fa > Fb ? Fa : Fb;
   static_assert(Fo - f < 32, "add: output format too fine");
-  const std::int64_t x = static_cast<std::int64_t>(a) * (std::int64_t{1} << (f - Fa));
-  const std::int64_t y = static_cast<std::int64_t>(b) * (std::int64_t{1} << (f - Fb));
-  return narrow(round_shift_any(Subtract ? x - y : x + y, f - Fo));
+  constexpr int n = f - Fo;
+  if constexpr (n >= 1 && n <= 31 && Fa - Fb >= n) {
+    const auto ra = static_cast<std::uint32_t>(round_shift32<n>(a));
+    const std::uint32_t bb = shift_left32<Fa - Fb - n>(b);
+    return static_cast<std::int32_t>(Subtract ? ra - bb : ra + bb);
+  } else if constexpr (n >= 1 && n <= 31 && Fb - Fa >= n) {
+    // -b exists in int32 (b is never INT32_MIN); formed modulo 2^32 to stay defined.
+    const auto sb = Subtract ? static_cast<std::int32_t>(0u - static_cast<std::uint32_t>(b)) : b;
+    return static_cast<std::int32_t>(static_cast<std::uint32_t>(round_shift32<n>(sb)) + shift_left32<Fb - Fa - n>(a));
+  } else if constexpr (n == 1 && Fa == Fb) {
+    const std::uint32_t low = (Subtract ? static_cast<std::uint32_t>(a & ~b) : static_cast<std::uint32_t>(a | b)) & 1u;
+    const auto ha = static_cast<std::uint32_t>(a >> 1);
+    const auto hb = static_cast<std::uint32_t>(b >> 1);
+    return static_cast<std::int32_t>((Subtract ? ha - hb : ha + hb) + low);
+  } else {
+    const std::int64_t x = static_cast<std::int64_t>(a) * (std::int64_t{1} << (f - Fa));
+    const std::int64_t y = static_cast<std::int64_t>(b) * (std::int64_t{1} << (f - Fb));
+    return narrow(round_shift_any(Subtract ? x - y : x + y, n));
+  }
 }
 
 template <int Fo, int Fa, int Fb>
@@ -214,19 +284,19 @@ constexpr std::int32_t sub(std::int32_t a, std::int32_t b) {
   return add_or_sub<Fo, Fa, Fb, true>(a, b);
 }
 
-// -a and |a| in format Fo: formed in int64, so -INT32_MIN exists before the rescale.
+// -a and |a| in format Fo: a is never INT32_MIN, so -a exists in int32 (formed modulo 2^32
+// to stay defined).
 template <int Fo, int Fa>
 constexpr std::int32_t neg(std::int32_t a) {
   static_assert(Fo - Fa < 32 && Fa - Fo < 64, "neg: format change too large");
-  return narrow(round_shift_any(-static_cast<std::int64_t>(a), Fa - Fo));
+  return rescale_raw<Fo, Fa>(static_cast<std::int32_t>(0u - static_cast<std::uint32_t>(a)));
 }
 
 template <int Fo, int Fa>
 constexpr std::int32_t abs(std::int32_t a) {
   static_assert(Fo - Fa < 32 && Fa - Fo < 64, "abs: format change too large");
-  const std::int64_t v = a;
-  const std::int64_t m = v >> 63;
-  return narrow(round_shift_any((v ^ m) - m, Fa - Fo));
+  const auto u = static_cast<std::uint32_t>(a);
+  return rescale_raw<Fo, Fa>(static_cast<std::int32_t>(a < 0 ? 0u - u : u));
 }
 
 }  // namespace proven

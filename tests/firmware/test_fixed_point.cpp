@@ -13,11 +13,11 @@ using namespace tauguard::fx;
 
 namespace {
 
-// Exact reference: v * 2^-n rounded half away from zero, in long double (64-bit mantissa,
-// exact for the int64 values used here up to 2^63 when n >= 0).
+// Exact reference: v * 2^-n rounded to nearest with ties toward +infinity, floor(x + 1/2), in
+// long double (64-bit mantissa: v * 2^-n + 1/2 is exact for |v| < 2^63 and 1 <= n <= 40).
 std::int64_t reference_round_shift(std::int64_t v, int n) {
   const long double x = std::ldexp(static_cast<long double>(v), -n);
-  return static_cast<std::int64_t>(std::round(x));  // std::round: halves away from zero
+  return static_cast<std::int64_t>(std::floor(x + 0.5L));
 }
 
 // rescale<To, From> for every pair of formats 0..31, indexed [From][To].
@@ -34,19 +34,26 @@ constexpr auto kRescale = rescale_table(std::make_integer_sequence<int, 32>{});
 
 }  // namespace
 
-TEST(FixedPoint, RoundShiftRoundsHalvesAwayFromZero) {
+TEST(FixedPoint, RoundShiftRoundsToNearestWithTiesUp) {
   EXPECT_EQ(round_shift(3, 1), 2);    // 1.5 -> 2
-  EXPECT_EQ(round_shift(-3, 1), -2);  // -1.5 -> -2
+  EXPECT_EQ(round_shift(-3, 1), -1);  // -1.5 -> -1 (a tie goes up)
   EXPECT_EQ(round_shift(1, 1), 1);    // 0.5 -> 1
-  EXPECT_EQ(round_shift(-1, 1), -1);  // -0.5 -> -1
+  EXPECT_EQ(round_shift(-1, 1), 0);   // -0.5 -> 0
   EXPECT_EQ(round_shift(5, 2), 1);    // 1.25 -> 1
-  EXPECT_EQ(round_shift(-5, 2), -1);
+  EXPECT_EQ(round_shift(-5, 2), -1);  // -1.25 -> -1
   EXPECT_EQ(round_shift(6, 2), 2);    // 1.5 -> 2
-  EXPECT_EQ(round_shift(-6, 2), -2);
+  EXPECT_EQ(round_shift(-6, 2), -1);  // -1.5 -> -1
   EXPECT_EQ(round_shift(7, 2), 2);    // 1.75 -> 2
-  EXPECT_EQ(round_shift(INT64_MAX, 63), 1);
+  EXPECT_EQ(round_shift(-7, 2), -2);  // -1.75 -> -2
+  EXPECT_EQ(round_shift(INT64_MAX, 63), 1);   // no overflow in the rounding at the top
+  EXPECT_EQ(round_shift(INT64_MAX, 1), INT64_MAX / 2 + 1);
   EXPECT_EQ(round_shift(INT64_MIN, 63), -1);
+  EXPECT_EQ(round_shift(INT64_MIN, 64), 0);   // -1/2 -> 0
   EXPECT_EQ(round_shift(INT64_MIN, 1), INT64_MIN / 2);
+  // The branch-free form for |v| <= 2^62 agrees, ties included.
+  for (const std::int64_t v : {std::int64_t{-7}, std::int64_t{-6}, std::int64_t{-3}, std::int64_t{-1}, std::int64_t{3}, std::int64_t{1} << 62, -(std::int64_t{1} << 62)}) {
+    for (int n = 1; n <= 62; ++n) EXPECT_EQ(round_shift_small(v, n), round_shift(v, n)) << v << " >> " << n;
+  }
   EXPECT_EQ(round_shift(12345, 0), 12345);
   EXPECT_EQ(round_shift(3, -2), 12);
   EXPECT_EQ(round_shift(INT64_MAX / 2, -4), INT64_MAX);  // clamped, then saturates any store
@@ -84,9 +91,9 @@ TEST(FixedPoint, MultiplyRoundsAndSaturates) {
   // Smallest values: 2^-30 * 2^-30 in Q31 rounds to 0; 2^-1 * 2^-30 = 2^-31 exactly.
   EXPECT_EQ((mul<31, 30, 30>(1, 1, st)), 0);
   EXPECT_EQ((mul<31, 30, 30>(1 << 29, 1, st)), 1);
-  // A half: 3 * 2^-31 * 0.5 = 1.5 * 2^-31 rounds to 2 in Q31; -1.5 to -2.
+  // A tie: 3 * 2^-31 * 0.5 = 1.5 * 2^-31 rounds to 2 in Q31; -1.5 to -1 (ties go up).
   EXPECT_EQ((mul<31, 31, 31>(3, 1 << 30, st)), 2);
-  EXPECT_EQ((mul<31, 31, 31>(-3, 1 << 30, st)), -2);
+  EXPECT_EQ((mul<31, 31, 31>(-3, 1 << 30, st)), -1);
   EXPECT_FALSE(st.saturated);
   // Largest values: (2^31 - 1)^2 in Q0 from Q15 x Q15 overflows int32 in both signs.
   EXPECT_EQ((mul<0, 15, 15>(kMax, kMax, st)), kMax);
@@ -99,16 +106,52 @@ TEST(FixedPoint, MultiplyRoundsAndSaturates) {
   EXPECT_TRUE(st3.saturated);
 }
 
+// mul_dyn (the plan interpreter's and the detector's product) against exact arithmetic in
+// __int128 for every product shift the formats allow, from exact multiplies (shift < 0)
+// through the 32-bit-halves form (1..32) and the high-word form (33..62) to shifts past the
+// product's width: the value, and whether the flag goes up.
+TEST(FixedPoint, MulDynRoundsAndSaturatesExactlyAtEveryShift) {
+  std::mt19937_64 rng(5);
+  std::uniform_int_distribution<std::int32_t> any(INT32_MIN, INT32_MAX);
+  int saturated = 0, exact = 0;
+  for (int shift = -31; shift <= 70; ++shift) {
+    for (int i = 0; i < 3000; ++i) {
+      const std::int32_t a = i == 0 ? kMin : any(rng) >> (rng() % 32);
+      const std::int32_t b = i == 0 ? kMin : (i == 1 ? kMax : any(rng) >> (rng() % 32));
+      const __int128 p = static_cast<__int128>(a) * b;
+      __int128 r = 0;
+      if (shift <= 0) {
+        r = p * (static_cast<__int128>(1) << -shift);
+      } else {
+        const __int128 q = (p + (static_cast<__int128>(1) << (shift - 1)));
+        r = q >= 0 ? q >> shift : -((-q + (static_cast<__int128>(1) << shift) - 1) >> shift);  // floor
+      }
+      const bool clamps = r > kMax || r < kMin;
+      const std::int32_t expect = clamps ? (r > 0 ? kMax : kMin) : static_cast<std::int32_t>(r);
+      Status st;
+      // fa + fb - fo = shift, with fo = 20 like the detector's signals.
+      const std::int32_t got = mul_dyn(a, b, 20, shift, 20, st);
+      ASSERT_EQ(got, expect) << a << " * " << b << " >> " << shift;
+      ASSERT_EQ(st.saturated, clamps) << a << " * " << b << " >> " << shift;
+      saturated += clamps;
+      exact += !clamps;
+    }
+  }
+  EXPECT_GT(saturated, 10000);  // both outcomes were exercised at many shifts
+  EXPECT_GT(exact, 100000);
+}
+
 TEST(FixedPoint, AddAndSubAlignFormatsExactlyAndSaturate) {
   Status st;
   // 1.0 (Q30) + 0.25 (Q20) = 1.25 in Q29.
   EXPECT_EQ((add<29, 30, 20>(1 << 30, 1 << 18, st)), static_cast<std::int32_t>(1.25 * (1 << 29)));
   // 2^-30 + 2^-30 in Q29 is exactly 2^-29.
   EXPECT_EQ((add<29, 30, 30>(1, 1, st)), 1);
-  // 2^-30 in Q29 is a half: rounds away from zero.
+  // 2^-30 in Q29 is a tie: rounds up, whatever the sign.
   EXPECT_EQ((add<29, 30, 30>(1, 0, st)), 1);
-  EXPECT_EQ((add<29, 30, 30>(-1, 0, st)), -1);
-  EXPECT_EQ((sub<29, 30, 30>(0, 1, st)), -1);
+  EXPECT_EQ((add<29, 30, 30>(-1, 0, st)), 0);
+  EXPECT_EQ((sub<29, 30, 30>(0, 1, st)), 0);
+  EXPECT_EQ((sub<29, 30, 30>(0, 3, st)), -1);
   EXPECT_EQ((sub<30, 30, 30>(kMax, kMax, st)), 0);
   EXPECT_FALSE(st.saturated);
   EXPECT_EQ((add<30, 30, 30>(kMax, 1, st)), kMax);
@@ -177,6 +220,8 @@ void expect_proven_matches_saturating(std::mt19937_64& rng, int& compared) {
   for (int i = 0; i < 4000; ++i) {
     // Operands of every magnitude: a random bit length, so results are not all clamped.
     const std::int32_t a = any(rng) >> (rng() % 32), b = any(rng) >> (rng() % 32);
+    // The proof's premise: a proven value is never INT32_MIN (|raw| < 2^31).
+    if (a == INT32_MIN || b == INT32_MIN) continue;
     Status st;
     const std::int32_t m = mul<Fo, Fa, Fb>(a, b, st);
     if (!st.saturated) {
@@ -229,6 +274,25 @@ TEST(FixedPoint, ProvenOperationsRoundLikeTheSaturatingOnesWhereTheseDoNotClamp)
   expect_proven_matches_saturating<41, 40, 10>(rng, compared);   // add: 30 bits apart, finer output
   expect_proven_matches_saturating<-5, 26, 0>(rng, compared);    // add/neg: coarser by 31 bits
   EXPECT_GT(compared, 100000);  // the comparison ran on many unclamped results
+}
+
+// Every branch of proven::add_or_sub and proven::mul: the output n = 0..6 bits coarser than
+// the finer operand, which is either one and up to 8 bits finer (the coarser operand's
+// alignment below, at and above n), and product shifts from 20 to 42.
+template <int Fa, int Fb, int... N>
+void expect_proven_matches_for_shifts(std::mt19937_64& rng, int& compared) {
+  (expect_proven_matches_saturating<(Fa > Fb ? Fa : Fb) - N, Fa, Fb>(rng, compared), ...);
+}
+template <int Fa, int... Fb>
+void expect_proven_matches_for_pairs(std::mt19937_64& rng, int& compared) {
+  (expect_proven_matches_for_shifts<Fa, Fb, 0, 1, 2, 3, 4, 6>(rng, compared), ...);
+}
+
+TEST(FixedPoint, ProvenFastFormsRoundLikeTheInt64FormInEveryBranch) {
+  std::mt19937_64 rng(12);
+  int compared = 0;
+  expect_proven_matches_for_pairs<28, 20, 22, 24, 25, 26, 27, 28, 29, 30, 31, 32, 34, 36>(rng, compared);
+  EXPECT_GT(compared, 1000000);
 }
 
 TEST(FixedPoint, ProvenOperationsDoNotClampOutsideTheirProof) {
