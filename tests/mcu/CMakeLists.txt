@@ -42,6 +42,13 @@ mcu_stack_test(disassembly_bound "from void a\\(\\): 464 bytes\n.*\n +8 +8  comp
 # g's .ci lists no call, but the linked code calls lib_d: the call is added, 8 + 400.
 mcu_stack_test(adds_calls_seen_only_in_disassembly "from void g\\(\\): 408 bytes.*do not list \\(added\\): 1; g -> lib_d.*exit status 0"
                --root g --exception none --disassembly ${stack_fixtures}/library.dis ${stack_fixtures}/calls_library.ci)
+# h's .ci lists lib_gone, which the image does not contain (a library call GCC planned and
+# removed): dropped and listed, h's own 16 bytes remain. Without the image the same call is
+# refused.
+mcu_stack_test(drops_calls_the_image_does_not_contain "from void h\\(\\): 16 bytes.*does not contain \\(dropped\\): 1; h -> lib_gone\n.*exit status 0"
+               --root h --exception none --disassembly ${stack_fixtures}/library.dis ${stack_fixtures}/calls_library.ci)
+mcu_stack_test(refuses_unknown_callee_without_the_image "refused, no bound: no frame for lib_gone \\(path h -> lib_gone\\).*exit status 1"
+               --root h --exception none ${stack_fixtures}/calls_library.ci)
 mcu_stack_test(refuses_indirect_call_in_disassembly "refused, no bound: indirect call in lib_e at 316: blx r3.*exit status 1"
                --root e --exception none --disassembly ${stack_fixtures}/library.dis ${stack_fixtures}/calls_library.ci)
 mcu_stack_test(refuses_unbounded_sp_in_disassembly "refused, no bound: unbounded frame in lib_f: .*sub.w sp, sp, r2.*exit status 1"

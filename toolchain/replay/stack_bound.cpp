@@ -184,7 +184,7 @@ st::Graph disassemble(const Options& o) {
 
 // The compiler's functions, then those only the disassembly or an assumption knows.
 st::Graph build_graph(const Options& o, const std::vector<std::string>& files,
-                      std::vector<std::string>& calls_only_in_disassembly) {
+                      std::vector<std::string>& calls_only_in_disassembly, std::vector<std::string>& calls_not_in_image) {
   st::Graph graph;
   std::set<std::string> called;
   for (const std::string& f : files) st::read_callgraph_file(f, graph, called);
@@ -212,6 +212,21 @@ st::Graph build_graph(const Options& o, const std::vector<std::string>& files,
       }
       if (f.indirect_calls.empty() && !linked->second.indirect_calls.empty()) {
         f.indirect_calls.push_back(linked->second.indirect_calls.front() + " (in the disassembly)");
+      }
+    }
+    // A call the .ci files list to a function that neither they nor the image define cannot
+    // be made by the code as linked: the linker resolves every direct call to a defined
+    // symbol. GCC's call graph keeps library calls it planned at expansion and removed later
+    // (the detector's friction_step lists __aeabi_uldivmod beside the __aeabi_ldivmod its
+    // code calls, and the image has no __aeabi_uldivmod). Such a call is dropped and listed.
+    for (auto& [symbol, f] : graph) {
+      for (auto c = f.callees.begin(); c != f.callees.end();) {
+        if (graph.count(*c) == 0 && code.count(*c) == 0) {
+          calls_not_in_image.push_back(symbol + " -> " + *c);
+          c = f.callees.erase(c);
+        } else {
+          ++c;
+        }
       }
     }
     // Only what the compiled functions reach: the rest of the image needs no figure.
@@ -271,8 +286,8 @@ int main(int argc, char** argv) {
   try {
     const Options o = parse(argc, argv);
     const std::vector<std::string> files = ci_files(o.inputs);
-    std::vector<std::string> calls_only_in_disassembly;
-    const st::Graph graph = build_graph(o, files, calls_only_in_disassembly);
+    std::vector<std::string> calls_only_in_disassembly, calls_not_in_image;
+    const st::Graph graph = build_graph(o, files, calls_only_in_disassembly, calls_not_in_image);
     std::vector<std::string> roots;
     for (const std::string& r : o.roots) roots.push_back(resolve_root(graph, r));
     const std::string handler = o.exception.empty() ? "" : resolve_root(graph, o.exception);
@@ -314,6 +329,9 @@ int main(int argc, char** argv) {
     if (!o.elf.empty() || !o.disassembly.empty()) {
       std::printf("calls in the disassembly that the .ci files do not list (added): %zu", calls_only_in_disassembly.size());
       for (const std::string& c : calls_only_in_disassembly) std::printf("; %s", c.c_str());
+      std::printf("\n");
+      std::printf("calls the .ci files list to functions the image does not contain (dropped): %zu", calls_not_in_image.size());
+      for (const std::string& c : calls_not_in_image) std::printf("; %s", c.c_str());
       std::printf("\n");
     }
     for (const auto& [caller, targets] : o.indirect) {
