@@ -6,7 +6,7 @@
 // bits finer, in Q(20+G) on int32 (G = 4 for velocities: range +-128 rad/s, resolution
 // 6e-8 rad/s), because the rounding error of a low-cutoff section is amplified by its
 // poles near z = 1. Each section sums its five products exactly in int64 (Q29 coefficients
-// times Q(20+G) values) with overflow-checked additions, then rounds once.
+// times Q(20+G) values), exact even where a partial sum leaves int64, then rounds once.
 #pragma once
 
 #include <cstdint>
@@ -27,13 +27,13 @@ struct SosFilter<FixedArith, GuardBits> {
   };
   History h[kMaxSosSections] = {};
 
-  static constexpr std::int64_t add_checked(std::int64_t a, std::int64_t b, fx::Status& st) {
-    std::int64_t s = 0;
-    if (__builtin_add_overflow(a, b, &s)) {
-      st.saturated = true;
-      return a > 0 ? INT64_MAX : INT64_MIN;
-    }
-    return s;
+  // acc + v (or acc - v) modulo 2^64, counting in `wraps` how often the exact sum passed
+  // int64's ends (+1 up, -1 down). The exact sum is then acc + wraps * 2^64: a sum that leaves
+  // int64 and comes back is still exact. The test is a branch taken only on a wrap, so an
+  // addition costs what it costs unchecked (ADDS, ADCS, BVS on a Cortex-M).
+  static constexpr void accumulate(std::int64_t& acc, std::int64_t v, bool subtract, int& wraps) {
+    const bool wrapped = subtract ? __builtin_sub_overflow(acc, v, &acc) : __builtin_add_overflow(acc, v, &acc);
+    if (wrapped) [[unlikely]] wraps += ((v > 0) != subtract) ? 1 : -1;
   }
 
   // Sets every history to the steady state of a constant input x (DC gain 1 per section).
@@ -47,12 +47,22 @@ struct SosFilter<FixedArith, GuardBits> {
     for (int i = 0; i < d.sections && i < kMaxSosSections; ++i) {
       const SosSectionQ29& c = d.section_q29[i];
       History& s = h[i];
+      // Each product is below 2^62 in magnitude (|c| < 2^31, |v| <= 2^31), the sum of five
+      // may not be: accumulate() keeps it exact. a1 and a2 products are subtracted, not
+      // negated first (a negated int64 coefficient makes a 64 x 64 multiply of an int32 one).
+      int wraps = 0;
       std::int64_t acc = static_cast<std::int64_t>(c.b0) * x;
-      acc = add_checked(acc, static_cast<std::int64_t>(c.b1) * s.x1, st);
-      acc = add_checked(acc, static_cast<std::int64_t>(c.b2) * s.x2, st);
-      acc = add_checked(acc, -static_cast<std::int64_t>(c.a1) * s.y1, st);
-      acc = add_checked(acc, -static_cast<std::int64_t>(c.a2) * s.y2, st);
-      const std::int32_t y = fx::saturate(fx::round_shift(acc, kSosCoefFrac), st);
+      accumulate(acc, static_cast<std::int64_t>(c.b1) * s.x1, false, wraps);
+      accumulate(acc, static_cast<std::int64_t>(c.b2) * s.x2, false, wraps);
+      accumulate(acc, static_cast<std::int64_t>(c.a1) * s.y1, true, wraps);
+      accumulate(acc, static_cast<std::int64_t>(c.a2) * s.y2, true, wraps);
+      std::int32_t y = 0;
+      if (wraps != 0) [[unlikely]] {  // the exact sum is beyond int64, so beyond any output
+        st.saturated = true;
+        y = wraps > 0 ? fx::kMax : fx::kMin;
+      } else {
+        y = fx::saturate(fx::round_shift(acc, kSosCoefFrac), st);
+      }
       s.x2 = s.x1;
       s.x1 = x;
       s.y2 = s.y1;

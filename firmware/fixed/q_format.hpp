@@ -27,13 +27,15 @@ struct Q {
 inline constexpr std::int32_t kMax = INT32_MAX;
 inline constexpr std::int32_t kMin = INT32_MIN;
 
-// Clamps to int32, raising the flag when it clamps. Written without branches (the
-// compiler makes conditional moves of it), because generated code has thousands of these
-// in one straight-line function.
+// Clamps to int32, raising the flag when it clamps. v fits when it equals its low word
+// sign-extended: on a 32-bit core one comparison of the high word with the low word's sign
+// and a branch that is taken only when it clamps (generated code, which has thousands of
+// stores in one function, does not saturate: fx::proven:: below).
 constexpr std::int32_t saturate(std::int64_t v, Status& st) {
-  const std::int64_t c = v < kMin ? std::int64_t{kMin} : (v > kMax ? std::int64_t{kMax} : v);
-  st.saturated = st.saturated | (c != v);
-  return static_cast<std::int32_t>(c);
+  const auto lo = static_cast<std::int32_t>(v);
+  if (static_cast<std::int64_t>(lo) == v) return lo;
+  st.saturated = true;
+  return v < 0 ? kMin : kMax;
 }
 
 // v * 2^n for 0 <= n < 63, clamped to the int64 range (a clamped value then saturates
@@ -82,7 +84,26 @@ constexpr std::int32_t rescale_dyn(std::int32_t a, int from, int to, Status& st)
 constexpr std::int32_t mul_dyn(std::int32_t a, std::int32_t b, int fa, int fb, int fo, Status& st) {
   const std::int64_t p = static_cast<std::int64_t>(a) * b;  // format fa + fb, exact, |p| <= 2^62
   const int shift = fa + fb - fo;
-  if (shift >= 1 && shift <= 62) return saturate(round_shift_small(p, shift), st);
+  // The detector's products shift by a coefficient's run-time format, and a 64-bit shift by
+  // a run-time amount is long on a 32-bit core; both forms below use 32-bit shifts only and
+  // compute floor(p / 2^shift) plus the first bit shifted out, which is round_shift.
+  if (shift > 32 && shift <= 62) {
+    // |p| / 2^shift <= 2^29: it always fits. floor(p / 2^shift) is the high word shifted by
+    // k = shift - 32, and the first bit shifted out (bit shift-1 of p) is bit k-1 of it.
+    const auto hi = static_cast<std::int32_t>(p >> 32);
+    const int k = shift - 32;
+    return static_cast<std::int32_t>(static_cast<std::uint32_t>(hi >> k) + (static_cast<std::uint32_t>(hi >> (k - 1)) & 1u));
+  }
+  if (shift >= 1 && shift <= 32) {
+    // floor(p / 2^shift) as high and low words, plus bit shift-1 of p, saturated.
+    const auto lo = static_cast<std::uint32_t>(p);
+    const auto hi = static_cast<std::int32_t>(p >> 32);
+    const std::uint32_t bit = (lo >> (shift - 1)) & 1u;
+    const std::uint32_t low = shift == 32 ? static_cast<std::uint32_t>(hi) : (lo >> shift) | (static_cast<std::uint32_t>(hi) << (32 - shift));
+    const std::int32_t high = shift == 32 ? hi >> 31 : hi >> shift;
+    const auto floor_p = static_cast<std::int64_t>(static_cast<std::uint64_t>(static_cast<std::int64_t>(high)) << 32 | low);
+    return saturate(floor_p + bit, st);
+  }
   return saturate(round_shift(p, shift), st);
 }
 

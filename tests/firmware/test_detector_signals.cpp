@@ -55,6 +55,42 @@ TYPED_TEST(Signals, VelocityFilterHasUnitDcGainAndItsDesignedResponse) {
   EXPECT_LT(worst_sine, A::kIsFixed ? 2e-5 : 1e-9);
 }
 
+// The fixed-point section sums five int64 products exactly even where a partial sum leaves
+// int64: b0 x + b1 x1 + b2 x2 passes 2^63 by 8.6e11 and - a1 y1 - a2 y2 (a1 = a2 = y1 = y2 =
+// INT32_MIN: 2^62 each) bring it back; the output is the exact sum rounded. Where the exact
+// sum stays beyond int64 the output saturates toward its sign and the flag goes up.
+TEST(SosFilterFixed, SumsItsProductsExactlyAcrossInt64AndSaturatesBeyondIt) {
+  constexpr std::int32_t kC = INT32_MAX;  // 4 - 2^-29 in Q29
+  constexpr std::int32_t kX = 1431655776, kT = 1431655961;  // Q24; kX is a Q20 input times 16
+  SosDesign d;
+  d.sections = 1;
+  d.section_q29[0] = {kC, kC, kC, INT32_MIN, INT32_MIN};
+  using F = SosFilter<FixedArith, 4>;
+  F f{};
+  f.h[0] = {kT, kT, INT32_MIN, INT32_MIN};
+  // The exact sum, and that its partial sum really passed int64's top.
+  const __int128 partial = static_cast<__int128>(kC) * kX + static_cast<__int128>(kC) * kT * 2;
+  const __int128 exact = partial - (static_cast<__int128>(1) << 63);
+  ASSERT_GT(partial, static_cast<__int128>(INT64_MAX));
+  fx::Status st;
+  const std::int32_t out = f.step(d, FixedArith::Signal{kX >> 4}, st).raw;
+  const auto y = static_cast<std::int32_t>((exact + (1 << 28)) >> 29);  // Q24, ties up
+  EXPECT_FALSE(st.saturated);
+  EXPECT_EQ(y, 1600);
+  EXPECT_EQ(f.h[0].y1, y);
+  EXPECT_EQ(out, 100);  // 1600 in Q24 is 100 in Q20
+  // All five products of one sign: about 5 * 2^62, beyond int64, up and down.
+  for (const int sign : {1, -1}) {
+    F g{};
+    const std::int32_t v = sign * kX;
+    g.h[0] = {v, v, v, v};
+    fx::Status st2;
+    g.step(d, FixedArith::Signal{v >> 4}, st2);
+    EXPECT_TRUE(st2.saturated) << sign;
+    EXPECT_EQ(g.h[0].y1, sign > 0 ? fx::kMax : fx::kMin) << sign;
+  }
+}
+
 TYPED_TEST(Signals, CoulombViscousWithDeadBand) {
   using A = TypeParam;
   FrictionParameters p{.kind = FrictionKind::kCoulombViscous, .coulomb_plus = 0.4902, .coulomb_minus = -0.4939,
