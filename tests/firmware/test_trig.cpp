@@ -55,9 +55,10 @@ TEST(FixedTrig, QuadrantsAndSpecialAngles) {
   EXPECT_NEAR(q1.cos_q30 / 1073741824.0, 0.0, 5e-9);
   const auto qm = sincos_q28(-half_pi);
   EXPECT_NEAR(qm.sin_q30 / 1073741824.0, -1.0, 2e-9);
-  // Odd and even symmetry hold exactly (the rounding is symmetric about zero).
-  for (std::int32_t raw : {12345, 99999999, 500000000, 2000000000}) {
-    EXPECT_EQ(sincos_q28(-raw).sin_q30, -sincos_q28(raw).sin_q30);
-    EXPECT_EQ(sincos_q28(-raw).cos_q30, sincos_q28(raw).cos_q30);
+  // Odd and even symmetry hold exactly (computed on |angle|, signed last), over a sweep.
+  for (std::int64_t raw = 1; raw <= INT32_MAX; raw += 1000003) {
+    const auto r = static_cast<std::int32_t>(raw);
+    ASSERT_EQ(sincos_q28(-r).sin_q30, -sincos_q28(r).sin_q30) << raw;
+    ASSERT_EQ(sincos_q28(-r).cos_q30, sincos_q28(r).cos_q30) << raw;
   }
 }
