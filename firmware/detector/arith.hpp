@@ -81,15 +81,32 @@ struct FixedArith {
     return {static_cast<std::int32_t>(r), static_cast<std::int8_t>(frac)};
   }
 
+  static constexpr Signal saturated_like(Signal a, fx::Status& st) {
+    st.saturated = true;
+    return {a.raw < 0 ? fx::kMin : fx::kMax};
+  }
   static constexpr Signal zero() { return {0}; }
   static constexpr Coef coef_half() { return {std::int32_t{1} << 30, 31}; }
+  // Sums in int32 with the overflow flag (ADDS, BVS on a Cortex-M: no 64-bit sum to compare).
+  // An overflowing sum of a and b has a's sign (both share it); a difference that overflows
+  // has a's sign too (b's is the other): that is the side it saturates to.
   static constexpr Signal add(Signal a, Signal b, fx::Status& st) {
-    return {fx::saturate(static_cast<std::int64_t>(a.raw) + b.raw, st)};
+    std::int32_t s = 0;
+    if (__builtin_add_overflow(a.raw, b.raw, &s)) [[unlikely]] return saturated_like(a, st);
+    return {s};
   }
   static constexpr Signal sub(Signal a, Signal b, fx::Status& st) {
-    return {fx::saturate(static_cast<std::int64_t>(a.raw) - b.raw, st)};
+    std::int32_t s = 0;
+    if (__builtin_sub_overflow(a.raw, b.raw, &s)) [[unlikely]] return saturated_like(a, st);
+    return {s};
   }
-  static constexpr Signal neg(Signal a, fx::Status& st) { return {fx::saturate(-static_cast<std::int64_t>(a.raw), st)}; }
+  static constexpr Signal neg(Signal a, fx::Status& st) {
+    if (a.raw == fx::kMin) [[unlikely]] {
+      st.saturated = true;
+      return {fx::kMax};
+    }
+    return {-a.raw};
+  }
   static constexpr Signal abs(Signal a, fx::Status& st) { return a.raw < 0 ? neg(a, st) : a; }
   static constexpr Signal scale(Signal a, Coef c, fx::Status& st) {
     return {fx::mul_dyn(a.raw, c.raw, kSignalFrac, c.frac, kSignalFrac, st)};

@@ -11,22 +11,34 @@
 // rounding and saturation into st.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <utility>
 
 #include "detector/arith.hpp"
 
 namespace tauguard::detector::binding_detail {
 
-template <int N>
-constexpr void to_formats(const FixedArith::Signal (&in)[N], const std::int8_t (&frac)[N], std::int32_t (&out)[N],
-                          fx::Status& st) {
-  for (int i = 0; i < N; ++i) out[i] = fx::rescale_dyn(in[i].raw, FixedArith::kSignalFrac, frac[i], st);
+// The formats are the generated header's constants (Frac names one of its k..._frac
+// arrays), so each conversion is unrolled with constant formats: a shift by an immediate,
+// not by a value loaded from the table.
+template <const auto& Frac, std::size_t... I>
+constexpr void to_formats(const FixedArith::Signal* in, std::int32_t* out, fx::Status& st, std::index_sequence<I...>) {
+  ((out[I] = fx::rescale<Frac[I], FixedArith::kSignalFrac>(in[I].raw, st)), ...);
+}
+template <const auto& Frac, int N>
+constexpr void to_formats(const FixedArith::Signal (&in)[N], std::int32_t (&out)[N], fx::Status& st) {
+  to_formats<Frac>(in, out, st, std::make_index_sequence<N>{});
 }
 
-template <int N, int M>
-constexpr void from_formats(const std::int32_t (&in)[M], const std::int8_t (&frac)[M], int offset,
-                            FixedArith::Signal (&out)[N], fx::Status& st) {
-  for (int i = 0; i < N; ++i) out[i].raw = fx::rescale_dyn(in[offset + i], frac[offset + i], FixedArith::kSignalFrac, st);
+template <const auto& Frac, int Offset, std::size_t... I>
+constexpr void from_formats(const std::int32_t* in, FixedArith::Signal* out, fx::Status& st, std::index_sequence<I...>) {
+  ((out[I].raw = fx::rescale<FixedArith::kSignalFrac, Frac[Offset + I]>(in[Offset + I], st)), ...);
+}
+template <const auto& Frac, int Offset, int N, int M>
+constexpr void from_formats(const std::int32_t (&in)[M], FixedArith::Signal (&out)[N], fx::Status& st) {
+  static_assert(Offset + N <= M, "from_formats: outputs beyond the generated array");
+  from_formats<Frac, Offset>(in, out, st, std::make_index_sequence<N>{});
 }
 
 }  // namespace tauguard::detector::binding_detail
@@ -35,15 +47,15 @@ constexpr void from_formats(const std::int32_t (&in)[M], const std::int8_t (&fra
 // <robot>/<robot>_model.hpp and <robot>/<robot>_model_fx.hpp. Used once per robot in
 // firmware/detector/models/<robot>.hpp.
 #define TAUGUARD_DETECTOR_MODEL_BINDING(robot)                                                                  \
-  namespace tauguard::detector::models::robot {                                                                \
-  namespace gen = ::tauguard::generated::robot;                                                                \
+  namespace tauguard::detector::models::robot {                                                                 \
+  namespace gen = ::tauguard::generated::robot;                                                                 \
   template <class Arith>                                                                                        \
   struct Model;                                                                                                 \
   template <>                                                                                                   \
   struct Model<DoubleArith> {                                                                                   \
     static constexpr int kDof = gen::kDof;                                                                      \
     using V = double[kDof];                                                                                     \
-    static void observer_terms(const V& q, const V& qd, V& p, V& ctqd, V& g, fx::Status&) {                    \
+    static void observer_terms(const V& q, const V& qd, V& p, V& ctqd, V& g, fx::Status&) {                     \
       double out[3 * kDof];                                                                                     \
       gen::observer_terms(q, qd, out);                                                                          \
       for (int i = 0; i < kDof; ++i) {                                                                          \
@@ -52,10 +64,10 @@ constexpr void from_formats(const std::int32_t (&in)[M], const std::int8_t (&fra
         g[i] = out[2 * kDof + i];                                                                               \
       }                                                                                                         \
     }                                                                                                           \
-    static void inverse_dynamics(const V& q, const V& qd, const V& qdd, V& tau, fx::Status&) {                 \
+    static void inverse_dynamics(const V& q, const V& qd, const V& qdd, V& tau, fx::Status&) {                  \
       gen::inverse_dynamics(q, qd, qdd, tau);                                                                   \
     }                                                                                                           \
-    static void model_band(const V& q, const V& qd, const V& qdd, V& band, fx::Status&) {                      \
+    static void model_band(const V& q, const V& qd, const V& qdd, V& band, fx::Status&) {                       \
       gen::model_band(q, qd, qdd, band);                                                                        \
     }                                                                                                           \
   };                                                                                                            \
@@ -65,27 +77,27 @@ constexpr void from_formats(const std::int32_t (&in)[M], const std::int8_t (&fra
     using S = FixedArith::Signal;                                                                               \
     using A = std::int32_t[kDof];                                                                               \
     using V = S[kDof];                                                                                          \
-    static void observer_terms(const A& q, const V& qd, V& p, V& ctqd, V& g, fx::Status& st) {                 \
+    static void observer_terms(const A& q, const V& qd, V& p, V& ctqd, V& g, fx::Status& st) {                  \
       std::int32_t qd_in[kDof], out[3 * kDof];                                                                  \
-      binding_detail::to_formats(qd, gen::kQdFrac, qd_in, st);                                                  \
+      binding_detail::to_formats<gen::kQdFrac>(qd, qd_in, st);                                                  \
       gen::observer_terms_fx(q, qd_in, out, st);                                                                \
-      binding_detail::from_formats(out, gen::k_observer_terms_frac, 0, p, st);                                  \
-      binding_detail::from_formats(out, gen::k_observer_terms_frac, kDof, ctqd, st);                            \
-      binding_detail::from_formats(out, gen::k_observer_terms_frac, 2 * kDof, g, st);                           \
+      binding_detail::from_formats<gen::k_observer_terms_frac, 0>(out, p, st);                                  \
+      binding_detail::from_formats<gen::k_observer_terms_frac, kDof>(out, ctqd, st);                            \
+      binding_detail::from_formats<gen::k_observer_terms_frac, 2 * kDof>(out, g, st);                           \
     }                                                                                                           \
-    static void inverse_dynamics(const A& q, const V& qd, const V& qdd, V& tau, fx::Status& st) {              \
+    static void inverse_dynamics(const A& q, const V& qd, const V& qdd, V& tau, fx::Status& st) {               \
       std::int32_t qd_in[kDof], qdd_in[kDof], out[kDof];                                                        \
-      binding_detail::to_formats(qd, gen::kQdFrac, qd_in, st);                                                  \
-      binding_detail::to_formats(qdd, gen::kQddFrac, qdd_in, st);                                               \
+      binding_detail::to_formats<gen::kQdFrac>(qd, qd_in, st);                                                  \
+      binding_detail::to_formats<gen::kQddFrac>(qdd, qdd_in, st);                                               \
       gen::inverse_dynamics_fx(q, qd_in, qdd_in, out, st);                                                      \
-      binding_detail::from_formats(out, gen::k_inverse_dynamics_frac, 0, tau, st);                              \
+      binding_detail::from_formats<gen::k_inverse_dynamics_frac, 0>(out, tau, st);                              \
     }                                                                                                           \
-    static void model_band(const A& q, const V& qd, const V& qdd, V& band, fx::Status& st) {                   \
+    static void model_band(const A& q, const V& qd, const V& qdd, V& band, fx::Status& st) {                    \
       std::int32_t qd_in[kDof], qdd_in[kDof], out[kDof];                                                        \
-      binding_detail::to_formats(qd, gen::kQdFrac, qd_in, st);                                                  \
-      binding_detail::to_formats(qdd, gen::kQddFrac, qdd_in, st);                                               \
+      binding_detail::to_formats<gen::kQdFrac>(qd, qd_in, st);                                                  \
+      binding_detail::to_formats<gen::kQddFrac>(qdd, qdd_in, st);                                               \
       gen::model_band_fx(q, qd_in, qdd_in, out, st);                                                            \
-      binding_detail::from_formats(out, gen::k_model_band_frac, 0, band, st);                                   \
+      binding_detail::from_formats<gen::k_model_band_frac, 0>(out, band, st);                                   \
     }                                                                                                           \
   };                                                                                                            \
   }

@@ -74,10 +74,22 @@ constexpr std::int64_t round_shift_small(std::int64_t v, int n) {
 // constant formats (so the compiler folds every shift); the generator's plan interpreter
 // (codegen/fixed/fixed_eval.*) calls them directly, so both compute bit for bit the same.
 
-// raw value in format from, in format to (rounded, saturated); |to - from| < 32.
+// raw value in format from, in format to (rounded, saturated); to - from < 32. In 32-bit
+// arithmetic (the formats may be run-time values, and a 64-bit shift by a run-time amount
+// is long on a 32-bit core): a finer format shifts left and fits when shifting back gives
+// a again; a coarser one is round_shift of an int32, which always fits, and is 0 from a
+// shift of 32 on (|a| / 2^32 <= 1/2, and ties go up).
 constexpr std::int32_t rescale_dyn(std::int32_t a, int from, int to, Status& st) {
-  if (to >= from) return saturate(static_cast<std::int64_t>(a) * (std::int64_t{1} << (to - from)), st);
-  return saturate(round_shift(a, from - to), st);
+  if (to >= from) {
+    const int k = to - from;
+    const auto shifted = static_cast<std::int32_t>(static_cast<std::uint32_t>(a) << k);
+    if ((shifted >> k) == a) return shifted;
+    st.saturated = true;
+    return a < 0 ? kMin : kMax;
+  }
+  const int n = from - to;
+  if (n >= 32) return 0;
+  return static_cast<std::int32_t>(static_cast<std::uint32_t>(a >> n) + (static_cast<std::uint32_t>(a >> (n - 1)) & 1u));
 }
 
 // a (format fa) * b (format fb) in format fo; fa + fb - fo > -32.

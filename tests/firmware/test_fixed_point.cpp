@@ -6,7 +6,9 @@
 #include <cmath>
 #include <utility>
 #include <random>
+#include <vector>
 
+#include "detector/arith.hpp"
 #include "fixed/q_format.hpp"
 
 using namespace tauguard::fx;
@@ -302,4 +304,32 @@ TEST(FixedPoint, ProvenOperationsDoNotClampOutsideTheirProof) {
   EXPECT_EQ((mul<30, 30, 30>(kMax, kMax, st)), kMax);
   EXPECT_TRUE(st.saturated);
   EXPECT_NE((proven::mul<30, 30, 30>(kMax, kMax)), kMax);
+}
+
+// The detector's own sums (FixedArith::add, sub, neg: int32 with the overflow flag) against
+// the int64 sum saturated, on random values and on every edge pair.
+TEST(FixedPoint, DetectorSumsSaturateLikeTheInt64Sum) {
+  using A = tauguard::detector::FixedArith;
+  std::mt19937_64 rng(7);
+  std::uniform_int_distribution<std::int32_t> any(INT32_MIN, INT32_MAX);
+  std::vector<std::int32_t> values = {kMin, kMin + 1, -1, 0, 1, kMax - 1, kMax};
+  for (int i = 0; i < 2000; ++i) values.push_back(any(rng) >> (rng() % 4));
+  int clamped = 0;
+  for (const std::int32_t a : values) {
+    for (std::size_t k = 0; k < values.size(); k += 13) {
+      const std::int32_t b = values[k];
+      Status ref_add, ref_sub, got_add, got_sub;
+      const std::int32_t sum = saturate(static_cast<std::int64_t>(a) + b, ref_add);
+      const std::int32_t diff = saturate(static_cast<std::int64_t>(a) - b, ref_sub);
+      ASSERT_EQ(A::add({a}, {b}, got_add).raw, sum) << a << " + " << b;
+      ASSERT_EQ(got_add.saturated, ref_add.saturated) << a << " + " << b;
+      ASSERT_EQ(A::sub({a}, {b}, got_sub).raw, diff) << a << " - " << b;
+      ASSERT_EQ(got_sub.saturated, ref_sub.saturated) << a << " - " << b;
+      clamped += ref_add.saturated + ref_sub.saturated;
+    }
+    Status ref_neg, got_neg;
+    ASSERT_EQ(A::neg({a}, got_neg).raw, saturate(-static_cast<std::int64_t>(a), ref_neg)) << a;
+    ASSERT_EQ(got_neg.saturated, ref_neg.saturated) << a;
+  }
+  EXPECT_GT(clamped, 1000);  // both outcomes were exercised
 }
