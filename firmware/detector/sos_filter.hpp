@@ -6,7 +6,10 @@
 // bits finer, in Q(20+G) on int32 (G = 4 for velocities: range +-128 rad/s, resolution
 // 6e-8 rad/s), because the rounding error of a low-cutoff section is amplified by its
 // poles near z = 1. Each section sums its five products exactly in int64 (Q29 coefficients
-// times Q(20+G) values), exact even where a partial sum leaves int64, then rounds once.
+// times Q(20+G) values), exact even where a partial sum leaves int64, then rounds once. A
+// design whose coefficients are small enough that no sum can leave int64 (every Butterworth
+// low-pass: sums_fit_int64) is summed without the checks; the detector tests the designs
+// once per cycle, not the sums once per section.
 #pragma once
 
 #include <cstdint>
@@ -36,13 +39,27 @@ struct SosFilter<FixedArith, GuardBits> {
     if (wrapped) [[unlikely]] wraps += ((v > 0) != subtract) ? 1 : -1;
   }
 
+  // No partial sum of a section can leave int64 when its coefficients' magnitudes add up to
+  // less than 2^32 raw (8 in Q29): |sum c_i v_i| <= sum |c_i| 2^31 < 2^63 for int32 values.
+  // A stable low-pass section has |a1| < 2, |a2| < 1 and b0 + b1 + b2 = 1 + a1 + a2 <= 4.
+  static constexpr bool sums_fit_int64(const SosDesign& d) {
+    for (int i = 0; i < d.sections && i < kMaxSosSections; ++i) {
+      const SosSectionQ29& c = d.section_q29[i];
+      const auto mag = [](std::int32_t v) { return v < 0 ? -static_cast<std::int64_t>(v) : static_cast<std::int64_t>(v); };
+      if (mag(c.b0) + mag(c.b1) + mag(c.b2) + mag(c.a1) + mag(c.a2) >= (std::int64_t{1} << 32)) return false;
+    }
+    return true;
+  }
+
   // Sets every history to the steady state of a constant input x (DC gain 1 per section).
   constexpr void reset(FixedArith::Signal x, fx::Status& st) {
     const std::int32_t v = fx::rescale_dyn(x.raw, FixedArith::kSignalFrac, kFrac, st);
     for (auto& s : h) s = {v, v, v, v};
   }
 
-  constexpr FixedArith::Signal step(const SosDesign& d, FixedArith::Signal in, fx::Status& st) {
+  // sums_fit: sums_fit_int64(d), which the caller computes once per cycle; false checks
+  // every addition.
+  constexpr FixedArith::Signal step(const SosDesign& d, FixedArith::Signal in, fx::Status& st, bool sums_fit = false) {
     std::int32_t x = fx::rescale_dyn(in.raw, FixedArith::kSignalFrac, kFrac, st);
     for (int i = 0; i < d.sections && i < kMaxSosSections; ++i) {
       const SosSectionQ29& c = d.section_q29[i];
@@ -52,10 +69,15 @@ struct SosFilter<FixedArith, GuardBits> {
       // negated first (a negated int64 coefficient makes a 64 x 64 multiply of an int32 one).
       int wraps = 0;
       std::int64_t acc = static_cast<std::int64_t>(c.b0) * x;
-      accumulate(acc, static_cast<std::int64_t>(c.b1) * s.x1, false, wraps);
-      accumulate(acc, static_cast<std::int64_t>(c.b2) * s.x2, false, wraps);
-      accumulate(acc, static_cast<std::int64_t>(c.a1) * s.y1, true, wraps);
-      accumulate(acc, static_cast<std::int64_t>(c.a2) * s.y2, true, wraps);
+      if (sums_fit) {
+        acc += static_cast<std::int64_t>(c.b1) * s.x1 + static_cast<std::int64_t>(c.b2) * s.x2;
+        acc -= static_cast<std::int64_t>(c.a1) * s.y1 + static_cast<std::int64_t>(c.a2) * s.y2;
+      } else {
+        accumulate(acc, static_cast<std::int64_t>(c.b1) * s.x1, false, wraps);
+        accumulate(acc, static_cast<std::int64_t>(c.b2) * s.x2, false, wraps);
+        accumulate(acc, static_cast<std::int64_t>(c.a1) * s.y1, true, wraps);
+        accumulate(acc, static_cast<std::int64_t>(c.a2) * s.y2, true, wraps);
+      }
       std::int32_t y = 0;
       if (wraps != 0) [[unlikely]] {  // the exact sum is beyond int64, so beyond any output
         st.saturated = true;
@@ -84,7 +106,9 @@ struct SosFilter<DoubleArith, GuardBits> {
     for (auto& s : h) s = {x, x, x, x};
   }
 
-  constexpr double step(const SosDesign& d, double in, fx::Status&) {
+  static constexpr bool sums_fit_int64(const SosDesign&) { return true; }
+
+  constexpr double step(const SosDesign& d, double in, fx::Status&, bool = false) {
     double x = in;
     for (int i = 0; i < d.sections && i < kMaxSosSections; ++i) {
       const SosSection& c = d.section[i];

@@ -91,6 +91,33 @@ TEST(SosFilterFixed, SumsItsProductsExactlyAcrossInt64AndSaturatesBeyondIt) {
   }
 }
 
+// The unchecked sums are for designs whose sums cannot leave int64: every shipped
+// Butterworth qualifies, the extreme section above does not, and on the shipped design the
+// unchecked and the checked sums give the same outputs bit for bit over a noisy run.
+TEST(SosFilterFixed, UncheckedSumsOnlyWhereTheyCannotOverflowAndEqualTheCheckedOnes) {
+  using F = SosFilter<FixedArith, 4>;
+  const SosDesign& d = generated::filters::kButterworth5_20Hz1Khz;
+  EXPECT_TRUE(F::sums_fit_int64(d));
+  SosDesign big;
+  big.sections = 1;
+  big.section_q29[0] = {INT32_MAX, INT32_MAX, INT32_MAX, INT32_MIN, INT32_MIN};
+  EXPECT_FALSE(F::sums_fit_int64(big));
+  big.section_q29[0] = {1 << 29, 1 << 30, 1 << 29, (1 << 30) + (1 << 29), (1 << 29) - 1};  // sum |c| just under 8
+  EXPECT_TRUE(F::sums_fit_int64(big));
+  big.section_q29[0].a2 = 1 << 29;  // exactly 8: no longer provably safe
+  EXPECT_FALSE(F::sums_fit_int64(big));
+  F fast{}, checked{};
+  fx::Status st_fast, st_checked;
+  std::uint64_t x = 12345;
+  for (int k = 0; k < 20000; ++k) {
+    x = x * 6364136223846793005ull + 1442695040888963407ull;
+    const FixedArith::Signal in{static_cast<std::int32_t>(x >> 37) - (1 << 26)};  // +-64 rad/s in Q20
+    ASSERT_EQ(fast.step(d, in, st_fast, true).raw, checked.step(d, in, st_checked, false).raw) << k;
+  }
+  EXPECT_FALSE(st_fast.saturated);
+  EXPECT_FALSE(st_checked.saturated);
+}
+
 TYPED_TEST(Signals, CoulombViscousWithDeadBand) {
   using A = TypeParam;
   FrictionParameters p{.kind = FrictionKind::kCoulombViscous, .coulomb_plus = 0.4902, .coulomb_minus = -0.4939,
