@@ -242,40 +242,47 @@ class Detector {
       set_band(Family::kTimeVariant, j, A::sub(centre, cfg_.tv_alpha[j], st), A::add(centre, cfg_.tv_alpha[j], st));
     }
     Probe::end(Stage::kTimeVariantBand);
-    for (int f = 0; f < kNumFamilies; ++f) {
-      for (int j = 0; j < N; ++j) {
+    // Per joint, the crossed and contact bits of every enabled family, stored once (a
+    // disabled family's bits are 0).
+    const S* residual[kNumFamilies];
+    for (int f = 0; f < kNumFamilies; ++f) residual[f] = residuals_of(static_cast<Family>(f));
+    for (int j = 0; j < N; ++j) {
+      std::uint8_t crossed = 0, contact = 0;
+      for (int f = 0; f < kNumFamilies; ++f) {
+        if (!cfg_.enabled[f][j]) continue;
         const S lo = out_.lower[f][j], hi = out_.upper[f][j];
-        const S x = residual_of(static_cast<Family>(f), j);
+        const S x = residual[f][j];
         const std::uint8_t bit = family_bit(static_cast<Family>(f));
-        const bool on = cfg_.enabled[f][j];
-        const bool crossed = on && (A::less(hi, x) || A::less(x, lo));
-        out_.crossed[j] = static_cast<std::uint8_t>(crossed ? (out_.crossed[j] | bit) : (out_.crossed[j] & ~bit));
-        bool contact = false;
-        if (on && cfg_.contact_on[f]) {
+        if (A::less(hi, x) || A::less(x, lo)) crossed = static_cast<std::uint8_t>(crossed | bit);
+        if (cfg_.contact_on[f]) {
           // Contact level: the band shrunk about its centre by contact_ratio.
           const S mid = A::scale(A::add(lo, hi, st), A::coef_half(), st);
           const S half = A::scale(A::scale(A::sub(hi, lo, st), A::coef_half(), st), cfg_.contact_ratio[f], st);
-          contact = A::less(A::add(mid, half, st), x) || A::less(x, A::sub(mid, half, st));
+          if (A::less(A::add(mid, half, st), x) || A::less(x, A::sub(mid, half, st))) {
+            contact = static_cast<std::uint8_t>(contact | bit);
+          }
         }
-        out_.contact[j] = static_cast<std::uint8_t>(contact ? (out_.contact[j] | bit) : (out_.contact[j] & ~bit));
       }
+      out_.crossed[j] = crossed;
+      out_.contact[j] = contact;
     }
     Probe::end(Stage::kCrossings);
   }
 
-  S residual_of(Family f, int j) const {
+  // The residual a family watches, for every joint.
+  const S* residuals_of(Family f) const {
     switch (f) {
       case Family::kConstant:
       case Family::kVelocity:
       case Family::kTimeVariant:
-        return out_.r[j];
+        return out_.r;
       case Family::kConstantSensor:
       case Family::kVelocitySensor:
-        return out_.r_s[j];
+        return out_.r_s;
       case Family::kModelBased:
-        return out_.tau_c[j];
+        return out_.tau_c;
     }
-    return out_.r[j];
+    return out_.r;
   }
 
   void decide(std::uint32_t faults) {
