@@ -162,12 +162,13 @@ class Detector {
       const C phi = bridged ? cfg_.gap_lag_phi[gap - 2][j] : cfg_.lag_phi[j];
       const C w = bridged ? cfg_.gap_lag_input[gap - 2][j] : cfg_.lag_input[j];
       const C kp = bridged ? cfg_.gap_obs_p_gain[gap - 2][j] : cfg_.obs_p_gain[j];
-      out_.r[j] = motor_observer_[j].step(phi, w, kp, p[j], u, st);
-      out_.h[j] = model_observer_[j].step(phi, w, kp, p[j], model, st);
+      const S dp = momentum_difference_[j].step(kp, p[j], st);  // the same for all three
+      out_.r[j] = motor_observer_[j].step(phi, w, dp, u, st);
+      out_.h[j] = model_observer_[j].step(phi, w, dp, model, st);
       if (cfg_.has_torque_sensors) {
         out_.tau_fr_link[j] = friction_step(cfg_.link_friction[j], link_friction_[j], out_.qd[j], st);
         const S us = A::sub(A::add(in.tau_s[j], model, st), out_.tau_fr_link[j], st);
-        out_.r_s[j] = sensor_observer_[j].step(phi, w, kp, p[j], us, st);
+        out_.r_s[j] = sensor_observer_[j].step(phi, w, dp, us, st);
       }
       // Lags of the thresholds' friction and table terms, stepped every cycle whichever
       // families are enabled: a lag's value is its whole history, so every family's band
@@ -350,6 +351,7 @@ class Detector {
   SosFilter<Arith, 4> velocity_filter_[N] = {};
   SosFilter<Arith, 0> acceleration_filter_[N] = {};
   FrictionState<Arith> motor_friction_[N] = {}, link_friction_[N] = {};
+  MomentumDifference<Arith> momentum_difference_[N] = {};
   MomentumObserver<Arith> motor_observer_[N] = {}, sensor_observer_[N] = {}, model_observer_[N] = {};
   Lag<Arith> friction_lag_[N] = {}, sign_lag_[N] = {}, fme_lag_[N] = {}, sfe_lag_[N] = {};
   int bin_[N] = {};

@@ -39,6 +39,21 @@ constexpr typename Arith::Signal lugre_a(const FrictionConfig<Arith>& f, typenam
   return A::add(f.a_table[i], A::mul(d, w, st), st);
 }
 
+// LuGre (eq. 5.4 to 5.5) integrated over one cycle; out of line, so that friction_step
+// stays small enough to be inlined for the common Coulomb-viscous case.
+template <class Arith>
+[[gnu::noinline]] constexpr typename Arith::Signal lugre_step(const FrictionConfig<Arith>& f, FrictionState<Arith>& s,
+                                                              typename Arith::Signal qd, fx::Status& st) {
+  using A = Arith;
+  const typename A::Signal speed = A::abs(qd, st);
+  const typename A::Signal den = A::add(A::from_int(1), A::mul(speed, lugre_a<Arith>(f, speed, st), st), st);
+  const typename A::Signal num = A::add(s.bristle_force, A::scale(qd, f.t_sigma0, st), st);
+  const typename A::Signal w_next = A::div_positive(num, den, st);
+  const typename A::Signal damping = A::scale(A::sub(w_next, s.bristle_force, st), f.damping, st);
+  s.bristle_force = w_next;
+  return A::add(A::add(damping, w_next, st), A::scale(qd, f.sigma2, st), st);
+}
+
 template <class Arith>
 constexpr typename Arith::Signal friction_step(const FrictionConfig<Arith>& f, FrictionState<Arith>& s,
                                                typename Arith::Signal qd, fx::Status& st) {
@@ -48,15 +63,8 @@ constexpr typename Arith::Signal friction_step(const FrictionConfig<Arith>& f, F
       return A::zero();
     case FrictionKind::kCoulombViscous:
       return coulomb_viscous<Arith>(f, qd, st);
-    case FrictionKind::kLuGre: {
-      const typename A::Signal speed = A::abs(qd, st);
-      const typename A::Signal den = A::add(A::from_int(1), A::mul(speed, lugre_a<Arith>(f, speed, st), st), st);
-      const typename A::Signal num = A::add(s.bristle_force, A::scale(qd, f.t_sigma0, st), st);
-      const typename A::Signal w_next = A::div_positive(num, den, st);
-      const typename A::Signal damping = A::scale(A::sub(w_next, s.bristle_force, st), f.damping, st);
-      s.bristle_force = w_next;
-      return A::add(A::add(damping, w_next, st), A::scale(qd, f.sigma2, st), st);
-    }
+    case FrictionKind::kLuGre:
+      return lugre_step<Arith>(f, s, qd, st);
   }
   return A::zero();
 }

@@ -38,26 +38,44 @@ struct Lag {
 // overflow over a long run.
 template <class Arith>
 struct MomentumObserver {
-  typename Arith::Signal r{}, p_prev{}, u_prev{};
+  typename Arith::Signal r{}, u_prev{};
   bool primed = false;
 
+  // dp: ((1 - phi) / T) (p[k] - p[k-1]), the momentum term, which the observers of one joint
+  // share (MomentumDifference below: computed once for the three of them).
   constexpr typename Arith::Signal step(typename Arith::Coef phi, typename Arith::Coef input_weight,
-                                        typename Arith::Coef p_gain, typename Arith::Signal p,
-                                        typename Arith::Signal u, fx::Status& st) {
+                                        typename Arith::Signal dp, typename Arith::Signal u, fx::Status& st) {
     using A = Arith;
     if (!primed) {  // t = 0: r(0) = 0, and p(0) is subtracted from then on (eq. 4.3)
-      p_prev = p;
       u_prev = u;
       primed = true;
       r = A::zero();
       return r;
     }
-    const typename A::Signal dp = A::scale(A::sub(p, p_prev, st), p_gain, st);
     const typename A::Signal du = A::scale(A::add(u, u_prev, st), input_weight, st);
     r = A::sub(A::add(A::scale(r, phi, st), dp, st), du, st);
-    p_prev = p;
     u_prev = u;
     return r;
+  }
+};
+
+// The observers' momentum term ((1 - phi) / T) (p[k] - p[k-1]) of one joint; zero on the
+// first sample, where the observers start (and do not read it).
+template <class Arith>
+struct MomentumDifference {
+  typename Arith::Signal p_prev{};
+  bool primed = false;
+
+  constexpr typename Arith::Signal step(typename Arith::Coef p_gain, typename Arith::Signal p, fx::Status& st) {
+    using A = Arith;
+    if (!primed) {
+      p_prev = p;
+      primed = true;
+      return A::zero();
+    }
+    const typename A::Signal dp = A::scale(A::sub(p, p_prev, st), p_gain, st);
+    p_prev = p;
+    return dp;
   }
 };
 
