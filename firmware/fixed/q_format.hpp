@@ -74,6 +74,13 @@ constexpr std::int64_t round_shift_small(std::int64_t v, int n) {
 // constant formats (so the compiler folds every shift); the generator's plan interpreter
 // (codegen/fixed/fixed_eval.*) calls them directly, so both compute bit for bit the same.
 
+// a / 2^n rounded (ties up) for an int32 and 1 <= n <= 31, in 32-bit arithmetic: floor(a /
+// 2^n) plus the first bit shifted out (no addition that could overflow); it always fits.
+// With a constant n (fx::proven::) it is two shifts and an add.
+constexpr std::int32_t round_shift_int32(std::int32_t a, int n) {
+  return static_cast<std::int32_t>(static_cast<std::uint32_t>(a >> n) + (static_cast<std::uint32_t>(a >> (n - 1)) & 1u));
+}
+
 // raw value in format from, in format to (rounded, saturated); to - from < 32. In 32-bit
 // arithmetic (the formats may be run-time values, and a 64-bit shift by a run-time amount
 // is long on a 32-bit core): a finer format shifts left and fits when shifting back gives
@@ -88,8 +95,7 @@ constexpr std::int32_t rescale_dyn(std::int32_t a, int from, int to, Status& st)
     return a < 0 ? kMin : kMax;
   }
   const int n = from - to;
-  if (n >= 32) return 0;
-  return static_cast<std::int32_t>(static_cast<std::uint32_t>(a >> n) + (static_cast<std::uint32_t>(a >> (n - 1)) & 1u));
+  return n >= 32 ? 0 : round_shift_int32(a, n);
 }
 
 // a (format fa) * b (format fb) in format fo; fa + fb - fo > -32.
@@ -102,9 +108,7 @@ constexpr std::int32_t mul_dyn(std::int32_t a, std::int32_t b, int fa, int fb, i
   if (shift > 32 && shift <= 62) {
     // |p| / 2^shift <= 2^29: it always fits. floor(p / 2^shift) is the high word shifted by
     // k = shift - 32, and the first bit shifted out (bit shift-1 of p) is bit k-1 of it.
-    const auto hi = static_cast<std::int32_t>(p >> 32);
-    const int k = shift - 32;
-    return static_cast<std::int32_t>(static_cast<std::uint32_t>(hi >> k) + (static_cast<std::uint32_t>(hi >> (k - 1)) & 1u));
+    return round_shift_int32(static_cast<std::int32_t>(p >> 32), shift - 32);
   }
   if (shift >= 1 && shift <= 32) {
     // floor(p / 2^shift) as high and low words, plus bit shift-1 of p, saturated.
@@ -226,12 +230,11 @@ constexpr std::int64_t round_shift_any(std::int64_t v, int n) {
   return round_shift(v, n);
 }
 
-// a / 2^N rounded (ties up) in int32, 1 <= N <= 31: floor(a / 2^N) plus the first bit
-// shifted out (no addition that could overflow).
+// round_shift_int32 with the shift checked at compile time.
 template <int N>
 constexpr std::int32_t round_shift32(std::int32_t a) {
   static_assert(N >= 1 && N <= 31, "round_shift32: shift out of range");
-  return static_cast<std::int32_t>(static_cast<std::uint32_t>(a >> N) + (static_cast<std::uint32_t>(a >> (N - 1)) & 1u));
+  return round_shift_int32(a, N);
 }
 
 // a * 2^K modulo 2^32 (the caller knows the result fits), 0 <= K <= 31.
