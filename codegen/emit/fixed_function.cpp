@@ -144,7 +144,7 @@ std::string fixed_definition(const expr::Graph& g, const fixed::FixedPlan& plan,
       case Op::Sub: {
         std::string a = ref(n.a), b = ref(n.b);
         int fa = F(n.a), fb = F(n.b);
-        // fx::add aligns at most 30 bits apart: round the finer operand first.
+        // fx::add aligns at most 30 bits apart: truncate the finer operand first.
         if (fa - fb > 30) {
           a = "fx::proven::rescale<" + std::to_string(fb + 30) + ", " + std::to_string(fa) + ">(" + a + ")";
           fa = fb + 30;
@@ -194,9 +194,10 @@ std::string fixed_definition(const expr::Graph& g, const fixed::FixedPlan& plan,
     // its formats are compile-time constants. Without it GCC stops inlining once a long
     // part outgrows its inline limits and calls the operations out of line (a call per
     // operation: 2 to 4x slower).
-    // The parts compute with fx::proven:: operations, which round like the saturating ones
-    // but do not clamp: the plan proves that no value after the clamped inputs can leave
-    // int32 (fixed/fixed_plan.hpp), so the only flags a function raises are its inputs'.
+    // The parts compute with fx::proven:: operations, which truncate like the saturating
+    // *_floor_dyn forms but do not clamp: the plan proves that no value after the clamped
+    // inputs can leave int32 (fixed/fixed_plan.hpp), so the only flags a function raises are
+    // its inputs'.
     os << "[[gnu::noinline, gnu::flatten]] static void " << f.name << "_part" << c << "(std::int32_t (&t)[" << slots_s
        << "], std::int32_t (&out)[" << n_out << "]) {\n  (void)out;\n"
        << chunks[c] << "}\n\n";

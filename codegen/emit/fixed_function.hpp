@@ -1,7 +1,7 @@
 // Prints a fixed-point plan as one integer-only straight-line C++ function: inputs are
 // clamped to their declared ranges (raising the saturation flag when one is outside),
 // joint angles go through fx::sincos_q28 once each, and every node is one fx::proven::
-// operation (rounded, not clamped: the plan proves it stays in range) whose template
+// operation (truncated, not clamped: the plan proves it stays in range) whose template
 // arguments are its operands' and its own Q formats.
 #pragma once
 

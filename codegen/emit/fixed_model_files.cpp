@@ -71,7 +71,7 @@ FixedModelFiles emit_fixed_model_files(const dynamics::DerivedModel& m, const Pr
 
   std::ostringstream h, c, aux, b, j;
   h << banner.str() << "//\n// Integer-only model functions of robot '" << m.robot.name
-    << "': int32 values in the Q formats below, int64\n// products, round-to-nearest (firmware/fixed/q_format.hpp). Inputs outside their declared\n"
+    << "': int32 values in the Q formats below, int64\n// products, every store truncated (floor; firmware/fixed/q_format.hpp). Inputs outside their declared\n"
        "// ranges are clamped and raise st.saturated; no value computed from clamped inputs can\n"
        "// leave its format (the plan's proof), so the operations after them do not saturate.\n"
     << "#pragma once\n\n#include <cstdint>\n\n#include \"fixed/q_format.hpp\"\n\nnamespace " << ns << " {\n\n"

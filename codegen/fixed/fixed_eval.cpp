@@ -49,23 +49,23 @@ std::vector<std::int32_t> FixedEvaluator::run(const std::vector<std::int32_t>& i
       case Op::Var: r = clamped(n.var); break;
       case Op::Sin: r = fx::sincos_q28(clamped(n.var)).sin_q30; break;
       case Op::Cos: r = fx::sincos_q28(clamped(n.var)).cos_q30; break;
-      case Op::Neg: r = fx::neg_dyn(V(n.a), F(n.a), fo, st); break;
-      case Op::Abs: r = fx::abs_dyn(V(n.a), F(n.a), fo, st); break;
+      case Op::Neg: r = fx::neg_floor_dyn(V(n.a), F(n.a), fo, st); break;
+      case Op::Abs: r = fx::abs_floor_dyn(V(n.a), F(n.a), fo, st); break;
       case Op::Add:
       case Op::Sub: {
         std::int32_t a = V(n.a), b = V(n.b);
         int fa = F(n.a), fb = F(n.b);
         if (fa - fb > 30) {
-          a = fx::rescale_dyn(a, fa, fb + 30, st);
+          a = fx::rescale_floor_dyn(a, fa, fb + 30, st);
           fa = fb + 30;
         } else if (fb - fa > 30) {
-          b = fx::rescale_dyn(b, fb, fa + 30, st);
+          b = fx::rescale_floor_dyn(b, fb, fa + 30, st);
           fb = fa + 30;
         }
-        r = fx::add_dyn(a, b, fa, fb, fo, n.op == Op::Sub, st);
+        r = fx::add_floor_dyn(a, b, fa, fb, fo, n.op == Op::Sub, st);
         break;
       }
-      case Op::Mul: r = fx::mul_dyn(V(n.a), V(n.b), F(n.a), F(n.b), fo, st); break;
+      case Op::Mul: r = fx::mul_floor_dyn(V(n.a), V(n.b), F(n.a), F(n.b), fo, st); break;
     }
     val[static_cast<std::size_t>(id)] = r;
   }

@@ -20,6 +20,8 @@ int frac_for(double magnitude) {
 namespace {
 
 double half_ulp(int frac) { return std::ldexp(1.0, -(frac + 1)); }
+// A computed value's store truncates (fx::proven::, floor): off by less than one unit.
+double ulp(int frac) { return std::ldexp(1.0, -frac); }
 
 // Upward-rounded sums and products, so that the bound stays a bound in floating point.
 double up(double v) { return std::nextafter(v, INFINITY); }
@@ -68,21 +70,21 @@ FixedPlan plan_fixed(const expr::Graph& g, const std::vector<expr::Ex>& outputs,
         p.frac = kTrigFrac;
         p.error = up(kSinCosError + std::ldexp(1.0, -(kAngleFrac + 1)));
         break;
-      case Op::Neg: p.error = P(n.a).error + (p.frac < P(n.a).frac ? half_ulp(p.frac) : 0.0); break;
+      case Op::Neg: p.error = up(P(n.a).error + (p.frac < P(n.a).frac ? ulp(p.frac) : 0.0)); break;
       // ||x~| - |x|| <= |x~ - x|: the operand's error passes through unchanged.
       case Op::Abs:
-        p.error = p.frac < P(n.a).frac ? up(P(n.a).error + half_ulp(p.frac)) : P(n.a).error;
+        p.error = p.frac < P(n.a).frac ? up(P(n.a).error + ulp(p.frac)) : P(n.a).error;
         break;
       case Op::Add:
       case Op::Sub: {
         int F = std::max(P(n.a).frac, P(n.b).frac);
         double align = 0;
         if (std::abs(P(n.a).frac - P(n.b).frac) > 30) {
-          // fx::add aligns at most 30 bits: the finer operand is first rounded to that.
+          // fx::add aligns at most 30 bits: the finer operand is first truncated to that.
           F = std::min(P(n.a).frac, P(n.b).frac) + 30;
-          align = half_ulp(F);
+          align = ulp(F);
         }
-        p.error = up(up(up(P(n.a).error + P(n.b).error) + align) + (p.frac < F ? half_ulp(p.frac) : 0.0));
+        p.error = up(up(up(P(n.a).error + P(n.b).error) + align) + (p.frac < F ? ulp(p.frac) : 0.0));
         break;
       }
       case Op::Mul: {
@@ -90,7 +92,7 @@ FixedPlan plan_fixed(const expr::Graph& g, const std::vector<expr::Ex>& outputs,
         const NodePlan& b = P(n.b);
         const double prop = up(up(up(a.range.magnitude() * b.error) + up(b.range.magnitude() * a.error)) +
                                up(a.error * b.error));
-        p.error = up(prop + (p.frac < a.frac + b.frac ? half_ulp(p.frac) : 0.0));
+        p.error = up(prop + (p.frac < a.frac + b.frac ? ulp(p.frac) : 0.0));
         break;
       }
     }

@@ -2,8 +2,9 @@
 // (int32 with `frac` fractional bits) chosen so that it cannot overflow, and a sound bound
 // on its absolute error against exact arithmetic on the exact inputs.
 //
-// Error propagation (e = error bound, R = proven magnitude, rho = rounding of the store,
-// half a unit of the node's last place when bits are dropped, 0 when the store is exact):
+// Error propagation (e = error bound, R = proven magnitude, rho = the store's truncation,
+// one unit of the node's last place when bits are dropped, 0 when the store is exact;
+// constants and inputs are rounded, half a unit):
 //   constant   |round(c 2^f) 2^-f - c|          input     2^-(f+1)  (quantising the real input)
 //   sin, cos   5e-9 (fx::sincos_q28) + 2^-29 (the angle quantised to Q28)
 //   a +- b     e_a + e_b + rho                   -a, |a|   e_a (+ rho on a format change)

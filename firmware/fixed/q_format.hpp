@@ -1,7 +1,9 @@
 // Fixed-point arithmetic of the tauguard firmware: Q formats on int32 with int64
 // intermediates, round-to-nearest (ties toward +infinity) and saturation on every store,
-// recorded in a sticky flag. Integer-only: this header must compile with
-// -mgeneral-regs-only (tests/firmware builds it that way).
+// recorded in a sticky flag. The generated model code alone truncates instead (floor) and
+// does not saturate, within the generator's proof (fx::proven::, the *_floor_dyn forms).
+// Integer-only: this header must compile with -mgeneral-regs-only (tests/firmware builds it
+// that way).
 //
 // A value x in format F (F fractional bits) is stored as raw = round(x * 2^F), so Q<30>
 // holds [-2, 2) with resolution 2^-30 and Q<28> holds [-8, 8). F may be negative for
@@ -149,6 +151,46 @@ constexpr std::int32_t abs_dyn(std::int32_t a, int fa, int fo, Status& st) {
   return rescale_dyn(saturate((v ^ m) - m, st), fa, fo, st);
 }
 
+// Truncating forms: the arithmetic of the generated model code (fx::proven:: below), which
+// stores floor(v / 2^n) instead of rounding (docs/fixed-point.md, "Rounding"). A truncated
+// store is off by less than one unit, always downwards, where a rounded one is off by at
+// most half a unit; the plan's error bounds count one unit per store. What it buys: on a
+// Cortex-M4 a product is SMULL and two merged shifts (3 instructions, 5 rounded), and with
+// n = 32 the high word alone. These are the saturating int64 forms, which the generator's
+// plan interpreter (codegen/fixed/fixed_eval.*) runs and tests compare fx::proven:: with.
+
+// v / 2^n rounded toward -infinity (arithmetic shift); n <= 0 multiplies by 2^-n, clamped.
+constexpr std::int64_t floor_shift(std::int64_t v, int n) {
+  if (n <= 0) return shift_left_clamped(v, -n);
+  return v >> (n > 63 ? 63 : n);  // from 63 on: -1 or 0
+}
+
+constexpr std::int32_t rescale_floor_dyn(std::int32_t a, int from, int to, Status& st) {
+  if (to >= from) return rescale_dyn(a, from, to, st);  // exact: the same as rounded
+  const int n = from - to;
+  return n >= 32 ? (a < 0 ? -1 : 0) : a >> n;
+}
+
+constexpr std::int32_t mul_floor_dyn(std::int32_t a, std::int32_t b, int fa, int fb, int fo, Status& st) {
+  return saturate(floor_shift(static_cast<std::int64_t>(a) * b, fa + fb - fo), st);
+}
+
+constexpr std::int32_t add_floor_dyn(std::int32_t a, std::int32_t b, int fa, int fb, int fo, bool subtract, Status& st) {
+  const int f = fa > fb ? fa : fb;
+  const std::int64_t x = static_cast<std::int64_t>(a) * (std::int64_t{1} << (f - fa));
+  const std::int64_t y = static_cast<std::int64_t>(b) * (std::int64_t{1} << (f - fb));
+  return saturate(floor_shift(subtract ? x - y : x + y, f - fo), st);
+}
+
+constexpr std::int32_t neg_floor_dyn(std::int32_t a, int fa, int fo, Status& st) {
+  return rescale_floor_dyn(saturate(-static_cast<std::int64_t>(a), st), fa, fo, st);
+}
+
+constexpr std::int32_t abs_floor_dyn(std::int32_t a, int fa, int fo, Status& st) {
+  const std::int64_t v = a;
+  return rescale_floor_dyn(saturate(v < 0 ? -v : v, st), fa, fo, st);
+}
+
 template <int To, int From>
 constexpr std::int32_t rescale(std::int32_t a, Status& st) {
   static_assert(To - From < 32 && From - To < 64, "rescale: shift too large");
@@ -205,36 +247,38 @@ constexpr std::int32_t clamp_input(std::int32_t v, std::int32_t lo, std::int32_t
 // The generator's plan (codegen/fixed/fixed_plan.hpp) gives every computed value a format
 // in which its proven magnitude R plus its proven error e stays below 2^31 raw units (R
 // takes at most half of int32 and e < R), once the inputs are clamped to their declared
-// ranges. For such a value the saturating store above can never clamp, so these skip it:
-// the same rounding, bit for bit, without the clamp and the flag (half the instructions
-// of a generated function). They are not for hand-written code, where no proof exists:
-// there a value out of range would wrap instead of saturating. tests/codegen checks the
-// proof on sampled inputs (the plan interpreter, which saturates, never raises its flag)
-// and that generated code and interpreter agree bit for bit.
+// ranges. For such a value the saturating store can never clamp, so these skip it: the
+// truncating forms above (*_floor_dyn), bit for bit, without the clamp and the flag. They
+// are not for hand-written code, where no proof exists: there a value out of range would
+// wrap instead of saturating. tests/codegen checks the proof on sampled inputs (the plan
+// interpreter, which saturates, never raises its flag) and that generated code and
+// interpreter agree bit for bit.
 namespace proven {
 
 // Every function here relies on the plan's proof: each operand is a proven value, so |raw| <
-// 2^31 (never INT32_MIN), and the exact result, rounded once, fits int32. Under that premise
-// the forms below compute bit for bit what the *_dyn functions above compute (the plan
-// interpreter's arithmetic), mostly in 32-bit registers: int32 arithmetic modulo 2^32 gives
-// the exact result when the exact result fits. tests/firmware/test_fixed_point.cpp checks
-// every form against the *_dyn functions.
+// 2^31 (never INT32_MIN), and the exact result, truncated once, fits int32. Under that
+// premise the forms below compute bit for bit what the *_floor_dyn functions above compute,
+// mostly in 32-bit registers: int32 arithmetic modulo 2^32 gives the exact result when the
+// exact result fits. tests/firmware/test_fixed_point.cpp checks every form against them.
 
 // The int64 result, known to fit int32, as int32.
 constexpr std::int32_t narrow(std::int64_t v) { return static_cast<std::int32_t>(v); }
 
-// v / 2^n rounded (ties up) for any n (n <= 0: exact multiply, known to fit).
-constexpr std::int64_t round_shift_any(std::int64_t v, int n) {
-  if (n <= 0) return v * (std::int64_t{1} << -n);
-  if (n <= 62) return round_shift_small(v, n);
-  return round_shift(v, n);
+// floor(v / 2^N) for any N; N <= 0 is an exact multiply (the caller knows it fits).
+template <int N>
+constexpr std::int64_t floor_shift_any(std::int64_t v) {
+  if constexpr (N <= 0) {
+    return v * (std::int64_t{1} << -N);
+  } else {
+    return v >> (N > 63 ? 63 : N);
+  }
 }
 
-// round_shift_int32 with the shift checked at compile time.
+// floor(a / 2^N) of an int32, 1 <= N <= 31: one arithmetic shift.
 template <int N>
-constexpr std::int32_t round_shift32(std::int32_t a) {
-  static_assert(N >= 1 && N <= 31, "round_shift32: shift out of range");
-  return round_shift_int32(a, N);
+constexpr std::int32_t floor_shift32(std::int32_t a) {
+  static_assert(N >= 1 && N <= 31, "floor_shift32: shift out of range");
+  return a >> N;
 }
 
 // a * 2^K modulo 2^32 (the caller knows the result fits), 0 <= K <= 31.
@@ -244,16 +288,16 @@ constexpr std::uint32_t shift_left32(std::int32_t a) {
   return static_cast<std::uint32_t>(a) << K;
 }
 
-// a in format From, in format To (rounded when coarser).
+// a in format From, in format To (truncated when coarser).
 template <int To, int From>
 constexpr std::int32_t rescale_raw(std::int32_t a) {
   constexpr int n = From - To;
   if constexpr (n <= 0 && n > -32) {
     return static_cast<std::int32_t>(shift_left32<-n>(a));
   } else if constexpr (n >= 1 && n <= 31) {
-    return round_shift32<n>(a);
+    return floor_shift32<n>(a);
   } else {
-    return narrow(round_shift_any(a, n));
+    return narrow(floor_shift_any<n>(a));
   }
 }
 
@@ -263,27 +307,27 @@ constexpr std::int32_t rescale(std::int32_t a) {
   return rescale_raw<To, From>(a);
 }
 
-// The product is exact in int64; for 1 <= n <= 32 its low 32 bits after the rounded shift
-// are floor(p / 2^n) plus bit n-1 of p (on a Cortex-M4: SMULL, two shifts merged, UBFX, ADD).
+// The product is exact in int64; for 1 <= n <= 32 the low 32 bits of floor(p / 2^n) are what
+// is kept (on a Cortex-M4: SMULL and two shifts merged into one ORR; for n = 32 the high
+// word, SMULL alone).
 template <int Fo, int Fa, int Fb>
 constexpr std::int32_t mul(std::int32_t a, std::int32_t b) {
   static_assert(Fa + Fb - Fo > -32, "mul: output format too fine for the operands");
   constexpr int n = Fa + Fb - Fo;
   const std::int64_t p = static_cast<std::int64_t>(a) * b;
   if constexpr (n >= 1 && n <= 32) {
-    const auto u = static_cast<std::uint64_t>(p);
-    return static_cast<std::int32_t>(static_cast<std::uint32_t>(u >> n) + (static_cast<std::uint32_t>(u >> (n - 1)) & 1u));
+    return static_cast<std::int32_t>(static_cast<std::uint32_t>(static_cast<std::uint64_t>(p) >> n));
   } else {
-    return narrow(round_shift_any(p, n));
+    return narrow(floor_shift_any<n>(p));
   }
 }
 
-// a +- b in format Fo, equal to aligning both at the finer format f in int64 and rounding
+// a +- b in format Fo, equal to aligning both at the finer format f in int64 and truncating
 // once by n = f - Fo. When the coarser operand's alignment is at least n, it is a multiple
-// of 2^n and passes the rounding unchanged: the result is the finer operand rounded by n plus
-// the coarser one shifted (three or four instructions instead of about ten). For n = 1 and one
-// format: floor((a + b + 1) / 2) = (a >> 1) + (b >> 1) + ((a | b) & 1), and with - b the last
-// term is (a & ~b) & 1.
+// of 2^n and passes the truncation unchanged: the result is the finer operand shifted by n
+// plus the coarser one shifted (two instructions instead of about eight). For n = 1 and one
+// format: floor((a + b) / 2) = (a >> 1) + (b >> 1) + (a & b & 1), and with - b the last term
+// is -(~a & b & 1).
 template <int Fo, int Fa, int Fb, bool Subtract>
 constexpr std::int32_t add_or_sub(std::int32_t a, std::int32_t b) {
   static_assert(Fa - Fb <= 30 && Fb - Fa <= 30, "add: operand formats too far apart");
@@ -291,22 +335,25 @@ constexpr std::int32_t add_or_sub(std::int32_t a, std::int32_t b) {
   static_assert(Fo - f < 32, "add: output format too fine");
   constexpr int n = f - Fo;
   if constexpr (n >= 1 && n <= 31 && Fa - Fb >= n) {
-    const auto ra = static_cast<std::uint32_t>(round_shift32<n>(a));
+    const auto ra = static_cast<std::uint32_t>(floor_shift32<n>(a));
     const std::uint32_t bb = shift_left32<Fa - Fb - n>(b);
     return static_cast<std::int32_t>(Subtract ? ra - bb : ra + bb);
   } else if constexpr (n >= 1 && n <= 31 && Fb - Fa >= n) {
     // -b exists in int32 (b is never INT32_MIN); formed modulo 2^32 to stay defined.
     const auto sb = Subtract ? static_cast<std::int32_t>(0u - static_cast<std::uint32_t>(b)) : b;
-    return static_cast<std::int32_t>(static_cast<std::uint32_t>(round_shift32<n>(sb)) + shift_left32<Fb - Fa - n>(a));
+    return static_cast<std::int32_t>(static_cast<std::uint32_t>(floor_shift32<n>(sb)) + shift_left32<Fb - Fa - n>(a));
   } else if constexpr (n == 1 && Fa == Fb) {
-    const std::uint32_t low = (Subtract ? static_cast<std::uint32_t>(a & ~b) : static_cast<std::uint32_t>(a | b)) & 1u;
     const auto ha = static_cast<std::uint32_t>(a >> 1);
     const auto hb = static_cast<std::uint32_t>(b >> 1);
-    return static_cast<std::int32_t>((Subtract ? ha - hb : ha + hb) + low);
+    if constexpr (Subtract) {
+      return static_cast<std::int32_t>(ha - hb - (static_cast<std::uint32_t>(~a & b) & 1u));
+    } else {
+      return static_cast<std::int32_t>(ha + hb + (static_cast<std::uint32_t>(a & b) & 1u));
+    }
   } else {
     const std::int64_t x = static_cast<std::int64_t>(a) * (std::int64_t{1} << (f - Fa));
     const std::int64_t y = static_cast<std::int64_t>(b) * (std::int64_t{1} << (f - Fb));
-    return narrow(round_shift_any(Subtract ? x - y : x + y, n));
+    return narrow(floor_shift_any<n>(Subtract ? x - y : x + y));
   }
 }
 

@@ -143,6 +143,71 @@ TEST(FixedPoint, MulDynRoundsAndSaturatesExactlyAtEveryShift) {
   EXPECT_GT(exact, 100000);
 }
 
+// The truncating forms (the generated code's arithmetic, fx::proven::'s reference) against
+// floor in __int128: products at every shift, sums with operands up to 30 bits apart and the
+// output up to 40 bits coarser or 20 finer, and format changes; the value and the flag.
+__int128 floor_exact(__int128 v, int shift) {
+  if (shift <= 0) return v * (static_cast<__int128>(1) << -shift);
+  return v >= 0 ? v >> shift : -((-v + (static_cast<__int128>(1) << shift) - 1) >> shift);
+}
+std::int32_t clamp_exact(__int128 r) { return r > kMax ? kMax : (r < kMin ? kMin : static_cast<std::int32_t>(r)); }
+
+TEST(FixedPoint, FloorFormsTruncateAndSaturateExactly) {
+  std::mt19937_64 rng(9);
+  std::uniform_int_distribution<std::int32_t> any(INT32_MIN, INT32_MAX);
+  int saturated = 0, exact = 0, negative_inexact = 0;
+  for (int shift = -31; shift <= 70; ++shift) {
+    for (int i = 0; i < 2000; ++i) {
+      const std::int32_t a = i == 0 ? kMin : any(rng) >> (rng() % 32);
+      const std::int32_t b = i == 0 ? kMin : (i == 1 ? kMax : any(rng) >> (rng() % 32));
+      const __int128 r = floor_exact(static_cast<__int128>(a) * b, shift);
+      const bool clamps = r > kMax || r < kMin;
+      Status st;
+      ASSERT_EQ(mul_floor_dyn(a, b, 20, shift, 20, st), clamp_exact(r)) << a << " * " << b << " >> " << shift;
+      ASSERT_EQ(st.saturated, clamps) << a << " * " << b << " >> " << shift;
+      saturated += clamps;
+      exact += !clamps;
+      // Toward -infinity, not toward zero: an inexact negative product ends below its value.
+      const __int128 p = static_cast<__int128>(a) * b;
+      if (!clamps && shift > 0 && shift < 100 && p < 0 && p % (static_cast<__int128>(1) << shift) != 0) {
+        ++negative_inexact;
+        ASSERT_LT(r * (static_cast<__int128>(1) << shift), p) << a << " * " << b << " >> " << shift;
+      }
+    }
+  }
+  EXPECT_GT(saturated, 10000);
+  EXPECT_GT(exact, 100000);
+  EXPECT_GT(negative_inexact, 10000);
+  for (int i = 0; i < 200000; ++i) {
+    const std::int32_t a = any(rng) >> (rng() % 32), b = any(rng) >> (rng() % 32);
+    const int fa = static_cast<int>(rng() % 61) - 10, fb = fa + static_cast<int>(rng() % 61) - 30;
+    const int f = fa > fb ? fa : fb, fo = f - 40 + static_cast<int>(rng() % 61);
+    for (const bool subtract : {false, true}) {
+      const __int128 x = static_cast<__int128>(a) << (f - fa), y = static_cast<__int128>(b) << (f - fb);
+      const __int128 r = floor_exact(subtract ? x - y : x + y, f - fo);
+      Status st;
+      ASSERT_EQ(add_floor_dyn(a, b, fa, fb, fo, subtract, st), clamp_exact(r)) << a << (subtract ? " - " : " + ") << b;
+      ASSERT_EQ(st.saturated, r > kMax || r < kMin);
+    }
+    const int to = fa - 40 + static_cast<int>(rng() % 71);
+    if (to - fa < 32) {
+      const __int128 r = floor_exact(a, fa - to);
+      Status st;
+      ASSERT_EQ(rescale_floor_dyn(a, fa, to, st), clamp_exact(r)) << a << " Q" << fa << " -> Q" << to;
+      ASSERT_EQ(st.saturated, r > kMax || r < kMin);
+      const __int128 rn = floor_exact(-static_cast<__int128>(a), fa - to);
+      Status sn;
+      // -INT32_MIN saturates before the format change, which the flag reports.
+      const std::int32_t expect_neg = a == kMin ? rescale_floor_dyn(kMax, fa, to, sn) : clamp_exact(rn);
+      Status sn2;
+      ASSERT_EQ(neg_floor_dyn(a, fa, to, sn2), expect_neg) << "-" << a;
+      const __int128 ra = floor_exact(a < 0 ? -static_cast<__int128>(a) : a, fa - to);
+      Status sa;
+      if (a != kMin) ASSERT_EQ(abs_floor_dyn(a, fa, to, sa), clamp_exact(ra)) << "|" << a << "|";
+    }
+  }
+}
+
 TEST(FixedPoint, AddAndSubAlignFormatsExactlyAndSaturate) {
   Status st;
   // 1.0 (Q30) + 0.25 (Q20) = 1.25 in Q29.
@@ -213,9 +278,10 @@ TEST(FixedPoint, TypedWrappersCarryTheirFormats) {
   EXPECT_FALSE(st.saturated);
 }
 
-// fx::proven:: (generated code, values in range by proof) rounds exactly like the
-// saturating operations wherever those do not clamp, over random operands whose results
-// land anywhere in int32, in formats like the generator's (shifts below 0, 1..62 and 63+).
+// fx::proven:: (generated code, values in range by proof) truncates exactly like the
+// saturating *_floor_dyn forms wherever those do not clamp, over random operands whose
+// results land anywhere in int32, in formats like the generator's (shifts below 0, 1..62 and
+// 63+).
 template <int Fo, int Fa, int Fb>
 void expect_proven_matches_saturating(std::mt19937_64& rng, int& compared) {
   std::uniform_int_distribution<std::int32_t> any(INT32_MIN, INT32_MAX);
@@ -225,19 +291,19 @@ void expect_proven_matches_saturating(std::mt19937_64& rng, int& compared) {
     // The proof's premise: a proven value is never INT32_MIN (|raw| < 2^31).
     if (a == INT32_MIN || b == INT32_MIN) continue;
     Status st;
-    const std::int32_t m = mul<Fo, Fa, Fb>(a, b, st);
+    const std::int32_t m = mul_floor_dyn(a, b, Fa, Fb, Fo, st);
     if (!st.saturated) {
       ASSERT_EQ((proven::mul<Fo, Fa, Fb>(a, b)), m) << a << " * " << b;
       ++compared;
     }
     if constexpr (Fa - Fb <= 30 && Fb - Fa <= 30) {
       Status s2, s3;
-      const std::int32_t s = add<Fo, Fa, Fb>(a, b, s2);
+      const std::int32_t s = add_floor_dyn(a, b, Fa, Fb, Fo, false, s2);
       if (!s2.saturated) {
         ASSERT_EQ((proven::add<Fo, Fa, Fb>(a, b)), s) << a << " + " << b;
         ++compared;
       }
-      const std::int32_t d = sub<Fo, Fa, Fb>(a, b, s3);
+      const std::int32_t d = add_floor_dyn(a, b, Fa, Fb, Fo, true, s3);
       if (!s3.saturated) {
         ASSERT_EQ((proven::sub<Fo, Fa, Fb>(a, b)), d) << a << " - " << b;
         ++compared;
@@ -245,17 +311,17 @@ void expect_proven_matches_saturating(std::mt19937_64& rng, int& compared) {
     }
     if constexpr (Fo - Fa < 32 && Fa - Fo < 64) {
       Status s4, s5, s6;
-      const std::int32_t n = neg<Fo, Fa>(a, s4);
+      const std::int32_t n = neg_floor_dyn(a, Fa, Fo, s4);
       if (!s4.saturated) {
         ASSERT_EQ((proven::neg<Fo, Fa>(a)), n) << "-" << a;
         ++compared;
       }
-      const std::int32_t v = abs<Fo, Fa>(a, s5);
+      const std::int32_t v = abs_floor_dyn(a, Fa, Fo, s5);
       if (!s5.saturated) {
         ASSERT_EQ((proven::abs<Fo, Fa>(a)), v) << "|" << a << "|";
         ++compared;
       }
-      const std::int32_t r = rescale<Fo, Fa>(a, s6);
+      const std::int32_t r = rescale_floor_dyn(a, Fa, Fo, s6);
       if (!s6.saturated) {
         ASSERT_EQ((proven::rescale<Fo, Fa>(a)), r) << a;
         ++compared;
@@ -264,7 +330,7 @@ void expect_proven_matches_saturating(std::mt19937_64& rng, int& compared) {
   }
 }
 
-TEST(FixedPoint, ProvenOperationsRoundLikeTheSaturatingOnesWhereTheseDoNotClamp) {
+TEST(FixedPoint, ProvenOperationsTruncateLikeTheSaturatingOnesWhereTheseDoNotClamp) {
   std::mt19937_64 rng(11);
   int compared = 0;
   expect_proven_matches_saturating<29, 29, 30>(rng, compared);   // the generator's usual shift: 30
@@ -272,7 +338,7 @@ TEST(FixedPoint, ProvenOperationsRoundLikeTheSaturatingOnesWhereTheseDoNotClamp)
   expect_proven_matches_saturating<20, 20, 20>(rng, compared);
   expect_proven_matches_saturating<30, 10, 12>(rng, compared);   // product shift < 0: exact multiply
   expect_proven_matches_saturating<0, 31, 31>(rng, compared);    // shift 62
-  expect_proven_matches_saturating<-20, 60, 30>(rng, compared);  // shift 110: rounds to 0 or +-1
+  expect_proven_matches_saturating<-20, 60, 30>(rng, compared);  // shift 110: truncates to 0 or -1
   expect_proven_matches_saturating<41, 40, 10>(rng, compared);   // add: 30 bits apart, finer output
   expect_proven_matches_saturating<-5, 26, 0>(rng, compared);    // add/neg: coarser by 31 bits
   EXPECT_GT(compared, 100000);  // the comparison ran on many unclamped results
@@ -290,7 +356,7 @@ void expect_proven_matches_for_pairs(std::mt19937_64& rng, int& compared) {
   (expect_proven_matches_for_shifts<Fa, Fb, 0, 1, 2, 3, 4, 6>(rng, compared), ...);
 }
 
-TEST(FixedPoint, ProvenFastFormsRoundLikeTheInt64FormInEveryBranch) {
+TEST(FixedPoint, ProvenFastFormsTruncateLikeTheInt64FormInEveryBranch) {
   std::mt19937_64 rng(12);
   int compared = 0;
   expect_proven_matches_for_pairs<28, 20, 22, 24, 25, 26, 27, 28, 29, 30, 31, 32, 34, 36>(rng, compared);

@@ -5,7 +5,7 @@
 // Regenerate: tauguard-gen --robot robots/lwr4.yaml --model-band robots/lwr4_model_band.yaml --out firmware/generated (all robots: cmake --build --preset release --target regenerate)
 //
 // Integer-only model functions of robot 'lwr4': int32 values in the Q formats below, int64
-// products, round-to-nearest (firmware/fixed/q_format.hpp). Inputs outside their declared
+// products, every store truncated (floor; firmware/fixed/q_format.hpp). Inputs outside their declared
 // ranges are clamped and raise st.saturated; no value computed from clamped inputs can
 // leave its format (the plan's proof), so the operations after them do not saturate.
 #pragma once
@@ -23,7 +23,7 @@ inline constexpr std::int8_t kQddFrac[7] = {26, 26, 26, 26, 26, 26, 26};
 
 // generalized momentum p = M(q) qd.
 // Operations: 155 add, 195 mul, 0 neg, 0 rescale, 6 sincos; int64 products.
-// Proven: outputs within +-37.65229536043051, |error| <= 7.1267628481937546e-06 on every output (per output: lwr4_model_fx_report.json).
+// Proven: outputs within +-37.65229536043051, |error| <= 8.586222357575285e-06 on every output (per output: lwr4_model_fx_report.json).
 inline constexpr std::int8_t k_momentum_frac[7] = {
     24, 24, 26, 26, 31, 33, 39,
 };
@@ -31,7 +31,7 @@ void momentum_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[7], st
 
 // C(q, qd)' qd (Christoffel C), the observer's term.
 // Operations: 201 add, 227 mul, 0 neg, 0 rescale, 6 sincos; int64 products.
-// Proven: outputs within +-224.76969169767528, |error| <= 2.5312581254983016e-05 on every output (per output: lwr4_model_fx_report.json).
+// Proven: outputs within +-224.76969169767528, |error| <= 3.113063427650103e-05 on every output (per output: lwr4_model_fx_report.json).
 inline constexpr std::int8_t k_coriolis_transpose_qd_frac[7] = {
     0, 22, 22, 22, 22, 24, 26,
 };
@@ -39,7 +39,7 @@ void coriolis_transpose_qd_fx(const std::int32_t (&q_q28)[7], const std::int32_t
 
 // gravity torques g(q).
 // Operations: 70 add, 107 mul, 0 neg, 0 rescale, 6 sincos; int64 products.
-// Proven: outputs within +-169.53080163387082, |error| <= 3.2233081745158746e-05 on every output (per output: lwr4_model_fx_report.json).
+// Proven: outputs within +-169.53080163387082, |error| <= 3.73219388423096e-05 on every output (per output: lwr4_model_fx_report.json).
 inline constexpr std::int8_t k_gravity_frac[7] = {
     22, 22, 24, 24, 29, 31, 0,
 };
@@ -47,7 +47,7 @@ void gravity_fx(const std::int32_t (&q_q28)[7], std::int32_t (&out)[7], fx::Stat
 
 // [p; C(q, qd)' qd; g(q)] in one pass, for the momentum observer.
 // Operations: 394 add, 408 mul, 0 neg, 0 rescale, 6 sincos; int64 products.
-// Proven: outputs within +-224.76969169767528, |error| <= 3.2233081745158746e-05 on every output (per output: lwr4_model_fx_report.json).
+// Proven: outputs within +-224.76969169767528, |error| <= 3.73219388423096e-05 on every output (per output: lwr4_model_fx_report.json).
 inline constexpr std::int8_t k_observer_terms_frac[21] = {
     24, 24, 26, 26, 31, 33, 39, 0, 22, 22, 22, 22, 24, 26, 22, 22,
     24, 24, 29, 31, 0,
@@ -56,7 +56,7 @@ void observer_terms_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[
 
 // joint-space inertia M(q), row-major.
 // Operations: 514 add, 710 mul, 8 neg, 0 rescale, 6 sincos; int64 products.
-// Proven: outputs within +-12.703628992974417, |error| <= 2.320861623681066e-06 on every output (per output: lwr4_model_fx_report.json).
+// Proven: outputs within +-12.703628992974417, |error| <= 2.7596094401628067e-06 on every output (per output: lwr4_model_fx_report.json).
 inline constexpr std::int8_t k_mass_matrix_frac[49] = {
     26, 26, 28, 28, 33, 35, 42, 26, 26, 28, 28, 33, 35, 43, 28, 28,
     29, 30, 35, 36, 43, 28, 28, 29, 30, 35, 36, 43, 33, 33, 34, 34,
@@ -67,7 +67,7 @@ void mass_matrix_fx(const std::int32_t (&q_q28)[7], std::int32_t (&out)[49], fx:
 
 // tau = M(q) qdd + C(q, qd) qd + g(q), rigid body and rotors.
 // Operations: 305 add, 389 mul, 0 neg, 0 rescale, 6 sincos; int64 products.
-// Proven: outputs within +-871.1631454099304, |error| <= 0.0002223353526307655 on every output (per output: lwr4_model_fx_report.json).
+// Proven: outputs within +-871.1631454099304, |error| <= 0.0002713053739823467 on every output (per output: lwr4_model_fx_report.json).
 inline constexpr std::int8_t k_inverse_dynamics_frac[7] = {
     20, 20, 21, 21, 26, 28, 32,
 };
@@ -75,7 +75,7 @@ void inverse_dynamics_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd
 
 // base regressor Y_b(q, qd, qdd), row-major n x nb: tau = Y_b theta_b.
 // Operations: 466 add, 726 mul, 52 neg, 0 rescale, 6 sincos; int64 products.
-// Proven: outputs within +-1763.7208597732197, |error| <= 0.0010526775918945103 on every output (per output: lwr4_model_fx_report.json).
+// Proven: outputs within +-1763.7208597732197, |error| <= 0.0012243101374863079 on every output (per output: lwr4_model_fx_report.json).
 inline constexpr std::int8_t k_base_regressor_frac[336] = {
     26, 26, 25, 26, 26, 27, 0, 0, 25, 24, 24, 24, 25, 24, 24, 0,
     23, 22, 23, 23, 24, 23, 23, 0, 22, 21, 21, 21, 22, 21, 21, 0,
@@ -103,7 +103,7 @@ void base_regressor_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[
 
 // Y_C'(q, qd), row-major n x nb: C(q, qd)' qd = Y_C' theta_b.
 // Operations: 490 add, 1001 mul, 17 neg, 0 rescale, 6 sincos; int64 products.
-// Proven: outputs within +-452.08736440170617, |error| <= 6.83587238027652e-05 on every output (per output: lwr4_model_fx_report.json).
+// Proven: outputs within +-452.08736440170617, |error| <= 7.921123715107941e-05 on every output (per output: lwr4_model_fx_report.json).
 inline constexpr std::int8_t k_coriolis_transpose_regressor_frac[336] = {
     0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0,
     0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0,
@@ -131,7 +131,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
 
 // nonzero entries of the Y_k(q) of eq. 3.12, positions in kPieceEntries.
 // Operations: 6195 add, 11029 mul, 1010 neg, 0 rescale, 6 sincos; int64 products.
-// Proven: outputs within +-133.0434206782431, |error| <= 7.913935811267099e-05 on every output (per output: lwr4_model_fx_report.json).
+// Proven: outputs within +-133.0434206782431, |error| <= 9.024287124241322e-05 on every output (per output: lwr4_model_fx_report.json).
 inline constexpr std::int8_t k_regressor_pieces_frac[3490] = {
     29, 29, 28, 29, 29, 29, 29, 29, 30, 30, 28, 27, 28, 28, 29, 29,
     29, 28, 27, 27, 27, 28, 28, 28, 27, 26, 27, 27, 28, 26, 26, 26,
@@ -357,7 +357,7 @@ void regressor_pieces_fx(const std::int32_t (&q_q28)[7], std::int32_t (&out)[349
 
 // collision threshold B_c(q, qd, qdd) of eq. 3.36 less its run-time constants, with B_Q, B_theta and theta_b folded in, the velocity terms replaced by their bound kModelBandVelocityTermBound, the cross term replaced by its bound kModelBandCrossTermBound.
 // Operations: 1073 add, 1447 mul, 0 neg, 1 rescale, 6 sincos, 191 abs; int64 products.
-// Proven: outputs within +-15.340120230621741, |error| <= 2.4663371562278914e-06 on every output (per output: lwr4_model_fx_report.json).
+// Proven: outputs within +-15.340120230621741, |error| <= 3.19894154848552e-06 on every output (per output: lwr4_model_fx_report.json).
 inline constexpr std::int8_t k_model_band_frac[7] = {
     26, 26, 27, 27, 32, 34, 41,
 };

@@ -6,7 +6,7 @@
 // Regenerate: tauguard-gen --robot robots/lwr4.yaml --model-band robots/lwr4_model_band.yaml --parameters robots/identified/lwr4_identified.yaml --name lwr4_identified --out firmware/generated (all robots: cmake --build --preset release --target regenerate)
 //
 // Integer-only model functions of robot 'lwr4_identified': int32 values in the Q formats below, int64
-// products, round-to-nearest (firmware/fixed/q_format.hpp). Inputs outside their declared
+// products, every store truncated (floor; firmware/fixed/q_format.hpp). Inputs outside their declared
 // ranges are clamped and raise st.saturated; no value computed from clamped inputs can
 // leave its format (the plan's proof), so the operations after them do not saturate.
 #pragma once
@@ -24,7 +24,7 @@ inline constexpr std::int8_t kQddFrac[7] = {26, 26, 26, 26, 26, 26, 26};
 
 // generalized momentum p = M(q) qd.
 // Operations: 57 add, 88 mul, 1 neg, 0 rescale, 5 sincos; int64 products.
-// Proven: outputs within +-11.492623868794528, |error| <= 7.201277533107207e-07 on every output (per output: lwr4_identified_model_fx_report.json).
+// Proven: outputs within +-11.492623868794528, |error| <= 8.74992552968822e-07 on every output (per output: lwr4_identified_model_fx_report.json).
 inline constexpr std::int8_t k_momentum_frac[7] = {
     26, 26, 28, 28, 32, 36, 0,
 };
@@ -32,7 +32,7 @@ void momentum_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[7], st
 
 // C(q, qd)' qd (Christoffel C), the observer's term.
 // Operations: 76 add, 112 mul, 0 neg, 0 rescale, 5 sincos; int64 products.
-// Proven: outputs within +-34.58396679847154, |error| <= 1.997421805325846e-06 on every output (per output: lwr4_identified_model_fx_report.json).
+// Proven: outputs within +-34.58396679847154, |error| <= 2.460552929707411e-06 on every output (per output: lwr4_identified_model_fx_report.json).
 inline constexpr std::int8_t k_coriolis_transpose_qd_frac[7] = {
     0, 25, 24, 25, 29, 32, 0,
 };
@@ -40,7 +40,7 @@ void coriolis_transpose_qd_fx(const std::int32_t (&q_q28)[7], const std::int32_t
 
 // gravity torques g(q).
 // Operations: 20 add, 39 mul, 3 neg, 0 rescale, 5 sincos; int64 products.
-// Proven: outputs within +-52.01962726379348, |error| <= 1.7882978193660943e-06 on every output (per output: lwr4_identified_model_fx_report.json).
+// Proven: outputs within +-52.01962726379348, |error| <= 2.0648198035666198e-06 on every output (per output: lwr4_identified_model_fx_report.json).
 inline constexpr std::int8_t k_gravity_frac[7] = {
     25, 24, 26, 25, 31, 34, 0,
 };
@@ -48,7 +48,7 @@ void gravity_fx(const std::int32_t (&q_q28)[7], std::int32_t (&out)[7], fx::Stat
 
 // [p; C(q, qd)' qd; g(q)] in one pass, for the momentum observer.
 // Operations: 132 add, 180 mul, 4 neg, 0 rescale, 5 sincos; int64 products.
-// Proven: outputs within +-52.01962726379348, |error| <= 1.997421805325846e-06 on every output (per output: lwr4_identified_model_fx_report.json).
+// Proven: outputs within +-52.01962726379348, |error| <= 2.460552929707411e-06 on every output (per output: lwr4_identified_model_fx_report.json).
 inline constexpr std::int8_t k_observer_terms_frac[21] = {
     26, 26, 28, 28, 32, 36, 0, 0, 25, 24, 25, 29, 32, 0, 25, 24,
     26, 25, 31, 34, 0,
@@ -57,7 +57,7 @@ void observer_terms_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[
 
 // joint-space inertia M(q), row-major.
 // Operations: 166 add, 292 mul, 9 neg, 0 rescale, 5 sincos; int64 products.
-// Proven: outputs within +-4.191555175794079, |error| <= 2.409277806318736e-07 on every output (per output: lwr4_identified_model_fx_report.json).
+// Proven: outputs within +-4.191555175794079, |error| <= 2.9107558333613513e-07 on every output (per output: lwr4_identified_model_fx_report.json).
 inline constexpr std::int8_t k_mass_matrix_frac[49] = {
     27, 28, 29, 30, 34, 38, 0, 28, 28, 30, 30, 34, 38, 0, 29, 30,
     31, 36, 35, 40, 0, 30, 30, 35, 31, 35, 40, 0, 33, 34, 35, 37,
@@ -68,7 +68,7 @@ void mass_matrix_fx(const std::int32_t (&q_q28)[7], std::int32_t (&out)[49], fx:
 
 // tau = M(q) qdd + C(q, qd) qd + g(q), rigid body and rotors.
 // Operations: 132 add, 193 mul, 1 neg, 0 rescale, 5 sincos; int64 products.
-// Proven: outputs within +-194.38928230610446, |error| <= 1.9133442501079366e-05 on every output (per output: lwr4_identified_model_fx_report.json).
+// Proven: outputs within +-194.38928230610446, |error| <= 2.360233172318963e-05 on every output (per output: lwr4_identified_model_fx_report.json).
 inline constexpr std::int8_t k_inverse_dynamics_frac[7] = {
     22, 22, 23, 23, 28, 31, 0,
 };
@@ -76,7 +76,7 @@ void inverse_dynamics_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd
 
 // base regressor Y_b(q, qd, qdd), row-major n x nb: tau = Y_b theta_b.
 // Operations: 466 add, 726 mul, 52 neg, 0 rescale, 6 sincos; int64 products.
-// Proven: outputs within +-1763.7208597732197, |error| <= 0.0010526775918945103 on every output (per output: lwr4_identified_model_fx_report.json).
+// Proven: outputs within +-1763.7208597732197, |error| <= 0.0012243101374863079 on every output (per output: lwr4_identified_model_fx_report.json).
 inline constexpr std::int8_t k_base_regressor_frac[336] = {
     26, 26, 25, 26, 26, 27, 0, 0, 25, 24, 24, 24, 25, 24, 24, 0,
     23, 22, 23, 23, 24, 23, 23, 0, 22, 21, 21, 21, 22, 21, 21, 0,
@@ -104,7 +104,7 @@ void base_regressor_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[
 
 // Y_C'(q, qd), row-major n x nb: C(q, qd)' qd = Y_C' theta_b.
 // Operations: 490 add, 1001 mul, 17 neg, 0 rescale, 6 sincos; int64 products.
-// Proven: outputs within +-452.08736440170617, |error| <= 6.83587238027652e-05 on every output (per output: lwr4_identified_model_fx_report.json).
+// Proven: outputs within +-452.08736440170617, |error| <= 7.921123715107941e-05 on every output (per output: lwr4_identified_model_fx_report.json).
 inline constexpr std::int8_t k_coriolis_transpose_regressor_frac[336] = {
     0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0,
     0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0,
@@ -132,7 +132,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
 
 // nonzero entries of the Y_k(q) of eq. 3.12, positions in kPieceEntries.
 // Operations: 6195 add, 11029 mul, 1010 neg, 0 rescale, 6 sincos; int64 products.
-// Proven: outputs within +-133.0434206782431, |error| <= 7.913935811267099e-05 on every output (per output: lwr4_identified_model_fx_report.json).
+// Proven: outputs within +-133.0434206782431, |error| <= 9.024287124241322e-05 on every output (per output: lwr4_identified_model_fx_report.json).
 inline constexpr std::int8_t k_regressor_pieces_frac[3490] = {
     29, 29, 28, 29, 29, 29, 29, 29, 30, 30, 28, 27, 28, 28, 29, 29,
     29, 28, 27, 27, 27, 28, 28, 28, 27, 26, 27, 27, 28, 26, 26, 26,
@@ -358,7 +358,7 @@ void regressor_pieces_fx(const std::int32_t (&q_q28)[7], std::int32_t (&out)[349
 
 // collision threshold B_c(q, qd, qdd) of eq. 3.36 less its run-time constants, with B_Q, B_theta and theta_b folded in, the velocity terms replaced by their bound kModelBandVelocityTermBound, the cross term replaced by its bound kModelBandCrossTermBound.
 // Operations: 418 add, 636 mul, 0 neg, 0 rescale, 5 sincos, 87 abs; int64 products.
-// Proven: outputs within +-7.132277473362538, |error| <= 5.796383832427632e-07 on every output (per output: lwr4_identified_model_fx_report.json).
+// Proven: outputs within +-7.132277473362538, |error| <= 7.341170742871805e-07 on every output (per output: lwr4_identified_model_fx_report.json).
 inline constexpr std::int8_t k_model_band_frac[7] = {
     27, 27, 28, 28, 32, 36, 0,
 };

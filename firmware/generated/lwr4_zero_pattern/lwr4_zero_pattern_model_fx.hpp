@@ -5,7 +5,7 @@
 // Regenerate: tauguard-gen --robot robots/lwr4_zero_pattern.yaml --model-band robots/lwr4_zero_pattern_model_band.yaml --out firmware/generated (all robots: cmake --build --preset release --target regenerate)
 //
 // Integer-only model functions of robot 'lwr4_zero_pattern': int32 values in the Q formats below, int64
-// products, round-to-nearest (firmware/fixed/q_format.hpp). Inputs outside their declared
+// products, every store truncated (floor; firmware/fixed/q_format.hpp). Inputs outside their declared
 // ranges are clamped and raise st.saturated; no value computed from clamped inputs can
 // leave its format (the plan's proof), so the operations after them do not saturate.
 #pragma once
@@ -23,7 +23,7 @@ inline constexpr std::int8_t kQddFrac[7] = {26, 26, 26, 26, 26, 26, 26};
 
 // generalized momentum p = M(q) qd.
 // Operations: 119 add, 159 mul, 0 neg, 0 rescale, 6 sincos; int64 products.
-// Proven: outputs within +-37.24340493019393, |error| <= 7.100037350263849e-06 on every output (per output: lwr4_zero_pattern_model_fx_report.json).
+// Proven: outputs within +-37.24340493019393, |error| <= 8.549892352020153e-06 on every output (per output: lwr4_zero_pattern_model_fx_report.json).
 inline constexpr std::int8_t k_momentum_frac[7] = {
     24, 24, 26, 26, 31, 33, 39,
 };
@@ -31,7 +31,7 @@ void momentum_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[7], st
 
 // C(q, qd)' qd (Christoffel C), the observer's term.
 // Operations: 163 add, 194 mul, 0 neg, 0 rescale, 6 sincos; int64 products.
-// Proven: outputs within +-224.76957559371888, |error| <= 2.5180869332031603e-05 on every output (per output: lwr4_zero_pattern_model_fx_report.json).
+// Proven: outputs within +-224.76957559371888, |error| <= 3.086721669651392e-05 on every output (per output: lwr4_zero_pattern_model_fx_report.json).
 inline constexpr std::int8_t k_coriolis_transpose_qd_frac[7] = {
     0, 22, 22, 22, 22, 24, 26,
 };
@@ -39,7 +39,7 @@ void coriolis_transpose_qd_fx(const std::int32_t (&q_q28)[7], const std::int32_t
 
 // gravity torques g(q).
 // Operations: 62 add, 98 mul, 1 neg, 0 rescale, 6 sincos; int64 products.
-// Proven: outputs within +-169.53076167434298, |error| <= 3.221974689442068e-05 on every output (per output: lwr4_zero_pattern_model_fx_report.json).
+// Proven: outputs within +-169.53076167434298, |error| <= 3.7295273955974796e-05 on every output (per output: lwr4_zero_pattern_model_fx_report.json).
 inline constexpr std::int8_t k_gravity_frac[7] = {
     22, 22, 24, 24, 29, 31, 0,
 };
@@ -47,7 +47,7 @@ void gravity_fx(const std::int32_t (&q_q28)[7], std::int32_t (&out)[7], fx::Stat
 
 // [p; C(q, qd)' qd; g(q)] in one pass, for the momentum observer.
 // Operations: 312 add, 360 mul, 1 neg, 0 rescale, 6 sincos; int64 products.
-// Proven: outputs within +-224.76957559371888, |error| <= 3.221974689442068e-05 on every output (per output: lwr4_zero_pattern_model_fx_report.json).
+// Proven: outputs within +-224.76957559371888, |error| <= 3.7295273955974796e-05 on every output (per output: lwr4_zero_pattern_model_fx_report.json).
 inline constexpr std::int8_t k_observer_terms_frac[21] = {
     24, 24, 26, 26, 31, 33, 39, 0, 22, 22, 22, 22, 24, 26, 22, 22,
     24, 24, 29, 31, 0,
@@ -56,7 +56,7 @@ void observer_terms_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[
 
 // joint-space inertia M(q), row-major.
 // Operations: 397 add, 602 mul, 9 neg, 0 rescale, 6 sincos; int64 products.
-// Proven: outputs within +-12.546083546045432, |error| <= 2.3077312646090517e-06 on every output (per output: lwr4_zero_pattern_model_fx_report.json).
+// Proven: outputs within +-12.546083546045432, |error| <= 2.7394094124486838e-06 on every output (per output: lwr4_zero_pattern_model_fx_report.json).
 inline constexpr std::int8_t k_mass_matrix_frac[49] = {
     26, 26, 28, 28, 33, 35, 42, 26, 26, 28, 28, 33, 35, 43, 28, 28,
     30, 30, 35, 36, 43, 28, 28, 30, 30, 35, 36, 43, 33, 33, 34, 35,
@@ -67,7 +67,7 @@ void mass_matrix_fx(const std::int32_t (&q_q28)[7], std::int32_t (&out)[49], fx:
 
 // tau = M(q) qdd + C(q, qd) qd + g(q), rigid body and rotors.
 // Operations: 241 add, 325 mul, 0 neg, 0 rescale, 6 sincos; int64 products.
-// Proven: outputs within +-871.1625955586094, |error| <= 0.0002221650518466817 on every output (per output: lwr4_zero_pattern_model_fx_report.json).
+// Proven: outputs within +-871.1625955586094, |error| <= 0.00027096485609300015 on every output (per output: lwr4_zero_pattern_model_fx_report.json).
 inline constexpr std::int8_t k_inverse_dynamics_frac[7] = {
     20, 20, 21, 21, 26, 28, 32,
 };
@@ -75,7 +75,7 @@ void inverse_dynamics_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd
 
 // base regressor Y_b(q, qd, qdd), row-major n x nb: tau = Y_b theta_b.
 // Operations: 272 add, 454 mul, 33 neg, 0 rescale, 6 sincos; int64 products.
-// Proven: outputs within +-1544.8327139677515, |error| <= 0.0009650899695078089 on every output (per output: lwr4_zero_pattern_model_fx_report.json).
+// Proven: outputs within +-1544.8327139677515, |error| <= 0.0011198586719000816 on every output (per output: lwr4_zero_pattern_model_fx_report.json).
 inline constexpr std::int8_t k_base_regressor_frac[175] = {
     26, 26, 26, 27, 0, 25, 24, 25, 24, 23, 23, 24, 23, 22, 21, 22,
     21, 21, 20, 21, 20, 20, 19, 20, 19, 0, 28, 25, 26, 26, 25, 24,
@@ -93,7 +93,7 @@ void base_regressor_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[
 
 // Y_C'(q, qd), row-major n x nb: C(q, qd)' qd = Y_C' theta_b.
 // Operations: 266 add, 592 mul, 11 neg, 0 rescale, 6 sincos; int64 products.
-// Proven: outputs within +-321.63637797753955, |error| <= 3.942471948345662e-05 on every output (per output: lwr4_zero_pattern_model_fx_report.json).
+// Proven: outputs within +-321.63637797753955, |error| <= 4.578369827433859e-05 on every output (per output: lwr4_zero_pattern_model_fx_report.json).
 inline constexpr std::int8_t k_coriolis_transpose_regressor_frac[175] = {
     0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0,
     0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 28, 28, 0, 0, 27, 26,
@@ -111,7 +111,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
 
 // nonzero entries of the Y_k(q) of eq. 3.12, positions in kPieceEntries.
 // Operations: 3559 add, 6790 mul, 614 neg, 0 rescale, 6 sincos; int64 products.
-// Proven: outputs within +-133.0434206782431, |error| <= 7.913935811267099e-05 on every output (per output: lwr4_zero_pattern_model_fx_report.json).
+// Proven: outputs within +-133.0434206782431, |error| <= 9.024287124241322e-05 on every output (per output: lwr4_zero_pattern_model_fx_report.json).
 inline constexpr std::int8_t k_regressor_pieces_frac[1978] = {
     29, 29, 29, 29, 29, 30, 28, 28, 29, 29, 28, 27, 28, 28, 27, 27,
     28, 26, 26, 26, 27, 26, 30, 29, 29, 31, 28, 28, 29, 29, 28, 28,
@@ -242,7 +242,7 @@ void regressor_pieces_fx(const std::int32_t (&q_q28)[7], std::int32_t (&out)[197
 
 // collision threshold B_c(q, qd, qdd) of eq. 3.36 less its run-time constants, with B_Q, B_theta and theta_b folded in, the velocity terms replaced by their bound kModelBandVelocityTermBound, the cross term replaced by its bound kModelBandCrossTermBound.
 // Operations: 755 add, 1092 mul, 0 neg, 0 rescale, 6 sincos, 132 abs; int64 products.
-// Proven: outputs within +-15.070482464212365, |error| <= 2.336021315400912e-06 on every output (per output: lwr4_zero_pattern_model_fx_report.json).
+// Proven: outputs within +-15.070482464212365, |error| <= 2.955051061636046e-06 on every output (per output: lwr4_zero_pattern_model_fx_report.json).
 inline constexpr std::int8_t k_model_band_frac[7] = {
     26, 26, 27, 27, 32, 34, 41,
 };

@@ -5,7 +5,7 @@
 // Regenerate: tauguard-gen --robot robots/puma560_shaft.yaml --model-band robots/puma560_shaft_model_band.yaml --out firmware/generated (all robots: cmake --build --preset release --target regenerate)
 //
 // Integer-only model functions of robot 'puma560_shaft': int32 values in the Q formats below, int64
-// products, round-to-nearest (firmware/fixed/q_format.hpp). Inputs outside their declared
+// products, every store truncated (floor; firmware/fixed/q_format.hpp). Inputs outside their declared
 // ranges are clamped and raise st.saturated; no value computed from clamped inputs can
 // leave its format (the plan's proof), so the operations after them do not saturate.
 #pragma once
@@ -23,7 +23,7 @@ inline constexpr std::int8_t kQddFrac[6] = {26, 26, 26, 26, 26, 26};
 
 // generalized momentum p = M(q) qd.
 // Operations: 121 add, 163 mul, 0 neg, 0 rescale, 5 sincos; int64 products.
-// Proven: outputs within +-210.3760454878179, |error| <= 4.084978670737386e-05 on every output (per output: puma560_shaft_model_fx_report.json).
+// Proven: outputs within +-210.3760454878179, |error| <= 4.879630514234067e-05 on every output (per output: puma560_shaft_model_fx_report.json).
 inline constexpr std::int8_t k_momentum_frac[6] = {
     22, 22, 23, 25, 25, 30,
 };
@@ -31,7 +31,7 @@ void momentum_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd)[6], st
 
 // C(q, qd)' qd (Christoffel C), the observer's term.
 // Operations: 128 add, 168 mul, 0 neg, 0 rescale, 5 sincos; int64 products.
-// Proven: outputs within +-1390.8584195761073, |error| <= 0.000176293275597981 on every output (per output: puma560_shaft_model_fx_report.json).
+// Proven: outputs within +-1390.8584195761073, |error| <= 0.0002111672272813151 on every output (per output: puma560_shaft_model_fx_report.json).
 inline constexpr std::int8_t k_coriolis_transpose_qd_frac[6] = {
     0, 19, 19, 19, 20, 20,
 };
@@ -39,7 +39,7 @@ void coriolis_transpose_qd_fx(const std::int32_t (&q_q28)[6], const std::int32_t
 
 // gravity torques g(q).
 // Operations: 51 add, 85 mul, 1 neg, 0 rescale, 5 sincos; int64 products.
-// Proven: outputs within +-415.54237481733986, |error| <= 8.642344104092841e-05 on every output (per output: puma560_shaft_model_fx_report.json).
+// Proven: outputs within +-415.54237481733986, |error| <= 9.855647594834135e-05 on every output (per output: puma560_shaft_model_fx_report.json).
 inline constexpr std::int8_t k_gravity_frac[6] = {
     21, 21, 22, 24, 24, 0,
 };
@@ -47,7 +47,7 @@ void gravity_fx(const std::int32_t (&q_q28)[6], std::int32_t (&out)[6], fx::Stat
 
 // [p; C(q, qd)' qd; g(q)] in one pass, for the momentum observer.
 // Operations: 270 add, 323 mul, 1 neg, 0 rescale, 5 sincos; int64 products.
-// Proven: outputs within +-1390.8584195761073, |error| <= 0.000176293275597981 on every output (per output: puma560_shaft_model_fx_report.json).
+// Proven: outputs within +-1390.8584195761073, |error| <= 0.0002111672272813151 on every output (per output: puma560_shaft_model_fx_report.json).
 inline constexpr std::int8_t k_observer_terms_frac[18] = {
     22, 22, 23, 25, 25, 30, 0, 19, 19, 19, 20, 20, 21, 21, 22, 24,
     24, 0,
@@ -56,7 +56,7 @@ void observer_terms_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd)[
 
 // joint-space inertia M(q), row-major.
 // Operations: 272 add, 396 mul, 1 neg, 0 rescale, 5 sincos; int64 products.
-// Proven: outputs within +-44.18602851249791, |error| <= 8.1805285969608e-06 on every output (per output: puma560_shaft_model_fx_report.json).
+// Proven: outputs within +-44.18602851249791, |error| <= 9.528999125721408e-06 on every output (per output: puma560_shaft_model_fx_report.json).
 inline constexpr std::int8_t k_mass_matrix_frac[36] = {
     24, 25, 26, 28, 28, 39, 25, 25, 26, 28, 28, 40, 26, 26, 27, 29,
     29, 40, 28, 28, 29, 30, 30, 40, 28, 28, 29, 30, 30, 0, 39, 40,
@@ -66,7 +66,7 @@ void mass_matrix_fx(const std::int32_t (&q_q28)[6], std::int32_t (&out)[36], fx:
 
 // tau = M(q) qdd + C(q, qd) qd + g(q), rigid body and rotors.
 // Operations: 231 add, 311 mul, 0 neg, 0 rescale, 5 sincos; int64 products.
-// Proven: outputs within +-4259.060319471946, |error| <= 0.0013265553914060977 on every output (per output: puma560_shaft_model_fx_report.json).
+// Proven: outputs within +-4259.060319471946, |error| <= 0.001593247412782616 on every output (per output: puma560_shaft_model_fx_report.json).
 inline constexpr std::int8_t k_inverse_dynamics_frac[6] = {
     17, 18, 19, 21, 21, 22,
 };
@@ -74,7 +74,7 @@ void inverse_dynamics_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd
 
 // base regressor Y_b(q, qd, qdd), row-major n x nb: tau = Y_b theta_b.
 // Operations: 435 add, 630 mul, 23 neg, 0 rescale, 5 sincos; int64 products.
-// Proven: outputs within +-1476.0374699075398, |error| <= 0.0006251111623758847 on every output (per output: puma560_shaft_model_fx_report.json).
+// Proven: outputs within +-1476.0374699075398, |error| <= 0.000720150712674349 on every output (per output: puma560_shaft_model_fx_report.json).
 inline constexpr std::int8_t k_base_regressor_frac[240] = {
     26, 25, 24, 25, 25, 26, 25, 25, 23, 23, 22, 23, 23, 0, 22, 22,
     22, 22, 22, 21, 21, 0, 21, 20, 20, 21, 20, 21, 20, 20, 20, 0,
@@ -96,7 +96,7 @@ void base_regressor_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd)[
 
 // Y_C'(q, qd), row-major n x nb: C(q, qd)' qd = Y_C' theta_b.
 // Operations: 405 add, 801 mul, 12 neg, 0 rescale, 5 sincos; int64 products.
-// Proven: outputs within +-427.09284750016616, |error| <= 5.38299475074315e-05 on every output (per output: puma560_shaft_model_fx_report.json).
+// Proven: outputs within +-427.09284750016616, |error| <= 6.165911284595251e-05 on every output (per output: puma560_shaft_model_fx_report.json).
 inline constexpr std::int8_t k_coriolis_transpose_regressor_frac[240] = {
     0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0,
     0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0,
@@ -118,7 +118,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
 
 // nonzero entries of the Y_k(q) of eq. 3.12, positions in kPieceEntries.
 // Operations: 3295 add, 5174 mul, 288 neg, 0 rescale, 5 sincos; int64 products.
-// Proven: outputs within +-67.96567368900337, |error| <= 1.8869606440473964e-05 on every output (per output: puma560_shaft_model_fx_report.json).
+// Proven: outputs within +-67.96567368900337, |error| <= 2.1262860378017946e-05 on every output (per output: puma560_shaft_model_fx_report.json).
 inline constexpr std::int8_t k_regressor_pieces_frac[1981] = {
     29, 29, 28, 30, 30, 28, 28, 29, 28, 28, 28, 28, 28, 28, 27, 27,
     27, 27, 28, 27, 27, 27, 27, 27, 27, 26, 27, 27, 27, 26, 26, 30,
@@ -249,7 +249,7 @@ void regressor_pieces_fx(const std::int32_t (&q_q28)[6], std::int32_t (&out)[198
 
 // collision threshold B_c(q, qd, qdd) of eq. 3.36 less its run-time constants, with B_Q, B_theta and theta_b folded in, the velocity terms replaced by their bound kModelBandVelocityTermBound, the cross term replaced by its bound kModelBandCrossTermBound.
 // Operations: 578 add, 771 mul, 0 neg, 0 rescale, 5 sincos, 87 abs; int64 products.
-// Proven: outputs within +-379.5135015492234, |error| <= 5.741811922412292e-05 on every output (per output: puma560_shaft_model_fx_report.json).
+// Proven: outputs within +-379.5135015492234, |error| <= 6.935267948306914e-05 on every output (per output: puma560_shaft_model_fx_report.json).
 inline constexpr std::int8_t k_model_band_frac[6] = {
     21, 21, 22, 24, 24, 31,
 };
