@@ -30,6 +30,10 @@ struct EstimateOnlyModel {
   static void model_band(const V&, const V&, const V&, V& band, ::tauguard::fx::Status&) {
     for (int i = 0; i < N; ++i) band[i] = 0;
   }
+  static void observer_and_model_terms(const V&, const V&, const V&, V& p, V& ctqd, V& g, V& tau, V& band,
+                                       ::tauguard::fx::Status&) {
+    for (int i = 0; i < N; ++i) p[i] = ctqd[i] = g[i] = tau[i] = band[i] = 0;
+  }
 };
 
 template <int N>

@@ -211,6 +211,19 @@ void add_model_band(DerivedModel& m, const robot::ModelBand& band) {
                              (velocity_bounded ? ", the velocity terms replaced by their bound kModelBandVelocityTermBound" : "") +
                              (bounded ? ", the cross term replaced by its bound kModelBandCrossTermBound" : ""),
                          true, true, std::move(outputs)});
+  // What the detector needs every cycle with the model-based family, in one function: the
+  // graph is hash-consed, so the band, the inverse dynamics and the observer's terms share
+  // their sines, cosines, rotations and products (for the LWR 3 901 operations and 6
+  // sin/cos, against 4 208 and 18 in the three functions).
+  std::vector<Ex> all = m.function("observer_terms").outputs;
+  for (const char* f : {"inverse_dynamics", "model_band"}) {
+    const auto& o = m.function(f).outputs;
+    all.insert(all.end(), o.begin(), o.end());
+  }
+  m.functions.push_back({"observer_and_model_terms",
+                         "[p; C(q, qd)' qd; g(q); tau; model_band] in one pass, for the detector with the model-based "
+                         "family",
+                         true, true, std::move(all)});
 }
 
 }  // namespace tauguard::dynamics

@@ -152,8 +152,15 @@ class Detector {
   // the direct estimate tau_c (3.16), and the lags the thresholds need. Over a gap the lags
   // step over its whole length (exact for inputs linear over it); friction steps once.
   void run_observers(const InputT& in, int gap, fx::Status& st) {
-    S p[N], ctqd[N], g[N];
-    Model::observer_terms(in.q, out_.qd, p, ctqd, g, st);
+    S p[N], ctqd[N], g[N], tau[N], band[N];
+    // With the model-based family, one generated pass gives the observer's terms and the
+    // family's (sharing their sines, rotations and products); without it, the observer's.
+    const bool model_based = (cfg_.enabled_families & family_bit(Family::kModelBased)) != 0;
+    if (model_based) {
+      Model::observer_and_model_terms(in.q, out_.qd, out_.qdd, p, ctqd, g, tau, band, st);
+    } else {
+      Model::observer_terms(in.q, out_.qd, p, ctqd, g, st);
+    }
     for (int j = 0; j < N; ++j) {
       out_.tau_fr[j] = friction_step(cfg_.motor_friction[j], motor_friction_[j], out_.qd[j], st);
       const S model = A::sub(ctqd[j], g[j], st);  // C' qd - g
@@ -180,11 +187,7 @@ class Detector {
       sfe_lag_[j].step(phi, w, cfg_.velocity_sensor_table[j].model_error[bin], st);
       bin_[j] = bin;
     }
-    if (cfg_.enabled_families & family_bit(Family::kModelBased)) {
-      S tau[N];
-      Model::inverse_dynamics(in.q, out_.qd, out_.qdd, tau, st);
-      S band[N];
-      Model::model_band(in.q, out_.qd, out_.qdd, band, st);
+    if (model_based) {
       // Eq. 3.16: tau_c = Y theta - tau_L + tau_fr, tau_L measured by the torque sensors
       // (then with the link-side friction) or taken as the motor torque.
       const bool sensor = cfg_.model_based_uses_sensor;

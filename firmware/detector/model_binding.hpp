@@ -6,6 +6,11 @@
 //   observer_terms(q, qd, p, ctqd, g, st)      p = M qd, C(q,qd)' qd, g(q)
 //   inverse_dynamics(q, qd, qdd, tau, st)      M qdd + C qd + g (the eq. 3.16 estimate)
 //   model_band(q, qd, qdd, band, st)           the generated part of B_c (eq. 3.36)
+//   observer_and_model_terms(q, qd, qdd, p, ctqd, g, tau, band, st)
+//                                              all five in one generated pass (shared sines,
+//                                              rotations and products), bit for bit the same
+//                                              values: what the detector calls with the
+//                                              model-based family
 // The fixed-point bindings convert the detector's Q20 signals to the generated functions'
 // input formats (kQdFrac, kQddFrac) and their per-output formats back to Q20, each with
 // rounding and saturation into st.
@@ -70,6 +75,18 @@ constexpr void from_formats(const std::int32_t (&in)[M], FixedArith::Signal (&ou
     static void model_band(const V& q, const V& qd, const V& qdd, V& band, fx::Status&) {                       \
       gen::model_band(q, qd, qdd, band);                                                                        \
     }                                                                                                           \
+    static void observer_and_model_terms(const V& q, const V& qd, const V& qdd, V& p, V& ctqd, V& g, V& tau,    \
+                                         V& band, fx::Status&) {                                                \
+      double out[5 * kDof];                                                                                     \
+      gen::observer_and_model_terms(q, qd, qdd, out);                                                           \
+      for (int i = 0; i < kDof; ++i) {                                                                          \
+        p[i] = out[i];                                                                                          \
+        ctqd[i] = out[kDof + i];                                                                                \
+        g[i] = out[2 * kDof + i];                                                                               \
+        tau[i] = out[3 * kDof + i];                                                                             \
+        band[i] = out[4 * kDof + i];                                                                            \
+      }                                                                                                         \
+    }                                                                                                           \
   };                                                                                                            \
   template <>                                                                                                   \
   struct Model<FixedArith> {                                                                                    \
@@ -98,6 +115,18 @@ constexpr void from_formats(const std::int32_t (&in)[M], FixedArith::Signal (&ou
       binding_detail::to_formats<gen::kQddFrac>(qdd, qdd_in, st);                                               \
       gen::model_band_fx(q, qd_in, qdd_in, out, st);                                                            \
       binding_detail::from_formats<gen::k_model_band_frac, 0>(out, band, st);                                   \
+    }                                                                                                           \
+    static void observer_and_model_terms(const A& q, const V& qd, const V& qdd, V& p, V& ctqd, V& g, V& tau,    \
+                                         V& band, fx::Status& st) {                                             \
+      std::int32_t qd_in[kDof], qdd_in[kDof], out[5 * kDof];                                                    \
+      binding_detail::to_formats<gen::kQdFrac>(qd, qd_in, st);                                                  \
+      binding_detail::to_formats<gen::kQddFrac>(qdd, qdd_in, st);                                               \
+      gen::observer_and_model_terms_fx(q, qd_in, qdd_in, out, st);                                              \
+      binding_detail::from_formats<gen::k_observer_and_model_terms_frac, 0>(out, p, st);                        \
+      binding_detail::from_formats<gen::k_observer_and_model_terms_frac, kDof>(out, ctqd, st);                  \
+      binding_detail::from_formats<gen::k_observer_and_model_terms_frac, 2 * kDof>(out, g, st);                 \
+      binding_detail::from_formats<gen::k_observer_and_model_terms_frac, 3 * kDof>(out, tau, st);               \
+      binding_detail::from_formats<gen::k_observer_and_model_terms_frac, 4 * kDof>(out, band, st);              \
     }                                                                                                           \
   };                                                                                                            \
   }

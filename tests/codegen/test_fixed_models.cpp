@@ -80,6 +80,28 @@ TYPED_TEST(FixedModel, ModelBandStaysWithinItsBoundAndIsNeverNegative) {
   }
 }
 
+// The detector calls observer_and_model_terms_fx when the model-based family is on: the
+// same graph nodes as observer_terms_fx, inverse_dynamics_fx and model_band_fx (hash-consed),
+// so the same formats and the same bits, and its double twin the same values; with that,
+// every bound check of the three holds for it.
+TYPED_TEST(FixedModel, OnePassFunctionEqualsTheThreeItStandsForBitForBit) {
+  const auto robot = test::shipped_robot(TypeParam::name);
+  std::mt19937_64 rng(21);
+  test::State x = test::zero_state(TypeParam::n);
+  double magnitude = 0;
+  for (int s = 0; s < 2000 / kScale; ++s) {
+    for (int i = 0; i < TypeParam::n; ++i) {
+      const auto& l = robot.joints[static_cast<std::size_t>(i)].limits;
+      const auto k = static_cast<std::size_t>(i);
+      x.q[k] = std::uniform_real_distribution<double>(l.position_min, l.position_max)(rng);
+      x.qd[k] = std::uniform_real_distribution<double>(-l.velocity, l.velocity)(rng);
+      x.qdd[k] = std::uniform_real_distribution<double>(-l.acceleration, l.acceleration)(rng);
+    }
+    ASSERT_EQ(TypeParam::one_pass_differences(x, magnitude), 0) << "state " << s;
+  }
+  EXPECT_GT(magnitude, 0.0);  // the outputs compared are not all zero
+}
+
 TEST(FixedModelLwr, ProvenBoundsMeetTheRequiredAccuracy) {
   // Issue 3: at most 1e-3 N m on every torque-like output, 1e-4 N m s on the momentum.
   namespace B = generated::lwr4::fx_bounds;

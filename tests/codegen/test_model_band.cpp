@@ -301,16 +301,32 @@ TEST(ModelBandGraph, ZeroBoundsPruneEverything) {
   EXPECT_THROW((void)dynamics::model_band_outputs(m, negative, bt), std::invalid_argument);
 }
 
-TEST(ModelBandGraph, AddsOneFunctionOfQQdQddAndRefusesAnotherRobotsBand) {
+TEST(ModelBandGraph, AddsTheBandAndTheDetectorsOnePassFunctionAndRefusesAnotherRobotsBand) {
   auto m = dynamics::derive(puma());
   const std::size_t before = m.functions.size();
   dynamics::add_model_band(m, load(kPumaBand, m.base.independent.size()));
-  ASSERT_EQ(m.functions.size(), before + 1);
+  ASSERT_EQ(m.functions.size(), before + 2);
   const auto& f = m.function("model_band");
   EXPECT_TRUE(f.takes_qd);
   EXPECT_TRUE(f.takes_qdd);
   EXPECT_EQ(f.outputs.size(), 6u);
   EXPECT_GT(emit::count_ops(*m.graph, f.outputs).abs, 0);
+  // [p; C' qd; g; tau; B_c]: the same graph nodes as the three functions, in that order, and
+  // fewer operations than the three together (they share sines, rotations and products).
+  const auto& all = m.function("observer_and_model_terms");
+  std::vector<expr::Ex> parts = m.function("observer_terms").outputs;
+  for (const char* name : {"inverse_dynamics", "model_band"}) {
+    const auto& o = m.function(name).outputs;
+    parts.insert(parts.end(), o.begin(), o.end());
+  }
+  ASSERT_EQ(all.outputs.size(), parts.size());
+  for (std::size_t k = 0; k < parts.size(); ++k) EXPECT_EQ(all.outputs[k].id(), parts[k].id()) << "output " << k;
+  const auto ops = [&](const std::vector<expr::Ex>& o) {
+    const auto c = emit::count_ops(*m.graph, o);
+    return c.add + c.mul + c.neg + c.abs;
+  };
+  EXPECT_LT(ops(all.outputs), ops(m.function("observer_terms").outputs) + ops(m.function("inverse_dynamics").outputs) +
+                                  ops(f.outputs));
   EXPECT_EQ(m.band_b_q.size(), m.piece_factors.size());
   auto other = load(kPumaBand, m.base.independent.size());
   other.robot = "lwr4";

@@ -178,6 +178,36 @@ bool inverse_dynamics_flags(const State& x) {
     static void copy(const double (&v)[N], std::vector<double>& out) {                                              \
       out.assign(v, v + N);                                                                                         \
     }                                                                                                               \
+    /* The detector's one-pass function against the three it stands for, at one state: the */                      \
+    /* outputs that differ (fixed: raw value or format; double: value), and the flags. */                           \
+    static int one_pass_differences(const State& x, double& magnitude) {                                            \
+      namespace G = generated::NS;                                                                                  \
+      const In in(x);                                                                                               \
+      fx::Status s_all, s_parts;                                                                                    \
+      std::int32_t all[5 * n], obs[3 * n], tau[n], band[n];                                                         \
+      G::observer_and_model_terms_fx(in.rq, in.rqd, in.rqdd, all, s_all);                                           \
+      G::observer_terms_fx(in.rq, in.rqd, obs, s_parts);                                                            \
+      G::inverse_dynamics_fx(in.rq, in.rqd, in.rqdd, tau, s_parts);                                                 \
+      G::model_band_fx(in.rq, in.rqd, in.rqdd, band, s_parts);                                                      \
+      double dall[5 * n], dobs[3 * n], dtau[n], dband[n];                                                           \
+      G::observer_and_model_terms(in.q, in.qd, in.qdd, dall);                                                       \
+      G::observer_terms(in.q, in.qd, dobs);                                                                         \
+      G::inverse_dynamics(in.q, in.qd, in.qdd, dtau);                                                               \
+      G::model_band(in.q, in.qd, in.qdd, dband);                                                                    \
+      const auto& f_all = G::k_observer_and_model_terms_frac;                                                       \
+      int d = s_all.saturated != s_parts.saturated;                                                                 \
+      for (int k = 0; k < 5 * n; ++k) {                                                                             \
+        const int part = k < 3 * n ? 0 : (k < 4 * n ? 1 : 2);                                                       \
+        const int i = part == 0 ? k : k - (part + 2) * n;                                                           \
+        const std::int32_t raw = part == 0 ? obs[i] : (part == 1 ? tau[i] : band[i]);                               \
+        const int frac = part == 0 ? G::k_observer_terms_frac[i]                                                    \
+                                   : (part == 1 ? G::k_inverse_dynamics_frac[i] : G::k_model_band_frac[i]);         \
+        const double v = part == 0 ? dobs[i] : (part == 1 ? dtau[i] : dband[i]);                                    \
+        d += all[k] != raw || f_all[k] != frac || dall[k] != v;                                                     \
+        magnitude += std::abs(static_cast<double>(all[k]));                                                         \
+      }                                                                                                             \
+      return d;                                                                                                     \
+    }                                                                                                               \
     /* One entry: the double function and its fixed twin on the same state. */              \
     template <std::size_t N, class D, class X>                                                                      \
     static FixedEntry entry(const char* fname, D dbl, X fix, const std::int8_t (&frac)[N], const double* bound) {   \

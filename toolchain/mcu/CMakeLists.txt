@@ -41,9 +41,9 @@ add_compile_options(-Wall -Wextra -Wpedantic -fstack-usage -fcallgraph-info=su)
 # -mgeneral-regs-only: any floating-point type in an expression evaluated at run time is a
 # compile error (the configuration's doubles are folded by the compiler, config.hpp).
 # The generator puts the model functions the detector calls (observer_terms_fx,
-# inverse_dynamics_fx, model_band_fx) in lwr4_model_fx.cpp and the others (regressors and
-# the like, three quarters of the code) in lwr4_model_fx_aux.cpp, which an image does not
-# compile.
+# observer_and_model_terms_fx) in lwr4_model_fx.cpp and the others (regressors and the
+# like, the separate inverse dynamics and band, most of the code) in lwr4_model_fx_aux.cpp,
+# which an image does not compile.
 add_library(firmware_lwr4 STATIC ${repo}/firmware/generated/lwr4/lwr4_model_fx.cpp)
 target_include_directories(firmware_lwr4 PUBLIC ${repo}/firmware ${repo}/firmware/generated
                            PRIVATE ${repo}/firmware/generated/lwr4)

@@ -5,9 +5,10 @@
 // (../shared/design/ARCHITECTURE.md), less the measurement's own cost (the header's
 // timer_overhead, an empty call timed the same way). Prints one line per file: the whole
 // step's min, median, p99, max and mean; for the stages image also the medians of the
-// generated model's three functions and of the rest of the step (the detector's own code),
-// and a second line with the medians of the detector's stages (detector/stage_probe.hpp;
-// "observers" there is its own code, the three model functions taken out). A stage's
+// generated model's function (observer_terms_fx, or observer_and_model_terms_fx with the
+// model-based family) and of the rest of the step (the detector's own code), and a second
+// line with the medians of the detector's stages (detector/stage_probe.hpp; "observers"
+// there is its own code, the model function taken out). A stage's
 // ticks include one timer read (a few instructions); the stages image's whole step is the
 // plain image's plus those reads.
 #include <algorithm>
@@ -49,7 +50,7 @@ int main(int argc, char** argv) {
   }
   const double per_tick = 40.0 / static_cast<double>(1 << shift);
   std::printf("%-12s %8s %9s %9s %9s %9s %9s | %s\n", "board", "steps", "min", "median", "p99", "max", "mean",
-              "medians: observer_terms inverse_dynamics model_band rest");
+              "medians: observer_terms observer_and_model_terms rest");
   try {
     for (int a = 2; a < argc; ++a) {
       const OutputFile f = read_outputs(argv[a]);
@@ -59,19 +60,18 @@ int main(int argc, char** argv) {
       const auto insns = [&](std::uint32_t ticks) {
         return ticks == 0 ? 0.0 : (static_cast<double>(ticks) - overhead) * per_tick;
       };
-      std::vector<double> step, obs, inv, band, rest;
+      std::vector<double> step, obs, all, rest;
       std::vector<double> stage[tauguard::detector::kNumStages];
       bool stages = false;
       for (const StepTicks& t : f.ticks) {
         step.push_back(insns(t.step));
         obs.push_back(insns(t.observer_terms));
-        inv.push_back(insns(t.inverse_dynamics));
-        band.push_back(insns(t.model_band));
-        rest.push_back(step.back() - obs.back() - inv.back() - band.back());
-        stages = stages || t.observer_terms != 0;
+        all.push_back(insns(t.observer_and_model_terms));
+        rest.push_back(step.back() - obs.back() - all.back());
+        stages = stages || t.observer_terms != 0 || t.observer_and_model_terms != 0;
         for (int k = 0; k < tauguard::detector::kNumStages; ++k) {
           double v = static_cast<double>(t.stage[k]) * per_tick;
-          if (k == static_cast<int>(tauguard::detector::Stage::kObservers)) v -= obs.back() + inv.back() + band.back();
+          if (k == static_cast<int>(tauguard::detector::Stage::kObservers)) v -= obs.back() + all.back();
           stage[k].push_back(v);
         }
       }
@@ -79,8 +79,7 @@ int main(int argc, char** argv) {
       std::printf("%-12s %8zu %9.0f %9.0f %9.0f %9.0f %9.0f |", f.header.board, step.size(), s.min, s.median, s.p99,
                   s.max, s.mean);
       if (stages) {
-        std::printf(" %9.0f %9.0f %9.0f %9.0f", summarise(obs).median, summarise(inv).median, summarise(band).median,
-                    summarise(rest).median);
+        std::printf(" %9.0f %9.0f %9.0f", summarise(obs).median, summarise(all).median, summarise(rest).median);
       }
       std::printf("\n");
       if (stages) {

@@ -188,20 +188,21 @@ constexpr std::size_t output_bytes() {
 inline constexpr std::size_t kInputBytes = input_bytes();
 inline constexpr std::size_t kOutputBytes = output_bytes();
 // Timer ticks of one step: the whole step and, in the stages image, the generated model's
-// three functions within it and the detector's stages (detector/stage_probe.hpp); zero in
-// the plain image and in the host's file.
+// function within it (observer_terms_fx, or observer_and_model_terms_fx with the model-based
+// family) and the detector's stages (detector/stage_probe.hpp); zero in the plain image and
+// in the host's file.
 struct StepTicks {
-  std::uint32_t step = 0, observer_terms = 0, inverse_dynamics = 0, model_band = 0;
+  std::uint32_t step = 0, observer_terms = 0, observer_and_model_terms = 0;
   std::uint32_t stage[detector::kNumStages] = {};
 };
-inline constexpr std::size_t kOutputRecordBytes = kOutputBytes + 4 * (4 + detector::kNumStages);
+inline constexpr std::size_t kOutputRecordBytes = kOutputBytes + 4 * (3 + detector::kNumStages);
 
 inline void encode(const InputT& in, std::uint8_t* p) { visit_input(in, Encoder{p}); }
 inline void decode(const std::uint8_t* p, InputT& in) { visit_input(in, Decoder{p}); }
 inline void encode(const OutputT& out, const StepTicks& ticks, std::uint8_t* p) {
   Encoder e{p};
   visit_output(out, e);
-  for (std::uint32_t t : {ticks.step, ticks.observer_terms, ticks.inverse_dynamics, ticks.model_band}) put(e.p, t);
+  for (std::uint32_t t : {ticks.step, ticks.observer_terms, ticks.observer_and_model_terms}) put(e.p, t);
   for (std::uint32_t t : ticks.stage) put(e.p, t);
 }
 inline void decode(const std::uint8_t* p, OutputT& out, StepTicks& ticks) {
@@ -209,8 +210,7 @@ inline void decode(const std::uint8_t* p, OutputT& out, StepTicks& ticks) {
   visit_output(out, d);
   ticks.step = get<std::uint32_t>(d.p);
   ticks.observer_terms = get<std::uint32_t>(d.p);
-  ticks.inverse_dynamics = get<std::uint32_t>(d.p);
-  ticks.model_band = get<std::uint32_t>(d.p);
+  ticks.observer_and_model_terms = get<std::uint32_t>(d.p);
   for (std::uint32_t& t : ticks.stage) t = get<std::uint32_t>(d.p);
 }
 

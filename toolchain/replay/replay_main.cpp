@@ -196,8 +196,7 @@ int main() {
       const rp::OutputT& output = tauguard::replay::step_timed(g_detector, input, g_timer, ticks.step);
 #if TAUGUARD_REPLAY_STAGES
       ticks.observer_terms = rp::stage_ticks.observer_terms;
-      ticks.inverse_dynamics = rp::stage_ticks.inverse_dynamics;
-      ticks.model_band = rp::stage_ticks.model_band;
+      ticks.observer_and_model_terms = rp::stage_ticks.observer_and_model_terms;
       for (int k = 0; k < tauguard::detector::kNumStages; ++k) ticks.stage[k] = rp::stage_ticks.stage[k];
 #endif
       rp::encode(output, ticks, g_outputs + i * rp::kOutputRecordBytes);

@@ -1,6 +1,6 @@
-// A model binding that times the generated model's three functions inside the detector's
-// step: the same calls as detector/models/lwr4.hpp (it forwards to that binding), each
-// between two timer reads, the ticks added to stage_ticks; and a stage probe
+// A model binding that times the generated model's functions inside the detector's step:
+// the same calls as detector/models/lwr4.hpp (it forwards to that binding), each between two
+// timer reads, the ticks added to stage_ticks; and a stage probe
 // (detector/stage_probe.hpp) that times the detector's own stages the same way. Used by the stages image
 // (tauguard-replay-stages, toolchain/mcu/CMakeLists.txt); its outputs are checked bit-exact
 // like the plain image's.
@@ -18,9 +18,8 @@ namespace tauguard::replay {
 
 // Ticks of the current step, per stage; the image clears them before each step.
 struct StageTicks {
-  std::uint32_t observer_terms = 0;    // p, C'qd, g: every observer, every cycle
-  std::uint32_t inverse_dynamics = 0;  // the eq. 3.16 estimate (model-based family)
-  std::uint32_t model_band = 0;        // the generated band (model-based family)
+  std::uint32_t observer_terms = 0;            // p, C'qd, g, without the model-based family
+  std::uint32_t observer_and_model_terms = 0;  // the same and tau, B_c (model-based family)
   std::uint32_t stage[detector::kNumStages] = {};  // the detector's stages (stage_probe.hpp)
 };
 inline StageTicks stage_ticks;
@@ -33,7 +32,7 @@ inline std::uint32_t stage_clock() {
 }
 
 // The detector's stage probe: the ticks since the previous mark go to the stage that just
-// ended. kObservers includes the three model functions above (timed inside it as well).
+// ended. kObservers includes the model function above (timed inside it as well).
 struct TimedStages {
   static inline std::uint32_t last = 0;
   static void begin() { last = stage_clock(); }
@@ -55,15 +54,11 @@ struct TimedLwr4Model {
     Inner::observer_terms(q, qd, p, ctqd, g, st);
     stage_ticks.observer_terms += stage_clock() - t0;
   }
-  static void inverse_dynamics(const A& q, const V& qd, const V& qdd, V& tau, fx::Status& st) {
+  static void observer_and_model_terms(const A& q, const V& qd, const V& qdd, V& p, V& ctqd, V& g, V& tau, V& band,
+                                       fx::Status& st) {
     const std::uint32_t t0 = stage_clock();
-    Inner::inverse_dynamics(q, qd, qdd, tau, st);
-    stage_ticks.inverse_dynamics += stage_clock() - t0;
-  }
-  static void model_band(const A& q, const V& qd, const V& qdd, V& band, fx::Status& st) {
-    const std::uint32_t t0 = stage_clock();
-    Inner::model_band(q, qd, qdd, band, st);
-    stage_ticks.model_band += stage_clock() - t0;
+    Inner::observer_and_model_terms(q, qd, qdd, p, ctqd, g, tau, band, st);
+    stage_ticks.observer_and_model_terms += stage_clock() - t0;
   }
 };
 

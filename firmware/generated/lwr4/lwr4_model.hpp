@@ -842,4 +842,8 @@ void regressor_pieces(const double (&q)[7], double (&out)[3490]);
 // Operations: 1073 add, 1447 mul, 0 neg, 6 sin, 6 cos, 191 abs.
 void model_band(const double (&q)[7], const double (&qd)[7], const double (&qdd)[7], double (&out)[7]);
 
+// [p; C(q, qd)' qd; g(q); tau; model_band] in one pass, for the detector with the model-based family.
+// Operations: 1653 add, 2056 mul, 0 neg, 6 sin, 6 cos, 191 abs.
+void observer_and_model_terms(const double (&q)[7], const double (&qd)[7], const double (&qdd)[7], double (&out)[35]);
+
 }  // namespace tauguard::generated::lwr4

@@ -843,4 +843,8 @@ void regressor_pieces(const double (&q)[7], double (&out)[3490]);
 // Operations: 418 add, 636 mul, 0 neg, 5 sin, 5 cos, 87 abs.
 void model_band(const double (&q)[7], const double (&qd)[7], const double (&qdd)[7], double (&out)[7]);
 
+// [p; C(q, qd)' qd; g(q); tau; model_band] in one pass, for the detector with the model-based family.
+// Operations: 615 add, 891 mul, 5 neg, 5 sin, 5 cos, 87 abs.
+void observer_and_model_terms(const double (&q)[7], const double (&qd)[7], const double (&qdd)[7], double (&out)[35]);
+
 }  // namespace tauguard::generated::lwr4_identified

@@ -364,4 +364,14 @@ inline constexpr std::int8_t k_model_band_frac[7] = {
 };
 void model_band_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[7], const std::int32_t (&qdd)[7], std::int32_t (&out)[7], fx::Status& st);
 
+// [p; C(q, qd)' qd; g(q); tau; model_band] in one pass, for the detector with the model-based family.
+// Operations: 615 add, 891 mul, 5 neg, 0 rescale, 5 sincos, 87 abs; int64 products.
+// Proven: outputs within +-194.38928230610446, |error| <= 2.360233172318963e-05 on every output (per output: lwr4_identified_model_fx_report.json).
+inline constexpr std::int8_t k_observer_and_model_terms_frac[35] = {
+    26, 26, 28, 28, 32, 36, 0, 0, 25, 24, 25, 29, 32, 0, 25, 24,
+    26, 25, 31, 34, 0, 22, 22, 23, 23, 28, 31, 0, 27, 27, 28, 28,
+    32, 36, 0,
+};
+void observer_and_model_terms_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[7], const std::int32_t (&qdd)[7], std::int32_t (&out)[35], fx::Status& st);
+
 }  // namespace tauguard::generated::lwr4_identified

@@ -539,4 +539,8 @@ void regressor_pieces(const double (&q)[7], double (&out)[1978]);
 // Operations: 755 add, 1092 mul, 0 neg, 6 sin, 6 cos, 132 abs.
 void model_band(const double (&q)[7], const double (&qd)[7], const double (&qdd)[7], double (&out)[7]);
 
+// [p; C(q, qd)' qd; g(q); tau; model_band] in one pass, for the detector with the model-based family.
+// Operations: 1220 add, 1620 mul, 1 neg, 6 sin, 6 cos, 132 abs.
+void observer_and_model_terms(const double (&q)[7], const double (&qd)[7], const double (&qdd)[7], double (&out)[35]);
+
 }  // namespace tauguard::generated::lwr4_zero_pattern

@@ -248,4 +248,14 @@ inline constexpr std::int8_t k_model_band_frac[7] = {
 };
 void model_band_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[7], const std::int32_t (&qdd)[7], std::int32_t (&out)[7], fx::Status& st);
 
+// [p; C(q, qd)' qd; g(q); tau; model_band] in one pass, for the detector with the model-based family.
+// Operations: 1220 add, 1620 mul, 1 neg, 0 rescale, 6 sincos, 132 abs; int64 products.
+// Proven: outputs within +-871.1625955586094, |error| <= 0.00027096485609300015 on every output (per output: lwr4_zero_pattern_model_fx_report.json).
+inline constexpr std::int8_t k_observer_and_model_terms_frac[35] = {
+    24, 24, 26, 26, 31, 33, 39, 0, 22, 22, 22, 22, 24, 26, 22, 22,
+    24, 24, 29, 31, 0, 20, 20, 21, 21, 26, 28, 32, 26, 26, 27, 27,
+    32, 34, 41,
+};
+void observer_and_model_terms_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[7], const std::int32_t (&qdd)[7], std::int32_t (&out)[35], fx::Status& st);
+
 }  // namespace tauguard::generated::lwr4_zero_pattern

@@ -255,4 +255,13 @@ inline constexpr std::int8_t k_model_band_frac[6] = {
 };
 void model_band_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd)[6], const std::int32_t (&qdd)[6], std::int32_t (&out)[6], fx::Status& st);
 
+// [p; C(q, qd)' qd; g(q); tau; model_band] in one pass, for the detector with the model-based family.
+// Operations: 991 add, 1248 mul, 1 neg, 0 rescale, 5 sincos, 87 abs; int64 products.
+// Proven: outputs within +-958.7267882246546, |error| <= 9.802603841845921e-05 on every output (per output: puma560_model_fx_report.json).
+inline constexpr std::int8_t k_observer_and_model_terms_frac[30] = {
+    23, 23, 26, 30, 30, 30, 0, 22, 23, 23, 24, 26, 23, 22, 25, 33,
+    33, 0, 20, 20, 23, 28, 28, 28, 23, 23, 24, 27, 31, 31,
+};
+void observer_and_model_terms_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd)[6], const std::int32_t (&qdd)[6], std::int32_t (&out)[30], fx::Status& st);
+
 }  // namespace tauguard::generated::puma560

@@ -571,4 +571,8 @@ void regressor_pieces(const double (&q)[6], double (&out)[1981]);
 // Operations: 578 add, 771 mul, 0 neg, 5 sin, 5 cos, 87 abs.
 void model_band(const double (&q)[6], const double (&qd)[6], const double (&qdd)[6], double (&out)[6]);
 
+// [p; C(q, qd)' qd; g(q); tau; model_band] in one pass, for the detector with the model-based family.
+// Operations: 991 add, 1248 mul, 1 neg, 5 sin, 5 cos, 87 abs.
+void observer_and_model_terms(const double (&q)[6], const double (&qd)[6], const double (&qdd)[6], double (&out)[30]);
+
 }  // namespace tauguard::generated::puma560_shaft

@@ -255,4 +255,13 @@ inline constexpr std::int8_t k_model_band_frac[6] = {
 };
 void model_band_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd)[6], const std::int32_t (&qdd)[6], std::int32_t (&out)[6], fx::Status& st);
 
+// [p; C(q, qd)' qd; g(q); tau; model_band] in one pass, for the detector with the model-based family.
+// Operations: 991 add, 1248 mul, 1 neg, 0 rescale, 5 sincos, 87 abs; int64 products.
+// Proven: outputs within +-4259.060319471946, |error| <= 0.001593247412782616 on every output (per output: puma560_shaft_model_fx_report.json).
+inline constexpr std::int8_t k_observer_and_model_terms_frac[30] = {
+    22, 22, 23, 25, 25, 30, 0, 19, 19, 19, 20, 20, 21, 21, 22, 24,
+    24, 0, 17, 18, 19, 21, 21, 22, 21, 21, 22, 24, 24, 31,
+};
+void observer_and_model_terms_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd)[6], const std::int32_t (&qdd)[6], std::int32_t (&out)[30], fx::Status& st);
+
 }  // namespace tauguard::generated::puma560_shaft
