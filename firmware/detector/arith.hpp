@@ -146,9 +146,8 @@ struct FixedArith {
   // Table indexing: floor and fraction of x >= 0, nearest integer of any x.
   static constexpr int floor_index(Signal x) { return x.raw >> kSignalFrac; }
   static constexpr Signal fraction(Signal x) { return {x.raw & ((std::int32_t{1} << kSignalFrac) - 1)}; }
-  static constexpr int round_index(Signal x) {
-    return static_cast<int>((static_cast<std::int64_t>(x.raw) + (std::int64_t{1} << (kSignalFrac - 1))) >> kSignalFrac);
-  }
+  // floor(x + 1/2) = floor((floor(2 x) + 1) / 2): two shifts in int32, no int64 sum.
+  static constexpr int round_index(Signal x) { return ((x.raw >> (kSignalFrac - 1)) + 1) >> 1; }
   static constexpr Signal unit(int sign) { return {sign * (std::int32_t{1} << kSignalFrac)}; }
   // A small integer (|i| < 2048) as a signal, without floating point.
   static constexpr Signal from_int(int i) { return {static_cast<std::int32_t>(i) * (std::int32_t{1} << kSignalFrac)}; }

@@ -203,10 +203,14 @@ class Detector {
   // Nearest bin of the velocity tables, clamped to the table.
   int velocity_bin(S qd, fx::Status& st) const {
     const int half = cfg_.velocity_bins / 2;
-    const S limit = A::from_int(half + 1);
     S x = A::scale(qd, cfg_.inv_bin_width, st);
-    if (A::less(limit, x)) x = limit;
-    if (A::less(x, A::neg(limit, st))) x = A::neg(limit, st);
+    if constexpr (!A::kIsFixed) {
+      // A double can be beyond int; a Q20 signal is below 2048 bins, so the fixed build
+      // rounds it as it is (the index is clamped below either way: the same bin).
+      const S limit = A::from_int(half + 1);
+      if (A::less(limit, x)) x = limit;
+      if (A::less(x, A::neg(limit, st))) x = A::neg(limit, st);
+    }
     int b = A::round_index(x) + half;
     if (b < 0) b = 0;
     if (b > cfg_.velocity_bins - 1) b = cfg_.velocity_bins - 1;
@@ -246,29 +250,32 @@ class Detector {
       set_band(Family::kTimeVariant, j, A::sub(centre, cfg_.tv_alpha[j], st), A::add(centre, cfg_.tv_alpha[j], st));
     }
     Probe::end(Stage::kTimeVariantBand);
-    // Per joint, the crossed and contact bits of every enabled family, stored once (a
-    // disabled family's bits are 0).
-    const S* residual[kNumFamilies];
-    for (int f = 0; f < kNumFamilies; ++f) residual[f] = residuals_of(static_cast<Family>(f));
-    for (int j = 0; j < N; ++j) {
-      std::uint8_t crossed = 0, contact = 0;
-      for (int f = 0; f < kNumFamilies; ++f) {
+    // Per joint, the crossed and contact bits of every enabled family (a disabled family's
+    // bits are 0): family by family, a family enabled on no joint skipped as a whole.
+    std::uint8_t crossed[N] = {}, contact[N] = {};
+    for (int f = 0; f < kNumFamilies; ++f) {
+      const std::uint8_t bit = family_bit(static_cast<Family>(f));
+      if ((cfg_.enabled_families & bit) == 0) continue;
+      const S* residual = residuals_of(static_cast<Family>(f));
+      const bool contact_on = cfg_.contact_on[f];
+      for (int j = 0; j < N; ++j) {
         if (!cfg_.enabled[f][j]) continue;
         const S lo = out_.lower[f][j], hi = out_.upper[f][j];
-        const S x = residual[f][j];
-        const std::uint8_t bit = family_bit(static_cast<Family>(f));
-        if (A::less(hi, x) || A::less(x, lo)) crossed = static_cast<std::uint8_t>(crossed | bit);
-        if (cfg_.contact_on[f]) {
+        const S x = residual[j];
+        if (A::less(hi, x) || A::less(x, lo)) crossed[j] = static_cast<std::uint8_t>(crossed[j] | bit);
+        if (contact_on) {
           // Contact level: the band shrunk about its centre by contact_ratio.
           const S mid = A::scale(A::add(lo, hi, st), A::coef_half(), st);
           const S half = A::scale(A::scale(A::sub(hi, lo, st), A::coef_half(), st), cfg_.contact_ratio[f], st);
           if (A::less(A::add(mid, half, st), x) || A::less(x, A::sub(mid, half, st))) {
-            contact = static_cast<std::uint8_t>(contact | bit);
+            contact[j] = static_cast<std::uint8_t>(contact[j] | bit);
           }
         }
       }
-      out_.crossed[j] = crossed;
-      out_.contact[j] = contact;
+    }
+    for (int j = 0; j < N; ++j) {
+      out_.crossed[j] = crossed[j];
+      out_.contact[j] = contact[j];
     }
     Probe::end(Stage::kCrossings);
   }

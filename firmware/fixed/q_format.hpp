@@ -112,15 +112,33 @@ constexpr std::int32_t mul_dyn(std::int32_t a, std::int32_t b, int fa, int fb, i
     // k = shift - 32, and the first bit shifted out (bit shift-1 of p) is bit k-1 of it.
     return round_shift_int32(static_cast<std::int32_t>(p >> 32), shift - 32);
   }
-  if (shift >= 1 && shift <= 32) {
-    // floor(p / 2^shift) as high and low words, plus bit shift-1 of p, saturated.
+  if (shift == 31 || shift == 32) {
+    // A coefficient below 1 in magnitude times a signal (the detector's lag and observer
+    // products: phi is in Q31): |p| <= 2^62, so the result fits except p = 2^62 exactly
+    // (both operands INT32_MIN) at shift 31, the one case whose high word reaches 2^30.
+    const auto lo = static_cast<std::uint32_t>(p);
+    const auto hi = static_cast<std::int32_t>(p >> 32);
+    if (shift == 32) return static_cast<std::int32_t>(static_cast<std::uint32_t>(hi) + (lo >> 31));
+    if (hi >= (std::int32_t{1} << 30)) [[unlikely]] {
+      st.saturated = true;
+      return kMax;
+    }
+    return static_cast<std::int32_t>(((static_cast<std::uint32_t>(hi) << 1) | (lo >> 31)) + ((lo >> 30) & 1u));
+  }
+  if (shift >= 1 && shift <= 30) {
+    // floor(p / 2^shift) as high and low words, plus bit shift-1 of p, saturated: it fits
+    // when the high word is the low word's sign, and adding the bit overflows only at
+    // INT32_MAX (ADDS, BVS).
     const auto lo = static_cast<std::uint32_t>(p);
     const auto hi = static_cast<std::int32_t>(p >> 32);
     const std::uint32_t bit = (lo >> (shift - 1)) & 1u;
-    const std::uint32_t low = shift == 32 ? static_cast<std::uint32_t>(hi) : (lo >> shift) | (static_cast<std::uint32_t>(hi) << (32 - shift));
-    const std::int32_t high = shift == 32 ? hi >> 31 : hi >> shift;
-    const auto floor_p = static_cast<std::int64_t>(static_cast<std::uint64_t>(static_cast<std::int64_t>(high)) << 32 | low);
-    return saturate(floor_p + bit, st);
+    const auto low = static_cast<std::int32_t>((lo >> shift) | (static_cast<std::uint32_t>(hi) << (32 - shift)));
+    std::int32_t r = 0;
+    if ((hi >> shift) != (low >> 31) || __builtin_add_overflow(low, static_cast<std::int32_t>(bit), &r)) [[unlikely]] {
+      st.saturated = true;
+      return hi < 0 ? kMin : kMax;
+    }
+    return r;
   }
   return saturate(round_shift(p, shift), st);
 }

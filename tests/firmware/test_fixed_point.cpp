@@ -372,6 +372,21 @@ TEST(FixedPoint, ProvenOperationsDoNotClampOutsideTheirProof) {
   EXPECT_NE((proven::mul<30, 30, 30>(kMax, kMax)), kMax);
 }
 
+// FixedArith::round_index (the velocity table's nearest bin) in two int32 shifts against
+// floor(x + 1/2) in int64, on every edge and on random values of both signs.
+TEST(FixedPoint, RoundIndexIsFloorOfXPlusAHalf) {
+  using A = tauguard::detector::FixedArith;
+  std::mt19937_64 rng(8);
+  std::uniform_int_distribution<std::int32_t> any(INT32_MIN, INT32_MAX);
+  std::vector<std::int32_t> values = {kMin, kMin + 1, -(1 << 19) - 1, -(1 << 19), -(1 << 19) + 1, -1, 0, 1,
+                                      (1 << 19) - 1, 1 << 19, (1 << 19) + 1, 3 << 19, -(3 << 19), kMax - 1, kMax};
+  for (int i = 0; i < 200000; ++i) values.push_back(any(rng) >> (rng() % 12));
+  for (const std::int32_t v : values) {
+    const auto expect = static_cast<int>((static_cast<std::int64_t>(v) + (1 << 19)) >> 20);
+    ASSERT_EQ(A::round_index({v}), expect) << v;
+  }
+}
+
 // The detector's own sums (FixedArith::add, sub, neg: int32 with the overflow flag) against
 // the int64 sum saturated, on random values and on every edge pair.
 TEST(FixedPoint, DetectorSumsSaturateLikeTheInt64Sum) {
