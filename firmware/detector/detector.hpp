@@ -166,25 +166,24 @@ class Detector {
       const S model = A::sub(ctqd[j], g[j], st);  // C' qd - g
       const S u = A::sub(A::add(in.tau_m[j], model, st), out_.tau_fr[j], st);
       const bool bridged = gap != 1;
-      const C phi = bridged ? cfg_.gap_lag_phi[gap - 2][j] : cfg_.lag_phi[j];
       const C w = bridged ? cfg_.gap_lag_input[gap - 2][j] : cfg_.lag_input[j];
       const C kp = bridged ? cfg_.gap_obs_p_gain[gap - 2][j] : cfg_.obs_p_gain[j];
       const S dp = momentum_difference_[j].step(kp, p[j], st);  // the same for all three
-      out_.r[j] = motor_observer_[j].step(phi, w, dp, u, st);
-      out_.h[j] = model_observer_[j].step(phi, w, dp, model, st);
+      out_.r[j] = motor_observer_[j].step(w, dp, u, st);
+      out_.h[j] = model_observer_[j].step(w, dp, model, st);
       if (cfg_.has_torque_sensors) {
         out_.tau_fr_link[j] = friction_step(cfg_.link_friction[j], link_friction_[j], out_.qd[j], st);
         const S us = A::sub(A::add(in.tau_s[j], model, st), out_.tau_fr_link[j], st);
-        out_.r_s[j] = sensor_observer_[j].step(phi, w, dp, us, st);
+        out_.r_s[j] = sensor_observer_[j].step(w, dp, us, st);
       }
       // Lags of the thresholds' friction and table terms, stepped every cycle whichever
       // families are enabled: a lag's value is its whole history, so every family's band
       // edges in Output stay meaningful, and the cycle's cost does not depend on them.
-      friction_lag_[j].step(phi, w, out_.tau_fr[j], st);
-      sign_lag_[j].step(phi, w, A::unit(A::sign(out_.qd[j])), st);
+      friction_lag_[j].step(w, out_.tau_fr[j], st);
+      sign_lag_[j].step(w, A::unit(A::sign(out_.qd[j])), st);
       const int bin = velocity_bin(out_.qd[j], st);
-      fme_lag_[j].step(phi, w, cfg_.velocity_table[j].model_error[bin], st);
-      sfe_lag_[j].step(phi, w, cfg_.velocity_sensor_table[j].model_error[bin], st);
+      fme_lag_[j].step(w, cfg_.velocity_table[j].model_error[bin], st);
+      sfe_lag_[j].step(w, cfg_.velocity_sensor_table[j].model_error[bin], st);
       bin_[j] = bin;
     }
     if (model_based) {

@@ -3,6 +3,14 @@
 //   y[k] = phi y[k-1] + (1 - phi) (x[k] + x[k-1]) / 2,   phi = exp(-K_I T),
 // exact for an input that is linear over each sample interval (docs/detector.md). The
 // integral starts at t = 0 with y = 0, as in the thesis.
+//
+// Computed in increment form, with w = (1 - phi) / 2 (the Config's lag_input):
+//   y[k] = y[k-1] + w ((x[k] - y[k-1]) + (x[k-1] - y[k-1])),
+// the same recursion (phi = 1 - 2w) with one product instead of two: one rounding per
+// cycle, and a constant input is followed with no gain error at all (in the two-product
+// form phi and w were quantised apart, so phi + 2w was 1 only to 30 bits). The differences
+// are with the lag's own value, so they stay small while it follows its input; they can
+// saturate (and raise the flag) only when the input is more than 1 024 units (N m) away.
 #pragma once
 
 #include "detector/config.hpp"
@@ -14,8 +22,7 @@ struct Lag {
   typename Arith::Signal y{}, x_prev{};
   bool primed = false;
 
-  constexpr typename Arith::Signal step(typename Arith::Coef phi, typename Arith::Coef input_weight,
-                                        typename Arith::Signal x, fx::Status& st) {
+  constexpr typename Arith::Signal step(typename Arith::Coef input_weight, typename Arith::Signal x, fx::Status& st) {
     using A = Arith;
     if (!primed) {  // t = 0: the integral over [0, 0] is zero
       x_prev = x;
@@ -23,7 +30,7 @@ struct Lag {
       y = A::zero();
       return y;
     }
-    y = A::add(A::scale(y, phi, st), A::scale(A::add(x, x_prev, st), input_weight, st), st);
+    y = A::add(y, A::scale(A::add(A::sub(x, y, st), A::sub(x_prev, y, st), st), input_weight, st), st);
     x_prev = x;
     return y;
   }
@@ -33,7 +40,9 @@ struct Lag {
 //   r = K_I/(s + K_I) (p' - u),  u = tau + C(q,qd)' qd - g(q) - tau_fr,
 // which is eq. 4.3 (r = K_I [p - int (u + r) - p(0)]) differentiated. Discretely, with p'
 // integrated exactly over the interval:
-//   r[k] = phi r[k-1] + ((1 - phi) / T) (p[k] - p[k-1]) - (1 - phi) (u[k] + u[k-1]) / 2.
+//   r[k] = phi r[k-1] + ((1 - phi) / T) (p[k] - p[k-1]) - (1 - phi) (u[k] + u[k-1]) / 2,
+// in increment form like Lag (phi = 1 - 2w):
+//   r[k] = r[k-1] + dp - w ((u[k] + r[k-1]) + (u[k-1] + r[k-1])).
 // The state is r itself (bounded), never the growing integral of eq. 4.3, so it cannot
 // overflow over a long run.
 template <class Arith>
@@ -43,8 +52,8 @@ struct MomentumObserver {
 
   // dp: ((1 - phi) / T) (p[k] - p[k-1]), the momentum term, which the observers of one joint
   // share (MomentumDifference below: computed once for the three of them).
-  constexpr typename Arith::Signal step(typename Arith::Coef phi, typename Arith::Coef input_weight,
-                                        typename Arith::Signal dp, typename Arith::Signal u, fx::Status& st) {
+  constexpr typename Arith::Signal step(typename Arith::Coef input_weight, typename Arith::Signal dp,
+                                        typename Arith::Signal u, fx::Status& st) {
     using A = Arith;
     if (!primed) {  // t = 0: r(0) = 0, and p(0) is subtracted from then on (eq. 4.3)
       u_prev = u;
@@ -52,8 +61,8 @@ struct MomentumObserver {
       r = A::zero();
       return r;
     }
-    const typename A::Signal du = A::scale(A::add(u, u_prev, st), input_weight, st);
-    r = A::sub(A::add(A::scale(r, phi, st), dp, st), du, st);
+    const typename A::Signal du = A::scale(A::add(A::add(u, r, st), A::add(u_prev, r, st), st), input_weight, st);
+    r = A::sub(A::add(r, dp, st), du, st);
     u_prev = u;
     return r;
   }
