@@ -129,15 +129,16 @@ struct FixedArith {
   static constexpr int sign(Signal a) { return (a.raw > 0) - (a.raw < 0); }
   // A constant as a signal, from a coefficient (used for +-C of the LWR friction term).
   static constexpr Signal from_coef(Coef c, fx::Status& st) { return {fx::rescale_dyn(c.raw, c.frac, kSignalFrac, st)}; }
-  // (a - b) * c for two angles: the difference is exact in int64 (Q28), then scaled once.
-  // A difference beyond int32 (a step of 8 rad or more in one cycle) saturates.
+  // (a - b) * c for two angles: the difference is exact (Q28), then scaled once. A
+  // difference beyond int32 (a step of 8 rad or more in one cycle) saturates, toward a's
+  // sign (an overflowing difference has operands of opposite signs).
   static constexpr Signal angle_difference_scaled(Angle a, Angle b, Coef c, fx::Status& st) {
-    const std::int64_t d = static_cast<std::int64_t>(a) - b;
-    if (d > fx::kMax || d < fx::kMin) {
+    std::int32_t d = 0;
+    if (__builtin_sub_overflow(a, b, &d)) [[unlikely]] {
       st.saturated = true;
-      return {d > 0 ? fx::kMax : fx::kMin};
+      return {a < 0 ? fx::kMin : fx::kMax};
     }
-    return {fx::mul_dyn(static_cast<std::int32_t>(d), c.raw, kAngleFrac, c.frac, kSignalFrac, st)};
+    return {fx::mul_dyn(d, c.raw, kAngleFrac, c.frac, kSignalFrac, st)};
   }
   // The angle as a signal (rad in Q20), for comparisons with limits.
   static constexpr Signal angle_as_signal(Angle a, fx::Status& st) { return {fx::rescale_dyn(a, kAngleFrac, kSignalFrac, st)}; }

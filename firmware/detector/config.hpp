@@ -89,6 +89,9 @@ struct Config {
       gap_obs_p_gain[kMaxBridgedGap - 1][N] = {};
 
   SosDesign velocity_filter{}, acceleration_filter{};
+  // sos_sums_fit_int64 of each design, set by quantize() (false, the safe value, in a
+  // Config made otherwise): the filters then sum without per-addition checks.
+  bool velocity_sums_fit = false, acceleration_sums_fit = false;
   bool use_module_velocity = false, use_module_acceleration = false;
   bool has_torque_sensors = false;
   bool model_based_uses_sensor = false;  // tau_L of eq. 3.16 from the torque sensors
@@ -182,6 +185,8 @@ constexpr Config<Arith, N> quantize(const Parameters<N>& p) {
   for (int i = 0; i < 2 * kMaxBridgedGap - 1; ++i) c.accel_inv_time[i] = Arith::coef(2.0 / ((i + 2) * t));
   c.velocity_filter = p.velocity_filter;
   c.acceleration_filter = p.acceleration_filter;
+  c.velocity_sums_fit = sos_sums_fit_int64(p.velocity_filter);
+  c.acceleration_sums_fit = sos_sums_fit_int64(p.acceleration_filter);
   c.use_module_velocity = p.use_module_velocity;
   c.use_module_acceleration = p.use_module_acceleration;
   c.has_torque_sensors = p.has_torque_sensors;

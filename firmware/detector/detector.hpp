@@ -121,12 +121,12 @@ class Detector {
     const C inv_t = gap == 1 ? cfg_.inv_sample_time : cfg_.gap_inv_sample_time[gap - 2];
     const C inv_t_acc = cfg_.accel_inv_time[last_gap_ + gap - 2];
     last_gap_ = gap;
-    // Whether the filters' section sums cannot leave int64 (sos_filter.hpp): then the 42
-    // section steps of the LWR skip the per-addition checks. Read from the Config every
-    // cycle (about 80 instructions on the M4, against about 800 saved), so that nothing of
-    // the Config is cached: the replay image fills its Config after the detector is built.
-    const bool velocity_sums_fit = SosFilter<Arith, 4>::sums_fit_int64(cfg_.velocity_filter);
-    const bool acceleration_sums_fit = SosFilter<Arith, 0>::sums_fit_int64(cfg_.acceleration_filter);
+    // Whether the filters' section sums cannot leave int64 (sos_filter_design.hpp): then the
+    // 42 section steps of the LWR skip the per-addition checks. The Config carries the test
+    // (quantize() makes it, as it makes enabled_families), so nothing is cached here: the
+    // replay image fills its Config after the detector is built.
+    const bool velocity_sums_fit = cfg_.velocity_sums_fit;
+    const bool acceleration_sums_fit = cfg_.acceleration_sums_fit;
     for (int j = 0; j < N; ++j) {
       S qd{};
       if (cfg_.use_module_velocity) {

@@ -8,8 +8,8 @@
 // poles near z = 1. Each section sums its five products exactly in int64 (Q29 coefficients
 // times Q(20+G) values), exact even where a partial sum leaves int64, then rounds once. A
 // design whose coefficients are small enough that no sum can leave int64 (every Butterworth
-// low-pass: sums_fit_int64) is summed without the checks; the detector tests the designs
-// once per cycle, not the sums once per section.
+// low-pass: sums_fit_int64) is summed without the checks; the Config records the test of
+// each design, so no cycle tests the sums once per section.
 #pragma once
 
 #include <cstdint>
@@ -39,17 +39,8 @@ struct SosFilter<FixedArith, GuardBits> {
     if (wrapped) [[unlikely]] wraps += ((v > 0) != subtract) ? 1 : -1;
   }
 
-  // No partial sum of a section can leave int64 when its coefficients' magnitudes add up to
-  // less than 2^32 raw (8 in Q29): |sum c_i v_i| <= sum |c_i| 2^31 < 2^63 for int32 values.
-  // A stable low-pass section has |a1| < 2, |a2| < 1 and b0 + b1 + b2 = 1 + a1 + a2 <= 4.
-  static constexpr bool sums_fit_int64(const SosDesign& d) {
-    for (int i = 0; i < d.sections && i < kMaxSosSections; ++i) {
-      const SosSectionQ29& c = d.section_q29[i];
-      const auto mag = [](std::int32_t v) { return v < 0 ? -static_cast<std::int64_t>(v) : static_cast<std::int64_t>(v); };
-      if (mag(c.b0) + mag(c.b1) + mag(c.b2) + mag(c.a1) + mag(c.a2) >= (std::int64_t{1} << 32)) return false;
-    }
-    return true;
-  }
+  // sos_filter_design.hpp: whether no partial sum of a section can leave int64.
+  static constexpr bool sums_fit_int64(const SosDesign& d) { return sos_sums_fit_int64(d); }
 
   // Sets every history to the steady state of a constant input x (DC gain 1 per section).
   constexpr void reset(FixedArith::Signal x, fx::Status& st) {
@@ -57,8 +48,8 @@ struct SosFilter<FixedArith, GuardBits> {
     for (auto& s : h) s = {v, v, v, v};
   }
 
-  // sums_fit: sums_fit_int64(d), which the caller computes once per cycle; false checks
-  // every addition.
+  // sums_fit: sums_fit_int64(d), which the detector's Config carries (computed once, when
+  // it is made); false checks every addition.
   constexpr FixedArith::Signal step(const SosDesign& d, FixedArith::Signal in, fx::Status& st, bool sums_fit = false) {
     std::int32_t x = fx::rescale_dyn(in.raw, FixedArith::kSignalFrac, kFrac, st);
     for (int i = 0; i < d.sections && i < kMaxSosSections; ++i) {

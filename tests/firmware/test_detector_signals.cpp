@@ -10,6 +10,7 @@
 #include <memory>
 
 #include "detector/config.hpp"
+#include "detector/defaults/lwr4.hpp"
 #include "detector/friction.hpp"
 #include "detector/sos_filter.hpp"
 #include "filters/butterworth.hpp"
@@ -116,6 +117,20 @@ TEST(SosFilterFixed, UncheckedSumsOnlyWhereTheyCannotOverflowAndEqualTheCheckedO
   }
   EXPECT_FALSE(st_fast.saturated);
   EXPECT_FALSE(st_checked.saturated);
+}
+
+// The detector reads the test from its Config, which quantize() makes once per design: true
+// for the shipped filters, false for a design whose sums could leave int64 (the checked sums
+// then run), and false in a Config not made by quantize().
+TEST(SosFilterFixed, TheConfigCarriesTheSumsTestOfEachDesign) {
+  static_assert(defaults::kLwr4FixedConfig.velocity_sums_fit && defaults::kLwr4FixedConfig.acceleration_sums_fit);
+  Parameters<7> p = defaults::kLwr4Defaults;
+  p.acceleration_filter.sections = 1;
+  p.acceleration_filter.section_q29[0] = {INT32_MAX, INT32_MAX, INT32_MAX, INT32_MIN, INT32_MIN};
+  const auto c = std::make_unique<Config<FixedArith, 7>>(quantize<FixedArith>(p));
+  EXPECT_TRUE(c->velocity_sums_fit);
+  EXPECT_FALSE(c->acceleration_sums_fit);
+  EXPECT_FALSE((Config<FixedArith, 7>{}.velocity_sums_fit));
 }
 
 TYPED_TEST(Signals, CoulombViscousWithDeadBand) {
