@@ -90,6 +90,12 @@ FixedPlan plan_fixed(const expr::Graph& g, const std::vector<expr::Ex>& outputs,
       case Op::Mul: {
         const NodePlan& a = P(n.a);
         const NodePlan& b = P(n.b);
+        // A product shifted by exactly 32 is the high word of the 64-bit product (SMULL alone
+        // on a Cortex-M): worth up to kHighWordProductBits bits of the node's format.
+        const int high_word = a.frac + b.frac - 32;
+        if (high_word < p.frac && high_word >= p.frac - kHighWordProductBits && high_word >= kMinFrac) {
+          p.frac = high_word;
+        }
         const double prop = up(up(up(a.range.magnitude() * b.error) + up(b.range.magnitude() * a.error)) +
                                up(a.error * b.error));
         p.error = up(prop + (p.frac < a.frac + b.frac ? ulp(p.frac) : 0.0));

@@ -10,7 +10,10 @@
 //   a +- b     e_a + e_b + rho                   -a, |a|   e_a (+ rho on a format change)
 //   a * b      R_a e_b + R_b e_a + e_a e_b + rho
 // A format is 30 - ceil(log2 R) fractional bits, so the proven range uses at most half of
-// int32; the plan checks that e < R, so the computed value cannot overflow either.
+// int32; the plan checks that e < R, so the computed value cannot overflow either. A
+// product whose operands' formats add up to at most kHighWordProductBits more than 32 plus
+// that format takes Fa + Fb - 32 instead: coarser by those bits, and its store is then the
+// high word of the int64 product, no shift at all (docs/fixed-point.md, "Rounding").
 #pragma once
 
 #include <map>
@@ -26,6 +29,10 @@ inline constexpr double kSinCosError = 5e-9;  // fx::sincos_q28, see firmware/fi
 inline constexpr int kAngleFrac = 28;         // joint angles enter in Q28
 inline constexpr int kTrigFrac = 30;          // sin/cos come out in Q30
 inline constexpr int kMinFrac = -30;
+// Fractional bits a product may give up to be stored as the high word of its int64 value:
+// on the LWR this takes a third of the instructions off observer_terms_fx on a Cortex-M4
+// and raises its proven bound by about 40 % (docs/fixed-point.md).
+inline constexpr int kHighWordProductBits = 3;
 inline constexpr int kMaxFrac = 62;
 
 struct NodePlan {
