@@ -52,37 +52,51 @@ struct SosFilter<FixedArith, GuardBits> {
   // it is made); false checks every addition.
   constexpr FixedArith::Signal step(const SosDesign& d, FixedArith::Signal in, fx::Status& st, bool sums_fit = false) {
     std::int32_t x = fx::rescale_dyn(in.raw, FixedArith::kSignalFrac, kFrac, st);
-    for (int i = 0; i < d.sections && i < kMaxSosSections; ++i) {
-      const SosSectionQ29& c = d.section_q29[i];
-      History& s = h[i];
-      // Each product is below 2^62 in magnitude (|c| < 2^31, |v| <= 2^31), the sum of five
-      // may not be: accumulate() keeps it exact. a1 and a2 products are subtracted, not
-      // negated first (a negated int64 coefficient makes a 64 x 64 multiply of an int32 one).
-      int wraps = 0;
-      std::int64_t acc = static_cast<std::int64_t>(c.b0) * x;
-      if (sums_fit) {
-        acc += static_cast<std::int64_t>(c.b1) * s.x1 + static_cast<std::int64_t>(c.b2) * s.x2;
-        acc -= static_cast<std::int64_t>(c.a1) * s.y1 + static_cast<std::int64_t>(c.a2) * s.y2;
-      } else {
-        accumulate(acc, static_cast<std::int64_t>(c.b1) * s.x1, false, wraps);
-        accumulate(acc, static_cast<std::int64_t>(c.b2) * s.x2, false, wraps);
-        accumulate(acc, static_cast<std::int64_t>(c.a1) * s.y1, true, wraps);
-        accumulate(acc, static_cast<std::int64_t>(c.a2) * s.y2, true, wraps);
-      }
-      std::int32_t y = 0;
-      if (wraps != 0) [[unlikely]] {  // the exact sum is beyond int64, so beyond any output
-        st.saturated = true;
-        y = wraps > 0 ? fx::kMax : fx::kMin;
-      } else {
-        y = fx::saturate(fx::round_shift(acc, kSosCoefFrac), st);
-      }
-      s.x2 = s.x1;
-      s.x1 = x;
-      s.y2 = s.y1;
-      s.y1 = y;
-      x = y;
+    const int n = d.sections < kMaxSosSections ? d.sections : kMaxSosSections;
+    // One loop per case, so that the test is made once per filter step, not per section.
+    if (sums_fit) {
+      for (int i = 0; i < n; ++i) x = section_unchecked(d.section_q29[i], h[i], x, st);
+    } else {
+      for (int i = 0; i < n; ++i) x = section_checked(d.section_q29[i], h[i], x, st);
     }
     return {fx::rescale_dyn(x, kFrac, FixedArith::kSignalFrac, st)};
+  }
+
+ private:
+  static constexpr std::int32_t push(History& s, std::int32_t x, std::int32_t y) {
+    s.x2 = s.x1;
+    s.x1 = x;
+    s.y2 = s.y1;
+    s.y1 = y;
+    return y;
+  }
+
+  // No partial sum can leave int64 (sums_fit_int64), and no coefficient is INT32_MIN, so -a1
+  // and -a2 exist in int32: five multiply-accumulates (SMLAL on a Cortex-M), no checks.
+  static constexpr std::int32_t section_unchecked(const SosSectionQ29& c, History& s, std::int32_t x, fx::Status& st) {
+    std::int64_t acc = static_cast<std::int64_t>(c.b0) * x;
+    acc += static_cast<std::int64_t>(c.b1) * s.x1;
+    acc += static_cast<std::int64_t>(c.b2) * s.x2;
+    acc += static_cast<std::int64_t>(-c.a1) * s.y1;
+    acc += static_cast<std::int64_t>(-c.a2) * s.y2;
+    return push(s, x, fx::saturate(fx::round_shift(acc, kSosCoefFrac), st));
+  }
+
+  // Each product is below 2^62 in magnitude (|c| <= 2^31, |v| <= 2^31), the sum of five may
+  // not be: accumulate() keeps it exact. a1 and a2 products are subtracted, not negated
+  // first (-INT32_MIN does not exist in int32).
+  static constexpr std::int32_t section_checked(const SosSectionQ29& c, History& s, std::int32_t x, fx::Status& st) {
+    int wraps = 0;
+    std::int64_t acc = static_cast<std::int64_t>(c.b0) * x;
+    accumulate(acc, static_cast<std::int64_t>(c.b1) * s.x1, false, wraps);
+    accumulate(acc, static_cast<std::int64_t>(c.b2) * s.x2, false, wraps);
+    accumulate(acc, static_cast<std::int64_t>(c.a1) * s.y1, true, wraps);
+    accumulate(acc, static_cast<std::int64_t>(c.a2) * s.y2, true, wraps);
+    if (wraps != 0) [[unlikely]] {  // the exact sum is beyond int64, so beyond any output
+      st.saturated = true;
+      return push(s, x, wraps > 0 ? fx::kMax : fx::kMin);
+    }
+    return push(s, x, fx::saturate(fx::round_shift(acc, kSosCoefFrac), st));
   }
 };
 

@@ -36,10 +36,12 @@ struct SosDesign {
 // Whether no partial sum of a fixed-point section can leave int64: when its coefficients'
 // magnitudes add up to less than 2^32 raw (8 in Q29), |sum c_i v_i| <= sum |c_i| 2^31 < 2^63
 // for int32 values. A stable low-pass section has |a1| < 2, |a2| < 1 and b0 + b1 + b2 = 1 +
-// a1 + a2 <= 4, so every Butterworth low-pass qualifies.
+// a1 + a2 <= 4, so every Butterworth low-pass qualifies. It also asks that no a is INT32_MIN
+// (-4 in Q29, no stable section), so that the unchecked sums may add -a1 and -a2.
 constexpr bool sos_sums_fit_int64(const SosDesign& d) {
   for (int i = 0; i < d.sections && i < kMaxSosSections; ++i) {
     const SosSectionQ29& c = d.section_q29[i];
+    if (c.a1 == INT32_MIN || c.a2 == INT32_MIN) return false;
     const auto mag = [](std::int32_t v) { return v < 0 ? -static_cast<std::int64_t>(v) : static_cast<std::int64_t>(v); };
     if (mag(c.b0) + mag(c.b1) + mag(c.b2) + mag(c.a1) + mag(c.a2) >= (std::int64_t{1} << 32)) return false;
   }

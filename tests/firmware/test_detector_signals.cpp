@@ -107,6 +107,10 @@ TEST(SosFilterFixed, UncheckedSumsOnlyWhereTheyCannotOverflowAndEqualTheCheckedO
   EXPECT_TRUE(F::sums_fit_int64(big));
   big.section_q29[0].a2 = 1 << 29;  // exactly 8: no longer provably safe
   EXPECT_FALSE(F::sums_fit_int64(big));
+  big.section_q29[0] = {0, 0, 0, INT32_MIN, 0};  // small sum, but -a1 would not exist in int32
+  EXPECT_FALSE(F::sums_fit_int64(big));
+  big.section_q29[0] = {0, 0, 0, INT32_MIN + 1, 0};
+  EXPECT_TRUE(F::sums_fit_int64(big));
   F fast{}, checked{};
   fx::Status st_fast, st_checked;
   std::uint64_t x = 12345;
