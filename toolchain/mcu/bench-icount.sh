@@ -7,7 +7,8 @@
 #   bash toolchain/mcu/bench-icount.sh [BUILD_DIR]     (default build/release)
 # BUILD_DIR is a configured host build; the images and host programs are built in it first.
 # Recordings: ch5-lwr and ch4-lwr whole with the scenes' own families, and 3 s of ch4-lwr
-# with every family on every joint (the upper end of a step's cost).
+# with every family on every joint (the upper end of a step's cost) and with every family
+# but the model-based one on every joint (the issue's second goal).
 set -euo pipefail
 cd "$(dirname "$0")/../.."
 build=${1:-build/release}
@@ -27,10 +28,11 @@ record() {  # name scene [options]
 record ch5-lwr host_sim/scenes/ch5-lwr.yaml
 record ch4-lwr host_sim/scenes/ch4-lwr.yaml
 record ch4-lwr-3s-all host_sim/scenes/ch4-lwr.yaml --duration 3 --all-families
+record ch4-lwr-3s-no-model host_sim/scenes/ch4-lwr.yaml --duration 3 --all-families --without model_based
 
 echo "date: $(date -u '+%Y-%m-%d %H:%M UTC'); host: $(nproc) cores, $(uname -m); $(qemu-system-arm --version | head -1)"
 echo "instructions per detector step (-icount shift=$shift_n)"
-for name in ch5-lwr ch4-lwr ch4-lwr-3s-all; do
+for name in ch5-lwr ch4-lwr ch4-lwr-3s-all ch4-lwr-3s-no-model; do
   files=()
   for core in m3 m4f m7; do
     out=$work/$name.$core.tgout
