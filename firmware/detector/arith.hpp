@@ -54,9 +54,12 @@ struct FixedArith {
     return clamp32(round_to_int64(s));
   }
   // The finest format in which |v| fits in 31 bits (so that 2^30 <= |raw| < 2^31 for
-  // v != 0), at most Q60 so that products with a Q20 signal shift by at most 60.
+  // v != 0), at most Q60 so that products with a Q20 signal shift by at most 60. Zero has
+  // no format of its own; it gets kZeroCoefFrac, with which its products (0 in any format)
+  // take mul_dyn's high-word form instead of the general one.
+  static constexpr int kZeroCoefFrac = 40;
   static constexpr Coef coef(double v) {
-    if (v == 0) return {0, 0};
+    if (v == 0) return {0, kZeroCoefFrac};
     int frac = 30;
     double m = v < 0 ? -v : v;
     while (m >= 2.0 && frac > -30) {

@@ -256,19 +256,23 @@ class Detector {
       const std::uint8_t bit = family_bit(static_cast<Family>(f));
       if ((cfg_.enabled_families & bit) == 0) continue;
       const S* residual = residuals_of(static_cast<Family>(f));
-      const bool contact_on = cfg_.contact_on[f];
+      const S* lower = out_.lower[f];
+      const S* upper = out_.upper[f];
+      const bool* enabled = cfg_.enabled[f];
       for (int j = 0; j < N; ++j) {
-        if (!cfg_.enabled[f][j]) continue;
-        const S lo = out_.lower[f][j], hi = out_.upper[f][j];
-        const S x = residual[j];
-        if (A::less(hi, x) || A::less(x, lo)) crossed[j] = static_cast<std::uint8_t>(crossed[j] | bit);
-        if (contact_on) {
-          // Contact level: the band shrunk about its centre by contact_ratio.
-          const S mid = A::scale(A::add(lo, hi, st), A::coef_half(), st);
-          const S half = A::scale(A::scale(A::sub(hi, lo, st), A::coef_half(), st), cfg_.contact_ratio[f], st);
-          if (A::less(A::add(mid, half, st), x) || A::less(x, A::sub(mid, half, st))) {
-            contact[j] = static_cast<std::uint8_t>(contact[j] | bit);
-          }
+        // Both comparisons, no branch between them: a crossing is rare, the test is not.
+        const bool outside = A::less(upper[j], residual[j]) | A::less(residual[j], lower[j]);
+        if (outside && enabled[j]) crossed[j] = static_cast<std::uint8_t>(crossed[j] | bit);
+      }
+      if (!cfg_.contact_on[f]) continue;
+      for (int j = 0; j < N; ++j) {
+        if (!enabled[j]) continue;
+        // Contact level: the band shrunk about its centre by contact_ratio.
+        const S lo = lower[j], hi = upper[j], x = residual[j];
+        const S mid = A::scale(A::add(lo, hi, st), A::coef_half(), st);
+        const S half = A::scale(A::scale(A::sub(hi, lo, st), A::coef_half(), st), cfg_.contact_ratio[f], st);
+        if (A::less(A::add(mid, half, st), x) || A::less(x, A::sub(mid, half, st))) {
+          contact[j] = static_cast<std::uint8_t>(contact[j] | bit);
         }
       }
     }

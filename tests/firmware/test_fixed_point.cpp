@@ -372,6 +372,25 @@ TEST(FixedPoint, ProvenOperationsDoNotClampOutsideTheirProof) {
   EXPECT_NE((proven::mul<30, 30, 30>(kMax, kMax)), kMax);
 }
 
+// A zero coefficient (an unused gain, a link without viscous friction) gets a format whose
+// products take mul_dyn's high-word form; every product with it is 0, with no flag, and it
+// is 0 as a signal.
+TEST(FixedPoint, ZeroCoefficientMultipliesToZeroInTheHighWordForm) {
+  using A = tauguard::detector::FixedArith;
+  const A::Coef z = A::coef(0.0);
+  EXPECT_EQ(z.raw, 0);
+  EXPECT_EQ(z.frac, A::kZeroCoefFrac);
+  EXPECT_GT(A::kSignalFrac + z.frac - A::kSignalFrac, 32);  // the high-word branch
+  EXPECT_LE(A::kAngleFrac + z.frac - A::kSignalFrac, 62);
+  Status st;
+  for (const std::int32_t v : {kMin, kMin + 1, -1, 0, 1, kMax}) {
+    EXPECT_EQ(A::scale({v}, z, st).raw, 0) << v;
+    EXPECT_EQ(A::angle_difference_scaled(v / 2, -(v / 2), z, st).raw, 0) << v;
+  }
+  EXPECT_EQ(A::from_coef(z, st).raw, 0);
+  EXPECT_FALSE(st.saturated);
+}
+
 // FixedArith::round_index (the velocity table's nearest bin) in two int32 shifts against
 // floor(x + 1/2) in int64, on every edge and on random values of both signs.
 TEST(FixedPoint, RoundIndexIsFloorOfXPlusAHalf) {
