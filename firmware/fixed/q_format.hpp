@@ -105,17 +105,17 @@ constexpr std::int32_t mul_dyn(std::int32_t a, std::int32_t b, int fa, int fb, i
   const std::int64_t p = static_cast<std::int64_t>(a) * b;  // format fa + fb, exact, |p| <= 2^62
   const int shift = fa + fb - fo;
   // The detector's products shift by a coefficient's run-time format, and a 64-bit shift by
-  // a run-time amount is long on a 32-bit core; both forms below use 32-bit shifts only and
-  // compute floor(p / 2^shift) plus the first bit shifted out, which is round_shift.
+  // a run-time amount is long on a 32-bit core; the three forms below use 32-bit shifts only
+  // and compute floor(p / 2^shift) plus the first bit shifted out, which is round_shift.
   if (shift > 32 && shift <= 62) {
     // |p| / 2^shift <= 2^29: it always fits. floor(p / 2^shift) is the high word shifted by
     // k = shift - 32, and the first bit shifted out (bit shift-1 of p) is bit k-1 of it.
     return round_shift_int32(static_cast<std::int32_t>(p >> 32), shift - 32);
   }
   if (shift == 31 || shift == 32) {
-    // A coefficient below 1 in magnitude times a signal (the detector's lag and observer
-    // products: phi is in Q31): |p| <= 2^62, so the result fits except p = 2^62 exactly
-    // (both operands INT32_MIN) at shift 31, the one case whose high word reaches 2^30.
+    // A coefficient in [1/4, 1) in magnitude times a Q20 signal (Q31 or Q32: the time-variant
+    // band's C, the contact level's halves): |p| <= 2^62, so the result fits except p = 2^62
+    // exactly (both operands INT32_MIN) at shift 31, the one case whose high word reaches 2^30.
     const auto lo = static_cast<std::uint32_t>(p);
     const auto hi = static_cast<std::int32_t>(p >> 32);
     if (shift == 32) return static_cast<std::int32_t>(static_cast<std::uint32_t>(hi) + (lo >> 31));
@@ -143,30 +143,43 @@ constexpr std::int32_t mul_dyn(std::int32_t a, std::int32_t b, int fa, int fb, i
   return saturate(round_shift(p, shift), st);
 }
 
-// a (format fa) +- b (format fb) in format fo: both aligned exactly in int64 at the finer of
-// their formats (at most 30 bits apart, so |sum| <= 2^62), then rounded once.
-constexpr std::int32_t add_dyn(std::int32_t a, std::int32_t b, int fa, int fb, int fo, bool subtract, Status& st) {
+// a (format fa) +- b (format fb), both aligned exactly in int64 at the finer of their
+// formats (at most 30 bits apart, so |sum| <= 2^62): the sum, in format `frac`.
+struct AlignedSum {
+  std::int64_t sum;
+  int frac;
+};
+constexpr AlignedSum aligned_sum(std::int32_t a, std::int32_t b, int fa, int fb, bool subtract) {
   const int f = fa > fb ? fa : fb;
   const std::int64_t x = static_cast<std::int64_t>(a) * (std::int64_t{1} << (f - fa));
   const std::int64_t y = static_cast<std::int64_t>(b) * (std::int64_t{1} << (f - fb));
-  const std::int64_t s = subtract ? x - y : x + y;
+  return {subtract ? x - y : x + y, f};
+}
+
+// -a and |a| in int64, saturated into int32: -INT32_MIN and |INT32_MIN| = 2^31 clamp to
+// INT32_MAX and raise the flag. |a| has no branch: m is 0 for a >= 0 and -1 for a < 0
+// (arithmetic shift), so (a ^ m) - m is a or -a.
+constexpr std::int32_t neg_saturated(std::int32_t a, Status& st) { return saturate(-static_cast<std::int64_t>(a), st); }
+constexpr std::int32_t abs_saturated(std::int32_t a, Status& st) {
+  const std::int64_t v = a;
+  const std::int64_t m = v >> 63;
+  return saturate((v ^ m) - m, st);
+}
+
+// a +- b in format fo, rounded once.
+constexpr std::int32_t add_dyn(std::int32_t a, std::int32_t b, int fa, int fb, int fo, bool subtract, Status& st) {
+  const auto [s, f] = aligned_sum(a, b, fa, fb, subtract);
   if (fo >= f) return saturate(shift_left_clamped(s, fo - f), st);
   if (f - fo <= 62) return saturate(round_shift_small(s, f - fo), st);
   return saturate(round_shift(s, f - fo), st);
 }
 
-// -a in format fo (-INT32_MIN saturates).
+// -a and |a| in format fo.
 constexpr std::int32_t neg_dyn(std::int32_t a, int fa, int fo, Status& st) {
-  return rescale_dyn(saturate(-static_cast<std::int64_t>(a), st), fa, fo, st);
+  return rescale_dyn(neg_saturated(a, st), fa, fo, st);
 }
-
-// |a| in format fo. Branch-free: m is 0 for a >= 0 and -1 for a < 0 (arithmetic shift), so
-// (a ^ m) - m is a or -a, formed in int64 so that |INT32_MIN| = 2^31 exists and then
-// saturates to INT32_MAX, raising the flag.
 constexpr std::int32_t abs_dyn(std::int32_t a, int fa, int fo, Status& st) {
-  const std::int64_t v = a;
-  const std::int64_t m = v >> 63;
-  return rescale_dyn(saturate((v ^ m) - m, st), fa, fo, st);
+  return rescale_dyn(abs_saturated(a, st), fa, fo, st);
 }
 
 // Truncating forms: the arithmetic of the generated model code (fx::proven:: below), which
@@ -194,19 +207,16 @@ constexpr std::int32_t mul_floor_dyn(std::int32_t a, std::int32_t b, int fa, int
 }
 
 constexpr std::int32_t add_floor_dyn(std::int32_t a, std::int32_t b, int fa, int fb, int fo, bool subtract, Status& st) {
-  const int f = fa > fb ? fa : fb;
-  const std::int64_t x = static_cast<std::int64_t>(a) * (std::int64_t{1} << (f - fa));
-  const std::int64_t y = static_cast<std::int64_t>(b) * (std::int64_t{1} << (f - fb));
-  return saturate(floor_shift(subtract ? x - y : x + y, f - fo), st);
+  const auto [s, f] = aligned_sum(a, b, fa, fb, subtract);
+  return saturate(floor_shift(s, f - fo), st);
 }
 
 constexpr std::int32_t neg_floor_dyn(std::int32_t a, int fa, int fo, Status& st) {
-  return rescale_floor_dyn(saturate(-static_cast<std::int64_t>(a), st), fa, fo, st);
+  return rescale_floor_dyn(neg_saturated(a, st), fa, fo, st);
 }
 
 constexpr std::int32_t abs_floor_dyn(std::int32_t a, int fa, int fo, Status& st) {
-  const std::int64_t v = a;
-  return rescale_floor_dyn(saturate(v < 0 ? -v : v, st), fa, fo, st);
+  return rescale_floor_dyn(abs_saturated(a, st), fa, fo, st);
 }
 
 template <int To, int From>
