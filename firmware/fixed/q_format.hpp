@@ -12,6 +12,7 @@
 #pragma once
 
 #include <cstdint>
+#include <type_traits>
 
 namespace tauguard::fx {
 
@@ -100,9 +101,20 @@ constexpr std::int32_t rescale_dyn(std::int32_t a, int from, int to, Status& st)
   return n >= 32 ? 0 : round_shift_int32(a, n);
 }
 
+// a * b in int64, as one 32 x 32 -> 64-bit multiply (SMULL on a Cortex-M). An operand that
+// is the result of a saturating sum is a choice between the sum and a clamp value; GCC 12
+// widens that choice to int64 before the product and then multiplies 64 x 64 bits (five
+// instructions more, measured on the M4 in the lags and observers). The empty asm keeps
+// each operand a 32-bit register value at this point, so the product is a widening one. It
+// emits no instruction, and the product is the same exact value either way.
+constexpr std::int64_t widening_product(std::int32_t a, std::int32_t b) {
+  if (!std::is_constant_evaluated()) asm("" : "+r"(a), "+r"(b));
+  return static_cast<std::int64_t>(a) * b;
+}
+
 // a (format fa) * b (format fb) in format fo; fa + fb - fo > -32.
 constexpr std::int32_t mul_dyn(std::int32_t a, std::int32_t b, int fa, int fb, int fo, Status& st) {
-  const std::int64_t p = static_cast<std::int64_t>(a) * b;  // format fa + fb, exact, |p| <= 2^62
+  const std::int64_t p = widening_product(a, b);  // format fa + fb, exact, |p| <= 2^62
   const int shift = fa + fb - fo;
   // The detector's products shift by a coefficient's run-time format, and a 64-bit shift by
   // a run-time amount is long on a 32-bit core; the three forms below use 32-bit shifts only
