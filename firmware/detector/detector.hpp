@@ -161,30 +161,50 @@ class Detector {
     } else {
       Model::observer_terms(in.q, out_.qd, p, ctqd, g, st);
     }
+    // On the first fresh sample the observers and lags start (at zero, keeping this
+    // sample's inputs); from the next one on they step. One test per joint, not one per
+    // lag: the start is the detector's, the same for all of them.
+    const bool start = !primed_;
+    const bool bridged = gap != 1;
     for (int j = 0; j < N; ++j) {
       out_.tau_fr[j] = friction_step(cfg_.motor_friction[j], motor_friction_[j], out_.qd[j], st);
       const S model = A::sub(ctqd[j], g[j], st);  // C' qd - g
       const S u = A::sub(A::add(in.tau_m[j], model, st), out_.tau_fr[j], st);
-      const bool bridged = gap != 1;
+      S us = A::zero();
+      if (cfg_.has_torque_sensors) {
+        out_.tau_fr_link[j] = friction_step(cfg_.link_friction[j], link_friction_[j], out_.qd[j], st);
+        us = A::sub(A::add(in.tau_s[j], model, st), out_.tau_fr_link[j], st);
+      }
+      // The inputs of the lags of the thresholds' friction and table terms, which are
+      // stepped every cycle whichever families are enabled: a lag's value is its whole
+      // history, so every family's band edges in Output stay meaningful, and the cycle's
+      // cost does not depend on them.
+      const S sign = A::unit(A::sign(out_.qd[j]));
+      const int bin = velocity_bin(out_.qd[j], st);
+      const S fme = cfg_.velocity_table[j].model_error[bin];
+      const S sfe = cfg_.velocity_sensor_table[j].model_error[bin];
+      bin_[j] = bin;
+      if (start) [[unlikely]] {
+        momentum_difference_[j].start(p[j]);
+        out_.r[j] = motor_observer_[j].start(u);
+        out_.h[j] = model_observer_[j].start(model);
+        if (cfg_.has_torque_sensors) out_.r_s[j] = sensor_observer_[j].start(us);
+        friction_lag_[j].start(out_.tau_fr[j]);
+        sign_lag_[j].start(sign);
+        fme_lag_[j].start(fme);
+        sfe_lag_[j].start(sfe);
+        continue;
+      }
       const C w = bridged ? cfg_.gap_lag_input[gap - 2][j] : cfg_.lag_input[j];
       const C kp = bridged ? cfg_.gap_obs_p_gain[gap - 2][j] : cfg_.obs_p_gain[j];
       const S dp = momentum_difference_[j].step(kp, p[j], st);  // the same for all three
       out_.r[j] = motor_observer_[j].step(w, dp, u, st);
       out_.h[j] = model_observer_[j].step(w, dp, model, st);
-      if (cfg_.has_torque_sensors) {
-        out_.tau_fr_link[j] = friction_step(cfg_.link_friction[j], link_friction_[j], out_.qd[j], st);
-        const S us = A::sub(A::add(in.tau_s[j], model, st), out_.tau_fr_link[j], st);
-        out_.r_s[j] = sensor_observer_[j].step(w, dp, us, st);
-      }
-      // Lags of the thresholds' friction and table terms, stepped every cycle whichever
-      // families are enabled: a lag's value is its whole history, so every family's band
-      // edges in Output stay meaningful, and the cycle's cost does not depend on them.
+      if (cfg_.has_torque_sensors) out_.r_s[j] = sensor_observer_[j].step(w, dp, us, st);
       friction_lag_[j].step(w, out_.tau_fr[j], st);
-      sign_lag_[j].step(w, A::unit(A::sign(out_.qd[j])), st);
-      const int bin = velocity_bin(out_.qd[j], st);
-      fme_lag_[j].step(w, cfg_.velocity_table[j].model_error[bin], st);
-      sfe_lag_[j].step(w, cfg_.velocity_sensor_table[j].model_error[bin], st);
-      bin_[j] = bin;
+      sign_lag_[j].step(w, sign, st);
+      fme_lag_[j].step(w, fme, st);
+      sfe_lag_[j].step(w, sfe, st);
     }
     if (model_based) {
       // Eq. 3.16: tau_c = Y theta - tau_L + tau_fr, tau_L measured by the torque sensors

@@ -20,16 +20,17 @@ namespace tauguard::detector {
 template <class Arith>
 struct Lag {
   typename Arith::Signal y{}, x_prev{};
-  bool primed = false;
+
+  // t = 0: the integral over [0, 0] is zero. The detector starts all its lags and observers
+  // on its first fresh sample, in one place, so that step() tests no flag of its own.
+  constexpr typename Arith::Signal start(typename Arith::Signal x) {
+    x_prev = x;
+    y = Arith::zero();
+    return y;
+  }
 
   constexpr typename Arith::Signal step(typename Arith::Coef input_weight, typename Arith::Signal x, fx::Status& st) {
     using A = Arith;
-    if (!primed) {  // t = 0: the integral over [0, 0] is zero
-      x_prev = x;
-      primed = true;
-      y = A::zero();
-      return y;
-    }
     y = A::add(y, A::scale(A::add(A::sub(x, y, st), A::sub(x_prev, y, st), st), input_weight, st), st);
     x_prev = x;
     return y;
@@ -48,19 +49,19 @@ struct Lag {
 template <class Arith>
 struct MomentumObserver {
   typename Arith::Signal r{}, u_prev{};
-  bool primed = false;
+
+  // t = 0: r(0) = 0, and p(0) is subtracted from then on (eq. 4.3).
+  constexpr typename Arith::Signal start(typename Arith::Signal u) {
+    u_prev = u;
+    r = Arith::zero();
+    return r;
+  }
 
   // dp: ((1 - phi) / T) (p[k] - p[k-1]), the momentum term, which the observers of one joint
   // share (MomentumDifference below: computed once for the three of them).
   constexpr typename Arith::Signal step(typename Arith::Coef input_weight, typename Arith::Signal dp,
                                         typename Arith::Signal u, fx::Status& st) {
     using A = Arith;
-    if (!primed) {  // t = 0: r(0) = 0, and p(0) is subtracted from then on (eq. 4.3)
-      u_prev = u;
-      primed = true;
-      r = A::zero();
-      return r;
-    }
     const typename A::Signal du = A::scale(A::add(A::add(u, r, st), A::add(u_prev, r, st), st), input_weight, st);
     r = A::sub(A::add(r, dp, st), du, st);
     u_prev = u;
@@ -68,20 +69,16 @@ struct MomentumObserver {
   }
 };
 
-// The observers' momentum term ((1 - phi) / T) (p[k] - p[k-1]) of one joint; zero on the
+// The observers' momentum term ((1 - phi) / T) (p[k] - p[k-1]) of one joint; none on the
 // first sample, where the observers start (and do not read it).
 template <class Arith>
 struct MomentumDifference {
   typename Arith::Signal p_prev{};
-  bool primed = false;
+
+  constexpr void start(typename Arith::Signal p) { p_prev = p; }
 
   constexpr typename Arith::Signal step(typename Arith::Coef p_gain, typename Arith::Signal p, fx::Status& st) {
     using A = Arith;
-    if (!primed) {
-      p_prev = p;
-      primed = true;
-      return A::zero();
-    }
     const typename A::Signal dp = A::scale(A::sub(p, p_prev, st), p_gain, st);
     p_prev = p;
     return dp;

@@ -141,8 +141,10 @@ Series replay_typed(const Log& log, const det::Parameters<Model::kDof>& defaults
       s.tau_c[i] = out.tau_c[j];
       s.h[i] = out.h[j];
       s.tau_fr[i] = out.tau_fr[j];
-      s.friction_lag[i] = friction_lag[j].step(config->lag_input[j], out.tau_fr[j], st);
-      s.sign_lag[i] = sign_lag[j].step(config->lag_input[j], A::unit(A::sign(out.qd[j])), st);
+      const double sign = A::unit(A::sign(out.qd[j]));
+      s.friction_lag[i] = k == 0 ? friction_lag[j].start(out.tau_fr[j])
+                                 : friction_lag[j].step(config->lag_input[j], out.tau_fr[j], st);
+      s.sign_lag[i] = k == 0 ? sign_lag[j].start(sign) : sign_lag[j].step(config->lag_input[j], sign, st);
       s.bin[i] = velocity_bin(*config, out.qd[j]);
       if (s.has_r_s) s.sensor_motor_gap[i] = (log.tau_s[i] - out.tau_fr_link[j]) - (log.tau_m[i] - out.tau_fr[j]);
       for (int b = 0; b < kNumBands; ++b) {
