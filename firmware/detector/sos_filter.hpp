@@ -1,6 +1,7 @@
 // The run-time cascade of second-order sections (design: sos_filter_design.hpp), one filter
 // state per joint signal. Direct form I, so that the state is the filter's own past inputs
-// and outputs and no internal node can overflow unseen.
+// and outputs and no internal node can overflow unseen; a section's past outputs are the
+// next section's past inputs, so the cascade keeps two values per signal.
 //
 // Fixed point: inputs and outputs are Q20 signals; the section histories are kept G guard
 // bits finer, in Q(20+G) on int32 (G = 4 for velocities: range +-128 rad/s, resolution
@@ -25,10 +26,12 @@ struct SosFilter;
 template <int GuardBits>
 struct SosFilter<FixedArith, GuardBits> {
   static constexpr int kFrac = FixedArith::kSignalFrac + GuardBits;
-  struct History {
-    std::int32_t x1 = 0, x2 = 0, y1 = 0, y2 = 0;
+  // The last two values of each signal of the cascade: past[0] the input's, past[i] the
+  // output's of section i (which is the input of section i + 1: one history serves both).
+  struct Past {
+    std::int32_t v1 = 0, v2 = 0;  // at k-1 and k-2
   };
-  History h[kMaxSosSections] = {};
+  Past past[kMaxSosSections + 1] = {};
 
   // acc + v (or acc - v) modulo 2^64, counting in `wraps` how often the exact sum passed
   // int64's ends (+1 up, -1 down). The exact sum is then acc + wraps * 2^64: a sum that leaves
@@ -42,89 +45,93 @@ struct SosFilter<FixedArith, GuardBits> {
   // sos_filter_design.hpp: whether no partial sum of a section can leave int64.
   static constexpr bool sums_fit_int64(const SosDesign& d) { return sos_sums_fit_int64(d); }
 
-  // Sets every history to the steady state of a constant input x (DC gain 1 per section).
-  constexpr void reset(FixedArith::Signal x, fx::Status& st) {
-    const std::int32_t v = fx::rescale_dyn(x.raw, FixedArith::kSignalFrac, kFrac, st);
-    for (auto& s : h) s = {v, v, v, v};
-  }
-
   // sums_fit: sums_fit_int64(d), which the detector's Config carries (computed once, when
   // it is made); false checks every addition.
   constexpr FixedArith::Signal step(const SosDesign& d, FixedArith::Signal in, fx::Status& st, bool sums_fit = false) {
     std::int32_t x = fx::rescale_dyn(in.raw, FixedArith::kSignalFrac, kFrac, st);
     const int n = d.sections < kMaxSosSections ? d.sections : kMaxSosSections;
+    // Section i reads past[i] and past[i + 1] and then moves past[i] on by one sample; the
+    // output's history, past[n], moves last. x1 and x2 carry a section's output history
+    // into the next section as its input history, loaded once.
+    std::int32_t x1 = past[0].v1, x2 = past[0].v2;
     // One loop per case, so that the test is made once per filter step, not per section.
     if (sums_fit) {
-      for (int i = 0; i < n; ++i) x = section_unchecked(d.section_q29[i], h[i], x, st);
+#pragma GCC unroll 4
+      for (int i = 0; i < n; ++i) {
+        const Past out = past[i + 1];
+        const std::int32_t y = section_unchecked(d.section_q29[i], x, x1, x2, out.v1, out.v2, st);
+        past[i] = {x, x1};
+        x = y;
+        x1 = out.v1;
+        x2 = out.v2;
+      }
     } else {
-      for (int i = 0; i < n; ++i) x = section_checked(d.section_q29[i], h[i], x, st);
+      for (int i = 0; i < n; ++i) {
+        const Past out = past[i + 1];
+        const std::int32_t y = section_checked(d.section_q29[i], x, x1, x2, out.v1, out.v2, st);
+        past[i] = {x, x1};
+        x = y;
+        x1 = out.v1;
+        x2 = out.v2;
+      }
     }
+    past[n] = {x, x1};
     return {fx::rescale_dyn(x, kFrac, FixedArith::kSignalFrac, st)};
   }
 
  private:
-  static constexpr std::int32_t push(History& s, std::int32_t x, std::int32_t y) {
-    s.x2 = s.x1;
-    s.x1 = x;
-    s.y2 = s.y1;
-    s.y1 = y;
-    return y;
-  }
-
   // No partial sum can leave int64 (sums_fit_int64), and no coefficient is INT32_MIN, so -a1
   // and -a2 exist in int32: five multiply-accumulates (SMLAL on a Cortex-M), no checks.
-  static constexpr std::int32_t section_unchecked(const SosSectionQ29& c, History& s, std::int32_t x, fx::Status& st) {
+  static constexpr std::int32_t section_unchecked(const SosSectionQ29& c, std::int32_t x, std::int32_t x1,
+                                                  std::int32_t x2, std::int32_t y1, std::int32_t y2, fx::Status& st) {
     std::int64_t acc = static_cast<std::int64_t>(c.b0) * x;
-    acc += static_cast<std::int64_t>(c.b1) * s.x1;
-    acc += static_cast<std::int64_t>(c.b2) * s.x2;
-    acc += static_cast<std::int64_t>(-c.a1) * s.y1;
-    acc += static_cast<std::int64_t>(-c.a2) * s.y2;
-    return push(s, x, fx::saturate(fx::round_shift(acc, kSosCoefFrac), st));
+    acc += static_cast<std::int64_t>(c.b1) * x1;
+    acc += static_cast<std::int64_t>(c.b2) * x2;
+    acc += static_cast<std::int64_t>(-c.a1) * y1;
+    acc += static_cast<std::int64_t>(-c.a2) * y2;
+    return fx::saturate(fx::round_shift(acc, kSosCoefFrac), st);
   }
 
   // Each product is below 2^62 in magnitude (|c| <= 2^31, |v| <= 2^31), the sum of five may
   // not be: accumulate() keeps it exact. a1 and a2 products are subtracted, not negated
   // first (-INT32_MIN does not exist in int32).
-  static constexpr std::int32_t section_checked(const SosSectionQ29& c, History& s, std::int32_t x, fx::Status& st) {
+  static constexpr std::int32_t section_checked(const SosSectionQ29& c, std::int32_t x, std::int32_t x1,
+                                                std::int32_t x2, std::int32_t y1, std::int32_t y2, fx::Status& st) {
     int wraps = 0;
     std::int64_t acc = static_cast<std::int64_t>(c.b0) * x;
-    accumulate(acc, static_cast<std::int64_t>(c.b1) * s.x1, false, wraps);
-    accumulate(acc, static_cast<std::int64_t>(c.b2) * s.x2, false, wraps);
-    accumulate(acc, static_cast<std::int64_t>(c.a1) * s.y1, true, wraps);
-    accumulate(acc, static_cast<std::int64_t>(c.a2) * s.y2, true, wraps);
+    accumulate(acc, static_cast<std::int64_t>(c.b1) * x1, false, wraps);
+    accumulate(acc, static_cast<std::int64_t>(c.b2) * x2, false, wraps);
+    accumulate(acc, static_cast<std::int64_t>(c.a1) * y1, true, wraps);
+    accumulate(acc, static_cast<std::int64_t>(c.a2) * y2, true, wraps);
     if (wraps != 0) [[unlikely]] {  // the exact sum is beyond int64, so beyond any output
       st.saturated = true;
-      return push(s, x, wraps > 0 ? fx::kMax : fx::kMin);
+      return wraps > 0 ? fx::kMax : fx::kMin;
     }
-    return push(s, x, fx::saturate(fx::round_shift(acc, kSosCoefFrac), st));
+    return fx::saturate(fx::round_shift(acc, kSosCoefFrac), st);
   }
 };
 
 template <int GuardBits>
 struct SosFilter<DoubleArith, GuardBits> {
-  struct History {
-    double x1 = 0, x2 = 0, y1 = 0, y2 = 0;
+  // As in the fixed-point filter: past[0] the input's last two values, past[i] section i's.
+  struct Past {
+    double v1 = 0, v2 = 0;
   };
-  History h[kMaxSosSections] = {};
-
-  constexpr void reset(double x, fx::Status&) {
-    for (auto& s : h) s = {x, x, x, x};
-  }
+  Past past[kMaxSosSections + 1] = {};
 
   static constexpr bool sums_fit_int64(const SosDesign&) { return true; }
 
   constexpr double step(const SosDesign& d, double in, fx::Status&, bool = false) {
+    const int n = d.sections < kMaxSosSections ? d.sections : kMaxSosSections;
     double x = in;
-    for (int i = 0; i < d.sections && i < kMaxSosSections; ++i) {
+    for (int i = 0; i < n; ++i) {
       const SosSection& c = d.section[i];
-      History& s = h[i];
-      const double y = c.b0 * x + c.b1 * s.x1 + c.b2 * s.x2 - c.a1 * s.y1 - c.a2 * s.y2;
-      s.x2 = s.x1;
-      s.x1 = x;
-      s.y2 = s.y1;
-      s.y1 = y;
+      const Past p = past[i], out = past[i + 1];
+      const double y = c.b0 * x + c.b1 * p.v1 + c.b2 * p.v2 - c.a1 * out.v1 - c.a2 * out.v2;
+      past[i] = {x, p.v1};
       x = y;
     }
+    past[n] = {x, past[n].v1};
     return x;
   }
 };

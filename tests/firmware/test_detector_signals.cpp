@@ -68,7 +68,8 @@ TEST(SosFilterFixed, SumsItsProductsExactlyAcrossInt64AndSaturatesBeyondIt) {
   d.section_q29[0] = {kC, kC, kC, INT32_MIN, INT32_MIN};
   using F = SosFilter<FixedArith, 4>;
   F f{};
-  f.h[0] = {kT, kT, INT32_MIN, INT32_MIN};
+  f.past[0] = {kT, kT};  // the input's last two values
+  f.past[1] = {INT32_MIN, INT32_MIN};  // the section's last two outputs
   // The exact sum, and that its partial sum really passed int64's top.
   const __int128 partial = static_cast<__int128>(kC) * kX + static_cast<__int128>(kC) * kT * 2;
   const __int128 exact = partial - (static_cast<__int128>(1) << 63);
@@ -78,17 +79,20 @@ TEST(SosFilterFixed, SumsItsProductsExactlyAcrossInt64AndSaturatesBeyondIt) {
   const auto y = static_cast<std::int32_t>((exact + (1 << 28)) >> 29);  // Q24, ties up
   EXPECT_FALSE(st.saturated);
   EXPECT_EQ(y, 1600);
-  EXPECT_EQ(f.h[0].y1, y);
+  EXPECT_EQ(f.past[1].v1, y);
+  EXPECT_EQ(f.past[0].v1, kX);  // the input moved on by one sample
+  EXPECT_EQ(f.past[0].v2, kT);
   EXPECT_EQ(out, 100);  // 1600 in Q24 is 100 in Q20
   // All five products of one sign: about 5 * 2^62, beyond int64, up and down.
   for (const int sign : {1, -1}) {
     F g{};
     const std::int32_t v = sign * kX;
-    g.h[0] = {v, v, v, v};
+    g.past[0] = {v, v};
+    g.past[1] = {v, v};
     fx::Status st2;
     g.step(d, FixedArith::Signal{v >> 4}, st2);
     EXPECT_TRUE(st2.saturated) << sign;
-    EXPECT_EQ(g.h[0].y1, sign > 0 ? fx::kMax : fx::kMin) << sign;
+    EXPECT_EQ(g.past[1].v1, sign > 0 ? fx::kMax : fx::kMin) << sign;
   }
 }
 
