@@ -99,6 +99,7 @@ struct Config {
 
   bool enabled[kNumFamilies][N] = {};
   std::uint8_t enabled_families = 0;  // family bits enabled on at least one joint
+  std::uint8_t joint_families[N] = {};  // family bits enabled on joint j
   C contact_ratio[kNumFamilies] = {};
   bool contact_on[kNumFamilies] = {};
   S constant_beta[N] = {}, constant_sensor_beta[N] = {};
@@ -196,7 +197,10 @@ constexpr Config<Arith, N> quantize(const Parameters<N>& p) {
     c.contact_on[f] = p.contact_ratio[f] > 0;
     for (int j = 0; j < N; ++j) {
       c.enabled[f][j] = p.enabled[f][j];
-      if (p.enabled[f][j]) c.enabled_families = static_cast<std::uint8_t>(c.enabled_families | (1u << f));
+      if (p.enabled[f][j]) {
+        c.enabled_families = static_cast<std::uint8_t>(c.enabled_families | (1u << f));
+        c.joint_families[j] = static_cast<std::uint8_t>(c.joint_families[j] | (1u << f));
+      }
     }
   }
   c.inv_bin_width = Arith::coef(1.0 / p.velocity_bin_width);

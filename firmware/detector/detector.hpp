@@ -269,22 +269,30 @@ class Detector {
       set_band(Family::kTimeVariant, j, A::sub(centre, cfg_.tv_alpha[j], st), A::add(centre, cfg_.tv_alpha[j], st));
     }
     Probe::end(Stage::kTimeVariantBand);
-    // Per joint, the crossed and contact bits of every enabled family (a disabled family's
-    // bits are 0): family by family, a family enabled on no joint skipped as a whole.
-    std::uint8_t crossed[N] = {}, contact[N] = {};
+    // Per joint, the crossed bits of all six families, then the families enabled on the
+    // joint kept (a disabled family's bits are 0). Every band is computed every cycle, so
+    // testing a disabled one is harmless, and one mask per joint costs less than a test
+    // of the enabled flags per family: the loop has no branch.
+    std::uint8_t contact[N] = {};
+    for (int j = 0; j < N; ++j) {
+      unsigned bits = 0;
+#pragma GCC unroll 6
+      for (int f = 0; f < kNumFamilies; ++f) {
+        const S x = residual_of(static_cast<Family>(f), j);
+        const unsigned outside = static_cast<unsigned>(A::less(out_.upper[f][j], x)) |
+                                 static_cast<unsigned>(A::less(x, out_.lower[f][j]));
+        bits |= outside << f;
+      }
+      out_.crossed[j] = static_cast<std::uint8_t>(bits & cfg_.joint_families[j]);
+    }
+    // Contact levels, family by family, for the families that have one.
     for (int f = 0; f < kNumFamilies; ++f) {
       const std::uint8_t bit = family_bit(static_cast<Family>(f));
-      if ((cfg_.enabled_families & bit) == 0) continue;
+      if ((cfg_.enabled_families & bit) == 0 || !cfg_.contact_on[f]) continue;
       const S* residual = residuals_of(static_cast<Family>(f));
       const S* lower = out_.lower[f];
       const S* upper = out_.upper[f];
       const bool* enabled = cfg_.enabled[f];
-      for (int j = 0; j < N; ++j) {
-        // Both comparisons, no branch between them: a crossing is rare, the test is not.
-        const bool outside = A::less(upper[j], residual[j]) | A::less(residual[j], lower[j]);
-        if (outside && enabled[j]) crossed[j] = static_cast<std::uint8_t>(crossed[j] | bit);
-      }
-      if (!cfg_.contact_on[f]) continue;
       for (int j = 0; j < N; ++j) {
         if (!enabled[j]) continue;
         // Contact level: the band shrunk about its centre by contact_ratio.
@@ -296,12 +304,12 @@ class Detector {
         }
       }
     }
-    for (int j = 0; j < N; ++j) {
-      out_.crossed[j] = crossed[j];
-      out_.contact[j] = contact[j];
-    }
+    for (int j = 0; j < N; ++j) out_.contact[j] = contact[j];
     Probe::end(Stage::kCrossings);
   }
+
+  // The residual a family watches, on joint j.
+  S residual_of(Family f, int j) const { return residuals_of(f)[j]; }
 
   // The residual a family watches, for every joint.
   const S* residuals_of(Family f) const {
