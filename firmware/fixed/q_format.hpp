@@ -112,8 +112,11 @@ constexpr std::int64_t widening_product(std::int32_t a, std::int32_t b) {
   return static_cast<std::int64_t>(a) * b;
 }
 
-// a (format fa) * b (format fb) in format fo; fa + fb - fo > -32.
-constexpr std::int32_t mul_dyn(std::int32_t a, std::int32_t b, int fa, int fb, int fo, Status& st) {
+// a (format fa) * b (format fb) in format fo, rounded and saturated, for any shift =
+// fa + fb - fo > -32, in 32-bit shifts only (a 64-bit shift by a run-time amount is long
+// on a 32-bit core): floor(p / 2^shift) plus the first bit shifted out, which is
+// round_shift. mul_dyn below takes it when its short forms do not apply.
+[[gnu::noinline]] constexpr std::int32_t mul_dyn_exact(std::int32_t a, std::int32_t b, int fa, int fb, int fo, Status& st) {
   const std::int64_t p = widening_product(a, b);  // format fa + fb, exact, |p| <= 2^62
   const int shift = fa + fb - fo;
   // The detector's products shift by a coefficient's run-time format, and a 64-bit shift by
@@ -153,6 +156,35 @@ constexpr std::int32_t mul_dyn(std::int32_t a, std::int32_t b, int fa, int fb, i
     return r;
   }
   return saturate(round_shift(p, shift), st);
+}
+
+
+// a (format fa) * b (format fb) in format fo; fa + fb - fo > -32. The same value as
+// mul_dyn_exact, bit for bit; the detector's products shift by a coefficient's run-time
+// format, and two short forms cover nearly all of them:
+//   shift 33..62 (a coefficient below 1/4 times a Q20 signal: lag weights): the result is
+//     in the high word; with t = floor(p / 2^(shift-1)), round(p / 2^shift) (ties up) is
+//     floor((t + 1) / 2), and |t| <= 2^30, so t + 1 cannot overflow.
+//   shift 1..32: a is shifted left by m = 32 - shift first, when that is exact (the test
+//     shifts back); then p = a b 2^m and the result is its high word plus bit 31 of its
+//     low word (|p| <= 2^62: no overflow). Only |a| >= 2^(shift-1) fails the test (an
+//     angle step of 1 rad in one cycle for the velocity difference): those, and every
+//     other shift, take mul_dyn_exact.
+constexpr std::int32_t mul_dyn(std::int32_t a, std::int32_t b, int fa, int fb, int fo, Status& st) {
+  const int shift = fa + fb - fo;
+  if (shift > 32 && shift <= 62) {
+    const auto hi = static_cast<std::int32_t>(widening_product(a, b) >> 32);
+    return ((hi >> (shift - 33)) + 1) >> 1;
+  }
+  if (shift >= 1 && shift <= 32) {
+    const int m = 32 - shift;
+    const auto scaled = static_cast<std::int32_t>(static_cast<std::uint32_t>(a) << m);
+    if ((scaled >> m) == a) [[likely]] {
+      const std::int64_t p = widening_product(scaled, b);
+      return static_cast<std::int32_t>(static_cast<std::uint32_t>(p >> 32) + (static_cast<std::uint32_t>(p) >> 31));
+    }
+  }
+  return mul_dyn_exact(a, b, fa, fb, fo, st);
 }
 
 // a (format fa) +- b (format fb), both aligned exactly in int64 at the finer of their

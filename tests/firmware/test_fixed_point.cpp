@@ -108,14 +108,15 @@ TEST(FixedPoint, MultiplyRoundsAndSaturates) {
   EXPECT_TRUE(st3.saturated);
 }
 
-// mul_dyn (the plan interpreter's and the detector's product) against exact arithmetic in
-// __int128 for every product shift the formats allow, from exact multiplies (shift < 0)
-// through the 32-bit-halves form (1..32) and the high-word form (33..62) to shifts past the
-// product's width: the value, and whether the flag goes up.
+// mul_dyn (the plan interpreter's and the detector's product) and mul_dyn_exact (its form
+// for what its short forms do not cover) against exact arithmetic in __int128 for every
+// product shift the formats allow, from exact multiplies (shift < 0) through the
+// pre-shifted form (1..32, where |a| < 2^(shift-1)) and the high-word form (33..62) to
+// shifts past the product's width: the value, and whether the flag goes up.
 TEST(FixedPoint, MulDynRoundsAndSaturatesExactlyAtEveryShift) {
   std::mt19937_64 rng(5);
   std::uniform_int_distribution<std::int32_t> any(INT32_MIN, INT32_MAX);
-  int saturated = 0, exact = 0;
+  int saturated = 0, exact = 0, pre_shifted = 0, not_pre_shifted = 0;
   for (int shift = -31; shift <= 70; ++shift) {
     for (int i = 0; i < 3000; ++i) {
       const std::int32_t a = i == 0 ? kMin : any(rng) >> (rng() % 32);
@@ -135,12 +136,23 @@ TEST(FixedPoint, MulDynRoundsAndSaturatesExactlyAtEveryShift) {
       const std::int32_t got = mul_dyn(a, b, 20, shift, 20, st);
       ASSERT_EQ(got, expect) << a << " * " << b << " >> " << shift;
       ASSERT_EQ(st.saturated, clamps) << a << " * " << b << " >> " << shift;
+      Status st_exact;
+      ASSERT_EQ(mul_dyn_exact(a, b, 20, shift, 20, st_exact), expect) << a << " * " << b << " >> " << shift;
+      ASSERT_EQ(st_exact.saturated, clamps) << a << " * " << b << " >> " << shift;
       saturated += clamps;
       exact += !clamps;
+      if (shift >= 1 && shift <= 32) {
+        const bool fits = static_cast<std::int64_t>(a) * (std::int64_t{1} << (32 - shift)) >= kMin &&
+                          static_cast<std::int64_t>(a) * (std::int64_t{1} << (32 - shift)) <= kMax;
+        pre_shifted += fits;
+        not_pre_shifted += !fits;
+      }
     }
   }
   EXPECT_GT(saturated, 10000);  // both outcomes were exercised at many shifts
   EXPECT_GT(exact, 100000);
+  EXPECT_GT(pre_shifted, 20000);  // and both ways of mul_dyn at shifts 1..32
+  EXPECT_GT(not_pre_shifted, 20000);
 }
 
 // The truncating forms (the generated code's arithmetic, fx::proven::'s reference) against
