@@ -9,6 +9,10 @@
 //   Coef    a constant with its own format (raw, frac), chosen when the constant is made
 //           so that it keeps 30 significant bits; products round once into Q20.
 //   Angle   Q28 on int32 (rad, [-8, 8)), the generated model's input format.
+//   Weight  Q32 on int32, [0, 1/2): the lags' and observers' input weights w = (1 - phi)/2.
+//           A fixed format, so that a weighted signal is the high word of one product
+//           (SMULL and an add on a Cortex-M); 2^-32 is a relative resolution of 2e-8 at
+//           w = 0.0125 (K_I = 25/s at 1 kHz) and 5e-6 at w = 5e-5 (K_I = 0.1/s).
 // Every store rounds to nearest and saturates into the caller's fx::Status; the detector
 // turns a raised flag into a fault in the same cycle (a saturation is never silent).
 //
@@ -36,6 +40,9 @@ struct FixedArith {
     std::int8_t frac = 0;
   };
   using Angle = std::int32_t;
+  struct Weight {
+    std::int32_t raw = 0;
+  };
 
   static constexpr std::int64_t round_to_int64(double v) {
     return static_cast<std::int64_t>(v >= 0 ? v + 0.5 : v - 0.5);
@@ -84,6 +91,14 @@ struct FixedArith {
     return {static_cast<std::int32_t>(r), static_cast<std::int8_t>(frac)};
   }
 
+  // w in [0, 1/2] in Q32, rounded; 1/2 itself (a pole phi that underflowed to 0) is one
+  // unit below it.
+  static constexpr Weight weight(double w) {
+    double s = w;
+    for (int i = 0; i < 32; ++i) s *= 2.0;
+    return {clamp32(round_to_int64(s))};
+  }
+
   static constexpr Signal saturated_like(Signal a, fx::Status& st) {
     st.saturated = true;
     return {a.raw < 0 ? fx::kMin : fx::kMax};
@@ -113,6 +128,12 @@ struct FixedArith {
   static constexpr Signal abs(Signal a, fx::Status& st) { return a.raw < 0 ? neg(a, st) : a; }
   static constexpr Signal scale(Signal a, Coef c, fx::Status& st) {
     return {fx::mul_dyn(a.raw, c.raw, kSignalFrac, c.frac, kSignalFrac, st)};
+  }
+  // a w rounded (ties up): the high word of a w 2^32 plus bit 31 of its low word. |a w| <
+  // 2^30, so it can neither saturate nor overflow.
+  static constexpr Signal weigh(Signal a, Weight w) {
+    const std::int64_t p = fx::widening_product(a.raw, w.raw);
+    return {static_cast<std::int32_t>(static_cast<std::uint32_t>(p >> 32) + (static_cast<std::uint32_t>(p) >> 31))};
   }
   static constexpr Signal mul(Signal a, Signal b, fx::Status& st) {
     return {fx::mul_dyn(a.raw, b.raw, kSignalFrac, kSignalFrac, kSignalFrac, st)};
@@ -162,10 +183,12 @@ struct DoubleArith {
   using Signal = double;
   using Coef = double;
   using Angle = double;
+  using Weight = double;
 
   static constexpr Signal signal(double v) { return v; }
   static constexpr Angle angle(double v) { return v; }
   static constexpr Coef coef(double v) { return v; }
+  static constexpr Weight weight(double w) { return w; }
   static constexpr Signal zero() { return 0.0; }
   static constexpr Coef coef_half() { return 0.5; }
   static constexpr Signal add(Signal a, Signal b, fx::Status&) { return a + b; }
@@ -174,6 +197,7 @@ struct DoubleArith {
   static constexpr Signal abs(Signal a, fx::Status&) { return a < 0 ? -a : a; }
   static constexpr Signal scale(Signal a, Coef c, fx::Status&) { return a * c; }
   static constexpr Signal mul(Signal a, Signal b, fx::Status&) { return a * b; }
+  static constexpr Signal weigh(Signal a, Weight w) { return a * w; }
   static constexpr Signal div_positive(Signal a, Signal b, fx::Status& st) {
     if (!(b > 0)) {
       st.saturated = true;

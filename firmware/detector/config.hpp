@@ -76,17 +76,19 @@ struct Config {
   using S = typename Arith::Signal;
   using C = typename Arith::Coef;
   using A = typename Arith::Angle;
+  using W = typename Arith::Weight;
 
   C inv_sample_time{};
-  C lag_phi[N] = {}, lag_input[N] = {}, obs_p_gain[N] = {};
+  C lag_phi[N] = {}, obs_p_gain[N] = {};
+  W lag_input[N] = {};
   // Over a gap of d periods, index d - 2.
   C gap_inv_sample_time[kMaxBridgedGap - 1] = {};
   // The acceleration differentiates two velocity estimates, each the mean over its own
   // interval, so they lie (d_prev + d) / 2 periods apart: 2 / ((d_prev + d) T), index
   // d_prev + d - 2 (index 0: 1/T).
   C accel_inv_time[2 * kMaxBridgedGap - 1] = {};
-  C gap_lag_phi[kMaxBridgedGap - 1][N] = {}, gap_lag_input[kMaxBridgedGap - 1][N] = {},
-      gap_obs_p_gain[kMaxBridgedGap - 1][N] = {};
+  C gap_lag_phi[kMaxBridgedGap - 1][N] = {}, gap_obs_p_gain[kMaxBridgedGap - 1][N] = {};
+  W gap_lag_input[kMaxBridgedGap - 1][N] = {};
 
   SosDesign velocity_filter{}, acceleration_filter{};
   // sos_sums_fit_int64 of each design, set by quantize() (false, the safe value, in a
@@ -172,13 +174,13 @@ constexpr Config<Arith, N> quantize(const Parameters<N>& p) {
   for (int j = 0; j < N; ++j) {
     const double phi = config_detail::cexp(-p.observer_gain[j] * t);
     c.lag_phi[j] = Arith::coef(phi);
-    c.lag_input[j] = Arith::coef((1.0 - phi) / 2.0);
+    c.lag_input[j] = Arith::weight((1.0 - phi) / 2.0);
     c.obs_p_gain[j] = Arith::coef((1.0 - phi) / t);
     double phi_d = phi;
     for (int d = 2; d <= kMaxBridgedGap; ++d) {
       phi_d *= phi;
       c.gap_lag_phi[d - 2][j] = Arith::coef(phi_d);
-      c.gap_lag_input[d - 2][j] = Arith::coef((1.0 - phi_d) / 2.0);
+      c.gap_lag_input[d - 2][j] = Arith::weight((1.0 - phi_d) / 2.0);
       c.gap_obs_p_gain[d - 2][j] = Arith::coef((1.0 - phi_d) / (d * t));
     }
   }

@@ -195,7 +195,7 @@ class Detector {
         sfe_lag_[j].start(sfe);
         continue;
       }
-      const C w = bridged ? cfg_.gap_lag_input[gap - 2][j] : cfg_.lag_input[j];
+      const typename Arith::Weight w = bridged ? cfg_.gap_lag_input[gap - 2][j] : cfg_.lag_input[j];
       const C kp = bridged ? cfg_.gap_obs_p_gain[gap - 2][j] : cfg_.obs_p_gain[j];
       const S dp = momentum_difference_[j].step(kp, p[j], st);  // the same for all three
       out_.r[j] = motor_observer_[j].step(w, dp, u, st);

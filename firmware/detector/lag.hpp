@@ -29,9 +29,9 @@ struct Lag {
     return y;
   }
 
-  constexpr typename Arith::Signal step(typename Arith::Coef input_weight, typename Arith::Signal x, fx::Status& st) {
+  constexpr typename Arith::Signal step(typename Arith::Weight input_weight, typename Arith::Signal x, fx::Status& st) {
     using A = Arith;
-    y = A::add(y, A::scale(A::add(A::sub(x, y, st), A::sub(x_prev, y, st), st), input_weight, st), st);
+    y = A::add(y, A::weigh(A::add(A::sub(x, y, st), A::sub(x_prev, y, st), st), input_weight), st);
     x_prev = x;
     return y;
   }
@@ -59,10 +59,10 @@ struct MomentumObserver {
 
   // dp: ((1 - phi) / T) (p[k] - p[k-1]), the momentum term, which the observers of one joint
   // share (MomentumDifference below: computed once for the three of them).
-  constexpr typename Arith::Signal step(typename Arith::Coef input_weight, typename Arith::Signal dp,
+  constexpr typename Arith::Signal step(typename Arith::Weight input_weight, typename Arith::Signal dp,
                                         typename Arith::Signal u, fx::Status& st) {
     using A = Arith;
-    const typename A::Signal du = A::scale(A::add(A::add(u, r, st), A::add(u_prev, r, st), st), input_weight, st);
+    const typename A::Signal du = A::weigh(A::add(A::add(u, r, st), A::add(u_prev, r, st), st), input_weight);
     r = A::sub(A::add(r, dp, st), du, st);
     u_prev = u;
     return r;
