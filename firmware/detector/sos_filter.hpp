@@ -81,15 +81,18 @@ struct SosFilter<FixedArith, GuardBits> {
 
  private:
   // No partial sum can leave int64 (sums_fit_int64), and no coefficient is INT32_MIN, so -a1
-  // and -a2 exist in int32: five multiply-accumulates (SMLAL on a Cortex-M), no checks.
+  // and -a2 exist in int32: five multiply-accumulates (SMLAL on a Cortex-M), no checks. The
+  // sum starts at the rounding half, so that the rounded output is its floor: round_shift's
+  // value (ties up), and |sum| <= (2^32 - 1) 2^31 leaves room for the half in int64.
   static constexpr std::int32_t section_unchecked(const SosSectionQ29& c, std::int32_t x, std::int32_t x1,
                                                   std::int32_t x2, std::int32_t y1, std::int32_t y2, fx::Status& st) {
-    std::int64_t acc = static_cast<std::int64_t>(c.b0) * x;
+    std::int64_t acc = std::int64_t{1} << (kSosCoefFrac - 1);
+    acc += static_cast<std::int64_t>(c.b0) * x;
     acc += static_cast<std::int64_t>(c.b1) * x1;
     acc += static_cast<std::int64_t>(c.b2) * x2;
     acc += static_cast<std::int64_t>(-c.a1) * y1;
     acc += static_cast<std::int64_t>(-c.a2) * y2;
-    return fx::saturate(fx::round_shift(acc, kSosCoefFrac), st);
+    return fx::saturate(acc >> kSosCoefFrac, st);
   }
 
   // Each product is below 2^62 in magnitude (|c| <= 2^31, |v| <= 2^31), the sum of five may
