@@ -91,9 +91,9 @@ struct Config {
   W gap_lag_input[kMaxBridgedGap - 1][N] = {};
 
   SosDesign velocity_filter{}, acceleration_filter{};
-  // sos_sums_fit_int64 of each design, set by quantize() (false, the safe value, in a
-  // Config made otherwise): the filters then sum without per-addition checks.
-  bool velocity_sums_fit = false, acceleration_sums_fit = false;
+  // Each design's unchecked form (sos_unchecked_sums), set by quantize(); in a Config made
+  // otherwise its `fit` is false, the safe value: the filters then check every addition.
+  SosUncheckedSums velocity_sums{}, acceleration_sums{};
   bool use_module_velocity = false, use_module_acceleration = false;
   bool has_torque_sensors = false;
   bool model_based_uses_sensor = false;  // tau_L of eq. 3.16 from the torque sensors
@@ -188,8 +188,8 @@ constexpr Config<Arith, N> quantize(const Parameters<N>& p) {
   for (int i = 0; i < 2 * kMaxBridgedGap - 1; ++i) c.accel_inv_time[i] = Arith::coef(2.0 / ((i + 2) * t));
   c.velocity_filter = p.velocity_filter;
   c.acceleration_filter = p.acceleration_filter;
-  c.velocity_sums_fit = sos_sums_fit_int64(p.velocity_filter);
-  c.acceleration_sums_fit = sos_sums_fit_int64(p.acceleration_filter);
+  c.velocity_sums = sos_unchecked_sums(p.velocity_filter);
+  c.acceleration_sums = sos_unchecked_sums(p.acceleration_filter);
   c.use_module_velocity = p.use_module_velocity;
   c.use_module_acceleration = p.use_module_acceleration;
   c.has_torque_sensors = p.has_torque_sensors;

@@ -121,26 +121,23 @@ class Detector {
     const C inv_t = gap == 1 ? cfg_.inv_sample_time : cfg_.gap_inv_sample_time[gap - 2];
     const C inv_t_acc = cfg_.accel_inv_time[last_gap_ + gap - 2];
     last_gap_ = gap;
-    // Whether the filters' section sums cannot leave int64 (sos_filter_design.hpp): then the
-    // 42 section steps of the LWR skip the per-addition checks. The Config carries the test
-    // (quantize() makes it, as it makes enabled_families), so nothing is cached here: the
-    // replay image fills its Config after the detector is built.
-    const bool velocity_sums_fit = cfg_.velocity_sums_fit;
-    const bool acceleration_sums_fit = cfg_.acceleration_sums_fit;
+    // The filters' unchecked sums (sos_filter_design.hpp) come from the Config, which
+    // carries each design's form (quantize() makes it, as it makes enabled_families), so
+    // nothing is cached here: the replay image fills its Config after the detector is built.
     for (int j = 0; j < N; ++j) {
       S qd{};
       if (cfg_.use_module_velocity) {
         qd = in.qd[j];
       } else {
         const S raw = primed_ ? A::angle_difference_scaled(in.q[j], q_prev_[j], inv_t, st) : A::zero();
-        qd = velocity_filter_[j].step(cfg_.velocity_filter, raw, st, velocity_sums_fit);
+        qd = velocity_filter_[j].step(cfg_.velocity_filter, cfg_.velocity_sums, raw, st);
       }
       S qdd{};
       if (cfg_.use_module_acceleration) {
         qdd = in.qdd[j];
       } else {
         const S raw = primed_ ? A::scale(A::sub(qd, out_.qd[j], st), inv_t_acc, st) : A::zero();
-        qdd = acceleration_filter_[j].step(cfg_.acceleration_filter, raw, st, acceleration_sums_fit);
+        qdd = acceleration_filter_[j].step(cfg_.acceleration_filter, cfg_.acceleration_sums, raw, st);
       }
       q_prev_[j] = in.q[j];
       out_.qd[j] = qd;

@@ -9,8 +9,9 @@
 // poles near z = 1. Each section sums its five products exactly in int64 (Q29 coefficients
 // times Q(20+G) values), exact even where a partial sum leaves int64, then rounds once. A
 // design whose coefficients are small enough that no sum can leave int64 (every Butterworth
-// low-pass: sums_fit_int64) is summed without the checks; the Config records the test of
-// each design, so no cycle tests the sums once per section.
+// low-pass: sums_fit_int64) is summed without the checks, from the coefficients with a1 and
+// a2 negated; the Config carries that form of each design (sos_unchecked_sums), so no
+// cycle tests the sums once per section or negates a coefficient.
 #pragma once
 
 #include <cstdint>
@@ -45,9 +46,10 @@ struct SosFilter<FixedArith, GuardBits> {
   // sos_filter_design.hpp: whether no partial sum of a section can leave int64.
   static constexpr bool sums_fit_int64(const SosDesign& d) { return sos_sums_fit_int64(d); }
 
-  // sums_fit: sums_fit_int64(d), which the detector's Config carries (computed once, when
-  // it is made); false checks every addition.
-  constexpr FixedArith::Signal step(const SosDesign& d, FixedArith::Signal in, fx::Status& st, bool sums_fit = false) {
+  // sums: the design's unchecked form (sos_unchecked_sums), which the detector's Config
+  // carries (made once, with the Config); when its `fit` is false every addition is checked.
+  constexpr FixedArith::Signal step(const SosDesign& d, const SosUncheckedSums& sums, FixedArith::Signal in,
+                                    fx::Status& st) {
     std::int32_t x = fx::rescale_dyn(in.raw, FixedArith::kSignalFrac, kFrac, st);
     const int n = d.sections < kMaxSosSections ? d.sections : kMaxSosSections;
     // Section i reads past[i] and past[i + 1] and then moves past[i] on by one sample; the
@@ -55,11 +57,11 @@ struct SosFilter<FixedArith, GuardBits> {
     // into the next section as its input history, loaded once.
     std::int32_t x1 = past[0].v1, x2 = past[0].v2;
     // One loop per case, so that the test is made once per filter step, not per section.
-    if (sums_fit) {
+    if (sums.fit) {
 #pragma GCC unroll 4
       for (int i = 0; i < n; ++i) {
         const Past out = past[i + 1];
-        const std::int32_t y = section_unchecked(d.section_q29[i], x, x1, x2, out.v1, out.v2, st);
+        const std::int32_t y = section_unchecked(sums.section[i], x, x1, x2, out.v1, out.v2, st);
         past[i] = {x, x1};
         x = y;
         x1 = out.v1;
@@ -79,19 +81,24 @@ struct SosFilter<FixedArith, GuardBits> {
     return {fx::rescale_dyn(x, kFrac, FixedArith::kSignalFrac, st)};
   }
 
+  // The design alone: every addition checked.
+  constexpr FixedArith::Signal step(const SosDesign& d, FixedArith::Signal in, fx::Status& st) {
+    return step(d, SosUncheckedSums{}, in, st);
+  }
+
  private:
-  // No partial sum can leave int64 (sums_fit_int64), and no coefficient is INT32_MIN, so -a1
-  // and -a2 exist in int32: five multiply-accumulates (SMLAL on a Cortex-M), no checks. The
-  // sum starts at the rounding half, so that the rounded output is its floor: round_shift's
-  // value (ties up), and |sum| <= (2^32 - 1) 2^31 leaves room for the half in int64.
-  static constexpr std::int32_t section_unchecked(const SosSectionQ29& c, std::int32_t x, std::int32_t x1,
+  // No partial sum can leave int64 (sums_fit_int64): five multiply-accumulates (SMLAL on a
+  // Cortex-M) of c = {b0, b1, b2, -a1, -a2}, no checks. The sum starts at the rounding half,
+  // so that the rounded output is its floor: round_shift's value (ties up), and |sum| <=
+  // (2^32 - 1) 2^31 leaves room for the half in int64.
+  static constexpr std::int32_t section_unchecked(const std::int32_t (&c)[5], std::int32_t x, std::int32_t x1,
                                                   std::int32_t x2, std::int32_t y1, std::int32_t y2, fx::Status& st) {
     std::int64_t acc = std::int64_t{1} << (kSosCoefFrac - 1);
-    acc += static_cast<std::int64_t>(c.b0) * x;
-    acc += static_cast<std::int64_t>(c.b1) * x1;
-    acc += static_cast<std::int64_t>(c.b2) * x2;
-    acc += static_cast<std::int64_t>(-c.a1) * y1;
-    acc += static_cast<std::int64_t>(-c.a2) * y2;
+    acc += static_cast<std::int64_t>(c[0]) * x;
+    acc += static_cast<std::int64_t>(c[1]) * x1;
+    acc += static_cast<std::int64_t>(c[2]) * x2;
+    acc += static_cast<std::int64_t>(c[3]) * y1;
+    acc += static_cast<std::int64_t>(c[4]) * y2;
     return fx::saturate(acc >> kSosCoefFrac, st);
   }
 
@@ -124,7 +131,9 @@ struct SosFilter<DoubleArith, GuardBits> {
 
   static constexpr bool sums_fit_int64(const SosDesign&) { return true; }
 
-  constexpr double step(const SosDesign& d, double in, fx::Status&, bool = false) {
+  constexpr double step(const SosDesign& d, const SosUncheckedSums&, double in, fx::Status& st) { return step(d, in, st); }
+
+  constexpr double step(const SosDesign& d, double in, fx::Status&) {
     const int n = d.sections < kMaxSosSections ? d.sections : kMaxSosSections;
     double x = in;
     for (int i = 0; i < n; ++i) {

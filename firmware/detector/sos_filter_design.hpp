@@ -48,4 +48,29 @@ constexpr bool sos_sums_fit_int64(const SosDesign& d) {
   return true;
 }
 
+// The fixed-point sections as the unchecked sums use them: b0, b1, b2, -a1, -a2 of
+// section_q29 (every term added, one multiply-accumulate each), and whether they may be
+// used (sos_sums_fit_int64: then -a1 and -a2 exist in int32). The detector's Config carries
+// one per filter, made once by quantize(); `fit` is false in one made otherwise, and the
+// filter then sums with its checks from the design's own section_q29.
+struct SosUncheckedSums {
+  bool fit = false;
+  std::int32_t section[kMaxSosSections][5] = {};
+};
+
+constexpr SosUncheckedSums sos_unchecked_sums(const SosDesign& d) {
+  SosUncheckedSums u;
+  u.fit = sos_sums_fit_int64(d);
+  if (!u.fit) return u;
+  for (int i = 0; i < d.sections && i < kMaxSosSections; ++i) {
+    const SosSectionQ29& c = d.section_q29[i];
+    u.section[i][0] = c.b0;
+    u.section[i][1] = c.b1;
+    u.section[i][2] = c.b2;
+    u.section[i][3] = -c.a1;
+    u.section[i][4] = -c.a2;
+  }
+  return u;
+}
+
 }  // namespace tauguard::detector

@@ -121,24 +121,32 @@ TEST(SosFilterFixed, UncheckedSumsOnlyWhereTheyCannotOverflowAndEqualTheCheckedO
   for (int k = 0; k < 20000; ++k) {
     x = x * 6364136223846793005ull + 1442695040888963407ull;
     const FixedArith::Signal in{static_cast<std::int32_t>(x >> 37) - (1 << 26)};  // +-64 rad/s in Q20
-    ASSERT_EQ(fast.step(d, in, st_fast, true).raw, checked.step(d, in, st_checked, false).raw) << k;
+    ASSERT_EQ(fast.step(d, sos_unchecked_sums(d), in, st_fast).raw, checked.step(d, in, st_checked).raw) << k;
   }
   EXPECT_FALSE(st_fast.saturated);
   EXPECT_FALSE(st_checked.saturated);
 }
 
-// The detector reads the test from its Config, which quantize() makes once per design: true
-// for the shipped filters, false for a design whose sums could leave int64 (the checked sums
-// then run), and false in a Config not made by quantize().
-TEST(SosFilterFixed, TheConfigCarriesTheSumsTestOfEachDesign) {
-  static_assert(defaults::kLwr4FixedConfig.velocity_sums_fit && defaults::kLwr4FixedConfig.acceleration_sums_fit);
+// The detector reads each design's unchecked form from its Config, which quantize() makes
+// once per design: usable for the shipped filters (the sections with a1 and a2 negated),
+// not for a design whose sums could leave int64 (the checked sums then run), and not in a
+// Config not made by quantize().
+TEST(SosFilterFixed, TheConfigCarriesTheUncheckedFormOfEachDesign) {
+  static_assert(defaults::kLwr4FixedConfig.velocity_sums.fit && defaults::kLwr4FixedConfig.acceleration_sums.fit);
   Parameters<7> p = defaults::kLwr4Defaults;
   p.acceleration_filter.sections = 1;
   p.acceleration_filter.section_q29[0] = {INT32_MAX, INT32_MAX, INT32_MAX, INT32_MIN, INT32_MIN};
   const auto c = std::make_unique<Config<FixedArith, 7>>(quantize<FixedArith>(p));
-  EXPECT_TRUE(c->velocity_sums_fit);
-  EXPECT_FALSE(c->acceleration_sums_fit);
-  EXPECT_FALSE((Config<FixedArith, 7>{}.velocity_sums_fit));
+  EXPECT_TRUE(c->velocity_sums.fit);
+  EXPECT_FALSE(c->acceleration_sums.fit);
+  EXPECT_FALSE((Config<FixedArith, 7>{}.velocity_sums.fit));
+  const SosDesign& d = p.velocity_filter;
+  ASSERT_GT(d.sections, 1);
+  for (int i = 0; i < d.sections; ++i) {
+    const SosSectionQ29& q = d.section_q29[i];
+    const std::int32_t expected[5] = {q.b0, q.b1, q.b2, -q.a1, -q.a2};
+    for (int k = 0; k < 5; ++k) EXPECT_EQ(c->velocity_sums.section[i][k], expected[k]) << i << " " << k;
+  }
 }
 
 TYPED_TEST(Signals, CoulombViscousWithDeadBand) {
