@@ -48,6 +48,7 @@ struct FrictionConfig {
   using C = typename Arith::Coef;
   FrictionKind kind = FrictionKind::kNone;
   S coulomb_plus{}, coulomb_minus{}, deadband{};
+  S minus_deadband{};  // -deadband, negated once (quantize_friction) rather than every cycle
   C viscous{};
   // LuGre in terms of the bristle force w = sigma0 z (N m), which keeps its resolution in
   // Q20 where z itself (~1e-5 rad) would not: implicit Euler step
@@ -134,6 +135,8 @@ constexpr FrictionConfig<Arith> quantize_friction(const FrictionParameters& p, d
   f.coulomb_plus = Arith::signal(p.coulomb_plus);
   f.coulomb_minus = Arith::signal(p.coulomb_minus);
   f.deadband = Arith::signal(p.deadband);
+  fx::Status ignore{};  // saturates only for a deadband of -2048 rad/s (then every qd above is C+)
+  f.minus_deadband = Arith::neg(f.deadband, ignore);
   f.viscous = Arith::coef(p.viscous);
   if (p.kind == FrictionKind::kLuGre && p.sigma0 > 0) {
     f.t_sigma0 = Arith::coef(t * p.sigma0);

@@ -20,7 +20,7 @@ constexpr typename Arith::Signal coulomb_viscous(const FrictionConfig<Arith>& f,
   typename A::Signal c = A::zero();
   if (A::less(f.deadband, qd)) {
     c = f.coulomb_plus;
-  } else if (A::less(qd, A::neg(f.deadband, st))) {
+  } else if (A::less(qd, f.minus_deadband)) {
     c = f.coulomb_minus;
   }
   return A::add(c, A::scale(qd, f.viscous, st), st);
