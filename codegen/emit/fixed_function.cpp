@@ -206,7 +206,12 @@ std::string fixed_definition(const expr::Graph& g, const fixed::FixedPlan& plan,
      << fixed_signature(f, dof) << " {\n  (void)q_q28;\n";
   if (f.takes_qd) os << "  (void)qd;\n";
   if (f.takes_qdd) os << "  (void)qdd;\n";
-  os << "  std::int32_t t[" << slots_s << "] = {};\n";
+  // Not zeroed: emission is in node order, operands first, so every slot is written before
+  // it is read (and GeneratedBandFixed / FixedModel tests check each function bit for bit
+  // against the plan interpreter, which has no slots). Zeroing it was a memset of the whole
+  // array on every call: 536 bytes for the LWR's observer terms, 270 instructions a cycle
+  // on the M4.
+  os << "  std::int32_t t[" << slots_s << "];\n";
   // Every input is range-checked, also those this function does not read, so that any
   // out-of-range state raises the flag whichever function sees it.
   std::set<int> read_angles, read_plain;

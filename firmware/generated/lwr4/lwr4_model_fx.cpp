@@ -858,7 +858,7 @@ namespace tauguard::generated::lwr4 {
 void observer_terms_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[7], std::int32_t (&out)[21], fx::Status& st) {
   (void)q_q28;
   (void)qd;
-  std::int32_t t[134] = {};
+  std::int32_t t[134];
   (void)fx::clamp_input(q_q28[0], -796464031, 796464031, st);
   out[7] = std::int32_t{0};
   out[20] = std::int32_t{0};
@@ -4912,7 +4912,7 @@ void observer_and_model_terms_fx(const std::int32_t (&q_q28)[7], const std::int3
   (void)q_q28;
   (void)qd;
   (void)qdd;
-  std::int32_t t[201] = {};
+  std::int32_t t[201];
   (void)fx::clamp_input(q_q28[0], -796464031, 796464031, st);
   out[7] = std::int32_t{0};
   out[20] = std::int32_t{0};

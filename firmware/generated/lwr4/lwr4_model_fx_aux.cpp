@@ -382,7 +382,7 @@ namespace tauguard::generated::lwr4 {
 void momentum_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[7], std::int32_t (&out)[7], fx::Status& st) {
   (void)q_q28;
   (void)qd;
-  std::int32_t t[49] = {};
+  std::int32_t t[49];
   (void)fx::clamp_input(q_q28[0], -796464031, 796464031, st);
   t[0] = fx::clamp_input(qd[0], -1030718158, 1030718158, st);
   t[1] = fx::clamp_input(qd[1], -1030718158, 1030718158, st);
@@ -863,7 +863,7 @@ void momentum_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[7], st
 void coriolis_transpose_qd_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[7], std::int32_t (&out)[7], fx::Status& st) {
   (void)q_q28;
   (void)qd;
-  std::int32_t t[124] = {};
+  std::int32_t t[124];
   (void)fx::clamp_input(q_q28[0], -796464031, 796464031, st);
   out[0] = std::int32_t{0};
   t[0] = fx::clamp_input(qd[0], -1030718158, 1030718158, st);
@@ -1086,7 +1086,7 @@ void coriolis_transpose_qd_fx(const std::int32_t (&q_q28)[7], const std::int32_t
 // Operations: 70 add, 107 mul, 0 neg, 0 rescale, 6 sincos; 31 live int32 values at most.
 void gravity_fx(const std::int32_t (&q_q28)[7], std::int32_t (&out)[7], fx::Status& st) {
   (void)q_q28;
-  std::int32_t t[31] = {};
+  std::int32_t t[31];
   (void)fx::clamp_input(q_q28[0], -796464031, 796464031, st);
   out[6] = std::int32_t{0};
   const fx::SinCos sc1 = fx::sincos_q28(fx::clamp_input(q_q28[1], -562209904, 562209904, st));
@@ -2419,7 +2419,7 @@ void gravity_fx(const std::int32_t (&q_q28)[7], std::int32_t (&out)[7], fx::Stat
 // Operations: 514 add, 710 mul, 8 neg, 0 rescale, 6 sincos; 41 live int32 values at most.
 void mass_matrix_fx(const std::int32_t (&q_q28)[7], std::int32_t (&out)[49], fx::Status& st) {
   (void)q_q28;
-  std::int32_t t[41] = {};
+  std::int32_t t[41];
   (void)fx::clamp_input(q_q28[0], -796464031, 796464031, st);
   out[41] = std::int32_t{0};
   out[47] = std::int32_t{0};
@@ -3173,7 +3173,7 @@ void inverse_dynamics_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd
   (void)q_q28;
   (void)qd;
   (void)qdd;
-  std::int32_t t[104] = {};
+  std::int32_t t[104];
   (void)fx::clamp_input(q_q28[0], -796464031, 796464031, st);
   t[0] = fx::clamp_input(qd[0], -1030718158, 1030718158, st);
   t[1] = fx::clamp_input(qd[1], -1030718158, 1030718158, st);
@@ -4676,7 +4676,7 @@ void base_regressor_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[
   (void)q_q28;
   (void)qd;
   (void)qdd;
-  std::int32_t t[98] = {};
+  std::int32_t t[98];
   (void)fx::clamp_input(q_q28[0], -796464031, 796464031, st);
   out[6] = std::int32_t{0};
   out[7] = std::int32_t{0};
@@ -6552,7 +6552,7 @@ void base_regressor_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[
 void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[7], std::int32_t (&out)[336], fx::Status& st) {
   (void)q_q28;
   (void)qd;
-  std::int32_t t[71] = {};
+  std::int32_t t[71];
   (void)fx::clamp_input(q_q28[0], -796464031, 796464031, st);
   out[0] = std::int32_t{0};
   out[1] = std::int32_t{0};
@@ -28843,7 +28843,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
 // Operations: 6195 add, 11029 mul, 1010 neg, 0 rescale, 6 sincos; 339 live int32 values at most.
 void regressor_pieces_fx(const std::int32_t (&q_q28)[7], std::int32_t (&out)[3490], fx::Status& st) {
   (void)q_q28;
-  std::int32_t t[339] = {};
+  std::int32_t t[339];
   (void)fx::clamp_input(q_q28[0], -796464031, 796464031, st);
   out[0] = std::int32_t{536870912};
   out[201] = std::int32_t{536870912};
@@ -31774,7 +31774,7 @@ void model_band_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[7], 
   (void)q_q28;
   (void)qd;
   (void)qdd;
-  std::int32_t t[201] = {};
+  std::int32_t t[201];
   (void)fx::clamp_input(q_q28[0], -796464031, 796464031, st);
   t[0] = fx::clamp_input(qd[0], -1030718158, 1030718158, st);
   t[1] = fx::clamp_input(qd[1], -1030718158, 1030718158, st);

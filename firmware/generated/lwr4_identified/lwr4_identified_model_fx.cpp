@@ -359,7 +359,7 @@ namespace tauguard::generated::lwr4_identified {
 void observer_terms_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[7], std::int32_t (&out)[21], fx::Status& st) {
   (void)q_q28;
   (void)qd;
-  std::int32_t t[63] = {};
+  std::int32_t t[63];
   (void)fx::clamp_input(q_q28[0], -796464031, 796464031, st);
   (void)fx::clamp_input(q_q28[6], -796464031, 796464031, st);
   (void)fx::clamp_input(qd[6], -862055187, 862055187, st);
@@ -2056,7 +2056,7 @@ void observer_and_model_terms_fx(const std::int32_t (&q_q28)[7], const std::int3
   (void)q_q28;
   (void)qd;
   (void)qdd;
-  std::int32_t t[126] = {};
+  std::int32_t t[126];
   (void)fx::clamp_input(q_q28[0], -796464031, 796464031, st);
   (void)fx::clamp_input(q_q28[6], -796464031, 796464031, st);
   (void)fx::clamp_input(qd[6], -862055187, 862055187, st);

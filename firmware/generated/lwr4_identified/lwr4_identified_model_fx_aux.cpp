@@ -174,7 +174,7 @@ namespace tauguard::generated::lwr4_identified {
 void momentum_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[7], std::int32_t (&out)[7], fx::Status& st) {
   (void)q_q28;
   (void)qd;
-  std::int32_t t[33] = {};
+  std::int32_t t[33];
   (void)fx::clamp_input(q_q28[0], -796464031, 796464031, st);
   (void)fx::clamp_input(q_q28[6], -796464031, 796464031, st);
   (void)fx::clamp_input(qd[6], -862055187, 862055187, st);
@@ -404,7 +404,7 @@ void momentum_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[7], st
 void coriolis_transpose_qd_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[7], std::int32_t (&out)[7], fx::Status& st) {
   (void)q_q28;
   (void)qd;
-  std::int32_t t[55] = {};
+  std::int32_t t[55];
   (void)fx::clamp_input(q_q28[0], -796464031, 796464031, st);
   (void)fx::clamp_input(q_q28[6], -796464031, 796464031, st);
   (void)fx::clamp_input(qd[6], -862055187, 862055187, st);
@@ -509,7 +509,7 @@ void coriolis_transpose_qd_fx(const std::int32_t (&q_q28)[7], const std::int32_t
 // Operations: 20 add, 39 mul, 3 neg, 0 rescale, 5 sincos; 19 live int32 values at most.
 void gravity_fx(const std::int32_t (&q_q28)[7], std::int32_t (&out)[7], fx::Status& st) {
   (void)q_q28;
-  std::int32_t t[19] = {};
+  std::int32_t t[19];
   (void)fx::clamp_input(q_q28[0], -796464031, 796464031, st);
   (void)fx::clamp_input(q_q28[6], -796464031, 796464031, st);
   out[6] = std::int32_t{0};
@@ -1045,7 +1045,7 @@ void gravity_fx(const std::int32_t (&q_q28)[7], std::int32_t (&out)[7], fx::Stat
 // Operations: 166 add, 292 mul, 9 neg, 0 rescale, 5 sincos; 28 live int32 values at most.
 void mass_matrix_fx(const std::int32_t (&q_q28)[7], std::int32_t (&out)[49], fx::Status& st) {
   (void)q_q28;
-  std::int32_t t[28] = {};
+  std::int32_t t[28];
   (void)fx::clamp_input(q_q28[0], -796464031, 796464031, st);
   (void)fx::clamp_input(q_q28[6], -796464031, 796464031, st);
   out[6] = std::int32_t{0};
@@ -1430,7 +1430,7 @@ void inverse_dynamics_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd
   (void)q_q28;
   (void)qd;
   (void)qdd;
-  std::int32_t t[74] = {};
+  std::int32_t t[74];
   (void)fx::clamp_input(q_q28[0], -796464031, 796464031, st);
   (void)fx::clamp_input(q_q28[6], -796464031, 796464031, st);
   (void)fx::clamp_input(qd[6], -862055187, 862055187, st);
@@ -2930,7 +2930,7 @@ void base_regressor_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[
   (void)q_q28;
   (void)qd;
   (void)qdd;
-  std::int32_t t[98] = {};
+  std::int32_t t[98];
   (void)fx::clamp_input(q_q28[0], -796464031, 796464031, st);
   out[6] = std::int32_t{0};
   out[7] = std::int32_t{0};
@@ -4806,7 +4806,7 @@ void base_regressor_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[
 void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[7], std::int32_t (&out)[336], fx::Status& st) {
   (void)q_q28;
   (void)qd;
-  std::int32_t t[70] = {};
+  std::int32_t t[70];
   (void)fx::clamp_input(q_q28[0], -796464031, 796464031, st);
   out[0] = std::int32_t{0};
   out[1] = std::int32_t{0};
@@ -27097,7 +27097,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
 // Operations: 6195 add, 11029 mul, 1010 neg, 0 rescale, 6 sincos; 339 live int32 values at most.
 void regressor_pieces_fx(const std::int32_t (&q_q28)[7], std::int32_t (&out)[3490], fx::Status& st) {
   (void)q_q28;
-  std::int32_t t[339] = {};
+  std::int32_t t[339];
   (void)fx::clamp_input(q_q28[0], -796464031, 796464031, st);
   out[0] = std::int32_t{536870912};
   out[201] = std::int32_t{536870912};
@@ -28425,7 +28425,7 @@ void model_band_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[7], 
   (void)q_q28;
   (void)qd;
   (void)qdd;
-  std::int32_t t[102] = {};
+  std::int32_t t[102];
   (void)fx::clamp_input(q_q28[0], -796464031, 796464031, st);
   (void)fx::clamp_input(q_q28[6], -796464031, 796464031, st);
   (void)fx::clamp_input(qd[6], -862055187, 862055187, st);

@@ -310,7 +310,7 @@ namespace tauguard::generated::lwr4_zero_pattern {
 void momentum_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[7], std::int32_t (&out)[7], fx::Status& st) {
   (void)q_q28;
   (void)qd;
-  std::int32_t t[48] = {};
+  std::int32_t t[48];
   (void)fx::clamp_input(q_q28[0], -796464031, 796464031, st);
   t[0] = fx::clamp_input(qd[0], -1030718158, 1030718158, st);
   t[1] = fx::clamp_input(qd[1], -1030718158, 1030718158, st);
@@ -716,7 +716,7 @@ void momentum_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[7], st
 void coriolis_transpose_qd_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[7], std::int32_t (&out)[7], fx::Status& st) {
   (void)q_q28;
   (void)qd;
-  std::int32_t t[93] = {};
+  std::int32_t t[93];
   (void)fx::clamp_input(q_q28[0], -796464031, 796464031, st);
   out[0] = std::int32_t{0};
   t[0] = fx::clamp_input(qd[0], -1030718158, 1030718158, st);
@@ -922,7 +922,7 @@ void coriolis_transpose_qd_fx(const std::int32_t (&q_q28)[7], const std::int32_t
 // Operations: 62 add, 98 mul, 1 neg, 0 rescale, 6 sincos; 31 live int32 values at most.
 void gravity_fx(const std::int32_t (&q_q28)[7], std::int32_t (&out)[7], fx::Status& st) {
   (void)q_q28;
-  std::int32_t t[31] = {};
+  std::int32_t t[31];
   (void)fx::clamp_input(q_q28[0], -796464031, 796464031, st);
   out[6] = std::int32_t{0};
   const fx::SinCos sc1 = fx::sincos_q28(fx::clamp_input(q_q28[1], -562209904, 562209904, st));
@@ -2027,7 +2027,7 @@ void gravity_fx(const std::int32_t (&q_q28)[7], std::int32_t (&out)[7], fx::Stat
 // Operations: 397 add, 602 mul, 9 neg, 0 rescale, 6 sincos; 40 live int32 values at most.
 void mass_matrix_fx(const std::int32_t (&q_q28)[7], std::int32_t (&out)[49], fx::Status& st) {
   (void)q_q28;
-  std::int32_t t[40] = {};
+  std::int32_t t[40];
   (void)fx::clamp_input(q_q28[0], -796464031, 796464031, st);
   out[41] = std::int32_t{0};
   out[47] = std::int32_t{0};
@@ -2648,7 +2648,7 @@ void inverse_dynamics_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd
   (void)q_q28;
   (void)qd;
   (void)qdd;
-  std::int32_t t[104] = {};
+  std::int32_t t[104];
   (void)fx::clamp_input(q_q28[0], -796464031, 796464031, st);
   t[0] = fx::clamp_input(qd[0], -1030718158, 1030718158, st);
   t[1] = fx::clamp_input(qd[1], -1030718158, 1030718158, st);
@@ -3573,7 +3573,7 @@ void base_regressor_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[
   (void)q_q28;
   (void)qd;
   (void)qdd;
-  std::int32_t t[83] = {};
+  std::int32_t t[83];
   (void)fx::clamp_input(q_q28[0], -796464031, 796464031, st);
   out[4] = std::int32_t{0};
   out[25] = std::int32_t{0};
@@ -4652,7 +4652,7 @@ void base_regressor_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[
 void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[7], std::int32_t (&out)[175], fx::Status& st) {
   (void)q_q28;
   (void)qd;
-  std::int32_t t[63] = {};
+  std::int32_t t[63];
   (void)fx::clamp_input(q_q28[0], -796464031, 796464031, st);
   out[0] = std::int32_t{0};
   out[1] = std::int32_t{0};
@@ -17924,7 +17924,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[7], const std::
 // Operations: 3559 add, 6790 mul, 614 neg, 0 rescale, 6 sincos; 277 live int32 values at most.
 void regressor_pieces_fx(const std::int32_t (&q_q28)[7], std::int32_t (&out)[1978], fx::Status& st) {
   (void)q_q28;
-  std::int32_t t[277] = {};
+  std::int32_t t[277];
   (void)fx::clamp_input(q_q28[0], -796464031, 796464031, st);
   out[0] = std::int32_t{536870912};
   out[113] = std::int32_t{536870912};
@@ -20056,7 +20056,7 @@ void model_band_fx(const std::int32_t (&q_q28)[7], const std::int32_t (&qd)[7], 
   (void)q_q28;
   (void)qd;
   (void)qdd;
-  std::int32_t t[143] = {};
+  std::int32_t t[143];
   (void)fx::clamp_input(q_q28[0], -796464031, 796464031, st);
   t[0] = fx::clamp_input(qd[0], -1030718158, 1030718158, st);
   t[1] = fx::clamp_input(qd[1], -1030718158, 1030718158, st);

@@ -315,7 +315,7 @@ namespace tauguard::generated::puma560 {
 void momentum_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd)[6], std::int32_t (&out)[6], fx::Status& st) {
   (void)q_q28;
   (void)qd;
-  std::int32_t t[47] = {};
+  std::int32_t t[47];
   (void)fx::clamp_input(q_q28[0], -749613206, 749613206, st);
   t[0] = fx::clamp_input(qd[0], -805306368, 805306368, st);
   t[1] = fx::clamp_input(qd[1], -805306368, 805306368, st);
@@ -655,7 +655,7 @@ void momentum_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd)[6], st
 void coriolis_transpose_qd_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd)[6], std::int32_t (&out)[6], fx::Status& st) {
   (void)q_q28;
   (void)qd;
-  std::int32_t t[80] = {};
+  std::int32_t t[80];
   (void)fx::clamp_input(q_q28[0], -749613206, 749613206, st);
   out[0] = std::int32_t{0};
   t[0] = fx::clamp_input(qd[0], -805306368, 805306368, st);
@@ -832,7 +832,7 @@ void coriolis_transpose_qd_fx(const std::int32_t (&q_q28)[6], const std::int32_t
 // Operations: 51 add, 85 mul, 1 neg, 0 rescale, 5 sincos; 27 live int32 values at most.
 void gravity_fx(const std::int32_t (&q_q28)[6], std::int32_t (&out)[6], fx::Status& st) {
   (void)q_q28;
-  std::int32_t t[27] = {};
+  std::int32_t t[27];
   (void)fx::clamp_input(q_q28[0], -749613206, 749613206, st);
   out[5] = std::int32_t{0};
   const fx::SinCos sc1 = fx::sincos_q28(fx::clamp_input(q_q28[1], -210828714, 1054143571, st));
@@ -1574,7 +1574,7 @@ void gravity_fx(const std::int32_t (&q_q28)[6], std::int32_t (&out)[6], fx::Stat
 // Operations: 272 add, 396 mul, 1 neg, 0 rescale, 5 sincos; 40 live int32 values at most.
 void mass_matrix_fx(const std::int32_t (&q_q28)[6], std::int32_t (&out)[36], fx::Status& st) {
   (void)q_q28;
-  std::int32_t t[40] = {};
+  std::int32_t t[40];
   (void)fx::clamp_input(q_q28[0], -749613206, 749613206, st);
   out[29] = std::int32_t{0};
   out[34] = std::int32_t{0};
@@ -2165,7 +2165,7 @@ void inverse_dynamics_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd
   (void)q_q28;
   (void)qd;
   (void)qdd;
-  std::int32_t t[93] = {};
+  std::int32_t t[93];
   (void)fx::clamp_input(q_q28[0], -749613206, 749613206, st);
   t[0] = fx::clamp_input(qd[0], -805306368, 805306368, st);
   t[1] = fx::clamp_input(qd[1], -805306368, 805306368, st);
@@ -3457,7 +3457,7 @@ void base_regressor_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd)[
   (void)q_q28;
   (void)qd;
   (void)qdd;
-  std::int32_t t[84] = {};
+  std::int32_t t[84];
   (void)fx::clamp_input(q_q28[0], -749613206, 749613206, st);
   out[13] = std::int32_t{0};
   out[21] = std::int32_t{0};
@@ -4949,7 +4949,7 @@ void base_regressor_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd)[
 void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd)[6], std::int32_t (&out)[240], fx::Status& st) {
   (void)q_q28;
   (void)qd;
-  std::int32_t t[66] = {};
+  std::int32_t t[66];
   (void)fx::clamp_input(q_q28[0], -749613206, 749613206, st);
   out[0] = std::int32_t{0};
   out[1] = std::int32_t{0};
@@ -16005,7 +16005,7 @@ void coriolis_transpose_regressor_fx(const std::int32_t (&q_q28)[6], const std::
 // Operations: 3295 add, 5174 mul, 288 neg, 0 rescale, 5 sincos; 245 live int32 values at most.
 void regressor_pieces_fx(const std::int32_t (&q_q28)[6], std::int32_t (&out)[1981], fx::Status& st) {
   (void)q_q28;
-  std::int32_t t[245] = {};
+  std::int32_t t[245];
   (void)fx::clamp_input(q_q28[0], -749613206, 749613206, st);
   out[0] = std::int32_t{536870912};
   out[147] = std::int32_t{536870912};
@@ -17574,7 +17574,7 @@ void model_band_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd)[6], 
   (void)q_q28;
   (void)qd;
   (void)qdd;
-  std::int32_t t[104] = {};
+  std::int32_t t[104];
   (void)fx::clamp_input(q_q28[0], -749613206, 749613206, st);
   t[0] = fx::clamp_input(qd[0], -805306368, 805306368, st);
   t[1] = fx::clamp_input(qd[1], -805306368, 805306368, st);

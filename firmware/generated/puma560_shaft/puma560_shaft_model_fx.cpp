@@ -639,7 +639,7 @@ namespace tauguard::generated::puma560_shaft {
 void observer_terms_fx(const std::int32_t (&q_q28)[6], const std::int32_t (&qd)[6], std::int32_t (&out)[18], fx::Status& st) {
   (void)q_q28;
   (void)qd;
-  std::int32_t t[99] = {};
+  std::int32_t t[99];
   (void)fx::clamp_input(q_q28[0], -749613206, 749613206, st);
   out[6] = std::int32_t{0};
   out[17] = std::int32_t{0};
@@ -3077,7 +3077,7 @@ void observer_and_model_terms_fx(const std::int32_t (&q_q28)[6], const std::int3
   (void)q_q28;
   (void)qd;
   (void)qdd;
-  std::int32_t t[140] = {};
+  std::int32_t t[140];
   (void)fx::clamp_input(q_q28[0], -749613206, 749613206, st);
   out[6] = std::int32_t{0};
   out[17] = std::int32_t{0};
