@@ -269,7 +269,7 @@ class Detector {
     // Per joint, the crossed bits of all six families, then the families enabled on the
     // joint kept (a disabled family's bits are 0). Every band is computed every cycle, so
     // testing a disabled one is harmless, and one mask per joint costs less than a test
-    // of the enabled flags per family: the loop has no branch.
+    // of the enabled flags per family: no branch per family.
     std::uint8_t contact[N] = {};
     for (int j = 0; j < N; ++j) {
       unsigned bits = 0;

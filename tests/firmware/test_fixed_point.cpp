@@ -445,3 +445,31 @@ TEST(FixedPoint, DetectorSumsSaturateLikeTheInt64Sum) {
   }
   EXPECT_GT(clamped, 1000);  // both outcomes were exercised
 }
+
+// The lags' weights (FixedArith::Weight, Q32): weight() rounds w 2^32 (1/2 is one unit
+// below), and weigh(a, w) is a w rounded to Q20, ties up, against __int128 on random values
+// and on the edges (a = INT32_MIN or INT32_MAX, w at its largest), with no saturation.
+TEST(FixedPoint, WeightsAreQ32AndWeighRoundsTheHighWord) {
+  using A = tauguard::detector::FixedArith;
+  EXPECT_EQ(A::weight(0.0).raw, 0);
+  EXPECT_EQ(A::weight(0.25).raw, 1 << 30);
+  EXPECT_EQ(A::weight(0.0125).raw, static_cast<std::int32_t>(std::llround(0.0125 * 4294967296.0)));
+  EXPECT_EQ(A::weight(0.5).raw, kMax);
+  std::mt19937_64 rng(11);
+  std::uniform_int_distribution<std::int32_t> any(INT32_MIN, INT32_MAX), weight(0, INT32_MAX);
+  std::vector<std::int32_t> signals = {kMin, kMin + 1, -1, 0, 1, kMax};
+  std::vector<std::int32_t> weights = {0, 1, 1 << 30, kMax};
+  for (int i = 0; i < 3000; ++i) signals.push_back(any(rng) >> (rng() % 24));
+  for (int i = 0; i < 300; ++i) weights.push_back(weight(rng) >> (rng() % 24));
+  int ties = 0;
+  for (const std::int32_t a : signals) {
+    for (const std::int32_t w : weights) {
+      const __int128 p = static_cast<__int128>(a) * w;
+      const __int128 q = p + (static_cast<__int128>(1) << 31);
+      const auto expect = static_cast<std::int32_t>(q >= 0 ? q >> 32 : -((-q + (static_cast<__int128>(1) << 32) - 1) >> 32));
+      ASSERT_EQ(A::weigh({a}, {w}).raw, expect) << a << " * " << w;
+      ties += (p & 0xFFFFFFFF) == 0x80000000;
+    }
+  }
+  EXPECT_GT(ties, 0);  // ties were exercised (a = INT32_MIN with w = 1 is one)
+}
