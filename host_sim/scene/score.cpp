@@ -16,7 +16,9 @@ const char* column_name(int column) {
 
 Scorer::Scorer(int dof, double sample_time_s, double grace_s, std::uint8_t enabled_mask)
     : dof_(dof), sample_time_(sample_time_s), grace_(grace_s), enabled_(enabled_mask) {
-  if (dof < 1 || dof > 8) throw std::invalid_argument("Scorer: dof " + std::to_string(dof) + " outside 1..8");
+  if (dof < 1 || dof > kMaxScoredJoints) {
+    throw std::invalid_argument("Scorer: dof " + std::to_string(dof) + " outside 1.." + std::to_string(kMaxScoredJoints));
+  }
   if (!(sample_time_s > 0)) throw std::invalid_argument("Scorer: sample time must be positive");
   if (!(grace_s >= 0)) throw std::invalid_argument("Scorer: grace time must be >= 0");
   watched_.fill((1u << dof) - 1u);
@@ -34,27 +36,26 @@ void Scorer::watch(int family, std::uint32_t joint_bits) {
 }
 
 void Scorer::cycle(double t, const std::uint8_t* crossed, bool decision, int decision_joint) {
-  Cycle c{cycles_, t, 0, {}};
+  Cycle c{cycles_, t, 0, {}, {}};
   for (int col = 0; col < kScoredColumns; ++col) c.distal[col] = -1;
   for (int j = 0; j < dof_; ++j) {
     c.any = static_cast<std::uint8_t>(c.any | crossed[j]);
     for (int f = 0; f < kCombinedColumn; ++f) {
-      if (crossed[j] & (1u << f)) c.distal[f] = static_cast<std::int8_t>(j);
+      if (crossed[j] & (1u << f)) {
+        c.distal[f] = static_cast<std::int8_t>(j);
+        c.joints[f] = static_cast<std::uint8_t>(c.joints[f] | (1u << j));
+      }
     }
   }
   if (decision) {
     c.any = static_cast<std::uint8_t>(c.any | (1u << kCombinedColumn));
     c.distal[kCombinedColumn] = static_cast<std::int8_t>(decision_joint);
+    if (decision_joint >= 0 && decision_joint < dof_) c.joints[kCombinedColumn] = static_cast<std::uint8_t>(1u << decision_joint);
   }
   if (c.any != 0) crossing_cycles_.push_back(c);
   ++cycles_;
   last_t_ = t;
 }
-
-namespace {
-
-
-}  // namespace
 
 ScoreResult Scorer::finish(std::vector<CollisionEvent> events) const {
   ScoreResult out;
@@ -112,6 +113,9 @@ ScoreResult Scorer::finish(std::vector<CollisionEvent> events) const {
       if (episode_start) began_inside = inside;
       if (!inside && (episode_start || (previous_inside && began_inside))) {
         ++s.false_alarms;
+        for (int j = 0; j < dof_; ++j) {
+          if (c.joints[col] & (1u << j)) ++s.false_alarm_joints[static_cast<std::size_t>(j)];
+        }
         began_inside = false;  // counted once, however many windows it crosses later
       }
       previous_inside = inside;
@@ -163,6 +167,9 @@ ScoreResult merge_scores(const std::vector<ScoreResult>& runs) {
       res.insert(res.end(), r.results[c].begin(), r.results[c].end());
       out.summary[c].enabled = out.summary[c].enabled || r.summary[c].enabled;
       out.summary[c].false_alarms += r.summary[c].false_alarms;
+      for (std::size_t j = 0; j < out.summary[c].false_alarm_joints.size(); ++j) {
+        out.summary[c].false_alarm_joints[j] += r.summary[c].false_alarm_joints[j];
+      }
     }
   }
   summarize(out);

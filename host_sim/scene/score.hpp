@@ -19,7 +19,8 @@
 //   detected it.
 // - A false alarm is an episode that begins outside every window, or one that began in a
 //   window and outlasts it (counted once). Its rate is per hour of collision-free time
-//   (the total minus the windows).
+//   (the total minus the windows). Its joints are those crossing in the cycle that makes it
+//   one (its first cycle, or its first cycle past the window).
 #pragma once
 
 #include <array>
@@ -34,6 +35,7 @@ namespace tauguard::sim {
 // decision of the detector's combination rule.
 inline constexpr int kScoredColumns = 7;
 inline constexpr int kCombinedColumn = 6;
+inline constexpr int kMaxScoredJoints = 8;
 const char* column_name(int column);  // "constant", ..., "time_variant", "decision"
 
 struct CollisionEvent {
@@ -55,6 +57,9 @@ struct EventResult {
 struct ColumnSummary {
   bool enabled = false;  // the family is enabled on some joint (the decision always is)
   int detected = 0, missed = 0, false_alarms = 0;
+  // Per joint (index j: joint j + 1), the false alarms in which it crossed: a false alarm
+  // whose cycle has two joints crossing counts on both (the decision's: its candidate joint).
+  std::array<int, kMaxScoredJoints> false_alarm_joints{};
   double false_alarms_per_hour = 0;
   std::optional<double> delay_min_s, delay_median_s, delay_max_s;
   int isolated = 0;  // detections whose candidate joint is the struck link
@@ -95,6 +100,7 @@ class Scorer {
     double t;
     std::uint8_t any;             // family bits crossed on any joint, bit 6: decision
     std::int8_t distal[kScoredColumns];  // most distal crossing joint per column, -1 none
+    std::uint8_t joints[kScoredColumns];  // the joints crossing per column (bit j: joint j + 1)
   };
   // Only cycles where something crosses are kept, plus the count of all cycles, so a
   // collision-free hour costs nothing.

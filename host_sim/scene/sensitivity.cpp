@@ -101,6 +101,8 @@ SensitivityResult analyse_sensitivity(const ScoreResult& score, const Sensitivit
     f.false_alarms_per_hour = m.false_alarms_per_hour;
     f.false_alarms_collision_free = free_runs ? free_runs->summary[static_cast<std::size_t>(c)].false_alarms : m.false_alarms;
     f.false_alarms_with_collisions = m.false_alarms - (free_runs ? f.false_alarms_collision_free : 0);
+    f.false_alarm_joints_collision_free =
+        free_runs ? free_runs->summary[static_cast<std::size_t>(c)].false_alarm_joints : m.false_alarm_joints;
     std::vector<Sample> samples;
     for (std::size_t e = 0; e < score.events.size(); ++e) {
       samples.push_back({score.events[e].peak_joint_torque_Nm, results[e].detected, results[e].delay_s});
@@ -195,6 +197,27 @@ std::string sensitivity_markdown(const ReportHeader& h, const SensitivityResult&
                                          : std::string("-"))
       << " | " << ms(f.median_delay_tail_s) << " | " << ms(f.median_delay_s) << " | " << ratio(f, constant) << " | "
       << ratio(f, constant_s) << " |\n";
+  }
+
+  // Where the false alarms that rule a family out were: the joints crossing in the cycle
+  // that made each one a false alarm.
+  bool any_false_alarm = false;
+  for (const FamilySensitivity& f : r.families) any_false_alarm = any_false_alarm || f.false_alarms_collision_free > 0;
+  if (any_false_alarm) {
+    s << "\nFalse alarms " << (r.free_runs_given ? "in the collision-free runs " : "")
+      << "by joint (a false alarm counts on every joint crossing in the cycle that makes it one):";
+    for (const FamilySensitivity& f : r.families) {
+      if (f.false_alarms_collision_free == 0) continue;
+      s << " " << column_name(f.column) << ":";
+      const char* sep = " ";
+      for (std::size_t j = 0; j < f.false_alarm_joints_collision_free.size(); ++j) {
+        if (f.false_alarm_joints_collision_free[j] == 0) continue;
+        s << sep << "joint " << (j + 1) << " " << f.false_alarm_joints_collision_free[j];
+        sep = ", ";
+      }
+      s << ";";
+    }
+    s << "\n";
   }
 
   // The bins, one column each; the first family's bins name them (all families share them).

@@ -20,6 +20,7 @@
 //   include the arm's recovery after a collision, which the 1 s grace does not always cover.
 #pragma once
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -49,6 +50,9 @@ struct FamilySensitivity {
   double false_alarms_per_hour = 0;
   int false_alarms_collision_free = 0;  // in the collision-free runs (= false_alarms without them)
   int false_alarms_with_collisions = 0; // the rest: in the runs with collisions
+  // The collision-free runs' false alarms per joint (index j: joint j + 1; ColumnSummary::
+  // false_alarm_joints: a false alarm counts on every joint crossing in its cycle).
+  std::array<int, kMaxScoredJoints> false_alarm_joints_collision_free{};
   std::optional<double> t95_ignoring_false_alarms_Nm;
   std::optional<double> t95_Nm;  // only with zero false alarms
   int tail_collisions = 0, tail_detected = 0;  // at or above T95 (ignoring false alarms)

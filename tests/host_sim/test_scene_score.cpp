@@ -2,6 +2,7 @@
 // delays, false alarms and isolation are known.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -84,6 +85,29 @@ TEST(SceneScore, FalseAlarmsCountEpisodesOutsideWindowsPerHourOfCollisionFreeTim
   EXPECT_NEAR(r.collision_free_s, 10.0 - 2 * 0.2, 1e-9);
   EXPECT_NEAR(tv.false_alarms_per_hour, 3 * 3600.0 / r.collision_free_s, 1e-9);
   EXPECT_EQ(r.summary[0].false_alarms, 0);
+  // Their joints: 1, 3, and 1 again (the episode that outlasts its window, in its first
+  // cycle past it); the decision's are its candidate joints, the same here.
+  const std::array<int, kMaxScoredJoints> joints = {2, 0, 1, 0, 0, 0, 0, 0};
+  EXPECT_EQ(tv.false_alarm_joints, joints);
+  EXPECT_EQ(r.summary[kCombinedColumn].false_alarm_joints, joints);
+  EXPECT_EQ(r.summary[0].false_alarm_joints, (std::array<int, kMaxScoredJoints>{}));
+}
+
+// A false alarm counts on every joint crossing in the cycle that makes it one (not on a
+// joint that joins the episode later), and merged runs add them up.
+TEST(SceneScore, FalseAlarmJointsAreThoseCrossingWhenItBecomesOne) {
+  const auto crossing = [](int k, std::uint8_t* c) {
+    if (k >= 100 && k < 200) c[1] |= kConst;
+    if (k >= 100 && k < 200) c[2] |= kConst;
+    if (k >= 150 && k < 200) c[0] |= kConst;  // joins the episode later
+  };
+  const auto r = run(1000, crossing, {});
+  EXPECT_EQ(r.summary[0].false_alarms, 1);
+  EXPECT_EQ(r.summary[0].false_alarm_joints, (std::array<int, kMaxScoredJoints>{0, 1, 1, 0, 0, 0, 0, 0}));
+  EXPECT_EQ(r.summary[kCombinedColumn].false_alarm_joints, (std::array<int, kMaxScoredJoints>{0, 0, 1, 0, 0, 0, 0, 0}));
+  const auto merged = merge_scores({r, r, r});
+  EXPECT_EQ(merged.summary[0].false_alarms, 3);
+  EXPECT_EQ(merged.summary[0].false_alarm_joints, (std::array<int, kMaxScoredJoints>{0, 3, 3, 0, 0, 0, 0, 0}));
 }
 
 // A family already in alarm when a contact starts has not detected it: the alarm began

@@ -127,6 +127,7 @@ TEST(Sensitivity, CollisionFreeRunsDecideTheFalseAlarmRule) {
   free.duration_s = 3600;
   free.summary[kConstant].false_alarms = 0;
   free.summary[kTimeVariant].false_alarms = 2;
+  free.summary[kTimeVariant].false_alarm_joints = {0, 0, 0, 0, 1, 0, 2, 0};  // one crossed two joints
   const SensitivityResult r = analyse_sensitivity(s, {}, &free);
   const FamilySensitivity& k = family(r, "constant");
   EXPECT_TRUE(k.t95_Nm.has_value());
@@ -136,6 +137,14 @@ TEST(Sensitivity, CollisionFreeRunsDecideTheFalseAlarmRule) {
   EXPECT_FALSE(tv.t95_Nm.has_value());
   EXPECT_EQ(tv.false_alarms_collision_free, 2);
   EXPECT_EQ(tv.false_alarms_with_collisions, 0);
+  // Where they were, in the table's text.
+  EXPECT_EQ(tv.false_alarm_joints_collision_free[6], 2);
+  const std::string md = sensitivity_markdown({"x", "x.yaml", "lwr4", 1, "fixed"}, r);
+  EXPECT_NE(md.find("by joint (a false alarm counts on every joint crossing in the cycle that makes it one): "
+                    "time_variant: joint 5 1, joint 7 2;"),
+            std::string::npos)
+      << md;
+  EXPECT_EQ(md.find("constant: joint"), std::string::npos) << md;  // none of its own
   // Without them every false alarm counts.
   EXPECT_FALSE(family(analyse_sensitivity(s, {}), "constant").t95_Nm.has_value());
   // Collision-free runs with collisions are a caller's mistake.
