@@ -158,11 +158,10 @@ constexpr std::int64_t widening_product(std::int32_t a, std::int32_t b) {
   return saturate(round_shift(p, shift), st);
 }
 
-
 // a (format fa) * b (format fb) in format fo; fa + fb - fo > -32. The same value as
 // mul_dyn_exact, bit for bit; the detector's products shift by a coefficient's run-time
 // format, and two short forms cover nearly all of them:
-//   shift 33..62 (a coefficient below 1/4 times a Q20 signal: lag weights): the result is
+//   shift 33..62 (a coefficient below 1/4 in magnitude times a Q20 signal): the result is
 //     in the high word; with t = floor(p / 2^(shift-1)), round(p / 2^shift) (ties up) is
 //     floor((t + 1) / 2), and |t| <= 2^30, so t + 1 cannot overflow.
 //   shift 1..32: a is shifted left by m = 32 - shift first, when that is exact (the test
