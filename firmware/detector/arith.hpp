@@ -132,8 +132,7 @@ struct FixedArith {
   // a w rounded (ties up): the high word of a w 2^32 plus bit 31 of its low word. |a w| <
   // 2^30, so it can neither saturate nor overflow.
   static constexpr Signal weigh(Signal a, Weight w) {
-    const std::int64_t p = fx::widening_product(a.raw, w.raw);
-    return {static_cast<std::int32_t>(static_cast<std::uint32_t>(p >> 32) + (static_cast<std::uint32_t>(p) >> 31))};
+    return {fx::round_high_word(fx::widening_product(a.raw, w.raw))};
   }
   static constexpr Signal mul(Signal a, Signal b, fx::Status& st) {
     return {fx::mul_dyn(a.raw, b.raw, kSignalFrac, kSignalFrac, kSignalFrac, st)};

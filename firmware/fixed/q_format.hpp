@@ -112,6 +112,12 @@ constexpr std::int64_t widening_product(std::int32_t a, std::int32_t b) {
   return static_cast<std::int64_t>(a) * b;
 }
 
+// p / 2^32 rounded (ties up) for |p| <= 2^62: the high word plus bit 31 of the low word, in
+// 32-bit arithmetic (an ADD with a shifted operand on a Cortex-M); it always fits.
+constexpr std::int32_t round_high_word(std::int64_t p) {
+  return static_cast<std::int32_t>(static_cast<std::uint32_t>(p >> 32) + (static_cast<std::uint32_t>(p) >> 31));
+}
+
 // a (format fa) * b (format fb) in format fo, rounded and saturated, for any shift =
 // fa + fb - fo > -32, in 32-bit shifts only (a 64-bit shift by a run-time amount is long
 // on a 32-bit core): floor(p / 2^shift) plus the first bit shifted out, which is
@@ -133,7 +139,7 @@ constexpr std::int64_t widening_product(std::int32_t a, std::int32_t b) {
     // exactly (both operands INT32_MIN) at shift 31, the one case whose high word reaches 2^30.
     const auto lo = static_cast<std::uint32_t>(p);
     const auto hi = static_cast<std::int32_t>(p >> 32);
-    if (shift == 32) return static_cast<std::int32_t>(static_cast<std::uint32_t>(hi) + (lo >> 31));
+    if (shift == 32) return round_high_word(p);
     if (hi >= (std::int32_t{1} << 30)) [[unlikely]] {
       st.saturated = true;
       return kMax;
@@ -179,8 +185,7 @@ constexpr std::int32_t mul_dyn(std::int32_t a, std::int32_t b, int fa, int fb, i
     const int m = 32 - shift;
     const auto scaled = static_cast<std::int32_t>(static_cast<std::uint32_t>(a) << m);
     if ((scaled >> m) == a) [[likely]] {
-      const std::int64_t p = widening_product(scaled, b);
-      return static_cast<std::int32_t>(static_cast<std::uint32_t>(p >> 32) + (static_cast<std::uint32_t>(p) >> 31));
+      return round_high_word(widening_product(scaled, b));
     }
   }
   return mul_dyn_exact(a, b, fa, fb, fo, st);
