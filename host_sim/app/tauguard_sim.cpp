@@ -61,6 +61,12 @@ Options:
   --no-plots        do not draw the PNGs (gnuplot is then not needed)
   --quiet           no progress line, only the file list
   --jobs N          campaigns: runs in parallel (default: one per hardware thread)
+  --run K           campaigns: run only run K (1-based: the runs with collisions first, then
+                    the collision-free ones) with the motion, collisions and seeds it has in
+                    the whole campaign, and report it as a scene: its tables, trace and
+                    plots under the name <campaign>-run<K> (a collision's row in the
+                    campaign's events table is in run ceil(collision / collisions_per_run));
+                    --log FILE then logs that run
   --sensitivity     campaigns: also the sensitivity table (docs/sensitivity.md): per family
                     the detection rate and median delay per bin of true peak joint torque,
                     and T95, the smallest peak joint torque T such that at least 95 % of the
@@ -139,10 +145,42 @@ std::vector<std::string> write_tables(const std::string& out_dir, const tauguard
   return files;
 }
 
+// A scene's run (or one run of a campaign, --run): its tables, plots and summary lines.
+int report_scene_run(const tauguard::sim::SceneSpec& scene, tauguard::sim::RunResult run, const std::string& out_dir,
+                     const tauguard::sim::RunOptions& opt, bool plots, bool quiet) {
+  using namespace tauguard::sim;
+  const ReportHeader header{scene.name, scene.file, run.robot, scene.seed, opt.fixed_point ? "fixed" : "double"};
+  const std::string md = results_markdown(header, run.score);
+  std::vector<std::string> files = write_tables(out_dir, header, run.score, md);
+  if (plots) {
+    run.plot.out_dir = out_dir;
+    run.plot.scene = scene.name;
+    for (const auto& png : write_plots(run.plot, run.trace, run.score)) files.push_back(png);
+  }
+  if (!quiet) std::fputs(md.c_str(), stdout);
+  std::printf("\n%s: %.1f s simulated in %.2f s wall: %.1f times real time (%llu cycles%s)\n", scene.name.c_str(),
+              run.simulated_s, run.wall_s, run.wall_s > 0 ? run.simulated_s / run.wall_s : 0.0,
+              static_cast<unsigned long long>(run.cycles), opt.fixed_point ? ", fixed-point detector" : ", double detector");
+  if (run.faults_seen != 0) {
+    std::printf("detector faults seen: bits 0x%02x in %llu cycles (docs/detector.md lists the codes)\n",
+                run.faults_seen, static_cast<unsigned long long>(run.fault_cycles));
+  }
+  if (opt.bus == SensorBus::kCan) {
+    std::printf("over the CAN bus: %llu joint frames, %llu cycles with a receiver fault code\n",
+                static_cast<unsigned long long>(run.can_frames), static_cast<unsigned long long>(run.can_fault_cycles));
+  }
+  if (run.reacted) std::printf("reaction '%s' at %.3f s\n", (opt.reaction.empty() ? scene.reaction : opt.reaction).c_str(), run.reaction_time_s);
+  std::printf("peak contact force: %.1f N\n", run.peak_contact_force_N);
+  std::printf("results:\n");
+  for (const auto& f : files) std::printf("  %s\n", f.c_str());
+  if (!opt.log_file.empty()) std::printf("log: %s\n", opt.log_file.c_str());
+  return 0;
+}
+
 int run_campaign_command(const std::string& path, std::string out_dir, tauguard::sim::RunOptions opt,
                          std::optional<unsigned long long> seed, int jobs, bool quiet, const std::string& calibration,
                          const std::string& detector_model,
-                         const std::optional<tauguard::sim::SensitivityOptions>& sensitivity) {
+                         const std::optional<tauguard::sim::SensitivityOptions>& sensitivity, int run_k, bool plots) {
   using namespace tauguard::sim;
   CampaignSpec campaign;
   try {
@@ -155,6 +193,15 @@ int run_campaign_command(const std::string& path, std::string out_dir, tauguard:
     return 2;
   }
   if (out_dir.empty()) out_dir = "sim-results/" + campaign.name;
+  if (run_k > 0) {
+    // One run as a scene: its trace and plots, and --log writes its own log file.
+    return with_exit_status([&] {
+      const std::vector<CampaignRun> runs = campaign_runs(campaign);
+      RunResult run = run_campaign_run(campaign, run_k, opt);
+      std::filesystem::create_directories(out_dir);
+      return report_scene_run(runs[static_cast<std::size_t>(run_k - 1)].scene, std::move(run), out_dir, opt, plots, quiet);
+    });
+  }
   return with_exit_status([&] {
     std::filesystem::create_directories(out_dir);
     const std::string log_dir = opt.log_file;
@@ -243,6 +290,7 @@ int main(int argc, char** argv) {
   bool plots = true, quiet = false;
   int jobs = 0;
   int can_faults = 0;
+  int run_k = 0;  // --run: one run of a campaign
   unsigned long long fault_seed = 1;
   std::optional<unsigned long long> seed;
   bool sensitivity = false, sensitivity_options_given = false;
@@ -273,6 +321,8 @@ int main(int argc, char** argv) {
         }
       } else if (a == "--jobs") {
         jobs = static_cast<int>(whole_number(a, value("--jobs"), 1, 4096));
+      } else if (a == "--run") {
+        run_k = static_cast<int>(whole_number(a, value("--run"), 1, 1000000));
       } else if (a == "--calibration") {
         calibration = value("--calibration");
       } else if (a == "--detector-model") {
@@ -359,9 +409,11 @@ int main(int argc, char** argv) {
     if (can_faults > 0) return usage_error("--can-faults is for scenes, not campaign files");
     std::optional<SensitivityOptions> sens;
     if (sensitivity) sens = sensitivity_options;
-    return run_campaign_command(scene_path, out_dir, opt, seed, jobs, quiet, calibration, detector_model, sens);
+    if (run_k > 0 && sensitivity) return usage_error("--run and --sensitivity: the sensitivity table needs the whole campaign");
+    return run_campaign_command(scene_path, out_dir, opt, seed, jobs, quiet, calibration, detector_model, sens, run_k, plots);
   }
   if (sensitivity) return usage_error("--sensitivity is for campaign files: '" + scene_path + "' is a scene");
+  if (run_k > 0) return usage_error("--run is for campaign files: '" + scene_path + "' is a scene");
 
   SceneSpec scene;
   try {
@@ -380,32 +432,6 @@ int main(int argc, char** argv) {
   }
   return with_exit_status([&] {
     std::filesystem::create_directories(out_dir);
-    RunResult run = run_scene(scene, opt);
-    const ReportHeader header{scene.name, scene.file, run.robot, scene.seed, opt.fixed_point ? "fixed" : "double"};
-    const std::string md = results_markdown(header, run.score);
-    std::vector<std::string> files = write_tables(out_dir, header, run.score, md);
-    if (plots) {
-      run.plot.out_dir = out_dir;
-      run.plot.scene = scene.name;
-      for (const auto& png : write_plots(run.plot, run.trace, run.score)) files.push_back(png);
-    }
-    if (!quiet) std::fputs(md.c_str(), stdout);
-    std::printf("\n%s: %.1f s simulated in %.2f s wall: %.1f times real time (%llu cycles%s)\n", scene.name.c_str(),
-                run.simulated_s, run.wall_s, run.wall_s > 0 ? run.simulated_s / run.wall_s : 0.0,
-                static_cast<unsigned long long>(run.cycles), opt.fixed_point ? ", fixed-point detector" : ", double detector");
-    if (run.faults_seen != 0) {
-      std::printf("detector faults seen: bits 0x%02x in %llu cycles (docs/detector.md lists the codes)\n",
-                  run.faults_seen, static_cast<unsigned long long>(run.fault_cycles));
-    }
-    if (opt.bus == SensorBus::kCan) {
-      std::printf("over the CAN bus: %llu joint frames, %llu cycles with a receiver fault code\n",
-                  static_cast<unsigned long long>(run.can_frames), static_cast<unsigned long long>(run.can_fault_cycles));
-    }
-    if (run.reacted) std::printf("reaction '%s' at %.3f s\n", (opt.reaction.empty() ? scene.reaction : opt.reaction).c_str(), run.reaction_time_s);
-    std::printf("peak contact force: %.1f N\n", run.peak_contact_force_N);
-    std::printf("results:\n");
-    for (const auto& f : files) std::printf("  %s\n", f.c_str());
-    if (!opt.log_file.empty()) std::printf("log: %s\n", opt.log_file.c_str());
-    return 0;
+    return report_scene_run(scene, run_scene(scene, opt), out_dir, opt, plots, quiet);
   });
 }

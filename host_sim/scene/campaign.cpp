@@ -175,6 +175,36 @@ std::string free_run_log_path(const std::string& dir, const CampaignRun& run) {
   return (std::filesystem::path(dir) / (run.scene.name + ".csv")).string();
 }
 
+namespace {
+
+// One run: its random motion drawn from the run's motion seed, then the scene.
+RunResult run_one(const CampaignSpec& c, const CampaignRun& run, const std::vector<robot::JointLimits>& limits,
+                  RunOptions o) {
+  RandomQuinticOptions m;
+  m.seed = run.motion_seed;
+  m.duration = c.run_duration_s;
+  for (int j : c.moving_joints) m.moving_joints.push_back(j - 1);
+  m.margin = c.margin_rad;
+  m.speed_fraction = c.speed_fraction;
+  m.min_segment = c.min_segment_s;
+  const RandomQuinticTrajectory motion(limits, m);
+  o.trajectory = &motion;
+  return run_scene(run.scene, o);
+}
+
+}  // namespace
+
+RunResult run_campaign_run(const CampaignSpec& c, int k, const RunOptions& options) {
+  const std::vector<CampaignRun> runs = campaign_runs(c);
+  if (k < 1 || k > static_cast<int>(runs.size())) {
+    throw SceneError(c.file + ": no run " + std::to_string(k) + ": the campaign has runs 1.." + std::to_string(runs.size()) +
+                     " (" + std::to_string(c.runs) + " with collisions, then " + std::to_string(c.collision_free_runs) +
+                     " collision-free)");
+  }
+  const robot::RobotDescription nominal = robot::load(c.base.robot_file);
+  return run_one(c, runs[static_cast<std::size_t>(k - 1)], joint_limits(nominal), options);
+}
+
 CampaignResult run_campaign(const CampaignSpec& c, const RunOptions& options, int jobs,
                             const std::function<void(int, int, double, double)>& progress,
                             const std::string& free_run_log_dir) {
@@ -200,21 +230,12 @@ CampaignResult run_campaign(const CampaignSpec& c, const RunOptions& options, in
       const std::size_t i = next++;
       if (i >= runs.size()) return;
       try {
-        RandomQuinticOptions m;
-        m.seed = runs[i].motion_seed;
-        m.duration = c.run_duration_s;
-        for (int j : c.moving_joints) m.moving_joints.push_back(j - 1);
-        m.margin = c.margin_rad;
-        m.speed_fraction = c.speed_fraction;
-        m.min_segment = c.min_segment_s;
-        const RandomQuinticTrajectory motion(limits, m);
         RunOptions o = options;
-        o.trajectory = &motion;
         o.progress = false;
         o.record_trace = false;
         o.log_file.clear();
         if (!free_run_log_dir.empty() && runs[i].scene.collisions.empty()) o.log_file = free_run_log_path(free_run_log_dir, runs[i]);
-        const RunResult r = run_scene(runs[i].scene, o);
+        const RunResult r = run_one(c, runs[i], limits, o);
         std::lock_guard<std::mutex> lock(mu);
         out.runs[i] = r.score;
         faults[i] = r.faults_seen;

@@ -69,6 +69,12 @@ struct CampaignResult {
 CampaignResult run_campaign(const CampaignSpec& campaign, const RunOptions& options, int jobs,
                             const std::function<void(int done, int total, double simulated_s, double wall_s)>& progress,
                             const std::string& free_run_log_dir = "");
+// Run k (1-based, in the order of campaign_runs: the runs with collisions first) alone, with
+// the motion, collisions and seeds it has in the whole campaign, so that one collision of a
+// campaign can be looked at with its trace and plots. Its score is the one run_campaign
+// gives that run. Throws SceneError naming the range when k is not a run of the campaign.
+RunResult run_campaign_run(const CampaignSpec& campaign, int k, const RunOptions& options);
+
 // The log file of a collision-free run under free_run_log_dir.
 std::string free_run_log_path(const std::string& dir, const CampaignRun& run);
 

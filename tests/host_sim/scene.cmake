@@ -44,6 +44,23 @@ target_link_libraries(test_scene_sensitivity PRIVATE tauguard_sim_scene)
 add_test(NAME sensitivity_chain_short
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sensitivity_chain_test.sh ${PROJECT_BINARY_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/sensitivity_chain)
+# One run of a campaign as a scene (--run): its plots written; a run the campaign does not
+# have, and --run on a scene, refused.
+add_test(NAME sim_campaign_one_run
+         COMMAND $<TARGET_FILE:tauguard-sim> tests/host_sim/data/sensitivity-ci.yaml --run 2 --quiet
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/sim_campaign_one_run
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(sim_campaign_one_run PROPERTIES PASS_REGULAR_EXPRESSION "sensitivity-ci-run2_constant.png")
+add_test(NAME sim_campaign_run_out_of_range
+         COMMAND $<TARGET_FILE:tauguard-sim> tests/host_sim/data/sensitivity-ci.yaml --run 4 --quiet
+                 --out ${CMAKE_CURRENT_BINARY_DIR}/sim_campaign_run_out_of_range
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(sim_campaign_run_out_of_range PROPERTIES
+                     PASS_REGULAR_EXPRESSION "no run 4: the campaign has runs 1..3 \\(2 with collisions, then 1 collision-free\\)")
+add_test(NAME sim_run_needs_campaign
+         COMMAND $<TARGET_FILE:tauguard-sim> host_sim/scenes/ci-short-lwr.yaml --run 1
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(sim_run_needs_campaign PROPERTIES PASS_REGULAR_EXPRESSION "--run is for campaign files")
 add_test(NAME sim_sensitivity_needs_campaign
          COMMAND $<TARGET_FILE:tauguard-sim> host_sim/scenes/ci-short-lwr.yaml --sensitivity
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -327,6 +327,36 @@ TEST(SceneRun, CampaignIsTheSumOfItsRunsWhateverTheThreads) {
     EXPECT_EQ(one.score.summary[col].false_alarms, two.score.summary[col].false_alarms) << column_name(col);
     EXPECT_EQ(one.score.summary[col].delay_median_s, two.score.summary[col].delay_median_s) << column_name(col);
   }
+  // One run alone (tauguard-sim --run) is that run of the campaign: the same collisions, the
+  // same detections and delays, and the same false alarms; with its trace.
+  for (int k : {2, 3}) {
+    RunOptions o = quiet();
+    o.record_trace = true;
+    const RunResult alone = run_campaign_run(c, k, o);
+    const ScoreResult& in_campaign = one.runs[static_cast<std::size_t>(k - 1)];
+    ASSERT_EQ(alone.score.events.size(), in_campaign.events.size()) << "run " << k;
+    EXPECT_FALSE(alone.trace.samples().empty()) << "run " << k;
+    for (int col = 0; col < kScoredColumns; ++col) {
+      EXPECT_EQ(alone.score.summary[col].false_alarms, in_campaign.summary[col].false_alarms) << column_name(col);
+      for (std::size_t e = 0; e < in_campaign.events.size(); ++e) {
+        EXPECT_EQ(alone.score.events[e].start_s, in_campaign.events[e].start_s);
+        EXPECT_EQ(alone.score.results[col][e].detected, in_campaign.results[col][e].detected) << column_name(col);
+        EXPECT_EQ(alone.score.results[col][e].delay_s, in_campaign.results[col][e].delay_s) << column_name(col);
+      }
+    }
+  }
+  EXPECT_EQ(one.runs[1].events.size(), 2u);  // run 2 has collisions, so the loop compared some
+  for (int k : {0, 4}) {
+    try {
+      run_campaign_run(c, k, quiet());
+      ADD_FAILURE() << "run " << k << " accepted";
+    } catch (const SceneError& e) {
+      EXPECT_NE(std::string(e.what()).find("no run " + std::to_string(k) + ": the campaign has runs 1..3 (2 with "
+                                           "collisions, then 1 collision-free)"),
+                std::string::npos)
+          << e.what();
+    }
+  }
 }
 
 }  // namespace
