@@ -103,6 +103,7 @@ ScoreResult Scorer::finish(std::vector<CollisionEvent> events) const {
         const bool in_e = c.t >= windows[e].first && c.t <= windows[e].second;
         if (episode_start) origin[e] = in_e;
         inside = inside || in_e;
+        if (in_e && !origin[e]) res[e].in_alarm_at_start = true;  // begun before the window, running in it
         if (!in_e || !origin[e]) continue;
         if (!res[e].detected) {
           res[e].detected = true;
@@ -129,7 +130,7 @@ void summarize(ScoreResult& out) {
   for (int col = 0; col < kScoredColumns; ++col) {
     ColumnSummary& s = out.summary[static_cast<std::size_t>(col)];
     const auto& res = out.results[static_cast<std::size_t>(col)];
-    s.detected = s.missed = s.isolated = 0;
+    s.detected = s.missed = s.missed_in_alarm = s.isolated = 0;
     std::vector<double> delays;
     for (std::size_t e = 0; e < out.events.size(); ++e) {
       if (res[e].detected) {
@@ -138,6 +139,7 @@ void summarize(ScoreResult& out) {
         if (res[e].expected_joint > 0 && res[e].candidate_joint == res[e].expected_joint) ++s.isolated;
       } else {
         ++s.missed;
+        if (res[e].in_alarm_at_start) ++s.missed_in_alarm;
       }
     }
     s.delay_min_s = s.delay_max_s = s.delay_median_s = std::nullopt;

@@ -16,7 +16,7 @@
 //   cross first).
 // - An episode is a run of consecutive crossing cycles. It detects only the events in
 //   whose windows it begins: a family already in alarm when a contact starts has not
-//   detected it.
+//   detected it (EventResult::in_alarm_at_start records that it was).
 // - A false alarm is an episode that begins outside every window, or one that began in a
 //   window and outlasts it (counted once). Its rate is per hour of collision-free time
 //   (the total minus the windows). Its joints are those crossing in the cycle that makes it
@@ -52,11 +52,17 @@ struct EventResult {
   double delay_s = 0;
   int candidate_joint = 0;  // 1-based, the most distal joint crossing in the window
   int expected_joint = 0;   // 1-based, the joint a right isolation names (0: none watched)
+  // The family was in alarm when the window opened: an episode begun before the contact
+  // was still running inside its window. Such an episode detects nothing (the rule above),
+  // so a miss with this set says the family had not settled from what came before, not
+  // that the contact stayed inside the band.
+  bool in_alarm_at_start = false;
 };
 
 struct ColumnSummary {
   bool enabled = false;  // the family is enabled on some joint (the decision always is)
   int detected = 0, missed = 0, false_alarms = 0;
+  int missed_in_alarm = 0;  // of the missed, those with in_alarm_at_start
   // Per joint (index j: joint j + 1), the false alarms in which it crossed: a false alarm
   // whose cycle has two joints crossing counts on both (the decision's: its candidate joint).
   std::array<int, kMaxScoredJoints> false_alarm_joints{};

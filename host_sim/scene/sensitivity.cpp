@@ -24,6 +24,7 @@ struct Sample {
   double torque;
   bool detected;
   double delay;
+  bool in_alarm_at_start;
 };
 
 // The tail rule of the header: scan from the largest torque down, keeping the tail's counts;
@@ -105,7 +106,9 @@ SensitivityResult analyse_sensitivity(const ScoreResult& score, const Sensitivit
         free_runs ? free_runs->summary[static_cast<std::size_t>(c)].false_alarm_joints : m.false_alarm_joints;
     std::vector<Sample> samples;
     for (std::size_t e = 0; e < score.events.size(); ++e) {
-      samples.push_back({score.events[e].peak_joint_torque_Nm, results[e].detected, results[e].delay_s});
+      samples.push_back({score.events[e].peak_joint_torque_Nm, results[e].detected, results[e].delay_s,
+                         results[e].in_alarm_at_start});
+      if (!results[e].detected && results[e].in_alarm_at_start) ++f.missed_in_alarm;
     }
     f.collisions = static_cast<int>(samples.size());
     std::vector<double> delays;
@@ -127,6 +130,16 @@ SensitivityResult analyse_sensitivity(const ScoreResult& score, const Sensitivit
       f.median_delay_tail_s = median(tail);
       if (f.false_alarms_collision_free == 0) f.t95_Nm = f.t95_ignoring_false_alarms_Nm;
     }
+    std::vector<Sample> settled;
+    for (const Sample& s : samples) {
+      if (!s.in_alarm_at_start) settled.push_back(s);
+    }
+    f.settled_collisions = static_cast<int>(settled.size());
+    FamilySensitivity on_settled;
+    tail_threshold(settled, o, on_settled);
+    f.t95_settled_Nm = on_settled.t95_ignoring_false_alarms_Nm;
+    f.settled_tail_collisions = on_settled.tail_collisions;
+    f.settled_tail_detected = on_settled.tail_detected;
 
     // Bins: below the first edge, between edges, at or above the last. The open ones are
     // listed only when they hold collisions.
@@ -220,6 +233,25 @@ std::string sensitivity_markdown(const ReportHeader& h, const SensitivityResult&
     s << "\n";
   }
 
+  // Misses that are not the band's doing: the family was still in alarm when the contact
+  // began (after an earlier collision or a false alarm), and an episode detects only the
+  // contacts it begins in.
+  bool any_in_alarm = false;
+  for (const FamilySensitivity& f : r.families) any_in_alarm = any_in_alarm || f.missed_in_alarm > 0;
+  if (any_in_alarm) {
+    s << "\nMissed while still in alarm from before the contact (of the family's misses), and T" << pct
+      << " over only the collisions the family met settled, ignoring false alarms:";
+    for (const FamilySensitivity& f : r.families) {
+      s << " " << column_name(f.column) << " " << f.missed_in_alarm << " of " << (f.collisions - f.detected) << ", T" << pct
+        << " " << (f.t95_settled_Nm ? nm(f.t95_settled_Nm) + " N m (" + std::to_string(f.settled_tail_detected) + " of " +
+                                          std::to_string(f.settled_tail_collisions) + " of " +
+                                          std::to_string(f.settled_collisions) + " settled)"
+                                    : std::string("not reached (") + std::to_string(f.settled_collisions) + " settled)")
+        << ";";
+    }
+    s << "\n";
+  }
+
   // The bins, one column each; the first family's bins name them (all families share them).
   if (!r.families.empty()) {
     // Families may differ in which open bins they list only if their event sets differ,
@@ -270,7 +302,8 @@ std::string sensitivity_markdown(const ReportHeader& h, const SensitivityResult&
 std::string sensitivity_csv(const SensitivityResult& r) {
   std::ostringstream s;
   s << "family,bin_lo_Nm,bin_hi_Nm,collisions,detected,rate,median_delay_s,false_alarms,false_alarms_collision_free,"
-       "target_rate,threshold_Nm,threshold_ignoring_false_alarms_Nm,tail_collisions,tail_detected,median_delay_tail_s\n";
+       "target_rate,threshold_Nm,threshold_ignoring_false_alarms_Nm,tail_collisions,tail_detected,median_delay_tail_s,"
+       "missed_in_alarm,settled_collisions,threshold_settled_Nm\n";
   const auto opt = [](const std::optional<double>& v) { return v ? num(v.value()) : std::string(); };
   const auto opt6 = [](const std::optional<double>& v) { return v ? fmt("%.6f", *v) : std::string(); };
   for (const FamilySensitivity& f : r.families) {
@@ -279,10 +312,11 @@ std::string sensitivity_csv(const SensitivityResult& r) {
       << (f.collisions > 0 ? fmt("%.6f", static_cast<double>(f.detected) / f.collisions) : std::string()) << ","
       << opt6(f.median_delay_s) << "," << f.false_alarms << "," << f.false_alarms_collision_free << ","
       << num(r.options.target_rate) << "," << opt(f.t95_Nm) << "," << opt(f.t95_ignoring_false_alarms_Nm) << "," << f.tail_collisions << ","
-      << f.tail_detected << "," << opt6(f.median_delay_tail_s) << "\n";
+      << f.tail_detected << "," << opt6(f.median_delay_tail_s) << "," << f.missed_in_alarm << "," << f.settled_collisions
+      << "," << opt(f.t95_settled_Nm) << "\n";
     for (const SensitivityBin& b : f.bins) {
       s << name << "," << opt(b.lo_Nm) << "," << opt(b.hi_Nm) << "," << b.collisions << "," << b.detected << ","
-        << opt6(b.rate) << "," << opt6(b.median_delay_s) << ",,,,,,,,\n";
+        << opt6(b.rate) << "," << opt6(b.median_delay_s) << ",,,,,,,,,,,\n";
     }
   }
   return s.str();

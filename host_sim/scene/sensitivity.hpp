@@ -59,6 +59,14 @@ struct FamilySensitivity {
   std::optional<double> median_delay_tail_s;   // detected collisions at or above T95
   std::optional<double> median_delay_s;        // every detected collision
   std::vector<SensitivityBin> bins;
+  // Misses while the family was still in alarm from before the contact began
+  // (EventResult::in_alarm_at_start), and T95 over only the collisions it met settled (not
+  // in alarm at their start; ignoring false alarms): what the family finds when it is
+  // ready, apart from how long it takes to settle after an earlier collision or false alarm.
+  int missed_in_alarm = 0;
+  int settled_collisions = 0;
+  std::optional<double> t95_settled_Nm;
+  int settled_tail_collisions = 0, settled_tail_detected = 0;
 };
 
 struct SensitivityResult {

@@ -118,6 +118,35 @@ TEST(SceneScore, AnAlarmRunningBeforeTheContactDetectsNothing) {
   }, {event(1, 1, 1.0, 1.1)});
   EXPECT_EQ(r.summary[0].detected, 0);
   EXPECT_EQ(r.summary[0].false_alarms, 1);
+  // ... and the miss is marked as one while in alarm; the time-variant family, silent, missed
+  // it without being in alarm.
+  EXPECT_TRUE(r.results[0][0].in_alarm_at_start);
+  EXPECT_EQ(r.summary[0].missed_in_alarm, 1);
+  EXPECT_FALSE(r.results[5][0].in_alarm_at_start);
+  EXPECT_EQ(r.summary[5].missed, 1);
+  EXPECT_EQ(r.summary[5].missed_in_alarm, 0);
+}
+
+// An alarm that ends inside the window and a new episode that begins in it: the contact is
+// detected by the second (delay from the contact's start), and the first is still recorded.
+// An alarm that ends before the window opens leaves the next contact settled.
+TEST(SceneScore, AnAlarmEndingInTheWindowLetsANewEpisodeDetect) {
+  const auto r = run(6000, [](int k, std::uint8_t* c) {
+    if (k >= 900 && k < 1030) c[0] |= kConst;   // running when contact 1 starts at 1.0 s
+    if (k >= 1060 && k < 1090) c[0] |= kConst;  // a new episode in contact 1's window
+    if (k >= 2500 && k < 2990) c[0] |= kConst;  // ends 10 ms before contact 2
+  }, {event(1, 1, 1.0, 1.1), event(2, 1, 3.0, 3.1)});
+  EXPECT_TRUE(r.results[0][0].in_alarm_at_start);
+  EXPECT_TRUE(r.results[0][0].detected);
+  EXPECT_NEAR(r.results[0][0].delay_s, 0.060, 1e-9);
+  EXPECT_FALSE(r.results[0][1].in_alarm_at_start);
+  EXPECT_FALSE(r.results[0][1].detected);
+  EXPECT_EQ(r.summary[0].missed, 1);
+  EXPECT_EQ(r.summary[0].missed_in_alarm, 0);
+  const auto merged = merge_scores({r, r});
+  EXPECT_TRUE(merged.results[0][2].in_alarm_at_start);
+  EXPECT_EQ(merged.summary[0].missed_in_alarm, 0);
+  EXPECT_EQ(merged.summary[0].missed, 2);
 }
 
 TEST(SceneScore, MedianOfAnEvenNumberOfDelaysIsTheMeanOfTheMiddleTwo) {

@@ -85,6 +85,34 @@ TEST(Sensitivity, TailRuleOnKnownDetections) {
 }
 
 // Another target rate: T80 of the same detections is 3 (31 of 38 = 0.816; 31 of 39 = 0.795).
+// Misses while the family was in alarm at the contact's start are counted, and T95 over the
+// collisions it met settled leaves them out: 40 collisions of 1..40 N m, the constant family
+// finds those >= 10 except 25 and 30, at whose start it was in alarm (and 35, detected by
+// a later episode in its window). Over all 40 no tail of 20 or more reaches 95 % (from 21 up:
+// 18 of 20); over the 37 settled ones T95 = 9 (28 of 29 at or above it).
+TEST(Sensitivity, MissesInAlarmAndT95OverSettledCollisions) {
+  ScoreResult s = make_score(one_to(40), [](int, double t) { return t >= 10 && t != 25 && t != 30; });
+  s.results[kConstant][24].in_alarm_at_start = true;  // torque 25
+  s.results[kConstant][29].in_alarm_at_start = true;  // torque 30
+  s.results[kConstant][34].in_alarm_at_start = true;  // torque 35, detected later in its window
+  const SensitivityResult r = analyse_sensitivity(s, SensitivityOptions{});
+  const FamilySensitivity& k = family(r, "constant");
+  EXPECT_EQ(k.missed_in_alarm, 2);
+  EXPECT_EQ(k.settled_collisions, 37);
+  ASSERT_TRUE(k.t95_settled_Nm.has_value());
+  EXPECT_EQ(*k.t95_settled_Nm, 9);
+  EXPECT_EQ(k.settled_tail_collisions, 29);
+  EXPECT_EQ(k.settled_tail_detected, 28);
+  EXPECT_FALSE(k.t95_ignoring_false_alarms_Nm.has_value());
+  const FamilySensitivity& tv = family(r, "time_variant");
+  EXPECT_EQ(tv.missed_in_alarm, 0);
+  EXPECT_EQ(tv.settled_collisions, 40);
+  EXPECT_EQ(tv.t95_settled_Nm, tv.t95_ignoring_false_alarms_Nm);
+  const std::string md = sensitivity_markdown(ReportHeader{"c", "c.yaml", "lwr4", 1, "double"}, r);
+  EXPECT_NE(md.find("constant 2 of 11, T95 9.00 N m (28 of 29 of 37 settled)"), std::string::npos) << md;
+  EXPECT_NE(sensitivity_csv(r).find(",2,37,9\n"), std::string::npos) << sensitivity_csv(r);
+}
+
 TEST(Sensitivity, OtherTargetRate) {
   const ScoreResult s = make_score(one_to(40), [](int, double t) { return t >= 10; });
   SensitivityOptions o;
