@@ -1,5 +1,6 @@
 // The fits per joint, the calibration made from them, and the band check of a replay.
 #include "fits/fit.hpp"
+#include "fits/warning_text.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -29,9 +30,28 @@ FitResult fit(const std::vector<Series>& training, const RobotDefaults& d, const
     jf.lwr = lwr;
     jf.fitted = o.joints.empty() || std::find(o.joints.begin(), o.joints.end(), j) != o.joints.end();
     if (jf.fitted) {
+      double q_min = INFINITY, q_max = -INFINITY;
+      for (const Series& s : training) {
+        for (int k = 0; k < s.rows; ++k) {
+          q_min = std::min(q_min, s.at(s.q, k, j));
+          q_max = std::max(q_max, s.at(s.q, k, j));
+        }
+      }
+      jf.motion_rad = q_max >= q_min ? q_max - q_min : 0.0;
+      jf.held = jf.motion_rad < o.min_motion_rad;
       fit_constant(training, o.margin_for("constant"), o.margin_for("constant_sensor"), jf);
       jf.has_sensor = std::all_of(training.begin(), training.end(), [](const Series& s) { return s.has_r_s; });
-      fit_time_variant(training, d.joints[static_cast<std::size_t>(j)], o, jf, r.warnings);
+      if (jf.held) {
+        const JointCalibration& dj = d.joints[static_cast<std::size_t>(j)];
+        r.warnings.push_back("joint " + std::to_string(j + 1) + ": held in the training logs (moves only " +
+                             warning_number(jf.motion_rad) + " rad < " + warning_number(o.min_motion_rad) +
+                             "): its bands on r (constant, time-variant, velocity-based) are not fitted and keep the "
+                             "robot's defaults (constant beta " + warning_number(dj.constant_beta.value_or(0)) +
+                             " N m); a held joint's r shows none of the link friction it holds once pushed or moved" +
+                             (jf.has_sensor ? "; its bands on r_s are fitted" : ""));
+      } else {
+        fit_time_variant(training, d.joints[static_cast<std::size_t>(j)], o, jf, r.warnings);
+      }
       // Replays always carry the bin layout; a series built without one (only the
       // constant and time-variant inputs) has nothing for the velocity-based fit.
       if (training.front().velocity_bins > 0) {
@@ -39,6 +59,7 @@ FitResult fit(const std::vector<Series>& training, const RobotDefaults& d, const
         vo.sensor_margin = o.margin_for("velocity_sensor");
         jf.velocity = fit_velocity(training, j, d.joints[static_cast<std::size_t>(j)], vo, o.margin_for("velocity"),
                                    o.min_h_range_Nm, r.warnings);
+        if (jf.held) jf.velocity.motor.fitted = false;
       }
       fit_model_based(training, d.joints[static_cast<std::size_t>(j)].model_band_constant.value_or(0.0),
                       o.margin_for("model_based"), jf);
@@ -59,13 +80,15 @@ Calibration make_calibration(const FitResult& fit, const RobotDefaults& d, doubl
   for (const JointFit& f : fit.joints) {
     JointCalibration k;
     if (f.fitted) {
-      k.constant_beta = f.beta;
       if (f.has_sensor) k.constant_sensor_beta = f.beta_s;
-      k.tv_lwr_variant = f.lwr;
-      k.tv_alpha = f.alpha;
-      // Unidentified parameters are left out: the robot's default stays in force.
-      if (f.gamma_fitted) k.tv_gamma = f.gamma;
-      if (f.theta_fitted) (f.lwr ? k.tv_lwr_c : k.tv_eps_fr) = f.theta;
+      if (!f.held) {  // a held joint's bands on r keep the defaults
+        k.constant_beta = f.beta;
+        k.tv_lwr_variant = f.lwr;
+        k.tv_alpha = f.alpha;
+        // Unidentified parameters are left out: the robot's default stays in force.
+        if (f.gamma_fitted) k.tv_gamma = f.gamma;
+        if (f.theta_fitted) (f.lwr ? k.tv_lwr_c : k.tv_eps_fr) = f.theta;
+      }
       const auto velocity = [&](const VelocityFamilyFit& v, std::optional<VelocityCalibration>& out) {
         if (!v.fitted) return;
         VelocityCalibration vc;
@@ -83,6 +106,19 @@ Calibration make_calibration(const FitResult& fit, const RobotDefaults& d, doubl
     c.joints.push_back(k);
   }
   return c;
+}
+
+bool fits_band(const JointFit& j, Band band) {
+  if (!j.fitted) return false;
+  switch (band) {
+    case Band::kConstant:
+    case Band::kTimeVariant: return !j.held;
+    case Band::kVelocity: return j.velocity.motor.fitted;
+    case Band::kVelocitySensor: return j.velocity.sensor.fitted;
+    case Band::kConstantSensor: return j.has_sensor;
+    case Band::kModelBased: return j.model_based_fitted;
+  }
+  return false;
 }
 
 std::vector<std::vector<BandCheck>> check_bands(const Series& s) {

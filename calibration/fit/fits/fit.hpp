@@ -10,7 +10,14 @@
 //                 per-joint constant of eq. 3.36 (fits/model_based_fit.cpp), from replays
 //                 made with ReplayOptions::model_based.
 // A parameter whose regressor the logs do not excite keeps the robot's default, with a
-// warning naming the joint and the parameter.
+// warning naming the joint and the parameter. A joint the logs hold still (its angle spans
+// less than min_motion_rad) has no fitted band on the motor-torque residual r at all
+// (constant, time-variant, velocity-based): a held joint's r shows none of the link-side
+// friction the observer on r does not model, which the joint holds, up to its Coulomb
+// level, as soon as it is pushed or moved, so a band fitted to it is as narrow as the
+// standing joint's model error (docs/calibration.md, "Held joints"). Its bands on r_s, whose
+// collision-free extreme at rest is the torque sensor's noise, bias and hysteresis, and the
+// model-based band are fitted as for any joint.
 #pragma once
 
 #include <map>
@@ -46,6 +53,8 @@ struct FitOptions {
 struct JointFit {
   int joint = 0;  // 0-based
   bool fitted = false;  // in FitOptions::joints
+  double motion_rad = 0;  // the span of its angle over the training logs
+  bool held = false;      // motion_rad < FitOptions::min_motion_rad: no band on r fitted
   double r_peak = 0, beta = 0;       // max |r|, and beta = (1 + margin) r_peak
   bool has_sensor = false;
   double r_s_peak = 0, beta_s = 0;
@@ -60,6 +69,10 @@ struct JointFit {
   double tau_c_peak = 0;             // max |tau_c|
   double model_band_constant = 0;    // the fitted constant c_j (>= 0)
 };
+
+// Whether the fit gives this joint the band (fitted joint, and not a band on r of a held
+// joint); the margin choice and the reports look only at those.
+bool fits_band(const JointFit& joint, Band band);
 
 struct FitResult {
   std::vector<JointFit> joints;

@@ -34,6 +34,7 @@ std::string fit_table(const FitResult& fit, const std::vector<LogCheck>& trainin
     if (!j.fitted) continue;
     for (int b = 0; b < kNumBands; ++b) {
       const Band band = static_cast<Band>(b);
+      if (!fits_band(j, band)) continue;  // e.g. a held joint's bands on r (its warning says so)
       std::string values;
       if (band == Band::kConstant) {
         values = "beta " + f("%.4f", j.beta) + " (max |r| " + f("%.4f", j.r_peak) + ")";
@@ -102,7 +103,7 @@ std::string defaults_table(const FitResult& fit, const RobotDefaults& defaults) 
                   "eps_fr or C default | beta fitted | beta default | alpha/beta fitted | alpha/beta default |\n"
                   "|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const JointFit& j : fit.joints) {
-    if (!j.fitted) continue;
+    if (!j.fitted || j.held) continue;  // a held joint's alpha and beta are the defaults'
     const JointCalibration& d = defaults.joints[static_cast<std::size_t>(j.joint)];
     const double a = d.tv_alpha.value_or(0), g = d.tv_gamma.value_or(0), b = d.constant_beta.value_or(0);
     const double th = (j.lwr ? d.tv_lwr_c : d.tv_eps_fr).value_or(0);

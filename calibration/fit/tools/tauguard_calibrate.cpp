@@ -68,8 +68,10 @@ Options:
                           and fit its band's per-joint constant
   --tv-variant V          auto, eps_fr or lwr (default auto: eq. 5.39 where the robot's
                           defaults use it on any joint, else eq. 5.33)
-  --min-motion RAD        a joint spanning less has not moved: its friction term keeps the
-                          default (default 0.02)
+  --min-motion RAD        a joint whose angle spans less is held: none of its bands on r
+                          (constant, time-variant, velocity-based) is fitted, they keep the
+                          robot's defaults, with a warning; its bands on r_s are fitted
+                          (default 0.02; docs/calibration.md, "Held joints")
   --min-h-range NM        h spanning less leaves gamma at its default (default 0.01)
   --min-bin-samples N     a velocity bin with fewer training cycles takes the values of the
                           nearest bin that has enough (default 100)
@@ -266,8 +268,9 @@ void choose_margins(const Args& a, FitOptions& fit_options, const std::vector<Se
     for (const Log& l : eval_logs) {
       const auto checks = check_bands(replay(l, &c, a.replay));
       for (std::size_t j = 0; j < checks.size(); ++j) {
-        if (!f.joints[j].fitted) continue;
-        for (std::size_t b = 0; b < checks[j].size() && b < kNumBands; ++b) outside[b] += checks[j][b].outside;
+        for (std::size_t b = 0; b < checks[j].size() && b < kNumBands; ++b) {
+          if (fits_band(f.joints[j], static_cast<Band>(b))) outside[b] += checks[j][b].outside;
+        }
       }
     }
     if (!a.quiet) std::printf("  margin %-6g", m);
