@@ -6,7 +6,9 @@
 # the identified one (tauguard-sim --detector-model lwr4_identified). Otherwise the
 # sensitivity study's base scene (sensitivity-lwr-base.yaml): link-side Coulomb friction of
 # Table 2.3, torque sensors with bias, noise and hysteresis, the assumed rotor inertia,
-# 1 kHz, the Table 5.6 PD, the five families fitted to collision-free data on all joints.
+# 1 kHz, the Table 5.6 PD, the five families fitted to collision-free data on all joints
+# except the time-variant and velocity-based bands on r, which watch the moving joints 1-4
+# (tauguard-calibrate fits no band on r of a held joint: docs/calibration.md, "Held joints").
 format: tauguard-scene-1
 name: identified-lwr-base
 description: the identification truth (no model error) with the sensitivity study's five families
@@ -26,7 +28,7 @@ detector:
   families:
     constant: [1, 2, 3, 4, 5, 6, 7]
     constant_sensor: [1, 2, 3, 4, 5, 6, 7]
-    time_variant: [1, 2, 3, 4, 5, 6, 7]
-    velocity: [1, 2, 3, 4, 5, 6, 7]
+    time_variant: [1, 2, 3, 4]
+    velocity: [1, 2, 3, 4]
     velocity_sensor: [1, 2, 3, 4, 5, 6, 7]
 reaction: none

@@ -3,7 +3,13 @@
 # observer does not model, torque sensors with bias, noise and hysteresis, the assumed rotor
 # inertia, 1 kHz, the Table 5.6 PD), watched by every threshold family that is fitted to
 # collision-free data: constant on r and r_s, time-variant (eq. 5.39), velocity-based on r
-# and r_s, on all seven joints. The model-based family is left out: its band comes from
+# and r_s, on all seven joints except the time-variant and velocity-based bands on r, which
+# watch the moving joints 1-4. The motion holds joints 5-7 still, and tauguard-calibrate
+# fits no band on r of a held joint (docs/calibration.md, "Held joints"): there the constant
+# band on r keeps the defaults' 2.5 N m, and the other two have no default band (zero: every
+# cycle would cross). (Changed on 2026-12-20 after the first evaluation, which fitted r
+# bands of 0.2-33 mN m on the held joints: docs/sensitivity.md gives both.)
+# The model-based family is left out: its band comes from
 # B_Q and B_Theta on trajectories (tauguard-band), not from these logs, and without the
 # fitted friction it raises false alarms at every rest (docs/host-sim.md, "ch3-lwr").
 # Campaigns replace the trajectory (random quintics), the collisions and the duration.
@@ -12,7 +18,7 @@
 # the plant refuses a sub-step too long for any of its stiff modes (host_sim/plant/README.md).
 format: tauguard-scene-1
 name: sensitivity-lwr-base
-description: the LWR of the sensitivity campaigns, five calibrated families on all joints
+description: the LWR of the sensitivity campaigns, five calibrated families (on r, time-variant and velocity-based on the moving joints 1-4)
 robot: ../../robots/lwr4.yaml
 control_period_s: 0.001
 duration_s: 10
@@ -30,7 +36,7 @@ detector:
   families:
     constant: [1, 2, 3, 4, 5, 6, 7]
     constant_sensor: [1, 2, 3, 4, 5, 6, 7]
-    time_variant: [1, 2, 3, 4, 5, 6, 7]
-    velocity: [1, 2, 3, 4, 5, 6, 7]
+    time_variant: [1, 2, 3, 4]
+    velocity: [1, 2, 3, 4]
     velocity_sensor: [1, 2, 3, 4, 5, 6, 7]
 reaction: none
