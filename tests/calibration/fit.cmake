@@ -106,3 +106,7 @@ add_test(NAME calibrate_family_margin_unknown_family
          COMMAND ${CMAKE_COMMAND} -DSTATUS=2 "-DTEXT=--family-margin expects FAMILY=F"
                  "-DCOMMAND=$<TARGET_FILE:tauguard-calibrate>|--train|x.csv|--out|y.yaml|--family-margin|model=1"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_status.cmake)
+add_test(NAME calibrate_held_joints_bad_value
+         COMMAND ${CMAKE_COMMAND} -DSTATUS=2 "-DTEXT=--held-joints must be fit or defaults, got 'keep'"
+                 "-DCOMMAND=$<TARGET_FILE:tauguard-calibrate>|--train|x.csv|--out|y.yaml|--held-joints|keep"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_status.cmake)

@@ -1,6 +1,6 @@
 // The fits on synthetic replays whose answer is known: least squares recovers gamma and
 // eps_fr (or C) and the covering alpha from residuals generated with them; beta is the peak
-// |r| times (1 + margin); a held joint keeps its defaults on r with a warning.
+// |r| times (1 + margin); a joint that never moves gets a warning and keeps its defaults.
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
@@ -176,13 +176,42 @@ TEST(CalibrationFit, ModelBasedConstantCoversTheDirectEstimateWithTheMargin) {
   EXPECT_NEAR(checks[0][mb].peak_ratio, 1 / 1.2, 1e-12);
 }
 
-// A held joint (joint 2 never moves): none of its bands on r is fitted, one warning says so
-// and names the default beta, and the file leaves them out (the defaults stay in force);
-// its band on r_s is fitted as for any joint.
-TEST(CalibrationFit, HeldJointKeepsItsDefaultsOnRAndIsFittedOnRs) {
+TEST(CalibrationFit, JointThatNeverMovesKeepsItsDefaultsWithAWarning) {
   FitOptions o;
   o.variant = TvVariant::kEpsFr;
-  o.margin = 0.1;
+  const FitResult f = fit({synthetic(3000, false, {0.1, 0.5, 0.3})}, two_joints(false), o);
+  const JointFit& still = f.joints[1];
+  EXPECT_FALSE(still.theta_fitted);
+  EXPECT_FALSE(still.gamma_fitted);
+  EXPECT_EQ(still.theta, 3.0);   // the default eps_fr
+  EXPECT_EQ(still.gamma, -0.5);  // the default gamma
+  ASSERT_EQ(f.warnings.size(), 2u);
+  EXPECT_NE(f.warnings[0].find("joint 2: moves only 0 rad"), std::string::npos) << f.warnings[0];
+  EXPECT_NE(f.warnings[0].find("eps_fr (eq. 5.33) cannot be identified"), std::string::npos) << f.warnings[0];
+  EXPECT_NE(f.warnings[0].find("keeps its default 3"), std::string::npos) << f.warnings[0];
+  EXPECT_NE(f.warnings[1].find("joint 2: h spans only 0 N m"), std::string::npos) << f.warnings[1];
+  EXPECT_NE(f.warnings[1].find("gamma cannot be identified"), std::string::npos) << f.warnings[1];
+  // alpha still covers the residual about the default centre: gamma h + eps_fr x = -0.75.
+  double peak = 0;
+  for (int k = 0; k < 3000; ++k) peak = std::max(peak, std::fabs(0.01 * std::sin(3.0 * k * kT) + 0.75));
+  EXPECT_NEAR(still.alpha_cover, peak, 1e-12);
+  // The calibration file leaves the unidentified values out, so the defaults stay in force.
+  const Calibration c = make_calibration(f, two_joints(false), kT, {20, 20}, o.margin);
+  EXPECT_TRUE(c.joints[0].tv_eps_fr.has_value());
+  EXPECT_FALSE(c.joints[1].tv_eps_fr.has_value());
+  EXPECT_FALSE(c.joints[1].tv_gamma.has_value());
+  EXPECT_TRUE(c.joints[1].tv_alpha.has_value());
+  EXPECT_EQ(c.notes, f.warnings);
+}
+
+// --held-joints defaults: a held joint (joint 2 never moves) has none of its bands on r
+// fitted, one warning says so and names the default beta, and the file leaves them out (the
+// defaults stay in force); its band on r_s is fitted as for any joint. The moving joint is
+// fitted as before.
+TEST(CalibrationFit, HeldJointKeepsItsDefaultsOnRWhenAskedAndIsFittedOnRs) {
+  FitOptions o;
+  o.variant = TvVariant::kEpsFr;
+  o.held_joints = HeldJoints::kDefaultsOnR;
   Series s = synthetic(3000, false, {0.1, 0.5, 0.3});
   s.has_r_s = true;
   for (int k = 0; k < 3000; ++k) {
@@ -220,45 +249,12 @@ TEST(CalibrationFit, HeldJointKeepsItsDefaultsOnRAndIsFittedOnRs) {
   for (int k = 0; k < 3000; ++k) peak = std::max(peak, std::fabs(0.04 * std::cos(7.0 * k * kT)));
   EXPECT_DOUBLE_EQ(*c.joints[1].constant_sensor_beta, 1.1 * peak);
   EXPECT_EQ(c.notes, f.warnings);
-}
-
-// A moving joint whose h does not vary keeps its default gamma with a warning; eps_fr is
-// still fitted, with gamma held at the default in the least squares, and alpha covers the
-// residual about that centre.
-TEST(CalibrationFit, ConstantHKeepsTheDefaultGammaWithAWarning) {
-  FitOptions o;
-  o.variant = TvVariant::kEpsFr;
-  Series s = synthetic(3000, false, {0.1, 0.5, 0.3});
-  for (int k = 0; k < 3000; ++k) s.h[static_cast<std::size_t>(2 * k)] = 1.5;
-  const FitResult f = fit({s}, two_joints(false), o);
-  const JointFit& j = f.joints[0];
-  EXPECT_FALSE(j.held);
-  EXPECT_FALSE(j.gamma_fitted);
-  EXPECT_TRUE(j.theta_fitted);
-  EXPECT_EQ(j.gamma, -0.5);
-  ASSERT_EQ(f.warnings.size(), 2u);  // and joint 2's held-joint warning
-  EXPECT_NE(f.warnings[0].find("joint 1: h spans only 0 N m (< 0.01): gamma cannot be identified"), std::string::npos)
-      << f.warnings[0];
-  EXPECT_NE(f.warnings[0].find("keeps its default -0.5"), std::string::npos) << f.warnings[0];
-  EXPECT_NE(f.warnings[1].find("joint 2: held"), std::string::npos) << f.warnings[1];
-  // eps_fr by least squares of r - gamma_default h on x, then the cover of what is left.
-  double xy = 0, xx = 0;
-  for (int k = 0; k < 3000; ++k) {
-    const auto i = static_cast<std::size_t>(2 * k);
-    xy += s.friction_lag[i] * (s.r[i] + 0.5 * 1.5);
-    xx += s.friction_lag[i] * s.friction_lag[i];
-  }
-  const double theta = xy / xx;
-  double cover = 0;
-  for (int k = 0; k < 3000; ++k) {
-    const auto i = static_cast<std::size_t>(2 * k);
-    cover = std::max(cover, std::fabs(s.r[i] + 0.5 * 1.5 - theta * s.friction_lag[i]));
-  }
-  EXPECT_NEAR(j.theta, theta, 1e-9);
-  EXPECT_NEAR(j.alpha_cover, cover, 1e-9);
-  const Calibration c = make_calibration(f, two_joints(false), kT, {20, 20}, o.margin);
-  EXPECT_FALSE(c.joints[0].tv_gamma.has_value());
-  EXPECT_TRUE(c.joints[0].tv_eps_fr.has_value());
+  // The default (HeldJoints::kFit) fits the same joint's bands on r.
+  o.held_joints = HeldJoints::kFit;
+  const FitResult fitted = fit({s}, two_joints(false), o);
+  EXPECT_FALSE(fitted.joints[1].held);
+  EXPECT_TRUE(fits_band(fitted.joints[1], Band::kConstant));
+  EXPECT_TRUE(make_calibration(fitted, two_joints(false), kT, {20, 20}, o.margin).joints[1].constant_beta.has_value());
 }
 
 TEST(CalibrationFit, TwoLogsFitAsOne) {

@@ -38,7 +38,7 @@ FitResult fit(const std::vector<Series>& training, const RobotDefaults& d, const
         }
       }
       jf.motion_rad = q_max >= q_min ? q_max - q_min : 0.0;
-      jf.held = jf.motion_rad < o.min_motion_rad;
+      jf.held = jf.motion_rad < o.min_motion_rad && o.held_joints == HeldJoints::kDefaultsOnR;
       fit_constant(training, o.margin_for("constant"), o.margin_for("constant_sensor"), jf);
       jf.has_sensor = std::all_of(training.begin(), training.end(), [](const Series& s) { return s.has_r_s; });
       if (jf.held) {

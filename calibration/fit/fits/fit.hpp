@@ -11,13 +11,14 @@
 //                 made with ReplayOptions::model_based.
 // A parameter whose regressor the logs do not excite keeps the robot's default, with a
 // warning naming the joint and the parameter. A joint the logs hold still (its angle spans
-// less than min_motion_rad) has no fitted band on the motor-torque residual r at all
-// (constant, time-variant, velocity-based): a held joint's r shows none of the link-side
-// friction the observer on r does not model, which the joint holds, up to its Coulomb
-// level, as soon as it is pushed or moved, so a band fitted to it is as narrow as the
-// standing joint's model error (docs/calibration.md, "Held joints"). Its bands on r_s, whose
-// collision-free extreme at rest is the torque sensor's noise, bias and hysteresis, and the
-// model-based band are fitted as for any joint.
+// less than min_motion_rad) has its friction term left at the default; with
+// held_joints = kDefaultsOnR it has no fitted band on the motor-torque residual r at all
+// (constant, time-variant, velocity-based): where r carries no noise floor, a held joint's
+// r shows none of the link-side friction the observer on r does not model, which the joint
+// holds, up to its Coulomb level, as soon as it is pushed, so a band fitted to it is as
+// narrow as the standing joint's model error (docs/calibration.md, "Held joints"). Its
+// bands on r_s, whose collision-free extreme at rest is the torque sensor's noise, bias and
+// hysteresis, and the model-based band are fitted as for any joint.
 #pragma once
 
 #include <map>
@@ -31,6 +32,9 @@
 namespace tauguard::calibration {
 
 enum class TvVariant { kAuto, kEpsFr, kLwr };
+// A held joint's bands on r: fitted like any joint's (the friction term at its default), or
+// left at the robot's defaults (--held-joints defaults).
+enum class HeldJoints { kFit, kDefaultsOnR };
 
 struct FitOptions {
   double margin = 0.1;          // added to the covering beta and alpha: 10 %
@@ -42,7 +46,8 @@ struct FitOptions {
     const auto it = family_margin.find(family);
     return it == family_margin.end() ? margin : it->second;
   }
-  double min_motion_rad = 0.02; // a joint whose angle spans less has not moved: no friction term
+  double min_motion_rad = 0.02; // a joint whose angle spans less is held: no friction term
+  HeldJoints held_joints = HeldJoints::kFit;
   double min_h_range_Nm = 0.01; // h spanning less cannot separate gamma from alpha
   double max_correlation = 0.999;  // |corr(h, x)| above: gamma and theta are not separable
   TvVariant variant = TvVariant::kAuto;  // auto: eq. 5.39 if the robot's defaults use it anywhere
@@ -54,7 +59,8 @@ struct JointFit {
   int joint = 0;  // 0-based
   bool fitted = false;  // in FitOptions::joints
   double motion_rad = 0;  // the span of its angle over the training logs
-  bool held = false;      // motion_rad < FitOptions::min_motion_rad: no band on r fitted
+  // motion_rad < FitOptions::min_motion_rad with HeldJoints::kDefaultsOnR: no band on r fitted
+  bool held = false;
   double r_peak = 0, beta = 0;       // max |r|, and beta = (1 + margin) r_peak
   bool has_sensor = false;
   double r_s_peak = 0, beta_s = 0;

@@ -17,12 +17,15 @@ void fit_time_variant(const std::vector<Series>& training, const JointCalibratio
   long n = 0;
   for (const Series& s : training) n += s.rows;
   Eigen::VectorXd y(n), h(n), x(n);
+  double q_min = INFINITY, q_max = -INFINITY;
   long i = 0;
   for (const Series& s : training) {
     for (int k = 0; k < s.rows; ++k, ++i) {
       y[i] = s.at(s.r, k, j);
       h[i] = s.at(s.h, k, j);
       x[i] = out.lwr ? -s.at(s.sign_lag, k, j) : s.at(s.friction_lag, k, j);
+      q_min = std::min(q_min, s.at(s.q, k, j));
+      q_max = std::max(q_max, s.at(s.q, k, j));
     }
   }
   out.samples = n;
@@ -31,12 +34,13 @@ void fit_time_variant(const std::vector<Series>& training, const JointCalibratio
   const double gamma_default = defaults.tv_gamma.value_or(0);
   const double theta_default = out.lwr ? defaults.tv_lwr_c.value_or(0) : defaults.tv_eps_fr.value_or(0);
 
-  // Identifiability: the friction regressor needs motion (a joint held still is not fitted
-  // here at all, fit() sees to it) and must not vanish; gamma needs h to vary.
-  out.theta_fitted = x.cwiseAbs().maxCoeff() > 0;
+  // Identifiability: the friction regressor needs motion (at rest it is a constant or zero,
+  // indistinguishable from alpha); gamma needs h to vary.
+  const double motion = q_max - q_min;
+  out.theta_fitted = motion >= o.min_motion_rad && x.cwiseAbs().maxCoeff() > 0;
   if (!out.theta_fitted) {
-    warnings.push_back(name + ": the friction regressor is zero in these logs: " + theta_name +
-                       " cannot be identified from them; it keeps its default " + warning_number(theta_default));
+    warnings.push_back(name + ": moves only " + warning_number(motion) + " rad (< " + warning_number(o.min_motion_rad) + "): " + theta_name +
+                       " cannot be identified from these logs; it keeps its default " + warning_number(theta_default));
   }
   const double h_range = h.maxCoeff() - h.minCoeff();
   out.gamma_fitted = h_range >= o.min_h_range_Nm;

@@ -68,10 +68,12 @@ Options:
                           and fit its band's per-joint constant
   --tv-variant V          auto, eps_fr or lwr (default auto: eq. 5.39 where the robot's
                           defaults use it on any joint, else eq. 5.33)
-  --min-motion RAD        a joint whose angle spans less is held: none of its bands on r
-                          (constant, time-variant, velocity-based) is fitted, they keep the
-                          robot's defaults, with a warning; its bands on r_s are fitted
-                          (default 0.02; docs/calibration.md, "Held joints")
+  --min-motion RAD        a joint whose angle spans less is held: its friction term keeps
+                          the default (default 0.02)
+  --held-joints H         fit or defaults (default fit): a held joint's bands on r are
+                          fitted like any joint's, or keep the robot's defaults, with a
+                          warning (its bands on r_s are fitted either way; docs/calibration.md,
+                          "Held joints")
   --min-h-range NM        h spanning less leaves gamma at its default (default 0.01)
   --min-bin-samples N     a velocity bin with fewer training cycles takes the values of the
                           nearest bin that has enough (default 100)
@@ -193,6 +195,11 @@ Args parse(int argc, char** argv) {
         }
       }
       if (a.choose_margins.empty()) throw UsageError("--choose-margins needs at least one margin");
+    } else if (s == "--held-joints") {
+      const std::string v = value();
+      if (v == "fit") a.fit.held_joints = HeldJoints::kFit;
+      else if (v == "defaults") a.fit.held_joints = HeldJoints::kDefaultsOnR;
+      else throw UsageError("--held-joints must be fit or defaults, got '" + v + "'");
     } else if (s == "--tv-variant") {
       const std::string v = value();
       if (v == "auto") a.fit.variant = TvVariant::kAuto;
