@@ -4,7 +4,8 @@
 #      (seed 101), each logged (tauguard-sim CAMPAIGN --log DIR);
 #   2. validation: the collision-free runs of sensitivity-lwr-validate.yaml (seed 102: other
 #      motion and noise, the same robot), logged;
-#   3. tauguard-calibrate fits every family on the training logs and chooses each family's
+#   3. tauguard-calibrate fits every family on the training logs (a held joint's bands on r
+#      keep the robot's defaults: --held-joints defaults) and chooses each family's
 #      margin on the validation logs (--choose-margins: the smallest of the ladder at which
 #      no validation cycle is outside the family's band, i.e. no false alarm there; a family
 #      outside at every margin takes the largest, with a warning);
@@ -70,7 +71,9 @@ validation=("$out"/validate-logs/*.csv)
 
 echo
 echo "==== 3. the calibration: fit on the training logs, each family's margin chosen on the validation logs"
-"$cal" --train "${logs[@]}" --eval "${validation[@]}" --choose-margins "${margins// /,}" \
+# --held-joints defaults: the motion holds joints 5-7 still, and r there has no noise floor in
+# this plant, so their bands on r keep the robot's defaults (docs/sensitivity.md).
+"$cal" --train "${logs[@]}" --eval "${validation[@]}" --choose-margins "${margins// /,}" --held-joints defaults \
   --out "$out/sensitivity-calibration.yaml" >"$out/sensitivity-calibration.txt" 2>"$out/sensitivity-calibration.warnings"
 sed -n '/^Margins chosen/,/chosen:/p' "$out/sensitivity-calibration.txt"
 echo "  (the fit's tables: $out/sensitivity-calibration.txt; warnings: $(wc -l <"$out/sensitivity-calibration.warnings") lines in $out/sensitivity-calibration.warnings)"

@@ -8,7 +8,8 @@
 # Table 2.3, torque sensors with bias, noise and hysteresis, the assumed rotor inertia,
 # 1 kHz, the Table 5.6 PD, the five families fitted to collision-free data on all joints
 # except the time-variant and velocity-based bands on r, which watch the moving joints 1-4
-# (tauguard-calibrate fits no band on r of a held joint: docs/calibration.md, "Held joints").
+# (toolchain/sensitivity-lwr.sh has tauguard-calibrate --held-joints defaults fit no band on r
+# of a held joint: docs/calibration.md, "Held joints").
 format: tauguard-scene-1
 name: identified-lwr-base
 description: the identification truth (no model error) with the sensitivity study's five families

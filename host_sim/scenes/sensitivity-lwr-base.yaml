@@ -4,8 +4,9 @@
 # inertia, 1 kHz, the Table 5.6 PD), watched by every threshold family that is fitted to
 # collision-free data: constant on r and r_s, time-variant (eq. 5.39), velocity-based on r
 # and r_s, on all seven joints except the time-variant and velocity-based bands on r, which
-# watch the moving joints 1-4. The motion holds joints 5-7 still, and tauguard-calibrate
-# fits no band on r of a held joint (docs/calibration.md, "Held joints"): there the constant
+# watch the moving joints 1-4. The motion holds joints 5-7 still, and the study has
+# tauguard-calibrate (--held-joints defaults, toolchain/sensitivity-lwr.sh)
+# fit no band on r of a held joint (docs/calibration.md, "Held joints"): there the constant
 # band on r keeps the defaults' 2.5 N m, and the other two have no default band (zero: every
 # cycle would cross). (Changed on 2026-12-20 after the first evaluation, which fitted r
 # bands of 0.2-33 mN m on the held joints: docs/sensitivity.md gives both.)
