@@ -58,7 +58,7 @@ struct FitOptions {
 struct JointFit {
   int joint = 0;  // 0-based
   bool fitted = false;  // in FitOptions::joints
-  double motion_rad = 0;  // the span of its angle over the training logs
+  double motion_rad = 0;  // the span of its angle over the training logs (fit() sets it first)
   // motion_rad < FitOptions::min_motion_rad with HeldJoints::kDefaultsOnR: no band on r fitted
   bool held = false;
   double r_peak = 0, beta = 0;       // max |r|, and beta = (1 + margin) r_peak

@@ -17,15 +17,12 @@ void fit_time_variant(const std::vector<Series>& training, const JointCalibratio
   long n = 0;
   for (const Series& s : training) n += s.rows;
   Eigen::VectorXd y(n), h(n), x(n);
-  double q_min = INFINITY, q_max = -INFINITY;
   long i = 0;
   for (const Series& s : training) {
     for (int k = 0; k < s.rows; ++k, ++i) {
       y[i] = s.at(s.r, k, j);
       h[i] = s.at(s.h, k, j);
       x[i] = out.lwr ? -s.at(s.sign_lag, k, j) : s.at(s.friction_lag, k, j);
-      q_min = std::min(q_min, s.at(s.q, k, j));
-      q_max = std::max(q_max, s.at(s.q, k, j));
     }
   }
   out.samples = n;
@@ -36,7 +33,7 @@ void fit_time_variant(const std::vector<Series>& training, const JointCalibratio
 
   // Identifiability: the friction regressor needs motion (at rest it is a constant or zero,
   // indistinguishable from alpha); gamma needs h to vary.
-  const double motion = q_max - q_min;
+  const double motion = out.motion_rad;  // fit() measured the joint's span
   out.theta_fitted = motion >= o.min_motion_rad && x.cwiseAbs().maxCoeff() > 0;
   if (!out.theta_fitted) {
     warnings.push_back(name + ": moves only " + warning_number(motion) + " rad (< " + warning_number(o.min_motion_rad) + "): " + theta_name +
