@@ -85,7 +85,19 @@ if(TARGET tauguard-sim)
                    sh $<TARGET_FILE:tauguard-calibrate> ${cal_mb_dir})
   set_tests_properties(calibrate_model_based_constant PROPERTIES FIXTURES_REQUIRED cal_model_based
                        PASS_REGULAR_EXPRESSION "\\| 1 \\| model_based \\| constant [0-9.]+ \\(max \\|tau_c\\| [0-9.]+\\) \\| 0\\.[0-9]+ \\| 0 \\|.*\n7\n")
+  # --families: only those families in the file (7 joints with constant and time-variant,
+  # no velocity tables, no constant_sensor), and the checks of both log sets kept in it
+  # (2 families x 7 joints x 2 sets); an unknown family refused.
+  add_test(NAME calibrate_families_only_those
+           COMMAND sh -c "\"$1\" --train \"$2/free.csv\" --eval \"$2/free.csv\" --families constant,time_variant --out \"$2/families.yaml\" --quiet && grep -c -e '    constant: {beta' -e '    time_variant: {' \"$2/families.yaml\" && ! grep -q -e velocity -e constant_sensor \"$2/families.yaml\" && grep -c -e '- {logs: ' \"$2/families.yaml\" && grep -c 'evaluation:' \"$2/families.yaml\""
+                   sh $<TARGET_FILE:tauguard-calibrate> ${cal_mb_dir})
+  set_tests_properties(calibrate_families_only_those PROPERTIES FIXTURES_REQUIRED cal_model_based
+                       PASS_REGULAR_EXPRESSION "\n14\n28\n1\n")
 endif()
+add_test(NAME calibrate_families_unknown
+         COMMAND ${CMAKE_COMMAND} -DSTATUS=2 "-DTEXT=--families: unknown family 'velocty' in 'constant,velocty'"
+                 "-DCOMMAND=$<TARGET_FILE:tauguard-calibrate>|--train|x.csv|--out|y.yaml|--families|constant,velocty"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_exit_status.cmake)
 
 if(TARGET tauguard_sim_scene)
   tauguard_test(test_calibration_velocity_end_to_end ${CMAKE_CURRENT_SOURCE_DIR}/test_calibration_velocity_end_to_end.cpp)

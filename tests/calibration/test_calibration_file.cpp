@@ -4,6 +4,7 @@
 // compiled into this test) applying exactly the values the file applies.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -64,7 +65,10 @@ TEST(CalibrationFile, YamlRoundTrip) {
   c.observer_gain = {20, 20, 25};
   c.margin = 0.15;
   c.sources = {{"a \"quoted\" name.csv", "ab12", 300}, {"b.csv", "cd34", 400}};
+  c.evaluation = {{"held-out.csv", "ef56", 500}};
   c.notes = {"joint 3: never moved"};
+  c.checks = {{"training", 1, "constant", 1 / 1.1, 0, 700}, {"evaluation", 3, "time_variant", 1.25, 7, 500},
+              {"evaluation", 2, "constant", INFINITY, 500, 500}};
   c.joints.resize(3);
   c.joints[0].constant_beta = 1.0 / 3;
   c.joints[0].constant_sensor_beta = 2.0 / 3;
@@ -87,6 +91,19 @@ TEST(CalibrationFile, YamlRoundTrip) {
   EXPECT_EQ(r.sources[1].sha256, "cd34");
   EXPECT_EQ(r.sources[1].rows, 400);
   EXPECT_EQ(r.notes, c.notes);
+  ASSERT_EQ(r.evaluation.size(), 1u);
+  EXPECT_EQ(r.evaluation[0].file, "held-out.csv");
+  EXPECT_EQ(r.evaluation[0].sha256, "ef56");
+  EXPECT_EQ(r.evaluation[0].rows, 500);
+  ASSERT_EQ(r.checks.size(), c.checks.size());
+  for (std::size_t k = 0; k < c.checks.size(); ++k) {
+    EXPECT_EQ(r.checks[k].logs, c.checks[k].logs) << k;
+    EXPECT_EQ(r.checks[k].joint, c.checks[k].joint) << k;
+    EXPECT_EQ(r.checks[k].family, c.checks[k].family) << k;
+    EXPECT_EQ(r.checks[k].peak_over_band, c.checks[k].peak_over_band) << k;  // bit for bit, infinity too
+    EXPECT_EQ(r.checks[k].cycles_outside, c.checks[k].cycles_outside) << k;
+    EXPECT_EQ(r.checks[k].cycles, c.checks[k].cycles) << k;
+  }
   ASSERT_EQ(r.joints.size(), 3u);
   for (std::size_t j = 0; j < 3; ++j) {
     EXPECT_EQ(r.joints[j].constant_beta, c.joints[j].constant_beta) << j;
@@ -124,6 +141,28 @@ TEST(CalibrationFile, BadFilesNameFileLineAndField) {
   EXPECT_NE(m.find("number.yaml:7: joints[0].constant.beta: expected a finite number, got 'lots'"), std::string::npos) << m;
   m = load_error("band.yaml", head + "joints:\n  - joint: 1\n    model_based: {constant: -0.5}\n");
   EXPECT_NE(m.find("band.yaml:7: joints[0].model_based.constant: must be >= 0"), std::string::npos) << m;
+
+  // The band checks: which logs, a joint of the file, a known family, counts that add up.
+  const std::string tail = "joints:\n  - joint: 1\n";
+  const std::string check = "checks:\n  - {logs: LOGS, joint: J, family: F, peak_over_band: 0.5, cycles_outside: O, cycles: 10}\n";
+  const auto with = [&](const std::string& logs, const std::string& joint, const std::string& family, const std::string& out) {
+    std::string c = check;
+    c.replace(c.find("LOGS"), 4, logs);
+    c.replace(c.find("J,"), 1, joint);
+    c.replace(c.find("F,"), 1, family);
+    c.replace(c.find("O,"), 1, out);
+    return head + c + tail;
+  };
+  std::ofstream(temp_path("check_ok.yaml")) << with("evaluation", "1", "constant", "0");
+  EXPECT_EQ(load_calibration(temp_path("check_ok.yaml")).checks.size(), 1u);
+  m = load_error("check_logs.yaml", with("train", "1", "constant", "0"));
+  EXPECT_NE(m.find("check_logs.yaml:6: checks[0].logs: expected training or evaluation, got 'train'"), std::string::npos) << m;
+  m = load_error("check_joint.yaml", with("training", "2", "constant", "0"));
+  EXPECT_NE(m.find("checks[0].joint: outside 1..1, got 2"), std::string::npos) << m;
+  m = load_error("check_family.yaml", with("training", "1", "constnat", "0"));
+  EXPECT_NE(m.find("checks[0].family: unknown family 'constnat'"), std::string::npos) << m;
+  m = load_error("check_count.yaml", with("training", "1", "constant", "11"));
+  EXPECT_NE(m.find("checks[0]: more cycles outside than cycles"), std::string::npos) << m;
 }
 
 TEST(CalibrationFile, ApplyRefusesAnotherRobotPeriodOrGain) {

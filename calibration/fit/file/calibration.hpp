@@ -53,13 +53,26 @@ struct SourceLog {
   long rows = 0;
 };
 
+// How the logs sit in the fitted bands, replayed with the calibration in force: one record
+// per set of logs (training, evaluation), joint and family, over all the set's logs.
+struct BandCheckRecord {
+  std::string logs;        // "training" or "evaluation"
+  int joint = 0;           // 1-based
+  std::string family;      // constant, constant_sensor, model_based, velocity, velocity_sensor, time_variant
+  double peak_over_band = 0;  // max |residual - centre| / half-width: above 1 is outside
+  long cycles_outside = 0;    // cycles outside the band (the detector's crossing rule)
+  long cycles = 0;
+};
+
 struct Calibration {
   std::string robot;
   double control_period_s = 0;      // the fits hold for this sample time ...
   std::vector<double> observer_gain;  // ... and these K_I only (thesis section 5.3.3)
   double margin = 0;                // the fraction added to the covering beta and alpha
   std::optional<VelocityBins> velocity_bins;  // required when any joint has velocity tables
-  std::vector<SourceLog> sources;
+  std::vector<SourceLog> sources;     // the training logs
+  std::vector<SourceLog> evaluation;  // the evaluation logs (--eval): checked, not fitted on
+  std::vector<BandCheckRecord> checks;  // both sets' band checks (empty in older files)
   std::vector<JointCalibration> joints;  // one per joint of the robot
   std::vector<std::string> notes;        // warnings of the fit, kept with the result
 };

@@ -152,14 +152,25 @@ std::string calibration_yaml(const Calibration& c) {
   if (c.velocity_bins) {
     y += "velocity_bins: {width_rad_s: " + num(c.velocity_bins->width) + ", count: " + std::to_string(c.velocity_bins->count) + "}\n";
   }
-  y += "sources:\n";
-  for (const auto& s : c.sources) {
-    y += "  - {file: " + quoted(s.file) + ", sha256: " + s.sha256 + ", rows: " + std::to_string(s.rows) + "}\n";
-  }
-  if (c.sources.empty()) y.replace(y.size() - 1, 1, " []\n");
+  const auto logs = [&](const char* key, const std::vector<SourceLog>& list) {
+    y += std::string(key) + ":" + (list.empty() ? " []" : "") + "\n";
+    for (const auto& s : list) {
+      y += "  - {file: " + quoted(s.file) + ", sha256: " + s.sha256 + ", rows: " + std::to_string(s.rows) + "}\n";
+    }
+  };
+  logs("sources", c.sources);
+  if (!c.evaluation.empty()) logs("evaluation", c.evaluation);
   y += "notes:";
   y += c.notes.empty() ? " []\n" : "\n";
   for (const auto& n : c.notes) y += "  - " + quoted(n) + "\n";
+  if (!c.checks.empty()) {
+    y += "checks:\n";
+    for (const BandCheckRecord& k : c.checks) {
+      y += "  - {logs: " + k.logs + ", joint: " + std::to_string(k.joint) + ", family: " + k.family +
+           ", peak_over_band: " + (std::isinf(k.peak_over_band) ? std::string(".inf") : num(k.peak_over_band)) + ", cycles_outside: " + std::to_string(k.cycles_outside) +
+           ", cycles: " + std::to_string(k.cycles) + "}\n";
+    }
+  }
   y += "joints:\n";
   for (std::size_t i = 0; i < c.joints.size(); ++i) {
     const JointCalibration& j = c.joints[i];
@@ -213,7 +224,8 @@ Calibration load_calibration(const std::string& path) {
   }
   const Reader rd(path);
   try {
-    rd.only_keys(doc, {"format", "robot", "control_period_s", "observer_gain", "margin", "velocity_bins", "sources", "notes", "joints"},
+    rd.only_keys(doc, {"format", "robot", "control_period_s", "observer_gain", "margin", "velocity_bins", "sources",
+                       "evaluation", "notes", "checks", "joints"},
                  "");
     const YAML::Node fmt = rd.need(doc, "format", "");
     if (fmt.as<std::string>() != kCalibrationFormat) {
@@ -240,12 +252,47 @@ Calibration load_calibration(const std::string& path) {
       b.count = static_cast<int>(count);
       c.velocity_bins = b;
     }
-    if (const YAML::Node s = doc["sources"]) {
+    const auto logs = [&](const char* key, std::vector<SourceLog>& out) {
+      const YAML::Node s = doc[key];
+      if (!s) return;
+      if (!s.IsSequence()) rd.fail(s, key, "expected a list of logs");
       for (std::size_t i = 0; i < s.size(); ++i) {
-        const std::string where = "sources[" + std::to_string(i) + "]";
+        const std::string where = std::string(key) + "[" + std::to_string(i) + "]";
         rd.only_keys(s[i], {"file", "sha256", "rows"}, where);
-        c.sources.push_back({rd.need(s[i], "file", where).as<std::string>(), rd.need(s[i], "sha256", where).as<std::string>(),
-                             static_cast<long>(rd.number(rd.need(s[i], "rows", where), where + ".rows"))});
+        out.push_back({rd.need(s[i], "file", where).as<std::string>(), rd.need(s[i], "sha256", where).as<std::string>(),
+                       static_cast<long>(rd.number(rd.need(s[i], "rows", where), where + ".rows"))});
+      }
+    };
+    logs("sources", c.sources);
+    logs("evaluation", c.evaluation);
+    if (const YAML::Node k = doc["checks"]) {
+      if (!k.IsSequence()) rd.fail(k, "checks", "expected a list of band checks");
+      for (std::size_t i = 0; i < k.size(); ++i) {
+        const std::string where = "checks[" + std::to_string(i) + "]";
+        rd.only_keys(k[i], {"logs", "joint", "family", "peak_over_band", "cycles_outside", "cycles"}, where);
+        BandCheckRecord r;
+        r.logs = rd.need(k[i], "logs", where).as<std::string>();
+        if (r.logs != "training" && r.logs != "evaluation") {
+          rd.fail(k[i]["logs"], where + ".logs", "expected training or evaluation, got '" + r.logs + "'");
+        }
+        const auto whole = [&](const char* key) {
+          const double v = rd.number(rd.need(k[i], key, where), where + "." + key);
+          if (v < 0 || v != std::floor(v)) rd.fail(k[i][key], where + "." + key, "expected a whole number >= 0, got " + num(v));
+          return static_cast<long>(v);
+        };
+        r.joint = static_cast<int>(whole("joint"));
+        r.family = rd.need(k[i], "family", where).as<std::string>();
+        static const std::set<std::string> kFamilies = {"constant",        "constant_sensor", "model_based",
+                                                        "velocity",        "velocity_sensor", "time_variant"};
+        if (!kFamilies.count(r.family)) rd.fail(k[i]["family"], where + ".family", "unknown family '" + r.family + "'");
+        // .inf: a band of zero width with the residual off its centre.
+        const YAML::Node peak = rd.need(k[i], "peak_over_band", where);
+        r.peak_over_band = peak.IsScalar() && peak.Scalar() == ".inf" ? INFINITY : rd.number(peak, where + ".peak_over_band");
+        if (!(r.peak_over_band >= 0)) rd.fail(peak, where + ".peak_over_band", "must be >= 0");
+        r.cycles_outside = whole("cycles_outside");
+        r.cycles = whole("cycles");
+        if (r.cycles_outside > r.cycles) rd.fail(k[i], where, "more cycles outside than cycles");
+        c.checks.push_back(r);
       }
     }
     if (const YAML::Node n = doc["notes"]) {
@@ -267,6 +314,12 @@ Calibration load_calibration(const std::string& path) {
     }
     if (c.observer_gain.size() != c.joints.size()) {
       rd.fail(gains, "observer_gain", std::to_string(c.observer_gain.size()) + " gains for " + std::to_string(c.joints.size()) + " joints");
+    }
+    for (std::size_t i = 0; i < c.checks.size(); ++i) {
+      if (c.checks[i].joint < 1 || c.checks[i].joint > static_cast<int>(c.joints.size())) {
+        rd.fail(doc["checks"][i]["joint"], "checks[" + std::to_string(i) + "].joint",
+                "outside 1.." + std::to_string(c.joints.size()) + ", got " + std::to_string(c.checks[i].joint));
+      }
     }
     return c;
   } catch (const YAML::Exception& e) {

@@ -29,6 +29,8 @@ FitResult fit(const std::vector<Series>& training, const RobotDefaults& d, const
     jf.joint = j;
     jf.lwr = lwr;
     jf.fitted = o.joints.empty() || std::find(o.joints.begin(), o.joints.end(), j) != o.joints.end();
+    for (int b = 0; b < kNumBands; ++b) jf.family_fitted[static_cast<std::size_t>(b)] = o.fits_family(band_name(static_cast<Band>(b)));
+    const auto wanted = [&](Band b) { return jf.family_fitted[static_cast<std::size_t>(b)]; };
     if (jf.fitted) {
       double q_min = INFINITY, q_max = -INFINITY;
       for (const Series& s : training) {
@@ -54,15 +56,18 @@ FitResult fit(const std::vector<Series>& training, const RobotDefaults& d, const
       }
       // Replays always carry the bin layout; a series built without one (only the
       // constant and time-variant inputs) has nothing for the velocity-based fit.
-      if (training.front().velocity_bins > 0) {
+      if (training.front().velocity_bins > 0 && (wanted(Band::kVelocity) || wanted(Band::kVelocitySensor))) {
         VelocityFitOptions vo = o.velocity;
         vo.sensor_margin = o.margin_for("velocity_sensor");
         jf.velocity = fit_velocity(training, j, d.joints[static_cast<std::size_t>(j)], vo, o.margin_for("velocity"),
                                    o.min_h_range_Nm, r.warnings);
-        if (jf.held) jf.velocity.motor.fitted = false;
+        if (jf.held || !wanted(Band::kVelocity)) jf.velocity.motor.fitted = false;
+        if (!wanted(Band::kVelocitySensor)) jf.velocity.sensor.fitted = false;
       }
-      fit_model_based(training, d.joints[static_cast<std::size_t>(j)].model_band_constant.value_or(0.0),
-                      o.margin_for("model_based"), jf);
+      if (wanted(Band::kModelBased)) {
+        fit_model_based(training, d.joints[static_cast<std::size_t>(j)].model_band_constant.value_or(0.0),
+                        o.margin_for("model_based"), jf);
+      }
     }
     r.joints.push_back(jf);
   }
@@ -80,9 +85,9 @@ Calibration make_calibration(const FitResult& fit, const RobotDefaults& d, doubl
   for (const JointFit& f : fit.joints) {
     JointCalibration k;
     if (f.fitted) {
-      if (f.has_sensor) k.constant_sensor_beta = f.beta_s;
-      if (!f.held) {  // a held joint's bands on r keep the defaults
-        k.constant_beta = f.beta;
+      if (fits_band(f, Band::kConstantSensor)) k.constant_sensor_beta = f.beta_s;
+      if (fits_band(f, Band::kConstant)) k.constant_beta = f.beta;  // not on a held joint (its defaults stay)
+      if (fits_band(f, Band::kTimeVariant)) {
         k.tv_lwr_variant = f.lwr;
         k.tv_alpha = f.alpha;
         // Unidentified parameters are left out: the robot's default stays in force.
@@ -109,7 +114,7 @@ Calibration make_calibration(const FitResult& fit, const RobotDefaults& d, doubl
 }
 
 bool fits_band(const JointFit& j, Band band) {
-  if (!j.fitted) return false;
+  if (!j.fitted || !j.family_fitted[static_cast<std::size_t>(band)]) return false;
   switch (band) {
     case Band::kConstant:
     case Band::kTimeVariant: return !j.held;

@@ -21,7 +21,9 @@
 // hysteresis, and the model-based band are fitted as for any joint.
 #pragma once
 
+#include <array>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -52,6 +54,10 @@ struct FitOptions {
   double max_correlation = 0.999;  // |corr(h, x)| above: gamma and theta are not separable
   TvVariant variant = TvVariant::kAuto;  // auto: eq. 5.39 if the robot's defaults use it anywhere
   std::vector<int> joints;      // 0-based joints to fit; empty: all
+  // Families to fit (band_name()s); empty: all. The others are left out of the calibration,
+  // so the robot's defaults stay in force for them.
+  std::set<std::string> families;
+  bool fits_family(const std::string& family) const { return families.empty() || families.count(family) != 0; }
   VelocityFitOptions velocity;  // bins and the problem of the velocity-based fit
 };
 
@@ -61,6 +67,7 @@ struct JointFit {
   double motion_rad = 0;  // the span of its angle over the training logs (fit() sets it first)
   // motion_rad < FitOptions::min_motion_rad with HeldJoints::kDefaultsOnR: no band on r fitted
   bool held = false;
+  std::array<bool, kNumBands> family_fitted{true, true, true, true, true, true};  // FitOptions::families, by Band
   double r_peak = 0, beta = 0;       // max |r|, and beta = (1 + margin) r_peak
   bool has_sensor = false;
   double r_s_peak = 0, beta_s = 0;
@@ -76,8 +83,8 @@ struct JointFit {
   double model_band_constant = 0;    // the fitted constant c_j (>= 0)
 };
 
-// Whether the fit gives this joint the band (fitted joint, and not a band on r of a held
-// joint); the margin choice and the reports look only at those.
+// Whether the fit gives this joint the band (fitted joint, a fitted family, and not a band on
+// r of a held joint); the margin choice and the reports look only at those.
 bool fits_band(const JointFit& joint, Band band);
 
 struct FitResult {

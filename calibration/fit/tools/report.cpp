@@ -27,6 +27,23 @@ BandCheck combined(const std::vector<LogCheck>& logs, int joint, int band) {
 
 }  // namespace
 
+std::vector<BandCheckRecord> check_records(const FitResult& fit, const std::vector<LogCheck>& training,
+                                           const std::vector<LogCheck>& evaluation) {
+  std::vector<BandCheckRecord> out;
+  for (const auto* set : {&training, &evaluation}) {
+    if (set->empty()) continue;
+    for (const JointFit& j : fit.joints) {
+      for (int b = 0; b < kNumBands; ++b) {
+        if (!fits_band(j, static_cast<Band>(b))) continue;
+        const BandCheck c = combined(*set, j.joint, b);
+        out.push_back({set == &training ? "training" : "evaluation", j.joint + 1, band_name(static_cast<Band>(b)),
+                       c.peak_ratio, c.outside, c.cycles});
+      }
+    }
+  }
+  return out;
+}
+
 std::string fit_table(const FitResult& fit, const std::vector<LogCheck>& training, const std::vector<LogCheck>& evaluation) {
   std::string t = "| joint | family | fitted | train peak/band | train outside | eval peak/band | eval outside (cycles) |\n"
                   "|---|---|---|---|---|---|---|\n";
@@ -108,10 +125,13 @@ std::string defaults_table(const FitResult& fit, const RobotDefaults& defaults) 
     const double a = d.tv_alpha.value_or(0), g = d.tv_gamma.value_or(0), b = d.constant_beta.value_or(0);
     const double th = (j.lwr ? d.tv_lwr_c : d.tv_eps_fr).value_or(0);
     const std::string name = j.lwr ? "C " : "eps_fr ";
-    t += "| " + std::to_string(j.joint + 1) + " | " + f("%.4f", j.alpha) + " | " + f("%.4f", a) + " | " + f("%.4g", j.gamma) +
-         " | " + f("%.4g", g) + " | " + name + f("%.4g", j.theta) + " | " + name + f("%.4g", th) + " | " + f("%.4f", j.beta) +
-         " | " + f("%.4f", b) + " | " + f("%.3f", j.beta > 0 ? j.alpha / j.beta : 0) + " | " +
-         (b > 0 ? f("%.3f", a / b) : std::string("-")) + " |\n";
+    const bool tv = fits_band(j, Band::kTimeVariant), cst = fits_band(j, Band::kConstant);
+    const auto fitted = [](bool on, const std::string& text) { return on ? text : std::string("-"); };
+    t += "| " + std::to_string(j.joint + 1) + " | " + fitted(tv, f("%.4f", j.alpha)) + " | " + f("%.4f", a) + " | " +
+         fitted(tv, f("%.4g", j.gamma)) + " | " + f("%.4g", g) + " | " + fitted(tv, name + f("%.4g", j.theta)) + " | " + name +
+         f("%.4g", th) + " | " + fitted(cst, f("%.4f", j.beta)) + " | " + f("%.4f", b) + " | " +
+         fitted(tv && cst, f("%.3f", j.beta > 0 ? j.alpha / j.beta : 0)) + " | " + (b > 0 ? f("%.3f", a / b) : std::string("-")) +
+         " |\n";
   }
   return t;
 }

@@ -14,6 +14,11 @@ struct LogCheck {
   std::vector<std::vector<BandCheck>> bands;  // [joint][band]
 };
 
+// The calibration file's band checks: per set, fitted joint and fitted band, over the set's
+// logs (the same figures as fit_table's).
+std::vector<BandCheckRecord> check_records(const FitResult& fit, const std::vector<LogCheck>& training,
+                                           const std::vector<LogCheck>& evaluation);
+
 std::string fit_table(const FitResult& fit, const std::vector<LogCheck>& training, const std::vector<LogCheck>& evaluation);
 
 // The robot's default values (detector/defaults/<robot>.hpp: Table 5.3 and section 5.4.1

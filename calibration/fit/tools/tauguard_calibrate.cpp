@@ -44,7 +44,8 @@ detector's double-precision twin with the robot's defaults, then per joint
                 training cycle.
 The evaluation logs are replayed with the fitted values: the table reports per joint and
 family the peak |residual - centre| / half-width on the training and evaluation logs, and
-the cycles outside the band (false alarms) on the evaluation logs.
+the cycles outside the band (false alarms) on the evaluation logs. The calibration file keeps
+these checks (checks:) and the evaluation logs' names and SHA-256 (evaluation:).
 
 Options:
   --train LOG...          training logs (collision-free)
@@ -54,6 +55,9 @@ Options:
   --calibration FILE      with --emit-header alone: the header of an existing calibration
   --robot NAME            the logs must be for this robot (default: the first log's)
   --joints LIST           joints to fit, e.g. 1,2,3 (default: all); the others keep defaults
+  --families LIST         families to fit, e.g. constant,time_variant (default: all of
+                          constant, constant_sensor, time_variant, velocity, velocity_sensor
+                          and, with --model-based, model_based); the others keep defaults
   --margin F              fraction added to the covering beta and alpha (default 0.1)
   --family-margin FAM=F   this family's margin instead (repeatable; FAM: constant,
                           constant_sensor, time_variant, velocity, velocity_sensor,
@@ -83,7 +87,7 @@ Options:
   --min-rows N            fewer rows in a log is an error (default 100)
   --velocity-filter NAME  the detector's velocity filter (default: the log's, else the defaults')
   --observer-gain LIST    K_I per joint (default: the log's, else the defaults')
-  --quiet                 no tables, only warnings and the files written
+  --quiet                 no tables or progress lines, only warnings and the files written
   --help                  this text
 
 Exit status: 0 done, 1 a run-time failure, 2 a bad command line, log or calibration file.
@@ -92,6 +96,9 @@ Exit status: 0 done, 1 a run-time failure, 2 a bad command line, log or calibrat
 struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
+
+const std::string kFamilyNames[] = {"constant", "constant_sensor", "time_variant", "velocity", "velocity_sensor",
+                                    "model_based"};
 
 std::vector<int> joint_list(const std::string& text) {
   std::vector<int> out;
@@ -171,6 +178,19 @@ Args parse(int argc, char** argv) {
     else if (s == "--calibration") a.calibration = value();
     else if (s == "--robot") a.robot = value();
     else if (s == "--joints") a.fit.joints = joint_list(value());
+    else if (s == "--families") {
+      const std::string v = value();
+      std::istringstream in(v);
+      std::string item;
+      while (std::getline(in, item, ',')) {
+        if (std::find(std::begin(kFamilyNames), std::end(kFamilyNames), item) == std::end(kFamilyNames)) {
+          throw UsageError("--families: unknown family '" + item + "' in '" + v +
+                           "' (constant, constant_sensor, time_variant, velocity, velocity_sensor, model_based)");
+        }
+        a.fit.families.insert(item);
+      }
+      if (a.fit.families.empty()) throw UsageError("--families needs at least one family");
+    }
     else if (s == "--margin") {
       a.fit.margin = number(value(), "--margin");
       if (!(a.fit.margin >= 0)) throw UsageError("--margin must be >= 0");
@@ -178,9 +198,7 @@ Args parse(int argc, char** argv) {
       const std::string v = value();
       const std::size_t eq = v.find('=');
       const std::string family = v.substr(0, eq);
-      static const char* const kFamilies[] = {"constant", "constant_sensor", "time_variant", "velocity", "velocity_sensor",
-                                              "model_based"};
-      if (eq == std::string::npos || std::find(std::begin(kFamilies), std::end(kFamilies), family) == std::end(kFamilies)) {
+      if (eq == std::string::npos || std::find(std::begin(kFamilyNames), std::end(kFamilyNames), family) == std::end(kFamilyNames)) {
         throw UsageError("--family-margin expects FAMILY=F with FAMILY constant, constant_sensor, time_variant, velocity, "
                          "velocity_sensor or model_based, got '" + v + "'");
       }
@@ -234,6 +252,9 @@ Args parse(int argc, char** argv) {
   if (a.out.empty()) throw UsageError("no calibration file to write (--out)");
   if (!a.choose_margins.empty() && a.eval.empty()) {
     throw UsageError("--choose-margins needs --eval logs: the margins are chosen on data the fit has not seen");
+  }
+  if (a.fit.families.count("model_based") && !a.replay.model_based) {
+    throw UsageError("--families model_based needs --model-based (the replay of the model-based band)");
   }
   if (!a.choose_margins.empty() && !a.fit.family_margin.empty()) {
     throw UsageError("--choose-margins and --family-margin: choose the margins or give them, not both");
@@ -323,11 +344,22 @@ int run(const Args& a) {
   }
   const RobotDefaults defaults = robot_defaults(read.robot);
 
+  // Stage lines on stderr, so that a long replay is never silent.
+  const auto stage = [&](const std::string& what) {
+    if (a.quiet) return;
+    std::fflush(stdout);  // in order with the tables when both go to one log
+    std::fprintf(stderr, "tauguard-calibrate: %s\n", what.c_str());
+  };
   std::vector<Series> training;
   ReplaySetup setup;
+  stage("replay: " + std::to_string(train_logs.size()) + " training log(s) through the detector's double twin, the robot's defaults");
   for (const Log& l : train_logs) training.push_back(replay(l, nullptr, a.replay, &setup));
   FitOptions fit_options = a.fit;
-  if (!a.choose_margins.empty()) choose_margins(a, fit_options, training, eval_logs, defaults, setup);
+  if (!a.choose_margins.empty()) {
+    stage("choose margins: a fit and a replay of the evaluation logs per margin of the ladder");
+    choose_margins(a, fit_options, training, eval_logs, defaults, setup);
+  }
+  stage("fit");
   const FitResult fitted = fit(training, defaults, fit_options);
   for (const auto& w : fitted.warnings) std::fprintf(stderr, "tauguard-calibrate: warning: %s\n", w.c_str());
 
@@ -342,15 +374,21 @@ int run(const Args& a) {
   for (std::size_t i = 0; i < train_logs.size(); ++i) {
     cal.sources.push_back({a.train[i], sha256_file(a.train[i]), train_logs[i].rows()});
   }
-  save_calibration(a.out, cal);
+  for (std::size_t i = 0; i < eval_logs.size(); ++i) {
+    cal.evaluation.push_back({a.eval[i], sha256_file(a.eval[i]), eval_logs[i].rows()});
+  }
 
-  // The bands with the calibration in force, as the detector computes them.
+  // The bands with the calibration in force, as the detector computes them; the file keeps
+  // the result (checks are not inputs of the replay, so adding them changes nothing above).
+  stage("check: " + std::to_string(train_logs.size() + eval_logs.size()) + " log(s) replayed with the fit");
   const auto check = [&](const std::vector<Log>& logs) {
     std::vector<LogCheck> out;
     for (const Log& l : logs) out.push_back({l.file, check_bands(replay(l, &cal, a.replay))});
     return out;
   };
   const std::vector<LogCheck> train_check = check(train_logs), eval_check = check(eval_logs);
+  cal.checks = check_records(fitted, train_check, eval_check);
+  save_calibration(a.out, cal);
   if (!a.quiet) {
     std::printf("Robot %s, %zu training log(s), %zu evaluation log(s), margin %.3g, K_I %.3g, T %.4g s.\n\n",
                 read.robot.c_str(), train_logs.size(), eval_logs.size(), a.fit.margin, setup.observer_gain.front(),
