@@ -1,7 +1,8 @@
 # Scenes: the scene file, the model error, the run loop around the firmware detector, the
 # scoring against ground truth, the results tables and the plots.
 add_library(tauguard_sim_scene STATIC
-  scene_spec.cpp detector_settings.cpp model_error.cpp run_scene.cpp score.cpp report.cpp plots.cpp campaign.cpp
+  scene_spec.cpp detector_settings.cpp model_error.cpp run_scene.cpp score.cpp report.cpp reference.cpp html_report.cpp
+  plots.cpp campaign.cpp
   sensitivity.cpp
   can_fault_runs.cpp)
 target_include_directories(tauguard_sim_scene PUBLIC ${PROJECT_SOURCE_DIR}/host_sim)

@@ -1,6 +1,7 @@
 // A scene: one robot, its controller and trajectory, the plant's imperfections, the
 // detector's configuration and the collisions to apply; read from a tauguard-scene-1 YAML
-// file (docs/host-sim.md documents every field). Paths in the file are relative to it.
+// file (docs/host-sim.md documents every field). Paths in the file are relative to it. A
+// scene may name a `base` scene and give only what differs from it.
 #pragma once
 
 #include <array>
@@ -9,6 +10,8 @@
 #include <stdexcept>
 #include <string>
 #include <vector>
+
+#include "scene/reference.hpp"
 
 namespace tauguard::sim {
 
@@ -38,6 +41,7 @@ struct CollisionSpec {
 
 struct SceneSpec {
   std::string file;  // path read from
+  std::string base_file;  // `base`: the scene this one is laid over (resolved path), or empty
   std::string name;
   std::string description;
   std::string robot_file;  // resolved path
@@ -47,7 +51,9 @@ struct SceneSpec {
   double control_period_s = 1e-3;
   double duration_s = 0;  // 0: the trajectory's duration plus 1 s
   unsigned long long seed = 1;  // sensor noise, and the model error unless model_seed is set
-  std::optional<unsigned long long> model_seed;  // campaigns: one robot over many runs
+  // The model error's seed (the file's `robot_seed`; campaigns set it too): one robot
+  // under runs of other sensor noise.
+  std::optional<unsigned long long> model_seed;
 
   // Model error: the true plant is the description with every link's mass, first
   // moments, inertia and rotor inertia scaled by (1 + u), and every friction level by
@@ -91,6 +97,10 @@ struct SceneSpec {
   double grace_s = 1.0;  // s after a contact ends in which crossings still count as its detection
 
   std::vector<CollisionSpec> collisions;
+
+  // Published results of this experiment (the `reference` block), one entry per collision;
+  // a derived scene that replaces the collisions drops its base's.
+  std::optional<ReferenceResults> reference;
 };
 
 SceneSpec load_scene(const std::string& path);

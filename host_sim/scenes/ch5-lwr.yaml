@@ -14,6 +14,11 @@
 # - The sensors: 2^20 encoder counts per revolution; joint torque sensors with 0.1 N m
 #   bias, 0.05 N m noise and 0.05 N m hysteresis; the link-side Coulomb friction of
 #   Table 2.3 on the true plant.
+# - The thresholds: as the thesis did, fitted to collision-free runs of this motion on this
+#   robot (ch5-lwr-free.yaml, other sensor noise), by tauguard-calibrate; the fit is
+#   calibrations/ch5-lwr.yaml, which the main job (toolchain/run-main.sh) makes again and a
+#   test keeps equal to it. ch5-lwr-table5-7.yaml is this scene with Table 5.7's published
+#   values instead, uncalibrated.
 format: tauguard-scene-1
 name: ch5-lwr
 description: Table 5.8 trajectory, 10 pushes on link 2, time-variant vs constant thresholds (Table 5.9)
@@ -32,6 +37,7 @@ controller: {kind: pd, preset: lwr_table5_6, gravity_compensation: true, frictio
 detector:
   velocity_filter: butterworth5_20hz_333hz
   families: {constant: [1, 2, 3], time_variant: [1, 2, 3]}
+  calibration: calibrations/ch5-lwr.yaml
 reaction: none
 collisions:
   - {kind: ramp, link: 2, point_m: [0, 0.2, 0], direction: [1, 0, 0], peak_N: 12, rise_s: 0.15, hold_s: 0.3, fall_s: 0.15, start_s: 3.26}
@@ -44,3 +50,16 @@ collisions:
   - {kind: ramp, link: 2, point_m: [0, 0.2, 0], direction: [1, 0, 0], peak_N: 35, rise_s: 0.15, hold_s: 0.3, fall_s: 0.15, start_s: 76.03}
   - {kind: impulse, link: 2, point_m: [0, 0.2, 0], direction: [-1, 0, 0], peak_N: 18, duration_s: 0.2, start_s: 97.74}
   - {kind: impulse, link: 2, point_m: [0, 0.2, 0], direction: [1, 0, 0], peak_N: 14, duration_s: 0.2, start_s: 98.12}
+# Table 5.9 as published: the time-variant column is the detection time, the constant
+# column the delay after the time-variant detection; no false alarm is listed.
+reference:
+  source: the thesis's Table 5.9
+  note: >-
+    Why they may differ: Table 5.9 is the real LWR pushed by hand, with forces and contact
+    times unrecorded; these pushes are 9 to 35 N chosen before running (the scene's header),
+    started 0.1 s before Table 5.9's detection times, so a push near a band's edge can fall
+    either side, and the two runs' delays are not comparable contact by contact.
+  families:
+    time_variant: {detected_at_s: [3.36, 7.39, 21.83, 28.43, 38.92, 50.18, 62.59, 76.13, 97.84, 98.22]}
+    constant: {after: time_variant, delay_s: [missed, missed, missed, 0.01, 0.03, 0.42, missed, 0.05, 0.06, missed]}
+  false_alarms: {time_variant: 0, constant: 0}

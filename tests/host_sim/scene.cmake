@@ -5,6 +5,8 @@ tauguard_test(test_scene_model_error test_scene_model_error.cpp)
 target_link_libraries(test_scene_model_error PRIVATE tauguard_sim_scene)
 tauguard_test(test_scene_file test_scene_file.cpp)
 target_link_libraries(test_scene_file PRIVATE tauguard_sim_scene)
+tauguard_test(test_scene_reference test_scene_reference.cpp)
+target_link_libraries(test_scene_reference PRIVATE tauguard_sim_scene)
 tauguard_test(test_scene_run test_scene_run.cpp)
 target_link_libraries(test_scene_run PRIVATE tauguard_sim_scene)
 # The scene over the CAN joint-module protocol, and the fault injection in a running scene.

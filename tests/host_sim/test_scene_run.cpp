@@ -67,6 +67,36 @@ TEST(SceneRun, SameSeedSameRunOtherSeedOtherRun) {
   EXPECT_GT(diff_other, 1e-3);
 }
 
+// robot_seed keeps the model error when the seed changes: the collision-free ch5-lwr runs
+// with seeds 2 and 3 have the same residual on r to the bit (the same robot on the same
+// motion; the simulated motor torque carries no measurement noise), and other torque-sensor
+// noise on r_s; another robot_seed gives another residual on r.
+TEST(SceneRun, RobotSeedKeepsTheModelErrorAcrossSeeds) {
+  SceneSpec s = load_scene(kRoot + "/host_sim/scenes/ch5-lwr-free.yaml");
+  RunOptions o = quiet();
+  o.duration_s = 2.0;
+  const RunResult a = run_scene(s, o);
+  s.seed = 3;
+  const RunResult b = run_scene(s, o);
+  s.model_seed = 5;
+  const RunResult c = run_scene(s, o);
+  ASSERT_EQ(a.trace.samples().size(), b.trace.samples().size());
+  ASSERT_GT(a.trace.samples().size(), 100u);
+  double r_ab = 0, r_s_ab = 0, r_bc = 0, r_peak = 0;
+  for (std::size_t i = 0; i < a.trace.samples().size(); ++i) {
+    for (int j = 0; j < 3; ++j) {
+      r_ab = std::max(r_ab, double(std::fabs(a.trace.samples()[i].r[j] - b.trace.samples()[i].r[j])));
+      r_s_ab = std::max(r_s_ab, double(std::fabs(a.trace.samples()[i].r_s[j] - b.trace.samples()[i].r_s[j])));
+      r_bc = std::max(r_bc, double(std::fabs(b.trace.samples()[i].r[j] - c.trace.samples()[i].r[j])));
+      r_peak = std::max(r_peak, double(std::fabs(a.trace.samples()[i].r[j])));
+    }
+  }
+  EXPECT_GT(r_peak, 0.1);   // a residual to compare
+  EXPECT_EQ(r_ab, 0.0);     // one robot: seeds 2 and 3 ...
+  EXPECT_GT(r_s_ab, 1e-3);  // ... with other sensor noise
+  EXPECT_GT(r_bc, 1e-3);    // another robot
+}
+
 TEST(SceneRun, GroundTruthIntervalsAgreeWithTheAppliedForces) {
   SceneSpec s = load_scene(kRoot + "/host_sim/scenes/ci-short-lwr.yaml");
   ASSERT_EQ(s.collisions.size(), 1u);
