@@ -8,17 +8,20 @@
 #include <fstream>
 #include <iostream>
 #include <optional>
+#include <sstream>
 #include <stdexcept>
 #include <vector>
 #include <string>
 
 #include "scene/campaign.hpp"
 #include "scene/can_fault_runs.hpp"
+#include "scene/html_report.hpp"
 #include "scene/plots.hpp"
 #include "scene/report.hpp"
 #include "scene/run_scene.hpp"
 #include "scene/scene_spec.hpp"
 #include "scene/sensitivity.hpp"
+#include "file/calibration.hpp"
 
 namespace {
 
@@ -35,7 +38,8 @@ collision-free runs, as independent scenes spread over the cores, scored as one.
 
 Options:
   --out DIR         where the results go (default: sim-results/<scene name>)
-  --seed N          override the scene's seed (model error, sensor noise, random motion)
+  --seed N          override the scene's seed (sensor noise, random motion, and the model
+                    error unless the scene or campaign fixes it with robot_seed)
   --duration S      simulate S seconds instead of the scene's duration
   --reaction R      none, stop or gravity: what the controller does after a detection
   --double          run the detector's double-precision twin instead of the fixed point
@@ -59,7 +63,7 @@ Options:
                     the counts, writes DIR/<scene>_can_faults.txt; exit 1 if a check failed
   --fault-seed S    the injections' random times and order (default 1)
   --no-plots        do not draw the PNGs (gnuplot is then not needed)
-  --quiet           no progress line, only the file list
+  --quiet           no progress or stage lines and no tables, only the file list
   --jobs N          campaigns: runs in parallel (default: one per hardware thread)
   --run K           campaigns: run only run K (1-based: the runs with collisions first, then
                     the collision-free ones) with the motion, collisions and seeds it has in
@@ -80,11 +84,15 @@ Options:
                     for T80: a comparison of families that never reach 95 %)
   --help            this text
 
-Writes DIR/<scene>_results.md, <scene>_summary.csv (one row per family),
-<scene>_events.csv (one row per collision and family), and <scene>_<family>.png with
-<scene>_trace.dat and <scene>_plots.gp (rerun: gnuplot <scene>_plots.gp). Prints the
-results table, the files, and the simulation speed (simulated s per wall s). A campaign
-writes the same three tables (no plots) under the campaign's name.
+Writes DIR/index.html (the page to open first: tables, plots, calibration, links),
+DIR/<scene>_results.md, <scene>_summary.csv (one row per family), <scene>_events.csv (one
+row per collision and family), and <scene>_<family>.png with <scene>_trace.dat and
+<scene>_plots.gp (rerun: gnuplot <scene>_plots.gp; SVG: gnuplot -e "format='svg'" ...);
+with a scene's published results (its reference block) <scene>_reference.md, and with a
+calibration its copy <scene>_calibration.yaml. Prints the results table, the comparison
+with the reference, the files, and the simulation speed (simulated s per wall s). A
+campaign writes the same three tables (no plots, no page) under the campaign's name.
+Progress and stage lines (simulate, plot, report) go to stderr, not with --quiet.
 toolchain/sensitivity-lwr.sh runs the issue 6 study end to end (collision-free logs,
 tauguard-calibrate, the campaign with the calibration and --sensitivity).
 Exit status: 0 done, 1 a run-time failure, 2 a bad command line or scene file.
@@ -145,22 +153,81 @@ std::vector<std::string> write_tables(const std::string& out_dir, const tauguard
   return files;
 }
 
-// A scene's run (or one run of a campaign, --run): its tables, plots and summary lines.
+// A stage line on stderr (not with --quiet), so that no stage of a run is silent.
+void stage(bool quiet, const std::string& what) {
+  if (quiet) return;
+  std::fflush(stdout);  // in order with the tables when both go to one log
+  std::fprintf(stderr, "tauguard-sim: %s\n", what.c_str());
+}
+
+std::string read_text(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw std::runtime_error("cannot read " + path);
+  std::ostringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+std::string file_name(const std::string& path) { return std::filesystem::path(path).filename().string(); }
+
+// A scene's run (or one run of a campaign, --run): its tables, plots, the comparison with
+// the scene's published results, the page (index.html) and the summary lines.
 int report_scene_run(const tauguard::sim::SceneSpec& scene, tauguard::sim::RunResult run, const std::string& out_dir,
                      const tauguard::sim::RunOptions& opt, bool plots, bool quiet) {
   using namespace tauguard::sim;
   const ReportHeader header{scene.name, scene.file, run.robot, scene.seed, opt.fixed_point ? "fixed" : "double"};
   const std::string md = results_markdown(header, run.score);
   std::vector<std::string> files = write_tables(out_dir, header, run.score, md);
+  std::optional<ReferenceComparison> reference;
+  if (scene.reference) {
+    reference = compare_with_reference(*scene.reference, run.score);
+    files.push_back(out_dir + "/" + scene.name + "_reference.md");
+    if (!write_file(files.back(), "# " + scene.name + " beside " + scene.reference->source + "\n\n" + reference->markdown +
+                                      "\n" + reference->differences + "\n")) {
+      throw std::runtime_error("cannot write " + files.back());
+    }
+  }
+  // The applied calibration, copied beside the results so that the directory says what ran.
+  HtmlReportInput page;
+  if (!scene.calibration_file.empty()) {
+    page.calibration_from = scene.calibration_file;
+    page.calibration_text = read_text(scene.calibration_file);
+    page.calibration = tauguard::calibration::load_calibration(scene.calibration_file);
+    page.calibration_file = scene.name + "_calibration.yaml";
+    files.push_back(out_dir + "/" + page.calibration_file);
+    if (!write_file(files.back(), page.calibration_text)) throw std::runtime_error("cannot write " + files.back());
+  }
+  std::vector<std::string> pngs;
   if (plots) {
     run.plot.out_dir = out_dir;
     run.plot.scene = scene.name;
-    for (const auto& png : write_plots(run.plot, run.trace, run.score)) files.push_back(png);
+    stage(quiet, "plot: " + scene.name + " (gnuplot, one PNG per enabled family)");
+    pngs = write_plots(run.plot, run.trace, run.score);
+    files.push_back(out_dir + "/" + scene.name + "_trace.dat");
+    files.push_back(out_dir + "/" + scene.name + "_plots.gp");
+    for (const auto& png : pngs) files.push_back(png);
   }
+  char run_line[200];
+  std::snprintf(run_line, sizeof run_line, "%.1f s simulated in %.2f s wall: %.1f times real time (%llu cycles%s)",
+                run.simulated_s, run.wall_s, run.wall_s > 0 ? run.simulated_s / run.wall_s : 0.0,
+                static_cast<unsigned long long>(run.cycles), opt.fixed_point ? ", fixed-point detector" : ", double detector");
+
+  stage(quiet, "report: " + out_dir + "/index.html");
+  page.header = header;
+  page.description = scene.description;
+  page.results_markdown = md;
+  page.reference = reference;
+  if (scene.reference) page.reference_source = scene.reference->source;
+  for (const auto& png : pngs) page.images.push_back(file_name(png));
+  for (const auto& f : files) page.files.push_back(file_name(f));
+  page.run_line = run_line;
+  const std::string index = out_dir + "/index.html";
+  if (!write_file(index, html_report(page))) throw std::runtime_error("cannot write " + index);
+  files.insert(files.begin(), index);
+
   if (!quiet) std::fputs(md.c_str(), stdout);
-  std::printf("\n%s: %.1f s simulated in %.2f s wall: %.1f times real time (%llu cycles%s)\n", scene.name.c_str(),
-              run.simulated_s, run.wall_s, run.wall_s > 0 ? run.simulated_s / run.wall_s : 0.0,
-              static_cast<unsigned long long>(run.cycles), opt.fixed_point ? ", fixed-point detector" : ", double detector");
+  if (reference) std::printf("\n%s%s\n", quiet ? "" : (reference->markdown + "\n").c_str(), reference->differences.c_str());
+  std::printf("\n%s: %s\n", scene.name.c_str(), run_line);
   if (run.faults_seen != 0) {
     std::printf("detector faults seen: bits 0x%02x in %llu cycles (docs/detector.md lists the codes)\n",
                 run.faults_seen, static_cast<unsigned long long>(run.fault_cycles));
@@ -432,6 +499,9 @@ int main(int argc, char** argv) {
   }
   return with_exit_status([&] {
     std::filesystem::create_directories(out_dir);
+    stage(quiet, "simulate and score: " + scene.name + " (" + std::to_string(scene.collisions.size()) + " collisions, " +
+                     (opt.fixed_point ? "fixed-point" : "double") + " detector" +
+                     (scene.calibration_file.empty() ? "" : ", calibration " + scene.calibration_file) + ")");
     return report_scene_run(scene, run_scene(scene, opt), out_dir, opt, plots, quiet);
   });
 }

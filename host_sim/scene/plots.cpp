@@ -64,6 +64,14 @@ void write_data(const std::string& path, const Trace& trace) {
   }
 }
 
+// A text as a gnuplot single-quoted string: inside one, '' is a quote and nothing else is
+// special (with noenhanced, not even _ ^ { } @ &).
+std::string quoted(const std::string& text) {
+  std::string out = "'";
+  for (char c : text) out += c == '\'' ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
 }  // namespace
 
 std::vector<std::string> write_plots(const PlotRequest& req, const Trace& trace, const ScoreResult& score) {
@@ -75,9 +83,15 @@ std::vector<std::string> write_plots(const PlotRequest& req, const Trace& trace,
   std::vector<std::string> pngs;
   std::ofstream g(script);
   if (!g) throw std::runtime_error("cannot write " + script);
-  g << "# Plots of scene " << req.scene << ", written by tauguard-sim; rerun with: gnuplot " << script << "\n";
-  g << "datafile = '" << data << "'\n";
+  g << "# Plots of scene " << req.scene << ", written by tauguard-sim; rerun with: gnuplot " << script
+    << "\n# or as SVG: gnuplot -e \"format='svg'\" " << script << "\n";
+  g << "if (!exists('format')) format = 'png'\n";
+  g << "terminal = format eq 'svg' ? 'svg' : 'pngcairo'\n";
+  g << "datafile = " << quoted(data) << "\n";
+  // noenhanced on every terminal: titles and legends are printed as written (enhanced text
+  // would make the _v of time_variant a subscript).
   g << "set grid\nset key top right horizontal font ',9'\nset xlabel 'time (s)'\nset ylabel 'N m'\n";
+  g << "set autoscale xfix\n";  // the run's time span, not rounded out to the next tic
   // The true contact intervals, shaded in every panel.
   std::string rects;
   for (const CollisionEvent& e : score.events) {
@@ -92,17 +106,17 @@ std::vector<std::string> write_plots(const PlotRequest& req, const Trace& trace,
       if (req.joints_per_family[static_cast<std::size_t>(fam)][static_cast<std::size_t>(j)]) joints.push_back(j);
     }
     if (joints.empty()) continue;
-    const std::string png = base + "_" + column_name(fam) + ".png";
-    pngs.push_back(png);
+    const std::string stem = base + "_" + column_name(fam);
+    pngs.push_back(stem + ".png");
     const int res = family_residual(fam);
     g << "\n# family " << column_name(fam) << "\n";
-    g << "set terminal pngcairo size 1400," << 80 + 260 * static_cast<int>(joints.size()) << " font ',10'\n";
-    g << "set output '" << png << "'\n";
+    g << "set terminal @terminal noenhanced size 1400," << 80 + 260 * static_cast<int>(joints.size()) << " font ',10'\n";
+    g << "set output " << quoted(stem + ".") << ".format\n";
     g << "unset object\n" << rects;
-    g << "set multiplot layout " << joints.size() << ",1 title '" << req.scene << ": " << column_name(fam)
-      << " band on " << residual_name(res) << "; shaded: true contact'\n";
+    g << "set multiplot layout " << joints.size() << ",1 title "
+      << quoted(req.scene + ": " + column_name(fam) + " band on " + residual_name(res) + "; shaded: true contact") << "\n";
     for (int j : joints) {
-      g << "set title 'joint " << j + 1 << "'\n";
+      g << "set title " << quoted("joint " + std::to_string(j + 1)) << "\n";
       g << "plot datafile using 1:" << column(j, 3) << " with lines lc rgb '#999999' title 'true external torque', \\\n"
         << "     '' using 1:" << column(j, res) << " with lines lc rgb '#0044cc' title 'residual', \\\n"
         << "     '' using 1:" << column(j, 4 + fam) << " with lines lc rgb '#cc2200' dt 2 title 'band', \\\n"

@@ -222,11 +222,11 @@ class Progress {
     if (tty_) {
       if (wall - last_ < 0.5) return;
       last_ = wall;
-      std::fprintf(stderr, "\r  %s: %.1f / %.1f s simulated (%3.0f %%), %.1fx real time ", name_.c_str(), simulated,
+      std::fprintf(stderr, "\r  simulate %s: %.1f / %.1f s (%3.0f %%), %.1fx real time ", name_.c_str(), simulated,
                    total_, 100 * simulated / total_, simulated / wall);
     } else if (decile > decile_) {  // logs: one line per tenth
       decile_ = decile;
-      std::fprintf(stderr, "  %s: %.0f %% (%.1f s simulated, %.1fx real time)\n", name_.c_str(), 10.0 * decile,
+      std::fprintf(stderr, "  simulate %s: %.0f %% (%.1f s simulated, %.1fx real time)\n", name_.c_str(), 10.0 * decile,
                    simulated, simulated / wall);
     }
     printed_ = true;
