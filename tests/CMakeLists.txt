@@ -143,6 +143,9 @@ if(TARGET tauguard_fri)
   add_subdirectory(fri)
 endif()
 
+# The main job's work (toolchain/ch5-lwr.sh): its page in a browser, its plots and its fit.
+add_subdirectory(report)
+
 # identification/: base parameters and friction from data.
 add_subdirectory(identification)
 add_subdirectory(hal)  # CAN joint-module protocol, SocketCAN, in-process bus (docs/can-protocol.md)

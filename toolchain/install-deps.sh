@@ -12,6 +12,9 @@ packages=(
   libnlopt-cxx-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   gnuplot-nox
+  # The main job's report page opened in a real browser by a test (tests/report/): Debian's
+  # Chromium, its WebDriver and the Selenium bindings that drive it.
+  chromium chromium-driver python3-selenium
   # libFuzzer targets (tests/fri/fuzz/): Debian's clang and its compiler-rt (libFuzzer,
   # ASan and UBSan runtimes).
   clang-14 libclang-rt-14-dev
