@@ -24,10 +24,26 @@ include(TauguardDependencies)
 
 enable_testing()
 
+# Every project header outside firmware/ is included with its path from the repository root
+# behind a tauguard/ prefix ("tauguard/formats/log/log_reader.hpp"): <build>/include/tauguard
+# is a link to the source tree, and tauguard_include_root puts <build>/include on the include
+# path. firmware/ keeps its own include roots (firmware/, firmware/generated/): it builds alone
+# for a microcontroller, and its generated files stay as they are (docs/layout.md).
+set(TAUGUARD_INCLUDE_ROOT ${CMAKE_BINARY_DIR}/include)
+file(MAKE_DIRECTORY ${TAUGUARD_INCLUDE_ROOT})
+file(CREATE_LINK ${PROJECT_SOURCE_DIR} ${TAUGUARD_INCLUDE_ROOT}/tauguard SYMBOLIC)
+add_library(tauguard_include_root INTERFACE)
+target_include_directories(tauguard_include_root INTERFACE ${TAUGUARD_INCLUDE_ROOT})
+
+# The floors, bottom up: firmware/ (the detector), formats/ (the files the programs share),
+# codegen/, hal/, host_sim/, calibration/, identification/, apps/ (the programs). A folder
+# includes only folders below it (tests/structure/ checks).
 add_subdirectory(codegen)
 add_subdirectory(firmware)
+add_subdirectory(formats)
 add_subdirectory(hal)
 add_subdirectory(host_sim)
 add_subdirectory(calibration)
 add_subdirectory(identification)  # base parameters and friction from data (docs/identification.md)
+add_subdirectory(apps)
 add_subdirectory(tests)

@@ -1,21 +1,17 @@
 # The offline toolchain: robot descriptions, symbolic derivation, base parameters, emission.
 add_library(tauguard_codegen STATIC
   expr/graph.cpp expr/evaluate.cpp expr/calculus.cpp
-  robot/description.cpp robot/yaml_fields.cpp robot/load_yaml.cpp robot/load_urdf.cpp robot/model_band.cpp
-  robot/identified_parameters.cpp dynamics/identified_model.cpp
+  dynamics/identified_model.cpp
   dynamics/vec3.cpp dynamics/symbolic_model.cpp dynamics/base_parameters.cpp
   dynamics/closed_form.cpp dynamics/regressor_pieces.cpp dynamics/derived_model.cpp
   dynamics/model_band.cpp
   emit/cpp_function.cpp emit/model_files.cpp emit/summary.cpp
   emit/fixed_function.cpp emit/fixed_model_files.cpp
   fixed/range_analysis.cpp fixed/fixed_plan.cpp fixed/fixed_eval.cpp)
-target_include_directories(tauguard_codegen PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(tauguard_codegen PUBLIC Eigen3::Eigen PkgConfig::GINAC yaml-cpp PkgConfig::URDFDOM)
-# The plan interpreter runs the firmware's own fixed-point operations.
-target_include_directories(tauguard_codegen PUBLIC ${PROJECT_SOURCE_DIR}/firmware)
-
-add_executable(tauguard-gen tools/tauguard_gen.cpp)
-target_link_libraries(tauguard-gen PRIVATE tauguard_codegen)
+# The robot descriptions come from formats/robot/; the plan interpreter runs the firmware's
+# own fixed-point operations (tauguard_fixed).
+target_link_libraries(tauguard_codegen PUBLIC tauguard_include_root tauguard_robot_urdf tauguard_fixed Eigen3::Eigen
+                      PkgConfig::GINAC yaml-cpp)
 
 # Every shipped robot and its generated model in firmware/generated/<robot>/.
 set(TAUGUARD_ROBOTS lwr4 lwr4_identified lwr4_zero_pattern puma560 puma560_shaft
@@ -60,10 +56,7 @@ add_custom_target(regenerate ${regen_commands}
 # The detector's low-pass filters (codegen/filters, docs/filters.md): no CAS, so the tool
 # and its tests do not pull in GiNaC.
 add_library(tauguard_filters STATIC filters/butterworth.cpp)
-target_include_directories(tauguard_filters PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/firmware)
-
-add_executable(tauguard-filter tools/tauguard_filter.cpp)
-target_link_libraries(tauguard-filter PRIVATE tauguard_filters)
+target_link_libraries(tauguard_filters PUBLIC tauguard_include_root tauguard_fixed)
 
 # Every shipped filter design, "name order cutoff_hz rate_hz", written to
 # firmware/generated/filters/<name>.hpp. 20 Hz is our choice for the thesis's Chapter 3

@@ -3,6 +3,7 @@
 # The fixed-point runtime (header-only, integer-only): fixed/.
 add_library(tauguard_fixed INTERFACE)
 target_include_directories(tauguard_fixed INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tauguard_fixed INTERFACE tauguard_include_root)
 
 # For now: the generated double-precision model functions of every
 # shipped robot (firmware/generated/<robot>/), checked in so that MCU builds need no CAS.

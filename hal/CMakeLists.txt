@@ -3,7 +3,7 @@
 
 # The interfaces (interfaces/*.hpp): header-only concepts.
 add_library(tauguard_hal_interfaces INTERFACE)
-target_include_directories(tauguard_hal_interfaces INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tauguard_hal_interfaces INTERFACE tauguard_include_root)
 
 # The CAN joint-module protocol (can/): codec and receiver, plain allocation-free code that
 # also builds for the MCU (tests/hal/check_can_mcu.cmake).

@@ -10,5 +10,4 @@ if(TARGET tauguard_models_fixed)
   add_subdirectory(can_link)  # the sensor data over the CAN joint-module protocol
   # Scenes run the detector, which needs the generated models of firmware/generated/.
   add_subdirectory(scene)
-  add_subdirectory(app)
 endif()

@@ -1,4 +1,6 @@
 # GoogleTest suites. Each suite is one executable; ctest runs them all.
+# Debian's Python (not a user's pyenv): the browser and structure checks use its packages.
+find_program(TAUGUARD_DEBIAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 add_library(tauguard_test_support STATIC
   support/kdl_reference.cpp support/random_arm.cpp support/model_eval.cpp support/robots.cpp)
 target_include_directories(tauguard_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -132,6 +134,9 @@ add_test(NAME firmware_hal_include_check_detects_a_backend
                  -DHAL=${PROJECT_SOURCE_DIR}/hal -P ${CMAKE_CURRENT_SOURCE_DIR}/firmware/check_no_hal_includes.cmake)
 set_tests_properties(firmware_hal_include_check_detects_a_backend PROPERTIES WILL_FAIL TRUE)
 
+# formats/: the shared file formats.
+add_subdirectory(formats)
+
 # host_sim/: plant, motion, contacts, scenes (one file per room).
 add_subdirectory(host_sim)
 
@@ -145,6 +150,9 @@ endif()
 
 # The main job's work (toolchain/ch5-lwr.sh): its page in a browser, its plots and its fit.
 add_subdirectory(report)
+
+# The structure: includes down the floors, the FRI shim's link line.
+add_subdirectory(structure)
 
 # identification/: base parameters and friction from data.
 add_subdirectory(identification)

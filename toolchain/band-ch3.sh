@@ -21,7 +21,7 @@ else
   cmake --preset release >/dev/null
   cmake --build --preset release --target tauguard-band
 fi
-band=$build/calibration/band/tauguard-band
+band=$build/bin/tauguard-band
 out=build/results/band-ch3
 mkdir -p "$out"
 # The thesis gives no noise level. Ours, ASSUMED: host_sim's encoder (2^20 counts/rev) and

@@ -23,8 +23,8 @@ fi
 cmake --build "$build" --target tauguard-sim tauguard-calibrate
 out=build/results/calibrate-ch4-lwr
 mkdir -p "$out"
-sim=$build/host_sim/app/tauguard-sim
-cal=$build/calibration/fit/tauguard-calibrate
+sim=$build/bin/tauguard-sim
+cal=$build/bin/tauguard-calibrate
 
 echo "==== collision-free logs"
 "$sim" host_sim/scenes/ch4-lwr-free.yaml --quiet --no-plots --out "$out/free" --log "$out/ch4-lwr-free.csv" | tail -1

@@ -15,8 +15,8 @@ cd "$(dirname "$0")/.."
 out=${1:-build/results/ch5-lwr}
 build=${BUILD_DIR:-build/release}
 case $build in /*) ;; *) build=$PWD/$build ;; esac
-sim=$build/host_sim/app/tauguard-sim
-cal=$build/calibration/fit/tauguard-calibrate
+sim=$build/bin/tauguard-sim
+cal=$build/bin/tauguard-calibrate
 for p in "$sim" "$cal"; do
   [ -x "$p" ] || { echo "ch5-lwr.sh: $p is not built (cmake --build $build --target tauguard-sim tauguard-calibrate)" >&2; exit 1; }
 done

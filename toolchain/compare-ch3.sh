@@ -21,8 +21,8 @@ else
   cmake --preset release >/dev/null
   cmake --build --preset release --target tauguard-em tauguard-sim
 fi
-em=$build/calibration/metric/tauguard-em
-sim=$build/host_sim/app/tauguard-sim
+em=$build/bin/tauguard-em
+sim=$build/bin/tauguard-sim
 out=build/results/ch3-lwr
 mkdir -p "$out"
 

@@ -15,7 +15,7 @@ for robot in lwr4 lwr4_zero_pattern puma560; do
   best=""
   for run in 1 2 3; do
     t0=$(date +%s%N)
-    ./build/release/codegen/tauguard-gen --quiet --robot "robots/$robot.yaml" --out build/release/generated
+    ./build/release/bin/tauguard-gen --quiet --robot "robots/$robot.yaml" --out build/release/generated
     t1=$(date +%s%N)
     ms=$(( (t1 - t0) / 1000000 ))
     if [ -z "$best" ] || [ "$ms" -lt "$best" ]; then best=$ms; fi
@@ -25,7 +25,7 @@ done
 for robot in lwr4 lwr4_zero_pattern puma560; do
   echo
   echo "operation counts, $robot:"
-  ./build/release/codegen/tauguard-gen --robot "robots/$robot.yaml" | sed -n '/^generated functions/,$p' | tail -n +2
+  ./build/release/bin/tauguard-gen --robot "robots/$robot.yaml" | sed -n '/^generated functions/,$p' | tail -n +2
 done
 echo
 echo "host time per call, LWR (generated double code and KDL ChainDynParam, same inputs, same run):"
@@ -34,7 +34,7 @@ echo
 echo "fixed-point functions (from the generator):"
 for robot in lwr4 lwr4_zero_pattern puma560; do
   echo "  $robot:"
-  ./build/release/codegen/tauguard-gen --robot "robots/$robot.yaml" --out build/release/generated |
+  ./build/release/bin/tauguard-gen --robot "robots/$robot.yaml" --out build/release/generated |
     sed -n '/^fixed-point functions/,/theta_b: bound/p' | tail -n +2
 done
 echo

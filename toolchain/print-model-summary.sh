@@ -15,7 +15,7 @@ for robot in lwr4_zero_pattern lwr4; do
   if [ -f "robots/${robot}_model_band.yaml" ]; then band=(--model-band "robots/${robot}_model_band.yaml"); fi
   echo
   echo "==== tauguard-gen --robot robots/$robot.yaml ${band[*]} --out $out"
-  ./build/release/codegen/tauguard-gen --robot "robots/$robot.yaml" "${band[@]}" --out "$out"
-  ./build/release/codegen/tauguard-gen --quiet --robot "robots/$robot.yaml" "${band[@]}" --out firmware/generated --check &&
+  ./build/release/bin/tauguard-gen --robot "robots/$robot.yaml" "${band[@]}" --out "$out"
+  ./build/release/bin/tauguard-gen --quiet --robot "robots/$robot.yaml" "${band[@]}" --out firmware/generated --check &&
     echo "the checked-in copy in firmware/generated/$robot is up to date"
 done

@@ -45,8 +45,8 @@ if [ -z "${NO_BUILD:-}" ]; then
   fi
   cmake --build "$build" --target tauguard-sim tauguard-calibrate
 fi
-sim=$build/host_sim/app/tauguard-sim
-cal=$build/calibration/fit/tauguard-calibrate
+sim=$build/bin/tauguard-sim
+cal=$build/bin/tauguard-calibrate
 for f in "$train" "$validate" "$eval_campaign"; do
   [ -f "$f" ] || { echo "sensitivity-lwr.sh: no campaign file '$f'" >&2; exit 2; }
 done

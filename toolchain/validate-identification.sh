@@ -29,9 +29,9 @@ cmake --build "$build" --target tauguard-sim tauguard-identify tauguard-identify
 skip_sim=${SKIP_SIM:-0}  # 1: reuse the logs of a previous run
 out=build/results/validate-identification
 mkdir -p "$out"
-sim=$build/host_sim/app/tauguard-sim
-identify=$build/identification/tauguard-identify
-validate=$build/identification/tauguard-identify-validate
+sim=$build/bin/tauguard-sim
+identify=$build/bin/tauguard-identify
+validate=$build/bin/tauguard-identify-validate
 lwr_link=0.9661,0.4561,0.9952,0.8136,0.2805,0.1313,0.1865  # identify-lwr*.yaml's link_coulomb_Nm
 
 for r in puma lwr; do

@@ -1,15 +1,14 @@
-// Writes the measured bounds as a tauguard-model-band-1 file (docs/robot-description.md,
-// "Model band"), the file tauguard-gen and codegen's load_model_band read. Every bound is
-// written rounded UP to 6 significant digits, so the file never states less than was
-// measured. The band format has no field for the per-joint constant (it is a detector
-// parameter, model_band_constant), so the recommendation goes into a comment.
+// The measured bounds as a tauguard-model-band-1 file (docs/robot-description.md, "Model
+// band"), through the format's one writer (formats/robot/model_band: every bound rounded UP
+// to 6 significant digits). The band format has no field for the per-joint constant (it is
+// a detector parameter, model_band_constant), so the recommendation goes into a comment.
 #pragma once
 
 #include <ostream>
 #include <string>
 #include <vector>
 
-#include "band/q_errors.hpp"
+#include "tauguard/calibration/band/q_errors.hpp"
 
 namespace tauguard::calibration::band {
 
@@ -24,7 +23,7 @@ struct BandFileContent {
   std::string source;
 };
 
-// "%.6g" of v rounded up (v >= 0).
+// "%.6g" of v rounded up (v >= 0): robot::bound_text.
 std::string bound_text(double v);
 
 void write_band_file(std::ostream& out, const BandFileContent& c);

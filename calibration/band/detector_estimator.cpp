@@ -1,12 +1,12 @@
-#include "band/detector_estimator.hpp"
+#include "tauguard/calibration/band/detector_estimator.hpp"
 
 #include <stdexcept>
 #include <string>
 #include <utility>
 
-#include "detector/config.hpp"
-#include "detector/detector.hpp"
-#include "detector/parameters.hpp"
+#include "tauguard/firmware/detector/config.hpp"
+#include "tauguard/firmware/detector/detector.hpp"
+#include "tauguard/firmware/detector/parameters.hpp"
 
 namespace tauguard::calibration::band {
 namespace {

@@ -8,7 +8,7 @@
 
 #include <memory>
 
-#include "detector/sos_filter_design.hpp"
+#include "tauguard/firmware/detector/sos_filter_design.hpp"
 
 namespace tauguard::calibration::band {
 

@@ -1,8 +1,8 @@
-#include "band/filter_catalogue.hpp"
+#include "tauguard/calibration/band/filter_catalogue.hpp"
 
 #include <stdexcept>
 
-#include "detector/shipped_filters.hpp"
+#include "tauguard/firmware/detector/shipped_filters.hpp"
 
 namespace tauguard::calibration::band {
 

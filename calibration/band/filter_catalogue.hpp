@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "detector/sos_filter_design.hpp"
+#include "tauguard/firmware/detector/sos_filter_design.hpp"
 
 namespace tauguard::calibration::band {
 

@@ -1,4 +1,4 @@
-#include "band/friction_bound.hpp"
+#include "tauguard/calibration/band/friction_bound.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -11,7 +11,7 @@
 
 #include <vector>
 
-#include "robot/description.hpp"
+#include "tauguard/formats/robot/description.hpp"
 
 namespace tauguard::calibration::band {
 

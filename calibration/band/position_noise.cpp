@@ -1,4 +1,4 @@
-#include "band/position_noise.hpp"
+#include "tauguard/calibration/band/position_noise.hpp"
 
 #include <cmath>
 #include <numbers>

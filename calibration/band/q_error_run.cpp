@@ -1,12 +1,12 @@
-#include "band/q_error_run.hpp"
+#include "tauguard/calibration/band/q_error_run.hpp"
 
 #include <cmath>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
-#include "band/detector_estimator.hpp"
-#include "band/startup_transient.hpp"
+#include "tauguard/calibration/band/detector_estimator.hpp"
+#include "tauguard/calibration/band/startup_transient.hpp"
 
 namespace tauguard::calibration::band {
 namespace {

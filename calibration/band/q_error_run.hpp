@@ -14,10 +14,10 @@
 #include <functional>
 #include <optional>
 
-#include "band/position_noise.hpp"
-#include "band/q_errors.hpp"
-#include "detector/sos_filter_design.hpp"
-#include "motion/trajectory.hpp"
+#include "tauguard/calibration/band/position_noise.hpp"
+#include "tauguard/calibration/band/q_errors.hpp"
+#include "tauguard/firmware/detector/sos_filter_design.hpp"
+#include "tauguard/formats/trajectory/trajectory.hpp"
 
 namespace tauguard::calibration::band {
 

@@ -1,4 +1,4 @@
-#include "band/q_errors.hpp"
+#include "tauguard/calibration/band/q_errors.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -1,11 +1,11 @@
-#include "band/startup_transient.hpp"
+#include "tauguard/calibration/band/startup_transient.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
 
-#include "band/detector_estimator.hpp"
+#include "tauguard/calibration/band/detector_estimator.hpp"
 
 namespace tauguard::calibration::band {
 

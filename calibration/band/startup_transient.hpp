@@ -12,7 +12,7 @@
 // 1 kHz, in B_Q.
 #pragma once
 
-#include "detector/sos_filter_design.hpp"
+#include "tauguard/firmware/detector/sos_filter_design.hpp"
 
 namespace tauguard::calibration::band {
 

@@ -1,4 +1,4 @@
-#include "band/theta_bounds.hpp"
+#include "tauguard/calibration/band/theta_bounds.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -6,8 +6,8 @@
 #include <filesystem>
 #include <set>
 
-#include "robot/description.hpp"
-#include "robot/identified_parameters.hpp"
+#include "tauguard/formats/robot/description.hpp"
+#include "tauguard/formats/robot/identified_parameters.hpp"
 
 namespace tauguard::calibration::band {
 namespace {
@@ -64,7 +64,7 @@ ThetaBounds identification_bounds(const std::string& path, const std::string& ro
     }
     b.half_width.push_back(id.base[p].bound);
   }
-  b.source = "the bounds of tauguard-identify's " + id.method + " fit (" + id.torque + " torque) in " + path;
+  b.source = "the bounds of tauguard-identify's " + id.fit.method + " fit (" + id.torque + " torque) in " + path;
   return b;
 }
 

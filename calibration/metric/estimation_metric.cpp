@@ -1,4 +1,4 @@
-#include "metric/estimation_metric.hpp"
+#include "tauguard/calibration/metric/estimation_metric.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -14,9 +14,9 @@
 #include <Eigen/Dense>
 #include <cstddef>
 
-#include "metric/metric_integrand.hpp"
-#include "metric/time_weight.hpp"
-#include "motion/trajectory.hpp"
+#include "tauguard/calibration/metric/metric_integrand.hpp"
+#include "tauguard/calibration/metric/time_weight.hpp"
+#include "tauguard/formats/trajectory/trajectory.hpp"
 
 namespace tauguard::calibration {
 

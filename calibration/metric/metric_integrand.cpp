@@ -1,4 +1,4 @@
-#include "metric/metric_integrand.hpp"
+#include "tauguard/calibration/metric/metric_integrand.hpp"
 
 #include <cmath>
 #include <span>

@@ -11,9 +11,9 @@
 #include <Eigen/Dense>
 #include <vector>
 
-#include "dynamics/derived_model.hpp"
-#include "expr/evaluate.hpp"
-#include "robot/model_band.hpp"
+#include "tauguard/codegen/dynamics/derived_model.hpp"
+#include "tauguard/codegen/expr/evaluate.hpp"
+#include "tauguard/formats/robot/model_band.hpp"
 
 namespace tauguard::calibration {
 

@@ -1,4 +1,4 @@
-#include "metric/time_weight.hpp"
+#include "tauguard/calibration/metric/time_weight.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,12 +1,12 @@
-#include "dynamics/base_parameters.hpp"
+#include "tauguard/codegen/dynamics/base_parameters.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-#include "dynamics/sampling.hpp"
-#include "dynamics/symbolic_model.hpp"
-#include "expr/evaluate.hpp"
+#include "tauguard/codegen/dynamics/sampling.hpp"
+#include "tauguard/codegen/dynamics/symbolic_model.hpp"
+#include "tauguard/codegen/expr/evaluate.hpp"
 
 namespace tauguard::dynamics {
 namespace {

@@ -14,7 +14,7 @@
 #include <string>
 #include <vector>
 
-#include "robot/description.hpp"
+#include "tauguard/formats/robot/description.hpp"
 
 namespace tauguard::dynamics {
 

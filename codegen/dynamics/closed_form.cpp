@@ -1,4 +1,4 @@
-#include "dynamics/closed_form.hpp"
+#include "tauguard/codegen/dynamics/closed_form.hpp"
 
 #include <algorithm>
 
@@ -6,7 +6,7 @@
 #include <map>
 #include <sstream>
 
-#include "emit/cpp_function.hpp"
+#include "tauguard/codegen/emit/cpp_function.hpp"
 
 namespace tauguard::dynamics {
 

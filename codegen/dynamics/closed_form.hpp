@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "dynamics/base_parameters.hpp"
-#include "robot/description.hpp"
+#include "tauguard/codegen/dynamics/base_parameters.hpp"
+#include "tauguard/formats/robot/description.hpp"
 
 namespace tauguard::dynamics {
 

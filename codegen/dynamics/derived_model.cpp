@@ -1,4 +1,4 @@
-#include "dynamics/derived_model.hpp"
+#include "tauguard/codegen/dynamics/derived_model.hpp"
 
 #include <chrono>
 #include <stdexcept>

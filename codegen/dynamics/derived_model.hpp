@@ -6,11 +6,11 @@
 #include <string>
 #include <vector>
 
-#include "dynamics/base_parameters.hpp"
-#include "dynamics/regressor_pieces.hpp"
-#include "dynamics/symbolic_model.hpp"
-#include "expr/graph.hpp"
-#include "robot/description.hpp"
+#include "tauguard/codegen/dynamics/base_parameters.hpp"
+#include "tauguard/codegen/dynamics/regressor_pieces.hpp"
+#include "tauguard/codegen/dynamics/symbolic_model.hpp"
+#include "tauguard/codegen/expr/graph.hpp"
+#include "tauguard/formats/robot/description.hpp"
 
 namespace tauguard::dynamics {
 

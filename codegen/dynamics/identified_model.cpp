@@ -1,4 +1,4 @@
-#include "dynamics/identified_model.hpp"
+#include "tauguard/codegen/dynamics/identified_model.hpp"
 
 #include <algorithm>
 #include <cmath>

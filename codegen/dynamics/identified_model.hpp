@@ -18,9 +18,9 @@
 #include <string>
 #include <vector>
 
-#include "dynamics/base_parameters.hpp"
-#include "robot/description.hpp"
-#include "robot/identified_parameters.hpp"
+#include "tauguard/codegen/dynamics/base_parameters.hpp"
+#include "tauguard/formats/robot/description.hpp"
+#include "tauguard/formats/robot/identified_parameters.hpp"
 
 namespace tauguard::dynamics {
 

@@ -1,4 +1,4 @@
-#include "dynamics/model_band.hpp"
+#include "tauguard/codegen/dynamics/model_band.hpp"
 
 #include <cmath>
 #include <limits>
@@ -7,8 +7,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "expr/evaluate.hpp"
-#include "fixed/range_analysis.hpp"
+#include "tauguard/codegen/expr/evaluate.hpp"
+#include "tauguard/codegen/fixed/range_analysis.hpp"
 
 namespace tauguard::dynamics {
 namespace {

@@ -9,8 +9,8 @@
 
 #include <vector>
 
-#include "dynamics/derived_model.hpp"
-#include "robot/model_band.hpp"
+#include "tauguard/codegen/dynamics/derived_model.hpp"
+#include "tauguard/formats/robot/model_band.hpp"
 
 namespace tauguard::dynamics {
 

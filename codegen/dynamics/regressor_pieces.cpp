@@ -1,6 +1,6 @@
-#include "dynamics/regressor_pieces.hpp"
+#include "tauguard/codegen/dynamics/regressor_pieces.hpp"
 
-#include "expr/calculus.hpp"
+#include "tauguard/codegen/expr/calculus.hpp"
 
 namespace tauguard::dynamics {
 namespace {

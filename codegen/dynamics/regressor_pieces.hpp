@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "dynamics/base_parameters.hpp"
-#include "dynamics/symbolic_model.hpp"
+#include "tauguard/codegen/dynamics/base_parameters.hpp"
+#include "tauguard/codegen/dynamics/symbolic_model.hpp"
 
 namespace tauguard::dynamics {
 

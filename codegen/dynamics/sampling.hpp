@@ -6,7 +6,7 @@
 #include <random>
 #include <vector>
 
-#include "robot/description.hpp"
+#include "tauguard/formats/robot/description.hpp"
 
 namespace tauguard::dynamics {
 

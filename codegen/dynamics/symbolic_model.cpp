@@ -1,6 +1,6 @@
-#include "dynamics/symbolic_model.hpp"
+#include "tauguard/codegen/dynamics/symbolic_model.hpp"
 
-#include "expr/calculus.hpp"
+#include "tauguard/codegen/expr/calculus.hpp"
 
 namespace tauguard::dynamics {
 

@@ -9,8 +9,8 @@
 
 #include <vector>
 
-#include "dynamics/vec3.hpp"
-#include "robot/description.hpp"
+#include "tauguard/codegen/dynamics/vec3.hpp"
+#include "tauguard/formats/robot/description.hpp"
 
 namespace tauguard::dynamics {
 

@@ -1,4 +1,4 @@
-#include "dynamics/vec3.hpp"
+#include "tauguard/codegen/dynamics/vec3.hpp"
 
 namespace tauguard::dynamics {
 

@@ -6,7 +6,7 @@
 #include <Eigen/Dense>
 #include <array>
 
-#include "expr/graph.hpp"
+#include "tauguard/codegen/expr/graph.hpp"
 
 namespace tauguard::dynamics {
 

@@ -1,4 +1,4 @@
-#include "emit/cpp_function.hpp"
+#include "tauguard/codegen/emit/cpp_function.hpp"
 
 #include <charconv>
 #include <sstream>

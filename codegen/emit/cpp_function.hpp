@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "expr/graph.hpp"
+#include "tauguard/codegen/expr/graph.hpp"
 
 namespace tauguard::emit {
 

@@ -1,6 +1,6 @@
-#include "emit/fixed_function.hpp"
+#include "tauguard/codegen/emit/fixed_function.hpp"
 
-#include "fixed/fixed_eval.hpp"
+#include "tauguard/codegen/fixed/fixed_eval.hpp"
 
 #include <cmath>
 #include <algorithm>

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "expr/graph.hpp"
-#include "fixed/fixed_plan.hpp"
+#include "tauguard/codegen/expr/graph.hpp"
+#include "tauguard/codegen/fixed/fixed_plan.hpp"
 
 namespace tauguard::emit {
 

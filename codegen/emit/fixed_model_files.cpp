@@ -1,11 +1,11 @@
-#include "emit/fixed_model_files.hpp"
+#include "tauguard/codegen/emit/fixed_model_files.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <sstream>
 
-#include "emit/cpp_function.hpp"
-#include "emit/fixed_function.hpp"
+#include "tauguard/codegen/emit/cpp_function.hpp"
+#include "tauguard/codegen/emit/fixed_function.hpp"
 
 namespace tauguard::emit {
 

@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "dynamics/derived_model.hpp"
-#include "emit/model_files.hpp"
-#include "fixed/fixed_plan.hpp"
+#include "tauguard/codegen/dynamics/derived_model.hpp"
+#include "tauguard/codegen/emit/model_files.hpp"
+#include "tauguard/codegen/fixed/fixed_plan.hpp"
 
 namespace tauguard::emit {
 

@@ -1,10 +1,10 @@
-#include "emit/model_files.hpp"
+#include "tauguard/codegen/emit/model_files.hpp"
 
 #include <cstdio>
 #include <sstream>
 
-#include "dynamics/closed_form.hpp"
-#include "emit/cpp_function.hpp"
+#include "tauguard/codegen/dynamics/closed_form.hpp"
+#include "tauguard/codegen/emit/cpp_function.hpp"
 
 namespace tauguard::emit {
 namespace {

@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "dynamics/derived_model.hpp"
+#include "tauguard/codegen/dynamics/derived_model.hpp"
 
 namespace tauguard::emit {
 

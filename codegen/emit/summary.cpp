@@ -1,10 +1,10 @@
-#include "emit/summary.hpp"
+#include "tauguard/codegen/emit/summary.hpp"
 
 #include <cmath>
 #include <iomanip>
 
-#include "dynamics/closed_form.hpp"
-#include "emit/cpp_function.hpp"
+#include "tauguard/codegen/dynamics/closed_form.hpp"
+#include "tauguard/codegen/emit/cpp_function.hpp"
 
 namespace tauguard::emit {
 

@@ -5,8 +5,8 @@
 
 #include <ostream>
 
-#include "dynamics/derived_model.hpp"
-#include "emit/fixed_model_files.hpp"
+#include "tauguard/codegen/dynamics/derived_model.hpp"
+#include "tauguard/codegen/emit/fixed_model_files.hpp"
 
 namespace tauguard::emit {
 

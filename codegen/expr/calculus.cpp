@@ -1,4 +1,4 @@
-#include "expr/calculus.hpp"
+#include "tauguard/codegen/expr/calculus.hpp"
 
 #include <stdexcept>
 

@@ -6,7 +6,7 @@
 #include <map>
 #include <vector>
 
-#include "expr/graph.hpp"
+#include "tauguard/codegen/expr/graph.hpp"
 
 namespace tauguard::expr {
 

@@ -1,4 +1,4 @@
-#include "expr/evaluate.hpp"
+#include "tauguard/codegen/expr/evaluate.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -5,7 +5,7 @@
 #include <span>
 #include <vector>
 
-#include "expr/graph.hpp"
+#include "tauguard/codegen/expr/graph.hpp"
 
 namespace tauguard::expr {
 

@@ -1,4 +1,4 @@
-#include "expr/graph.hpp"
+#include "tauguard/codegen/expr/graph.hpp"
 
 #include <bit>
 #include <cassert>

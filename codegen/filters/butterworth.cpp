@@ -1,4 +1,4 @@
-#include "filters/butterworth.hpp"
+#include "tauguard/codegen/filters/butterworth.hpp"
 
 #include <charconv>
 #include <cmath>

@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "detector/sos_filter_design.hpp"
+#include "tauguard/firmware/detector/sos_filter_design.hpp"
 
 namespace tauguard::codegen::filters {
 

@@ -1,9 +1,9 @@
-#include "fixed/fixed_eval.hpp"
+#include "tauguard/codegen/fixed/fixed_eval.hpp"
 
 #include <cmath>
 #include <stdexcept>
 
-#include "fixed/trig.hpp"
+#include "tauguard/firmware/fixed/trig.hpp"
 
 namespace tauguard::fixed {
 

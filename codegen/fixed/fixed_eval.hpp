@@ -7,9 +7,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "expr/graph.hpp"
-#include "fixed/fixed_plan.hpp"
-#include "fixed/q_format.hpp"
+#include "tauguard/codegen/expr/graph.hpp"
+#include "tauguard/codegen/fixed/fixed_plan.hpp"
+#include "tauguard/firmware/fixed/q_format.hpp"
 
 namespace tauguard::fixed {
 

@@ -1,4 +1,4 @@
-#include "fixed/fixed_plan.hpp"
+#include "tauguard/codegen/fixed/fixed_plan.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -20,8 +20,8 @@
 #include <stdexcept>
 #include <vector>
 
-#include "expr/graph.hpp"
-#include "fixed/range_analysis.hpp"
+#include "tauguard/codegen/expr/graph.hpp"
+#include "tauguard/codegen/fixed/range_analysis.hpp"
 
 namespace tauguard::fixed {
 

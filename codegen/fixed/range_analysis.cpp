@@ -1,4 +1,4 @@
-#include "fixed/range_analysis.hpp"
+#include "tauguard/codegen/fixed/range_analysis.hpp"
 
 #include <algorithm>
 #include <cmath>

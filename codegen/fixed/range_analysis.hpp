@@ -11,7 +11,7 @@
 #include <map>
 #include <vector>
 
-#include "expr/graph.hpp"
+#include "tauguard/codegen/expr/graph.hpp"
 
 namespace tauguard::fixed {
 

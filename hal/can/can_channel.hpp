@@ -6,7 +6,7 @@
 
 #include <concepts>
 
-#include "can/can_frame.hpp"
+#include "tauguard/hal/can/can_frame.hpp"
 
 namespace tauguard::hal::can {
 

@@ -6,10 +6,10 @@
 
 #include <cstdint>
 
-#include "can/can_channel.hpp"
-#include "can/cycle_receiver.hpp"
-#include "can/detector_input.hpp"
-#include "can/protocol.hpp"
+#include "tauguard/hal/can/can_channel.hpp"
+#include "tauguard/hal/can/cycle_receiver.hpp"
+#include "tauguard/hal/can/detector_input.hpp"
+#include "tauguard/hal/can/protocol.hpp"
 
 namespace tauguard::hal::can {
 

@@ -6,9 +6,9 @@
 
 #include <cstdint>
 
-#include "can/can_channel.hpp"
-#include "can/protocol.hpp"
-#include "interfaces/safe_output.hpp"
+#include "tauguard/hal/can/can_channel.hpp"
+#include "tauguard/hal/can/protocol.hpp"
+#include "tauguard/hal/interfaces/safe_output.hpp"
 
 namespace tauguard::hal::can {
 

@@ -1,6 +1,6 @@
-#include "can/cycle_receiver.hpp"
+#include "tauguard/hal/can/cycle_receiver.hpp"
 
-#include "can/protocol.hpp"
+#include "tauguard/hal/can/protocol.hpp"
 
 namespace tauguard::hal::can {
 

@@ -13,8 +13,8 @@
 
 #include <cstdint>
 
-#include "can/can_frame.hpp"
-#include "can/receiver_faults.hpp"
+#include "tauguard/hal/can/can_frame.hpp"
+#include "tauguard/hal/can/receiver_faults.hpp"
 
 namespace tauguard::hal::can {
 

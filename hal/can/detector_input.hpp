@@ -7,10 +7,10 @@
 
 #include <cstdint>
 
-#include "can/cycle_receiver.hpp"
-#include "can/protocol.hpp"
-#include "detector/arith.hpp"
-#include "detector/io.hpp"
+#include "tauguard/hal/can/cycle_receiver.hpp"
+#include "tauguard/hal/can/protocol.hpp"
+#include "tauguard/firmware/detector/arith.hpp"
+#include "tauguard/firmware/detector/io.hpp"
 
 namespace tauguard::hal::can {
 

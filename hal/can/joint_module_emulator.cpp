@@ -1,4 +1,4 @@
-#include "can/joint_module_emulator.hpp"
+#include "tauguard/hal/can/joint_module_emulator.hpp"
 
 #include <cmath>
 #include <limits>

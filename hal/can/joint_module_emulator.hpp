@@ -12,8 +12,8 @@
 #include <cstdint>
 #include <utility>
 
-#include "can/can_channel.hpp"
-#include "can/protocol.hpp"
+#include "tauguard/hal/can/can_channel.hpp"
+#include "tauguard/hal/can/protocol.hpp"
 
 namespace tauguard::hal::can {
 

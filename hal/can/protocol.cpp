@@ -1,6 +1,6 @@
-#include "can/protocol.hpp"
+#include "tauguard/hal/can/protocol.hpp"
 
-#include "can/crc16.hpp"
+#include "tauguard/hal/can/crc16.hpp"
 
 namespace tauguard::hal::can {
 namespace {

@@ -15,7 +15,7 @@
 
 #include <cstdint>
 
-#include "can/can_frame.hpp"
+#include "tauguard/hal/can/can_frame.hpp"
 
 namespace tauguard::hal::can {
 

@@ -1,8 +1,8 @@
-#include "fri/command_codec.hpp"
+#include "tauguard/hal/fri/command_codec.hpp"
 
 #include <cmath>
 
-#include "fri/little_endian.hpp"
+#include "tauguard/hal/fri/little_endian.hpp"
 
 namespace tauguard::fri {
 namespace {

@@ -5,8 +5,8 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "fri/datagrams.hpp"
-#include "fri/measurement_codec.hpp"
+#include "tauguard/hal/fri/datagrams.hpp"
+#include "tauguard/hal/fri/measurement_codec.hpp"
 
 namespace tauguard::fri {
 

@@ -5,7 +5,7 @@
 
 #include <cstdint>
 
-#include "fri/fri_layout.hpp"
+#include "tauguard/hal/fri/fri_layout.hpp"
 
 namespace tauguard::fri {
 

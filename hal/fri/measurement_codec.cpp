@@ -1,8 +1,8 @@
-#include "fri/measurement_codec.hpp"
+#include "tauguard/hal/fri/measurement_codec.hpp"
 
 #include <cmath>
 
-#include "fri/little_endian.hpp"
+#include "tauguard/hal/fri/little_endian.hpp"
 
 namespace tauguard::fri {
 namespace {

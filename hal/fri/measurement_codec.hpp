@@ -6,9 +6,9 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "fri/datagrams.hpp"
-#include "fri/plausibility.hpp"
-#include "fri/rejection.hpp"
+#include "tauguard/hal/fri/datagrams.hpp"
+#include "tauguard/hal/fri/plausibility.hpp"
+#include "tauguard/hal/fri/rejection.hpp"
 
 namespace tauguard::fri {
 

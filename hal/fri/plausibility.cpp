@@ -1,7 +1,7 @@
-#include "fri/plausibility.hpp"
+#include "tauguard/hal/fri/plausibility.hpp"
 
-#include "detector/defaults/monitor_limits.hpp"
-#include "lwr4/lwr4_model.hpp"
+#include "tauguard/firmware/detector/defaults/monitor_limits.hpp"
+#include "tauguard/firmware/generated/lwr4/lwr4_model.hpp"
 
 namespace tauguard::fri {
 

@@ -3,7 +3,7 @@
 // a KRC), so the datagram is rejected before its data reaches the detector.
 #pragma once
 
-#include "fri/fri_layout.hpp"
+#include "tauguard/hal/fri/fri_layout.hpp"
 
 namespace tauguard::fri {
 

@@ -1,4 +1,4 @@
-#include "fri/rejection.hpp"
+#include "tauguard/hal/fri/rejection.hpp"
 
 namespace tauguard::fri {
 

@@ -18,7 +18,7 @@
 
 #include <cstdint>
 
-#include "fri/rejection.hpp"
+#include "tauguard/hal/fri/rejection.hpp"
 
 namespace tauguard::fri {
 

@@ -1,18 +1,22 @@
-#include "play_file.hpp"
+#include "tauguard/hal/fri_shim/play_file.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
-#include "motion/trajectory_file.hpp"
-#include "robot/load.hpp"
+#include "tauguard/formats/trajectory/trajectory_file.hpp"
+#include "tauguard/formats/robot/load.hpp"
 
 namespace tauguard::fri {
 
 PlayTable load_play_table(const std::string& trajectory_file, const std::string& robot_file, double period_s,
                           const PlausibleRanges& ranges) {
   if (!(period_s > 0)) throw std::invalid_argument("--play-period: must be > 0");
-  const robot::RobotDescription robot = robot::load(robot_file);
+  // YAML descriptions only: the shim links no URDF reader (urdfdom); tauguard-gen reads URDF.
+  if (robot_file.size() >= 5 && robot_file.substr(robot_file.size() - 5) == ".urdf") {
+    throw std::invalid_argument(robot_file + ": the FRI shim reads tauguard YAML robot descriptions (robots/lwr4.yaml), not URDF");
+  }
+  const robot::RobotDescription robot = robot::load_yaml(robot_file);
   if (robot.dof() != kJoints) {
     throw std::invalid_argument(robot_file + ": " + std::to_string(robot.dof()) + " joints; FRI carries " +
                                 std::to_string(kJoints));

@@ -7,8 +7,8 @@
 
 #include <string>
 
-#include "fri/plausibility.hpp"
-#include "play_table.hpp"
+#include "tauguard/hal/fri/plausibility.hpp"
+#include "tauguard/hal/fri_shim/play_table.hpp"
 
 namespace tauguard::fri {
 

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "fri/fri_layout.hpp"
+#include "tauguard/hal/fri/fri_layout.hpp"
 
 namespace tauguard::fri {
 

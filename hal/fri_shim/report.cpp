@@ -1,4 +1,4 @@
-#include "report.hpp"
+#include "tauguard/hal/fri_shim/report.hpp"
 
 #include <cstdio>
 

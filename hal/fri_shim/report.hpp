@@ -4,8 +4,8 @@
 
 #include <string>
 
-#include "shim_processor.hpp"
-#include "udp_server.hpp"
+#include "tauguard/hal/fri_shim/shim_processor.hpp"
+#include "tauguard/hal/fri_shim/udp_server.hpp"
 
 namespace tauguard::fri {
 

@@ -1,12 +1,12 @@
-#include "shim_processor.hpp"
+#include "tauguard/hal/fri_shim/shim_processor.hpp"
 
 #include <cmath>
 #include <stdexcept>
 
-#include "detector/defaults/lwr4.hpp"
-#include "file/calibration.hpp"
-#include "file/calibration_apply.hpp"
-#include "log/log_writer.hpp"
+#include "tauguard/firmware/detector/defaults/lwr4.hpp"
+#include "tauguard/formats/calibration/calibration.hpp"
+#include "tauguard/formats/calibration/calibration_apply.hpp"
+#include "tauguard/formats/log/log_writer.hpp"
 
 namespace tauguard::fri {
 

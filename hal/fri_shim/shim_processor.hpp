@@ -20,13 +20,13 @@
 #include <memory>
 #include <string>
 
-#include "detector/detector.hpp"
-#include "detector/models/lwr4.hpp"
-#include "detector/parameters.hpp"
-#include "fri/command_codec.hpp"
-#include "fri/measurement_codec.hpp"
-#include "fri/sequence_tracker.hpp"
-#include "play_table.hpp"
+#include "tauguard/firmware/detector/detector.hpp"
+#include "tauguard/firmware/detector/models/lwr4.hpp"
+#include "tauguard/firmware/detector/parameters.hpp"
+#include "tauguard/hal/fri/command_codec.hpp"
+#include "tauguard/hal/fri/measurement_codec.hpp"
+#include "tauguard/hal/fri/sequence_tracker.hpp"
+#include "tauguard/hal/fri_shim/play_table.hpp"
 
 namespace tauguard::calibration {
 class LogWriter;

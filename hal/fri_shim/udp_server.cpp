@@ -1,4 +1,4 @@
-#include "udp_server.hpp"
+#include "tauguard/hal/fri_shim/udp_server.hpp"
 
 #include <arpa/inet.h>
 #include <netinet/in.h>

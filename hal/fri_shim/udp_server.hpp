@@ -9,7 +9,7 @@
 #include <functional>
 #include <string>
 
-#include "shim_processor.hpp"
+#include "tauguard/hal/fri_shim/shim_processor.hpp"
 
 namespace tauguard::fri {
 

@@ -1,8 +1,8 @@
-#include "inprocess_can/fault_injector.hpp"
+#include "tauguard/hal/inprocess_can/fault_injector.hpp"
 
 #include <algorithm>
 
-#include "can/protocol.hpp"
+#include "tauguard/hal/can/protocol.hpp"
 
 namespace tauguard::hal::inprocess {
 

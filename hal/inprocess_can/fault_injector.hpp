@@ -23,8 +23,8 @@
 #include <random>
 #include <vector>
 
-#include "can/can_frame.hpp"
-#include "inprocess_can/inprocess_bus.hpp"
+#include "tauguard/hal/can/can_frame.hpp"
+#include "tauguard/hal/inprocess_can/inprocess_bus.hpp"
 
 namespace tauguard::hal::inprocess {
 

@@ -1,6 +1,6 @@
-#include "inprocess_can/inprocess_bus.hpp"
+#include "tauguard/hal/inprocess_can/inprocess_bus.hpp"
 
-#include "socketcan/linux_can_frame.hpp"
+#include "tauguard/hal/socketcan/linux_can_frame.hpp"
 
 namespace tauguard::hal::inprocess {
 

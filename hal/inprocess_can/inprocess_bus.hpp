@@ -15,8 +15,8 @@
 #include <memory>
 #include <vector>
 
-#include "can/can_frame.hpp"
-#include "inprocess_can/sim_clock.hpp"
+#include "tauguard/hal/can/can_frame.hpp"
+#include "tauguard/hal/inprocess_can/sim_clock.hpp"
 
 namespace tauguard::hal::inprocess {
 

@@ -7,8 +7,8 @@
 
 #include <cstdint>
 
-#include "interfaces/tick_timer.hpp"
-#include "mps2/board.hpp"
+#include "tauguard/hal/interfaces/tick_timer.hpp"
+#include "tauguard/hal/mps2/board.hpp"
 
 namespace tauguard::hal::mps2 {
 

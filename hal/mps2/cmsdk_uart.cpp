@@ -1,6 +1,6 @@
-#include "mps2/cmsdk_uart.hpp"
+#include "tauguard/hal/mps2/cmsdk_uart.hpp"
 
-#include "mps2/mmio.hpp"
+#include "tauguard/hal/mps2/mmio.hpp"
 
 namespace tauguard::hal::mps2 {
 namespace {

@@ -4,8 +4,8 @@
 
 #include <cstdint>
 
-#include "interfaces/serial_port.hpp"
-#include "mps2/board.hpp"
+#include "tauguard/hal/interfaces/serial_port.hpp"
+#include "tauguard/hal/mps2/board.hpp"
 
 namespace tauguard::hal::mps2 {
 

@@ -1,6 +1,6 @@
 // The semihosting calls of semihosting.hpp. Each operation passes r0 = operation number and
 // r1 = address of its parameter block (or the parameter itself) and returns in r0.
-#include "semihosting/semihosting.hpp"
+#include "tauguard/hal/semihosting/semihosting.hpp"
 
 namespace tauguard::hal::semihosting {
 namespace {

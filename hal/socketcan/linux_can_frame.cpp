@@ -1,8 +1,8 @@
-#include "socketcan/linux_can_frame.hpp"
+#include "tauguard/hal/socketcan/linux_can_frame.hpp"
 
 #include <cstring>
 
-#include "can/protocol.hpp"
+#include "tauguard/hal/can/protocol.hpp"
 
 namespace tauguard::hal::socketcan {
 

@@ -11,7 +11,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "can/can_frame.hpp"
+#include "tauguard/hal/can/can_frame.hpp"
 
 namespace tauguard::hal::socketcan {
 

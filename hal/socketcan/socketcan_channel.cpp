@@ -1,4 +1,4 @@
-#include "socketcan/socketcan_channel.hpp"
+#include "tauguard/hal/socketcan/socketcan_channel.hpp"
 
 #include <fcntl.h>
 #include <net/if.h>
@@ -13,7 +13,7 @@
 #include <cerrno>
 #include <cstring>
 
-#include "socketcan/linux_can_frame.hpp"
+#include "tauguard/hal/socketcan/linux_can_frame.hpp"
 
 namespace tauguard::hal::socketcan {
 namespace {

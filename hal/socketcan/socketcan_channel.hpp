@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "can/can_frame.hpp"
+#include "tauguard/hal/can/can_frame.hpp"
 
 namespace tauguard::hal::socketcan {
 

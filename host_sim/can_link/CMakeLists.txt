@@ -3,6 +3,6 @@
 # header-only: it is a template on the detector's arithmetic and joint count), and the
 # fault-injection schedule with its per-cycle checks (fault_campaign.*).
 add_library(tauguard_sim_can_link STATIC fault_campaign.cpp)
-target_include_directories(tauguard_sim_can_link PUBLIC ${PROJECT_SOURCE_DIR}/host_sim)
+target_link_libraries(tauguard_sim_can_link PUBLIC tauguard_include_root)
 target_link_libraries(tauguard_sim_can_link PUBLIC tauguard_inprocess_can tauguard_can_emulator tauguard_can_detector
                       tauguard_sim_plant)

@@ -24,14 +24,14 @@
 #include <map>
 #include <vector>
 
-#include "can/can_joint_bus.hpp"
-#include "can/can_stop_output.hpp"
-#include "can/joint_module_emulator.hpp"
-#include "detector/io.hpp"
-#include "inprocess_can/fault_injector.hpp"
-#include "inprocess_can/inprocess_bus.hpp"
-#include "plant/plant.hpp"
-#include "socketcan/linux_can_frame.hpp"
+#include "tauguard/hal/can/can_joint_bus.hpp"
+#include "tauguard/hal/can/can_stop_output.hpp"
+#include "tauguard/hal/can/joint_module_emulator.hpp"
+#include "tauguard/firmware/detector/io.hpp"
+#include "tauguard/hal/inprocess_can/fault_injector.hpp"
+#include "tauguard/hal/inprocess_can/inprocess_bus.hpp"
+#include "tauguard/host_sim/plant/plant.hpp"
+#include "tauguard/hal/socketcan/linux_can_frame.hpp"
 
 namespace tauguard::sim {
 

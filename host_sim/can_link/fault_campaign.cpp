@@ -1,11 +1,11 @@
-#include "can_link/fault_campaign.hpp"
+#include "tauguard/host_sim/can_link/fault_campaign.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
-#include "can/receiver_faults.hpp"
-#include "detector/families.hpp"
+#include "tauguard/hal/can/receiver_faults.hpp"
+#include "tauguard/firmware/detector/families.hpp"
 
 namespace tauguard::sim {
 

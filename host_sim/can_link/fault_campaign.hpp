@@ -28,7 +28,7 @@
 #include <string>
 #include <vector>
 
-#include "inprocess_can/fault_injector.hpp"
+#include "tauguard/hal/inprocess_can/fault_injector.hpp"
 
 namespace tauguard::sim {
 

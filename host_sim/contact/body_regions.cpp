@@ -1,4 +1,4 @@
-#include "contact/body_regions.hpp"
+#include "tauguard/host_sim/contact/body_regions.hpp"
 
 #include <array>
 #include <stdexcept>

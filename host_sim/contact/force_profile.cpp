@@ -1,10 +1,10 @@
-#include "contact/force_profile.hpp"
+#include "tauguard/host_sim/contact/force_profile.hpp"
 
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
 
-#include "common/text.hpp"
+#include "tauguard/formats/common/text.hpp"
 
 namespace tauguard::sim {
 

@@ -10,7 +10,7 @@
 // All are zero before t0 and after their end.
 #pragma once
 
-#include "contact/contact_model.hpp"
+#include "tauguard/host_sim/contact/contact_model.hpp"
 
 namespace tauguard::sim {
 

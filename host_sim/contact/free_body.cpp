@@ -1,4 +1,4 @@
-#include "contact/free_body.hpp"
+#include "tauguard/host_sim/contact/free_body.hpp"
 
 #include <algorithm>
 #include <cmath>

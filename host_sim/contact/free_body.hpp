@@ -11,7 +11,7 @@
 // force() stays a pure function of the current state and may be called at trial states.
 #pragma once
 
-#include "contact/obstacle.hpp"
+#include "tauguard/host_sim/contact/obstacle.hpp"
 
 namespace tauguard::sim {
 

@@ -1,9 +1,9 @@
-#include "contact/obstacle.hpp"
+#include "tauguard/host_sim/contact/obstacle.hpp"
 
 #include <cmath>
 #include <stdexcept>
 
-#include "common/text.hpp"
+#include "tauguard/formats/common/text.hpp"
 
 namespace tauguard::sim {
 

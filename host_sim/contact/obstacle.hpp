@@ -11,8 +11,8 @@
 
 #include <limits>
 
-#include "contact/body_regions.hpp"
-#include "contact/contact_model.hpp"
+#include "tauguard/host_sim/contact/body_regions.hpp"
+#include "tauguard/host_sim/contact/contact_model.hpp"
 
 namespace tauguard::sim {
 

@@ -1,10 +1,10 @@
-#include "contact/recorder.hpp"
+#include "tauguard/host_sim/contact/recorder.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-#include "common/text.hpp"
+#include "tauguard/formats/common/text.hpp"
 
 namespace tauguard::sim {
 

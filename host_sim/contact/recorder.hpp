@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "contact/contact_model.hpp"
+#include "tauguard/host_sim/contact/contact_model.hpp"
 
 namespace tauguard::sim {
 

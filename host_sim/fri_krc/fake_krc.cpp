@@ -1,4 +1,4 @@
-#include "fri_krc/fake_krc.hpp"
+#include "tauguard/host_sim/fri_krc/fake_krc.hpp"
 
 #include <time.h>
 
@@ -7,16 +7,16 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "contact/force_profile.hpp"
-#include "fri/command_codec.hpp"
-#include "fri/measurement_codec.hpp"
-#include "fri_krc/krc_socket.hpp"
-#include "fri_krc/lwr_datagram.hpp"
-#include "motion/controller.hpp"
-#include "motion/gains.hpp"
-#include "motion/via_points.hpp"
-#include "plant/plant.hpp"
-#include "robot/load.hpp"
+#include "tauguard/host_sim/contact/force_profile.hpp"
+#include "tauguard/hal/fri/command_codec.hpp"
+#include "tauguard/hal/fri/measurement_codec.hpp"
+#include "tauguard/host_sim/fri_krc/krc_socket.hpp"
+#include "tauguard/host_sim/fri_krc/lwr_datagram.hpp"
+#include "tauguard/host_sim/motion/controller.hpp"
+#include "tauguard/host_sim/motion/gains.hpp"
+#include "tauguard/formats/trajectory/via_points.hpp"
+#include "tauguard/host_sim/plant/plant.hpp"
+#include "tauguard/formats/robot/load.hpp"
 
 namespace tauguard::sim {
 namespace {

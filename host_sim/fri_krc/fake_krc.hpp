@@ -22,7 +22,7 @@
 
 #include <Eigen/Dense>
 
-#include "fri/datagrams.hpp"
+#include "tauguard/hal/fri/datagrams.hpp"
 
 namespace tauguard::sim {
 

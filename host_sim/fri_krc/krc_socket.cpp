@@ -1,4 +1,4 @@
-#include "fri_krc/krc_socket.hpp"
+#include "tauguard/host_sim/fri_krc/krc_socket.hpp"
 
 #include <arpa/inet.h>
 #include <netinet/in.h>

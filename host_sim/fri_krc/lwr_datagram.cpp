@@ -1,4 +1,4 @@
-#include "fri_krc/lwr_datagram.hpp"
+#include "tauguard/host_sim/fri_krc/lwr_datagram.hpp"
 
 namespace tauguard::sim {
 

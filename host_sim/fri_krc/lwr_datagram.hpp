@@ -4,9 +4,9 @@
 
 #include <cstdint>
 
-#include "common/vectors.hpp"
-#include "fri/datagrams.hpp"
-#include "plant/rigid_body.hpp"
+#include "tauguard/formats/common/vectors.hpp"
+#include "tauguard/hal/fri/datagrams.hpp"
+#include "tauguard/host_sim/plant/rigid_body.hpp"
 
 namespace tauguard::sim {
 

@@ -1,11 +1,11 @@
-#include "motion/controller.hpp"
+#include "tauguard/host_sim/motion/controller.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-#include "common/text.hpp"
+#include "tauguard/formats/common/text.hpp"
 
 namespace tauguard::sim {
 

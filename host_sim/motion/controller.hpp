@@ -21,9 +21,9 @@
 
 #include <functional>
 
-#include "common/vectors.hpp"
-#include "motion/gains.hpp"
-#include "motion/trajectory.hpp"
+#include "tauguard/formats/common/vectors.hpp"
+#include "tauguard/host_sim/motion/gains.hpp"
+#include "tauguard/formats/trajectory/trajectory.hpp"
 
 namespace tauguard::sim {
 

@@ -1,4 +1,4 @@
-#include "motion/gains.hpp"
+#include "tauguard/host_sim/motion/gains.hpp"
 
 namespace tauguard::sim {
 

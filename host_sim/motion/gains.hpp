@@ -2,7 +2,7 @@
 // ki in N m/(rad s), kd in N m s/rad. A PD controller is a PID with ki = 0.
 #pragma once
 
-#include "common/vectors.hpp"
+#include "tauguard/formats/common/vectors.hpp"
 
 namespace tauguard::sim {
 

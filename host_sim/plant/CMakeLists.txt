@@ -1,4 +1,4 @@
 # host_sim/plant/: the simulated robot (true dynamics, friction, sensors, integrator).
 add_library(tauguard_sim_plant STATIC rigid_body.cpp friction.cpp sensors.cpp plant.cpp)
-target_include_directories(tauguard_sim_plant PUBLIC ${PROJECT_SOURCE_DIR}/host_sim)
-target_link_libraries(tauguard_sim_plant PUBLIC tauguard_codegen)
+target_link_libraries(tauguard_sim_plant PUBLIC tauguard_include_root)
+target_link_libraries(tauguard_sim_plant PUBLIC tauguard_robot tauguard_formats_common)

@@ -1,4 +1,4 @@
-#include "plant/friction.hpp"
+#include "tauguard/host_sim/plant/friction.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -15,8 +15,8 @@
 
 #include <vector>
 
-#include "common/vectors.hpp"
-#include "robot/description.hpp"
+#include "tauguard/formats/common/vectors.hpp"
+#include "tauguard/formats/robot/description.hpp"
 
 namespace tauguard::sim {
 

@@ -1,4 +1,4 @@
-#include "plant/plant.hpp"
+#include "tauguard/host_sim/plant/plant.hpp"
 
 #include <cmath>
 #include <numbers>

@@ -19,11 +19,11 @@
 
 #include <optional>
 
-#include "common/vectors.hpp"
-#include "plant/friction.hpp"
-#include "plant/rigid_body.hpp"
-#include "plant/sensors.hpp"
-#include "robot/description.hpp"
+#include "tauguard/formats/common/vectors.hpp"
+#include "tauguard/host_sim/plant/friction.hpp"
+#include "tauguard/host_sim/plant/rigid_body.hpp"
+#include "tauguard/host_sim/plant/sensors.hpp"
+#include "tauguard/formats/robot/description.hpp"
 
 namespace tauguard::sim {
 

@@ -1,4 +1,4 @@
-#include "plant/rigid_body.hpp"
+#include "tauguard/host_sim/plant/rigid_body.hpp"
 
 #include <array>
 #include <cmath>

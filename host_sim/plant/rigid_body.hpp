@@ -3,7 +3,7 @@
 // so that the detector is tested against a plant that shares no code with it).
 //
 // Frames: joint i's transform is T_i(q) = pre_i * Rot(axis_i, q_i) * post_i and link i moves
-// with joint i (codegen/robot/description.hpp). Internally every body uses the joint frame
+// with joint i (formats/robot/description.hpp). Internally every body uses the joint frame
 // *after* the rotation ("body frame" = pre_i * Rot(axis_i, q_i) relative to the previous
 // link frame): there the motion subspace is the constant S_i = [axis_i; 0], and the link's
 // inertia (moved through post_i once, at construction) is constant too.
@@ -15,9 +15,9 @@
 #include <Eigen/Geometry>
 #include <vector>
 
-#include "common/vectors.hpp"
-#include "plant/spatial.hpp"
-#include "robot/description.hpp"
+#include "tauguard/formats/common/vectors.hpp"
+#include "tauguard/host_sim/plant/spatial.hpp"
+#include "tauguard/formats/robot/description.hpp"
 
 namespace tauguard::sim {
 

@@ -1,4 +1,4 @@
-#include "plant/sensors.hpp"
+#include "tauguard/host_sim/plant/sensors.hpp"
 
 #include <algorithm>
 #include <cmath>

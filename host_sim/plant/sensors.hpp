@@ -9,8 +9,8 @@
 #include <optional>
 #include <random>
 
-#include "common/vectors.hpp"
-#include "robot/description.hpp"
+#include "tauguard/formats/common/vectors.hpp"
+#include "tauguard/formats/robot/description.hpp"
 
 namespace tauguard::sim {
 

@@ -5,9 +5,8 @@ add_library(tauguard_sim_scene STATIC
   plots.cpp campaign.cpp
   sensitivity.cpp
   can_fault_runs.cpp)
-target_include_directories(tauguard_sim_scene PUBLIC ${PROJECT_SOURCE_DIR}/host_sim)
+target_link_libraries(tauguard_sim_scene PUBLIC tauguard_include_root)
 target_link_libraries(tauguard_sim_scene PUBLIC tauguard_sim_plant tauguard_sim_motion tauguard_sim_contact
-                      tauguard_detector tauguard_codegen yaml-cpp tauguard_sim_can_link)
-# The log writer and the calibration file: leaf libraries of calibration/fit/ that depend on
-# neither the fits nor host_sim.
-target_link_libraries(tauguard_sim_scene PUBLIC tauguard_cal_log tauguard_cal_file)
+                      tauguard_detector tauguard_robot_urdf yaml-cpp tauguard_sim_can_link)
+# The log writer and the calibration file (formats/).
+target_link_libraries(tauguard_sim_scene PUBLIC tauguard_log tauguard_calibration_file)

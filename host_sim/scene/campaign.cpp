@@ -1,4 +1,4 @@
-#include "scene/campaign.hpp"
+#include "tauguard/host_sim/scene/campaign.hpp"
 
 #include <yaml-cpp/yaml.h>
 
@@ -13,11 +13,11 @@
 #include <random>
 #include <thread>
 
-#include "motion/random_quintic.hpp"
-#include "common/text.hpp"
-#include "robot/load.hpp"
-#include "robot/yaml_fields.hpp"
-#include "scene/yaml_file.hpp"
+#include "tauguard/formats/trajectory/random_quintic.hpp"
+#include "tauguard/formats/common/text.hpp"
+#include "tauguard/formats/robot/load.hpp"
+#include "tauguard/formats/robot/yaml_fields.hpp"
+#include "tauguard/host_sim/scene/yaml_file.hpp"
 
 namespace tauguard::sim {
 namespace {

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "scene/run_scene.hpp"
-#include "scene/scene_spec.hpp"
-#include "scene/score.hpp"
+#include "tauguard/host_sim/scene/run_scene.hpp"
+#include "tauguard/host_sim/scene/scene_spec.hpp"
+#include "tauguard/host_sim/scene/score.hpp"
 
 namespace tauguard::sim {
 

@@ -1,4 +1,4 @@
-#include "scene/can_fault_runs.hpp"
+#include "tauguard/host_sim/scene/can_fault_runs.hpp"
 
 #include <stdexcept>
 #include <string>

@@ -6,9 +6,9 @@
 
 #include <cstdint>
 
-#include "can_link/fault_campaign.hpp"
-#include "scene/run_scene.hpp"
-#include "scene/scene_spec.hpp"
+#include "tauguard/host_sim/can_link/fault_campaign.hpp"
+#include "tauguard/host_sim/scene/run_scene.hpp"
+#include "tauguard/host_sim/scene/scene_spec.hpp"
 
 namespace tauguard::sim {
 

@@ -1,11 +1,11 @@
-#include "scene/detector_settings.hpp"
+#include "tauguard/host_sim/scene/detector_settings.hpp"
 
 #include <optional>
 #include <string>
 
-#include "detector/shipped_filters.hpp"
-#include "file/calibration_apply.hpp"
-#include "scene/score.hpp"
+#include "tauguard/firmware/detector/shipped_filters.hpp"
+#include "tauguard/formats/calibration/calibration_apply.hpp"
+#include "tauguard/host_sim/scene/score.hpp"
 
 namespace tauguard::sim {
 namespace {

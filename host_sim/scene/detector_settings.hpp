@@ -4,8 +4,8 @@
 // the MCU replay recorder (toolchain/replay) builds the image's configuration the same way.
 #pragma once
 
-#include "detector/parameters.hpp"
-#include "scene/scene_spec.hpp"
+#include "tauguard/firmware/detector/parameters.hpp"
+#include "tauguard/host_sim/scene/scene_spec.hpp"
 
 namespace tauguard::sim {
 

@@ -1,4 +1,4 @@
-#include "scene/html_report.hpp"
+#include "tauguard/host_sim/scene/html_report.hpp"
 
 #include <cstdio>
 #include <sstream>

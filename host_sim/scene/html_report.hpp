@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "file/calibration.hpp"
-#include "scene/reference.hpp"
-#include "scene/report.hpp"
+#include "tauguard/formats/calibration/calibration.hpp"
+#include "tauguard/host_sim/scene/reference.hpp"
+#include "tauguard/host_sim/scene/report.hpp"
 
 namespace tauguard::sim {
 

@@ -1,4 +1,4 @@
-#include "scene/model_error.hpp"
+#include "tauguard/host_sim/scene/model_error.hpp"
 
 #include <algorithm>
 #include <random>

@@ -10,7 +10,7 @@
 
 #include <cstdint>
 
-#include "robot/description.hpp"
+#include "tauguard/formats/robot/description.hpp"
 
 namespace tauguard::sim {
 

@@ -1,4 +1,4 @@
-#include "scene/plots.hpp"
+#include "tauguard/host_sim/scene/plots.hpp"
 
 #include <cstdio>
 #include <cstdlib>

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "scene/score.hpp"
-#include "scene/trace.hpp"
+#include "tauguard/host_sim/scene/score.hpp"
+#include "tauguard/host_sim/scene/trace.hpp"
 
 namespace tauguard::sim {
 

@@ -1,4 +1,4 @@
-#include "scene/reference.hpp"
+#include "tauguard/host_sim/scene/reference.hpp"
 
 #include <cstdio>
 #include <stdexcept>

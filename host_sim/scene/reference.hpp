@@ -13,7 +13,7 @@
 #include <string>
 #include <vector>
 
-#include "scene/score.hpp"
+#include "tauguard/host_sim/scene/score.hpp"
 
 namespace tauguard::sim {
 

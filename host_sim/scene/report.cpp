@@ -1,4 +1,4 @@
-#include "scene/report.hpp"
+#include "tauguard/host_sim/scene/report.hpp"
 
 #include <cstdio>
 #include <sstream>

@@ -5,7 +5,7 @@
 
 #include <string>
 
-#include "scene/score.hpp"
+#include "tauguard/host_sim/scene/score.hpp"
 
 namespace tauguard::sim {
 

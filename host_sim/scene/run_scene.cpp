@@ -1,4 +1,4 @@
-#include "scene/run_scene.hpp"
+#include "tauguard/host_sim/scene/run_scene.hpp"
 
 #include <unistd.h>
 
@@ -9,24 +9,24 @@
 #include <optional>
 #include <stdexcept>
 
-#include "can_link/can_sensor_link.hpp"
-#include "can_link/fault_campaign.hpp"
-#include "common/text.hpp"
-#include "contact/body_regions.hpp"
-#include "contact/force_profile.hpp"
-#include "contact/free_body.hpp"
-#include "contact/obstacle.hpp"
-#include "contact/recorder.hpp"
-#include "detector/detector.hpp"
-#include "detector/shipped_robots.hpp"
-#include "log/log_writer.hpp"
-#include "motion/controller.hpp"
-#include "motion/gains.hpp"
-#include "motion/trajectory_file.hpp"
-#include "plant/plant.hpp"
-#include "robot/load.hpp"
-#include "scene/detector_settings.hpp"
-#include "scene/model_error.hpp"
+#include "tauguard/host_sim/can_link/can_sensor_link.hpp"
+#include "tauguard/host_sim/can_link/fault_campaign.hpp"
+#include "tauguard/formats/common/text.hpp"
+#include "tauguard/host_sim/contact/body_regions.hpp"
+#include "tauguard/host_sim/contact/force_profile.hpp"
+#include "tauguard/host_sim/contact/free_body.hpp"
+#include "tauguard/host_sim/contact/obstacle.hpp"
+#include "tauguard/host_sim/contact/recorder.hpp"
+#include "tauguard/firmware/detector/detector.hpp"
+#include "tauguard/firmware/detector/shipped_robots.hpp"
+#include "tauguard/formats/log/log_writer.hpp"
+#include "tauguard/host_sim/motion/controller.hpp"
+#include "tauguard/host_sim/motion/gains.hpp"
+#include "tauguard/formats/trajectory/trajectory_file.hpp"
+#include "tauguard/host_sim/plant/plant.hpp"
+#include "tauguard/formats/robot/load.hpp"
+#include "tauguard/host_sim/scene/detector_settings.hpp"
+#include "tauguard/host_sim/scene/model_error.hpp"
 
 namespace tauguard::sim {
 namespace {

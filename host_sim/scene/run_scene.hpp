@@ -7,13 +7,13 @@
 #include <cstdint>
 #include <string>
 
-#include "detector/config.hpp"
-#include "detector/io.hpp"
-#include "motion/trajectory.hpp"
-#include "scene/plots.hpp"
-#include "scene/scene_spec.hpp"
-#include "scene/score.hpp"
-#include "scene/trace.hpp"
+#include "tauguard/firmware/detector/config.hpp"
+#include "tauguard/firmware/detector/io.hpp"
+#include "tauguard/formats/trajectory/trajectory.hpp"
+#include "tauguard/host_sim/scene/plots.hpp"
+#include "tauguard/host_sim/scene/scene_spec.hpp"
+#include "tauguard/host_sim/scene/score.hpp"
+#include "tauguard/host_sim/scene/trace.hpp"
 
 namespace tauguard::sim {
 
@@ -50,7 +50,7 @@ struct RunOptions {
   double duration_s = 0;     // > 0 overrides the scene's duration
   std::string reaction;      // non-empty overrides the scene's reaction
   // Non-empty: write what the detector's Input receives each cycle to this tauguard-log-1
-  // file (calibration/fit/log/log_format.hpp). Scenes only: campaign runs would share it.
+  // file (formats/log/log_format.hpp). Scenes only: campaign runs would share it.
   std::string log_file;
   // Non-null: this trajectory instead of the scene's file (campaigns draw one per run).
   const Trajectory* trajectory = nullptr;

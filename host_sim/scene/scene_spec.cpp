@@ -1,13 +1,13 @@
-#include "scene/scene_spec.hpp"
+#include "tauguard/host_sim/scene/scene_spec.hpp"
 
 #include <yaml-cpp/yaml.h>
 
 #include <filesystem>
 #include <set>
 
-#include "common/text.hpp"
-#include "robot/yaml_fields.hpp"
-#include "scene/yaml_file.hpp"
+#include "tauguard/formats/common/text.hpp"
+#include "tauguard/formats/robot/yaml_fields.hpp"
+#include "tauguard/host_sim/scene/yaml_file.hpp"
 
 namespace tauguard::sim {
 namespace {

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "scene/reference.hpp"
+#include "tauguard/host_sim/scene/reference.hpp"
 
 namespace tauguard::sim {
 

@@ -1,5 +1,5 @@
-#include "scene/median.hpp"
-#include "scene/score.hpp"
+#include "tauguard/host_sim/scene/median.hpp"
+#include "tauguard/host_sim/scene/score.hpp"
 
 #include <algorithm>
 #include <stdexcept>

@@ -1,5 +1,5 @@
-#include "scene/median.hpp"
-#include "scene/sensitivity.hpp"
+#include "tauguard/host_sim/scene/median.hpp"
+#include "tauguard/host_sim/scene/sensitivity.hpp"
 
 #include <algorithm>
 #include <cmath>

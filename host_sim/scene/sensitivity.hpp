@@ -25,8 +25,8 @@
 #include <string>
 #include <vector>
 
-#include "scene/report.hpp"
-#include "scene/score.hpp"
+#include "tauguard/host_sim/scene/report.hpp"
+#include "tauguard/host_sim/scene/score.hpp"
 
 namespace tauguard::sim {
 

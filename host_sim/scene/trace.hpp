@@ -7,7 +7,7 @@
 #include <array>
 #include <vector>
 
-#include "scene/score.hpp"
+#include "tauguard/host_sim/scene/score.hpp"
 
 namespace tauguard::sim {
 

@@ -7,8 +7,8 @@
 
 #include <string>
 
-#include "robot/yaml_fields.hpp"
-#include "scene/scene_spec.hpp"
+#include "tauguard/formats/robot/yaml_fields.hpp"
+#include "tauguard/host_sim/scene/scene_spec.hpp"
 
 namespace tauguard::sim::yaml_file {
 

@@ -1,4 +1,4 @@
-#include "data/differentiation.hpp"
+#include "tauguard/identification/data/differentiation.hpp"
 
 #include <stdexcept>
 #include <string>

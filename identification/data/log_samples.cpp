@@ -1,10 +1,10 @@
-#include "data/log_samples.hpp"
+#include "tauguard/identification/data/log_samples.hpp"
 
 #include <cmath>
 #include <fstream>
 #include <sstream>
 
-#include "data/differentiation.hpp"
+#include "tauguard/identification/data/differentiation.hpp"
 
 namespace tauguard::identification {
 

@@ -10,9 +10,9 @@
 #include <string>
 #include <vector>
 
-#include "data/zero_phase_filter.hpp"
-#include "log/log_reader.hpp"
-#include "model/robot_model.hpp"
+#include "tauguard/identification/data/zero_phase_filter.hpp"
+#include "tauguard/formats/log/log_reader.hpp"
+#include "tauguard/identification/model/robot_model.hpp"
 
 namespace tauguard::identification {
 

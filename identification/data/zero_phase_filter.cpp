@@ -1,10 +1,10 @@
-#include "data/zero_phase_filter.hpp"
+#include "tauguard/identification/data/zero_phase_filter.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
-#include "filters/butterworth.hpp"
+#include "tauguard/codegen/filters/butterworth.hpp"
 
 namespace tauguard::identification {
 

@@ -1,4 +1,4 @@
-#include "estimation/elimination.hpp"
+#include "tauguard/identification/estimation/elimination.hpp"
 
 #include <algorithm>
 #include <cmath>

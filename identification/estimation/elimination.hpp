@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "estimation/least_squares_fit.hpp"
+#include "tauguard/identification/estimation/least_squares_fit.hpp"
 
 namespace tauguard::identification {
 

@@ -1,11 +1,11 @@
-#include "estimation/identifiability.hpp"
+#include "tauguard/identification/estimation/identifiability.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
 
-#include "fits/decompositions.hpp"
+#include "tauguard/calibration/fit/fits/decompositions.hpp"
 
 namespace tauguard::identification {
 

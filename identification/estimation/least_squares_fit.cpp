@@ -1,10 +1,10 @@
-#include "estimation/least_squares_fit.hpp"
+#include "tauguard/identification/estimation/least_squares_fit.hpp"
 
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
 
-#include "fits/decompositions.hpp"
+#include "tauguard/calibration/fit/fits/decompositions.hpp"
 
 namespace tauguard::identification {
 

@@ -10,9 +10,9 @@
 
 #include <Eigen/Core>
 
-#include "estimation/identifiability.hpp"
-#include "estimation/relative_weights.hpp"
-#include "regression/regression_accumulator.hpp"
+#include "tauguard/identification/estimation/identifiability.hpp"
+#include "tauguard/identification/estimation/relative_weights.hpp"
+#include "tauguard/identification/regression/regression_accumulator.hpp"
 
 namespace tauguard::identification {
 

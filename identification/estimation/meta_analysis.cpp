@@ -1,8 +1,8 @@
-#include "estimation/meta_analysis.hpp"
+#include "tauguard/identification/estimation/meta_analysis.hpp"
 
 #include <stdexcept>
 
-#include "fits/decompositions.hpp"
+#include "tauguard/calibration/fit/fits/decompositions.hpp"
 
 namespace tauguard::identification {
 

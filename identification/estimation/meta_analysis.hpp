@@ -10,7 +10,7 @@
 
 #include <vector>
 
-#include "estimation/least_squares_fit.hpp"
+#include "tauguard/identification/estimation/least_squares_fit.hpp"
 
 namespace tauguard::identification {
 

@@ -1,10 +1,10 @@
-#include "estimation/relative_weights.hpp"
+#include "tauguard/identification/estimation/relative_weights.hpp"
 
 #include <cmath>
 #include <stdexcept>
 #include <vector>
 
-#include "fits/decompositions.hpp"
+#include "tauguard/calibration/fit/fits/decompositions.hpp"
 
 namespace tauguard::identification {
 

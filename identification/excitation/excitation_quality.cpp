@@ -1,11 +1,11 @@
-#include "excitation/excitation_quality.hpp"
+#include "tauguard/identification/excitation/excitation_quality.hpp"
 
 #include <numeric>
 #include <stdexcept>
 #include <vector>
 
-#include "estimation/identifiability.hpp"
-#include "regression/regression_accumulator.hpp"
+#include "tauguard/identification/estimation/identifiability.hpp"
+#include "tauguard/identification/regression/regression_accumulator.hpp"
 
 namespace tauguard::identification {
 

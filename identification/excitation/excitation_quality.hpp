@@ -4,9 +4,9 @@
 // column scaling so that units do not count). Infinite when some parameter is not excited.
 #pragma once
 
-#include "model/robot_model.hpp"
-#include "motion/trajectory.hpp"
-#include "regression/column_layout.hpp"
+#include "tauguard/identification/model/robot_model.hpp"
+#include "tauguard/formats/trajectory/trajectory.hpp"
+#include "tauguard/identification/regression/column_layout.hpp"
 
 namespace tauguard::identification {
 

@@ -1,4 +1,5 @@
-#include "excitation/fourier_excitation.hpp"
+#include "tauguard/identification/excitation/fourier_excitation.hpp"
+#include "tauguard/formats/trajectory/trajectory_file.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -132,30 +133,14 @@ FourierSearchResult search_fourier_excitation(const RobotModel& robot, const Col
 
 std::string fourier_trajectory_file(const RobotModel& robot, const FourierSearch& s, const FourierSearchResult& r) {
   const sim::FourierOptions& o = r.options;
-  std::ostringstream y;
-  y.precision(17);
-  y << "# Excitation for identification (tauguard-excitation --kind fourier): a finite Fourier series of "
-    << s.harmonics << " harmonics on " << o.base_frequency_hz << " Hz, " << o.periods
-    << " periods, optimised (NLopt Subplex, " << r.evaluations << " evaluations, seed " << s.seed
-    << ") for the condition number of the column-scaled regressor: " << r.start.condition_number << " at the start, "
-    << r.best.condition_number << " written. Within " << s.margin_rad << " rad of the position limits and "
-    << s.speed_fraction << " of the velocity and acceleration limits.\n";
-  y << "format: tauguard-trajectory-1\nkind: fourier\nrobot: " << robot.name << "\n";
-  y << "fourier:\n  base_frequency_hz: " << o.base_frequency_hz << "\n  periods: " << o.periods << "\n  q0_rad: [";
-  for (int j = 0; j < robot.dof; ++j) y << (j ? ", " : "") << o.q0[j];
-  y << "]\n";
-  const auto rows = [&](const char* name, const std::vector<std::vector<double>>& m) {
-    y << "  " << name << ":\n";
-    for (const auto& row : m) {
-      y << "    - [";
-      for (std::size_t l = 0; l < row.size(); ++l) y << (l ? ", " : "") << row[l];
-      y << "]\n";
-    }
-  };
-  rows("a", o.a);
-  rows("b", o.b);
-  const std::string text = y.str();
-  return text;
+  std::ostringstream c;
+  c.precision(17);
+  c << "Excitation for identification (tauguard-excitation --kind fourier): a finite Fourier series of " << s.harmonics
+    << " harmonics on " << o.base_frequency_hz << " Hz, " << o.periods << " periods, optimised (NLopt Subplex, "
+    << r.evaluations << " evaluations, seed " << s.seed << ") for the condition number of the column-scaled regressor: "
+    << r.start.condition_number << " at the start, " << r.best.condition_number << " written. Within " << s.margin_rad
+    << " rad of the position limits and " << s.speed_fraction << " of the velocity and acceleration limits.";
+  return sim::fourier_file(robot.name, robot.dof, o, c.str());
 }
 
 }  // namespace tauguard::identification

@@ -17,10 +17,10 @@
 #include <string>
 #include <vector>
 
-#include "excitation/excitation_quality.hpp"
-#include "motion/fourier.hpp"
-#include "model/robot_model.hpp"
-#include "regression/column_layout.hpp"
+#include "tauguard/identification/excitation/excitation_quality.hpp"
+#include "tauguard/formats/trajectory/fourier.hpp"
+#include "tauguard/identification/model/robot_model.hpp"
+#include "tauguard/identification/regression/column_layout.hpp"
 
 namespace tauguard::identification {
 

@@ -1,4 +1,5 @@
-#include "excitation/quintic_excitation.hpp"
+#include "tauguard/identification/excitation/quintic_excitation.hpp"
+#include "tauguard/formats/trajectory/trajectory_file.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -44,19 +45,12 @@ QuinticSearchResult search_quintic_excitation(const RobotModel& robot, const Col
 }
 
 std::string quintic_trajectory_file(const RobotModel& robot, const QuinticSearchResult& r) {
-  const auto& o = r.options;
-  std::ostringstream y;
-  y.precision(17);
-  y << "# Excitation for identification (tauguard-excitation): random quintics, seed " << o.seed
-    << " the best of " << r.candidates.size() << " by the condition number of the column-scaled regressor ("
-    << r.candidates[r.best].quality.condition_number << ").\n";
-  y << "format: tauguard-trajectory-1\nkind: random_quintic\nrobot: " << robot.name << "\n";
-  y << "random_quintic:\n  seed: " << o.seed << "\n  duration_s: " << o.duration << "\n  joints: [";
-  for (std::size_t i = 0; i < o.moving_joints.size(); ++i) y << (i ? ", " : "") << o.moving_joints[i] + 1;
-  y << "]\n  start_rad: [";
-  for (int j = 0; j < robot.dof; ++j) y << (j ? ", " : "") << o.start[j];
-  y << "]\n  margin_rad: " << o.margin << "\n  speed_fraction: " << o.speed_fraction << "\n";
-  return y.str();
+  std::ostringstream c;
+  c.precision(17);
+  c << "Excitation for identification (tauguard-excitation): random quintics, seed " << r.options.seed << " the best of "
+    << r.candidates.size() << " by the condition number of the column-scaled regressor ("
+    << r.candidates[r.best].quality.condition_number << ").";
+  return sim::random_quintic_file(robot.name, robot.dof, r.options, c.str());
 }
 
 }  // namespace tauguard::identification

@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "excitation/excitation_quality.hpp"
-#include "motion/random_quintic.hpp"
+#include "tauguard/identification/excitation/excitation_quality.hpp"
+#include "tauguard/formats/trajectory/random_quintic.hpp"
 
 namespace tauguard::identification {
 

@@ -1,4 +1,4 @@
-#include "friction/friction_fits.hpp"
+#include "tauguard/identification/friction/friction_fits.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -6,7 +6,7 @@
 #include <Eigen/Dense>
 #include <unsupported/Eigen/NonLinearOptimization>
 
-#include "fits/decompositions.hpp"
+#include "tauguard/calibration/fit/fits/decompositions.hpp"
 
 namespace tauguard::identification {
 

@@ -10,7 +10,7 @@
 
 #include <vector>
 
-#include "friction/friction_points.hpp"
+#include "tauguard/identification/friction/friction_points.hpp"
 
 namespace tauguard::identification {
 

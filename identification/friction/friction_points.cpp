@@ -1,4 +1,4 @@
-#include "friction/friction_points.hpp"
+#include "tauguard/identification/friction/friction_points.hpp"
 
 #include <cmath>
 #include <stdexcept>

@@ -7,8 +7,8 @@
 
 #include <vector>
 
-#include "data/log_samples.hpp"
-#include "model/robot_model.hpp"
+#include "tauguard/identification/data/log_samples.hpp"
+#include "tauguard/identification/model/robot_model.hpp"
 
 namespace tauguard::identification {
 

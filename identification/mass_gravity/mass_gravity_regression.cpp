@@ -1,4 +1,4 @@
-#include "mass_gravity/mass_gravity_regression.hpp"
+#include "tauguard/identification/mass_gravity/mass_gravity_regression.hpp"
 
 #include <stdexcept>
 

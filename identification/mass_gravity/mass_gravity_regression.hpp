@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "model/robot_model.hpp"
-#include "regression/regression_accumulator.hpp"
+#include "tauguard/identification/model/robot_model.hpp"
+#include "tauguard/identification/regression/regression_accumulator.hpp"
 
 namespace tauguard::identification {
 

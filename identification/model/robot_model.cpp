@@ -1,9 +1,9 @@
-#include "model/robot_model.hpp"
+#include "tauguard/identification/model/robot_model.hpp"
 
 #include <stdexcept>
 
-#include "lwr4/lwr4_model.hpp"
-#include "puma560/puma560_model.hpp"
+#include "tauguard/firmware/generated/lwr4/lwr4_model.hpp"
+#include "tauguard/firmware/generated/puma560/puma560_model.hpp"
 
 namespace tauguard::identification {
 

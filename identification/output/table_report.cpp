@@ -1,4 +1,4 @@
-#include "output/table_report.hpp"
+#include "tauguard/identification/output/table_report.hpp"
 
 #include <cmath>
 #include <cstdio>

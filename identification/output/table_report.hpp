@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "estimation/elimination.hpp"
-#include "regression/regression_accumulator.hpp"
+#include "tauguard/identification/estimation/elimination.hpp"
+#include "tauguard/identification/regression/regression_accumulator.hpp"
 
 namespace tauguard::identification {
 

@@ -1,4 +1,4 @@
-#include "regression/accumulate_samples.hpp"
+#include "tauguard/identification/regression/accumulate_samples.hpp"
 
 #include <cmath>
 #include <vector>

@@ -7,9 +7,9 @@
 // nothing).
 #pragma once
 
-#include "data/log_samples.hpp"
-#include "regression/column_layout.hpp"
-#include "regression/regression_accumulator.hpp"
+#include "tauguard/identification/data/log_samples.hpp"
+#include "tauguard/identification/regression/column_layout.hpp"
+#include "tauguard/identification/regression/regression_accumulator.hpp"
 
 namespace tauguard::identification {
 

@@ -1,4 +1,4 @@
-#include "regression/column_layout.hpp"
+#include "tauguard/identification/regression/column_layout.hpp"
 
 #include <cmath>
 #include <stdexcept>

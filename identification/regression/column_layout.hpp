@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "model/robot_model.hpp"
+#include "tauguard/identification/model/robot_model.hpp"
 
 namespace tauguard::identification {
 

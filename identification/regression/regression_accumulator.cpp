@@ -1,4 +1,4 @@
-#include "regression/regression_accumulator.hpp"
+#include "tauguard/identification/regression/regression_accumulator.hpp"
 
 #include <stdexcept>
 

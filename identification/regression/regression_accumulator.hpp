@@ -9,7 +9,7 @@
 
 #include <Eigen/Core>
 
-#include "fits/streaming_lsq.hpp"
+#include "tauguard/calibration/fit/fits/streaming_lsq.hpp"
 
 namespace tauguard::identification {
 

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "detector/detector.hpp"
-#include "detector/models/lwr4.hpp"
-#include "filters/butterworth5_20hz_1khz.hpp"
+#include "tauguard/firmware/detector/detector.hpp"
+#include "tauguard/firmware/detector/models/lwr4.hpp"
+#include "tauguard/firmware/generated/filters/butterworth5_20hz_1khz.hpp"
 #include "support/detector_harness.hpp"
 #include "support/robots.hpp"
 

@@ -5,8 +5,8 @@
 
 #include <random>
 
-#include "plant/plant.hpp"
-#include "robot/load.hpp"
+#include "tauguard/host_sim/plant/plant.hpp"
+#include "tauguard/formats/robot/load.hpp"
 
 namespace {
 

@@ -4,7 +4,7 @@
 # tauguard-gen accepting the written file.
 list(JOIN TAUGUARD_FILTERS "|" band_filter_spec)  # "|": a ";" would split the definition
 tauguard_test(test_calibration_band test_band_filter_error.cpp test_band_q_errors.cpp test_band_command.cpp)
-target_link_libraries(test_calibration_band PRIVATE tauguard_cal_band tauguard_filters)
+target_link_libraries(test_calibration_band PRIVATE tauguard_app_band tauguard_filters)
 target_compile_definitions(test_calibration_band PRIVATE "TAUGUARD_FILTERS_SPEC=\"${band_filter_spec}\"")
 
 # The program as a user runs it.

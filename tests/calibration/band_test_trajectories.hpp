@@ -6,7 +6,7 @@
 #include <cmath>
 #include <vector>
 
-#include "motion/trajectory.hpp"
+#include "tauguard/formats/trajectory/trajectory.hpp"
 
 namespace tauguard::calibration::band::testing {
 

@@ -1,7 +1,7 @@
 # calibration/fit/: the log format, the fits, the calibration file and header, the replay
 # and the whole chain from a host_sim run to a calibrated scene.
 tauguard_test(test_calibration_log ${CMAKE_CURRENT_SOURCE_DIR}/test_calibration_log.cpp)
-target_link_libraries(test_calibration_log PRIVATE tauguard_cal_log)
+target_link_libraries(test_calibration_log PRIVATE tauguard_log)
 
 tauguard_test(test_calibration_fit ${CMAKE_CURRENT_SOURCE_DIR}/test_calibration_fit.cpp)
 target_link_libraries(test_calibration_fit PRIVATE tauguard_cal_fit)
@@ -18,7 +18,7 @@ add_custom_command(OUTPUT ${cal_header_dir}/puma560_calibration.hpp
 tauguard_test(test_calibration_file ${CMAKE_CURRENT_SOURCE_DIR}/test_calibration_file.cpp ${cal_header_dir}/puma560_calibration.hpp)
 target_include_directories(test_calibration_file PRIVATE ${cal_header_dir})
 target_compile_definitions(test_calibration_file PRIVATE TAUGUARD_CAL_FIXTURE="${cal_fixture}")
-target_link_libraries(test_calibration_file PRIVATE tauguard_cal_file)
+target_link_libraries(test_calibration_file PRIVATE tauguard_calibration_file tauguard_detector)
 
 if(TARGET tauguard_sim_scene)
   tauguard_test(test_calibration_end_to_end ${CMAKE_CURRENT_SOURCE_DIR}/test_calibration_end_to_end.cpp)
@@ -53,7 +53,7 @@ tauguard_test(test_calibration_velocity_file ${CMAKE_CURRENT_SOURCE_DIR}/test_ca
 target_include_directories(test_calibration_velocity_file PRIVATE ${cal_header_dir})
 target_compile_definitions(test_calibration_velocity_file PRIVATE TAUGUARD_CAL_VELOCITY_FIXTURE="${cal_velocity_fixture}"
                            TAUGUARD_CAL_OLD_FIXTURE="${cal_fixture}")
-target_link_libraries(test_calibration_velocity_file PRIVATE tauguard_cal_file)
+target_link_libraries(test_calibration_velocity_file PRIVATE tauguard_calibration_file tauguard_detector)
 
 # Every shipped calibration's checked-in header is what tauguard-calibrate makes of its file
 # now; and the check can fail (a header of another calibration differs).

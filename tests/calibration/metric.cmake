@@ -3,7 +3,7 @@
 tauguard_test(test_calibration_metric
   metric_reference.cpp test_metric_time_weight.cpp test_metric_integrand.cpp test_metric_integration.cpp
   test_em_command.cpp)
-target_link_libraries(test_calibration_metric PRIVATE tauguard_cal_metric)
+target_link_libraries(test_calibration_metric PRIVATE tauguard_app_em)
 
 if(TARGET tauguard_models_double)
   tauguard_test(test_calibration_metric_generated metric_reference.cpp test_metric_generated.cpp)

@@ -10,12 +10,12 @@
 #include <sstream>
 #include <unistd.h>
 
-#include "band/band_command.hpp"
-#include "band/filter_catalogue.hpp"
-#include "dynamics/derived_model.hpp"
-#include "filters/butterworth.hpp"
-#include "robot/load.hpp"
-#include "robot/model_band.hpp"
+#include "tauguard/apps/tauguard-band/band_command.hpp"
+#include "tauguard/calibration/band/filter_catalogue.hpp"
+#include "tauguard/codegen/dynamics/derived_model.hpp"
+#include "tauguard/codegen/filters/butterworth.hpp"
+#include "tauguard/formats/robot/load.hpp"
+#include "tauguard/formats/robot/model_band.hpp"
 
 namespace band = tauguard::calibration::band;
 namespace fs = std::filesystem;

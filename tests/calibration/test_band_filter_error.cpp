@@ -11,9 +11,9 @@
 #include <complex>
 #include <string>
 
-#include "band/filter_catalogue.hpp"
-#include "band/q_error_run.hpp"
-#include "band/startup_transient.hpp"
+#include "tauguard/calibration/band/filter_catalogue.hpp"
+#include "tauguard/calibration/band/q_error_run.hpp"
+#include "tauguard/calibration/band/startup_transient.hpp"
 #include "band_test_trajectories.hpp"
 
 namespace band = tauguard::calibration::band;

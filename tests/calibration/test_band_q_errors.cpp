@@ -8,11 +8,11 @@
 #include <cmath>
 #include <numbers>
 
-#include "band/band_file.hpp"
-#include "band/filter_catalogue.hpp"
-#include "band/position_noise.hpp"
-#include "band/q_error_run.hpp"
-#include "band/startup_transient.hpp"
+#include "tauguard/calibration/band/band_file.hpp"
+#include "tauguard/calibration/band/filter_catalogue.hpp"
+#include "tauguard/calibration/band/position_noise.hpp"
+#include "tauguard/calibration/band/q_error_run.hpp"
+#include "tauguard/calibration/band/startup_transient.hpp"
 #include "band_test_trajectories.hpp"
 
 namespace band = tauguard::calibration::band;

@@ -6,12 +6,12 @@
 #include <cmath>
 #include <filesystem>
 
-#include "file/calibration_apply.hpp"
-#include "fits/fit.hpp"
-#include "log/log_reader.hpp"
-#include "replay/replay.hpp"
-#include "scene/run_scene.hpp"
-#include "scene/scene_spec.hpp"
+#include "tauguard/formats/calibration/calibration_apply.hpp"
+#include "tauguard/calibration/fit/fits/fit.hpp"
+#include "tauguard/formats/log/log_reader.hpp"
+#include "tauguard/calibration/fit/replay/replay.hpp"
+#include "tauguard/host_sim/scene/run_scene.hpp"
+#include "tauguard/host_sim/scene/scene_spec.hpp"
 
 namespace tauguard::calibration {
 namespace {

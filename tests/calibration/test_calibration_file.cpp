@@ -8,10 +8,10 @@
 #include <filesystem>
 #include <fstream>
 
-#include "detector/defaults/puma560.hpp"
-#include "file/calibration.hpp"
-#include "file/calibration_apply.hpp"
-#include "file/sha256.hpp"
+#include "tauguard/firmware/detector/defaults/puma560.hpp"
+#include "tauguard/formats/calibration/calibration.hpp"
+#include "tauguard/formats/calibration/calibration_apply.hpp"
+#include "tauguard/formats/calibration/sha256.hpp"
 #include "puma560_calibration.hpp"
 
 namespace tauguard::calibration {

@@ -6,8 +6,8 @@
 #include <Eigen/Core>
 #include <cmath>
 
-#include "fits/decompositions.hpp"
-#include "fits/fit.hpp"
+#include "tauguard/calibration/fit/fits/decompositions.hpp"
+#include "tauguard/calibration/fit/fits/fit.hpp"
 
 namespace tauguard::calibration {
 namespace {

@@ -9,8 +9,8 @@
 #include <limits>
 #include <random>
 
-#include "log/log_reader.hpp"
-#include "log/log_writer.hpp"
+#include "tauguard/formats/log/log_reader.hpp"
+#include "tauguard/formats/log/log_writer.hpp"
 
 namespace tauguard::calibration {
 namespace {

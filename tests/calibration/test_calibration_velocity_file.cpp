@@ -9,10 +9,10 @@
 #include <fstream>
 #include <memory>
 
-#include "detector/defaults/lwr4.hpp"
-#include "detector/defaults/puma560.hpp"
-#include "file/calibration.hpp"
-#include "file/calibration_apply.hpp"
+#include "tauguard/firmware/detector/defaults/lwr4.hpp"
+#include "tauguard/firmware/detector/defaults/puma560.hpp"
+#include "tauguard/formats/calibration/calibration.hpp"
+#include "tauguard/formats/calibration/calibration_apply.hpp"
 #include "lwr4_velocity_calibration.hpp"
 
 namespace tauguard::calibration {

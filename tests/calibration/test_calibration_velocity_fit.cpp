@@ -9,10 +9,10 @@
 #include <map>
 #include <utility>
 
-#include "fits/decompositions.hpp"
-#include "fits/fit.hpp"
-#include "fits/streaming_lsq.hpp"
-#include "fits/velocity_fit.hpp"
+#include "tauguard/calibration/fit/fits/decompositions.hpp"
+#include "tauguard/calibration/fit/fits/fit.hpp"
+#include "tauguard/calibration/fit/fits/streaming_lsq.hpp"
+#include "tauguard/calibration/fit/fits/velocity_fit.hpp"
 
 namespace tauguard::calibration {
 namespace {

@@ -5,12 +5,12 @@
 
 #include <sstream>
 
-#include "dynamics/derived_model.hpp"
-#include "metric/em_command.hpp"
-#include "metric/em_options.hpp"
-#include "metric/estimation_metric.hpp"
-#include "motion/trajectory_file.hpp"
-#include "robot/model_band.hpp"
+#include "tauguard/codegen/dynamics/derived_model.hpp"
+#include "tauguard/apps/tauguard-em/em_command.hpp"
+#include "tauguard/apps/tauguard-em/em_options.hpp"
+#include "tauguard/calibration/metric/estimation_metric.hpp"
+#include "tauguard/formats/trajectory/trajectory_file.hpp"
+#include "tauguard/formats/robot/model_band.hpp"
 #include "support/robots.hpp"
 
 using namespace tauguard;

@@ -5,10 +5,10 @@
 
 #include <random>
 
-#include "dynamics/derived_model.hpp"
-#include "metric/metric_integrand.hpp"
+#include "tauguard/codegen/dynamics/derived_model.hpp"
+#include "tauguard/calibration/metric/metric_integrand.hpp"
 #include "metric_reference.hpp"
-#include "robot/model_band.hpp"
+#include "tauguard/formats/robot/model_band.hpp"
 #include "support/random_arm.hpp"
 #include "support/robots.hpp"
 

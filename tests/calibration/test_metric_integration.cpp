@@ -6,11 +6,11 @@
 #include <random>
 #include <sstream>
 
-#include "dynamics/derived_model.hpp"
-#include "metric/estimation_metric.hpp"
+#include "tauguard/codegen/dynamics/derived_model.hpp"
+#include "tauguard/calibration/metric/estimation_metric.hpp"
 #include "metric_reference.hpp"
-#include "motion/trajectory_file.hpp"
-#include "robot/model_band.hpp"
+#include "tauguard/formats/trajectory/trajectory_file.hpp"
+#include "tauguard/formats/robot/model_band.hpp"
 #include "support/random_arm.hpp"
 #include "support/robots.hpp"
 

@@ -5,7 +5,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "metric/time_weight.hpp"
+#include "tauguard/calibration/metric/time_weight.hpp"
 
 using tauguard::calibration::TimeWeight;
 

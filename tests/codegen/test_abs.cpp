@@ -7,15 +7,15 @@
 #include <random>
 #include <stdexcept>
 
-#include "emit/cpp_function.hpp"
-#include "emit/fixed_function.hpp"
-#include "expr/calculus.hpp"
-#include "expr/evaluate.hpp"
-#include "expr/graph.hpp"
-#include "fixed/fixed_eval.hpp"
-#include "fixed/fixed_plan.hpp"
-#include "fixed/q_format.hpp"
-#include "fixed/range_analysis.hpp"
+#include "tauguard/codegen/emit/cpp_function.hpp"
+#include "tauguard/codegen/emit/fixed_function.hpp"
+#include "tauguard/codegen/expr/calculus.hpp"
+#include "tauguard/codegen/expr/evaluate.hpp"
+#include "tauguard/codegen/expr/graph.hpp"
+#include "tauguard/codegen/fixed/fixed_eval.hpp"
+#include "tauguard/codegen/fixed/fixed_plan.hpp"
+#include "tauguard/firmware/fixed/q_format.hpp"
+#include "tauguard/codegen/fixed/range_analysis.hpp"
 
 using namespace tauguard;
 using expr::Ex;

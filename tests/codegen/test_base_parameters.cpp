@@ -2,8 +2,8 @@
 // the Table 2.5 zero pattern, determinism, and the known-zero bookkeeping.
 #include <gtest/gtest.h>
 
-#include "dynamics/base_parameters.hpp"
-#include "dynamics/closed_form.hpp"
+#include "tauguard/codegen/dynamics/base_parameters.hpp"
+#include "tauguard/codegen/dynamics/closed_form.hpp"
 #include "support/robots.hpp"
 
 using namespace tauguard;

@@ -13,9 +13,9 @@
 #include <utility>
 #include <vector>
 
-#include "filters/butterworth.hpp"
-#include "filters/butterworth5_20hz_1khz.hpp"
-#include "filters/butterworth5_20hz_333hz.hpp"
+#include "tauguard/codegen/filters/butterworth.hpp"
+#include "tauguard/firmware/generated/filters/butterworth5_20hz_1khz.hpp"
+#include "tauguard/firmware/generated/filters/butterworth5_20hz_333hz.hpp"
 
 using namespace tauguard;
 using codegen::filters::butterworth_design;

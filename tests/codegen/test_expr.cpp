@@ -3,9 +3,9 @@
 
 #include <cmath>
 
-#include "expr/calculus.hpp"
-#include "expr/evaluate.hpp"
-#include "expr/graph.hpp"
+#include "tauguard/codegen/expr/calculus.hpp"
+#include "tauguard/codegen/expr/evaluate.hpp"
+#include "tauguard/codegen/expr/graph.hpp"
 
 using namespace tauguard::expr;
 

@@ -7,11 +7,11 @@
 #include <cmath>
 #include <random>
 
-#include "dynamics/derived_model.hpp"
-#include "emit/fixed_model_files.hpp"
-#include "fixed/fixed_eval.hpp"
-#include "puma560/puma560_model.hpp"
-#include "puma560/puma560_model_fx.hpp"
+#include "tauguard/codegen/dynamics/derived_model.hpp"
+#include "tauguard/codegen/emit/fixed_model_files.hpp"
+#include "tauguard/codegen/fixed/fixed_eval.hpp"
+#include "tauguard/firmware/generated/puma560/puma560_model.hpp"
+#include "tauguard/firmware/generated/puma560/puma560_model_fx.hpp"
 #include "support/model_eval.hpp"
 #include "support/random_arm.hpp"
 #include "support/robots.hpp"

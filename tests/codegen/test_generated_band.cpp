@@ -8,15 +8,15 @@
 #include <cstdio>
 #include <random>
 
-#include "dynamics/derived_model.hpp"
-#include "dynamics/model_band.hpp"
-#include "emit/fixed_model_files.hpp"
-#include "fixed/fixed_eval.hpp"
-#include "lwr4/lwr4_model.hpp"
-#include "lwr4_zero_pattern/lwr4_zero_pattern_model.hpp"
-#include "puma560/puma560_model.hpp"
-#include "puma560/puma560_model_fx.hpp"
-#include "robot/model_band.hpp"
+#include "tauguard/codegen/dynamics/derived_model.hpp"
+#include "tauguard/codegen/dynamics/model_band.hpp"
+#include "tauguard/codegen/emit/fixed_model_files.hpp"
+#include "tauguard/codegen/fixed/fixed_eval.hpp"
+#include "tauguard/firmware/generated/lwr4/lwr4_model.hpp"
+#include "tauguard/firmware/generated/lwr4_zero_pattern/lwr4_zero_pattern_model.hpp"
+#include "tauguard/firmware/generated/puma560/puma560_model.hpp"
+#include "tauguard/firmware/generated/puma560/puma560_model_fx.hpp"
+#include "tauguard/formats/robot/model_band.hpp"
 #include "support/robots.hpp"
 
 using namespace tauguard;

@@ -7,12 +7,12 @@
 #include <fstream>
 #include <sstream>
 
-#include "dynamics/derived_model.hpp"
-#include "dynamics/model_band.hpp"
-#include "emit/fixed_model_files.hpp"
-#include "emit/model_files.hpp"
-#include "robot/load.hpp"
-#include "robot/model_band.hpp"
+#include "tauguard/codegen/dynamics/derived_model.hpp"
+#include "tauguard/codegen/dynamics/model_band.hpp"
+#include "tauguard/codegen/emit/fixed_model_files.hpp"
+#include "tauguard/codegen/emit/model_files.hpp"
+#include "tauguard/formats/robot/load.hpp"
+#include "tauguard/formats/robot/model_band.hpp"
 #include "support/robots.hpp"
 
 using namespace tauguard;

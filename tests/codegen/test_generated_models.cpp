@@ -7,10 +7,10 @@
 #include <regex>
 #include <sstream>
 
-#include "dynamics/derived_model.hpp"
-#include "lwr4/lwr4_model.hpp"
-#include "lwr4_zero_pattern/lwr4_zero_pattern_model.hpp"
-#include "puma560/puma560_model.hpp"
+#include "tauguard/codegen/dynamics/derived_model.hpp"
+#include "tauguard/firmware/generated/lwr4/lwr4_model.hpp"
+#include "tauguard/firmware/generated/lwr4_zero_pattern/lwr4_zero_pattern_model.hpp"
+#include "tauguard/firmware/generated/puma560/puma560_model.hpp"
 #include "support/kdl_reference.hpp"
 #include "support/model_eval.hpp"
 #include "support/robots.hpp"

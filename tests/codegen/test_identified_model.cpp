@@ -5,11 +5,11 @@
 
 #include <random>
 
-#include "dynamics/derived_model.hpp"
-#include "dynamics/identified_model.hpp"
-#include "expr/evaluate.hpp"
-#include "robot/identified_parameters.hpp"
-#include "robot/load.hpp"
+#include "tauguard/codegen/dynamics/derived_model.hpp"
+#include "tauguard/codegen/dynamics/identified_model.hpp"
+#include "tauguard/codegen/expr/evaluate.hpp"
+#include "tauguard/formats/robot/identified_parameters.hpp"
+#include "tauguard/formats/robot/load.hpp"
 #include "support/robots.hpp"
 
 using namespace tauguard;

@@ -7,11 +7,11 @@
 #include <random>
 #include <string>
 
-#include "dynamics/derived_model.hpp"
-#include "dynamics/model_band.hpp"
-#include "emit/cpp_function.hpp"
-#include "expr/evaluate.hpp"
-#include "robot/model_band.hpp"
+#include "tauguard/codegen/dynamics/derived_model.hpp"
+#include "tauguard/codegen/dynamics/model_band.hpp"
+#include "tauguard/codegen/emit/cpp_function.hpp"
+#include "tauguard/codegen/expr/evaluate.hpp"
+#include "tauguard/formats/robot/model_band.hpp"
 #include "support/robots.hpp"
 
 using namespace tauguard;

@@ -7,8 +7,8 @@
 #include <memory>
 #include <random>
 
-#include "dynamics/closed_form.hpp"
-#include "dynamics/derived_model.hpp"
+#include "tauguard/codegen/dynamics/closed_form.hpp"
+#include "tauguard/codegen/dynamics/derived_model.hpp"
 #include "support/kdl_reference.hpp"
 #include "support/model_eval.hpp"
 #include "support/random_arm.hpp"

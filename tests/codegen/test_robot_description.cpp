@@ -5,7 +5,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "robot/load.hpp"
+#include "tauguard/formats/robot/load.hpp"
 #include "support/robots.hpp"
 
 using namespace tauguard::robot;

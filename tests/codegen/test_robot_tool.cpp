@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "robot/load.hpp"
+#include "tauguard/formats/robot/load.hpp"
 #include "support/robots.hpp"
 
 using namespace tauguard::robot;

@@ -5,8 +5,8 @@
 #include <fstream>
 #include <random>
 
-#include "dynamics/derived_model.hpp"
-#include "robot/load.hpp"
+#include "tauguard/codegen/dynamics/derived_model.hpp"
+#include "tauguard/formats/robot/load.hpp"
 #include "support/model_eval.hpp"
 #include "support/robots.hpp"
 

@@ -2,12 +2,12 @@
 // every shipped robot, with a configuration quantized at compile time, must build without
 // a single floating-point instruction. The heap is excluded by the link check of
 // detector_no_heap (tests/CMakeLists.txt), which links this object without an allocator.
-#include "detector/defaults/lwr4.hpp"
-#include "detector/defaults/puma560.hpp"
-#include "detector/detector.hpp"
-#include "detector/models/lwr4.hpp"
-#include "detector/models/lwr4_zero_pattern.hpp"
-#include "detector/models/puma560.hpp"
+#include "tauguard/firmware/detector/defaults/lwr4.hpp"
+#include "tauguard/firmware/detector/defaults/puma560.hpp"
+#include "tauguard/firmware/detector/detector.hpp"
+#include "tauguard/firmware/detector/models/lwr4.hpp"
+#include "tauguard/firmware/detector/models/lwr4_zero_pattern.hpp"
+#include "tauguard/firmware/detector/models/puma560.hpp"
 
 namespace tauguard::detector {
 

@@ -1,8 +1,8 @@
 // Compiled with -mgeneral-regs-only (see tests/CMakeLists.txt): GCC refuses any floating
 // point or SSE use in this translation unit, so the build fails if the fixed-point runtime
 // ever uses floating point. Instantiates every template the runtime offers.
-#include "fixed/q_format.hpp"
-#include "fixed/trig.hpp"
+#include "tauguard/firmware/fixed/q_format.hpp"
+#include "tauguard/firmware/fixed/trig.hpp"
 
 namespace tauguard::fx {
 

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <memory>
 
-#include "detector/detector.hpp"
-#include "detector/models/lwr4.hpp"
+#include "tauguard/firmware/detector/detector.hpp"
+#include "tauguard/firmware/detector/models/lwr4.hpp"
 #include "support/detector_harness.hpp"
 #include "support/robots.hpp"
 

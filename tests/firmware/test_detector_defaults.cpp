@@ -7,10 +7,10 @@
 #include <cmath>
 #include <memory>
 
-#include "detector/defaults/lwr4.hpp"
-#include "detector/defaults/puma560.hpp"
-#include "detector/detector.hpp"
-#include "detector/models/lwr4.hpp"
+#include "tauguard/firmware/detector/defaults/lwr4.hpp"
+#include "tauguard/firmware/detector/defaults/puma560.hpp"
+#include "tauguard/firmware/detector/detector.hpp"
+#include "tauguard/firmware/detector/models/lwr4.hpp"
 #include "support/detector_harness.hpp"
 #include "support/robots.hpp"
 

@@ -9,9 +9,9 @@
 #include <memory>
 #include <vector>
 
-#include "detector/detector.hpp"
-#include "detector/models/lwr4.hpp"
-#include "dynamics/derived_model.hpp"
+#include "tauguard/firmware/detector/detector.hpp"
+#include "tauguard/firmware/detector/models/lwr4.hpp"
+#include "tauguard/codegen/dynamics/derived_model.hpp"
 #include "support/detector_harness.hpp"
 #include "support/model_eval.hpp"
 #include "support/robots.hpp"

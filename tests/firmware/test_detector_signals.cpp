@@ -9,12 +9,12 @@
 #include <complex>
 #include <memory>
 
-#include "detector/config.hpp"
-#include "detector/defaults/lwr4.hpp"
-#include "detector/friction.hpp"
-#include "detector/sos_filter.hpp"
-#include "filters/butterworth.hpp"
-#include "filters/butterworth5_20hz_1khz.hpp"
+#include "tauguard/firmware/detector/config.hpp"
+#include "tauguard/firmware/detector/defaults/lwr4.hpp"
+#include "tauguard/firmware/detector/friction.hpp"
+#include "tauguard/firmware/detector/sos_filter.hpp"
+#include "tauguard/codegen/filters/butterworth.hpp"
+#include "tauguard/firmware/generated/filters/butterworth5_20hz_1khz.hpp"
 #include "support/detector_harness.hpp"
 
 namespace tauguard::detector {

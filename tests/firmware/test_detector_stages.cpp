@@ -7,8 +7,8 @@
 #include <memory>
 #include <vector>
 
-#include "detector/detector.hpp"
-#include "detector/models/lwr4.hpp"
+#include "tauguard/firmware/detector/detector.hpp"
+#include "tauguard/firmware/detector/models/lwr4.hpp"
 #include "support/detector_harness.hpp"
 #include "support/robots.hpp"
 

@@ -8,8 +8,8 @@
 #include <random>
 #include <vector>
 
-#include "detector/arith.hpp"
-#include "fixed/q_format.hpp"
+#include "tauguard/firmware/detector/arith.hpp"
+#include "tauguard/firmware/fixed/q_format.hpp"
 
 using namespace tauguard::fx;
 

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "fixed/trig.hpp"
+#include "tauguard/firmware/fixed/trig.hpp"
 
 using tauguard::fx::sincos_q28;
 

@@ -11,7 +11,7 @@ if(TARGET tauguard_fri_shim)
   # The shim's processing (the detector is the LWR's fixed-point build: its models are
   # already compiled for the other suites, no new model sources here).
   tauguard_test(test_fri_shim_processor test_fri_shim_processor.cpp)
-  target_link_libraries(test_fri_shim_processor PRIVATE tauguard_fri_shim)
+  target_link_libraries(test_fri_shim_processor PRIVATE tauguard_app_fri_shim)
   target_include_directories(test_fri_shim_processor PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   tauguard_test(test_fri_shim_socket test_fri_shim_socket.cpp)
   target_link_libraries(test_fri_shim_socket PRIVATE tauguard_fri_shim)

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "fri_resting_arm.hpp"
-#include "shim_processor.hpp"
+#include "tauguard/hal/fri_shim/shim_processor.hpp"
 
 int main(int argc, char** argv) {
   using namespace tauguard::fri;

@@ -5,7 +5,7 @@
 #include <array>
 #include <cstdint>
 
-#include "fri/measurement_codec.hpp"
+#include "tauguard/hal/fri/measurement_codec.hpp"
 
 namespace tauguard::fri::test {
 

@@ -6,8 +6,8 @@
 #include <limits>
 #include <vector>
 
-#include "fri/command_codec.hpp"
-#include "fri/little_endian.hpp"
+#include "tauguard/hal/fri/command_codec.hpp"
+#include "tauguard/hal/fri/little_endian.hpp"
 #include "fri_test_datagrams.hpp"
 
 namespace tauguard::fri {

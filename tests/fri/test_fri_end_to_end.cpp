@@ -8,10 +8,10 @@
 #include <cstdio>
 #include <thread>
 
-#include "fri_krc/fake_krc.hpp"
-#include "play_file.hpp"
-#include "report.hpp"
-#include "udp_server.hpp"
+#include "tauguard/host_sim/fri_krc/fake_krc.hpp"
+#include "tauguard/hal/fri_shim/play_file.hpp"
+#include "tauguard/hal/fri_shim/report.hpp"
+#include "tauguard/hal/fri_shim/udp_server.hpp"
 
 namespace tauguard::fri {
 namespace {

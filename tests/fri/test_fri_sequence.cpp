@@ -1,7 +1,7 @@
 // sendSeqCount continuity: wrap, repeats, reordering, losses and single inserted datagrams.
 #include <gtest/gtest.h>
 
-#include "fri/sequence_tracker.hpp"
+#include "tauguard/hal/fri/sequence_tracker.hpp"
 
 namespace tauguard::fri {
 namespace {

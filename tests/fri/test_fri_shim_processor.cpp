@@ -8,10 +8,10 @@
 #include <random>
 #include <vector>
 
-#include "fri/little_endian.hpp"
+#include "tauguard/hal/fri/little_endian.hpp"
 #include "fri_resting_arm.hpp"
-#include "log/log_reader.hpp"
-#include "shim_processor.hpp"
+#include "tauguard/formats/log/log_reader.hpp"
+#include "tauguard/hal/fri_shim/shim_processor.hpp"
 
 namespace tauguard::fri {
 namespace {
@@ -260,7 +260,7 @@ TEST(FriShimProcessor, LogIsTheCalibrationFormat) {
 }  // namespace
 }  // namespace tauguard::fri
 
-#include "shim_options.hpp"
+#include "tauguard/apps/tauguard-fri-shim/shim_options.hpp"
 
 namespace tauguard::fri {
 namespace {

@@ -5,10 +5,10 @@
 #include <atomic>
 #include <thread>
 
-#include "fri/little_endian.hpp"
+#include "tauguard/hal/fri/little_endian.hpp"
 #include "fri_resting_arm.hpp"
 #include "udp_client.hpp"
-#include "udp_server.hpp"
+#include "tauguard/hal/fri_shim/udp_server.hpp"
 
 namespace tauguard::fri {
 namespace {

@@ -36,7 +36,7 @@ if(TAUGUARD_SANITIZE)
 elseif(TAUGUARD_ARM_GXX_FOR_CAN AND TAUGUARD_ARM_NM_FOR_CAN)
   add_test(NAME can_codec_builds_for_cortex_m4
            COMMAND ${CMAKE_COMMAND} -DCXX=${TAUGUARD_ARM_GXX_FOR_CAN} -DNM=${TAUGUARD_ARM_NM_FOR_CAN}
-                   -DHAL=${PROJECT_SOURCE_DIR}/hal -DFIRMWARE=${PROJECT_SOURCE_DIR}/firmware
+                   -DINCLUDE_ROOT=${TAUGUARD_INCLUDE_ROOT} -DFIRMWARE=${PROJECT_SOURCE_DIR}/firmware
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/can_mcu
                    "-DSOURCES=${TAUGUARD_CAN_MCU_SOURCES};${CMAKE_CURRENT_SOURCE_DIR}/can_mcu_templates.cpp"
                    -DSYMBOL_CHECK=${PROJECT_SOURCE_DIR}/tests/firmware/check_firmware_symbols.cmake
@@ -44,7 +44,7 @@ elseif(TAUGUARD_ARM_GXX_FOR_CAN AND TAUGUARD_ARM_NM_FOR_CAN)
   # ... and the check fails on floating point: the positive control.
   add_test(NAME can_mcu_check_detects_floating_point
            COMMAND ${CMAKE_COMMAND} -DCXX=${TAUGUARD_ARM_GXX_FOR_CAN} -DNM=${TAUGUARD_ARM_NM_FOR_CAN}
-                   -DHAL=${PROJECT_SOURCE_DIR}/hal -DFIRMWARE=${PROJECT_SOURCE_DIR}/firmware
+                   -DINCLUDE_ROOT=${TAUGUARD_INCLUDE_ROOT} -DFIRMWARE=${PROJECT_SOURCE_DIR}/firmware
                    -DOUT=${CMAKE_CURRENT_BINARY_DIR}/can_mcu_control
                    -DSOURCES=${CMAKE_CURRENT_SOURCE_DIR}/uses_double_for_mcu_check.cpp
                    -DSYMBOL_CHECK=${PROJECT_SOURCE_DIR}/tests/firmware/check_firmware_symbols.cmake

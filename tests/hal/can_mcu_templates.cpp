@@ -4,12 +4,12 @@
 // for the Cortex-M4 like the .cpp files of hal/can/.
 #include <cstdint>
 
-#include "can/can_joint_bus.hpp"
-#include "can/can_stop_output.hpp"
-#include "detector/arith.hpp"
-#include "detector/io.hpp"
-#include "interfaces/telemetry_sink.hpp"
-#include "telemetry/ring_sink.hpp"
+#include "tauguard/hal/can/can_joint_bus.hpp"
+#include "tauguard/hal/can/can_stop_output.hpp"
+#include "tauguard/firmware/detector/arith.hpp"
+#include "tauguard/firmware/detector/io.hpp"
+#include "tauguard/hal/interfaces/telemetry_sink.hpp"
+#include "tauguard/hal/telemetry/ring_sink.hpp"
 
 namespace tauguard::hal::can {
 namespace {

@@ -2,7 +2,7 @@
 # objects: the firmware symbol check (heap, exceptions, RTTI, stdio), plus no libgcc
 # floating-point helper (__aeabi_d*, __aeabi_f*, the soft-float ABI's calls for any double
 # or float arithmetic or conversion).
-# Run as: cmake -DCXX=<arm g++> -DNM=<arm nm> -DHAL=<hal dir> -DFIRMWARE=<firmware dir> -DOUT=<dir> -DSOURCES=<a;b>
+# Run as: cmake -DCXX=<arm g++> -DNM=<arm nm> -DINCLUDE_ROOT=<build>/include (holds the tauguard/ link) -DFIRMWARE=<firmware dir> -DOUT=<dir> -DSOURCES=<a;b>
 #               -DSYMBOL_CHECK=<check_firmware_symbols.cmake> -P check_can_mcu.cmake
 file(MAKE_DIRECTORY ${OUT})
 foreach(src IN LISTS SOURCES)
@@ -10,7 +10,7 @@ foreach(src IN LISTS SOURCES)
   set(obj ${OUT}/${name}.o)
   execute_process(COMMAND ${CXX} -std=c++20 -mcpu=cortex-m4 -mthumb -mfloat-abi=soft -O2 -fno-exceptions -fno-rtti
                           -fno-threadsafe-statics -ffunction-sections -fdata-sections -Wall -Wextra -Wpedantic -Werror
-                          -I${HAL} -I${FIRMWARE} -c ${src} -o ${obj}
+                          -I${INCLUDE_ROOT} -I${FIRMWARE} -c ${src} -o ${obj}
                   RESULT_VARIABLE rc ERROR_VARIABLE err)
   if(NOT rc EQUAL 0)
     message(FATAL_ERROR "${src}: does not build for cortex-m4:\n${err}")

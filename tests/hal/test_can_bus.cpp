@@ -6,16 +6,16 @@
 
 #include <cstdint>
 
-#include "can/can_joint_bus.hpp"
-#include "can/can_stop_output.hpp"
-#include "can/joint_module_emulator.hpp"
-#include "detector/arith.hpp"
-#include "detector/io.hpp"
-#include "inprocess_can/inprocess_bus.hpp"
-#include "interfaces/clock.hpp"
-#include "interfaces/joint_bus.hpp"
-#include "interfaces/safe_output.hpp"
-#include "socketcan/linux_can_frame.hpp"
+#include "tauguard/hal/can/can_joint_bus.hpp"
+#include "tauguard/hal/can/can_stop_output.hpp"
+#include "tauguard/hal/can/joint_module_emulator.hpp"
+#include "tauguard/firmware/detector/arith.hpp"
+#include "tauguard/firmware/detector/io.hpp"
+#include "tauguard/hal/inprocess_can/inprocess_bus.hpp"
+#include "tauguard/hal/interfaces/clock.hpp"
+#include "tauguard/hal/interfaces/joint_bus.hpp"
+#include "tauguard/hal/interfaces/safe_output.hpp"
+#include "tauguard/hal/socketcan/linux_can_frame.hpp"
 
 namespace tauguard::hal {
 namespace {

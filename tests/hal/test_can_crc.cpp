@@ -8,7 +8,7 @@
 #include <random>
 #include <vector>
 
-#include "can/crc16.hpp"
+#include "tauguard/hal/can/crc16.hpp"
 
 namespace tauguard::hal::can {
 namespace {

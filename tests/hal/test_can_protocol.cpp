@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "can/crc16.hpp"
-#include "can/protocol.hpp"
+#include "tauguard/hal/can/crc16.hpp"
+#include "tauguard/hal/can/protocol.hpp"
 
 namespace tauguard::hal::can {
 namespace {

@@ -6,9 +6,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "can/cycle_receiver.hpp"
-#include "can/detector_input.hpp"
-#include "can/protocol.hpp"
+#include "tauguard/hal/can/cycle_receiver.hpp"
+#include "tauguard/hal/can/detector_input.hpp"
+#include "tauguard/hal/can/protocol.hpp"
 
 namespace tauguard::hal::can {
 namespace {

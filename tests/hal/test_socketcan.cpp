@@ -10,9 +10,9 @@
 #include <string>
 #include <thread>
 
-#include "can/protocol.hpp"
-#include "socketcan/linux_can_frame.hpp"
-#include "socketcan/socketcan_channel.hpp"
+#include "tauguard/hal/can/protocol.hpp"
+#include "tauguard/hal/socketcan/linux_can_frame.hpp"
+#include "tauguard/hal/socketcan/socketcan_channel.hpp"
 
 namespace tauguard::hal::socketcan {
 namespace {

@@ -5,8 +5,8 @@
 
 #include <cstdint>
 
-#include "interfaces/telemetry_sink.hpp"
-#include "telemetry/ring_sink.hpp"
+#include "tauguard/hal/interfaces/telemetry_sink.hpp"
+#include "tauguard/hal/telemetry/ring_sink.hpp"
 
 namespace tauguard::hal {
 namespace {

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <numbers>
 
-#include "contact/body_regions.hpp"
-#include "contact/free_body.hpp"
-#include "contact/recorder.hpp"
+#include "tauguard/host_sim/contact/body_regions.hpp"
+#include "tauguard/host_sim/contact/free_body.hpp"
+#include "tauguard/host_sim/contact/recorder.hpp"
 
 namespace tauguard::sim {
 namespace {

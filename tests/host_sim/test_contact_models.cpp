@@ -4,9 +4,9 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "contact/body_regions.hpp"
-#include "contact/force_profile.hpp"
-#include "contact/obstacle.hpp"
+#include "tauguard/host_sim/contact/body_regions.hpp"
+#include "tauguard/host_sim/contact/force_profile.hpp"
+#include "tauguard/host_sim/contact/obstacle.hpp"
 
 namespace tauguard::sim {
 namespace {

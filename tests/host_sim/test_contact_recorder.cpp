@@ -5,8 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "contact/force_profile.hpp"
-#include "contact/recorder.hpp"
+#include "tauguard/host_sim/contact/force_profile.hpp"
+#include "tauguard/host_sim/contact/recorder.hpp"
 
 namespace tauguard::sim {
 namespace {

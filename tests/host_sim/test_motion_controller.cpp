@@ -6,9 +6,9 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "motion/controller.hpp"
-#include "motion/gains.hpp"
-#include "motion/via_points.hpp"
+#include "tauguard/host_sim/motion/controller.hpp"
+#include "tauguard/host_sim/motion/gains.hpp"
+#include "tauguard/formats/trajectory/via_points.hpp"
 
 namespace tauguard::sim {
 namespace {

@@ -5,11 +5,11 @@
 #include <cmath>
 #include <numbers>
 
-#include "motion/limit_check.hpp"
-#include "motion/random_quintic.hpp"
-#include "motion/sweep.hpp"
-#include "motion/trajectory_file.hpp"
-#include "motion/via_points.hpp"
+#include "tauguard/formats/trajectory/limit_check.hpp"
+#include "tauguard/formats/trajectory/random_quintic.hpp"
+#include "tauguard/formats/trajectory/sweep.hpp"
+#include "tauguard/formats/trajectory/trajectory_file.hpp"
+#include "tauguard/formats/trajectory/via_points.hpp"
 #include "support/robots.hpp"
 
 namespace tauguard::sim {

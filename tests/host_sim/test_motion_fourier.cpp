@@ -8,9 +8,9 @@
 #include <cmath>
 #include <string>
 
-#include "motion/fourier.hpp"
-#include "motion/trajectory_file.hpp"
-#include "robot/load.hpp"
+#include "tauguard/formats/trajectory/fourier.hpp"
+#include "tauguard/formats/trajectory/trajectory_file.hpp"
+#include "tauguard/formats/robot/load.hpp"
 
 namespace tauguard::sim {
 namespace {

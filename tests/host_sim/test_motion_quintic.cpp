@@ -4,8 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "motion/quintic.hpp"
-#include "motion/via_points.hpp"
+#include "tauguard/formats/trajectory/quintic.hpp"
+#include "tauguard/formats/trajectory/via_points.hpp"
 
 namespace tauguard::sim {
 namespace {

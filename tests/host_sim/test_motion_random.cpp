@@ -4,9 +4,9 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "motion/limit_check.hpp"
-#include "motion/quintic.hpp"
-#include "motion/random_quintic.hpp"
+#include "tauguard/formats/trajectory/limit_check.hpp"
+#include "tauguard/formats/trajectory/quintic.hpp"
+#include "tauguard/formats/trajectory/random_quintic.hpp"
 #include "support/robots.hpp"
 
 namespace tauguard::sim {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "motion/sweep.hpp"
+#include "tauguard/formats/trajectory/sweep.hpp"
 
 namespace tauguard::sim {
 namespace {

@@ -6,8 +6,8 @@
 #include <cmath>
 #include <random>
 
-#include "plant/plant.hpp"
-#include "plant/rigid_body.hpp"
+#include "tauguard/host_sim/plant/plant.hpp"
+#include "tauguard/host_sim/plant/rigid_body.hpp"
 #include "support/kdl_reference.hpp"
 #include "support/robots.hpp"
 

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <numbers>
 
-#include "plant/friction.hpp"
-#include "plant/plant.hpp"
-#include "plant/sensors.hpp"
+#include "tauguard/host_sim/plant/friction.hpp"
+#include "tauguard/host_sim/plant/plant.hpp"
+#include "tauguard/host_sim/plant/sensors.hpp"
 #include "support/robots.hpp"
 
 namespace tauguard::sim {

@@ -9,7 +9,7 @@
 #include <new>
 #include <tuple>
 
-#include "plant/plant.hpp"
+#include "tauguard/host_sim/plant/plant.hpp"
 #include "support/robots.hpp"
 
 // Counts global allocations while `counting` is set (this test executable only).

@@ -8,11 +8,11 @@
 #include <cstdio>
 #include <string>
 
-#include "can/receiver_faults.hpp"
-#include "can_link/fault_campaign.hpp"
-#include "scene/can_fault_runs.hpp"
-#include "scene/run_scene.hpp"
-#include "scene/scene_spec.hpp"
+#include "tauguard/hal/can/receiver_faults.hpp"
+#include "tauguard/host_sim/can_link/fault_campaign.hpp"
+#include "tauguard/host_sim/scene/can_fault_runs.hpp"
+#include "tauguard/host_sim/scene/run_scene.hpp"
+#include "tauguard/host_sim/scene/scene_spec.hpp"
 
 namespace tauguard::sim {
 namespace {

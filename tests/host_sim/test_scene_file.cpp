@@ -7,7 +7,7 @@
 #include <map>
 #include <string>
 
-#include "scene/scene_spec.hpp"
+#include "tauguard/host_sim/scene/scene_spec.hpp"
 
 namespace tauguard::sim {
 namespace {

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "robot/description.hpp"
-#include "scene/model_error.hpp"
+#include "tauguard/formats/robot/description.hpp"
+#include "tauguard/host_sim/scene/model_error.hpp"
 #include "support/robots.hpp"
 
 using namespace tauguard;

@@ -4,9 +4,9 @@
 
 #include <string>
 
-#include "scene/html_report.hpp"
-#include "scene/reference.hpp"
-#include "scene/score.hpp"
+#include "tauguard/host_sim/scene/html_report.hpp"
+#include "tauguard/host_sim/scene/reference.hpp"
+#include "tauguard/host_sim/scene/score.hpp"
 
 namespace tauguard::sim {
 namespace {

@@ -8,9 +8,9 @@
 #include <filesystem>
 #include <fstream>
 
-#include "scene/campaign.hpp"
-#include "scene/run_scene.hpp"
-#include "scene/scene_spec.hpp"
+#include "tauguard/host_sim/scene/campaign.hpp"
+#include "tauguard/host_sim/scene/run_scene.hpp"
+#include "tauguard/host_sim/scene/scene_spec.hpp"
 
 namespace tauguard::sim {
 namespace {

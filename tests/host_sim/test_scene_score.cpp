@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "scene/score.hpp"
+#include "tauguard/host_sim/scene/score.hpp"
 
 namespace tauguard::sim {
 namespace {

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "scene/campaign.hpp"
-#include "scene/scene_spec.hpp"
-#include "scene/sensitivity.hpp"
+#include "tauguard/host_sim/scene/campaign.hpp"
+#include "tauguard/host_sim/scene/scene_spec.hpp"
+#include "tauguard/host_sim/scene/sensitivity.hpp"
 
 namespace tauguard::sim {
 namespace {

@@ -8,9 +8,9 @@
 
 #include <Eigen/Dense>
 
-#include "model/robot_model.hpp"
-#include "regression/column_layout.hpp"
-#include "regression/regression_accumulator.hpp"
+#include "tauguard/identification/model/robot_model.hpp"
+#include "tauguard/identification/regression/column_layout.hpp"
+#include "tauguard/identification/regression/regression_accumulator.hpp"
 
 namespace tauguard::identification::testing {
 

@@ -17,8 +17,8 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "scene/run_scene.hpp"
-#include "scene/scene_spec.hpp"
+#include "tauguard/host_sim/scene/run_scene.hpp"
+#include "tauguard/host_sim/scene/scene_spec.hpp"
 
 namespace tauguard::identification {
 namespace {

@@ -7,15 +7,15 @@
 #include <numeric>
 #include <random>
 
-#include "estimation/elimination.hpp"
-#include "estimation/least_squares_fit.hpp"
-#include "estimation/meta_analysis.hpp"
-#include "estimation/relative_weights.hpp"
-#include "fits/decompositions.hpp"
+#include "tauguard/identification/estimation/elimination.hpp"
+#include "tauguard/identification/estimation/least_squares_fit.hpp"
+#include "tauguard/identification/estimation/meta_analysis.hpp"
+#include "tauguard/identification/estimation/relative_weights.hpp"
+#include "tauguard/calibration/fit/fits/decompositions.hpp"
 #include "synthetic_data.hpp"
-#include "model/robot_model.hpp"
-#include "output/table_report.hpp"
-#include "regression/column_layout.hpp"
+#include "tauguard/identification/model/robot_model.hpp"
+#include "tauguard/identification/output/table_report.hpp"
+#include "tauguard/identification/regression/column_layout.hpp"
 
 namespace tauguard::identification {
 namespace {

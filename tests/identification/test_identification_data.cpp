@@ -7,12 +7,12 @@
 #include <numbers>
 #include <random>
 
-#include "data/differentiation.hpp"
-#include "data/log_samples.hpp"
-#include "data/zero_phase_filter.hpp"
-#include "estimation/least_squares_fit.hpp"
-#include "regression/accumulate_samples.hpp"
-#include "regression/column_layout.hpp"
+#include "tauguard/identification/data/differentiation.hpp"
+#include "tauguard/identification/data/log_samples.hpp"
+#include "tauguard/identification/data/zero_phase_filter.hpp"
+#include "tauguard/identification/estimation/least_squares_fit.hpp"
+#include "tauguard/identification/regression/accumulate_samples.hpp"
+#include "tauguard/identification/regression/column_layout.hpp"
 
 namespace tauguard::identification {
 namespace {

@@ -5,11 +5,11 @@
 
 #include <cmath>
 
-#include "excitation/fourier_excitation.hpp"
-#include "excitation/quintic_excitation.hpp"
-#include "motion/limit_check.hpp"
-#include "motion/trajectory_file.hpp"
-#include "robot/load.hpp"
+#include "tauguard/identification/excitation/fourier_excitation.hpp"
+#include "tauguard/identification/excitation/quintic_excitation.hpp"
+#include "tauguard/formats/trajectory/limit_check.hpp"
+#include "tauguard/formats/trajectory/trajectory_file.hpp"
+#include "tauguard/formats/robot/load.hpp"
 
 namespace tauguard::identification {
 namespace {

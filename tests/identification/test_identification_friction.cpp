@@ -7,9 +7,9 @@
 #include <cmath>
 #include <random>
 
-#include "friction/friction_fits.hpp"
-#include "friction/friction_points.hpp"
-#include "model/robot_model.hpp"
+#include "tauguard/identification/friction/friction_fits.hpp"
+#include "tauguard/identification/friction/friction_points.hpp"
+#include "tauguard/identification/model/robot_model.hpp"
 
 namespace tauguard::identification {
 namespace {

@@ -9,11 +9,11 @@
 #include <numeric>
 #include <random>
 
-#include "estimation/elimination.hpp"
-#include "estimation/least_squares_fit.hpp"
-#include "mass_gravity/mass_gravity_regression.hpp"
-#include "model/robot_model.hpp"
-#include "output/table_report.hpp"
+#include "tauguard/identification/estimation/elimination.hpp"
+#include "tauguard/identification/estimation/least_squares_fit.hpp"
+#include "tauguard/identification/mass_gravity/mass_gravity_regression.hpp"
+#include "tauguard/identification/model/robot_model.hpp"
+#include "tauguard/identification/output/table_report.hpp"
 
 namespace tauguard::identification {
 namespace {

@@ -18,8 +18,8 @@
 
 #include <yaml-cpp/yaml.h>
 
-#include "log/log_writer.hpp"
-#include "model/robot_model.hpp"
+#include "tauguard/formats/log/log_writer.hpp"
+#include "tauguard/identification/model/robot_model.hpp"
 
 namespace tauguard::identification {
 namespace {

@@ -7,12 +7,9 @@
 # images a second time and its instrumentation says nothing about them.
 
 # ---- tauguard-mcu-stack: the worst-case stack from the call graph ------------------------
-# A host program over text files: built and checked on its fixtures (tests/mcu/stack/, tiny
-# hand-written -fcallgraph-info files) in both builds, the sanitizer one included.
-set(replay_dir ${PROJECT_SOURCE_DIR}/toolchain/replay)
-add_executable(tauguard-mcu-stack ${replay_dir}/stack_bound.cpp ${replay_dir}/stack_graph.cpp
-               ${replay_dir}/stack_worst_path.cpp ${replay_dir}/callgraph_ci.cpp ${replay_dir}/disassembly_frames.cpp)
-target_include_directories(tauguard-mcu-stack PRIVATE ${PROJECT_SOURCE_DIR}/toolchain)
+# A host program over text files (apps/tauguard-mcu-stack/): checked on its fixtures
+# (tests/mcu/stack/, tiny hand-written -fcallgraph-info files) in both builds, the sanitizer
+# one included.
 set(stack_fixtures ${CMAKE_CURRENT_SOURCE_DIR}/stack)
 # Each test's output ends with the tool's exit status, so that the expected text and the
 # status are checked together (PASS_REGULAR_EXPRESSION alone ignores the status).
@@ -63,7 +60,7 @@ endif()
 find_program(TAUGUARD_ARM_GXX arm-none-eabi-g++)
 find_program(TAUGUARD_QEMU_ARM qemu-system-arm)
 if(NOT TAUGUARD_ARM_GXX OR NOT TAUGUARD_QEMU_ARM OR NOT EXISTS "${TAUGUARD_ARM_GXX}" OR NOT EXISTS "${TAUGUARD_QEMU_ARM}"
-   OR NOT TARGET tauguard_sim_scene OR NOT TARGET tauguard_cal_log)
+   OR NOT TARGET tauguard_sim_scene OR NOT TARGET tauguard_log)
   # A clear skip instead of a silent absence (install-deps installs both, so CI runs them).
   add_test(NAME mcu_toolchain_present
            COMMAND ${CMAKE_COMMAND} -E echo
@@ -72,20 +69,7 @@ if(NOT TAUGUARD_ARM_GXX OR NOT TAUGUARD_QEMU_ARM OR NOT EXISTS "${TAUGUARD_ARM_G
   return()
 endif()
 
-# ---- the host programs (toolchain/replay/) ----------------------------------------------
-add_library(tauguard_replay_file STATIC ${replay_dir}/replay_file.cpp ${replay_dir}/output_fields.cpp)
-target_include_directories(tauguard_replay_file PUBLIC ${PROJECT_SOURCE_DIR}/toolchain)
-target_link_libraries(tauguard_replay_file PUBLIC tauguard_detector)
-
-add_executable(tauguard-mcu-record ${replay_dir}/record_scene.cpp)
-target_link_libraries(tauguard-mcu-record PRIVATE tauguard_replay_file tauguard_sim_scene tauguard_cal_log)
-foreach(tool compare:compare_outputs corrupt:corrupt_output icount:icount_stats)
-  string(REPLACE ":" ";" parts ${tool})
-  list(GET parts 0 name)
-  list(GET parts 1 source)
-  add_executable(tauguard-mcu-${name} ${replay_dir}/${source}.cpp)
-  target_link_libraries(tauguard-mcu-${name} PRIVATE tauguard_replay_file)
-endforeach()
+# The host programs (recorder, compare, corrupt, instruction counts) are apps/tauguard-mcu-*.
 
 # ---- the images -------------------------------------------------------------------------
 include(ExternalProject)

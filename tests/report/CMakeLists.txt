@@ -5,7 +5,6 @@
 # - every plot title and legend drawn as written (rendered as SVG by gnuplot);
 # - the fit equals the shipped host_sim/scenes/calibrations/ch5-lwr.yaml (the scene applies it
 #   by itself), and the time-variant family and the decision raise no false alarm.
-find_program(TAUGUARD_DEBIAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 set(main_job_out ${CMAKE_CURRENT_BINARY_DIR}/ch5-lwr)
 add_test(NAME ch5_lwr_main_job
          COMMAND ${CMAKE_COMMAND} -E env BUILD_DIR=${PROJECT_BINARY_DIR} STAGE_FROM=1

@@ -6,9 +6,9 @@
 #include <cmath>
 #include <memory>
 
-#include "detector/arith.hpp"
-#include "detector/parameters.hpp"
-#include "robot/description.hpp"
+#include "tauguard/firmware/detector/arith.hpp"
+#include "tauguard/firmware/detector/parameters.hpp"
+#include "tauguard/formats/robot/description.hpp"
 
 namespace tauguard::test {
 

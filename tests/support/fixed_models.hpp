@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "fixed/q_format.hpp"
-#include "robot/description.hpp"
+#include "tauguard/firmware/fixed/q_format.hpp"
+#include "tauguard/formats/robot/description.hpp"
 
 namespace tauguard::test {
 

@@ -6,7 +6,7 @@
 #include <Eigen/Dense>
 #include <kdl/chain.hpp>
 
-#include "robot/description.hpp"
+#include "tauguard/formats/robot/description.hpp"
 
 namespace tauguard::test {
 

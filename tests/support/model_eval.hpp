@@ -8,8 +8,8 @@
 #include <memory>
 #include <string>
 
-#include "dynamics/derived_model.hpp"
-#include "expr/evaluate.hpp"
+#include "tauguard/codegen/dynamics/derived_model.hpp"
+#include "tauguard/codegen/expr/evaluate.hpp"
 
 namespace tauguard::test {
 

@@ -1,6 +1,6 @@
 #include "support/robots.hpp"
 
-#include "robot/load.hpp"
+#include "tauguard/formats/robot/load.hpp"
 
 namespace tauguard::test {
 

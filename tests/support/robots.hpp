@@ -4,7 +4,7 @@
 
 #include <string>
 
-#include "robot/description.hpp"
+#include "tauguard/formats/robot/description.hpp"
 
 namespace tauguard::test {
 

@@ -33,6 +33,11 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O2 -g -DNDEBUG")
 set(CMAKE_C_FLAGS_RELEASE "-O2 -g -DNDEBUG")
 
 get_filename_component(repo ${CMAKE_CURRENT_SOURCE_DIR}/../.. ABSOLUTE)
+# As in the host build: headers outside firmware/ are included as tauguard/<path from the
+# repository root>, through a link to the source tree (docs/layout.md).
+set(include_root ${CMAKE_BINARY_DIR}/include)
+file(MAKE_DIRECTORY ${include_root})
+file(CREATE_LINK ${repo} ${include_root}/tauguard SYMBOLIC)
 # -fstack-usage: each function's frame (*.su); -fcallgraph-info=su: the same frames with each
 # function's callees (*.ci, VCG), which tauguard-mcu-stack sums into the worst-case stack.
 add_compile_options(-Wall -Wextra -Wpedantic -fstack-usage -fcallgraph-info=su)
@@ -45,7 +50,7 @@ add_compile_options(-Wall -Wextra -Wpedantic -fstack-usage -fcallgraph-info=su)
 # like, the separate inverse dynamics and band, most of the code) in lwr4_model_fx_aux.cpp,
 # which an image does not compile.
 add_library(firmware_lwr4 STATIC ${repo}/firmware/generated/lwr4/lwr4_model_fx.cpp)
-target_include_directories(firmware_lwr4 PUBLIC ${repo}/firmware ${repo}/firmware/generated
+target_include_directories(firmware_lwr4 PUBLIC ${repo}/firmware ${repo}/firmware/generated ${include_root}
                            PRIVATE ${repo}/firmware/generated/lwr4)
 # -g0: debug info's variable tracking over these long straight-line functions multiplied the
 # compile time (more than ten minutes per image); the map file still names every function.
@@ -54,7 +59,7 @@ target_compile_options(firmware_lwr4 PRIVATE -mgeneral-regs-only -g0)
 # The board: startup code and the mps2 port (UART, timer), semihosting.
 add_library(board_mps2 STATIC startup/reset.cpp startup/vectors.cpp ${repo}/hal/mps2/cmsdk_uart.cpp
             ${repo}/hal/mps2/cmsdk_timer.cpp ${repo}/hal/semihosting/semihosting.cpp)
-target_include_directories(board_mps2 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${repo}/hal)
+target_include_directories(board_mps2 PUBLIC ${include_root})
 target_compile_definitions(board_mps2 PUBLIC TAUGUARD_MCU_BOARD_NAME="${TAUGUARD_MCU_BOARD}"
                                              TAUGUARD_MCU_CORE_NAME="${TAUGUARD_MCU_CORE}")
 target_compile_options(board_mps2 PRIVATE -mgeneral-regs-only)
@@ -74,7 +79,6 @@ endforeach()
 function(tauguard_image name)
   add_executable(${name} ${ARGN})
   set_target_properties(${name} PROPERTIES SUFFIX ".elf")
-  target_include_directories(${name} PRIVATE ${repo}/toolchain)
   target_link_libraries(${name} PRIVATE firmware_lwr4 board_mps2)
   target_link_options(${name} PRIVATE -L${CMAKE_CURRENT_SOURCE_DIR}/linker
                       -T${CMAKE_CURRENT_SOURCE_DIR}/linker/${TAUGUARD_MCU_BOARD}.ld

@@ -13,8 +13,8 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 build=${1:-build/release}
 shift_n=3  # 8 ns per instruction: one 40 ns timer tick is 5 instructions
-bin=$build/tests/mcu
-work=$bin/bench
+bin=$build/bin
+work=$build/tests/mcu/bench
 mkdir -p "$work"
 cmake --build "$build" --target tauguard-mcu-record tauguard-mcu-compare tauguard-mcu-icount \
   mcu_image_m3 mcu_image_m4f mcu_image_m7 >/dev/null

@@ -10,10 +10,10 @@
 // cannot drift apart unnoticed.
 #pragma once
 
-#include "calibrations/lwr4_calibration.hpp"
-#include "detector/config.hpp"
-#include "detector/defaults/lwr4.hpp"
-#include "replay/replay_format.hpp"
+#include "tauguard/firmware/generated/calibrations/lwr4_calibration.hpp"
+#include "tauguard/firmware/detector/config.hpp"
+#include "tauguard/firmware/detector/defaults/lwr4.hpp"
+#include "tauguard/formats/replay/replay_format.hpp"
 
 namespace tauguard::replay {
 

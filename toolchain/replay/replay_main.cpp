@@ -14,18 +14,18 @@
 // only compared with it, byte for byte.
 #include <cstdint>
 
-#include "detector/detector.hpp"
-#include "detector/models/lwr4.hpp"
-#include "mps2/board.hpp"
-#include "mps2/cmsdk_timer.hpp"
-#include "mps2/cmsdk_uart.hpp"
-#include "replay/replay_format.hpp"
-#include "replay/step_timed.hpp"
+#include "tauguard/firmware/detector/detector.hpp"
+#include "tauguard/firmware/detector/models/lwr4.hpp"
+#include "tauguard/hal/mps2/board.hpp"
+#include "tauguard/hal/mps2/cmsdk_timer.hpp"
+#include "tauguard/hal/mps2/cmsdk_uart.hpp"
+#include "tauguard/formats/replay/replay_format.hpp"
+#include "tauguard/toolchain/replay/step_timed.hpp"
 #if TAUGUARD_REPLAY_CALIBRATED
-#include "replay/calibrated_config.hpp"
+#include "tauguard/toolchain/replay/calibrated_config.hpp"
 #endif
-#include "semihosting/semihosting.hpp"
-#include "startup/startup.hpp"
+#include "tauguard/hal/semihosting/semihosting.hpp"
+#include "tauguard/toolchain/mcu/startup/startup.hpp"
 
 namespace {
 

@@ -1,5 +1,5 @@
 // The out-of-line step and its empty twin (step_timed.hpp says why they are out of line).
-#include "replay/step_timed.hpp"
+#include "tauguard/toolchain/replay/step_timed.hpp"
 
 namespace tauguard::replay {
 

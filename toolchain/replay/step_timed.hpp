@@ -6,12 +6,12 @@
 
 #include <cstdint>
 
-#include "detector/detector.hpp"
-#include "detector/models/lwr4.hpp"
-#include "mps2/cmsdk_timer.hpp"
-#include "replay/replay_format.hpp"
+#include "tauguard/firmware/detector/detector.hpp"
+#include "tauguard/firmware/detector/models/lwr4.hpp"
+#include "tauguard/hal/mps2/cmsdk_timer.hpp"
+#include "tauguard/formats/replay/replay_format.hpp"
 #if TAUGUARD_REPLAY_STAGES
-#include "replay/timed_model.hpp"
+#include "tauguard/toolchain/replay/timed_model.hpp"
 #endif
 
 namespace tauguard::replay {

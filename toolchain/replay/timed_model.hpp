@@ -8,11 +8,11 @@
 
 #include <cstdint>
 
-#include "detector/models/lwr4.hpp"
-#include "detector/stage_probe.hpp"
-#include "mps2/board.hpp"
-#include "mps2/cmsdk_timer.hpp"
-#include "replay/replay_format.hpp"
+#include "tauguard/firmware/detector/models/lwr4.hpp"
+#include "tauguard/firmware/detector/stage_probe.hpp"
+#include "tauguard/hal/mps2/board.hpp"
+#include "tauguard/hal/mps2/cmsdk_timer.hpp"
+#include "tauguard/formats/replay/replay_format.hpp"
 
 namespace tauguard::replay {
 

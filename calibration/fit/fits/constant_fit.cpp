@@ -1,7 +1,7 @@
 // The constant bands (eq. 5.32): beta is the largest collision-free |r| plus the margin.
 #include <cmath>
 
-#include "fits/fit.hpp"
+#include "tauguard/calibration/fit/fits/fit.hpp"
 
 namespace tauguard::calibration {
 

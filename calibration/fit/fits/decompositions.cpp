@@ -1,4 +1,4 @@
-#include "fits/decompositions.hpp"
+#include "tauguard/calibration/fit/fits/decompositions.hpp"
 
 #include <Eigen/Cholesky>
 #include <Eigen/Eigenvalues>

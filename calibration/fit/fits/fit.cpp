@@ -1,6 +1,6 @@
 // The fits per joint, the calibration made from them, and the band check of a replay.
-#include "fits/fit.hpp"
-#include "fits/warning_text.hpp"
+#include "tauguard/calibration/fit/fits/fit.hpp"
+#include "tauguard/calibration/fit/fits/warning_text.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -27,9 +27,9 @@
 #include <string>
 #include <vector>
 
-#include "file/calibration.hpp"
-#include "fits/velocity_fit.hpp"
-#include "replay/replay.hpp"
+#include "tauguard/formats/calibration/calibration.hpp"
+#include "tauguard/calibration/fit/fits/velocity_fit.hpp"
+#include "tauguard/calibration/fit/replay/replay.hpp"
 
 namespace tauguard::calibration {
 

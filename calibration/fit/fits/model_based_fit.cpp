@@ -10,7 +10,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "fits/fit.hpp"
+#include "tauguard/calibration/fit/fits/fit.hpp"
 
 namespace tauguard::calibration {
 

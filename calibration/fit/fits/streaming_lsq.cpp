@@ -1,9 +1,9 @@
-#include "fits/streaming_lsq.hpp"
+#include "tauguard/calibration/fit/fits/streaming_lsq.hpp"
 
 #include <cmath>
 #include <stdexcept>
 
-#include "fits/decompositions.hpp"
+#include "tauguard/calibration/fit/fits/decompositions.hpp"
 
 namespace tauguard::calibration {
 

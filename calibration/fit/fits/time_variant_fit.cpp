@@ -5,9 +5,9 @@
 #include <cmath>
 #include <sstream>
 
-#include "fits/decompositions.hpp"
-#include "fits/fit.hpp"
-#include "fits/warning_text.hpp"
+#include "tauguard/calibration/fit/fits/decompositions.hpp"
+#include "tauguard/calibration/fit/fits/fit.hpp"
+#include "tauguard/calibration/fit/fits/warning_text.hpp"
 
 namespace tauguard::calibration {
 

@@ -1,14 +1,14 @@
 // The velocity-based fit (eq. 4.45, 4.46, 4.21; section 4.5.2). docs/calibration.md
 // derives it; velocity_fit.hpp summarises it.
-#include "fits/velocity_fit.hpp"
+#include "tauguard/calibration/fit/fits/velocity_fit.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 
-#include "fits/streaming_lsq.hpp"
-#include "fits/warning_text.hpp"
+#include "tauguard/calibration/fit/fits/streaming_lsq.hpp"
+#include "tauguard/calibration/fit/fits/warning_text.hpp"
 
 namespace tauguard::calibration {
 namespace {

@@ -15,8 +15,8 @@
 #include <string>
 #include <vector>
 
-#include "file/calibration.hpp"
-#include "replay/replay.hpp"
+#include "tauguard/formats/calibration/calibration.hpp"
+#include "tauguard/calibration/fit/replay/replay.hpp"
 
 namespace tauguard::calibration {
 

@@ -1,13 +1,13 @@
-#include "replay/replay.hpp"
+#include "tauguard/calibration/fit/replay/replay.hpp"
 
 #include <memory>
 #include <sstream>
 
-#include "detector/detector.hpp"
-#include "detector/lag.hpp"
-#include "file/calibration_apply.hpp"
-#include "detector/shipped_filters.hpp"
-#include "replay/robots.hpp"
+#include "tauguard/firmware/detector/detector.hpp"
+#include "tauguard/firmware/detector/lag.hpp"
+#include "tauguard/formats/calibration/calibration_apply.hpp"
+#include "tauguard/firmware/detector/shipped_filters.hpp"
+#include "tauguard/calibration/fit/replay/robots.hpp"
 
 namespace tauguard::calibration {
 namespace {

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "file/calibration.hpp"
-#include "log/log_reader.hpp"
+#include "tauguard/formats/calibration/calibration.hpp"
+#include "tauguard/formats/log/log_reader.hpp"
 
 namespace tauguard::calibration {
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <type_traits>
 
-#include "detector/arith.hpp"
-#include "detector/shipped_robots.hpp"
+#include "tauguard/firmware/detector/arith.hpp"
+#include "tauguard/firmware/detector/shipped_robots.hpp"
 
 namespace tauguard::calibration {
 

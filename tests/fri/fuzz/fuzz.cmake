@@ -25,7 +25,7 @@ file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fuzz)
 add_custom_command(
   OUTPUT ${fri_fuzzer}
   COMMAND ${TAUGUARD_CLANGXX} -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
-          -I${PROJECT_SOURCE_DIR}/hal -I${PROJECT_SOURCE_DIR}/firmware -I${PROJECT_SOURCE_DIR}/firmware/generated
+          -I${TAUGUARD_INCLUDE_ROOT} -I${PROJECT_SOURCE_DIR}/firmware -I${PROJECT_SOURCE_DIR}/firmware/generated
           -MD -MF ${fri_fuzzer}.d ${fri_fuzz_sources} -o ${fri_fuzzer}
   DEPENDS ${fri_fuzz_sources}
   DEPFILE ${fri_fuzzer}.d

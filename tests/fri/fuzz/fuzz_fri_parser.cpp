@@ -9,9 +9,9 @@
 #include <cstdlib>
 #include <cstring>
 
-#include "fri/command_codec.hpp"
-#include "fri/measurement_codec.hpp"
-#include "fri/sequence_tracker.hpp"
+#include "tauguard/hal/fri/command_codec.hpp"
+#include "tauguard/hal/fri/measurement_codec.hpp"
+#include "tauguard/hal/fri/sequence_tracker.hpp"
 
 namespace {
 const tauguard::fri::PlausibleRanges kRanges = tauguard::fri::lwr4_plausible_ranges();

@@ -5,7 +5,7 @@
 #include <string>
 
 #include "../fri_test_datagrams.hpp"
-#include "fri/command_codec.hpp"
+#include "tauguard/hal/fri/command_codec.hpp"
 
 int main(int argc, char** argv) {
   using namespace tauguard::fri;

@@ -23,7 +23,7 @@ file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fuzz)
 add_custom_command(
   OUTPUT ${can_fuzzer}
   COMMAND ${TAUGUARD_CLANGXX} -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
-          -I${PROJECT_SOURCE_DIR}/hal -I${CMAKE_CURRENT_LIST_DIR} -MD -MF ${can_fuzzer}.d ${can_fuzz_sources} -o ${can_fuzzer}
+          -I${TAUGUARD_INCLUDE_ROOT} -I${CMAKE_CURRENT_LIST_DIR} -MD -MF ${can_fuzzer}.d ${can_fuzz_sources} -o ${can_fuzzer}
   DEPENDS ${can_fuzz_sources} ${can_fuzz_headers}
   DEPFILE ${can_fuzzer}.d
   COMMENT "clang++ -fsanitize=fuzzer,address,undefined: fuzz_can_receiver"

@@ -14,8 +14,8 @@
 #include <cstdlib>
 #include <cstring>
 
-#include "can/cycle_receiver.hpp"
-#include "can/protocol.hpp"
+#include "tauguard/hal/can/cycle_receiver.hpp"
+#include "tauguard/hal/can/protocol.hpp"
 #include "fuzz_can_script.hpp"
 
 namespace {

@@ -5,7 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 
-#include "startup/startup.hpp"
+#include "tauguard/toolchain/mcu/startup/startup.hpp"
 
 extern "C" {
 // Defined by toolchain/mcu/linker/cortex_m_sections.ld.

@@ -6,7 +6,7 @@
 // image loudly instead of returning into undefined state.
 #include <cstdint>
 
-#include "startup/startup.hpp"
+#include "tauguard/toolchain/mcu/startup/startup.hpp"
 
 namespace tauguard::startup {
 

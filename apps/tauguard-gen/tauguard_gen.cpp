@@ -1,0 +1,233 @@
+// tauguard-gen: robot description -> base parameters, model summary and generated C++.
+#include <cctype>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "tauguard/codegen/dynamics/derived_model.hpp"
+#include "tauguard/codegen/dynamics/identified_model.hpp"
+#include "tauguard/codegen/emit/fixed_model_files.hpp"
+#include "tauguard/codegen/emit/model_files.hpp"
+#include "tauguard/codegen/emit/summary.hpp"
+#include "tauguard/codegen/dynamics/model_band.hpp"
+#include "tauguard/formats/robot/identified_parameters.hpp"
+#include "tauguard/formats/robot/load.hpp"
+#include "tauguard/formats/robot/model_band.hpp"
+
+namespace fs = std::filesystem;
+using namespace tauguard;
+
+namespace {
+
+const char* kUsage = R"(usage: tauguard-gen --robot FILE [options]
+
+Derives the rigid-body model of a serial revolute robot (forward kinematics, M(q),
+C(q,qd), C'qd, g(q), inverse dynamics, the base parameters and the base regressor with
+its pieces Y_k of the thesis's eq. 3.12), prints a model summary and writes straight-line
+C++ for it: double precision, and integer-only fixed point with proven ranges, Q formats
+and error bounds over the description's joint limits.
+
+options:
+  --robot FILE           robot description: tauguard YAML (tauguard-robot-1) or URDF (.urdf)
+  --urdf-overrides FILE  for URDF input: acceleration limits, friction, rotor inertia
+                         (format tauguard-urdf-overrides-1)
+  --model-band FILE      the bounds of the model-based collision threshold B_c (thesis eq.
+                         3.36), format tauguard-model-band-1: adds the generated function
+                         model_band(q, qd, qdd) and its fixed twin model_band_fx. Default for
+                         a YAML description X.yaml: X_model_band.yaml beside it, when that
+                         file exists (none for URDF). The file and its digest go into the
+                         banner, so --check reports a changed band file as drift.
+  --no-model-band        no model band, even when X_model_band.yaml exists
+  --parameters FILE      the detector's model from an identification (tauguard-identify's
+                         tauguard-identification-1 file for this robot) instead of the
+                         description's parameters: the regrouped, unidentifiable and
+                         known-zero classical parameters keep the description's values and
+                         the others are solved so that the base parameters are the file's
+                         (docs/identification.md, "From the parameter file to the
+                         detector"); a 'commanded' fit's friction replaces the description's.
+                         The model band file is still the description's (its B_theta
+                         applies to the identified values). The file and its digest go into
+                         the banner.
+  --name NAME            the generated robot's name (namespace, folder, file names); with
+                         --parameters the default is <robot>_identified
+  --out DIR              write DIR/<robot>/<robot>_model.{hpp,cpp} (double),
+                         <robot>_model_fx.{hpp,cpp} (fixed point: the .cpp has the functions
+                         the detector calls, <robot>_model_fx_aux.cpp the others),
+                         <robot>_model_fx_report.json and <robot>_model_fx_bounds.hpp
+                         (host-only bounds)
+  --check                with --out: write nothing, exit 1 if the files in DIR differ
+                         from what would be generated (drift check)
+  --source-root DIR      record input paths relative to DIR in the banner (default: .)
+  --quiet                no summary
+  --help                 this text
+
+exit status: 0 success, 1 generated files out of date (--check), 2 bad input or usage,
+3 internal error.
+)";
+
+std::string read_file(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string robot_path, overrides, out_dir, source_root = ".", band_path, parameters_path, name;
+  bool check = false, quiet = false, no_band = false;
+  std::vector<std::string> args(argv + 1, argv + argc);
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&]() -> std::string {
+      if (i + 1 >= args.size()) {
+        std::cerr << "tauguard-gen: " << a << " needs a value\n" << kUsage;
+        std::exit(2);
+      }
+      return args[++i];
+    };
+    if (a == "--help" || a == "-h") {
+      std::cout << kUsage;
+      return 0;
+    } else if (a == "--robot") {
+      robot_path = value();
+    } else if (a == "--urdf-overrides") {
+      overrides = value();
+    } else if (a == "--model-band") {
+      band_path = value();
+    } else if (a == "--parameters") {
+      parameters_path = value();
+    } else if (a == "--name") {
+      name = value();
+    } else if (a == "--no-model-band") {
+      no_band = true;
+    } else if (a == "--out") {
+      out_dir = value();
+    } else if (a == "--source-root") {
+      source_root = value();
+    } else if (a == "--check") {
+      check = true;
+    } else if (a == "--quiet") {
+      quiet = true;
+    } else {
+      std::cerr << "tauguard-gen: unknown option '" << a << "'\n" << kUsage;
+      return 2;
+    }
+  }
+  if (robot_path.empty()) {
+    std::cerr << "tauguard-gen: --robot is required\n" << kUsage;
+    return 2;
+  }
+  if (no_band && !band_path.empty()) {
+    std::cerr << "tauguard-gen: --model-band and --no-model-band exclude each other\n";
+    return 2;
+  }
+  if (band_path.empty() && !no_band) {
+    const std::string beside = robot::default_model_band_path(robot_path);
+    if (!beside.empty() && fs::exists(beside)) band_path = beside;
+  }
+  if (!name.empty()) {
+    bool ok = std::isalpha(static_cast<unsigned char>(name[0])) != 0;
+    for (char c : name) ok = ok && (std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_');
+    if (!ok) {
+      std::cerr << "tauguard-gen: --name '" << name << "': a C++ identifier is needed (letters, digits, _)\n";
+      return 2;
+    }
+  }
+  if (check && out_dir.empty()) {
+    std::cerr << "tauguard-gen: --check needs --out\n";
+    return 2;
+  }
+  try {
+    const bool urdf = robot_path.size() > 5 && robot_path.substr(robot_path.size() - 5) == ".urdf";
+    robot::RobotDescription robot = urdf ? robot::load_urdf(robot_path, overrides) : robot::load_yaml(robot_path);
+    dynamics::DerivedModel model = dynamics::derive(robot);
+    // The band file belongs to the description (its robot field names it), whichever
+    // parameters the model is made with.
+    std::optional<robot::ModelBand> band;
+    if (!band_path.empty()) band = robot::load_model_band(band_path, robot, model.base.independent.size());
+    if (!parameters_path.empty()) {
+      if (name.empty()) name = robot.name + "_identified";
+      const dynamics::IdentifiedModel identified = dynamics::with_identified_parameters(
+          robot, model.base, robot::load_identified_parameters(parameters_path), name);
+      for (const auto& w : identified.warnings) std::cerr << "tauguard-gen: " << parameters_path << ": " << w << "\n";
+      robot = identified.robot;
+      model = dynamics::derive(robot);
+    } else if (!name.empty()) {
+      robot.name = name;
+      model.robot.name = name;
+    }
+    if (band) {
+      band->robot = robot.name;  // checked against the description above; the model may be renamed
+      dynamics::add_model_band(model, *band);
+    }
+    if (!quiet) {
+      emit::print_summary(std::cout, model);
+      std::cout << "model band: ";
+      if (!band_path.empty()) {
+        std::cout << band_path << " (function model_band, " << model.function("model_band").outputs.size()
+                  << " outputs)\n";
+      } else {
+        std::cout << "none" << (no_band ? " (--no-model-band)" : " (no --model-band given and no file beside the robot's)")
+                  << "\n";
+      }
+    }
+    if (out_dir.empty()) return 0;
+
+    auto label = [&](const std::string& path) {
+      return fs::relative(fs::absolute(path), fs::absolute(source_root)).generic_string();
+    };
+    emit::Provenance prov;
+    prov.input_label = label(robot_path);
+    prov.input_digest = emit::fnv1a64_hex(read_file(robot_path));
+    if (!band_path.empty()) {
+      prov.band_label = label(band_path);
+      prov.band_digest = emit::fnv1a64_hex(read_file(band_path));
+    }
+    if (!parameters_path.empty()) {
+      prov.parameters_label = label(parameters_path);
+      prov.parameters_digest = emit::fnv1a64_hex(read_file(parameters_path));
+    }
+    prov.command = emit::regenerate_command(prov.input_label, prov.band_label, label(out_dir), prov.parameters_label,
+                                            name.empty() ? "" : robot.name);
+    const emit::ModelFiles files = emit::emit_model_files(model, prov);
+    const emit::FixedModelFiles fixed_files = emit::emit_fixed_model_files(model, prov);
+    const fs::path dir = fs::path(out_dir) / robot.name;
+    std::vector<std::pair<std::string, const std::string*>> outputs = {{files.header_name, &files.header},
+                                                                      {files.source_name, &files.source}};
+    for (const auto& [name, text] : fixed_files.files) outputs.emplace_back(name, &text);
+    if (!quiet) emit::print_fixed_summary(std::cout, fixed_files);
+    if (check) {
+      int stale = 0;
+      for (const auto& [name, text] : outputs) {
+        const fs::path p = dir / name;
+        if (!fs::exists(p) || read_file(p) != *text) {
+          std::cerr << "tauguard-gen: " << p.generic_string() << " is out of date with " << robot_path
+                    << (band_path.empty() ? std::string() : " and " + band_path)
+                    << (parameters_path.empty() ? std::string() : " and " + parameters_path) << "; regenerate with: cmake --build --preset release --target regenerate\n";
+          ++stale;
+        }
+      }
+      if (stale == 0 && !quiet) std::cout << "generated files in " << dir.generic_string() << " are up to date\n";
+      return stale == 0 ? 0 : 1;
+    }
+    fs::create_directories(dir);
+    for (const auto& [name, text] : outputs) {
+      std::ofstream(dir / name, std::ios::binary) << *text;
+      if (!quiet) std::cout << "wrote " << (dir / name).generic_string() << "\n";
+    }
+  } catch (const robot::DescriptionError& e) {
+    std::cerr << "tauguard-gen: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "tauguard-gen: internal error: " << e.what() << "\n";
+    return 3;
+  }
+  return 0;
+}

@@ -1,0 +1,67 @@
+// tauguard-mcu-corrupt IN.tgout OUT.tgout CYCLE FIELD_INDEX
+// Test support: copies a replay output file with the lowest bit of one field element of one
+// cycle flipped (FIELD_INDEX counts the elements as tauguard-mcu-compare names them), and
+// prints that element's name. The ctest mcu_compare_names_first_difference runs the compare
+// on the result: it must fail and name this cycle and field, or it could not be trusted.
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <stdexcept>
+#include <string>
+
+#include "tauguard/formats/replay/output_fields.hpp"
+#include "tauguard/formats/replay/replay_file.hpp"
+
+namespace {
+
+// Flips the lowest bit of the element number `index` of `out`, through the same visitor
+// order as flatten().
+struct Flipper {
+  std::size_t index;
+  std::size_t seen = 0;
+  template <class T>
+  void flip_one(T& x) {
+    if (seen++ != index) return;
+    if constexpr (std::is_same_v<T, bool>) {
+      x = !x;
+    } else if constexpr (std::is_same_v<T, tauguard::replay::Arith::Signal>) {
+      x.raw ^= 1;
+    } else {
+      x = static_cast<T>(x ^ 1);
+    }
+  }
+  template <class T>
+  void operator()(const char*, T& field, int = -1) {
+    if constexpr (std::is_array_v<T>) {
+      for (auto& e : field) flip_one(e);
+    } else {
+      flip_one(field);
+    }
+  }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace tauguard::replay;
+  if (argc != 5) {
+    std::fprintf(stderr, "usage: tauguard-mcu-corrupt IN.tgout OUT.tgout CYCLE FIELD_INDEX\n");
+    return 2;
+  }
+  try {
+    OutputFile f = read_outputs(argv[1]);
+    const auto cycle = static_cast<std::size_t>(std::strtoul(argv[3], nullptr, 10));
+    const auto index = static_cast<std::size_t>(std::strtoul(argv[4], nullptr, 10));
+    if (cycle >= f.outputs.size()) throw std::runtime_error("cycle beyond the file");
+    const std::vector<FieldValue> names = flatten(f.outputs[cycle]);
+    if (index >= names.size()) throw std::runtime_error("field index beyond the record");
+    Flipper flip{index};
+    visit_output(f.outputs[cycle], flip);
+    write_outputs(argv[2], f.header, f.outputs, f.ticks);
+    std::printf("flipped cycle %zu field %s\n", cycle, names[index].name.c_str());
+    return 0;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "tauguard-mcu-corrupt: %s\n", e.what());
+    return 2;
+  }
+}

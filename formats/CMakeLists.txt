@@ -1,0 +1,42 @@
+# formats/: the host layer that owns every file format the programs share, each read and
+# written in one place (docs/layout.md): robot descriptions, logs, calibrations,
+# trajectories, the MCU replay recordings. It depends on firmware/ only (for the detector's
+# Parameters a calibration applies to), and every folder above it may use it.
+
+# common/: number formatting for messages and files, Eigen vector names.
+add_library(tauguard_formats_common INTERFACE)
+target_link_libraries(tauguard_formats_common INTERFACE tauguard_include_root Eigen3::Eigen)
+
+# robot/: robot descriptions (tauguard YAML DH), identified parameter files, model band
+# files, and the YAML field reader whose errors name file, line and field. URDF apart
+# (tauguard_robot_urdf, urdfdom), so that a program reading YAML descriptions only (the FRI
+# shim) does not link urdfdom.
+add_library(tauguard_robot STATIC robot/description.cpp robot/yaml_fields.cpp robot/load_yaml.cpp robot/model_band.cpp
+            robot/identified_parameters.cpp)
+target_link_libraries(tauguard_robot PUBLIC tauguard_include_root tauguard_formats_common Eigen3::Eigen yaml-cpp)
+add_library(tauguard_robot_urdf STATIC robot/load_urdf.cpp robot/load.cpp)
+target_link_libraries(tauguard_robot_urdf PUBLIC tauguard_robot PRIVATE PkgConfig::URDFDOM)
+
+# log/: tauguard-log-1, what the detector's Input received each cycle (standard library only:
+# host_sim and the FRI shim write it, calibration and identification read it).
+add_library(tauguard_log STATIC log/log_format.cpp log/log_writer.cpp log/log_reader.cpp)
+target_link_libraries(tauguard_log PUBLIC tauguard_include_root)
+
+# calibration/: tauguard-calibration-1, applying it to the detector's Parameters<N> (header
+# only: firmware/detector/parameters.hpp, no model library), and the C++ header emitted from it.
+add_library(tauguard_calibration_file STATIC calibration/calibration_yaml.cpp calibration/emit_header.cpp
+            calibration/sha256.cpp)
+target_link_libraries(tauguard_calibration_file PUBLIC tauguard_include_root tauguard_fixed yaml-cpp
+                      PRIVATE PkgConfig::LIBCRYPTO)
+
+# trajectory/: tauguard-trajectory-1 and the trajectory kinds it builds (via points, random
+# quintics, sweeps, Fourier series), with the check against a robot's limits.
+add_library(tauguard_trajectory STATIC
+  trajectory/quintic.cpp trajectory/via_points.cpp trajectory/random_quintic.cpp trajectory/sweep.cpp
+  trajectory/fourier.cpp trajectory/limit_check.cpp trajectory/trajectory_file.cpp)
+target_link_libraries(tauguard_trajectory PUBLIC tauguard_robot tauguard_formats_common Eigen3::Eigen PRIVATE yaml-cpp)
+
+# replay/: the MCU replay recordings (the image reads them, the host tools write, compare
+# and count them; docs/mcu.md). replay_format.hpp is freestanding: the image includes it.
+add_library(tauguard_replay_file STATIC replay/replay_file.cpp replay/output_fields.cpp)
+target_link_libraries(tauguard_replay_file PUBLIC tauguard_include_root tauguard_detector)

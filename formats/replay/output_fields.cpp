@@ -1,0 +1,32 @@
+#include "tauguard/formats/replay/output_fields.hpp"
+
+#include <type_traits>
+
+namespace tauguard::replay {
+namespace {
+
+struct Flattener {
+  std::vector<FieldValue>* values;
+  template <class T>
+  void operator()(const char* name, const T& field, int family = -1) {
+    const std::string base = family < 0 ? std::string(name) : std::string(name) + "[" + kFamilyNames[family] + "]";
+    if constexpr (std::is_array_v<T>) {
+      using E = std::remove_cvref_t<decltype(field[0])>;
+      for (std::size_t j = 0; j < std::extent_v<T>; ++j) {
+        values->push_back({base + "[" + std::to_string(j) + "]", Wire<E>::value(field[j])});
+      }
+    } else {
+      values->push_back({base, Wire<T>::value(field)});
+    }
+  }
+};
+
+}  // namespace
+
+std::vector<FieldValue> flatten(const OutputT& out) {
+  std::vector<FieldValue> values;
+  visit_output(out, Flattener{&values});
+  return values;
+}
+
+}  // namespace tauguard::replay

@@ -1,0 +1,3 @@
+# formats/: the shared file formats, each read and written in one place.
+tauguard_test(test_formats_files test_formats_files.cpp)
+target_link_libraries(test_formats_files PRIVATE tauguard_trajectory tauguard_robot_urdf)
