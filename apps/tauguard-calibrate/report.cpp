@@ -33,10 +33,11 @@ std::vector<BandCheckRecord> check_records(const FitResult& fit, const std::vect
   for (const auto* set : {&training, &evaluation}) {
     if (set->empty()) continue;
     for (const JointFit& j : fit.joints) {
-      for (int b = 0; b < kNumBands; ++b) {
-        if (!fits_band(j, static_cast<Band>(b))) continue;
+      for (const Band band : kBandOrder) {
+        const int b = static_cast<int>(band);
+        if (!fits_band(j, band)) continue;
         const BandCheck c = combined(*set, j.joint, b);
-        out.push_back({set == &training ? "training" : "evaluation", j.joint + 1, band_name(static_cast<Band>(b)),
+        out.push_back({set == &training ? "training" : "evaluation", j.joint + 1, band_name(band),
                        c.peak_ratio, c.outside, c.cycles});
       }
     }
@@ -49,8 +50,8 @@ std::string fit_table(const FitResult& fit, const std::vector<LogCheck>& trainin
                   "|---|---|---|---|---|---|---|\n";
   for (const JointFit& j : fit.joints) {
     if (!j.fitted) continue;
-    for (int b = 0; b < kNumBands; ++b) {
-      const Band band = static_cast<Band>(b);
+    for (const Band band : kBandOrder) {
+      const int b = static_cast<int>(band);
       if (!fits_band(j, band)) continue;  // e.g. a held joint's bands on r (its warning says so)
       std::string values;
       if (band == Band::kConstant) {
@@ -103,8 +104,8 @@ std::string velocity_defaults_table(const FitResult& fit, const RobotDefaults& d
     if (!j.fitted || !j.velocity.fitted) continue;
     any = true;
     const JointCalibration& d = defaults.joints[static_cast<std::size_t>(j.joint)];
-    const double g = d.velocity ? d.velocity->gamma.value_or(0) : 0;
-    const double gs = d.velocity_sensor ? d.velocity_sensor->gamma.value_or(0) : 0;
+    const double g = d.number(detector::families::Velocity::kName, "gamma").value_or(0);
+    const double gs = d.number(detector::families::VelocitySensor::kName, "gamma").value_or(0);
     const VelocityJointFit& v = j.velocity;
     t += "| " + std::to_string(j.joint + 1) + " | " + f("%.4g", v.motor.gamma) + " | " +
          (v.sensor.fitted ? f("%.4g", v.sensor.gamma) : std::string("-")) + " | " + f("%.4g", g) + " | " + f("%.4g", gs) + " | " +
@@ -122,8 +123,10 @@ std::string defaults_table(const FitResult& fit, const RobotDefaults& defaults) 
   for (const JointFit& j : fit.joints) {
     if (!j.fitted || j.held) continue;  // a held joint's alpha and beta are the defaults'
     const JointCalibration& d = defaults.joints[static_cast<std::size_t>(j.joint)];
-    const double a = d.tv_alpha.value_or(0), g = d.tv_gamma.value_or(0), b = d.constant_beta.value_or(0);
-    const double th = (j.lwr ? d.tv_lwr_c : d.tv_eps_fr).value_or(0);
+    const char* tv_name = detector::families::TimeVariant::kName;
+    const double a = d.number(tv_name, "alpha").value_or(0), g = d.number(tv_name, "gamma").value_or(0);
+    const double b = d.number(detector::families::Constant::kName, "beta").value_or(0);
+    const double th = d.number(tv_name, j.lwr ? "C" : "eps_fr").value_or(0);
     const std::string name = j.lwr ? "C " : "eps_fr ";
     const bool tv = fits_band(j, Band::kTimeVariant), cst = fits_band(j, Band::kConstant);
     const auto fitted = [](bool on, const std::string& text) { return on ? text : std::string("-"); };

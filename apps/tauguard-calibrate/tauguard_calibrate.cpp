@@ -97,8 +97,7 @@ struct UsageError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-const std::string kFamilyNames[] = {"constant", "constant_sensor", "time_variant", "velocity", "velocity_sensor",
-                                    "model_based"};
+bool is_family(const std::string& name) { return tauguard::detector::family_index(name.c_str()) >= 0; }
 
 std::vector<int> joint_list(const std::string& text) {
   std::vector<int> out;
@@ -183,7 +182,7 @@ Args parse(int argc, char** argv) {
       std::istringstream in(v);
       std::string item;
       while (std::getline(in, item, ',')) {
-        if (std::find(std::begin(kFamilyNames), std::end(kFamilyNames), item) == std::end(kFamilyNames)) {
+        if (!is_family(item)) {
           throw UsageError("--families: unknown family '" + item + "' in '" + v +
                            "' (constant, constant_sensor, time_variant, velocity, velocity_sensor, model_based)");
         }
@@ -198,7 +197,7 @@ Args parse(int argc, char** argv) {
       const std::string v = value();
       const std::size_t eq = v.find('=');
       const std::string family = v.substr(0, eq);
-      if (eq == std::string::npos || std::find(std::begin(kFamilyNames), std::end(kFamilyNames), family) == std::end(kFamilyNames)) {
+      if (eq == std::string::npos || !is_family(family)) {
         throw UsageError("--family-margin expects FAMILY=F with FAMILY constant, constant_sensor, time_variant, velocity, "
                          "velocity_sensor or model_based, got '" + v + "'");
       }

@@ -10,9 +10,12 @@
 // evaluates it in the compiler, so the fixed-point build contains only its integers.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
+#include <tuple>
 
 #include "detector/arith.hpp"
+#include "detector/families/all.hpp"
 #include "detector/parameters.hpp"
 
 namespace tauguard::detector {
@@ -213,18 +216,6 @@ constexpr Config<Arith, N> quantize(const Parameters<N>& p) {
   for (int j = 0; j < N; ++j) {
     c.motor_friction[j] = quantize_friction<Arith>(p.motor_friction[j], t);
     c.link_friction[j] = quantize_friction<Arith>(p.link_friction[j], t);
-    c.constant_beta[j] = Arith::signal(p.constant_beta[j]);
-    c.constant_sensor_beta[j] = Arith::signal(p.constant_sensor_beta[j]);
-    c.model_band_constant[j] = Arith::signal(p.model_band_constant[j]);
-    c.velocity_gamma[j] = Arith::coef(p.velocity_gamma[j]);
-    c.velocity_sensor_gamma[j] = Arith::coef(p.velocity_sensor_gamma[j]);
-    c.velocity_table[j] = quantize_table<Arith>(p.velocity_table[j]);
-    c.velocity_sensor_table[j] = quantize_table<Arith>(p.velocity_sensor_table[j]);
-    c.tv_alpha[j] = Arith::signal(p.tv_alpha[j]);
-    c.tv_gamma[j] = Arith::coef(p.tv_gamma[j]);
-    c.tv_eps_fr[j] = Arith::coef(p.tv_eps_fr[j]);
-    c.tv_lwr_variant[j] = p.tv_lwr_variant[j];
-    c.tv_lwr_c[j] = Arith::coef(p.tv_lwr_c[j]);
     c.position_min[j] = Arith::angle(p.position_min[j]);
     c.position_max[j] = Arith::angle(p.position_max[j]);
     c.motor_torque_max[j] = Arith::signal(p.motor_torque_max[j]);
@@ -232,6 +223,28 @@ constexpr Config<Arith, N> quantize(const Parameters<N>& p) {
     c.velocity_max[j] = Arith::signal(p.velocity_max[j]);
     c.acceleration_max[j] = Arith::signal(p.acceleration_max[j]);
   }
+  // Every family's parameters, each in the format its description names (families/).
+  for_each_family([&]<class F>() {
+    const auto from = F::parameters(p);
+    const auto to = F::configured(c);
+    for_each_parameter_index<F>([&](auto index) {
+      constexpr std::size_t i = decltype(index)::value;
+      constexpr ParamKind kind = F::kParams[i].kind;
+      const auto& src = std::get<i>(from);
+      auto& dst = std::get<i>(to);
+      for (int j = 0; j < N; ++j) {
+        if constexpr (kind == ParamKind::kSignal) {
+          dst[j] = Arith::signal(src[j]);
+        } else if constexpr (kind == ParamKind::kCoef) {
+          dst[j] = Arith::coef(src[j]);
+        } else if constexpr (kind == ParamKind::kChoice) {
+          dst[j] = src[j];
+        } else {
+          dst[j] = quantize_table<Arith>(src[j]);
+        }
+      }
+    });
+  });
   c.combination = p.combination;
   c.named_family = p.named_family;
   c.k_of_n = p.k_of_n;

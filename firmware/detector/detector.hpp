@@ -15,6 +15,7 @@
 #include "detector/arith.hpp"
 #include "detector/config.hpp"
 #include "detector/families.hpp"
+#include "detector/families/all.hpp"
 #include "detector/friction.hpp"
 #include "detector/io.hpp"
 #include "detector/lag.hpp"
@@ -22,6 +23,16 @@
 #include "detector/stage_probe.hpp"
 
 namespace tauguard::detector {
+
+// The residual each family watches, indexed by Family.
+inline constexpr auto kFamilyResiduals = [] {
+  struct Table {
+    Residual r[kNumFamilies]{};
+    constexpr Residual operator[](int f) const { return r[f]; }
+  } t;
+  for_each_family([&]<class F>() { t.r[static_cast<int>(F::kId)] = F::kResidual; });
+  return t;
+}();
 
 template <class Arith, class Model, class Probe = NoStageProbe>
 class Detector {
@@ -38,6 +49,17 @@ class Detector {
 
   const ConfigT& config() const { return cfg_; }
   const OutputT& output() const { return out_; }
+
+  // What a family's band() reads of the cycle (families/family.hpp): h (eq. 5.30), the lags
+  // of the friction estimate, of sgn(qd) and of the velocity tables' model errors, the
+  // velocity bin, the model-based band (generated part plus constant).
+  constexpr S h(int j) const { return out_.h[j]; }
+  constexpr S friction_lag(int j) const { return friction_lag_[j].y; }
+  constexpr S sign_lag(int j) const { return sign_lag_[j].y; }
+  constexpr S fme_lag(int j) const { return fme_lag_[j].y; }
+  constexpr S sfe_lag(int j) const { return sfe_lag_[j].y; }
+  constexpr int bin(int j) const { return bin_[j]; }
+  constexpr S model_band(int j) const { return model_band_[j]; }
 
   const OutputT& step(const InputT& in) {
     Probe::begin();
@@ -234,38 +256,20 @@ class Detector {
   }
 
 
-  void set_band(Family f, int j, S lower, S upper) {
-    out_.lower[static_cast<int>(f)][j] = lower;
-    out_.upper[static_cast<int>(f)][j] = upper;
-  }
-
-  // Band edges of every family on every joint (eq. numbers in families.hpp), one stage
-  // per family (or pair of families) so that a probe can tell their costs apart.
+  // Band edges of every family on every joint: each family's own equation
+  // (families/<family>.hpp) on this cycle's state; one pass over the joints per probe
+  // stage, for the families counted in it.
   void evaluate_families(fx::Status& st) {
-    for (int j = 0; j < N; ++j) {
-      set_band(Family::kConstant, j, A::neg(cfg_.constant_beta[j], st), cfg_.constant_beta[j]);
-      set_band(Family::kConstantSensor, j, A::neg(cfg_.constant_sensor_beta[j], st), cfg_.constant_sensor_beta[j]);
-    }
-    Probe::end(Stage::kConstantBands);
-    for (int j = 0; j < N; ++j) set_band(Family::kModelBased, j, A::neg(model_band_[j], st), model_band_[j]);
-    Probe::end(Stage::kModelBasedBand);
-    for (int j = 0; j < N; ++j) {
-      const VelocityTableConfig<Arith>& vt = cfg_.velocity_table[j];
-      const S shift = A::add(A::scale(out_.h[j], cfg_.velocity_gamma[j], st), fme_lag_[j].y, st);
-      set_band(Family::kVelocity, j, A::add(vt.lower[bin_[j]], shift, st), A::add(vt.upper[bin_[j]], shift, st));
-
-      const VelocityTableConfig<Arith>& vs = cfg_.velocity_sensor_table[j];
-      const S shift_s = A::sub(A::scale(out_.h[j], cfg_.velocity_sensor_gamma[j], st), sfe_lag_[j].y, st);
-      set_band(Family::kVelocitySensor, j, A::add(vs.lower[bin_[j]], shift_s, st), A::add(vs.upper[bin_[j]], shift_s, st));
-    }
-    Probe::end(Stage::kVelocityBands);
-    for (int j = 0; j < N; ++j) {
-      const S friction = cfg_.tv_lwr_variant[j] ? A::neg(A::scale(sign_lag_[j].y, cfg_.tv_lwr_c[j], st), st)
-                                                : A::scale(friction_lag_[j].y, cfg_.tv_eps_fr[j], st);
-      const S centre = A::add(A::scale(out_.h[j], cfg_.tv_gamma[j], st), friction, st);
-      set_band(Family::kTimeVariant, j, A::sub(centre, cfg_.tv_alpha[j], st), A::add(centre, cfg_.tv_alpha[j], st));
-    }
-    Probe::end(Stage::kTimeVariantBand);
+    for_each_stage_group([&]<class... F>() TAUGUARD_INLINE {
+      for (int j = 0; j < N; ++j) {
+        (F::template band<A>(cfg_, *this, j, out_.lower[static_cast<int>(F::kId)][j], out_.upper[static_cast<int>(F::kId)][j],
+                             st),
+         ...);
+      }
+      // The families of one group share their stage (for_each_stage_group).
+      constexpr Stage stages[] = {F::kStage...};
+      Probe::end(stages[0]);
+    });
     // Per joint, the crossed bits of all six families, then the families enabled on the
     // joint kept (a disabled family's bits are 0). Every band is computed every cycle, so
     // testing a disabled one is harmless, and one mask per joint costs less than a test
@@ -273,13 +277,13 @@ class Detector {
     std::uint8_t contact[N] = {};
     for (int j = 0; j < N; ++j) {
       unsigned bits = 0;
-#pragma GCC unroll 6
-      for (int f = 0; f < kNumFamilies; ++f) {
-        const S x = residual_of(static_cast<Family>(f), j);
+      for_each_family([&]<class F>() TAUGUARD_INLINE {
+        constexpr int f = static_cast<int>(F::kId);
+        const S x = residual<F::kResidual>(j);
         const unsigned outside = static_cast<unsigned>(A::less(out_.upper[f][j], x)) |
                                  static_cast<unsigned>(A::less(x, out_.lower[f][j]));
         bits |= outside << f;
-      }
+      });
       out_.crossed[j] = static_cast<std::uint8_t>(bits & cfg_.joint_families[j]);
     }
     // Contact levels, family by family, for the families that have one.
@@ -305,20 +309,22 @@ class Detector {
     Probe::end(Stage::kCrossings);
   }
 
-  // The residual a family watches, on joint j.
-  S residual_of(Family f, int j) const { return residuals_of(f)[j]; }
+  // The residual R on joint j.
+  template <Residual R>
+  S residual(int j) const {
+    if constexpr (R == Residual::kSensor) return out_.r_s[j];
+    if constexpr (R == Residual::kDirect) return out_.tau_c[j];
+    return out_.r[j];
+  }
 
-  // The residual a family watches, for every joint.
+  // The residual a family watches, for every joint (the family's kResidual).
   const S* residuals_of(Family f) const {
-    switch (f) {
-      case Family::kConstant:
-      case Family::kVelocity:
-      case Family::kTimeVariant:
+    switch (kFamilyResiduals[static_cast<int>(f)]) {
+      case Residual::kMotor:
         return out_.r;
-      case Family::kConstantSensor:
-      case Family::kVelocitySensor:
+      case Residual::kSensor:
         return out_.r_s;
-      case Family::kModelBased:
+      case Residual::kDirect:
         return out_.tau_c;
     }
     return out_.r;

@@ -5,6 +5,7 @@
 // calibration leaves the robot's defaults there.
 #pragma once
 
+#include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -19,13 +20,20 @@ class CalibrationError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-// One velocity-based family of one joint (eq. 4.35, 4.36 on r, or eq. 4.38, 4.39 on r_s):
-// gamma (or gamma_s) and the velocity-indexed tables, one entry per bin of the
-// calibration's layout (Calibration::velocity_bins). Empty tables were not fitted.
-struct VelocityCalibration {
-  std::optional<double> gamma;
-  std::vector<double> model_error;  // tau_fme(qd) on r, tau_sfe(qd) on r_s, N m
-  std::vector<double> lower, upper; // L(qd), U(qd), N m
+// One family's fitted values on one joint, by the names of the family's description
+// (firmware/detector/families/: its kParams): numbers for its signal and coefficient
+// parameters, choices for its two-variant ones, and the velocity-indexed table of a family
+// that has one (one entry per bin of the calibration's layout, Calibration::velocity_bins).
+// What is absent was not fitted: applying the calibration leaves the robot's defaults there.
+struct FamilyCalibration {
+  struct Table {
+    std::vector<double> model_error;  // tau_fme(qd) on r, tau_sfe(qd) on r_s, N m
+    std::vector<double> lower, upper; // L(qd), U(qd), N m
+  };
+  std::map<std::string, double> numbers;
+  std::map<std::string, bool> choices;
+  std::optional<Table> table;
+  bool empty() const { return numbers.empty() && choices.empty() && !table; }
 };
 
 // The bins the velocity tables refer to (detector Parameters::velocity_bin_width, _bins).
@@ -34,17 +42,19 @@ struct VelocityBins {
   int count = 0;     // odd, bin count / 2 is qd = 0
 };
 
+// One joint's fitted values, family by family. The accessors take a family's and a
+// parameter's names as its description gives them and refuse (std::invalid_argument) names
+// no description has, so that a misspelt name fails where it is written.
 struct JointCalibration {
-  std::optional<double> constant_beta;         // N m, eq. 5.32 (r)
-  std::optional<double> constant_sensor_beta;  // N m, the same on r_s
-  // Time-variant, eq. 5.33 (eps_fr) or, with tv_lwr_variant, eq. 5.39 (C).
-  std::optional<bool> tv_lwr_variant;
-  std::optional<double> tv_alpha, tv_gamma, tv_eps_fr, tv_lwr_c;
-  // Velocity-based (eq. 4.45, 4.46): on r and on r_s.
-  std::optional<VelocityCalibration> velocity, velocity_sensor;
-  // Model-based (eq. 3.36): the per-joint constant |tau~_L| + |tau~_fr| + B_d added to the
-  // generated band, N m (the detector's model_band_constant).
-  std::optional<double> model_band_constant;
+  std::map<std::string, FamilyCalibration> families;  // by family name, absent ones not fitted
+
+  std::optional<double> number(const std::string& family, const std::string& parameter) const;
+  std::optional<bool> choice(const std::string& family, const std::string& parameter) const;
+  const FamilyCalibration::Table* table(const std::string& family) const;
+  void set_number(const std::string& family, const std::string& parameter, double value);
+  void set_choice(const std::string& family, const std::string& parameter, bool value);
+  void set_table(const std::string& family, FamilyCalibration::Table table);
+  bool has(const std::string& family) const;
 };
 
 struct SourceLog {

@@ -4,8 +4,11 @@
 #pragma once
 
 #include <cmath>
+#include <cstddef>
+#include <tuple>
 #include <string>
 
+#include "tauguard/firmware/detector/families/all.hpp"
 #include "tauguard/firmware/detector/parameters.hpp"
 #include "tauguard/formats/calibration/calibration.hpp"
 
@@ -20,37 +23,39 @@ void apply_calibration(const Calibration& c, const std::string& robot, detector:
     throw CalibrationError("the calibration has " + std::to_string(c.joints.size()) + " joints, robot '" + robot +
                            "' has " + std::to_string(N));
   }
-  for (int j = 0; j < N; ++j) {
-    const JointCalibration& k = c.joints[static_cast<std::size_t>(j)];
-    const auto set = [](const std::optional<double>& v, double& out) {
-      if (v) out = *v;
-    };
-    set(k.constant_beta, p.constant_beta[j]);
-    set(k.constant_sensor_beta, p.constant_sensor_beta[j]);
-    if (k.tv_lwr_variant) p.tv_lwr_variant[j] = *k.tv_lwr_variant;
-    set(k.tv_alpha, p.tv_alpha[j]);
-    set(k.tv_gamma, p.tv_gamma[j]);
-    set(k.tv_eps_fr, p.tv_eps_fr[j]);
-    set(k.tv_lwr_c, p.tv_lwr_c[j]);
-    set(k.model_band_constant, p.model_band_constant[j]);
-    const auto velocity = [&](const std::optional<VelocityCalibration>& v, double& gamma, detector::VelocityTable& t) {
-      if (!v) return;
-      set(v->gamma, gamma);
-      if (v->model_error.empty()) return;
-      if (!c.velocity_bins || static_cast<int>(v->model_error.size()) != c.velocity_bins->count ||
-          v->lower.size() != v->model_error.size() || v->upper.size() != v->model_error.size() ||
-          c.velocity_bins->count > detector::kMaxVelocityBins) {
-        throw CalibrationError("joint " + std::to_string(j + 1) + ": velocity tables do not match the calibration's velocity_bins");
-      }
-      for (std::size_t b = 0; b < v->model_error.size(); ++b) {
-        t.model_error[b] = v->model_error[b];
-        t.lower[b] = v->lower[b];
-        t.upper[b] = v->upper[b];
-      }
-    };
-    velocity(k.velocity, p.velocity_gamma[j], p.velocity_table[j]);
-    velocity(k.velocity_sensor, p.velocity_sensor_gamma[j], p.velocity_sensor_table[j]);
-  }
+  // Every family's fitted values into its Parameters members (the family's description
+  // names them: firmware/detector/families/).
+  detector::for_each_family([&]<class F>() {
+    const auto members = F::parameters(p);
+    for (int j = 0; j < N; ++j) {
+      const auto found = c.joints[static_cast<std::size_t>(j)].families.find(F::kName);
+      if (found == c.joints[static_cast<std::size_t>(j)].families.end()) continue;
+      const FamilyCalibration& k = found->second;
+      detector::for_each_parameter_index<F>([&](auto index) {
+        constexpr std::size_t i = decltype(index)::value;
+        constexpr detector::ParamInfo info = F::kParams[i];
+        auto& member = std::get<i>(members);
+        if constexpr (info.kind == detector::ParamKind::kChoice) {
+          if (const auto v = k.choices.find(info.name); v != k.choices.end()) member[j] = v->second;
+        } else if constexpr (info.kind == detector::ParamKind::kTable) {
+          if (!k.table) return;
+          const FamilyCalibration::Table& t = *k.table;
+          if (!c.velocity_bins || static_cast<int>(t.model_error.size()) != c.velocity_bins->count ||
+              t.lower.size() != t.model_error.size() || t.upper.size() != t.model_error.size() ||
+              c.velocity_bins->count > detector::kMaxVelocityBins) {
+            throw CalibrationError("joint " + std::to_string(j + 1) + ": velocity tables do not match the calibration's velocity_bins");
+          }
+          for (std::size_t b = 0; b < t.model_error.size(); ++b) {
+            member[j].model_error[b] = t.model_error[b];
+            member[j].lower[b] = t.lower[b];
+            member[j].upper[b] = t.upper[b];
+          }
+        } else {
+          if (const auto v = k.numbers.find(info.name); v != k.numbers.end()) member[j] = v->second;
+        }
+      });
+    }
+  });
   // The tables index bins of this layout: it comes with them.
   if (c.velocity_bins) {
     p.velocity_bin_width = c.velocity_bins->width;

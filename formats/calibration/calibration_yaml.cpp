@@ -8,6 +8,7 @@
 #include <fstream>
 #include <set>
 
+#include "tauguard/firmware/detector/families/all.hpp"
 #include "tauguard/firmware/detector/parameters.hpp"
 #include "tauguard/formats/calibration/calibration.hpp"
 
@@ -68,76 +69,140 @@ class Reader {
   std::string file_;
 };
 
-// A velocity-based family: gamma, and the three tables together or none of them (a table
-// alone would leave the band's edges or centre at the defaults' zeros). Their length is
-// checked against velocity_bins once the whole file is read.
-VelocityCalibration read_velocity(const Reader& rd, const YAML::Node& n, const std::string& f) {
-  rd.only_keys(n, {"gamma", "model_error", "lower", "upper"}, f);
-  VelocityCalibration v;
-  if (n["gamma"]) v.gamma = rd.number(n["gamma"], f + ".gamma");
-  const bool any = n["model_error"] || n["lower"] || n["upper"];
-  if (!any) return v;
-  const auto table = [&](const char* key, std::vector<double>& out) {
-    const YAML::Node t = rd.need(n, key, f);
-    if (!t.IsSequence()) rd.fail(t, f + "." + key, "expected a list, one value per velocity bin");
-    for (std::size_t b = 0; b < t.size(); ++b) out.push_back(rd.number(t[b], f + "." + key + "[" + std::to_string(b) + "]"));
+namespace det = ::tauguard::detector;
+
+// A family's table: the three lists together, each a number per velocity bin (their length
+// is checked against velocity_bins once the whole file is read).
+FamilyCalibration::Table read_table(const Reader& rd, const YAML::Node& n, const std::string& f) {
+  FamilyCalibration::Table t;
+  const auto list = [&](const char* key, std::vector<double>& out) {
+    const YAML::Node l = rd.need(n, key, f);
+    if (!l.IsSequence()) rd.fail(l, f + "." + key, "expected a list, one value per velocity bin");
+    for (std::size_t b = 0; b < l.size(); ++b) out.push_back(rd.number(l[b], f + "." + key + "[" + std::to_string(b) + "]"));
   };
-  table("model_error", v.model_error);
-  table("lower", v.lower);
-  table("upper", v.upper);
-  if (v.lower.size() != v.model_error.size() || v.upper.size() != v.model_error.size()) {
+  list("model_error", t.model_error);
+  list("lower", t.lower);
+  list("upper", t.upper);
+  if (t.lower.size() != t.model_error.size() || t.upper.size() != t.model_error.size()) {
     rd.fail(n, f, "model_error, lower and upper must have the same length");
   }
-  for (std::size_t b = 0; b < v.lower.size(); ++b) {
-    if (!(v.lower[b] <= v.upper[b])) rd.fail(n["lower"], f + ".lower[" + std::to_string(b) + "]", "above upper");
+  for (std::size_t b = 0; b < t.lower.size(); ++b) {
+    if (!(t.lower[b] <= t.upper[b])) rd.fail(n["lower"], f + ".lower[" + std::to_string(b) + "]", "above upper");
   }
-  return v;
+  return t;
+}
+
+// One family's section of a joint, by its description's parameters (a table's three lists
+// sit at the section's level: model_error, lower, upper).
+FamilyCalibration read_family(const Reader& rd, const YAML::Node& n, const det::FamilyInfo& fam, const std::string& f) {
+  std::set<std::string> keys;
+  std::string names;
+  for (int i = 0; i < fam.param_count; ++i) {
+    const det::ParamInfo& p = fam.params[i];
+    if (p.kind == det::ParamKind::kTable) {
+      keys.insert({"model_error", "lower", "upper"});
+    } else {
+      keys.insert(p.name);
+    }
+    names += std::string(names.empty() ? "" : ", ") + (p.kind == det::ParamKind::kTable ? "model_error, lower, upper" : p.name);
+  }
+  rd.only_keys(n, keys, f);
+  FamilyCalibration c;
+  for (int i = 0; i < fam.param_count; ++i) {
+    const det::ParamInfo& p = fam.params[i];
+    const std::string field = f + "." + p.name;
+    switch (p.kind) {
+      case det::ParamKind::kSignal:
+      case det::ParamKind::kCoef:
+        if (const YAML::Node v = n[p.name]) {
+          const double x = rd.number(v, field);
+          if (p.non_negative && !(x >= 0)) rd.fail(v, field, "must be >= 0");
+          c.numbers[p.name] = x;
+        }
+        break;
+      case det::ParamKind::kChoice:
+        if (const YAML::Node v = n[p.name]) {
+          const std::string x = v.as<std::string>();
+          if (x != p.choice_false && x != p.choice_true) {
+            rd.fail(v, field, std::string("expected ") + p.choice_false + " or " + p.choice_true + ", got '" + x + "'");
+          }
+          c.choices[p.name] = x == p.choice_true;
+        }
+        break;
+      case det::ParamKind::kTable:
+        if (n["model_error"] || n["lower"] || n["upper"]) c.table = read_table(rd, n, f);
+        break;
+    }
+  }
+  if (c.empty()) rd.fail(n, f, "missing (give at least one of " + names + ")");
+  return c;
 }
 
 JointCalibration read_joint(const Reader& rd, const YAML::Node& n, std::size_t index) {
   const std::string where = "joints[" + std::to_string(index) + "]";
-  rd.only_keys(n, {"joint", "constant", "constant_sensor", "time_variant", "velocity", "velocity_sensor", "model_based"},
-               where);
+  std::set<std::string> keys = {"joint"};
+  for (const det::FamilyInfo& fam : det::kFamilyInfo) keys.insert(fam.name);
+  rd.only_keys(n, keys, where);
   const double joint = rd.number(rd.need(n, "joint", where), where + ".joint");
   if (joint != static_cast<double>(index + 1)) {
     rd.fail(n["joint"], where + ".joint", "expected " + std::to_string(index + 1) + " (joints in order), got " + num(joint));
   }
   JointCalibration j;
-  const auto beta = [&](const char* family, std::optional<double>& out) {
-    if (!n[family]) return;
-    const std::string f = where + "." + family;
-    rd.only_keys(n[family], {"beta"}, f);
-    out = rd.number(rd.need(n[family], "beta", f), f + ".beta");
-  };
-  beta("constant", j.constant_beta);
-  beta("constant_sensor", j.constant_sensor_beta);
-  if (const YAML::Node tv = n["time_variant"]) {
-    const std::string f = where + ".time_variant";
-    rd.only_keys(tv, {"variant", "alpha", "gamma", "eps_fr", "C"}, f);
-    if (tv["variant"]) {
-      const std::string v = tv["variant"].as<std::string>();
-      if (v != "eps_fr" && v != "lwr") rd.fail(tv["variant"], f + ".variant", "expected eps_fr or lwr, got '" + v + "'");
-      j.tv_lwr_variant = v == "lwr";
-    }
-    const auto value = [&](const char* key, std::optional<double>& out) {
-      if (tv[key]) out = rd.number(tv[key], f + "." + key);
-    };
-    value("alpha", j.tv_alpha);
-    value("gamma", j.tv_gamma);
-    value("eps_fr", j.tv_eps_fr);
-    value("C", j.tv_lwr_c);
-    if (j.tv_alpha && !(*j.tv_alpha >= 0)) rd.fail(tv["alpha"], f + ".alpha", "must be >= 0");
+  for (const det::FamilyInfo& fam : det::kFamilyInfo) {
+    if (const YAML::Node section = n[fam.name]) j.families[fam.name] = read_family(rd, section, fam, where + "." + fam.name);
   }
-  if (n["velocity"]) j.velocity = read_velocity(rd, n["velocity"], where + ".velocity");
-  if (n["velocity_sensor"]) j.velocity_sensor = read_velocity(rd, n["velocity_sensor"], where + ".velocity_sensor");
-  if (const YAML::Node mb = n["model_based"]) {
-    const std::string f = where + ".model_based";
-    rd.only_keys(mb, {"constant"}, f);
-    j.model_band_constant = rd.number(rd.need(mb, "constant", f), f + ".constant");
-    if (!(*j.model_band_constant >= 0)) rd.fail(mb["constant"], f + ".constant", "must be >= 0");
-  }
-  if (j.constant_beta && !(*j.constant_beta >= 0)) rd.fail(n["constant"], where + ".constant.beta", "must be >= 0");
   return j;
+}
+
+bool has_table(const det::FamilyInfo& fam) {
+  for (int i = 0; i < fam.param_count; ++i) {
+    if (fam.params[i].kind == det::ParamKind::kTable) return true;
+  }
+  return false;
+}
+
+// A family's section: on one line ({beta: ...}), or, for a family with a table, one line per
+// parameter and list.
+std::string family_yaml(const det::FamilyInfo& fam, const FamilyCalibration& c) {
+  const auto list = [](const std::vector<double>& t) {
+    std::string out = "[";
+    for (std::size_t b = 0; b < t.size(); ++b) out += (b ? ", " : "") + num(t[b]);
+    return out + "]";
+  };
+  if (has_table(fam)) {
+    std::string y = "    " + std::string(fam.name) + ":\n";
+    for (int i = 0; i < fam.param_count; ++i) {
+      const det::ParamInfo& p = fam.params[i];
+      if (p.kind == det::ParamKind::kTable) {
+        if (!c.table) continue;
+        y += "      model_error: " + list(c.table->model_error) + "\n      lower: " + list(c.table->lower) +
+             "\n      upper: " + list(c.table->upper) + "\n";
+      } else if (p.kind == det::ParamKind::kChoice) {
+        if (const auto v = c.choices.find(p.name); v != c.choices.end()) {
+          y += "      " + std::string(p.name) + ": " + (v->second ? p.choice_true : p.choice_false) + "\n";
+        }
+      } else if (const auto v = c.numbers.find(p.name); v != c.numbers.end()) {
+        y += "      " + std::string(p.name) + ": " + num(v->second) + "\n";
+      }
+    }
+    return y;
+  }
+  std::string fields;
+  for (int i = 0; i < fam.param_count; ++i) {
+    const det::ParamInfo& p = fam.params[i];
+    std::string value;
+    if (p.kind == det::ParamKind::kChoice) {
+      const auto v = c.choices.find(p.name);
+      if (v == c.choices.end()) continue;
+      value = v->second ? p.choice_true : p.choice_false;
+    } else {
+      const auto v = c.numbers.find(p.name);
+      if (v == c.numbers.end()) continue;
+      value = num(v->second);
+    }
+    fields += (fields.empty() ? "" : ", ") + std::string(p.name) + ": " + value;
+  }
+  return "    " + std::string(fam.name) + ": {" + fields + "}\n";
 }
 
 }  // namespace
@@ -173,35 +238,11 @@ std::string calibration_yaml(const Calibration& c) {
   }
   y += "joints:\n";
   for (std::size_t i = 0; i < c.joints.size(); ++i) {
-    const JointCalibration& j = c.joints[i];
     y += "  - joint: " + std::to_string(i + 1) + "\n";
-    if (j.constant_beta) y += "    constant: {beta: " + num(*j.constant_beta) + "}\n";
-    if (j.constant_sensor_beta) y += "    constant_sensor: {beta: " + num(*j.constant_sensor_beta) + "}\n";
-    std::string tv;
-    const auto add = [&](const char* key, const std::string& v) { tv += (tv.empty() ? "" : ", ") + std::string(key) + ": " + v; };
-    if (j.tv_lwr_variant) add("variant", *j.tv_lwr_variant ? "lwr" : "eps_fr");
-    if (j.tv_alpha) add("alpha", num(*j.tv_alpha));
-    if (j.tv_gamma) add("gamma", num(*j.tv_gamma));
-    if (j.tv_eps_fr) add("eps_fr", num(*j.tv_eps_fr));
-    if (j.tv_lwr_c) add("C", num(*j.tv_lwr_c));
-    if (!tv.empty()) y += "    time_variant: {" + tv + "}\n";
-    if (j.model_band_constant) y += "    model_based: {constant: " + num(*j.model_band_constant) + "}\n";
-    const auto velocity = [&](const char* family, const std::optional<VelocityCalibration>& v) {
-      if (!v) return;
-      y += "    " + std::string(family) + ":\n";
-      if (v->gamma) y += "      gamma: " + num(*v->gamma) + "\n";
-      if (v->model_error.empty()) return;
-      const auto table = [&](const char* key, const std::vector<double>& t) {
-        y += "      " + std::string(key) + ": [";
-        for (std::size_t b = 0; b < t.size(); ++b) y += (b ? ", " : "") + num(t[b]);
-        y += "]\n";
-      };
-      table("model_error", v->model_error);
-      table("lower", v->lower);
-      table("upper", v->upper);
-    };
-    velocity("velocity", j.velocity);
-    velocity("velocity_sensor", j.velocity_sensor);
+    for (const det::FamilyInfo& fam : det::kFamilyInfo) {
+      const auto f = c.joints[i].families.find(fam.name);
+      if (f != c.joints[i].families.end() && !f->second.empty()) y += family_yaml(fam, f->second);
+    }
   }
   return y;
 }
@@ -282,9 +323,9 @@ Calibration load_calibration(const std::string& path) {
         };
         r.joint = static_cast<int>(whole("joint"));
         r.family = rd.need(k[i], "family", where).as<std::string>();
-        static const std::set<std::string> kFamilies = {"constant",        "constant_sensor", "model_based",
-                                                        "velocity",        "velocity_sensor", "time_variant"};
-        if (!kFamilies.count(r.family)) rd.fail(k[i]["family"], where + ".family", "unknown family '" + r.family + "'");
+        if (det::family_index(r.family.c_str()) < 0) {
+          rd.fail(k[i]["family"], where + ".family", "unknown family '" + r.family + "'");
+        }
         // .inf: a band of zero width with the residual off its centre.
         const YAML::Node peak = rd.need(k[i], "peak_over_band", where);
         r.peak_over_band = peak.IsScalar() && peak.Scalar() == ".inf" ? INFINITY : rd.number(peak, where + ".peak_over_band");
@@ -302,12 +343,12 @@ Calibration load_calibration(const std::string& path) {
     if (!joints.IsSequence() || joints.size() == 0) rd.fail(joints, "joints", "expected a list with one entry per joint");
     for (std::size_t i = 0; i < joints.size(); ++i) {
       c.joints.push_back(read_joint(rd, joints[i], i));
-      for (const auto* v : {&c.joints.back().velocity, &c.joints.back().velocity_sensor}) {
-        if (!*v || (*v)->model_error.empty()) continue;
-        const std::string f = "joints[" + std::to_string(i) + "]." + (v == &c.joints.back().velocity ? "velocity" : "velocity_sensor");
+      for (const auto& [family, values] : c.joints.back().families) {
+        if (!values.table) continue;
+        const std::string f = "joints[" + std::to_string(i) + "]." + family;
         if (!c.velocity_bins) rd.fail(joints[i], f, "velocity tables need the file's velocity_bins");
-        if (static_cast<int>((*v)->model_error.size()) != c.velocity_bins->count) {
-          rd.fail(joints[i], f, std::to_string((*v)->model_error.size()) + " table entries for " +
+        if (static_cast<int>(values.table->model_error.size()) != c.velocity_bins->count) {
+          rd.fail(joints[i], f, std::to_string(values.table->model_error.size()) + " table entries for " +
                                     std::to_string(c.velocity_bins->count) + " velocity bins");
         }
       }

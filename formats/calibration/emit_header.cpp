@@ -1,12 +1,14 @@
 #include "tauguard/formats/calibration/emit_header.hpp"
 
+#include "tauguard/firmware/detector/families/all.hpp"
+
 #include <cctype>
 #include <charconv>
-#include <tuple>
-#include <utility>
 
 namespace tauguard::calibration {
 namespace {
+
+namespace det = ::tauguard::detector;
 
 // The shortest decimal that reads back to the same double: the compiler's literal is the
 // same value that load_calibration() applies.
@@ -54,14 +56,15 @@ std::string calibration_header(const Calibration& c, const std::string& source) 
   };
   bool any_table = false;
   for (std::size_t i = 0; i < c.joints.size(); ++i) {
-    const JointCalibration& j = c.joints[i];
-    for (const auto& [family, v] : {std::pair{"Velocity", &j.velocity}, std::pair{"VelocitySensor", &j.velocity_sensor}}) {
-      if (!*v || (*v)->model_error.empty()) continue;
+    for (const det::FamilyInfo& fam : det::kFamilyInfo) {
+      const auto found = c.joints[i].families.find(fam.name);
+      if (found == c.joints[i].families.end() || !found->second.table || found->second.table->model_error.empty()) continue;
+      const FamilyCalibration::Table& t = *found->second.table;
       if (!c.velocity_bins) throw CalibrationError("velocity tables without velocity_bins");
       any_table = true;
-      array(table_name(i, family, "ModelError"), (*v)->model_error);
-      array(table_name(i, family, "Lower"), (*v)->lower);
-      array(table_name(i, family, "Upper"), (*v)->upper);
+      array(table_name(i, fam.cpp_name, "ModelError"), t.model_error);
+      array(table_name(i, fam.cpp_name, "Lower"), t.lower);
+      array(table_name(i, fam.cpp_name, "Upper"), t.upper);
     }
   }
   if (any_table) h += "\n";
@@ -72,30 +75,31 @@ std::string calibration_header(const Calibration& c, const std::string& source) 
          ";\n  p.velocity_bins = " + std::to_string(c.velocity_bins->count) + ";\n";
   }
   for (std::size_t i = 0; i < c.joints.size(); ++i) {
-    const JointCalibration& j = c.joints[i];
     const std::string at = "[" + std::to_string(i) + "] = ";
     h += "  // joint " + std::to_string(i + 1) + "\n";
-    const auto line = [&](const char* field, const std::optional<double>& v) {
-      if (v) h += "  p." + std::string(field) + at + num(*v) + ";\n";
-    };
-    line("constant_beta", j.constant_beta);
-    line("constant_sensor_beta", j.constant_sensor_beta);
-    if (j.tv_lwr_variant) h += "  p.tv_lwr_variant" + at + (*j.tv_lwr_variant ? "true" : "false") + ";\n";
-    line("tv_alpha", j.tv_alpha);
-    line("tv_gamma", j.tv_gamma);
-    line("tv_eps_fr", j.tv_eps_fr);
-    line("tv_lwr_c", j.tv_lwr_c);
-    line("model_band_constant", j.model_band_constant);
-    for (const auto& [family, v, gamma, table] :
-         {std::tuple{"Velocity", &j.velocity, "velocity_gamma", "velocity_table"},
-          std::tuple{"VelocitySensor", &j.velocity_sensor, "velocity_sensor_gamma", "velocity_sensor_table"}}) {
-      if (!*v) continue;
-      line(gamma, (*v)->gamma);
-      if ((*v)->model_error.empty()) continue;
-      const std::string t = "p." + std::string(table) + "[" + std::to_string(i) + "].";
-      h += "  for (int b = 0; b < " + std::to_string((*v)->model_error.size()) + "; ++b) {\n    " + t + "model_error[b] = " +
-           table_name(i, family, "ModelError") + "[b];\n    " + t + "lower[b] = " + table_name(i, family, "Lower") + "[b];\n    " +
-           t + "upper[b] = " + table_name(i, family, "Upper") + "[b];\n  }\n";
+    // Family by family, parameter by parameter, as the families' descriptions list them.
+    for (const det::FamilyInfo& fam : det::kFamilyInfo) {
+      const auto found = c.joints[i].families.find(fam.name);
+      if (found == c.joints[i].families.end()) continue;
+      const FamilyCalibration& k = found->second;
+      for (int q = 0; q < fam.param_count; ++q) {
+        const det::ParamInfo& p = fam.params[q];
+        const std::string member = "p." + std::string(p.member);
+        if (p.kind == det::ParamKind::kChoice) {
+          if (const auto v = k.choices.find(p.name); v != k.choices.end()) {
+            h += "  " + member + at + (v->second ? "true" : "false") + ";\n";
+          }
+        } else if (p.kind == det::ParamKind::kTable) {
+          if (!k.table || k.table->model_error.empty()) continue;
+          const std::string t = member + "[" + std::to_string(i) + "].";
+          h += "  for (int b = 0; b < " + std::to_string(k.table->model_error.size()) + "; ++b) {\n    " + t +
+               "model_error[b] = " + table_name(i, fam.cpp_name, "ModelError") + "[b];\n    " + t + "lower[b] = " +
+               table_name(i, fam.cpp_name, "Lower") + "[b];\n    " + t + "upper[b] = " + table_name(i, fam.cpp_name, "Upper") +
+               "[b];\n  }\n";
+        } else if (const auto v = k.numbers.find(p.name); v != k.numbers.end()) {
+          h += "  " + member + at + num(v->second) + ";\n";
+        }
+      }
     }
   }
   h += "  return p;\n}\n\n}  // namespace tauguard::calibration::generated::" + c.robot + "\n";

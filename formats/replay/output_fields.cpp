@@ -1,5 +1,7 @@
 #include "tauguard/formats/replay/output_fields.hpp"
 
+#include "tauguard/firmware/detector/families/all.hpp"
+
 #include <type_traits>
 
 namespace tauguard::replay {
@@ -9,7 +11,7 @@ struct Flattener {
   std::vector<FieldValue>* values;
   template <class T>
   void operator()(const char* name, const T& field, int family = -1) {
-    const std::string base = family < 0 ? std::string(name) : std::string(name) + "[" + kFamilyNames[family] + "]";
+    const std::string base = family < 0 ? std::string(name) : std::string(name) + "[" + detector::family_name(static_cast<detector::Family>(family)) + "]";
     if constexpr (std::is_array_v<T>) {
       using E = std::remove_cvref_t<decltype(field[0])>;
       for (std::size_t j = 0; j < std::extent_v<T>; ++j) {

@@ -41,9 +41,6 @@ inline constexpr std::uint32_t kVersion = 3;  // 3: per-stage ticks in the outpu
 inline constexpr char kInputMagic[8] = {'T', 'G', 'R', 'I', 'N', 0, 0, 1};
 inline constexpr char kOutputMagic[8] = {'T', 'G', 'R', 'O', 'U', 'T', 0, 1};
 
-// The family names as tauguard-sim prints them (host_sim/scene/score.hpp), for messages.
-inline constexpr const char* kFamilyNames[detector::kNumFamilies] = {
-    "constant", "constant_sensor", "model_based", "velocity", "velocity_sensor", "time_variant"};
 
 // ---- the field visitors ----------------------------------------------------------------
 // v(name, field) for every field, in file order; field is an integer, bool, Signal, or an

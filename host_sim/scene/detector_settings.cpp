@@ -1,8 +1,11 @@
 #include "tauguard/host_sim/scene/detector_settings.hpp"
 
+#include <cstddef>
 #include <optional>
+#include <tuple>
 #include <string>
 
+#include "tauguard/firmware/detector/families/all.hpp"
 #include "tauguard/firmware/detector/shipped_filters.hpp"
 #include "tauguard/formats/calibration/calibration_apply.hpp"
 #include "tauguard/host_sim/scene/score.hpp"
@@ -14,12 +17,7 @@ namespace det = ::tauguard::detector;
 
 [[noreturn]] void scene_fail(const SceneSpec& s, const std::string& what) { throw SceneError(s.file + ": " + what); }
 
-int family_index(const std::string& name) {
-  for (int f = 0; f < det::kNumFamilies; ++f) {
-    if (name == column_name(f)) return f;
-  }
-  return -1;
-}
+int family_index(const std::string& name) { return det::family_index(name.c_str()); }
 
 }  // namespace
 
@@ -61,35 +59,34 @@ void apply_detector_settings(const SceneSpec& s, det::Parameters<N>& p) {
     }
   }
   for (const auto& [name, values] : s.family_parameters) {
-    double* target = nullptr;
-    if (name == "constant_beta") target = p.constant_beta;
-    else if (name == "constant_sensor_beta") target = p.constant_sensor_beta;
-    else if (name == "model_band_constant") target = p.model_band_constant;
-    else if (name == "tv_alpha") target = p.tv_alpha;
-    else if (name == "tv_gamma") target = p.tv_gamma;
-    else if (name == "tv_eps_fr") target = p.tv_eps_fr;
-    else if (name == "tv_lwr_c") target = p.tv_lwr_c;
-    else if (name == "observer_gain") target = p.observer_gain;
-    else {
-      scene_fail(s, "detector.parameters." + name +
-                        ": unknown parameter (constant_beta, constant_sensor_beta, model_band_constant, tv_alpha, "
-                        "tv_gamma, tv_eps_fr, tv_lwr_c, observer_gain)");
-    }
+    // The per-joint numbers of every family, by their Parameters members (the families'
+    // descriptions name them), and the observer gain.
+    double* target = name == "observer_gain" ? p.observer_gain : nullptr;
+    std::string known;
+    det::for_each_family([&]<class F>() {
+      const auto members = F::parameters(p);
+      det::for_each_parameter_index<F>([&](auto index) {
+        constexpr std::size_t i = decltype(index)::value;
+        constexpr det::ParamInfo info = F::kParams[i];
+        if constexpr (info.kind == det::ParamKind::kSignal || info.kind == det::ParamKind::kCoef) {
+          known += std::string(known.empty() ? "" : ", ") + info.member;
+          if (name == info.member) target = std::get<i>(members);
+        }
+      });
+    });
+    if (target == nullptr) scene_fail(s, "detector.parameters." + name + ": unknown parameter (" + known + ", observer_gain)");
     if (static_cast<int>(values.size()) != N) {
       scene_fail(s, "detector.parameters." + name + ": expected " + std::to_string(N) + " values, got " +
                         std::to_string(values.size()));
     }
     for (int j = 0; j < N; ++j) target[j] = values[static_cast<std::size_t>(j)];
   }
-  const bool sensor_family = [&] {
-    for (int j = 0; j < N; ++j) {
-      if (p.enabled[static_cast<int>(det::Family::kConstantSensor)][j] ||
-          p.enabled[static_cast<int>(det::Family::kVelocitySensor)][j]) {
-        return true;
-      }
-    }
-    return false;
-  }();
+  // A family on r_s (its description's residual) needs the joint torque sensors.
+  bool sensor_family = false;
+  for (const det::FamilyInfo& f : det::kFamilyInfo) {
+    if (f.residual != det::Residual::kSensor) continue;
+    for (int j = 0; j < N; ++j) sensor_family = sensor_family || p.enabled[static_cast<int>(f.id)][j];
+  }
   if (sensor_family && !p.has_torque_sensors) {
     scene_fail(s, "detector.families: a torque-sensor family is enabled but the robot's detector has no torque sensors");
   }

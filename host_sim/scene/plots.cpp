@@ -8,15 +8,15 @@
 namespace tauguard::sim {
 
 int family_residual(int family) {
-  switch (family) {
-    case 1:  // constant_sensor
-    case 4:  // velocity_sensor
+  switch (detector::family_residual(static_cast<detector::Family>(family))) {
+    case detector::Residual::kSensor:
       return 1;
-    case 2:  // model_based
+    case detector::Residual::kDirect:
       return 2;
-    default:
-      return 0;
+    case detector::Residual::kMotor:
+      break;
   }
+  return 0;
 }
 
 const char* residual_name(int residual) {
@@ -27,7 +27,8 @@ const char* residual_name(int residual) {
 
 namespace {
 
-constexpr int kFieldsPerJoint = 16;  // r, r_s, tau_c, tau_ext, lower[6], upper[6]
+constexpr int kFamilies = detector::kNumFamilies;
+constexpr int kFieldsPerJoint = 4 + 2 * kFamilies;  // r, r_s, tau_c, tau_ext, lower[families], upper[families]
 
 // 1-based gnuplot column of field k of joint j.
 int column(int j, int k) { return 2 + kFieldsPerJoint * j + k; }
@@ -39,7 +40,7 @@ void write_data(const std::string& path, const Trace& trace) {
   for (int j = 0; j < trace.dof(); ++j) {
     f << " r" << j + 1 << " r_s" << j + 1 << " tau_c" << j + 1 << " tau_ext" << j + 1;
     for (int b = 0; b < 2; ++b) {
-      for (int fam = 0; fam < 6; ++fam) f << (b == 0 ? " lower" : " upper") << fam << "_" << j + 1;
+      for (int fam = 0; fam < kFamilies; ++fam) f << (b == 0 ? " lower" : " upper") << fam << "_" << j + 1;
     }
   }
   f << "\n";
@@ -54,7 +55,7 @@ void write_data(const std::string& path, const Trace& trace) {
         f << buf;
       }
       for (const auto* band : {&s.lower, &s.upper}) {
-        for (int fam = 0; fam < 6; ++fam) {
+        for (int fam = 0; fam < kFamilies; ++fam) {
           std::snprintf(buf, sizeof buf, " %.5g", static_cast<double>((*band)[static_cast<std::size_t>(fam)][u]));
           f << buf;
         }
@@ -100,7 +101,7 @@ std::vector<std::string> write_plots(const PlotRequest& req, const Trace& trace,
                   e.start_s, e.end_s);
     rects += buf;
   }
-  for (int fam = 0; fam < 6; ++fam) {
+  for (int fam = 0; fam < kFamilies; ++fam) {
     std::vector<int> joints;
     for (int j = 0; j < trace.dof(); ++j) {
       if (req.joints_per_family[static_cast<std::size_t>(fam)][static_cast<std::size_t>(j)]) joints.push_back(j);
@@ -120,7 +121,7 @@ std::vector<std::string> write_plots(const PlotRequest& req, const Trace& trace,
       g << "plot datafile using 1:" << column(j, 3) << " with lines lc rgb '#999999' title 'true external torque', \\\n"
         << "     '' using 1:" << column(j, res) << " with lines lc rgb '#0044cc' title 'residual', \\\n"
         << "     '' using 1:" << column(j, 4 + fam) << " with lines lc rgb '#cc2200' dt 2 title 'band', \\\n"
-        << "     '' using 1:" << column(j, 10 + fam) << " with lines lc rgb '#cc2200' dt 2 notitle\n";
+        << "     '' using 1:" << column(j, 4 + kFamilies + fam) << " with lines lc rgb '#cc2200' dt 2 notitle\n";
     }
     g << "unset multiplot\nset output\n";
   }

@@ -18,7 +18,7 @@ struct PlotRequest {
   std::string out_dir;     // existing directory
   std::string scene;       // used in file names and titles
   // joints_per_family[f][j]: family f is enabled on joint j (only those are drawn).
-  std::array<std::array<bool, 8>, 6> joints_per_family{};
+  std::array<std::array<bool, 8>, detector::kNumFamilies> joints_per_family{};
 };
 
 // Writes <out_dir>/<scene>_trace.dat, <scene>_plots.gp and one <scene>_<family>.png per

@@ -5,6 +5,7 @@
 #include <filesystem>
 #include <set>
 
+#include "tauguard/firmware/detector/families/all.hpp"
 #include "tauguard/formats/common/text.hpp"
 #include "tauguard/formats/robot/yaml_fields.hpp"
 #include "tauguard/host_sim/scene/yaml_file.hpp"
@@ -33,8 +34,16 @@ std::array<double, 3> vec3(const Field& f) {
   return {v[0], v[1], v[2]};
 }
 
-const std::set<std::string> kFamilies = {"constant",        "constant_sensor", "model_based",
-                                         "velocity",        "velocity_sensor", "time_variant"};
+// The families' names, from their descriptions (firmware/detector/families/), for messages.
+std::string family_names(const char* last_word = "or") {
+  std::string out;
+  int i = 0;
+  for (const detector::FamilyInfo& f : detector::kFamilyInfo) {
+    out += std::string(i == 0 ? "" : i + 1 == detector::kNumFamilies ? std::string(", ") + last_word + " " : ", ") + f.name;
+    ++i;
+  }
+  return out;
+}
 
 CollisionSpec collision(const Field& c) {
   CollisionSpec s;
@@ -176,10 +185,7 @@ void read_detector(const Field& d, const YAML::Node& node, const std::string& pa
     for (const auto& kv : YAML::Node(node["families"])) {
       const std::string name = kv.first.as<std::string>();
       const Field joints = f[name];
-      if (!kFamilies.count(name)) {
-        joints.fail("unknown family '" + name +
-                    "' (constant, constant_sensor, model_based, velocity, velocity_sensor, time_variant)");
-      }
+      if (detector::family_index(name.c_str()) < 0) joints.fail("unknown family '" + name + "' (" + family_names() + ")");
       std::vector<int> js;
       for (double v : number_list(joints)) {
         if (v < 1 || v != static_cast<int>(v)) joints.fail("joints are numbers >= 1, got " + format_number(v));
@@ -214,14 +220,14 @@ ReferenceResults read_reference(const Field& r, const YAML::Node& node) {
     }
     return false;
   };
-  const char* kNames = "constant, constant_sensor, model_based, velocity, velocity_sensor, time_variant or decision";
+  const std::string kNames = family_names(",") + " or decision";
   if (r.has("families")) {
     const Field fs = r["families"];
     if (!fs.is_map()) fs.fail("expected a mapping family -> its published results");
     for (const auto& kv : YAML::Node(node["families"])) {
       const std::string name = kv.first.as<std::string>();
       const Field f = fs[name];
-      if (!scored(name)) f.fail(std::string("unknown family '") + name + "' (" + kNames + ")");
+      if (!scored(name)) f.fail("unknown family '" + name + "' (" + kNames + ")");
       ReferenceFamily fam;
       const std::string key = f.one_of("detected_at_s", "delay_s");
       if (key == "delay_s") {
@@ -255,7 +261,7 @@ ReferenceResults read_reference(const Field& r, const YAML::Node& node) {
     for (const auto& kv : YAML::Node(node["false_alarms"])) {
       const std::string name = kv.first.as<std::string>();
       const Field v = fa[name];
-      if (!scored(name)) v.fail(std::string("unknown family '") + name + "' (" + kNames + ")");
+      if (!scored(name)) v.fail("unknown family '" + name + "' (" + kNames + ")");
       const double count = v.number();
       if (count < 0 || count != static_cast<int>(count)) v.fail("must be a whole number >= 0, got " + v.text());
       ref.false_alarms[name] = static_cast<int>(count);

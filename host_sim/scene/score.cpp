@@ -7,11 +7,8 @@
 namespace tauguard::sim {
 
 const char* column_name(int column) {
-  static constexpr const char* kNames[kScoredColumns] = {"constant",        "constant_sensor", "model_based",
-                                                         "velocity",        "velocity_sensor", "time_variant",
-                                                         "decision"};
   if (column < 0 || column >= kScoredColumns) throw std::out_of_range("column_name: no column " + std::to_string(column));
-  return kNames[column];
+  return column == kCombinedColumn ? "decision" : detector::family_name(static_cast<detector::Family>(column));
 }
 
 Scorer::Scorer(int dof, double sample_time_s, double grace_s, std::uint8_t enabled_mask)

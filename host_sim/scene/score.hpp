@@ -29,12 +29,14 @@
 #include <string>
 #include <vector>
 
+#include "tauguard/firmware/detector/families/all.hpp"
+
 namespace tauguard::sim {
 
-// Columns scored: the six families of firmware/detector/families.hpp, then the combined
-// decision of the detector's combination rule.
-inline constexpr int kScoredColumns = 7;
-inline constexpr int kCombinedColumn = 6;
+// Columns scored: the families (firmware/detector/families/, by their Family values), then
+// the combined decision of the detector's combination rule.
+inline constexpr int kScoredColumns = detector::kNumFamilies + 1;
+inline constexpr int kCombinedColumn = detector::kNumFamilies;
 inline constexpr int kMaxScoredJoints = 8;
 const char* column_name(int column);  // "constant", ..., "time_variant", "decision"
 

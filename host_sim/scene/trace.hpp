@@ -16,7 +16,7 @@ struct TraceSample {
   // Per joint j (up to 8): the three residuals r, r_s, tau_c; the band of every family;
   // the true external torque.
   std::array<float, 8> r{}, r_s{}, tau_c{}, tau_ext{};
-  std::array<std::array<float, 8>, 6> lower{}, upper{};
+  std::array<std::array<float, 8>, detector::kNumFamilies> lower{}, upper{};
 };
 
 class Trace {

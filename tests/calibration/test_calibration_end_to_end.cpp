@@ -112,8 +112,9 @@ TEST(CalibrationEndToEnd, CalibratedBandsCoverTrainingAndCh5RaisesNoFalseAlarm) 
     const JointFit& jf = f.joints[static_cast<std::size_t>(j)];
     for (int k = 0; k < checked.rows; k += 97) {
       const double centre = jf.gamma * checked.at(checked.h, k, j) + jf.theta * checked.at(checked.friction_lag, k, j);
-      EXPECT_NEAR(checked.at(checked.upper[2], k, j), centre + jf.alpha, 1e-9);
-      EXPECT_NEAR(checked.at(checked.lower[2], k, j), centre - jf.alpha, 1e-9);
+      const int tv = static_cast<int>(Band::kTimeVariant);
+      EXPECT_NEAR(checked.at(checked.upper[tv], k, j), centre + jf.alpha, 1e-9);
+      EXPECT_NEAR(checked.at(checked.lower[tv], k, j), centre - jf.alpha, 1e-9);
     }
   }
 

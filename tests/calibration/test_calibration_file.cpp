@@ -70,15 +70,15 @@ TEST(CalibrationFile, YamlRoundTrip) {
   c.checks = {{"training", 1, "constant", 1 / 1.1, 0, 700}, {"evaluation", 3, "time_variant", 1.25, 7, 500},
               {"evaluation", 2, "constant", INFINITY, 500, 500}};
   c.joints.resize(3);
-  c.joints[0].constant_beta = 1.0 / 3;
-  c.joints[0].constant_sensor_beta = 2.0 / 3;
-  c.joints[0].tv_lwr_variant = true;
-  c.joints[0].tv_alpha = 0.1;
-  c.joints[0].tv_gamma = -1e-5;
-  c.joints[0].tv_lwr_c = 0.5654;
-  c.joints[1].tv_lwr_variant = false;
-  c.joints[1].tv_eps_fr = 1.98;
-  c.joints[2].model_band_constant = 0.1 + 0.2;
+  c.joints[0].set_number("constant", "beta", 1.0 / 3);
+  c.joints[0].set_number("constant_sensor", "beta", 2.0 / 3);
+  c.joints[0].set_choice("time_variant", "variant", true);
+  c.joints[0].set_number("time_variant", "alpha", 0.1);
+  c.joints[0].set_number("time_variant", "gamma", -1e-5);
+  c.joints[0].set_number("time_variant", "C", 0.5654);
+  c.joints[1].set_choice("time_variant", "variant", false);
+  c.joints[1].set_number("time_variant", "eps_fr", 1.98);
+  c.joints[2].set_number("model_based", "constant", 0.1 + 0.2);
   const std::string path = temp_path("roundtrip.yaml");
   save_calibration(path, c);
   const Calibration r = load_calibration(path);
@@ -106,14 +106,14 @@ TEST(CalibrationFile, YamlRoundTrip) {
   }
   ASSERT_EQ(r.joints.size(), 3u);
   for (std::size_t j = 0; j < 3; ++j) {
-    EXPECT_EQ(r.joints[j].constant_beta, c.joints[j].constant_beta) << j;
-    EXPECT_EQ(r.joints[j].constant_sensor_beta, c.joints[j].constant_sensor_beta) << j;
-    EXPECT_EQ(r.joints[j].tv_lwr_variant, c.joints[j].tv_lwr_variant) << j;
-    EXPECT_EQ(r.joints[j].tv_alpha, c.joints[j].tv_alpha) << j;
-    EXPECT_EQ(r.joints[j].tv_gamma, c.joints[j].tv_gamma) << j;
-    EXPECT_EQ(r.joints[j].tv_eps_fr, c.joints[j].tv_eps_fr) << j;
-    EXPECT_EQ(r.joints[j].tv_lwr_c, c.joints[j].tv_lwr_c) << j;
-    EXPECT_EQ(r.joints[j].model_band_constant, c.joints[j].model_band_constant) << j;
+    EXPECT_EQ(r.joints[j].number("constant", "beta"), c.joints[j].number("constant", "beta")) << j;
+    EXPECT_EQ(r.joints[j].number("constant_sensor", "beta"), c.joints[j].number("constant_sensor", "beta")) << j;
+    EXPECT_EQ(r.joints[j].choice("time_variant", "variant"), c.joints[j].choice("time_variant", "variant")) << j;
+    EXPECT_EQ(r.joints[j].number("time_variant", "alpha"), c.joints[j].number("time_variant", "alpha")) << j;
+    EXPECT_EQ(r.joints[j].number("time_variant", "gamma"), c.joints[j].number("time_variant", "gamma")) << j;
+    EXPECT_EQ(r.joints[j].number("time_variant", "eps_fr"), c.joints[j].number("time_variant", "eps_fr")) << j;
+    EXPECT_EQ(r.joints[j].number("time_variant", "C"), c.joints[j].number("time_variant", "C")) << j;
+    EXPECT_EQ(r.joints[j].number("model_based", "constant"), c.joints[j].number("model_based", "constant")) << j;
   }
 }
 

@@ -21,12 +21,12 @@ RobotDefaults two_joints(bool lwr) {
   d.observer_gain = {20, 20};
   for (int j = 0; j < 2; ++j) {
     JointCalibration k;
-    k.constant_beta = 9.0;
-    k.tv_lwr_variant = lwr;
-    k.tv_alpha = 7.0;
-    k.tv_gamma = -0.5;
-    k.tv_eps_fr = 3.0;
-    k.tv_lwr_c = 4.0;
+    k.set_number("constant", "beta", 9.0);
+    k.set_choice("time_variant", "variant", lwr);
+    k.set_number("time_variant", "alpha", 7.0);
+    k.set_number("time_variant", "gamma", -0.5);
+    k.set_number("time_variant", "eps_fr", 3.0);
+    k.set_number("time_variant", "C", 4.0);
     d.joints.push_back(k);
   }
   return d;
@@ -106,8 +106,8 @@ TEST(CalibrationFit, BetaIsPeakResidualTimesOnePlusMargin) {
   EXPECT_DOUBLE_EQ(f.joints[0].r_peak, 4.75);
   EXPECT_DOUBLE_EQ(f.joints[0].beta, 4.75 * 1.25);
   const Calibration c = make_calibration(f, two_joints(false), kT, {20, 20}, o.margin);
-  EXPECT_DOUBLE_EQ(*c.joints[0].constant_beta, 4.75 * 1.25);
-  EXPECT_FALSE(c.joints[0].constant_sensor_beta.has_value());  // no torque sensors
+  EXPECT_DOUBLE_EQ(*c.joints[0].number("constant", "beta"), 4.75 * 1.25);
+  EXPECT_FALSE(c.joints[0].number("constant_sensor", "beta").has_value());  // no torque sensors
 }
 
 // Per-family margins (the sensitivity study widens each family until it is free of false
@@ -139,7 +139,7 @@ TEST(CalibrationFit, ModelBasedConstantCoversTheDirectEstimateWithTheMargin) {
   Series s = synthetic(3000, false, {0.1, 0.5, 0.3});
   RobotDefaults d = two_joints(false);
   const double c0 = 0.5;
-  for (auto& j : d.joints) j.model_band_constant = c0;
+  for (auto& j : d.joints) j.set_number("model_based", "constant", c0);
   FitOptions o;
   o.margin = 0.2;
   EXPECT_FALSE(fit({s}, d, o).joints[0].model_based_fitted);  // not replayed with the band
@@ -164,8 +164,8 @@ TEST(CalibrationFit, ModelBasedConstantCoversTheDirectEstimateWithTheMargin) {
   EXPECT_EQ(f.joints[1].model_band_constant, 0.0);
   // Into the calibration file, and the check with it in force: nothing outside.
   const Calibration c = make_calibration(f, d, kT, {20, 20}, o.margin);
-  ASSERT_TRUE(c.joints[0].model_band_constant.has_value());
-  EXPECT_DOUBLE_EQ(*c.joints[0].model_band_constant, f.joints[0].model_band_constant);
+  ASSERT_TRUE(c.joints[0].number("model_based", "constant").has_value());
+  EXPECT_DOUBLE_EQ(*c.joints[0].number("model_based", "constant"), f.joints[0].model_band_constant);
   for (int k = 0; k < s.rows; ++k) {
     const auto i0 = static_cast<std::size_t>(2 * k);
     s.upper[mb][i0] += f.joints[0].model_band_constant - c0;
@@ -197,10 +197,10 @@ TEST(CalibrationFit, JointThatNeverMovesKeepsItsDefaultsWithAWarning) {
   EXPECT_NEAR(still.alpha_cover, peak, 1e-12);
   // The calibration file leaves the unidentified values out, so the defaults stay in force.
   const Calibration c = make_calibration(f, two_joints(false), kT, {20, 20}, o.margin);
-  EXPECT_TRUE(c.joints[0].tv_eps_fr.has_value());
-  EXPECT_FALSE(c.joints[1].tv_eps_fr.has_value());
-  EXPECT_FALSE(c.joints[1].tv_gamma.has_value());
-  EXPECT_TRUE(c.joints[1].tv_alpha.has_value());
+  EXPECT_TRUE(c.joints[0].number("time_variant", "eps_fr").has_value());
+  EXPECT_FALSE(c.joints[1].number("time_variant", "eps_fr").has_value());
+  EXPECT_FALSE(c.joints[1].number("time_variant", "gamma").has_value());
+  EXPECT_TRUE(c.joints[1].number("time_variant", "alpha").has_value());
   EXPECT_EQ(c.notes, f.warnings);
 }
 
@@ -236,25 +236,25 @@ TEST(CalibrationFit, HeldJointKeepsItsDefaultsOnRWhenAskedAndIsFittedOnRs) {
   EXPECT_NE(f.warnings[0].find("keep the robot's defaults (constant beta 9 N m)"), std::string::npos) << f.warnings[0];
   EXPECT_NE(f.warnings[0].find("its bands on r_s are fitted"), std::string::npos) << f.warnings[0];
   const Calibration c = make_calibration(f, two_joints(false), kT, {20, 20}, o.margin);
-  EXPECT_TRUE(c.joints[0].constant_beta.has_value());
-  EXPECT_TRUE(c.joints[0].tv_alpha.has_value());
-  EXPECT_TRUE(c.joints[0].tv_eps_fr.has_value());
-  EXPECT_FALSE(c.joints[1].constant_beta.has_value());
-  EXPECT_FALSE(c.joints[1].tv_alpha.has_value());
-  EXPECT_FALSE(c.joints[1].tv_gamma.has_value());
-  EXPECT_FALSE(c.joints[1].tv_eps_fr.has_value());
-  EXPECT_FALSE(c.joints[1].tv_lwr_variant.has_value());
-  ASSERT_TRUE(c.joints[1].constant_sensor_beta.has_value());
+  EXPECT_TRUE(c.joints[0].number("constant", "beta").has_value());
+  EXPECT_TRUE(c.joints[0].number("time_variant", "alpha").has_value());
+  EXPECT_TRUE(c.joints[0].number("time_variant", "eps_fr").has_value());
+  EXPECT_FALSE(c.joints[1].number("constant", "beta").has_value());
+  EXPECT_FALSE(c.joints[1].number("time_variant", "alpha").has_value());
+  EXPECT_FALSE(c.joints[1].number("time_variant", "gamma").has_value());
+  EXPECT_FALSE(c.joints[1].number("time_variant", "eps_fr").has_value());
+  EXPECT_FALSE(c.joints[1].choice("time_variant", "variant").has_value());
+  ASSERT_TRUE(c.joints[1].number("constant_sensor", "beta").has_value());
   double peak = 0;
   for (int k = 0; k < 3000; ++k) peak = std::max(peak, std::fabs(0.04 * std::cos(7.0 * k * kT)));
-  EXPECT_DOUBLE_EQ(*c.joints[1].constant_sensor_beta, 1.1 * peak);
+  EXPECT_DOUBLE_EQ(*c.joints[1].number("constant_sensor", "beta"), 1.1 * peak);
   EXPECT_EQ(c.notes, f.warnings);
   // The default (HeldJoints::kFit) fits the same joint's bands on r.
   o.held_joints = HeldJoints::kFit;
   const FitResult fitted = fit({s}, two_joints(false), o);
   EXPECT_FALSE(fitted.joints[1].held);
   EXPECT_TRUE(fits_band(fitted.joints[1], Band::kConstant));
-  EXPECT_TRUE(make_calibration(fitted, two_joints(false), kT, {20, 20}, o.margin).joints[1].constant_beta.has_value());
+  EXPECT_TRUE(make_calibration(fitted, two_joints(false), kT, {20, 20}, o.margin).joints[1].number("constant", "beta").has_value());
 }
 
 TEST(CalibrationFit, TwoLogsFitAsOne) {
@@ -280,19 +280,20 @@ TEST(CalibrationFit, BandCheckCountsCyclesOutside) {
   Series s;
   s.resize(5, 1);
   const double r[5] = {0, 0.5, 1.5, -2.5, 1.0};
+  const int cst = static_cast<int>(Band::kConstant), tv = static_cast<int>(Band::kTimeVariant);
   for (int k = 0; k < 5; ++k) {
     s.r[static_cast<std::size_t>(k)] = r[k];
-    s.lower[0][static_cast<std::size_t>(k)] = -1;  // constant: +-1
-    s.upper[0][static_cast<std::size_t>(k)] = 1;
-    s.lower[2][static_cast<std::size_t>(k)] = 0;   // time-variant: [0, 2], centre 1
-    s.upper[2][static_cast<std::size_t>(k)] = 2;
+    s.lower[cst][static_cast<std::size_t>(k)] = -1;  // constant: +-1
+    s.upper[cst][static_cast<std::size_t>(k)] = 1;
+    s.lower[tv][static_cast<std::size_t>(k)] = 0;   // time-variant: [0, 2], centre 1
+    s.upper[tv][static_cast<std::size_t>(k)] = 2;
   }
   const auto c = check_bands(s);
-  EXPECT_EQ(c[0][0].outside, 2);  // 1.5 and -2.5; 1.0 is on the edge, inside
-  EXPECT_DOUBLE_EQ(c[0][0].peak_ratio, 2.5);
-  EXPECT_EQ(c[0][2].outside, 1);  // -2.5
-  EXPECT_DOUBLE_EQ(c[0][2].peak_ratio, 3.5);
-  EXPECT_EQ(c[0][1].cycles, 0);   // no sensor residual
+  EXPECT_EQ(c[0][cst].outside, 2);  // 1.5 and -2.5; 1.0 is on the edge, inside
+  EXPECT_DOUBLE_EQ(c[0][cst].peak_ratio, 2.5);
+  EXPECT_EQ(c[0][tv].outside, 1);  // -2.5
+  EXPECT_DOUBLE_EQ(c[0][tv].peak_ratio, 3.5);
+  EXPECT_EQ(c[0][static_cast<int>(Band::kConstantSensor)].cycles, 0);   // no sensor residual
 }
 
 }  // namespace

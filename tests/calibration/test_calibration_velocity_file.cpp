@@ -88,35 +88,34 @@ TEST(CalibrationVelocityFile, RoundTripWithTheNewKeys) {
   c.margin = 0.1;
   c.velocity_bins = VelocityBins{0.06, 129};
   c.joints.resize(7);
-  VelocityCalibration v;
-  v.gamma = 1.0 / 3;
+  FamilyCalibration::Table v;
   for (int b = 0; b < 129; ++b) {
     v.model_error.push_back(std::sin(b) / 7);
     v.lower.push_back(-1 - b / 1000.0 - 1e-17 * b);
     v.upper.push_back(1 + std::sqrt(b) / 3);
   }
-  c.joints[1].velocity = v;
-  v.gamma.reset();  // a table without its gamma: the defaults' gamma stays
-  c.joints[1].velocity_sensor = v;
-  c.joints[5].velocity = VelocityCalibration{-0.0592, {}, {}, {}};
+  c.joints[1].set_number("velocity", "gamma", 1.0 / 3);
+  c.joints[1].set_table("velocity", v);
+  c.joints[1].set_table("velocity_sensor", v);  // a table without its gamma: the defaults' gamma stays
+  c.joints[5].set_number("velocity", "gamma", -0.0592);
   const std::string path = temp_path("round_trip.yaml");
   save_calibration(path, c);
   const Calibration back = load_calibration(path);
   ASSERT_TRUE(back.velocity_bins.has_value());
   EXPECT_EQ(back.velocity_bins->width, 0.06);
   EXPECT_EQ(back.velocity_bins->count, 129);
-  ASSERT_TRUE(back.joints[1].velocity.has_value());
-  EXPECT_EQ(back.joints[1].velocity->gamma, 1.0 / 3);
-  EXPECT_EQ(back.joints[1].velocity->model_error, c.joints[1].velocity->model_error);
-  EXPECT_EQ(back.joints[1].velocity->lower, c.joints[1].velocity->lower);
-  EXPECT_EQ(back.joints[1].velocity->upper, c.joints[1].velocity->upper);
-  ASSERT_TRUE(back.joints[1].velocity_sensor.has_value());
-  EXPECT_FALSE(back.joints[1].velocity_sensor->gamma.has_value());
-  EXPECT_EQ(back.joints[1].velocity_sensor->upper, c.joints[1].velocity_sensor->upper);
-  ASSERT_TRUE(back.joints[5].velocity.has_value());
-  EXPECT_EQ(*back.joints[5].velocity->gamma, -0.0592);
-  EXPECT_TRUE(back.joints[5].velocity->model_error.empty());
-  EXPECT_FALSE(back.joints[0].velocity.has_value());
+  ASSERT_NE(back.joints[1].table("velocity"), nullptr);
+  EXPECT_EQ(back.joints[1].number("velocity", "gamma"), 1.0 / 3);
+  EXPECT_EQ(back.joints[1].table("velocity")->model_error, c.joints[1].table("velocity")->model_error);
+  EXPECT_EQ(back.joints[1].table("velocity")->lower, c.joints[1].table("velocity")->lower);
+  EXPECT_EQ(back.joints[1].table("velocity")->upper, c.joints[1].table("velocity")->upper);
+  ASSERT_NE(back.joints[1].table("velocity_sensor"), nullptr);
+  EXPECT_FALSE(back.joints[1].number("velocity_sensor", "gamma").has_value());
+  EXPECT_EQ(back.joints[1].table("velocity_sensor")->upper, c.joints[1].table("velocity_sensor")->upper);
+  ASSERT_TRUE(back.joints[5].has("velocity"));
+  EXPECT_EQ(*back.joints[5].number("velocity", "gamma"), -0.0592);
+  EXPECT_EQ(back.joints[5].table("velocity"), nullptr);
+  EXPECT_FALSE(back.joints[0].has("velocity"));
   EXPECT_EQ(calibration_yaml(back), calibration_yaml(c));  // and the text is stable
 }
 
@@ -126,8 +125,8 @@ TEST(CalibrationVelocityFile, AFileWithoutTheNewKeysLoadsAndLeavesTheVelocityFam
   const Calibration c = load_calibration(TAUGUARD_CAL_OLD_FIXTURE);
   EXPECT_FALSE(c.velocity_bins.has_value());
   for (const JointCalibration& j : c.joints) {
-    EXPECT_FALSE(j.velocity.has_value());
-    EXPECT_FALSE(j.velocity_sensor.has_value());
+    EXPECT_FALSE(j.has("velocity"));
+    EXPECT_FALSE(j.has("velocity_sensor"));
   }
   auto p = std::make_unique<det::Parameters<6>>(det::defaults::kPuma560Defaults);
   apply_calibration(c, "puma560", *p);

@@ -74,8 +74,8 @@ Series synthetic(int rows, const Truth& truth) {
 
 JointCalibration defaults() {
   JointCalibration d;
-  d.velocity = VelocityCalibration{0.5, {}, {}, {}};
-  d.velocity_sensor = VelocityCalibration{0.7, {}, {}, {}};
+  d.set_number("velocity", "gamma", 0.5);
+  d.set_number("velocity_sensor", "gamma", 0.7);
   return d;
 }
 
@@ -307,12 +307,12 @@ TEST(VelocityFit, TheCalibrationCarriesTablesGammaAndLayout) {
   ASSERT_TRUE(c.velocity_bins.has_value());
   EXPECT_EQ(c.velocity_bins->count, kBins);
   EXPECT_EQ(c.velocity_bins->width, kWidth);
-  ASSERT_TRUE(c.joints[0].velocity.has_value());
-  ASSERT_TRUE(c.joints[0].velocity_sensor.has_value());
-  EXPECT_EQ(*c.joints[0].velocity->gamma, f.joints[0].velocity.motor.gamma);
-  EXPECT_EQ(c.joints[0].velocity->model_error, f.joints[0].velocity.motor.model_error);
-  EXPECT_EQ(c.joints[0].velocity_sensor->upper, f.joints[0].velocity.sensor.upper);
-  EXPECT_EQ(c.joints[0].velocity->model_error.size(), static_cast<std::size_t>(kBins));
+  ASSERT_NE(c.joints[0].table("velocity"), nullptr);
+  ASSERT_NE(c.joints[0].table("velocity_sensor"), nullptr);
+  EXPECT_EQ(*c.joints[0].number("velocity", "gamma"), f.joints[0].velocity.motor.gamma);
+  EXPECT_EQ(c.joints[0].table("velocity")->model_error, f.joints[0].velocity.motor.model_error);
+  EXPECT_EQ(c.joints[0].table("velocity_sensor")->upper, f.joints[0].velocity.sensor.upper);
+  EXPECT_EQ(c.joints[0].table("velocity")->model_error.size(), static_cast<std::size_t>(kBins));
 }
 
 }  // namespace

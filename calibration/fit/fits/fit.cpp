@@ -20,7 +20,9 @@ FitResult fit(const std::vector<Series>& training, const RobotDefaults& d, const
   for (int j : o.joints) {
     if (j < 0 || j >= d.dof) throw std::invalid_argument("joint " + std::to_string(j + 1) + " outside 1.." + std::to_string(d.dof));
   }
-  const bool any_lwr = std::any_of(d.joints.begin(), d.joints.end(), [](const JointCalibration& k) { return k.tv_lwr_variant.value_or(false); });
+  const bool any_lwr = std::any_of(d.joints.begin(), d.joints.end(), [](const JointCalibration& k) {
+    return k.choice(detector::families::TimeVariant::kName, "variant").value_or(false);
+  });
   const bool lwr = o.variant == TvVariant::kLwr || (o.variant == TvVariant::kAuto && any_lwr);
   FitResult r;
   r.velocity_bins = {training.front().velocity_bin_width, training.front().velocity_bins};
@@ -48,7 +50,8 @@ FitResult fit(const std::vector<Series>& training, const RobotDefaults& d, const
         r.warnings.push_back("joint " + std::to_string(j + 1) + ": held in the training logs (moves only " +
                              warning_number(jf.motion_rad) + " rad < " + warning_number(o.min_motion_rad) +
                              "): its bands on r (constant, time-variant, velocity-based) are not fitted and keep the "
-                             "robot's defaults (constant beta " + warning_number(dj.constant_beta.value_or(0)) +
+                             "robot's defaults (constant beta " +
+                             warning_number(dj.number(detector::families::Constant::kName, "beta").value_or(0)) +
                              " N m); a held joint's r shows none of the link friction it holds once pushed or moved" +
                              (jf.has_sensor ? "; its bands on r_s are fitted" : ""));
       } else {
@@ -65,7 +68,8 @@ FitResult fit(const std::vector<Series>& training, const RobotDefaults& d, const
         if (!wanted(Band::kVelocitySensor)) jf.velocity.sensor.fitted = false;
       }
       if (wanted(Band::kModelBased)) {
-        fit_model_based(training, d.joints[static_cast<std::size_t>(j)].model_band_constant.value_or(0.0),
+        fit_model_based(training,
+                        d.joints[static_cast<std::size_t>(j)].number(detector::families::ModelBased::kName, "constant").value_or(0.0),
                         o.margin_for("model_based"), jf);
       }
     }
@@ -85,28 +89,25 @@ Calibration make_calibration(const FitResult& fit, const RobotDefaults& d, doubl
   for (const JointFit& f : fit.joints) {
     JointCalibration k;
     if (f.fitted) {
-      if (fits_band(f, Band::kConstantSensor)) k.constant_sensor_beta = f.beta_s;
-      if (fits_band(f, Band::kConstant)) k.constant_beta = f.beta;  // not on a held joint (its defaults stay)
+      namespace fam = detector::families;
+      if (fits_band(f, Band::kConstant)) k.set_number(fam::Constant::kName, "beta", f.beta);  // not on a held joint
+      if (fits_band(f, Band::kConstantSensor)) k.set_number(fam::ConstantSensor::kName, "beta", f.beta_s);
       if (fits_band(f, Band::kTimeVariant)) {
-        k.tv_lwr_variant = f.lwr;
-        k.tv_alpha = f.alpha;
+        k.set_choice(fam::TimeVariant::kName, "variant", f.lwr);
+        k.set_number(fam::TimeVariant::kName, "alpha", f.alpha);
         // Unidentified parameters are left out: the robot's default stays in force.
-        if (f.gamma_fitted) k.tv_gamma = f.gamma;
-        if (f.theta_fitted) (f.lwr ? k.tv_lwr_c : k.tv_eps_fr) = f.theta;
+        if (f.gamma_fitted) k.set_number(fam::TimeVariant::kName, "gamma", f.gamma);
+        if (f.theta_fitted) k.set_number(fam::TimeVariant::kName, f.lwr ? "C" : "eps_fr", f.theta);
       }
-      const auto velocity = [&](const VelocityFamilyFit& v, std::optional<VelocityCalibration>& out) {
+      if (f.model_based_fitted) k.set_number(fam::ModelBased::kName, "constant", f.model_band_constant);
+      const auto velocity = [&](const VelocityFamilyFit& v, const char* family) {
         if (!v.fitted) return;
-        VelocityCalibration vc;
-        if (v.gamma_fitted) vc.gamma = v.gamma;
-        vc.model_error = v.model_error;
-        vc.lower = v.lower;
-        vc.upper = v.upper;
-        out = vc;
+        if (v.gamma_fitted) k.set_number(family, "gamma", v.gamma);
+        k.set_table(family, {v.model_error, v.lower, v.upper});
         c.velocity_bins = fit.velocity_bins;
       };
-      velocity(f.velocity.motor, k.velocity);
-      velocity(f.velocity.sensor, k.velocity_sensor);
-      if (f.model_based_fitted) k.model_band_constant = f.model_band_constant;
+      velocity(f.velocity.motor, fam::Velocity::kName);
+      velocity(f.velocity.sensor, fam::VelocitySensor::kName);
     }
     c.joints.push_back(k);
   }

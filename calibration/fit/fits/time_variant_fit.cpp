@@ -28,8 +28,9 @@ void fit_time_variant(const std::vector<Series>& training, const JointCalibratio
   out.samples = n;
   const std::string name = "joint " + std::to_string(j + 1);
   const char* theta_name = out.lwr ? "C (eq. 5.39)" : "eps_fr (eq. 5.33)";
-  const double gamma_default = defaults.tv_gamma.value_or(0);
-  const double theta_default = out.lwr ? defaults.tv_lwr_c.value_or(0) : defaults.tv_eps_fr.value_or(0);
+  const char* family = detector::families::TimeVariant::kName;
+  const double gamma_default = defaults.number(family, "gamma").value_or(0);
+  const double theta_default = defaults.number(family, out.lwr ? "C" : "eps_fr").value_or(0);
 
   // Identifiability: the friction regressor needs motion (at rest it is a constant or zero,
   // indistinguishable from alpha); gamma needs h to vary.

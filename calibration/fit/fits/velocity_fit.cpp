@@ -122,8 +122,8 @@ VelocityJointFit fit_velocity(const std::vector<Series>& training, int j, const 
   Layout L;
   L.groups = out.bins_filled;
   L.gamma = h_max - h_min >= min_h_range;
-  const double gamma_default = defaults.velocity ? defaults.velocity->gamma.value_or(0) : 0;
-  const double gamma_s_default = defaults.velocity_sensor ? defaults.velocity_sensor->gamma.value_or(0) : 0;
+  const double gamma_default = defaults.number(detector::families::Velocity::kName, "gamma").value_or(0);
+  const double gamma_s_default = defaults.number(detector::families::VelocitySensor::kName, "gamma").value_or(0);
   if (!L.gamma) {
     warnings.push_back(name + ": h spans only " + warning_number(h_max - h_min) + " N m (< " + warning_number(min_h_range) +
                        "): the velocity-based gamma cannot be identified from these logs; it keeps its default " +

@@ -32,25 +32,6 @@ std::vector<double> gains_from_text(const std::string& text, int dof, const std:
   return g;
 }
 
-// The detector's family behind each band the calibration judges.
-det::Family family_of(Band b) {
-  switch (b) {
-    case Band::kConstant:
-      return det::Family::kConstant;
-    case Band::kConstantSensor:
-      return det::Family::kConstantSensor;
-    case Band::kTimeVariant:
-      return det::Family::kTimeVariant;
-    case Band::kVelocity:
-      return det::Family::kVelocity;
-    case Band::kVelocitySensor:
-      return det::Family::kVelocitySensor;
-    case Band::kModelBased:
-      return det::Family::kModelBased;
-  }
-  return det::Family::kConstant;
-}
-
 // The detector's lookup (Detector::velocity_bin, detector.hpp): the nearest bin of qd,
 // clamped to the table, in the same arithmetic on the same constants. A test checks that
 // the detector's velocity band equals the one rebuilt from these bins.
@@ -147,10 +128,9 @@ Series replay_typed(const Log& log, const det::Parameters<Model::kDof>& defaults
       s.sign_lag[i] = k == 0 ? sign_lag[j].start(sign) : sign_lag[j].step(config->lag_input[j], sign, st);
       s.bin[i] = velocity_bin(*config, out.qd[j]);
       if (s.has_r_s) s.sensor_motor_gap[i] = (log.tau_s[i] - out.tau_fr_link[j]) - (log.tau_m[i] - out.tau_fr[j]);
-      for (int b = 0; b < kNumBands; ++b) {
-        const int f = static_cast<int>(family_of(static_cast<Band>(b)));
-        s.lower[b][i] = out.lower[f][j];
-        s.upper[b][i] = out.upper[f][j];
+      for (int f = 0; f < kNumBands; ++f) {
+        s.lower[f][i] = out.lower[f][j];
+        s.upper[f][i] = out.upper[f][j];
       }
     }
   }
@@ -159,34 +139,28 @@ Series replay_typed(const Log& log, const det::Parameters<Model::kDof>& defaults
 
 }  // namespace
 
-bool band_uses_sensor(Band b) { return b == Band::kConstantSensor || b == Band::kVelocitySensor; }
-
 const std::vector<double>& Series::residual(Band b) const {
-  if (b == Band::kModelBased) return tau_c;
-  return band_uses_sensor(b) ? r_s : r;
+  switch (det::family_residual(b)) {
+    case det::Residual::kDirect:
+      return tau_c;
+    case det::Residual::kSensor:
+      return r_s;
+    case det::Residual::kMotor:
+      break;
+  }
+  return r;
 }
 
 bool Series::has_band(Band b) const {
-  if (b == Band::kModelBased) return has_model_band;
-  return !band_uses_sensor(b) || has_r_s;
-}
-
-const char* band_name(Band b) {
-  switch (b) {
-    case Band::kConstant:
-      return "constant";
-    case Band::kConstantSensor:
-      return "constant_sensor";
-    case Band::kTimeVariant:
-      return "time_variant";
-    case Band::kVelocity:
-      return "velocity";
-    case Band::kVelocitySensor:
-      return "velocity_sensor";
-    case Band::kModelBased:
-      return "model_based";
+  switch (det::family_residual(b)) {
+    case det::Residual::kDirect:
+      return has_model_band;
+    case det::Residual::kSensor:
+      return has_r_s;
+    case det::Residual::kMotor:
+      break;
   }
-  return "?";
+  return true;
 }
 
 void Series::resize(int n_rows, int n_dof) {
@@ -211,17 +185,20 @@ RobotDefaults robot_defaults(const std::string& robot) {
     d.has_torque_sensors = p.has_torque_sensors;
     for (int j = 0; j < N; ++j) {
       d.observer_gain.push_back(p.observer_gain[j]);
+      // Every family's numbers and choices (a table is not a default worth reporting).
       JointCalibration k;
-      k.constant_beta = p.constant_beta[j];
-      k.constant_sensor_beta = p.constant_sensor_beta[j];
-      k.tv_lwr_variant = p.tv_lwr_variant[j];
-      k.tv_alpha = p.tv_alpha[j];
-      k.tv_gamma = p.tv_gamma[j];
-      k.tv_eps_fr = p.tv_eps_fr[j];
-      k.tv_lwr_c = p.tv_lwr_c[j];
-      k.velocity = VelocityCalibration{p.velocity_gamma[j], {}, {}, {}};
-      k.velocity_sensor = VelocityCalibration{p.velocity_sensor_gamma[j], {}, {}, {}};
-      k.model_band_constant = p.model_band_constant[j];
+      det::for_each_family([&]<class F>() {
+        const auto members = F::parameters(p);
+        det::for_each_parameter_index<F>([&](auto index) {
+          constexpr std::size_t i = decltype(index)::value;
+          constexpr det::ParamInfo info = F::kParams[i];
+          if constexpr (info.kind == det::ParamKind::kChoice) {
+            k.set_choice(F::kName, info.name, std::get<i>(members)[j]);
+          } else if constexpr (info.kind != det::ParamKind::kTable) {
+            k.set_number(F::kName, info.name, std::get<i>(members)[j]);
+          }
+        });
+      });
       d.joints.push_back(k);
     }
     return d;

@@ -7,20 +7,30 @@
 // also the model-based family's direct estimate tau_c (eq. 3.16) and its band B_c (eq. 3.36).
 #pragma once
 
+#include <array>
 #include <string>
 #include <vector>
 
+#include "tauguard/firmware/detector/families/all.hpp"
 #include "tauguard/formats/calibration/calibration.hpp"
 #include "tauguard/formats/log/log_reader.hpp"
 
 namespace tauguard::calibration {
 
-// The bands the calibration fits and judges.
-enum class Band { kConstant = 0, kConstantSensor, kTimeVariant, kVelocity, kVelocitySensor, kModelBased };
-inline constexpr int kNumBands = 6;
-// constant, constant_sensor, time_variant, velocity, velocity_sensor, model_based
-const char* band_name(Band b);
-bool band_uses_sensor(Band b);  // watches r_s (constant_sensor, velocity_sensor)
+// The bands the calibration fits and judges: the detector's families (their descriptions,
+// firmware/detector/families/, say what each watches), indexed by Family, and listed in the
+// families' order (kBandOrder: the fit tables and the calibration file's checks).
+using Band = detector::Family;
+inline constexpr int kNumBands = detector::kNumFamilies;
+inline constexpr auto kBandOrder = [] {
+  std::array<Band, kNumBands> order{};
+  int i = 0;
+  for (const detector::FamilyInfo& f : detector::kFamilyInfo) order[static_cast<std::size_t>(i++)] = f.id;
+  return order;
+}();
+inline const char* band_name(Band b) { return detector::family_name(b); }
+// Watches r_s (constant_sensor, velocity_sensor).
+inline bool band_uses_sensor(Band b) { return detector::family_residual(b) == detector::Residual::kSensor; }
 
 // Per cycle and joint, row-major [k * dof + j].
 struct Series {
