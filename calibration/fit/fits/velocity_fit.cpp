@@ -9,26 +9,24 @@
 
 #include "tauguard/calibration/fit/fits/streaming_lsq.hpp"
 #include "tauguard/calibration/fit/fits/warning_text.hpp"
+#include "tauguard/firmware/detector/lag.hpp"
 
 namespace tauguard::calibration {
 namespace {
 
-// The detector's lag (detector/lag.hpp) on a scalar: y[0] = 0, then
-// y[k] = phi y[k-1] + w (x[k] + x[k-1]). Linear in x, so the lag of a table's value is the
-// sum of the table's entries times the lags of the bins' indicators.
+// The detector's own lag (firmware/detector/lag.hpp) in double, on a scalar: started on the
+// first sample (y = 0), then stepped with the detector's weight w. Linear in x, so the lag of
+// a table's value is the sum of the table's entries times the lags of the bins' indicators.
 struct ScalarLag {
-  double y = 0, x_prev = 0;
-  bool primed = false;
-  double step(double phi, double w, double x) {
-    if (!primed) {
-      primed = true;
-      x_prev = x;
-      y = 0;
-      return y;
+  detector::Lag<detector::DoubleArith> lag;
+  bool started = false;
+  double step(double w, double x) {
+    if (!started) {
+      started = true;
+      return lag.start(x);
     }
-    y = phi * y + w * (x + x_prev);
-    x_prev = x;
-    return y;
+    fx::Status ignore{};  // doubles do not saturate
+    return lag.step(w, x, ignore);
   }
 };
 
@@ -138,11 +136,11 @@ VelocityJointFit fit_velocity(const std::vector<Series>& training, int j, const 
   StreamingLeastSquares sensor(std::max(L.unknowns_sensor, 1));
   std::vector<double> x(static_cast<std::size_t>(L.unknowns_motor), 0.0), lam(static_cast<std::size_t>(L.groups), 0.0);
   for (const Series& s : training) {
-    const double phi = s.lag_phi[static_cast<std::size_t>(j)], w = s.lag_input[static_cast<std::size_t>(j)];
+    const double w = s.lag_input[static_cast<std::size_t>(j)];
     std::vector<ScalarLag> lags(static_cast<std::size_t>(L.groups));
     for (int k = 0; k < s.rows; ++k) {
       const int g = group[static_cast<std::size_t>(s.bin[static_cast<std::size_t>(k * s.dof + j)])];
-      for (int c = 0; c < L.groups; ++c) lam[static_cast<std::size_t>(c)] = lags[static_cast<std::size_t>(c)].step(phi, w, c == g ? 1.0 : 0.0);
+      for (int c = 0; c < L.groups; ++c) lam[static_cast<std::size_t>(c)] = lags[static_cast<std::size_t>(c)].step(w, c == g ? 1.0 : 0.0);
       const double h = s.at(s.h, k, j);
       // (4.45): r = gamma h + sum tau_fme Lambda.
       std::fill(x.begin(), x.end(), 0.0);
@@ -195,11 +193,11 @@ VelocityJointFit fit_velocity(const std::vector<Series>& training, int j, const 
     double sq = 0;
     long n = 0;
     for (const Series& s : training) {
-      const double phi = s.lag_phi[static_cast<std::size_t>(j)], w = s.lag_input[static_cast<std::size_t>(j)];
+      const double w = s.lag_input[static_cast<std::size_t>(j)];
       ScalarLag lag;  // the lag of tau(bin), as the detector steps it
       for (int k = 0; k < s.rows; ++k) {
         const int g = group[static_cast<std::size_t>(s.bin[static_cast<std::size_t>(k * s.dof + j)])];
-        const double shifted = lag.step(phi, w, tau[static_cast<std::size_t>(g)]);
+        const double shifted = lag.step(w, tau[static_cast<std::size_t>(g)]);
         const double e = on_sensor ? s.at(s.r_s, k, j) - f.gamma * s.at(s.h, k, j) + shifted
                                    : s.at(s.r, k, j) - f.gamma * s.at(s.h, k, j) - shifted;
         lo[static_cast<std::size_t>(g)] = std::min(lo[static_cast<std::size_t>(g)], e);
