@@ -1,10 +1,14 @@
 # apps/: the programs, one folder each. Every executable lands in <build>/bin/; a program's
 # option parsing and command body live beside its main() (in a small library where tests
 # drive them without a process).
+# The command line every program parses through (CLI11, common/command_line.hpp).
+add_library(tauguard_command_line STATIC common/command_line.cpp)
+target_link_libraries(tauguard_command_line PUBLIC tauguard_include_root CLI11::CLI11)
+
 function(tauguard_program name)
   add_executable(${name} ${ARGN})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
-  target_link_libraries(${name} PRIVATE tauguard_include_root)
+  target_link_libraries(${name} PRIVATE tauguard_include_root tauguard_command_line)
 endfunction()
 
 # codegen: the model generator and the filter designer.
@@ -32,7 +36,7 @@ tauguard_program(tauguard-band tauguard-band/tauguard_band.cpp)
 target_link_libraries(tauguard-band PRIVATE tauguard_app_band)
 
 add_library(tauguard_app_em STATIC tauguard-em/em_options.cpp tauguard-em/em_command.cpp)
-target_link_libraries(tauguard_app_em PUBLIC tauguard_cal_metric)
+target_link_libraries(tauguard_app_em PUBLIC tauguard_cal_metric tauguard_command_line)
 tauguard_program(tauguard-em tauguard-em/tauguard_em.cpp)
 target_link_libraries(tauguard-em PRIVATE tauguard_app_em)
 

@@ -1,5 +1,7 @@
 #include "tauguard/apps/tauguard-em/em_options.hpp"
 
+#include "tauguard/apps/common/command_line.hpp"
+
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -100,46 +102,37 @@ TimeWeightInterval parse_time_weight(const std::string& option, const std::strin
 
 EmOptions parse_em_options(const std::vector<std::string>& args) {
   EmOptions o;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) throw UsageError(a + " needs a value");
-      return args[++i];
-    };
-    if (a == "--help" || a == "-h") {
+  apps::CommandLine cli("tauguard-em");
+  CLI::App& app = cli.app();
+  app.add_option("--robot", o.robot_path);
+  app.add_option("--urdf-overrides", o.urdf_overrides);
+  app.add_option("--trajectory", o.trajectory_path);
+  app.add_option("--model-band", o.band_path);
+  app.add_option_function<std::string>("--joint-weights", [&](const std::string& v) { o.joint_weights = parse_weights("--joint-weights", v); });
+  app.add_option_function<std::string>("--joints", [&](const std::string& v) { o.joints = parse_joint_list("--joints", v); });
+  app.add_option_function<std::string>("--held-joints", [&](const std::string& v) { o.held_joints = parse_joint_list("--held-joints", v); });
+  app.add_option_function<std::vector<std::string>>("--time-weight", [&](const std::vector<std::string>& texts) {
+       for (const std::string& text : texts) {
+         try {
+           o.time_weight.add(parse_time_weight("--time-weight", text));
+         } catch (const std::invalid_argument& e) {  // an overlap with an earlier interval
+           throw UsageError("--time-weight " + text + ": " + e.what());
+         }
+         o.time_weight_texts.push_back(text);
+       }
+     })->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  app.add_option_function<std::string>("--step", [&](const std::string& text) {
+    o.step = parse_number("--step", text, text);
+    if (o.step <= 0) throw UsageError("--step: the step must be > 0 s, got '" + text + "'");
+  });
+  app.add_flag("--per-joint", o.per_joint);
+  try {
+    if (!cli.parse(args)) {
       o.help = true;
       return o;
-    } else if (a == "--robot") {
-      o.robot_path = value();
-    } else if (a == "--urdf-overrides") {
-      o.urdf_overrides = value();
-    } else if (a == "--trajectory") {
-      o.trajectory_path = value();
-    } else if (a == "--model-band") {
-      o.band_path = value();
-    } else if (a == "--joint-weights") {
-      o.joint_weights = parse_weights(a, value());
-    } else if (a == "--joints") {
-      o.joints = parse_joint_list(a, value());
-    } else if (a == "--held-joints") {
-      o.held_joints = parse_joint_list(a, value());
-    } else if (a == "--time-weight") {
-      const std::string text = value();
-      try {
-        o.time_weight.add(parse_time_weight(a, text));
-      } catch (const std::invalid_argument& e) {  // an overlap with an earlier interval
-        throw UsageError(a + " " + text + ": " + e.what());
-      }
-      o.time_weight_texts.push_back(text);
-    } else if (a == "--step") {
-      const std::string text = value();
-      o.step = parse_number(a, text, text);
-      if (o.step <= 0) throw UsageError("--step: the step must be > 0 s, got '" + text + "'");
-    } else if (a == "--per-joint") {
-      o.per_joint = true;
-    } else {
-      throw UsageError("unknown option '" + a + "'");
     }
+  } catch (const apps::UsageError& e) {
+    throw UsageError(e.what());
   }
   if (o.robot_path.empty()) throw UsageError("--robot is required");
   if (o.trajectory_path.empty()) throw UsageError("--trajectory is required");

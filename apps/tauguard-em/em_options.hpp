@@ -13,7 +13,7 @@
 namespace tauguard::calibration {
 
 // A bad command line or bad input: exit status 2, the message names the option or file and
-// the value.
+// the value. (The command line itself goes through apps/common/command_line.hpp.)
 class UsageError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;

@@ -28,6 +28,12 @@ if(NOT yaml-cpp_FOUND)
   tauguard_missing("yaml-cpp 0.7" "libyaml-cpp-dev")
 endif()
 
+# CLI11: every program's command line (apps/common/command_line.hpp); header-only.
+find_package(CLI11 2.1 QUIET CONFIG)
+if(NOT CLI11_FOUND OR NOT TARGET CLI11::CLI11)
+  tauguard_missing("CLI11 2.1" "libcli11-dev")
+endif()
+
 pkg_check_modules(URDFDOM QUIET IMPORTED_TARGET urdfdom)
 if(NOT URDFDOM_FOUND)
   tauguard_missing("urdfdom" "liburdfdom-dev")
