@@ -6,7 +6,7 @@
 # robots/lwr4_model_band.yaml. Writes build/results/band-ch3/: one band file per trajectory,
 # one over all three (lwr4_model_band.yaml, what a user would regenerate with), and the
 # table (band_ch3.md). Changes nothing under robots/ or firmware/generated/.
-# docs/calibration.md, "The model-based band", explains the columns.
+# docs/calibration-band.md, explains the columns.
 #
 # TAUGUARD_BUILD_DIR=DIR uses an already configured build directory instead of the release
 # preset's build/release. BAND_NOISE overrides the noise options (default below).

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Reproduces the thesis's Chapter 4 comparison (Table 4.3) in simulation (issue 6;
-# docs/calibration.md, "Results: ch4-lwr"):
+# docs/results/calibration.md, "Results: ch4-lwr"):
 #   1. collision-free random quintic motion of the ch4-lwr robot (host_sim/scenes/
 #      ch4-lwr-free.yaml, the ch4-lwr trajectory without its collisions) and of the same
 #      robot on other set points (ch4-lwr-free-eval.yaml), each logged with tauguard-sim --log;

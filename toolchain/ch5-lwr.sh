@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # The thesis's Section 5.5 experiment done as the thesis did it, on the simulated KUKA LWR IV+
-# (docs/host-sim.md, "ch5-lwr (the main job)"); the main job's work after the build:
+# (docs/results/host-sim.md, "ch5-lwr (the main job)"); the main job's work after the build:
 #   1. simulate: three collision-free runs of the Table 5.8 motion on the ch5-lwr robot
 #      (host_sim/scenes/ch5-lwr-free.yaml: the same model error, other sensor noise), logged;
 #   2. calibrate: tauguard-calibrate fits the constant (eq. 5.32) and time-variant (eq. 5.39)

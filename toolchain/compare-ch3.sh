@@ -6,7 +6,7 @@
 # scenes (host_sim/scenes/ch3-lwr-*.yaml) and takes the mean detection delay of the
 # model-based thresholds from their events CSV; prints one table with the thesis's numbers
 # beside ours and the rankings, and writes it to build/results/ch3-lwr/ch3_comparison.md.
-# docs/calibration.md, "The trajectory estimation metric", explains the columns.
+# docs/calibration-metric.md, explains the columns.
 #
 # TAUGUARD_BUILD_DIR=DIR uses an already configured build directory instead of the release
 # preset's build/release (for a second build tree beside it).

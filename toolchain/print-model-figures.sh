@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Prints the figures of docs/figures.md: generator wall time per robot, operation counts of
+# Prints the figures of docs/results/figures.md: generator wall time per robot, operation counts of
 # every generated function, and host time per call of the generated LWR functions beside
 # orocos KDL (Google Benchmark), and for the fixed-point functions their proven bounds beside the
 # largest errors measured over 10^6 states. A benchmark, not a test: timings vary with the machine.

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The sensitivity study of issue 6 end to end (docs/sensitivity.md):
+# The sensitivity study of issue 6 end to end (docs/results/sensitivity.md):
 #   1. training: the collision-free runs of host_sim/scenes/sensitivity-lwr-train.yaml
 #      (seed 101), each logged (tauguard-sim CAMPAIGN --log DIR);
 #   2. validation: the collision-free runs of sensitivity-lwr-validate.yaml (seed 102: other
@@ -22,7 +22,7 @@
 #   MARGINS        the ladder, increasing (default "0.1 0.25 0.5 1 2")
 #   SIM_ARGS       tauguard-sim options for the evaluation (default --double: the detector's
 #                  double twin, the arithmetic tauguard-calibrate replays when it chooses
-#                  the margins; SIM_ARGS= evaluates the fixed-point build, docs/sensitivity.md
+#                  the margins; SIM_ARGS= evaluates the fixed-point build, docs/results/sensitivity.md
 #                  says what changes)
 #   DETECTOR_MODEL if set, the generated model the detector runs in all three campaigns
 #                  (tauguard-sim --detector-model; e.g. lwr4_identified: docs/identification.md)
@@ -72,7 +72,7 @@ validation=("$out"/validate-logs/*.csv)
 echo
 echo "==== 3. the calibration: fit on the training logs, each family's margin chosen on the validation logs"
 # --held-joints defaults: the motion holds joints 5-7 still, and r there has no noise floor in
-# this plant, so their bands on r keep the robot's defaults (docs/sensitivity.md).
+# this plant, so their bands on r keep the robot's defaults (docs/results/sensitivity.md).
 "$cal" --train "${logs[@]}" --eval "${validation[@]}" --choose-margins "${margins// /,}" --held-joints defaults \
   --out "$out/sensitivity-calibration.yaml" >"$out/sensitivity-calibration.txt" 2>"$out/sensitivity-calibration.warnings"
 sed -n '/^Margins chosen/,/chosen:/p' "$out/sensitivity-calibration.txt"

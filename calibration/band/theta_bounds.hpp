@@ -1,6 +1,6 @@
 // B_Theta (eq. 3.27) for the band file: relative (eq. 3.40, B_theta[p] = r |theta_hat[p]|)
 // or absolute per base parameter from identification confidence intervals, read from a
-// small YAML file (docs/calibration.md, "The model-based band"):
+// small YAML file (docs/calibration-band.md):
 //
 //   format: tauguard-theta-bounds-1
 //   robot: lwr4                  # must equal the robot description's name

@@ -1,7 +1,8 @@
 // The joint bus: delivers one joint sample per control cycle into the detector's Input
 // (firmware/detector/io.hpp), together with the fault code of the bus's own checks (CRC,
-// sequence, timeout, ...) for Input::hal_fault. A backend (hal/can/can_joint_bus.hpp, the
-// FRI shim) satisfies the concept; the cycle loop takes it as a template parameter.
+// sequence, timeout, ...) for Input::hal_fault. A backend (hal/can/can_joint_bus.hpp)
+// satisfies the concept, which a static_assert beside it checks; no cycle loop takes it as
+// a template parameter yet (issue 30: the safety cycle).
 //
 // read() fills every field of `in` that the bus measures (sequence, q, tau_m, tau_s) and
 // in.hal_fault, and returns the same fault code. A non-zero code means the bus could not

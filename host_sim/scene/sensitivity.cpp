@@ -187,7 +187,7 @@ std::string sensitivity_markdown(const ReportHeader& h, const SensitivityResult&
   s << "T" << pct << ": the smallest peak joint torque T such that the family detects at least " << pct
     << " % of the collisions with peak joint torque >= T, over at least " << o.min_tail_count
     << " collisions; it counts only at zero false alarms "
-    << (r.free_runs_given ? "in the collision-free runs" : "") << " (docs/sensitivity.md).\n\n";
+    << (r.free_runs_given ? "in the collision-free runs" : "") << " (docs/results/sensitivity.md).\n\n";
   const FamilySensitivity* constant = find_family(r, "constant");
   const FamilySensitivity* constant_s = find_family(r, "constant_sensor");
   const auto ratio = [](const FamilySensitivity& f, const FamilySensitivity* base) -> std::string {

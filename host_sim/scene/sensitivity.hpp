@@ -3,7 +3,7 @@
 // campaign draws says little by itself: the same force gives 0.1 or 20 N m depending on the
 // link, the direction and the pose).
 //
-// Definitions (docs/sensitivity.md):
+// Definitions (docs/results/sensitivity.md):
 // - Bins: collisions with lo <= peak joint torque < hi, for consecutive bin edges, plus an
 //   open bin below the first edge and one at or above the last when they hold collisions.
 //   Per bin: collisions, detected, the detection rate and the median delay of the detected.

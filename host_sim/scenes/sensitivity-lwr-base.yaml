@@ -1,4 +1,4 @@
-# The robot of the sensitivity study (issue 6, docs/sensitivity.md): the KUKA LWR IV+ as in
+# The robot of the sensitivity study (issue 6, docs/results/sensitivity.md): the KUKA LWR IV+ as in
 # ch4-lwr (5 % model error, the link-side Coulomb friction of Table 2.3 that the motor-torque
 # observer does not model, torque sensors with bias, noise and hysteresis, the assumed rotor
 # inertia, 1 kHz, the Table 5.6 PD), watched by every threshold family that is fitted to
@@ -9,10 +9,10 @@
 # fit no band on r of a held joint (docs/calibration.md, "Held joints"): there the constant
 # band on r keeps the defaults' 2.5 N m, and the other two have no default band (zero: every
 # cycle would cross). (Changed on 2026-12-20 after the first evaluation, which fitted r
-# bands of 0.2-33 mN m on the held joints: docs/sensitivity.md gives both.)
+# bands of 0.2-33 mN m on the held joints: docs/results/sensitivity.md gives both.)
 # The model-based family is left out: its band comes from
 # B_Q and B_Theta on trajectories (tauguard-band), not from these logs, and without the
-# fitted friction it raises false alarms at every rest (docs/host-sim.md, "ch3-lwr").
+# fitted friction it raises false alarms at every rest (docs/results/host-sim.md, "ch3-lwr").
 # Campaigns replace the trajectory (random quintics), the collisions and the duration.
 # One RK4 sub-step per 1 ms period (ch4-lwr uses 2): 1.7 times faster, and on a 60-collision
 # probe of sensitivity-lwr.yaml every family's detections and delays were the same as with 2;

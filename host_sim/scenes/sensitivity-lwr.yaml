@@ -1,4 +1,4 @@
-# The sensitivity campaign of issue 6 (docs/sensitivity.md; toolchain/sensitivity-lwr.sh runs
+# The sensitivity campaign of issue 6 (docs/results/sensitivity.md; toolchain/sensitivity-lwr.sh runs
 # it end to end): the evaluation runs. 20 runs of 90 s random quintic motion of joints 1-4,
 # each with 15 collisions (ramps and half-sine impulses of 0.1-0.5 s at the centre of mass
 # of a random link 2-7, in a random direction), plus 40 collision-free runs of 90 s (one

@@ -1,7 +1,7 @@
 // Host time per Detector::step() for the LWR, fixed point and its double twin: with every
 // family enabled, and with every family but the model-based one (whose generated band is
 // most of the cost). A benchmark, not a test: build/release/tests/bench_detector
-// (docs/figures.md records its output with the machine and date).
+// (docs/results/figures.md records its output with the machine and date).
 #include <benchmark/benchmark.h>
 
 #include <cmath>

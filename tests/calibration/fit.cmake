@@ -104,7 +104,7 @@ if(TARGET tauguard_sim_scene)
   target_link_libraries(test_calibration_velocity_end_to_end PRIVATE tauguard_cal_fit tauguard_sim_scene)
 endif()
 
-# --choose-margins and --family-margin (the sensitivity study, docs/sensitivity.md): bad use
+# --choose-margins and --family-margin (the sensitivity study, docs/results/sensitivity.md): bad use
 # is refused with exit status 2 and the option named.
 add_test(NAME calibrate_choose_margins_needs_eval
          COMMAND ${CMAKE_COMMAND} -DSTATUS=2 "-DTEXT=--choose-margins needs --eval logs"

@@ -20,3 +20,12 @@ if(TARGET tauguard-fri-shim)
                    $<TARGET_FILE:tauguard-gen> "ginac|urdf")
   set_tests_properties(links_check_sees_the_cas_in_the_generator PROPERTIES WILL_FAIL TRUE)
 endif()
+
+# Every docs page, section and repository path the project names exists; and the check
+# finds a missing page, a missing section and a missing path in a fixture made of them.
+add_test(NAME docs_references_resolve
+         COMMAND ${TAUGUARD_DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_docs.py ${PROJECT_SOURCE_DIR})
+add_test(NAME docs_check_finds_broken_references
+         COMMAND ${TAUGUARD_DEBIAN_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_docs.py ${CMAKE_CURRENT_SOURCE_DIR}/fixture_docs)
+set_tests_properties(docs_check_finds_broken_references PROPERTIES
+                     PASS_REGULAR_EXPRESSION "docs/missing.md does not exist.*\n.*has no section \"No such section\".*\n.*firmware/no_such_file.hpp does not exist")

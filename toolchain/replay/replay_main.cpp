@@ -1,7 +1,7 @@
 // The replay image: the LWR's fixed-point detector (the same firmware/detector sources and
 // generated model as host_sim's) stepped over a recorded input stream that it reads from the
 // host by semihosting, writing every cycle's Output and the timer ticks of that step back.
-// Run by toolchain/mcu/run-replay.sh:
+// Run by toolchain/mcu/run-qemu.sh (and replay-compare.sh, which checks it bit-exact):
 //   qemu-system-arm -M <board> -kernel tauguard-replay.elf
 //     -semihosting-config enable=on,target=native,arg=replay,arg=IN.tgin,arg=OUT.tgout
 // Exit codes (QEMU's own, through SYS_EXIT_EXTENDED): 0 done, 2 bad command line, 3 a file

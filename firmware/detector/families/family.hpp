@@ -17,7 +17,7 @@
 // outputs friction_lag(j), sign_lag(j), fme_lag(j), sfe_lag(j), the velocity bin bin(j) and
 // the model-based band model_band(j). Adding a family is its file here, one
 // line in all.hpp, a member in Parameters and Config, its fit, its tests and its docs
-// (docs/detector.md, "Adding a family").
+// (docs/detector.md, "One file per family").
 #pragma once
 
 #include <cstdint>
