@@ -24,6 +24,10 @@ bool CommandLine::parse(const std::vector<std::string>& args) {
   // option itself): named as such, before CLI11 reads the line.
   for (std::size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
+    if (a.size() > 3 && a.rfind("--", 0) == 0 && a.back() == '=') {  // --out= with nothing after it
+      const CLI::Option* o = app_.get_option_no_throw(a.substr(0, a.size() - 1));
+      if (o != nullptr && o->get_expected_min() > 0) throw UsageError(a.substr(0, a.size() - 1) + " needs a value");
+    }
     if (a.size() < 2 || a[0] != '-' || a.find('=') != std::string::npos) continue;
     const CLI::Option* o = app_.get_option_no_throw(a);
     if (o == nullptr || o->get_expected_min() == 0) continue;
@@ -50,6 +54,10 @@ bool CommandLine::parse(int argc, const char* const* argv) {
   std::vector<std::string> args;
   for (int i = 1; i < argc; ++i) args.emplace_back(argv[i]);
   return parse(args);
+}
+
+CLI::Option* repeatable(CLI::Option* option) {
+  return option->allow_extra_args(false)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
 }
 
 int usage_error(const std::string& program, const std::string& what) {

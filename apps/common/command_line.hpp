@@ -43,6 +43,11 @@ class CommandLine {
   bool help_ = false;
 };
 
+// A repeatable option (a vector or a callback over one): one value after each occurrence,
+// the values of all occurrences kept in their order (--trajectory a --trajectory b). CLI11
+// would otherwise let one occurrence take every following argument that is not an option.
+CLI::Option* repeatable(CLI::Option* option);
+
 // "<program>: <what>\nRun '<program> --help' for usage.\n" on stderr; returns 2.
 int usage_error(const std::string& program, const std::string& what);
 

@@ -1,5 +1,7 @@
 #include "tauguard/apps/tauguard-band/band_options.hpp"
 
+#include "tauguard/apps/common/command_line.hpp"
+
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -73,64 +75,55 @@ std::vector<double> non_negative_list(const std::string& option, const std::stri
   }
 }
 
+// --seed N: a non-negative integer.
+std::uint64_t seed(const std::string& v) {
+  char* end = nullptr;
+  errno = 0;
+  const unsigned long long s = std::strtoull(v.c_str(), &end, 10);
+  if (v.empty() || v[0] == '-' || end != v.c_str() + v.size() || errno == ERANGE) {
+    throw UsageError("--seed: '" + v + "' is not a non-negative integer");
+  }
+  return s;
+}
+
+// An option whose value is >= 0, into `to`.
+template <class T>
+CLI::Option* add_non_negative(CLI::App& app, const std::string& option, T& to) {
+  return app.add_option_function<std::string>(option, [&to, option](const std::string& v) { to = non_negative(option, v); });
+}
+
 }  // namespace
 
 BandOptions parse_band_options(const std::vector<std::string>& args) {
   BandOptions o;
-  bool theta_relative_given = false;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    if (a == "--help" || a == "-h") {
+  apps::CommandLine cli("tauguard-band");
+  CLI::App& app = cli.app();
+  app.add_option("--robot", o.robot_path);
+  app.add_option("--urdf-overrides", o.urdf_overrides);
+  apps::repeatable(app.add_option("--trajectory", o.trajectories));
+  app.add_option("--filter", o.filter);
+  add_non_negative(app, "--encoder-counts", o.encoder_counts);
+  add_non_negative(app, "--noise-sigma", o.noise_sigma);
+  app.add_option_function<std::string>("--seed", [&](const std::string& v) { o.seed = seed(v); });
+  add_non_negative(app, "--skip", o.skip_s);
+  const CLI::Option* theta_relative = add_non_negative(app, "--theta-relative", o.theta_relative);
+  app.add_option("--theta-bounds", o.theta_bounds_path);
+  add_non_negative(app, "--friction-uncertainty", o.friction_uncertainty);
+  add_non_negative(app, "--friction-deadband", o.friction_deadband);
+  app.add_option_function<std::string>("--tau-l-error", [&](const std::string& v) { o.tau_l_error = non_negative_list("--tau-l-error", v); });
+  app.add_option_function<std::string>("--b-d", [&](const std::string& v) { o.b_d = non_negative_list("--b-d", v); });
+  app.add_option("--out", o.out_path);
+  try {
+    if (!cli.parse(args)) {
       o.help = true;
       return o;
     }
-    if (a.rfind("--", 0) != 0) throw UsageError("unexpected argument '" + a + "'");
-    if (i + 1 >= args.size()) throw UsageError(a + ": needs a value");
-    const std::string& v = args[++i];
-    if (a == "--robot") {
-      o.robot_path = v;
-    } else if (a == "--urdf-overrides") {
-      o.urdf_overrides = v;
-    } else if (a == "--trajectory") {
-      o.trajectories.push_back(v);
-    } else if (a == "--filter") {
-      o.filter = v;
-    } else if (a == "--encoder-counts") {
-      o.encoder_counts = non_negative(a, v);
-    } else if (a == "--noise-sigma") {
-      o.noise_sigma = non_negative(a, v);
-    } else if (a == "--seed") {
-      char* end = nullptr;
-      errno = 0;
-      const unsigned long long s = std::strtoull(v.c_str(), &end, 10);
-      if (v.empty() || v[0] == '-' || end != v.c_str() + v.size() || errno == ERANGE) {
-        throw UsageError("--seed: '" + v + "' is not a non-negative integer");
-      }
-      o.seed = s;
-    } else if (a == "--skip") {
-      o.skip_s = non_negative(a, v);
-    } else if (a == "--theta-relative") {
-      o.theta_relative = non_negative(a, v);
-      theta_relative_given = true;
-    } else if (a == "--theta-bounds") {
-      o.theta_bounds_path = v;
-    } else if (a == "--friction-uncertainty") {
-      o.friction_uncertainty = non_negative(a, v);
-    } else if (a == "--friction-deadband") {
-      o.friction_deadband = non_negative(a, v);
-    } else if (a == "--tau-l-error") {
-      o.tau_l_error = non_negative_list(a, v);
-    } else if (a == "--b-d") {
-      o.b_d = non_negative_list(a, v);
-    } else if (a == "--out") {
-      o.out_path = v;
-    } else {
-      throw UsageError("unknown option '" + a + "'");
-    }
+  } catch (const apps::UsageError& e) {
+    throw UsageError(e.what());
   }
   if (o.robot_path.empty()) throw UsageError("--robot: required");
   if (o.trajectories.empty()) throw UsageError("--trajectory: at least one is required");
-  if (theta_relative_given && !o.theta_bounds_path.empty()) {
+  if (theta_relative->count() > 0 && !o.theta_bounds_path.empty()) {
     throw UsageError("--theta-relative and --theta-bounds: give one of them (B_Theta is relative or absolute)");
   }
   return o;

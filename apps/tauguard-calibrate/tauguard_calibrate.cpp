@@ -7,10 +7,12 @@
 #include <exception>
 #include <fstream>
 #include <map>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "tauguard/apps/common/command_line.hpp"
 #include "tauguard/formats/calibration/calibration.hpp"
 #include "tauguard/formats/calibration/emit_header.hpp"
 #include "tauguard/formats/calibration/sha256.hpp"
@@ -22,6 +24,7 @@
 namespace {
 
 using namespace tauguard::calibration;
+using tauguard::apps::UsageError;
 
 constexpr const char* kUsage = R"(Usage: tauguard-calibrate --train LOG.csv [LOG.csv ...] [--eval LOG.csv ...] --out CAL.yaml [options]
        tauguard-calibrate --calibration CAL.yaml --emit-header FILE.hpp
@@ -93,10 +96,6 @@ Options:
 Exit status: 0 done, 1 a run-time failure, 2 a bad command line, log or calibration file.
 )";
 
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
-
 bool is_family(const std::string& name) { return tauguard::detector::family_index(name.c_str()) >= 0; }
 
 std::vector<int> joint_list(const std::string& text) {
@@ -137,6 +136,23 @@ std::vector<double> number_list(const std::string& text, const char* option) {
   return out;
 }
 
+// One of `choices` by name, else the option's message listing them: "--tv-variant must be
+// auto, eps_fr or lwr, got 'x'".
+template <class T>
+T choice(const std::string& option, const std::string& value, const std::vector<std::pair<std::string, T>>& choices) {
+  std::string names;
+  for (std::size_t k = 0; k < choices.size(); ++k) {
+    if (choices[k].first == value) return choices[k].second;
+    names += (k == 0 ? "" : k + 1 == choices.size() ? " or " : ", ") + choices[k].first;
+  }
+  throw UsageError(option + " must be " + names + ", got '" + value + "'");
+}
+
+// A number option, into `to`.
+template <class T>
+void add_number(CLI::App& app, const std::string& option, T& to) {
+  app.add_option_function<std::string>(option, [&to, option](const std::string& v) { to = static_cast<T>(number(v, option.c_str())); });
+}
 
 void write_text(const std::string& path, const std::string& text) {
   std::ofstream f(path);
@@ -155,97 +171,106 @@ struct Args {
   std::vector<double> choose_margins;  // --choose-margins: the ladder, increasing
 };
 
-Args parse(int argc, char** argv) {
-  Args a;
-  std::vector<std::string>* list = nullptr;  // --train / --eval take every following non-option
-  for (int i = 1; i < argc; ++i) {
-    const std::string s = argv[i];
-    const auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw UsageError(s + " needs a value");
-      return argv[++i];
-    };
-    if (s.empty() || s[0] != '-') {
-      if (list == nullptr) throw UsageError("unexpected argument '" + s + "' (logs follow --train or --eval)");
-      list->push_back(s);
-      continue;
+// --families LIST: every item a family's name.
+std::set<std::string> family_set(const std::string& text) {
+  std::set<std::string> families;
+  std::istringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) {
+    if (!is_family(item)) {
+      throw UsageError("--families: unknown family '" + item + "' in '" + text +
+                       "' (constant, constant_sensor, time_variant, velocity, velocity_sensor, model_based)");
     }
-    list = nullptr;
-    if (s == "--train") list = &a.train;
-    else if (s == "--eval") list = &a.eval;
-    else if (s == "--out") a.out = value();
-    else if (s == "--emit-header") a.header = value();
-    else if (s == "--calibration") a.calibration = value();
-    else if (s == "--robot") a.robot = value();
-    else if (s == "--joints") a.fit.joints = joint_list(value());
-    else if (s == "--families") {
-      const std::string v = value();
-      std::istringstream in(v);
-      std::string item;
-      while (std::getline(in, item, ',')) {
-        if (!is_family(item)) {
-          throw UsageError("--families: unknown family '" + item + "' in '" + v +
-                           "' (constant, constant_sensor, time_variant, velocity, velocity_sensor, model_based)");
-        }
-        a.fit.families.insert(item);
-      }
-      if (a.fit.families.empty()) throw UsageError("--families needs at least one family");
-    }
-    else if (s == "--margin") {
-      a.fit.margin = number(value(), "--margin");
-      if (!(a.fit.margin >= 0)) throw UsageError("--margin must be >= 0");
-    } else if (s == "--family-margin") {
-      const std::string v = value();
-      const std::size_t eq = v.find('=');
-      const std::string family = v.substr(0, eq);
-      if (eq == std::string::npos || !is_family(family)) {
-        throw UsageError("--family-margin expects FAMILY=F with FAMILY constant, constant_sensor, time_variant, velocity, "
-                         "velocity_sensor or model_based, got '" + v + "'");
-      }
-      const double m = number(v.substr(eq + 1), "--family-margin");
-      if (!(m >= 0)) throw UsageError("--family-margin " + family + " must be >= 0, got '" + v.substr(eq + 1) + "'");
-      a.fit.family_margin[family] = m;
-    } else if (s == "--choose-margins") {
-      a.choose_margins = number_list(value(), "--choose-margins");
-      for (std::size_t k = 0; k < a.choose_margins.size(); ++k) {
-        if (!(a.choose_margins[k] >= 0) || (k > 0 && !(a.choose_margins[k] > a.choose_margins[k - 1]))) {
-          throw UsageError("--choose-margins must be increasing margins >= 0");
-        }
-      }
-      if (a.choose_margins.empty()) throw UsageError("--choose-margins needs at least one margin");
-    } else if (s == "--held-joints") {
-      const std::string v = value();
-      if (v == "fit") a.fit.held_joints = HeldJoints::kFit;
-      else if (v == "defaults") a.fit.held_joints = HeldJoints::kDefaultsOnR;
-      else throw UsageError("--held-joints must be fit or defaults, got '" + v + "'");
-    } else if (s == "--tv-variant") {
-      const std::string v = value();
-      if (v == "auto") a.fit.variant = TvVariant::kAuto;
-      else if (v == "eps_fr") a.fit.variant = TvVariant::kEpsFr;
-      else if (v == "lwr") a.fit.variant = TvVariant::kLwr;
-      else throw UsageError("--tv-variant must be auto, eps_fr or lwr, got '" + v + "'");
-    } else if (s == "--min-motion") a.fit.min_motion_rad = number(value(), "--min-motion");
-    else if (s == "--min-h-range") a.fit.min_h_range_Nm = number(value(), "--min-h-range");
-    else if (s == "--min-bin-samples") {
-      const double n = number(value(), "--min-bin-samples");
-      if (!(n >= 1) || n != static_cast<double>(static_cast<int>(n))) throw UsageError("--min-bin-samples must be a whole number >= 1");
-      a.fit.velocity.min_bin_samples = static_cast<int>(n);
-    } else if (s == "--velocity-problem") {
-      const std::string v = value();
-      if (v == "auto") a.fit.velocity.problem = VelocityProblem::kAuto;
-      else if (v == "combined") a.fit.velocity.problem = VelocityProblem::kCombined;
-      else if (v == "separate") a.fit.velocity.problem = VelocityProblem::kSeparate;
-      else throw UsageError("--velocity-problem must be auto, combined or separate, got '" + v + "'");
-    } else if (s == "--period-tolerance") a.read.period_tolerance = number(value(), "--period-tolerance");
-    else if (s == "--min-rows") a.read.min_rows = static_cast<int>(number(value(), "--min-rows"));
-    else if (s == "--velocity-filter") a.replay.velocity_filter = value();
-    else if (s == "--observer-gain") a.replay.observer_gain = number_list(value(), "--observer-gain");
-    else if (s == "--quiet") a.quiet = true;
-    else if (s == "--model-based") a.replay.model_based = true;
-    else throw UsageError("unknown option '" + s + "'");
+    families.insert(item);
   }
+  if (families.empty()) throw UsageError("--families needs at least one family");
+  return families;
+}
+
+// --family-margin FAM=F, into margins.
+void add_family_margin(const std::string& text, std::map<std::string, double>& margins) {
+  const std::size_t eq = text.find('=');
+  const std::string family = text.substr(0, eq);
+  if (eq == std::string::npos || !is_family(family)) {
+    throw UsageError("--family-margin expects FAMILY=F with FAMILY constant, constant_sensor, time_variant, velocity, "
+                     "velocity_sensor or model_based, got '" + text + "'");
+  }
+  const double m = number(text.substr(eq + 1), "--family-margin");
+  if (!(m >= 0)) throw UsageError("--family-margin " + family + " must be >= 0, got '" + text.substr(eq + 1) + "'");
+  margins[family] = m;
+}
+
+// --choose-margins LIST: increasing margins >= 0.
+std::vector<double> margin_ladder(const std::string& text) {
+  const std::vector<double> ladder = number_list(text, "--choose-margins");
+  for (std::size_t k = 0; k < ladder.size(); ++k) {
+    if (!(ladder[k] >= 0) || (k > 0 && !(ladder[k] > ladder[k - 1]))) {
+      throw UsageError("--choose-margins must be increasing margins >= 0");
+    }
+  }
+  if (ladder.empty()) throw UsageError("--choose-margins needs at least one margin");
+  return ladder;
+}
+
+// The files to read and write, and what to fit.
+void add_file_and_fit_options(CLI::App& app, Args& a) {
+  // Every log after --train or --eval, until the next option; given again, the lists grow.
+  app.add_option("--train", a.train)->expected(1, -1)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  app.add_option("--eval", a.eval)->expected(1, -1)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+  app.add_option("--out", a.out);
+  app.add_option("--emit-header", a.header);
+  app.add_option("--calibration", a.calibration);
+  app.add_option("--robot", a.robot);
+  app.add_option_function<std::string>("--joints", [&](const std::string& v) { a.fit.joints = joint_list(v); });
+  app.add_option_function<std::string>("--families", [&](const std::string& v) { a.fit.families = family_set(v); });
+  app.add_option_function<std::string>("--margin", [&](const std::string& v) {
+    a.fit.margin = number(v, "--margin");
+    if (!(a.fit.margin >= 0)) throw UsageError("--margin must be >= 0");
+  });
+  tauguard::apps::repeatable(app.add_option_function<std::vector<std::string>>(
+      "--family-margin", [&](const std::vector<std::string>& texts) {
+        for (const std::string& text : texts) add_family_margin(text, a.fit.family_margin);
+      }));
+  app.add_option_function<std::string>("--choose-margins", [&](const std::string& v) { a.choose_margins = margin_ladder(v); });
+  app.add_flag("--model-based", a.replay.model_based);
+  app.add_flag("--quiet", a.quiet);
+}
+
+// The fits' and the replay's settings.
+void add_tuning_options(CLI::App& app, Args& a) {
+  app.add_option_function<std::string>("--tv-variant", [&](const std::string& v) {
+    a.fit.variant = choice<TvVariant>("--tv-variant", v, {{"auto", TvVariant::kAuto}, {"eps_fr", TvVariant::kEpsFr}, {"lwr", TvVariant::kLwr}});
+  });
+  add_number(app, "--min-motion", a.fit.min_motion_rad);
+  app.add_option_function<std::string>("--held-joints", [&](const std::string& v) {
+    a.fit.held_joints = choice<HeldJoints>("--held-joints", v, {{"fit", HeldJoints::kFit}, {"defaults", HeldJoints::kDefaultsOnR}});
+  });
+  add_number(app, "--min-h-range", a.fit.min_h_range_Nm);
+  app.add_option_function<std::string>("--min-bin-samples", [&](const std::string& v) {
+    const double n = number(v, "--min-bin-samples");
+    if (!(n >= 1) || n != static_cast<double>(static_cast<int>(n))) {
+      throw UsageError("--min-bin-samples must be a whole number >= 1");
+    }
+    a.fit.velocity.min_bin_samples = static_cast<int>(n);
+  });
+  app.add_option_function<std::string>("--velocity-problem", [&](const std::string& v) {
+    a.fit.velocity.problem = choice<VelocityProblem>(
+        "--velocity-problem", v,
+        {{"auto", VelocityProblem::kAuto}, {"combined", VelocityProblem::kCombined}, {"separate", VelocityProblem::kSeparate}});
+  });
+  add_number(app, "--period-tolerance", a.read.period_tolerance);
+  add_number(app, "--min-rows", a.read.min_rows);
+  app.add_option("--velocity-filter", a.replay.velocity_filter);
+  app.add_option_function<std::string>("--observer-gain", [&](const std::string& v) {
+    a.replay.observer_gain = number_list(v, "--observer-gain");
+  });
+}
+
+// The combinations the options must make.
+void check_combinations(const Args& a) {
   if (!a.calibration.empty()) {
     if (a.header.empty() || !a.train.empty()) throw UsageError("--calibration goes with --emit-header alone");
-    return a;
+    return;
   }
   if (a.train.empty()) throw UsageError("no training logs (--train)");
   if (a.out.empty()) throw UsageError("no calibration file to write (--out)");
@@ -258,7 +283,16 @@ Args parse(int argc, char** argv) {
   if (!a.choose_margins.empty() && !a.fit.family_margin.empty()) {
     throw UsageError("--choose-margins and --family-margin: choose the margins or give them, not both");
   }
-  return a;
+}
+
+// Fills a; false after --help. Throws UsageError for a bad command line.
+bool parse(int argc, char** argv, Args& a) {
+  tauguard::apps::CommandLine cli("tauguard-calibrate");
+  add_file_and_fit_options(cli.app(), a);
+  add_tuning_options(cli.app(), a);
+  if (!cli.parse(argc, argv)) return false;
+  check_combinations(a);
+  return true;
 }
 
 std::vector<Log> read_logs(const std::vector<std::string>& files, LogReadOptions& options) {
@@ -408,18 +442,14 @@ int run(const Args& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  for (int i = 1; i < argc; ++i) {
-    if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h") {
+  Args args;
+  try {
+    if (!parse(argc, argv, args)) {
       std::fputs(kUsage, stdout);
       return 0;
     }
-  }
-  Args args;
-  try {
-    args = parse(argc, argv);
-  } catch (const std::exception& e) {  // UsageError, or std::stod's invalid_argument
-    std::fprintf(stderr, "tauguard-calibrate: %s\nRun 'tauguard-calibrate --help' for usage.\n", e.what());
-    return 2;
+  } catch (const UsageError& e) {
+    return tauguard::apps::usage_error("tauguard-calibrate", e.what());
   }
   try {
     return run(args);

@@ -111,7 +111,7 @@ EmOptions parse_em_options(const std::vector<std::string>& args) {
   app.add_option_function<std::string>("--joint-weights", [&](const std::string& v) { o.joint_weights = parse_weights("--joint-weights", v); });
   app.add_option_function<std::string>("--joints", [&](const std::string& v) { o.joints = parse_joint_list("--joints", v); });
   app.add_option_function<std::string>("--held-joints", [&](const std::string& v) { o.held_joints = parse_joint_list("--held-joints", v); });
-  app.add_option_function<std::vector<std::string>>("--time-weight", [&](const std::vector<std::string>& texts) {
+  apps::repeatable(app.add_option_function<std::vector<std::string>>("--time-weight", [&](const std::vector<std::string>& texts) {
        for (const std::string& text : texts) {
          try {
            o.time_weight.add(parse_time_weight("--time-weight", text));
@@ -120,7 +120,7 @@ EmOptions parse_em_options(const std::vector<std::string>& args) {
          }
          o.time_weight_texts.push_back(text);
        }
-     })->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+     }));
   app.add_option_function<std::string>("--step", [&](const std::string& text) {
     o.step = parse_number("--step", text, text);
     if (o.step <= 0) throw UsageError("--step: the step must be > 0 s, got '" + text + "'");

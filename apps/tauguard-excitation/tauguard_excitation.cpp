@@ -6,7 +6,9 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
+#include "tauguard/apps/common/command_line.hpp"
 #include "tauguard/identification/excitation/fourier_excitation.hpp"
 #include "tauguard/identification/excitation/quintic_excitation.hpp"
 
@@ -51,9 +53,7 @@ Options:
 Exit status: 0 done, 1 a run-time failure, 2 a bad command line.
 )";
 
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+using tauguard::apps::UsageError;
 
 double number(const std::string& opt, const std::string& s) {
   double v = 0;
@@ -62,100 +62,121 @@ double number(const std::string& opt, const std::string& s) {
   return v;
 }
 
+// --joints LIST: 1-based joint numbers, 0-based in the search.
+std::vector<int> joint_list(const std::string& text) {
+  std::vector<int> joints;
+  std::istringstream in(text);
+  std::string item;
+  while (std::getline(in, item, ',')) joints.push_back(static_cast<int>(number("--joints", item)) - 1);
+  return joints;
+}
+
+// An integer option whose value must be at least `min` ("--periods: must be at least 1").
+void add_count(CLI::App& app, const std::string& option, int& to, int min) {
+  app.add_option_function<std::string>(option, [&to, option, min](const std::string& v) {
+    to = static_cast<int>(number(option, v));
+    if (to < min) throw UsageError(option + ": must be at least " + std::to_string(min));
+  });
+}
+
+// The command line as given.
+struct ExcitationOptions {
+  std::string robot_name, out, kind = "quintic";
+  QuinticSearch quintic;  // its joints, margin and speed fraction are the Fourier search's too
+  FourierSearch fourier;
+};
+
+// The random quintics' options, and those both kinds share.
+void add_quintic_options(CLI::App& app, QuinticSearch& s) {
+  app.add_option_function<std::string>("--joints", [&](const std::string& v) { s.joints = joint_list(v); });
+  app.add_option_function<std::string>("--margin-deg", [&](const std::string& v) {
+    s.margin_rad = number("--margin-deg", v) * 3.14159265358979323846 / 180.0;
+  });
+  app.add_option_function<std::string>("--speed-fraction", [&](const std::string& v) { s.speed_fraction = number("--speed-fraction", v); });
+  app.add_option_function<std::string>("--duration-s", [&](const std::string& v) { s.duration_s = number("--duration-s", v); });
+  add_count(app, "--candidates", s.candidates, 1);
+  app.add_option_function<std::string>("--first-seed", [&](const std::string& v) {
+    s.first_seed = static_cast<std::uint64_t>(number("--first-seed", v));
+  });
+}
+
+// The Fourier series' options.
+void add_fourier_options(CLI::App& app, FourierSearch& fs) {
+  app.add_option_function<std::string>("--harmonics", [&](const std::string& v) {
+    fs.harmonics = static_cast<int>(number("--harmonics", v));
+    if (fs.harmonics < 2 || fs.harmonics > 50) throw UsageError("--harmonics: must be in 2..50");
+  });
+  app.add_option_function<std::string>("--base-frequency-hz", [&](const std::string& v) {
+    fs.base_frequency_hz = number("--base-frequency-hz", v);
+    if (!(fs.base_frequency_hz > 0)) throw UsageError("--base-frequency-hz: must be positive");
+  });
+  add_count(app, "--periods", fs.periods, 1);
+  add_count(app, "--evaluations", fs.max_evaluations, 1);
+  app.add_option_function<std::string>("--seed", [&](const std::string& v) { fs.seed = static_cast<std::uint64_t>(number("--seed", v)); });
+}
+
+// Fills o; false after --help. Throws UsageError for a bad command line.
+bool parse_command_line(int argc, char** argv, ExcitationOptions& o) {
+  tauguard::apps::CommandLine cli("tauguard-excitation");
+  CLI::App& app = cli.app();
+  app.add_option("--robot", o.robot_name);
+  app.add_option("--out", o.out);
+  app.add_option_function<std::string>("--kind", [&](const std::string& v) {
+    if (v != "quintic" && v != "fourier") throw UsageError("--kind must be quintic or fourier, got '" + v + "'");
+    o.kind = v;
+  });
+  add_quintic_options(app, o.quintic);
+  add_fourier_options(app, o.fourier);
+  if (!cli.parse(argc, argv)) return false;
+  if (o.robot_name.empty() || o.out.empty()) throw UsageError("--robot and --out are required");
+  o.fourier.joints = o.quintic.joints;
+  o.fourier.margin_rad = o.quintic.margin_rad;
+  o.fourier.speed_fraction = o.quintic.speed_fraction;
+  return true;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  QuinticSearch s;
-  FourierSearch fs;
-  std::string robot_name, out, kind = "quintic";
+  ExcitationOptions o;
   try {
-    for (int i = 1; i < argc; ++i) {
-      const std::string a = argv[i];
-      const auto value = [&]() -> std::string {
-        if (i + 1 >= argc) throw UsageError(a + ": missing value");
-        return argv[++i];
-      };
-      if (a == "--help") {
-        std::fputs(kUsage, stdout);
-        return 0;
-      } else if (a == "--robot") {
-        robot_name = value();
-      } else if (a == "--out") {
-        out = value();
-      } else if (a == "--kind") {
-        kind = value();
-        if (kind != "quintic" && kind != "fourier") throw UsageError("--kind must be quintic or fourier, got '" + kind + "'");
-      } else if (a == "--harmonics") {
-        fs.harmonics = static_cast<int>(number(a, value()));
-        if (fs.harmonics < 2 || fs.harmonics > 50) throw UsageError("--harmonics: must be in 2..50");
-      } else if (a == "--base-frequency-hz") {
-        fs.base_frequency_hz = number(a, value());
-        if (!(fs.base_frequency_hz > 0)) throw UsageError("--base-frequency-hz: must be positive");
-      } else if (a == "--periods") {
-        fs.periods = static_cast<int>(number(a, value()));
-        if (fs.periods < 1) throw UsageError("--periods: must be at least 1");
-      } else if (a == "--evaluations") {
-        fs.max_evaluations = static_cast<int>(number(a, value()));
-        if (fs.max_evaluations < 1) throw UsageError("--evaluations: must be at least 1");
-      } else if (a == "--seed") {
-        fs.seed = static_cast<std::uint64_t>(number(a, value()));
-      } else if (a == "--duration-s") {
-        s.duration_s = number(a, value());
-      } else if (a == "--candidates") {
-        s.candidates = static_cast<int>(number(a, value()));
-        if (s.candidates < 1) throw UsageError("--candidates: must be at least 1");
-      } else if (a == "--first-seed") {
-        s.first_seed = static_cast<std::uint64_t>(number(a, value()));
-      } else if (a == "--joints") {
-        std::istringstream in(value());
-        std::string item;
-        while (std::getline(in, item, ',')) s.joints.push_back(static_cast<int>(number("--joints", item)) - 1);
-      } else if (a == "--margin-deg") {
-        s.margin_rad = number(a, value()) * 3.14159265358979323846 / 180.0;
-      } else if (a == "--speed-fraction") {
-        s.speed_fraction = number(a, value());
-      } else {
-        throw UsageError("unknown argument '" + a + "' (see --help)");
-      }
+    if (!parse_command_line(argc, argv, o)) {
+      std::fputs(kUsage, stdout);
+      return 0;
     }
-    if (robot_name.empty() || out.empty()) throw UsageError("--robot and --out are required");
-    fs.joints = s.joints;
-    fs.margin_rad = s.margin_rad;
-    fs.speed_fraction = s.speed_fraction;
   } catch (const UsageError& e) {
-    std::fprintf(stderr, "tauguard-excitation: %s\n", e.what());
-    return 2;
+    return tauguard::apps::usage_error("tauguard-excitation", e.what());
   }
   try {
-    const RobotModel& robot = robot_model(robot_name);
+    const RobotModel& robot = robot_model(o.robot_name);
     const ColumnLayout layout = make_layout(robot, {});
-    for (int j : s.joints) {
+    for (int j : o.quintic.joints) {
       if (j < 0 || j >= robot.dof) {
         std::fprintf(stderr, "tauguard-excitation: --joints: joint %d does not exist (%s has %d)\n", j + 1, robot.name.c_str(), robot.dof);
         return 2;
       }
     }
-    if (kind == "fourier") {
-      const FourierSearchResult r = search_fourier_excitation(robot, layout, fs);
+    if (o.kind == "fourier") {
+      const FourierSearchResult r = search_fourier_excitation(robot, layout, o.fourier);
       std::printf("fourier: %d harmonics on %g Hz, %d evaluations: condition number %.6g at the start, %.6g at the end (rank %d/%d)\n",
-                  fs.harmonics, fs.base_frequency_hz, r.evaluations, r.start.condition_number, r.best.condition_number,
+                  o.fourier.harmonics, o.fourier.base_frequency_hz, r.evaluations, r.start.condition_number, r.best.condition_number,
                   r.best.rank, r.best.columns);
-      std::ofstream f(out);
-      f << fourier_trajectory_file(robot, fs, r);
-      if (!f) throw std::runtime_error(out + ": cannot write");
-      std::printf("wrote %s (%g s)\n", out.c_str(), fs.periods / fs.base_frequency_hz);
+      std::ofstream f(o.out);
+      f << fourier_trajectory_file(robot, o.fourier, r);
+      if (!f) throw std::runtime_error(o.out + ": cannot write");
+      std::printf("wrote %s (%g s)\n", o.out.c_str(), o.fourier.periods / o.fourier.base_frequency_hz);
       return 0;
     }
-    const QuinticSearchResult r = search_quintic_excitation(robot, layout, s);
+    const QuinticSearchResult r = search_quintic_excitation(robot, layout, o.quintic);
     std::printf("seed  condition number  rank/columns\n");
     for (const auto& c : r.candidates) {
       std::printf("%4llu  %16.6g  %d/%d%s\n", static_cast<unsigned long long>(c.seed), c.quality.condition_number,
                   c.quality.rank, c.quality.columns, &c == &r.candidates[r.best] ? "  <- written" : "");
     }
-    std::ofstream f(out);
+    std::ofstream f(o.out);
     f << quintic_trajectory_file(robot, r);
-    if (!f) throw std::runtime_error(out + ": cannot write");
-    std::printf("wrote %s\n", out.c_str());
+    if (!f) throw std::runtime_error(o.out + ": cannot write");
+    std::printf("wrote %s\n", o.out.c_str());
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "tauguard-excitation: %s\n", e.what());

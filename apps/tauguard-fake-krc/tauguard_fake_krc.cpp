@@ -3,12 +3,14 @@
 #include <cmath>
 #include <cstdio>
 #include <exception>
-#include <stdexcept>
 #include <string>
 
+#include "tauguard/apps/common/command_line.hpp"
 #include "tauguard/host_sim/fri_krc/fake_krc.hpp"
 
 namespace {
+
+using tauguard::apps::UsageError;
 
 const char* kUsage =
     "usage: tauguard-fake-krc [options]\n"
@@ -44,14 +46,49 @@ double number(const std::string& opt, const std::string& v, double lo, double hi
     used = 0;
   }
   if (used != v.size() || !std::isfinite(x) || x < lo || x > hi) {
-    throw std::invalid_argument(opt + ": '" + v + "' is not a number in " + std::to_string(lo) + ".." + std::to_string(hi));
+    throw UsageError(opt + ": '" + v + "' is not a number in " + std::to_string(lo) + ".." + std::to_string(hi));
   }
   return x;
 }
 int integer(const std::string& opt, const std::string& v, int lo, int hi) {
   const double x = number(opt, v, lo, hi);
-  if (x != std::floor(x)) throw std::invalid_argument(opt + ": '" + v + "' is not an integer");
+  if (x != std::floor(x)) throw UsageError(opt + ": '" + v + "' is not an integer");
   return static_cast<int>(x);
+}
+
+// A number option in lo..hi, into `to`.
+void add_number(CLI::App& app, const std::string& option, double& to, double lo, double hi) {
+  app.add_option_function<std::string>(option, [&to, option, lo, hi](const std::string& v) { to = number(option, v, lo, hi); });
+}
+
+// An integer option in lo..hi, into `to`.
+template <class T>
+void add_integer(CLI::App& app, const std::string& option, T& to, int lo, int hi) {
+  app.add_option_function<std::string>(option, [&to, option, lo, hi](const std::string& v) {
+    to = static_cast<T>(integer(option, v, lo, hi));
+  });
+}
+
+// Fills o; false after --help. Throws UsageError for a bad command line.
+bool parse_command_line(int argc, char** argv, tauguard::sim::FakeKrcOptions& o) {
+  tauguard::apps::CommandLine cli("tauguard-fake-krc");
+  CLI::App& app = cli.app();
+  app.add_option("--address", o.address);
+  add_integer(app, "--port", o.port, 1, 65535);
+  add_number(app, "--duration", o.duration_s, 0.001, 86400);
+  app.add_flag("--real-time", o.real_time);
+  add_number(app, "--timeout", o.reply_timeout_s, 0.001, 60);
+  app.add_flag_callback("--no-collision", [&] { o.collision = false; });
+  add_number(app, "--collision-at", o.start_s, 0, 86400);
+  add_integer(app, "--link", o.link, 1, 7);
+  add_number(app, "--peak", o.peak_N, 0, 1000);
+  add_integer(app, "--first-seq", o.first_seq, 0, 65535);
+  add_integer(app, "--collision-bool", o.collision_bool, 1, 16);
+  add_integer(app, "--joint-int", o.joint_int, 1, 16);
+  add_integer(app, "--fault-int", o.fault_int, 1, 16);
+  app.add_option("--robot", o.robot_file);
+  app.add_flag("--follow-remote", o.follow_remote);
+  return cli.parse(argc, argv);
 }
 
 }  // namespace
@@ -60,52 +97,12 @@ int main(int argc, char** argv) {
   tauguard::sim::FakeKrcOptions o;
   o.robot_file = std::string(TAUGUARD_SOURCE_DIR) + "/robots/lwr4.yaml";
   try {
-    for (int i = 1; i < argc; ++i) {
-      const std::string a = argv[i];
-      const auto value = [&]() -> std::string {
-        if (i + 1 >= argc) throw std::invalid_argument(a + ": needs a value");
-        return argv[++i];
-      };
-      if (a == "--help" || a == "-h") {
-        std::fputs(kUsage, stdout);
-        return 0;
-      } else if (a == "--address") {
-        o.address = value();
-      } else if (a == "--port") {
-        o.port = integer(a, value(), 1, 65535);
-      } else if (a == "--duration") {
-        o.duration_s = number(a, value(), 0.001, 86400);
-      } else if (a == "--real-time") {
-        o.real_time = true;
-      } else if (a == "--timeout") {
-        o.reply_timeout_s = number(a, value(), 0.001, 60);
-      } else if (a == "--no-collision") {
-        o.collision = false;
-      } else if (a == "--collision-at") {
-        o.start_s = number(a, value(), 0, 86400);
-      } else if (a == "--link") {
-        o.link = integer(a, value(), 1, 7);
-      } else if (a == "--peak") {
-        o.peak_N = number(a, value(), 0, 1000);
-      } else if (a == "--first-seq") {
-        o.first_seq = static_cast<std::uint16_t>(integer(a, value(), 0, 65535));
-      } else if (a == "--collision-bool") {
-        o.collision_bool = integer(a, value(), 1, 16);
-      } else if (a == "--joint-int") {
-        o.joint_int = integer(a, value(), 1, 16);
-      } else if (a == "--fault-int") {
-        o.fault_int = integer(a, value(), 1, 16);
-      } else if (a == "--robot") {
-        o.robot_file = value();
-      } else if (a == "--follow-remote") {
-        o.follow_remote = true;
-      } else {
-        throw std::invalid_argument(a + ": unknown option (see --help)");
-      }
+    if (!parse_command_line(argc, argv, o)) {
+      std::fputs(kUsage, stdout);
+      return 0;
     }
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "tauguard-fake-krc: %s\n", e.what());
-    return 2;
+  } catch (const UsageError& e) {
+    return tauguard::apps::usage_error("tauguard-fake-krc", e.what());
   }
   try {
     const tauguard::sim::FakeKrcResult r = tauguard::sim::run_fake_krc(o);

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "tauguard/apps/common/command_line.hpp"
 #include "tauguard/codegen/filters/butterworth.hpp"
 
 namespace fs = std::filesystem;
@@ -79,10 +80,9 @@ std::string fixed(double v, int digits) {
 int parse_order(const std::string& v) {
   int n = 0;
   const auto r = std::from_chars(v.data(), v.data() + v.size(), n);
-  if (r.ec != std::errc() || r.ptr != v.data() + v.size())
-    bad("--order '" + v + "' is not an integer");
+  if (r.ec != std::errc() || r.ptr != v.data() + v.size()) throw apps::UsageError("--order '" + v + "' is not an integer");
   if (n < codegen::filters::kMinOrder || n > codegen::filters::kMaxOrder)
-    bad("--order " + v + " is outside 1.." + std::to_string(codegen::filters::kMaxOrder));
+    throw apps::UsageError("--order " + v + " is outside 1.." + std::to_string(codegen::filters::kMaxOrder));
   return n;
 }
 
@@ -90,20 +90,27 @@ double parse_hz(const std::string& option, const std::string& v) {
   double x = 0;
   const auto r = std::from_chars(v.data(), v.data() + v.size(), x);
   if (r.ec != std::errc() || r.ptr != v.data() + v.size() || v.empty())
-    bad(option + " '" + v + "' is not a number");
-  if (!std::isfinite(x) || !(x > 0)) bad(option + " " + v + " must be a finite frequency > 0");
+    throw apps::UsageError(option + " '" + v + "' is not a number");
+  if (!std::isfinite(x) || !(x > 0)) throw apps::UsageError(option + " " + v + " must be a finite frequency > 0");
   return x;
 }
 
-void check_name(const std::string& name) {
+std::string checked_name(const std::string& name) {
   bool ok = !name.empty() && name[0] >= 'a' && name[0] <= 'z' && name.back() != '_';
   for (std::size_t i = 0; ok && i < name.size(); ++i) {
     const char c = name[i];
     ok = (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || (c == '_' && name[i - 1] != '_');
   }
   if (!ok)
-    bad("--name '" + name +
-        "' must be lower-case letters, digits and single '_', start with a letter and not end with '_'");
+    throw apps::UsageError("--name '" + name +
+                           "' must be lower-case letters, digits and single '_', start with a letter and not end with '_'");
+  return name;
+}
+
+// --out and --source-root: a directory, so not empty.
+std::string checked_directory(const std::string& option, const std::string& dir) {
+  if (dir.empty()) throw apps::UsageError(option + " '' is not a directory");
+  return dir;
 }
 
 std::string camel_name(const std::string& name) {
@@ -202,79 +209,68 @@ std::string emit_header(const Request& r, const detector::SosDesign& d) {
   return o.str();
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  std::vector<std::string> args(argv + 1, argv + argc);
-  if (args.empty()) {
-    std::cerr << kUsage;
-    return 2;
-  }
+// The command line as given; the required options stay empty when missing.
+struct FilterOptions {
   std::optional<int> order;
   std::optional<double> cutoff, rate;
   std::optional<std::string> name, out_dir, source_root;
   bool check = false, quiet = false;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) bad(a + " needs a value (see --help)");
-      return args[++i];
-    };
-    auto once = [&](const auto& slot) {
-      if (slot.has_value()) bad(a + " is given twice");
-    };
-    if (a == "--help" || a == "-h") {
+};
+
+// Fills o; false after --help. Throws apps::UsageError for a bad command line.
+bool parse_command_line(int argc, char** argv, FilterOptions& o) {
+  apps::CommandLine cli("tauguard-filter");
+  CLI::App& app = cli.app();
+  app.add_option_function<std::string>("--order", [&](const std::string& v) { o.order = parse_order(v); });
+  app.add_option_function<std::string>("--cutoff-hz", [&](const std::string& v) { o.cutoff = parse_hz("--cutoff-hz", v); });
+  app.add_option_function<std::string>("--rate-hz", [&](const std::string& v) { o.rate = parse_hz("--rate-hz", v); });
+  app.add_option_function<std::string>("--name", [&](const std::string& v) { o.name = checked_name(v); });
+  app.add_option_function<std::string>("--out", [&](const std::string& v) { o.out_dir = checked_directory("--out", v); });
+  app.add_option_function<std::string>("--source-root", [&](const std::string& v) {
+    o.source_root = checked_directory("--source-root", v);
+  });
+  app.add_flag("--check", o.check);
+  app.add_flag("--quiet", o.quiet);
+  return cli.parse(argc, argv);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::cerr << kUsage;
+    return 2;
+  }
+  FilterOptions o;
+  try {
+    if (!parse_command_line(argc, argv, o)) {
       std::cout << kUsage;
       return 0;
-    } else if (a == "--order") {
-      once(order);
-      order = parse_order(value());
-    } else if (a == "--cutoff-hz") {
-      once(cutoff);
-      cutoff = parse_hz(a, value());
-    } else if (a == "--rate-hz") {
-      once(rate);
-      rate = parse_hz(a, value());
-    } else if (a == "--name") {
-      once(name);
-      name = value();
-      check_name(*name);
-    } else if (a == "--out") {
-      once(out_dir);
-      out_dir = value();
-      if (out_dir->empty()) bad("--out '' is not a directory");
-    } else if (a == "--source-root") {
-      once(source_root);
-      source_root = value();
-      if (source_root->empty()) bad("--source-root '' is not a directory");
-    } else if (a == "--check") {
-      check = true;
-    } else if (a == "--quiet") {
-      quiet = true;
-    } else {
-      bad("unknown option '" + a + "' (see --help)");
     }
+  } catch (const apps::UsageError& e) {
+    return apps::usage_error("tauguard-filter", e.what());
   }
-  for (const auto& [given, option] : {std::pair{order.has_value(), "--order"}, std::pair{cutoff.has_value(), "--cutoff-hz"},
-                                      std::pair{rate.has_value(), "--rate-hz"}, std::pair{name.has_value(), "--name"}}) {
+  for (const auto& [given, option] :
+       {std::pair{o.order.has_value(), "--order"}, std::pair{o.cutoff.has_value(), "--cutoff-hz"},
+        std::pair{o.rate.has_value(), "--rate-hz"}, std::pair{o.name.has_value(), "--name"}}) {
     if (!given) {
       std::cerr << "tauguard-filter: " << option << " is required\n" << kUsage;
       return 2;
     }
   }
-  if (!(*cutoff < 0.5 * *rate))
-    bad("--cutoff-hz " + shortest(*cutoff) + " must be below half of --rate-hz " + shortest(*rate) + " (" +
-        shortest(0.5 * *rate) + " Hz)");
+  if (!(*o.cutoff < 0.5 * *o.rate))
+    bad("--cutoff-hz " + shortest(*o.cutoff) + " must be below half of --rate-hz " + shortest(*o.rate) + " (" +
+        shortest(0.5 * *o.rate) + " Hz)");
 
   try {
     Request r;
-    r.order = *order;
-    r.cutoff_hz = *cutoff;
-    r.rate_hz = *rate;
-    r.name = *name;
-    const fs::path dir = out_dir.value_or(kDefaultOut);
+    r.order = *o.order;
+    r.cutoff_hz = *o.cutoff;
+    r.rate_hz = *o.rate;
+    r.name = *o.name;
+    const fs::path dir = o.out_dir.value_or(kDefaultOut);
     r.out_label =
-        fs::absolute(dir).lexically_normal().lexically_relative(fs::absolute(source_root.value_or(".")).lexically_normal())
+        fs::absolute(dir).lexically_normal().lexically_relative(fs::absolute(o.source_root.value_or(".")).lexically_normal())
             .generic_string();
     if (r.out_label.empty()) r.out_label = dir.generic_string();
 
@@ -287,7 +283,7 @@ int main(int argc, char** argv) {
     const std::string text = emit_header(r, d);
     const fs::path file = dir / (r.name + ".hpp");
 
-    if (check) {
+    if (o.check) {
       if (!fs::exists(file) || read_file(file) != text) {
         std::cerr << "tauguard-filter: " << file.generic_string()
                   << (fs::exists(file) ? " differs from what this command would write" : " is missing")
@@ -295,7 +291,7 @@ int main(int argc, char** argv) {
                   << " --preset release --target regenerate_filters)\n";
         return 1;
       }
-      if (!quiet) std::cout << file.generic_string() << " is up to date\n";
+      if (!o.quiet) std::cout << file.generic_string() << " is up to date\n";
       return 0;
     }
     fs::create_directories(dir);
@@ -306,7 +302,7 @@ int main(int argc, char** argv) {
       std::cerr << "tauguard-filter: cannot write " << file.generic_string() << "\n";
       return 3;
     }
-    if (!quiet)
+    if (!o.quiet)
       std::cout << "wrote " << file.generic_string() << ": order " << r.order << ", " << d.sections
                 << " sections, group delay at DC " << fixed(codegen::filters::group_delay_at_dc(d), 4)
                 << " samples, Q29 DC gain error " << g17(codegen::filters::dc_gain_q29(d) - 1) << "\n";

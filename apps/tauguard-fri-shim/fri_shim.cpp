@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <exception>
 
+#include "tauguard/apps/common/command_line.hpp"
 #include "tauguard/hal/fri_shim/play_file.hpp"
 #include "tauguard/hal/fri_shim/report.hpp"
 #include "tauguard/apps/tauguard-fri-shim/shim_options.hpp"
@@ -24,9 +25,8 @@ int main(int argc, char** argv) {
   ShimOptions o;
   try {
     o = parse_shim_options(argc, argv);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "tauguard-fri-shim: %s\n", e.what());
-    return 2;
+  } catch (const std::invalid_argument& e) {
+    return tauguard::apps::usage_error("tauguard-fri-shim", e.what());
   }
   if (o.help) {
     std::fputs(shim_usage(), stdout);

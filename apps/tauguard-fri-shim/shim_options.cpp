@@ -1,5 +1,7 @@
 #include "tauguard/apps/tauguard-fri-shim/shim_options.hpp"
 
+#include "tauguard/apps/common/command_line.hpp"
+
 #include <charconv>
 #include <cmath>
 #include <stdexcept>
@@ -30,6 +32,48 @@ double parse_nonnegative(const std::string& option, const std::string& v, const 
     throw std::invalid_argument(option + ": '" + v + "' is not a number of " + unit + " >= 0");
   }
   return x;
+}
+
+CommandedTorque commanded_torque(const std::string& v) {
+  if (v == "sensor") return CommandedTorque::kSensor;
+  if (v == "gravity") return CommandedTorque::kGravity;
+  throw std::invalid_argument("--commanded-torque: '" + v + "' is not sensor or gravity");
+}
+
+// An integer option in lo..hi, into `to`.
+void add_int(CLI::App& app, const std::string& option, int& to, int lo, int hi) {
+  app.add_option_function<std::string>(option, [&to, option, lo, hi](const std::string& v) { to = parse_int(option, v, lo, hi); });
+}
+
+// The detector's side: the UDP socket, the KRL flags, the torque, calibration and log.
+void add_detector_options(CLI::App& app, ShimOptions& o) {
+  add_int(app, "--port", o.port, 0, 65535);
+  app.add_option("--address", o.address);
+  add_int(app, "--collision-bool", o.shim.collision_bool, 0, 16);
+  add_int(app, "--stop-bool", o.shim.stop_bool, 0, 16);
+  add_int(app, "--joint-int", o.shim.joint_int, 0, 16);
+  add_int(app, "--fault-int", o.shim.fault_code_int, 0, 16);
+  add_int(app, "--reset-bool", o.shim.reset_bool, 0, 16);
+  app.add_option_function<std::string>("--commanded-torque", [&](const std::string& v) { o.shim.commanded_torque = commanded_torque(v); });
+  app.add_option("--calibration", o.calibration_file);
+  app.add_option("--log", o.shim.log_file);
+  app.add_flag("--monitor-only", o.shim.monitor_only);
+  app.add_option_function<std::string>("--stats-every", [&](const std::string& v) {
+    o.stats_every_s = parse_nonnegative("--stats-every", v, "seconds");
+  });
+}
+
+// --play and its settings.
+void add_play_options(CLI::App& app, ShimOptions& o) {
+  app.add_option("--play", o.play_file);
+  app.add_option("--play-robot", o.play_robot);
+  app.add_option_function<std::string>("--play-period", [&](const std::string& v) {
+    o.play_period_s = parse_nonnegative("--play-period", v, "seconds");
+    if (!(o.play_period_s > 0)) throw std::invalid_argument("--play-period: must be > 0");
+  });
+  app.add_option_function<std::string>("--play-start-tolerance", [&](const std::string& v) {
+    o.play_start_tolerance_rad = parse_nonnegative("--play-start-tolerance", v, "rad");
+  });
 }
 
 }  // namespace
@@ -69,57 +113,13 @@ const char* shim_usage() {
 
 ShimOptions parse_shim_options(int argc, const char* const* argv) {
   ShimOptions o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    const auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw std::invalid_argument(a + ": needs a value");
-      return argv[++i];
-    };
-    if (a == "--help" || a == "-h") {
-      o.help = true;
-    } else if (a == "--port") {
-      o.port = parse_int(a, value(), 0, 65535);
-    } else if (a == "--address") {
-      o.address = value();
-    } else if (a == "--collision-bool") {
-      o.shim.collision_bool = parse_int(a, value(), 0, 16);
-    } else if (a == "--stop-bool") {
-      o.shim.stop_bool = parse_int(a, value(), 0, 16);
-    } else if (a == "--joint-int") {
-      o.shim.joint_int = parse_int(a, value(), 0, 16);
-    } else if (a == "--fault-int") {
-      o.shim.fault_code_int = parse_int(a, value(), 0, 16);
-    } else if (a == "--reset-bool") {
-      o.shim.reset_bool = parse_int(a, value(), 0, 16);
-    } else if (a == "--commanded-torque") {
-      const std::string v = value();
-      if (v == "sensor") {
-        o.shim.commanded_torque = CommandedTorque::kSensor;
-      } else if (v == "gravity") {
-        o.shim.commanded_torque = CommandedTorque::kGravity;
-      } else {
-        throw std::invalid_argument(a + ": '" + v + "' is not sensor or gravity");
-      }
-    } else if (a == "--calibration") {
-      o.calibration_file = value();
-    } else if (a == "--log") {
-      o.shim.log_file = value();
-    } else if (a == "--monitor-only") {
-      o.shim.monitor_only = true;
-    } else if (a == "--stats-every") {
-      o.stats_every_s = parse_nonnegative(a, value(), "seconds");
-    } else if (a == "--play") {
-      o.play_file = value();
-    } else if (a == "--play-robot") {
-      o.play_robot = value();
-    } else if (a == "--play-period") {
-      o.play_period_s = parse_nonnegative(a, value(), "seconds");
-      if (!(o.play_period_s > 0)) throw std::invalid_argument(a + ": must be > 0");
-    } else if (a == "--play-start-tolerance") {
-      o.play_start_tolerance_rad = parse_nonnegative(a, value(), "rad");
-    } else {
-      throw std::invalid_argument(a + ": unknown option (see --help)");
-    }
+  apps::CommandLine cli("tauguard-fri-shim");
+  add_detector_options(cli.app(), o);
+  add_play_options(cli.app(), o);
+  try {
+    o.help = !cli.parse(argc, argv);
+  } catch (const apps::UsageError& e) {  // this parser's callers know std::invalid_argument
+    throw std::invalid_argument(e.what());
   }
   if (o.shim.collision_bool != 0 && o.shim.collision_bool == o.shim.stop_bool) {
     throw std::invalid_argument("--stop-bool: " + std::to_string(o.shim.stop_bool) + " is already --collision-bool");

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "tauguard/apps/common/command_line.hpp"
 #include "tauguard/identification/data/log_samples.hpp"
 #include "tauguard/identification/friction/friction_fits.hpp"
 #include "tauguard/identification/friction/friction_points.hpp"
@@ -53,9 +54,7 @@ Options:
 Exit status: 0 done, 1 a fit failed, 2 a bad command line or log.
 )";
 
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+using tauguard::apps::UsageError;
 
 struct Options {
   std::string robot, points_file, out_file;
@@ -77,47 +76,44 @@ double number(const std::string& flag, const std::string& text, double min, doub
   return v;
 }
 
+// --joint J: a 1-based joint number.
+int joint_number(const std::string& text) {
+  const double j = number("--joint", text, 1, 16);
+  if (std::floor(j) != j) throw UsageError("--joint: not a whole number");
+  return static_cast<int>(j);
+}
+
+// A number option in [min, max], into `to`.
+template <class T>
+void add_number(CLI::App& app, const std::string& option, T& to, double min, double max) {
+  app.add_option_function<std::string>(option, [&to, option, min, max](const std::string& v) {
+    to = static_cast<T>(number(option, v, min, max));
+  });
+}
+
 Options parse(int argc, char** argv) {
   Options o;
   o.prep.downsample = 1;  // plateaus are averaged: keeping every sample costs nothing
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    const auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw UsageError(a + " needs a value");
-      return argv[++i];
-    };
-    if (a == "--help" || a == "-h") {
-      o.help = true;
-    } else if (a == "--robot") {
-      o.robot = value();
-    } else if (a == "--joint") {
-      o.joints.push_back(static_cast<int>(number(a, value(), 1, 16)));
-      if (std::floor(o.joints.back()) != o.joints.back()) throw UsageError("--joint: not a whole number");
-    } else if (a == "--torque") {
-      o.torque = value();
-      if (o.torque != "sensor" && o.torque != "commanded") throw UsageError("--torque must be sensor or commanded, got '" + o.torque + "'");
-    } else if (a == "--cutoff-hz") {
-      o.prep.cutoff_hz = number(a, value(), 0.1, 1000);
-    } else if (a == "--downsample") {
-      o.prep.downsample = static_cast<int>(number(a, value(), 1, 1000));
-    } else if (a == "--min-plateau-s") {
-      o.plateau.min_duration_s = number(a, value(), 0.001, 1000);
-    } else if (a == "--velocity-tolerance") {
-      o.plateau.velocity_tolerance = number(a, value(), 1e-6, 1);
-    } else if (a == "--min-speed") {
-      o.plateau.min_speed = number(a, value(), 0, 100);
-    } else if (a == "--stribeck") {
-      o.stribeck = true;
-    } else if (a == "--points") {
-      o.points_file = value();
-    } else if (a == "--out") {
-      o.out_file = value();
-    } else if (!a.empty() && a[0] == '-') {
-      throw UsageError("unknown option '" + a + "'");
-    } else {
-      o.logs.push_back(a);
-    }
-  }
+  tauguard::apps::CommandLine cli("tauguard-friction");
+  CLI::App& app = cli.app();
+  app.add_option("logs", o.logs);
+  app.add_option("--robot", o.robot);
+  tauguard::apps::repeatable(app.add_option_function<std::vector<std::string>>("--joint", [&](const std::vector<std::string>& texts) {
+    for (const std::string& text : texts) o.joints.push_back(joint_number(text));
+  }));
+  app.add_option_function<std::string>("--torque", [&](const std::string& v) {
+    if (v != "sensor" && v != "commanded") throw UsageError("--torque must be sensor or commanded, got '" + v + "'");
+    o.torque = v;
+  });
+  add_number(app, "--cutoff-hz", o.prep.cutoff_hz, 0.1, 1000);
+  add_number(app, "--downsample", o.prep.downsample, 1, 1000);
+  add_number(app, "--min-plateau-s", o.plateau.min_duration_s, 0.001, 1000);
+  add_number(app, "--velocity-tolerance", o.plateau.velocity_tolerance, 1e-6, 1);
+  add_number(app, "--min-speed", o.plateau.min_speed, 0, 100);
+  app.add_flag("--stribeck", o.stribeck);
+  app.add_option("--points", o.points_file);
+  app.add_option("--out", o.out_file);
+  o.help = !cli.parse(argc, argv);
   if (o.help) return o;
   if (o.robot.empty()) throw UsageError("--robot is required");
   if (o.joints.empty()) throw UsageError("--joint is required (the joint or joints that were swept)");

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "tauguard/apps/common/command_line.hpp"
 #include "tauguard/codegen/dynamics/derived_model.hpp"
 #include "tauguard/codegen/dynamics/identified_model.hpp"
 #include "tauguard/codegen/emit/fixed_model_files.hpp"
@@ -77,150 +78,142 @@ std::string read_file(const fs::path& p) {
   return ss.str();
 }
 
+// The command line as given.
+struct GenOptions {
+  std::string robot_path, overrides, out_dir, source_root = ".", band_path, parameters_path, name;
+  bool check = false, quiet = false, no_band = false;
+};
+
+// Fills o; false after --help. Throws apps::UsageError for a bad command line.
+bool parse_command_line(int argc, char** argv, GenOptions& o) {
+  apps::CommandLine cli("tauguard-gen");
+  CLI::App& app = cli.app();
+  app.add_option("--robot", o.robot_path);
+  app.add_option("--urdf-overrides", o.overrides);
+  app.add_option("--model-band", o.band_path);
+  app.add_flag("--no-model-band", o.no_band);
+  app.add_option("--parameters", o.parameters_path);
+  app.add_option("--name", o.name);
+  app.add_option("--out", o.out_dir);
+  app.add_flag("--check", o.check);
+  app.add_option("--source-root", o.source_root);
+  app.add_flag("--quiet", o.quiet);
+  return cli.parse(argc, argv);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string robot_path, overrides, out_dir, source_root = ".", band_path, parameters_path, name;
-  bool check = false, quiet = false, no_band = false;
-  std::vector<std::string> args(argv + 1, argv + argc);
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> std::string {
-      if (i + 1 >= args.size()) {
-        std::cerr << "tauguard-gen: " << a << " needs a value\n" << kUsage;
-        std::exit(2);
-      }
-      return args[++i];
-    };
-    if (a == "--help" || a == "-h") {
+  GenOptions o;
+  try {
+    if (!parse_command_line(argc, argv, o)) {
       std::cout << kUsage;
       return 0;
-    } else if (a == "--robot") {
-      robot_path = value();
-    } else if (a == "--urdf-overrides") {
-      overrides = value();
-    } else if (a == "--model-band") {
-      band_path = value();
-    } else if (a == "--parameters") {
-      parameters_path = value();
-    } else if (a == "--name") {
-      name = value();
-    } else if (a == "--no-model-band") {
-      no_band = true;
-    } else if (a == "--out") {
-      out_dir = value();
-    } else if (a == "--source-root") {
-      source_root = value();
-    } else if (a == "--check") {
-      check = true;
-    } else if (a == "--quiet") {
-      quiet = true;
-    } else {
-      std::cerr << "tauguard-gen: unknown option '" << a << "'\n" << kUsage;
-      return 2;
     }
+  } catch (const apps::UsageError& e) {
+    return apps::usage_error("tauguard-gen", e.what());
   }
-  if (robot_path.empty()) {
+  if (o.robot_path.empty()) {
     std::cerr << "tauguard-gen: --robot is required\n" << kUsage;
     return 2;
   }
-  if (no_band && !band_path.empty()) {
+  if (o.no_band && !o.band_path.empty()) {
     std::cerr << "tauguard-gen: --model-band and --no-model-band exclude each other\n";
     return 2;
   }
-  if (band_path.empty() && !no_band) {
-    const std::string beside = robot::default_model_band_path(robot_path);
-    if (!beside.empty() && fs::exists(beside)) band_path = beside;
+  if (o.band_path.empty() && !o.no_band) {
+    const std::string beside = robot::default_model_band_path(o.robot_path);
+    if (!beside.empty() && fs::exists(beside)) o.band_path = beside;
   }
-  if (!name.empty()) {
-    bool ok = std::isalpha(static_cast<unsigned char>(name[0])) != 0;
-    for (char c : name) ok = ok && (std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_');
+  if (!o.name.empty()) {
+    bool ok = std::isalpha(static_cast<unsigned char>(o.name[0])) != 0;
+    for (char c : o.name) ok = ok && (std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_');
     if (!ok) {
-      std::cerr << "tauguard-gen: --name '" << name << "': a C++ identifier is needed (letters, digits, _)\n";
+      std::cerr << "tauguard-gen: --name '" << o.name << "': a C++ identifier is needed (letters, digits, _)\n";
       return 2;
     }
   }
-  if (check && out_dir.empty()) {
+  if (o.check && o.out_dir.empty()) {
     std::cerr << "tauguard-gen: --check needs --out\n";
     return 2;
   }
   try {
-    const bool urdf = robot_path.size() > 5 && robot_path.substr(robot_path.size() - 5) == ".urdf";
-    robot::RobotDescription robot = urdf ? robot::load_urdf(robot_path, overrides) : robot::load_yaml(robot_path);
+    const bool urdf = o.robot_path.size() > 5 && o.robot_path.substr(o.robot_path.size() - 5) == ".urdf";
+    robot::RobotDescription robot = urdf ? robot::load_urdf(o.robot_path, o.overrides) : robot::load_yaml(o.robot_path);
     dynamics::DerivedModel model = dynamics::derive(robot);
     // The band file belongs to the description (its robot field names it), whichever
     // parameters the model is made with.
     std::optional<robot::ModelBand> band;
-    if (!band_path.empty()) band = robot::load_model_band(band_path, robot, model.base.independent.size());
-    if (!parameters_path.empty()) {
-      if (name.empty()) name = robot.name + "_identified";
+    if (!o.band_path.empty()) band = robot::load_model_band(o.band_path, robot, model.base.independent.size());
+    if (!o.parameters_path.empty()) {
+      if (o.name.empty()) o.name = robot.name + "_identified";
       const dynamics::IdentifiedModel identified = dynamics::with_identified_parameters(
-          robot, model.base, robot::load_identified_parameters(parameters_path), name);
-      for (const auto& w : identified.warnings) std::cerr << "tauguard-gen: " << parameters_path << ": " << w << "\n";
+          robot, model.base, robot::load_identified_parameters(o.parameters_path), o.name);
+      for (const auto& w : identified.warnings) std::cerr << "tauguard-gen: " << o.parameters_path << ": " << w << "\n";
       robot = identified.robot;
       model = dynamics::derive(robot);
-    } else if (!name.empty()) {
-      robot.name = name;
-      model.robot.name = name;
+    } else if (!o.name.empty()) {
+      robot.name = o.name;
+      model.robot.name = o.name;
     }
     if (band) {
       band->robot = robot.name;  // checked against the description above; the model may be renamed
       dynamics::add_model_band(model, *band);
     }
-    if (!quiet) {
+    if (!o.quiet) {
       emit::print_summary(std::cout, model);
       std::cout << "model band: ";
-      if (!band_path.empty()) {
-        std::cout << band_path << " (function model_band, " << model.function("model_band").outputs.size()
+      if (!o.band_path.empty()) {
+        std::cout << o.band_path << " (function model_band, " << model.function("model_band").outputs.size()
                   << " outputs)\n";
       } else {
-        std::cout << "none" << (no_band ? " (--no-model-band)" : " (no --model-band given and no file beside the robot's)")
+        std::cout << "none" << (o.no_band ? " (--no-model-band)" : " (no --model-band given and no file beside the robot's)")
                   << "\n";
       }
     }
-    if (out_dir.empty()) return 0;
+    if (o.out_dir.empty()) return 0;
 
     auto label = [&](const std::string& path) {
-      return fs::relative(fs::absolute(path), fs::absolute(source_root)).generic_string();
+      return fs::relative(fs::absolute(path), fs::absolute(o.source_root)).generic_string();
     };
     emit::Provenance prov;
-    prov.input_label = label(robot_path);
-    prov.input_digest = emit::fnv1a64_hex(read_file(robot_path));
-    if (!band_path.empty()) {
-      prov.band_label = label(band_path);
-      prov.band_digest = emit::fnv1a64_hex(read_file(band_path));
+    prov.input_label = label(o.robot_path);
+    prov.input_digest = emit::fnv1a64_hex(read_file(o.robot_path));
+    if (!o.band_path.empty()) {
+      prov.band_label = label(o.band_path);
+      prov.band_digest = emit::fnv1a64_hex(read_file(o.band_path));
     }
-    if (!parameters_path.empty()) {
-      prov.parameters_label = label(parameters_path);
-      prov.parameters_digest = emit::fnv1a64_hex(read_file(parameters_path));
+    if (!o.parameters_path.empty()) {
+      prov.parameters_label = label(o.parameters_path);
+      prov.parameters_digest = emit::fnv1a64_hex(read_file(o.parameters_path));
     }
-    prov.command = emit::regenerate_command(prov.input_label, prov.band_label, label(out_dir), prov.parameters_label,
-                                            name.empty() ? "" : robot.name);
+    prov.command = emit::regenerate_command(prov.input_label, prov.band_label, label(o.out_dir), prov.parameters_label,
+                                            o.name.empty() ? "" : robot.name);
     const emit::ModelFiles files = emit::emit_model_files(model, prov);
     const emit::FixedModelFiles fixed_files = emit::emit_fixed_model_files(model, prov);
-    const fs::path dir = fs::path(out_dir) / robot.name;
+    const fs::path dir = fs::path(o.out_dir) / robot.name;
     std::vector<std::pair<std::string, const std::string*>> outputs = {{files.header_name, &files.header},
                                                                       {files.source_name, &files.source}};
     for (const auto& [name, text] : fixed_files.files) outputs.emplace_back(name, &text);
-    if (!quiet) emit::print_fixed_summary(std::cout, fixed_files);
-    if (check) {
+    if (!o.quiet) emit::print_fixed_summary(std::cout, fixed_files);
+    if (o.check) {
       int stale = 0;
       for (const auto& [name, text] : outputs) {
         const fs::path p = dir / name;
         if (!fs::exists(p) || read_file(p) != *text) {
-          std::cerr << "tauguard-gen: " << p.generic_string() << " is out of date with " << robot_path
-                    << (band_path.empty() ? std::string() : " and " + band_path)
-                    << (parameters_path.empty() ? std::string() : " and " + parameters_path) << "; regenerate with: cmake --build --preset release --target regenerate\n";
+          std::cerr << "tauguard-gen: " << p.generic_string() << " is out of date with " << o.robot_path
+                    << (o.band_path.empty() ? std::string() : " and " + o.band_path)
+                    << (o.parameters_path.empty() ? std::string() : " and " + o.parameters_path) << "; regenerate with: cmake --build --preset release --target regenerate\n";
           ++stale;
         }
       }
-      if (stale == 0 && !quiet) std::cout << "generated files in " << dir.generic_string() << " are up to date\n";
+      if (stale == 0 && !o.quiet) std::cout << "generated files in " << dir.generic_string() << " are up to date\n";
       return stale == 0 ? 0 : 1;
     }
     fs::create_directories(dir);
     for (const auto& [name, text] : outputs) {
       std::ofstream(dir / name, std::ios::binary) << *text;
-      if (!quiet) std::cout << "wrote " << (dir / name).generic_string() << "\n";
+      if (!o.quiet) std::cout << "wrote " << (dir / name).generic_string() << "\n";
     }
   } catch (const robot::DescriptionError& e) {
     std::cerr << "tauguard-gen: " << e.what() << "\n";

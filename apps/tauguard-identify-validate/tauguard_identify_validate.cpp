@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-
+#include "tauguard/apps/common/command_line.hpp"
 #include "tauguard/identification/data/log_samples.hpp"
 #include "tauguard/formats/robot/identified_parameters.hpp"
 #include "tauguard/formats/robot/load.hpp"
@@ -57,9 +57,7 @@ Exit status: 0 done, 2 a bad command line or file.
 
 constexpr double kMinSpeed = 0.1;  // rad/s, tauguard-identify's default row selection
 
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+using tauguard::apps::UsageError;
 
 struct Estimate {
   std::string name;
@@ -78,6 +76,13 @@ std::vector<double> list(const std::string& flag, const std::string& text) {
     out.push_back(v);
   }
   return out;
+}
+
+// One number: the first of a list, which must not be empty.
+double first_number(const std::string& flag, const std::string& text) {
+  const std::vector<double> v = list(flag, text);
+  if (v.empty()) throw UsageError(flag + ": '' is not a number");
+  return v.front();
 }
 
 Estimate estimate_of(const tauguard::robot::IdentifiedParameter& p, const std::string& name, double truth) {
@@ -114,72 +119,70 @@ int report(const char* title, const std::vector<Estimate>& es) {
   return static_cast<int>(es.size()) - covered;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+// The command line as given.
+struct ValidateOptions {
   std::string parameters;
   std::vector<std::string> heldout;
   std::vector<double> link_coulomb;
   double bias = 0, cutoff = 10;
   std::string friction_truth, description_file;
+};
+
+// Fills o; false after --help. Throws UsageError for a bad command line.
+bool parse_command_line(int argc, char** argv, ValidateOptions& o) {
+  tauguard::apps::CommandLine cli("tauguard-identify-validate");
+  CLI::App& app = cli.app();
+  app.add_option("--parameters", o.parameters);
+  tauguard::apps::repeatable(app.add_option("--heldout", o.heldout));
+  app.add_option_function<std::string>("--link-coulomb", [&](const std::string& v) { o.link_coulomb = list("--link-coulomb", v); });
+  app.add_option_function<std::string>("--sensor-bias", [&](const std::string& v) { o.bias = first_number("--sensor-bias", v); });
+  app.add_option("--robot-description", o.description_file);
+  app.add_option_function<std::string>("--friction-truth", [&](const std::string& v) {
+    if (v != "motor+link" && v != "link") throw UsageError("--friction-truth must be motor+link or link, got '" + v + "'");
+    o.friction_truth = v;
+  });
+  app.add_option_function<std::string>("--cutoff-hz", [&](const std::string& v) {
+    o.cutoff = first_number("--cutoff-hz", v);
+    if (!(o.cutoff > 0)) throw UsageError("--cutoff-hz: must be positive");
+  });
+  if (!cli.parse(argc, argv)) return false;
+  if (o.parameters.empty()) throw UsageError("--parameters is required");
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  ValidateOptions o;
   try {
-    for (int i = 1; i < argc; ++i) {
-      const std::string a = argv[i];
-      const auto value = [&]() -> std::string {
-        if (i + 1 >= argc) throw UsageError(a + " needs a value");
-        return argv[++i];
-      };
-      if (a == "--help" || a == "-h") {
-        std::fputs(kUsage, stdout);
-        return 0;
-      } else if (a == "--parameters") {
-        parameters = value();
-      } else if (a == "--heldout") {
-        heldout.push_back(value());
-      } else if (a == "--link-coulomb") {
-        link_coulomb = list(a, value());
-      } else if (a == "--sensor-bias") {
-        bias = list(a, value()).at(0);
-      } else if (a == "--robot-description") {
-        description_file = value();
-      } else if (a == "--friction-truth") {
-        friction_truth = value();
-        if (friction_truth != "motor+link" && friction_truth != "link") {
-          throw UsageError("--friction-truth must be motor+link or link, got '" + friction_truth + "'");
-        }
-      } else if (a == "--cutoff-hz") {
-        cutoff = list(a, value()).at(0);
-        if (!(cutoff > 0)) throw UsageError("--cutoff-hz: must be positive");
-      } else {
-        throw UsageError("unknown argument '" + a + "' (see --help)");
-      }
+    if (!parse_command_line(argc, argv, o)) {
+      std::fputs(kUsage, stdout);
+      return 0;
     }
-    if (parameters.empty()) throw UsageError("--parameters is required");
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "tauguard-identify-validate: %s\n", e.what());
-    return 2;
+  } catch (const UsageError& e) {
+    return tauguard::apps::usage_error("tauguard-identify-validate", e.what());
   }
   try {
     tauguard::robot::IdentifiedParameters id;
     try {
-      id = tauguard::robot::load_identified_parameters(parameters);
+      id = tauguard::robot::load_identified_parameters(o.parameters);
     } catch (const tauguard::robot::DescriptionError& e) {
       throw UsageError(e.what());
     }
     const RobotModel& robot = robot_model(id.robot);
     const std::string& torque = id.torque;
     if (torque != "sensor" && torque != "commanded") {
-      throw UsageError(parameters + ": torque: '" + torque + "': only sensor or commanded data can be checked here");
+      throw UsageError(o.parameters + ": torque: '" + torque + "': only sensor or commanded data can be checked here");
     }
-    if (link_coulomb.empty()) link_coulomb.assign(static_cast<std::size_t>(robot.dof), 0.0);
-    if (static_cast<int>(link_coulomb.size()) != robot.dof) {
-      throw UsageError("--link-coulomb: " + std::to_string(link_coulomb.size()) + " values, " + robot.name + " has " +
+    if (o.link_coulomb.empty()) o.link_coulomb.assign(static_cast<std::size_t>(robot.dof), 0.0);
+    if (static_cast<int>(o.link_coulomb.size()) != robot.dof) {
+      throw UsageError("--link-coulomb: " + std::to_string(o.link_coulomb.size()) + " values, " + robot.name + " has " +
                        std::to_string(robot.dof) + " joints");
     }
 
     // Base parameters, in the robot's order.
     if (id.base.size() != robot.base_names.size()) {
-      throw UsageError(parameters + ": base_parameters: expected " + std::to_string(robot.base_names.size()) +
+      throw UsageError(o.parameters + ": base_parameters: expected " + std::to_string(robot.base_names.size()) +
                        " entries for " + robot.name);
     }
     std::vector<Estimate> base;
@@ -187,7 +190,7 @@ int main(int argc, char** argv) {
     for (std::size_t b = 0; b < id.base.size(); ++b) {
       const std::string& name = id.base[b].name;
       if (name != robot.base_names[b]) {
-        throw UsageError(parameters + ": base_parameters[" + std::to_string(b) + "]: '" + name + "', expected '" +
+        throw UsageError(o.parameters + ": base_parameters[" + std::to_string(b) + "]: '" + name + "', expected '" +
                          robot.base_names[b] + "'");
       }
       base.push_back(estimate_of(id.base[b], name, robot.base_values[b]));
@@ -197,9 +200,9 @@ int main(int argc, char** argv) {
     // The motor-side friction's truth: the plant's description when given (LuGre joints by
     // their steady state at speed), else the generated model's shipped values.
     std::vector<double> motor_cp = robot.coulomb_positive, motor_cn = robot.coulomb_negative, motor_fv = robot.viscous;
-    if (!description_file.empty()) {
-      const tauguard::robot::RobotDescription d = tauguard::robot::load(description_file);
-      if (d.dof() != robot.dof) throw UsageError("--robot-description: " + description_file + " is not a " + robot.name);
+    if (!o.description_file.empty()) {
+      const tauguard::robot::RobotDescription d = tauguard::robot::load(o.description_file);
+      if (d.dof() != robot.dof) throw UsageError("--robot-description: " + o.description_file + " is not a " + robot.name);
       for (int j = 0; j < robot.dof; ++j) {
         const auto& f = d.joints[static_cast<std::size_t>(j)].friction;
         const auto u = static_cast<std::size_t>(j);
@@ -215,13 +218,13 @@ int main(int argc, char** argv) {
       }
     }
     const bool sensor = torque == "sensor";
-    const bool motor_side_in_data = friction_truth.empty() ? !sensor : friction_truth == "motor+link";
-    const double data_bias = sensor ? bias : 0.0;
+    const bool motor_side_in_data = o.friction_truth.empty() ? !sensor : o.friction_truth == "motor+link";
+    const double data_bias = sensor ? o.bias : 0.0;
     std::vector<Estimate> friction;
     std::vector<double> cp(static_cast<std::size_t>(robot.dof), 0.0), cn = cp, fv = cp;
     for (int j = 0; j < robot.dof; ++j) {
       const auto u = static_cast<std::size_t>(j);
-      const double lc = link_coulomb[u];
+      const double lc = o.link_coulomb[u];
       const double t_cp = (motor_side_in_data ? motor_cp[u] : 0.0) + lc + data_bias;
       const double t_cn = (motor_side_in_data ? motor_cn[u] : 0.0) - lc + data_bias;
       const double t_fv = motor_side_in_data ? motor_fv[u] : 0.0;
@@ -236,19 +239,19 @@ int main(int argc, char** argv) {
       fv[u] = entry.viscous ? entry.viscous->value : 0.0;
     }
 
-    std::printf("%s: %s (%s torque, %s)\n", parameters.c_str(), robot.name.c_str(), torque.c_str(),
+    std::printf("%s: %s (%s torque, %s)\n", o.parameters.c_str(), robot.name.c_str(), torque.c_str(),
                 id.fit.method.c_str());
     report("base parameters (truth: the shipped model)", base);
     if (!friction.empty()) report("friction (truth: the scene's)", friction);
 
     // Held-out torque prediction.
-    for (const std::string& path : heldout) {
+    for (const std::string& path : o.heldout) {
       tauguard::calibration::LogReadOptions read;
       read.robot = robot.name;
       const auto log = tauguard::calibration::read_log(path, read);
       SamplePreparation prep;
       prep.torque = sensor ? TorqueSource::sensor : TorqueSource::commanded;
-      prep.cutoff_hz = cutoff;
+      prep.cutoff_hz = o.cutoff;
       const Samples s = prepare_samples(log, robot, prep);
       const int n = robot.dof, nb = static_cast<int>(theta.size());
       std::vector<double> y(static_cast<std::size_t>(n * nb)), sum_sq(static_cast<std::size_t>(n), 0.0);

@@ -1,5 +1,7 @@
 #include "tauguard/apps/tauguard-identify/identify_options.hpp"
 
+#include "tauguard/apps/common/command_line.hpp"
+
 #include <charconv>
 #include <cmath>
 
@@ -55,6 +57,8 @@ or log.
 
 namespace {
 
+using apps::UsageError;
+
 double number(const std::string& option, const std::string& text) {
   double v = 0;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
@@ -79,73 +83,65 @@ int integer(const std::string& option, const std::string& text, int min) {
   return v;
 }
 
+// --torque SRC: sensor or commanded.
+TorqueSource torque_source(const std::string& name) {
+  if (name == "sensor") return TorqueSource::sensor;
+  if (name == "commanded") return TorqueSource::commanded;
+  throw UsageError("--torque: '" + name + "' is neither sensor nor commanded");
+}
+
+// The data's preparation: the torques, the filter, the samples kept.
+void add_preparation_options(CLI::App& app, IdentifyOptions& o) {
+  SamplePreparation& p = o.preparation;
+  app.add_option_function<std::string>("--torque", [&](const std::string& v) {
+    p.torque = torque_source(v);
+    o.torque_name = v;
+  });
+  app.add_option_function<std::string>("--cutoff-hz", [&](const std::string& v) { p.cutoff_hz = positive("--cutoff-hz", v); });
+  app.add_option_function<std::string>("--filter-order", [&](const std::string& v) { p.filter_order = integer("--filter-order", v, 1); });
+  app.add_option_function<std::string>("--downsample", [&](const std::string& v) { p.downsample = integer("--downsample", v, 1); });
+  app.add_option_function<std::string>("--edge-s", [&](const std::string& v) {
+    p.edge_s = number("--edge-s", v);
+    if (p.edge_s < 0) throw UsageError("--edge-s: must not be negative");
+  });
+  app.add_option_function<std::string>("--clip-fraction", [&](const std::string& v) { p.clip_fraction = positive("--clip-fraction", v); });
+}
+
+// The regression: its columns, the rows it uses, the elimination and the bounds.
+void add_fit_options(CLI::App& app, IdentifyOptions& o) {
+  app.add_option_function<std::string>("--segment-s", [&](const std::string& v) { o.segment_s = positive("--segment-s", v); });
+  app.add_option_function<std::string>("--t-threshold", [&](const std::string& v) { o.elimination.t_threshold = number("--t-threshold", v); });
+  app.add_option_function<std::string>("--weight-threshold", [&](const std::string& v) {
+    o.elimination.weight_threshold_percent = number("--weight-threshold", v);
+  });
+  app.add_flag_callback("--no-elimination", [&] { o.eliminate = false; });
+  app.add_flag_callback("--no-coulomb", [&] { o.friction.coulomb = false; });
+  app.add_flag_callback("--no-viscous", [&] { o.friction.viscous = false; });
+  app.add_option_function<std::string>("--deadband", [&](const std::string& v) { o.friction.velocity_deadband = number("--deadband", v); });
+  app.add_option_function<std::string>("--min-speed", [&](const std::string& v) { o.rows.min_speed = number("--min-speed", v); });
+  app.add_flag("--elasticity", o.elasticity);
+  app.add_flag("--keep-friction", o.keep_friction);
+  app.add_option_function<std::string>("--confidence-sigmas", [&](const std::string& v) {
+    o.confidence_sigmas = positive("--confidence-sigmas", v);
+  });
+}
+
 }  // namespace
 
 IdentifyOptions parse_identify_options(int argc, char** argv) {
   IdentifyOptions o;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    const auto value = [&]() -> std::string {
-      if (i + 1 >= argc) throw UsageError(a + ": missing value");
-      return argv[++i];
-    };
-    if (a == "--help" || a == "-h") {
-      o.help = true;
-    } else if (a == "--robot") {
-      o.robot = value();
-    } else if (a == "--torque") {
-      o.torque_name = value();
-      if (o.torque_name == "sensor") {
-        o.preparation.torque = TorqueSource::sensor;
-      } else if (o.torque_name == "commanded") {
-        o.preparation.torque = TorqueSource::commanded;
-      } else {
-        throw UsageError("--torque: '" + o.torque_name + "' is neither sensor nor commanded");
-      }
-    } else if (a == "--out") {
-      o.out = value();
-    } else if (a == "--cutoff-hz") {
-      o.preparation.cutoff_hz = positive(a, value());
-    } else if (a == "--filter-order") {
-      o.preparation.filter_order = integer(a, value(), 1);
-    } else if (a == "--downsample") {
-      o.preparation.downsample = integer(a, value(), 1);
-    } else if (a == "--edge-s") {
-      o.preparation.edge_s = number(a, value());
-      if (o.preparation.edge_s < 0) throw UsageError("--edge-s: must not be negative");
-    } else if (a == "--clip-fraction") {
-      o.preparation.clip_fraction = positive(a, value());
-    } else if (a == "--segment-s") {
-      o.segment_s = positive(a, value());
-    } else if (a == "--t-threshold") {
-      o.elimination.t_threshold = number(a, value());
-    } else if (a == "--weight-threshold") {
-      o.elimination.weight_threshold_percent = number(a, value());
-    } else if (a == "--no-elimination") {
-      o.eliminate = false;
-    } else if (a == "--no-coulomb") {
-      o.friction.coulomb = false;
-    } else if (a == "--no-viscous") {
-      o.friction.viscous = false;
-    } else if (a == "--deadband") {
-      o.friction.velocity_deadband = number(a, value());
-    } else if (a == "--min-speed") {
-      o.rows.min_speed = number(a, value());
-    } else if (a == "--elasticity") {
-      o.elasticity = true;
-    } else if (a == "--keep-friction") {
-      o.keep_friction = true;
-    } else if (a == "--confidence-sigmas") {
-      o.confidence_sigmas = positive(a, value());
-    } else if (a == "--quiet") {
-      o.quiet = true;
-    } else if (!a.empty() && a[0] == '-') {
-      throw UsageError("unknown option '" + a + "' (see --help)");
-    } else {
-      o.logs.push_back(a);
-    }
+  apps::CommandLine cli("tauguard-identify");
+  CLI::App& app = cli.app();
+  app.add_option("logs", o.logs);
+  app.add_option("--robot", o.robot);
+  app.add_option("--out", o.out);
+  add_preparation_options(app, o);
+  add_fit_options(app, o);
+  app.add_flag("--quiet", o.quiet);
+  if (!cli.parse(argc, argv)) {
+    o.help = true;
+    return o;
   }
-  if (o.help) return o;
   if (o.robot.empty()) throw UsageError("--robot is required (lwr4 or puma560)");
   if (o.logs.empty()) throw UsageError("no log given");
   if (o.elasticity && o.preparation.torque != TorqueSource::sensor) {

@@ -1,8 +1,7 @@
 // The command line of tauguard-identify, parsed into its options. A bad option or value is
-// a UsageError naming the option and the value.
+// an apps::UsageError naming the option and the value.
 #pragma once
 
-#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -12,10 +11,6 @@
 #include "tauguard/identification/regression/column_layout.hpp"
 
 namespace tauguard::identification {
-
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 struct IdentifyOptions {
   std::vector<std::string> logs;
@@ -37,6 +32,7 @@ struct IdentifyOptions {
 
 extern const char* const kIdentifyUsage;
 
+// Throws apps::UsageError (apps/common/command_line.hpp).
 IdentifyOptions parse_identify_options(int argc, char** argv);
 
 }  // namespace tauguard::identification

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <numeric>
 
+#include "tauguard/apps/common/command_line.hpp"
 #include "tauguard/identification/data/log_samples.hpp"
 #include "tauguard/identification/estimation/elimination.hpp"
 #include "tauguard/identification/estimation/meta_analysis.hpp"
@@ -114,9 +115,8 @@ int main(int argc, char** argv) {
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "tauguard-identify: --robot: %s\n", e.what());
     return 2;
-  } catch (const UsageError& e) {
-    std::fprintf(stderr, "tauguard-identify: %s\n", e.what());
-    return 2;
+  } catch (const tauguard::apps::UsageError& e) {
+    return tauguard::apps::usage_error("tauguard-identify", e.what());
   }
   if (o.help) {
     std::fputs(kIdentifyUsage, stdout);

@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "tauguard/apps/common/command_line.hpp"
 #include "tauguard/formats/replay/replay_file.hpp"
 
 namespace {
@@ -35,15 +36,35 @@ Summary summarise(std::vector<double> v) {
   return {v.front(), at(0.5), at(0.99), v.back(), sum / static_cast<double>(v.size())};
 }
 
+constexpr const char* kUsage =
+    "Usage: tauguard-mcu-icount SHIFT OUTPUTS.tgout...\n\n"
+    "Instructions per detector step from an image's replay outputs recorded under\nqemu-system-arm -icount shift=SHIFT: per file the step's min, median, p99, max and mean,\nand for the stages image the medians of the model's function, the rest and each stage\n(docs/mcu.md).\nExit status: 0 done; 1 a run-time failure; 2 a bad command line or file.\n";
+
+// A missing argument: the usage line on stderr, exit status 2.
+int usage() {
+  std::fprintf(stderr, "usage: tauguard-mcu-icount SHIFT OUTPUTS.tgout...\n");
+  return 2;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace tauguard::replay;
-  if (argc < 3) {
-    std::fprintf(stderr, "usage: tauguard-mcu-icount SHIFT OUTPUTS.tgout...\n");
-    return 2;
+  std::string shift_text;
+  std::vector<std::string> files;
+  try {
+    tauguard::apps::CommandLine cli("tauguard-mcu-icount");
+    cli.app().add_option("shift", shift_text);
+    cli.app().add_option("outputs", files);
+    if (!cli.parse(argc, argv)) {
+      std::fputs(kUsage, stdout);
+      return 0;
+    }
+    if (files.empty()) return usage();
+  } catch (const tauguard::apps::UsageError& e) {
+    return tauguard::apps::usage_error("tauguard-mcu-icount", e.what());
   }
-  const int shift = std::atoi(argv[1]);
+  const int shift = std::atoi(shift_text.c_str());
   if (shift < 0 || shift > 10) {
     std::fprintf(stderr, "tauguard-mcu-icount: SHIFT must be in 0..10\n");
     return 2;
@@ -52,9 +73,9 @@ int main(int argc, char** argv) {
   std::printf("%-12s %8s %9s %9s %9s %9s %9s | %s\n", "board", "steps", "min", "median", "p99", "max", "mean",
               "medians: observer_terms observer_and_model_terms rest");
   try {
-    for (int a = 2; a < argc; ++a) {
-      const OutputFile f = read_outputs(argv[a]);
-      if (f.ticks.empty()) throw std::runtime_error(std::string(argv[a]) + ": no steps");
+    for (const std::string& file : files) {
+      const OutputFile f = read_outputs(file);
+      if (f.ticks.empty()) throw std::runtime_error(file + ": no steps");
       const double overhead = static_cast<double>(f.header.timer_overhead);
       // A stage's ticks, in instructions, less one measurement's cost where it was measured.
       const auto insns = [&](std::uint32_t ticks) {

@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "tauguard/apps/common/command_line.hpp"
 #include "tauguard/firmware/detector/config.hpp"
 #include "tauguard/firmware/detector/families.hpp"
 #include "tauguard/formats/replay/replay_file.hpp"
@@ -54,72 +55,90 @@ int usage() {
   return 2;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  if (argc == 2 && (std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h")) {
-    std::fputs(kUsage, stdout);
-    return 0;
+// --duration S: seconds > 0.
+double duration_s(const std::string& text) {
+  char* end = nullptr;
+  const double d = std::strtod(text.c_str(), &end);
+  if (end == text.c_str() || *end != '\0' || !(d > 0)) {
+    throw tauguard::apps::UsageError("--duration: not a positive number: '" + text + "'");
   }
-  if (argc < 4) return usage();
-  const std::string scene_path = argv[1], inputs_path = argv[2], expected_path = argv[3];
+  return d;
+}
+
+// --without F: a threshold family's name.
+std::string family_name(const std::string& name) {
+  for (int f = 0; f < det::kNumFamilies; ++f) {
+    if (name == tauguard::sim::column_name(f)) return name;
+  }
+  throw tauguard::apps::UsageError("--without: no threshold family named '" + name + "'");
+}
+
+// The command line as given; the three files are empty when missing.
+struct RecordOptions {
+  std::string scene_path, inputs_path, expected_path;
   double duration = 0;
   bool all_families = false;
   std::vector<std::string> without;
-  for (int a = 4; a < argc; ++a) {
-    const std::string arg = argv[a];
-    if (arg == "--duration" && a + 1 < argc) {
-      char* end = nullptr;
-      duration = std::strtod(argv[++a], &end);
-      if (end == argv[a] || *end != '\0' || !(duration > 0)) {
-        std::fprintf(stderr, "tauguard-mcu-record: --duration: not a positive number: '%s'\n", argv[a]);
-        return 2;
-      }
-    } else if (arg == "--all-families") {
-      all_families = true;
-    } else if (arg == "--without" && a + 1 < argc) {
-      const std::string name = argv[++a];
-      bool known = false;
-      for (int f = 0; f < det::kNumFamilies; ++f) known = known || name == tauguard::sim::column_name(f);
-      if (!known) {
-        std::fprintf(stderr, "tauguard-mcu-record: --without: no threshold family named '%s'\n", name.c_str());
-        return 2;
-      }
-      without.push_back(name);
-    } else {
-      return usage();
+};
+
+// Fills o; false after --help. Throws tauguard::apps::UsageError for a bad command line.
+bool parse_command_line(int argc, char** argv, RecordOptions& o) {
+  tauguard::apps::CommandLine cli("tauguard-mcu-record");
+  CLI::App& app = cli.app();
+  app.add_option("scene", o.scene_path);
+  app.add_option("inputs", o.inputs_path);
+  app.add_option("expected", o.expected_path);
+  app.add_option_function<std::string>("--duration", [&](const std::string& v) { o.duration = duration_s(v); });
+  app.add_flag("--all-families", o.all_families);
+  tauguard::apps::repeatable(app.add_option_function<std::vector<std::string>>("--without", [&](const std::vector<std::string>& names) {
+    for (const std::string& name : names) o.without.push_back(family_name(name));
+  }));
+  return cli.parse(argc, argv);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  RecordOptions o;
+  try {
+    if (!parse_command_line(argc, argv, o)) {
+      std::fputs(kUsage, stdout);
+      return 0;
     }
+  } catch (const tauguard::apps::UsageError& e) {
+    return tauguard::apps::usage_error("tauguard-mcu-record", e.what());
   }
-  if (!without.empty() && !all_families) {
+  if (o.expected_path.empty()) return usage();
+  if (!o.without.empty() && !o.all_families) {
     std::fprintf(stderr, "tauguard-mcu-record: --without needs --all-families\n");
     return 2;
   }
   try {
-    tauguard::sim::SceneSpec scene = tauguard::sim::load_scene(scene_path);
+    tauguard::sim::SceneSpec scene = tauguard::sim::load_scene(o.scene_path);
     if (scene.robot != "lwr4") throw std::runtime_error(scene.file + ": the replay image carries the LWR's detector, not '" + scene.robot + "'");
-    if (all_families) {
+    if (o.all_families) {
       scene.families.clear();
       for (int f = 0; f < det::kNumFamilies; ++f) {
         const std::string name = tauguard::sim::column_name(f);
-        if (std::find(without.begin(), without.end(), name) == without.end()) scene.families[name] = {1, 2, 3, 4, 5, 6, 7};
+        if (std::find(o.without.begin(), o.without.end(), name) == o.without.end()) scene.families[name] = {1, 2, 3, 4, 5, 6, 7};
       }
     }
     Recorder recorder;
     tauguard::sim::RunOptions options;
     options.record_trace = false;
     options.progress = false;
-    options.duration_s = duration;
+    options.duration_s = o.duration;
     options.detector_tap = &recorder;
     tauguard::sim::run_scene(scene, options);
     const rp::ConfigT* config = recorder.config.get();
     const std::vector<rp::InputT>& inputs = recorder.inputs;
     const std::vector<rp::OutputT>& outputs = recorder.outputs;
 
-    rp::write_inputs(inputs_path, *config, inputs);
-    rp::write_outputs(expected_path, rp::make_header(static_cast<std::uint32_t>(outputs.size())), outputs, {});
+    rp::write_inputs(o.inputs_path, *config, inputs);
+    rp::write_outputs(o.expected_path, rp::make_header(static_cast<std::uint32_t>(outputs.size())), outputs, {});
     std::printf("recorded %s: %zu cycles of %g s (%s families) -> %s, %s\n", scene.name.c_str(), inputs.size(),
-                scene.control_period_s, all_families ? (without.empty() ? "all" : "all but the --without") : "the scene's",
-                inputs_path.c_str(), expected_path.c_str());
+                scene.control_period_s, o.all_families ? (o.without.empty() ? "all" : "all but the --without") : "the scene's",
+                o.inputs_path.c_str(), o.expected_path.c_str());
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "tauguard-mcu-record: %s\n", e.what());

@@ -1,5 +1,5 @@
 // tauguard-mcu-stack: the worst-case stack of a Cortex-M image from its call graph
-// (docs/mcu.md, "Image sizes"). Reads the compiler's -fcallgraph-info=su files of the
+// (docs/results/mcu.md, "Image sizes"). Reads the compiler's -fcallgraph-info=su files of the
 // image's objects (callgraph_ci.*), takes the frames of the functions compiled elsewhere
 // (libgcc, newlib) from the linked image's disassembly (disassembly_frames.*) or from
 // --assume, and prints for each root the largest sum of frames along a call chain with that
@@ -8,7 +8,6 @@
 // a dynamic frame, a callee with no figure.
 #include <algorithm>
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -19,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "tauguard/apps/common/command_line.hpp"
 #include "tauguard/apps/tauguard-mcu-stack/callgraph_ci.hpp"
 #include "tauguard/apps/tauguard-mcu-stack/disassembly_frames.hpp"
 #include "tauguard/apps/tauguard-mcu-stack/stack_worst_path.hpp"
@@ -69,9 +69,7 @@ struct Options {
   std::uint32_t exception_frame = 108;
 };
 
-struct UsageError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+using tauguard::apps::UsageError;
 
 std::uint32_t parse_bytes(const std::string& option, const std::string& text) {
   std::size_t used = 0;
@@ -93,50 +91,47 @@ std::pair<std::string, std::string> split_assignment(const std::string& option, 
   return {text.substr(0, eq), text.substr(eq + 1)};
 }
 
-Options parse(int argc, char** argv) {
-  Options o;
-  for (int a = 1; a < argc; ++a) {
-    const std::string arg = argv[a];
-    const auto value = [&]() -> std::string {
-      if (a + 1 >= argc) throw UsageError(arg + " needs a value");
-      return argv[++a];
-    };
-    if (arg == "--help") {
-      std::fputs(kUsage, stdout);
-      std::exit(0);
-    } else if (arg == "--elf") {
-      o.elf = value();
-    } else if (arg == "--objdump") {
-      o.objdump = value();
-    } else if (arg == "--disassembly") {
-      o.disassembly = value();
-    } else if (arg == "--assume") {
-      const auto [name, bytes] = split_assignment(arg, value());
-      o.assume[name] = parse_bytes("--assume " + name, bytes);
-    } else if (arg == "--indirect") {
-      const auto [caller, list] = split_assignment(arg, value());
-      std::vector<std::string>& targets = o.indirect[caller];
-      std::stringstream s(list);
-      for (std::string t; std::getline(s, t, ',');) {
-        if (!t.empty()) targets.push_back(t);
-      }
-    } else if (arg == "--root") {
-      o.roots.push_back(value());
-    } else if (arg == "--exception") {
-      o.exception = value();
-    } else if (arg == "--exception-frame") {
-      o.exception_frame = parse_bytes(arg, value());
-    } else if (arg.rfind("--", 0) == 0) {
-      throw UsageError("unknown option " + arg);
-    } else {
-      o.inputs.push_back(arg);
-    }
+// --assume NAME=BYTES, into assume.
+void add_assumption(const std::string& text, std::map<std::string, std::uint32_t>& assume) {
+  const auto [name, bytes] = split_assignment("--assume", text);
+  assume[name] = parse_bytes("--assume " + name, bytes);
+}
+
+// --indirect CALLER=T,...: the targets join those already given for CALLER.
+void add_indirect_targets(const std::string& text, std::map<std::string, std::vector<std::string>>& indirect) {
+  const auto [caller, list] = split_assignment("--indirect", text);
+  std::vector<std::string>& targets = indirect[caller];
+  std::stringstream s(list);
+  for (std::string t; std::getline(s, t, ',');) {
+    if (!t.empty()) targets.push_back(t);
   }
+}
+
+// Fills o; false after --help. Throws UsageError for a bad command line.
+bool parse(int argc, char** argv, Options& o) {
+  tauguard::apps::CommandLine cli("tauguard-mcu-stack");
+  CLI::App& app = cli.app();
+  app.add_option("inputs", o.inputs);
+  app.add_option("--elf", o.elf);
+  app.add_option("--objdump", o.objdump);
+  app.add_option("--disassembly", o.disassembly);
+  tauguard::apps::repeatable(app.add_option_function<std::vector<std::string>>("--assume", [&](const std::vector<std::string>& texts) {
+    for (const std::string& text : texts) add_assumption(text, o.assume);
+  }));
+  tauguard::apps::repeatable(app.add_option_function<std::vector<std::string>>("--indirect", [&](const std::vector<std::string>& texts) {
+    for (const std::string& text : texts) add_indirect_targets(text, o.indirect);
+  }));
+  tauguard::apps::repeatable(app.add_option("--root", o.roots));
+  app.add_option("--exception", o.exception);
+  app.add_option_function<std::string>("--exception-frame", [&](const std::string& v) {
+    o.exception_frame = parse_bytes("--exception-frame", v);
+  });
+  if (!cli.parse(argc, argv)) return false;
   if (o.inputs.empty()) throw UsageError("no .ci file or directory given");
   if (!o.elf.empty() && !o.disassembly.empty()) throw UsageError("--elf and --disassembly: give one");
   if (o.roots.empty()) o.roots = {"tauguard_reset_handler", "step_out_of_line"};
   if (o.exception == "none") o.exception.clear();
-  return o;
+  return true;
 }
 
 std::vector<std::string> ci_files(const std::vector<std::string>& inputs) {
@@ -283,8 +278,16 @@ void print_path(const std::string& title, const st::WorstPath& w) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  Options o;
   try {
-    const Options o = parse(argc, argv);
+    if (!parse(argc, argv, o)) {
+      std::fputs(kUsage, stdout);
+      return 0;
+    }
+  } catch (const UsageError& e) {
+    return tauguard::apps::usage_error("tauguard-mcu-stack", e.what());
+  }
+  try {
     const std::vector<std::string> files = ci_files(o.inputs);
     std::vector<std::string> calls_only_in_disassembly, calls_not_in_image;
     const st::Graph graph = build_graph(o, files, calls_only_in_disassembly, calls_not_in_image);

@@ -13,6 +13,7 @@
 #include <vector>
 #include <string>
 
+#include "tauguard/apps/common/command_line.hpp"
 #include "tauguard/host_sim/scene/campaign.hpp"
 #include "tauguard/host_sim/scene/can_fault_runs.hpp"
 #include "tauguard/host_sim/scene/html_report.hpp"
@@ -71,7 +72,7 @@ Options:
                     plots under the name <campaign>-run<K> (a collision's row in the
                     campaign's events table is in run ceil(collision / collisions_per_run));
                     --log FILE then logs that run
-  --sensitivity     campaigns: also the sensitivity table (docs/sensitivity.md): per family
+  --sensitivity     campaigns: also the sensitivity table (docs/results/sensitivity.md): per family
                     the detection rate and median delay per bin of true peak joint torque,
                     and T95, the smallest peak joint torque T such that at least 95 % of the
                     collisions at or above T are detected (over at least --min-tail of them),
@@ -98,23 +99,6 @@ tauguard-calibrate, the campaign with the calibration and --sensitivity).
 Exit status: 0 done, 1 a run-time failure, 2 a bad command line or scene file.
 )";
 
-// A whole number in [min, max] for an option; std::invalid_argument naming it otherwise.
-unsigned long long whole_number(const std::string& flag, const std::string& v, unsigned long long min,
-                                unsigned long long max) {
-  std::size_t used = 0;
-  unsigned long long n = 0;
-  try {
-    if (!v.empty() && v[0] != '-') n = std::stoull(v, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != v.size() || n < min || n > max) {
-    throw std::invalid_argument(flag + ": not a whole number in " + std::to_string(min) + ".." + std::to_string(max) +
-                                ": '" + v + "'");
-  }
-  return n;
-}
-
 // The exit status of a command's body: a bad scene is 2, any other failure 1.
 template <class Body>
 int with_exit_status(Body&& body) {
@@ -129,10 +113,7 @@ int with_exit_status(Body&& body) {
   }
 }
 
-int usage_error(const std::string& what) {
-  std::fprintf(stderr, "tauguard-sim: %s\nRun 'tauguard-sim --help' for usage.\n", what.c_str());
-  return 2;
-}
+int usage_error(const std::string& what) { return tauguard::apps::usage_error("tauguard-sim", what); }
 
 bool write_file(const std::string& path, const std::string& text) {
   std::ofstream f(path);
@@ -348,12 +329,12 @@ int run_can_faults_command(const tauguard::sim::SceneSpec& scene, const std::str
   });
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  using namespace tauguard::sim;
-  std::string scene_path, out_dir, calibration, detector_model;
-  RunOptions opt;
+// The command line as given; the checks that need to know whether the file is a scene or a
+// campaign come after parsing.
+struct SimOptions {
+  std::vector<std::string> scene_paths;  // one expected; more are refused naming two of them
+  std::string out_dir, calibration, detector_model;
+  tauguard::sim::RunOptions run;
   bool plots = true, quiet = false;
   int jobs = 0;
   int can_faults = 0;
@@ -361,147 +342,163 @@ int main(int argc, char** argv) {
   unsigned long long fault_seed = 1;
   std::optional<unsigned long long> seed;
   bool sensitivity = false, sensitivity_options_given = false;
-  SensitivityOptions sensitivity_options;
-  for (int i = 1; i < argc; ++i) {
-    const std::string a = argv[i];
-    const auto value = [&](const char* name) -> std::string {
-      if (i + 1 >= argc) throw std::invalid_argument(std::string(name) + " needs a value");
-      return argv[++i];
-    };
-    try {
-      if (a == "--help" || a == "-h") {
-        std::fputs(kUsage, stdout);
-        return 0;
-      } else if (a == "--out") {
-        out_dir = value("--out");
-      } else if (a == "--seed") {
-        seed = whole_number(a, value("--seed"), 0, ~0ull);
-      } else if (a == "--duration") {
-        const std::string v = value("--duration");
-        std::size_t used = 0;
-        opt.duration_s = std::stod(v, &used);
-        if (used != v.size() || !(opt.duration_s > 0)) throw std::invalid_argument("--duration: not a positive number: '" + v + "'");
-      } else if (a == "--reaction") {
-        opt.reaction = value("--reaction");
-        if (opt.reaction != "none" && opt.reaction != "stop" && opt.reaction != "gravity") {
-          throw std::invalid_argument("--reaction must be none, stop or gravity, got '" + opt.reaction + "'");
-        }
-      } else if (a == "--jobs") {
-        jobs = static_cast<int>(whole_number(a, value("--jobs"), 1, 4096));
-      } else if (a == "--run") {
-        run_k = static_cast<int>(whole_number(a, value("--run"), 1, 1000000));
-      } else if (a == "--calibration") {
-        calibration = value("--calibration");
-      } else if (a == "--detector-model") {
-        detector_model = value("--detector-model");
-        if (!is_shipped_robot(detector_model)) {
-          throw std::invalid_argument("--detector-model: no detector is built for '" + detector_model +
-                                      "'; supported: " + supported_robots());
-        }
-      } else if (a == "--log") {
-        opt.log_file = value("--log");
-      } else if (a == "--bus") {
-        const std::string v = value("--bus");
-        if (v == "can") {
-          opt.bus = SensorBus::kCan;
-        } else if (v != "direct") {
-          throw std::invalid_argument("--bus must be direct or can, got '" + v + "'");
-        }
-      } else if (a == "--can-faults") {
-        can_faults = static_cast<int>(whole_number(a, value("--can-faults"), 1, 1000000));
-      } else if (a == "--fault-seed") {
-        fault_seed = whole_number(a, value("--fault-seed"), 0, ~0ull);
-      } else if (a == "--sensitivity") {
-        sensitivity = true;
-      } else if (a == "--bins") {
-        const std::string v = value("--bins");
-        sensitivity_options.bin_edges_Nm.clear();
-        std::size_t at = 0;
-        while (at <= v.size()) {
-          const std::size_t comma = std::min(v.find(',', at), v.size());
-          const std::string item = v.substr(at, comma - at);
-          std::size_t used = 0;
-          double e = 0;
-          try {
-            e = std::stod(item, &used);
-          } catch (const std::exception&) {
-            used = 0;
-          }
-          if (used == 0 || used != item.size()) throw std::invalid_argument("--bins: not a number: '" + item + "' in '" + v + "'");
-          sensitivity_options.bin_edges_Nm.push_back(e);
-          at = comma + 1;
-        }
-        check_sensitivity_options(sensitivity_options);
-        sensitivity_options_given = true;
-      } else if (a == "--min-tail") {
-        sensitivity_options.min_tail_count = static_cast<int>(whole_number(a, value("--min-tail"), 1, 1000000));
-        sensitivity_options_given = true;
-      } else if (a == "--rate") {
-        const std::string v = value("--rate");
-        std::size_t used = 0;
-        double rate = 0;
-        try {
-          rate = std::stod(v, &used);
-        } catch (const std::exception&) {
-          used = 0;
-        }
-        if (used == 0 || used != v.size() || !(rate > 0 && rate <= 1)) {
-          throw std::invalid_argument("--rate: not a number in (0, 1]: '" + v + "'");
-        }
-        sensitivity_options.target_rate = rate;
-        sensitivity_options_given = true;
-      } else if (a == "--double") {
-        opt.fixed_point = false;
-      } else if (a == "--no-plots") {
-        plots = false;
-      } else if (a == "--quiet") {
-        quiet = true;
-      } else if (!a.empty() && a[0] == '-') {
-        return usage_error("unknown option '" + a + "'");
-      } else if (scene_path.empty()) {
-        scene_path = a;
-      } else {
-        return usage_error("more than one scene file: '" + scene_path + "' and '" + a + "'");
-      }
-    } catch (const std::exception& e) {
-      return usage_error(e.what());
-    }
-  }
-  if (scene_path.empty()) return usage_error("no scene file given");
-  opt.progress = !quiet;
-  opt.record_trace = plots;
+  tauguard::sim::SensitivityOptions sensitivity_options;
+};
 
-  if (sensitivity_options_given && !sensitivity) return usage_error("--bins, --min-tail and --rate need --sensitivity");
-  if (is_campaign_file(scene_path)) {
-    if (can_faults > 0) return usage_error("--can-faults is for scenes, not campaign files");
-    std::optional<SensitivityOptions> sens;
-    if (sensitivity) sens = sensitivity_options;
-    if (run_k > 0 && sensitivity) return usage_error("--run and --sensitivity: the sensitivity table needs the whole campaign");
-    return run_campaign_command(scene_path, out_dir, opt, seed, jobs, quiet, calibration, detector_model, sens, run_k, plots);
+// The whole of `text` as a number (std::stod's syntax); false if it is not one.
+bool read_double(const std::string& text, double& value) {
+  std::size_t used = 0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    return false;
   }
-  if (sensitivity) return usage_error("--sensitivity is for campaign files: '" + scene_path + "' is a scene");
-  if (run_k > 0) return usage_error("--run is for campaign files: '" + scene_path + "' is a scene");
+  return used != 0 && used == text.size();
+}
+
+// --bins E1,E2,...: the sensitivity table's bin edges, each item a number.
+std::vector<double> bin_edges(const std::string& text) {
+  std::vector<double> edges;
+  std::size_t at = 0;
+  while (at <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', at), text.size());
+    const std::string item = text.substr(at, comma - at);
+    double e = 0;
+    if (!read_double(item, e)) throw tauguard::apps::UsageError("--bins: not a number: '" + item + "' in '" + text + "'");
+    edges.push_back(e);
+    at = comma + 1;
+  }
+  return edges;
+}
+
+// --rate F: a detection rate in (0, 1].
+double detection_rate(const std::string& text) {
+  double rate = 0;
+  if (!read_double(text, rate) || !(rate > 0 && rate <= 1)) {
+    throw tauguard::apps::UsageError("--rate: not a number in (0, 1]: '" + text + "'");
+  }
+  return rate;
+}
+
+// A whole-number option in [min, max], into `to`.
+template <class T>
+void add_whole_number(CLI::App& app, const std::string& option, T& to, unsigned long long min, unsigned long long max) {
+  app.add_option_function<std::string>(option, [&to, option, min, max](const std::string& v) {
+    to = static_cast<T>(tauguard::apps::whole_number(option, v, min, max));
+  });
+}
+
+// The options of a run (a scene, or each run of a campaign).
+void add_run_options(CLI::App& app, SimOptions& o) {
+  using namespace tauguard::sim;
+  namespace apps = tauguard::apps;
+  app.add_option("--out", o.out_dir);
+  app.add_option_function<std::string>("--seed", [&](const std::string& v) { o.seed = apps::whole_number("--seed", v, 0, ~0ull); });
+  app.add_option_function<std::string>("--duration", [&](const std::string& v) { o.run.duration_s = apps::positive_number("--duration", v); });
+  app.add_option_function<std::string>("--reaction", [&](const std::string& v) {
+    if (v != "none" && v != "stop" && v != "gravity") throw apps::UsageError("--reaction must be none, stop or gravity, got '" + v + "'");
+    o.run.reaction = v;
+  });
+  app.add_flag_callback("--double", [&] { o.run.fixed_point = false; });
+  app.add_option("--calibration", o.calibration);
+  app.add_option_function<std::string>("--detector-model", [&](const std::string& v) {
+    if (!is_shipped_robot(v)) {
+      throw apps::UsageError("--detector-model: no detector is built for '" + v + "'; supported: " + supported_robots());
+    }
+    o.detector_model = v;
+  });
+  app.add_option("--log", o.run.log_file);
+  app.add_option_function<std::string>("--bus", [&](const std::string& v) {
+    if (v != "direct" && v != "can") throw apps::UsageError("--bus must be direct or can, got '" + v + "'");
+    o.run.bus = v == "can" ? SensorBus::kCan : SensorBus::kDirect;
+  });
+  add_whole_number(app, "--can-faults", o.can_faults, 1, 1000000);
+  add_whole_number(app, "--fault-seed", o.fault_seed, 0, ~0ull);
+  app.add_flag_callback("--no-plots", [&] { o.plots = false; });
+  app.add_flag("--quiet", o.quiet);
+}
+
+// The options of campaigns only: parallel runs, one run alone, the sensitivity table.
+void add_campaign_options(CLI::App& app, SimOptions& o) {
+  add_whole_number(app, "--jobs", o.jobs, 1, 4096);
+  add_whole_number(app, "--run", o.run_k, 1, 1000000);
+  app.add_flag("--sensitivity", o.sensitivity);
+  app.add_option_function<std::string>("--bins", [&](const std::string& v) {
+    o.sensitivity_options.bin_edges_Nm = bin_edges(v);
+    check_sensitivity_options(o.sensitivity_options);  // positive and increasing, or std::invalid_argument
+  });
+  add_whole_number(app, "--min-tail", o.sensitivity_options.min_tail_count, 1, 1000000);
+  app.add_option_function<std::string>("--rate", [&](const std::string& v) { o.sensitivity_options.target_rate = detection_rate(v); });
+}
+
+// Fills o; false after --help. Throws, with the message to print, for a bad command line.
+bool parse_command_line(int argc, char** argv, SimOptions& o) {
+  tauguard::apps::CommandLine cli("tauguard-sim");
+  CLI::App& app = cli.app();
+  app.add_option("scene", o.scene_paths);
+  add_run_options(app, o);
+  add_campaign_options(app, o);
+  if (!cli.parse(argc, argv)) return false;
+  o.sensitivity_options_given = app.count("--bins") + app.count("--min-tail") + app.count("--rate") > 0;
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace tauguard::sim;
+  SimOptions o;
+  try {
+    if (!parse_command_line(argc, argv, o)) {
+      std::fputs(kUsage, stdout);
+      return 0;
+    }
+  } catch (const std::exception& e) {
+    return usage_error(e.what());
+  }
+  if (o.scene_paths.empty()) return usage_error("no scene file given");
+  if (o.scene_paths.size() > 1) {
+    return usage_error("more than one scene file: '" + o.scene_paths[0] + "' and '" + o.scene_paths[1] + "'");
+  }
+  const std::string& scene_path = o.scene_paths[0];
+  RunOptions& opt = o.run;
+  opt.progress = !o.quiet;
+  opt.record_trace = o.plots;
+
+  if (o.sensitivity_options_given && !o.sensitivity) return usage_error("--bins, --min-tail and --rate need --sensitivity");
+  if (is_campaign_file(scene_path)) {
+    if (o.can_faults > 0) return usage_error("--can-faults is for scenes, not campaign files");
+    std::optional<SensitivityOptions> sens;
+    if (o.sensitivity) sens = o.sensitivity_options;
+    if (o.run_k > 0 && o.sensitivity) {
+      return usage_error("--run and --sensitivity: the sensitivity table needs the whole campaign");
+    }
+    return run_campaign_command(scene_path, o.out_dir, opt, o.seed, o.jobs, o.quiet, o.calibration, o.detector_model, sens,
+                                o.run_k, o.plots);
+  }
+  if (o.sensitivity) return usage_error("--sensitivity is for campaign files: '" + scene_path + "' is a scene");
+  if (o.run_k > 0) return usage_error("--run is for campaign files: '" + scene_path + "' is a scene");
 
   SceneSpec scene;
   try {
     scene = load_scene(scene_path);
-    if (seed) scene.seed = *seed;
-    if (!calibration.empty()) scene.calibration_file = calibration;
-    if (!detector_model.empty()) scene.robot = detector_model;
+    if (o.seed) scene.seed = *o.seed;
+    if (!o.calibration.empty()) scene.calibration_file = o.calibration;
+    if (!o.detector_model.empty()) scene.robot = o.detector_model;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "tauguard-sim: %s\n", e.what());
     return 2;
   }
-  if (out_dir.empty()) out_dir = "sim-results/" + scene.name;
-  if (can_faults > 0) {
+  std::string out_dir = o.out_dir.empty() ? "sim-results/" + scene.name : o.out_dir;
+  if (o.can_faults > 0) {
     if (!opt.log_file.empty()) return usage_error("--log and --can-faults: the runs would share one log");
-    return run_can_faults_command(scene, out_dir, opt, can_faults, fault_seed, quiet);
+    return run_can_faults_command(scene, out_dir, opt, o.can_faults, o.fault_seed, o.quiet);
   }
   return with_exit_status([&] {
     std::filesystem::create_directories(out_dir);
-    stage(quiet, "simulate and score: " + scene.name + " (" + std::to_string(scene.collisions.size()) + " collisions, " +
-                     (opt.fixed_point ? "fixed-point" : "double") + " detector" +
-                     (scene.calibration_file.empty() ? "" : ", calibration " + scene.calibration_file) + ")");
-    return report_scene_run(scene, run_scene(scene, opt), out_dir, opt, plots, quiet);
+    stage(o.quiet, "simulate and score: " + scene.name + " (" + std::to_string(scene.collisions.size()) + " collisions, " +
+                       (opt.fixed_point ? "fixed-point" : "double") + " detector" +
+                       (scene.calibration_file.empty() ? "" : ", calibration " + scene.calibration_file) + ")");
+    return report_scene_run(scene, run_scene(scene, opt), out_dir, opt, o.plots, o.quiet);
   });
 }

@@ -359,10 +359,10 @@ TEST(FriShimOptions, ErrorsNameTheOptionAndTheValue) {
   EXPECT_EQ(error_of({"--collision-bool", "17"}), "--collision-bool: '17' is not an integer in 0..16");
   EXPECT_EQ(error_of({"--commanded-torque", "motor"}), "--commanded-torque: 'motor' is not sensor or gravity");
   EXPECT_EQ(error_of({"--stats-every", "-1"}), "--stats-every: '-1' is not a number of seconds >= 0");
-  EXPECT_EQ(error_of({"--log"}), "--log: needs a value");
+  EXPECT_EQ(error_of({"--log"}), "--log needs a value");
   EXPECT_EQ(error_of({"--play-start-tolerance", "x"}), "--play-start-tolerance: 'x' is not a number of rad >= 0");
   EXPECT_EQ(error_of({"--play-period", "0"}), "--play-period: must be > 0");
-  EXPECT_EQ(error_of({"--frobnicate"}), "--frobnicate: unknown option (see --help)");
+  EXPECT_EQ(error_of({"--frobnicate"}), "unknown option '--frobnicate'");
   EXPECT_EQ(error_of({"--collision-bool", "2"}), "--stop-bool: 2 is already --collision-bool");
 }
 

@@ -29,7 +29,8 @@ PLACEHOLDER = re.compile(r'[<>*{}]|/X[._/]|/X$|NAME|DESCRIPTION|/arm\.|/robot\.|
 def files(root):
     for dirpath, dirnames, names in os.walk(root):
         rel = os.path.relpath(dirpath, root)
-        if rel.split(os.sep)[0] in ("build", ".git") or "fixture" in rel:
+        # tests/structure/ holds this check's own fixture and the messages it expects
+        if rel.split(os.sep)[0] in ("build", ".git") or "fixture" in rel or rel == os.path.join("tests", "structure"):
             dirnames[:] = []
             continue
         for n in sorted(names):
