@@ -16,6 +16,7 @@
 #include "tauguard/codegen/filters/butterworth.hpp"
 #include "tauguard/formats/robot/load.hpp"
 #include "tauguard/formats/robot/model_band.hpp"
+#include "support/test_files.hpp"
 
 namespace band = tauguard::calibration::band;
 namespace fs = std::filesystem;
@@ -35,11 +36,7 @@ CommandRun run(std::vector<std::string> args) {
   return {status, out.str(), err.str()};
 }
 
-std::string temp_path(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / ("tauguard_band_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  return (dir / name).string();
-}
+std::string temp_path(const std::string& name) { return tauguard::test::output_path("band_command", name); }
 
 TEST(BandCommand, WrittenFileLoadsWithTheMeasuredBounds) {
   const std::string out = temp_path("lwr4_band.yaml");

@@ -13,6 +13,7 @@
 #include "tauguard/formats/calibration/calibration_apply.hpp"
 #include "tauguard/formats/calibration/sha256.hpp"
 #include "puma560_calibration.hpp"
+#include "support/test_files.hpp"
 
 namespace tauguard::calibration {
 namespace {
@@ -20,11 +21,7 @@ namespace {
 namespace det = ::tauguard::detector;
 namespace gen = ::tauguard::calibration::generated::puma560;
 
-std::string temp_path(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / "tauguard_test_calibration_file";
-  std::filesystem::create_directories(dir);
-  return (dir / name).string();
-}
+std::string temp_path(const std::string& name) { return tauguard::test::output_path("calibration_file", name); }
 
 // Built by the compiler: the MCU build's way of taking a calibration.
 constexpr det::Parameters<6> kCalibrated = gen::apply(det::defaults::kPuma560Defaults);

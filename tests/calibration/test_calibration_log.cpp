@@ -11,6 +11,7 @@
 
 #include "tauguard/formats/log/log_reader.hpp"
 #include "tauguard/formats/log/log_writer.hpp"
+#include "support/test_files.hpp"
 
 namespace tauguard::calibration {
 namespace {
@@ -23,11 +24,7 @@ LogReadOptions options(int min_rows, const std::string& robot = "", double toler
   return o;
 }
 
-std::string temp_path(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / "tauguard_test_calibration_log";
-  std::filesystem::create_directories(dir);
-  return (dir / name).string();
-}
+std::string temp_path(const std::string& name) { return tauguard::test::output_path("calibration_log", name); }
 
 std::string write_text(const std::string& name, const std::string& text) {
   const std::string p = temp_path(name);

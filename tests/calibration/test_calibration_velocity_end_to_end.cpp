@@ -12,26 +12,17 @@
 #include "tauguard/calibration/fit/replay/replay.hpp"
 #include "tauguard/host_sim/scene/run_scene.hpp"
 #include "tauguard/host_sim/scene/scene_spec.hpp"
+#include "support/quiet_run.hpp"
+#include "support/test_files.hpp"
 
 namespace tauguard::calibration {
 namespace {
 
 const std::string kRoot = TAUGUARD_SOURCE_DIR;
 
-std::string temp_path(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / "tauguard_test_calibration_velocity_e2e";
-  std::filesystem::create_directories(dir);
-  return (dir / name).string();
-}
+std::string temp_path(const std::string& name) { return tauguard::test::output_path("calibration_velocity_end_to_end", name); }
 
-sim::RunOptions quiet(double duration_s) {
-  sim::RunOptions o;
-  o.fixed_point = false;  // the double twin: faster, and within 2 mN m of the fixed build
-  o.record_trace = false;
-  o.progress = false;
-  o.duration_s = duration_s;
-  return o;
-}
+sim::RunOptions quiet(double duration_s) { return tauguard::test::quiet_double_run(duration_s); }
 
 TEST(CalibrationVelocityEndToEnd, FittedTablesCoverTheTrainingLogInTheDetectorsOwnBands) {
   constexpr double kSeconds = 7.0;  // several random quintic segments

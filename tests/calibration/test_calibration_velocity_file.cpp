@@ -14,6 +14,7 @@
 #include "tauguard/formats/calibration/calibration.hpp"
 #include "tauguard/formats/calibration/calibration_apply.hpp"
 #include "lwr4_velocity_calibration.hpp"
+#include "support/test_files.hpp"
 
 namespace tauguard::calibration {
 namespace {
@@ -21,11 +22,7 @@ namespace {
 namespace det = ::tauguard::detector;
 namespace gen = ::tauguard::calibration::generated::lwr4;
 
-std::string temp_path(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / "tauguard_test_calibration_velocity_file";
-  std::filesystem::create_directories(dir);
-  return (dir / name).string();
-}
+std::string temp_path(const std::string& name) { return tauguard::test::output_path("calibration_velocity_file", name); }
 
 void write(const std::string& path, const std::string& text) {
   std::ofstream f(path);

@@ -108,6 +108,9 @@ TEST(FixedPoint, MultiplyRoundsAndSaturates) {
   EXPECT_TRUE(st3.saturated);
 }
 
+// GCC's 128-bit integer (an extension: __extension__ keeps -Wpedantic quiet about it).
+__extension__ typedef __int128 Int128;
+
 // mul_dyn (the plan interpreter's and the detector's product) and mul_dyn_exact (its form
 // for what its short forms do not cover) against exact arithmetic in __int128 for every
 // product shift the formats allow, from exact multiplies (shift < 0) through the
@@ -121,13 +124,13 @@ TEST(FixedPoint, MulDynRoundsAndSaturatesExactlyAtEveryShift) {
     for (int i = 0; i < 3000; ++i) {
       const std::int32_t a = i == 0 ? kMin : any(rng) >> (rng() % 32);
       const std::int32_t b = i == 0 ? kMin : (i == 1 ? kMax : any(rng) >> (rng() % 32));
-      const __int128 p = static_cast<__int128>(a) * b;
-      __int128 r = 0;
+      const Int128 p = static_cast<Int128>(a) * b;
+      Int128 r = 0;
       if (shift <= 0) {
-        r = p * (static_cast<__int128>(1) << -shift);
+        r = p * (static_cast<Int128>(1) << -shift);
       } else {
-        const __int128 q = (p + (static_cast<__int128>(1) << (shift - 1)));
-        r = q >= 0 ? q >> shift : -((-q + (static_cast<__int128>(1) << shift) - 1) >> shift);  // floor
+        const Int128 q = (p + (static_cast<Int128>(1) << (shift - 1)));
+        r = q >= 0 ? q >> shift : -((-q + (static_cast<Int128>(1) << shift) - 1) >> shift);  // floor
       }
       const bool clamps = r > kMax || r < kMin;
       const std::int32_t expect = clamps ? (r > 0 ? kMax : kMin) : static_cast<std::int32_t>(r);
@@ -158,11 +161,11 @@ TEST(FixedPoint, MulDynRoundsAndSaturatesExactlyAtEveryShift) {
 // The truncating forms (the generated code's arithmetic, fx::proven::'s reference) against
 // floor in __int128: products at every shift, sums with operands up to 30 bits apart and the
 // output up to 40 bits coarser or 20 finer, and format changes; the value and the flag.
-__int128 floor_exact(__int128 v, int shift) {
-  if (shift <= 0) return v * (static_cast<__int128>(1) << -shift);
-  return v >= 0 ? v >> shift : -((-v + (static_cast<__int128>(1) << shift) - 1) >> shift);
+Int128 floor_exact(Int128 v, int shift) {
+  if (shift <= 0) return v * (static_cast<Int128>(1) << -shift);
+  return v >= 0 ? v >> shift : -((-v + (static_cast<Int128>(1) << shift) - 1) >> shift);
 }
-std::int32_t clamp_exact(__int128 r) { return r > kMax ? kMax : (r < kMin ? kMin : static_cast<std::int32_t>(r)); }
+std::int32_t clamp_exact(Int128 r) { return r > kMax ? kMax : (r < kMin ? kMin : static_cast<std::int32_t>(r)); }
 
 TEST(FixedPoint, FloorFormsTruncateAndSaturateExactly) {
   std::mt19937_64 rng(9);
@@ -172,7 +175,7 @@ TEST(FixedPoint, FloorFormsTruncateAndSaturateExactly) {
     for (int i = 0; i < 2000; ++i) {
       const std::int32_t a = i == 0 ? kMin : any(rng) >> (rng() % 32);
       const std::int32_t b = i == 0 ? kMin : (i == 1 ? kMax : any(rng) >> (rng() % 32));
-      const __int128 r = floor_exact(static_cast<__int128>(a) * b, shift);
+      const Int128 r = floor_exact(static_cast<Int128>(a) * b, shift);
       const bool clamps = r > kMax || r < kMin;
       Status st;
       ASSERT_EQ(mul_floor_dyn(a, b, 20, shift, 20, st), clamp_exact(r)) << a << " * " << b << " >> " << shift;
@@ -180,10 +183,10 @@ TEST(FixedPoint, FloorFormsTruncateAndSaturateExactly) {
       saturated += clamps;
       exact += !clamps;
       // Toward -infinity, not toward zero: an inexact negative product ends below its value.
-      const __int128 p = static_cast<__int128>(a) * b;
-      if (!clamps && shift > 0 && shift < 100 && p < 0 && p % (static_cast<__int128>(1) << shift) != 0) {
+      const Int128 p = static_cast<Int128>(a) * b;
+      if (!clamps && shift > 0 && shift < 100 && p < 0 && p % (static_cast<Int128>(1) << shift) != 0) {
         ++negative_inexact;
-        ASSERT_LT(r * (static_cast<__int128>(1) << shift), p) << a << " * " << b << " >> " << shift;
+        ASSERT_LT(r * (static_cast<Int128>(1) << shift), p) << a << " * " << b << " >> " << shift;
       }
     }
   }
@@ -195,27 +198,29 @@ TEST(FixedPoint, FloorFormsTruncateAndSaturateExactly) {
     const int fa = static_cast<int>(rng() % 61) - 10, fb = fa + static_cast<int>(rng() % 61) - 30;
     const int f = fa > fb ? fa : fb, fo = f - 40 + static_cast<int>(rng() % 61);
     for (const bool subtract : {false, true}) {
-      const __int128 x = static_cast<__int128>(a) << (f - fa), y = static_cast<__int128>(b) << (f - fb);
-      const __int128 r = floor_exact(subtract ? x - y : x + y, f - fo);
+      const Int128 x = static_cast<Int128>(a) << (f - fa), y = static_cast<Int128>(b) << (f - fb);
+      const Int128 r = floor_exact(subtract ? x - y : x + y, f - fo);
       Status st;
       ASSERT_EQ(add_floor_dyn(a, b, fa, fb, fo, subtract, st), clamp_exact(r)) << a << (subtract ? " - " : " + ") << b;
       ASSERT_EQ(st.saturated, r > kMax || r < kMin);
     }
     const int to = fa - 40 + static_cast<int>(rng() % 71);
     if (to - fa < 32) {
-      const __int128 r = floor_exact(a, fa - to);
+      const Int128 r = floor_exact(a, fa - to);
       Status st;
       ASSERT_EQ(rescale_floor_dyn(a, fa, to, st), clamp_exact(r)) << a << " Q" << fa << " -> Q" << to;
       ASSERT_EQ(st.saturated, r > kMax || r < kMin);
-      const __int128 rn = floor_exact(-static_cast<__int128>(a), fa - to);
+      const Int128 rn = floor_exact(-static_cast<Int128>(a), fa - to);
       Status sn;
       // -INT32_MIN saturates before the format change, which the flag reports.
       const std::int32_t expect_neg = a == kMin ? rescale_floor_dyn(kMax, fa, to, sn) : clamp_exact(rn);
       Status sn2;
       ASSERT_EQ(neg_floor_dyn(a, fa, to, sn2), expect_neg) << "-" << a;
-      const __int128 ra = floor_exact(a < 0 ? -static_cast<__int128>(a) : a, fa - to);
+      const Int128 ra = floor_exact(a < 0 ? -static_cast<Int128>(a) : a, fa - to);
       Status sa;
-      if (a != kMin) ASSERT_EQ(abs_floor_dyn(a, fa, to, sa), clamp_exact(ra)) << "|" << a << "|";
+      if (a != kMin) {
+        ASSERT_EQ(abs_floor_dyn(a, fa, to, sa), clamp_exact(ra)) << "|" << a << "|";
+      }
     }
   }
 }
@@ -464,9 +469,9 @@ TEST(FixedPoint, WeightsAreQ32AndWeighRoundsTheHighWord) {
   int ties = 0;
   for (const std::int32_t a : signals) {
     for (const std::int32_t w : weights) {
-      const __int128 p = static_cast<__int128>(a) * w;
-      const __int128 q = p + (static_cast<__int128>(1) << 31);
-      const auto expect = static_cast<std::int32_t>(q >= 0 ? q >> 32 : -((-q + (static_cast<__int128>(1) << 32) - 1) >> 32));
+      const Int128 p = static_cast<Int128>(a) * w;
+      const Int128 q = p + (static_cast<Int128>(1) << 31);
+      const auto expect = static_cast<std::int32_t>(q >= 0 ? q >> 32 : -((-q + (static_cast<Int128>(1) << 32) - 1) >> 32));
       ASSERT_EQ(A::weigh({a}, {w}).raw, expect) << a << " * " << w;
       ties += (p & 0xFFFFFFFF) == 0x80000000;
     }

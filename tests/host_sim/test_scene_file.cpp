@@ -7,6 +7,7 @@
 #include <map>
 #include <string>
 
+#include "support/test_files.hpp"
 #include "tauguard/host_sim/scene/scene_spec.hpp"
 
 namespace tauguard::sim {
@@ -69,12 +70,10 @@ TEST(SceneFile, DerivedScenesLayTheirFieldsOverTheBase) {
   EXPECT_EQ(free.motor_inertia_kgm2, base.motor_inertia_kgm2);
 }
 
-// A scene file written under the build tree (the test's working directory).
+// A scene file written under the build tree.
 std::string write_scene(const std::string& name, const std::string& text) {
-  const auto dir = std::filesystem::current_path() / "scene_file_test";
-  std::filesystem::create_directories(dir);
-  const std::string path = (dir / name).string();
-  std::ofstream(path) << text;
+  const std::string path = tauguard::test::output_path("scene_file", name);
+  tauguard::test::write_file(path, text);
   return path;
 }
 
@@ -153,17 +152,17 @@ TEST(SceneFile, BadDerivedScenesAndReferencesAreNamed) {
   EXPECT_NE(m.find("collisions: expected a list of collisions"), std::string::npos) << m;
 }
 
-// Writes `body` after a valid header into a scene file beside the shipped ones (so that
-// relative paths resolve) and returns the loader's message.
+// Writes `body` after a valid header into a scene file under the build tree (its paths made
+// absolute) and returns the loader's message.
 std::string error_of(const std::string& body, const std::string& header_override = "") {
-  const std::string path = kRoot + "/host_sim/scenes/.test_bad_scene.yaml";
-  {
-    std::ofstream f(path);
-    f << (header_override.empty() ? "format: tauguard-scene-1\nname: bad\nrobot: ../../robots/lwr4.yaml\n"
-                                    "control_period_s: 0.001\ntrajectory: ../trajectories/ci_random_lwr.yaml\n"
-                                  : header_override)
-      << body;
-  }
+  const std::string path = tauguard::test::output_path("scene_file", "bad_scene.yaml");
+  tauguard::test::write_file(
+      path, tauguard::test::scene_text_for_anywhere(
+                (header_override.empty() ? "format: tauguard-scene-1\nname: bad\nrobot: ../../robots/lwr4.yaml\n"
+                                           "control_period_s: 0.001\ntrajectory: ../trajectories/ci_random_lwr.yaml\n"
+                                         : header_override) +
+                    body,
+                kRoot + "/host_sim/scenes"));
   std::string msg;
   try {
     load_scene(path);
@@ -176,7 +175,7 @@ std::string error_of(const std::string& body, const std::string& header_override
 
 TEST(SceneFile, BadFilesNameTheFileFieldAndValue) {
   std::string m = error_of("", "format: tauguard-scene-2\n");
-  EXPECT_NE(m.find(".test_bad_scene.yaml:1: format"), std::string::npos) << m;
+  EXPECT_NE(m.find("bad_scene.yaml:1: format"), std::string::npos) << m;
   EXPECT_NE(m.find("tauguard-scene-2"), std::string::npos) << m;
 
   m = error_of("collisions:\n  - {kind: punch, link: 2, point_m: [0, 0, 0], start_s: 1}\n");

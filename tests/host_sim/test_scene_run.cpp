@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "support/test_files.hpp"
 #include "tauguard/host_sim/scene/campaign.hpp"
 #include "tauguard/host_sim/scene/run_scene.hpp"
 #include "tauguard/host_sim/scene/scene_spec.hpp"
@@ -198,8 +199,8 @@ TEST(SceneRun, RobotWithoutADetectorIsRefusedNamingTheBuiltOnes) {
   const std::string robot = "robot: ../../robots/lwr4.yaml\n";
   ASSERT_NE(text.find(robot), std::string::npos);
   text.replace(text.find(robot), robot.size(), "robot: ../../robots/lwr4_zero_pattern.yaml\n");
-  const std::string path = kRoot + "/host_sim/scenes/.test_no_detector.yaml";
-  std::ofstream(path) << text;
+  const std::string path = tauguard::test::output_path("scene_run", "no_detector.yaml");
+  tauguard::test::write_file(path, tauguard::test::scene_text_for_anywhere(text, kRoot + "/host_sim/scenes"));
   try {
     run_scene(load_scene(path), quiet());
     ADD_FAILURE() << "lwr4_zero_pattern has no detector binding";
@@ -208,7 +209,6 @@ TEST(SceneRun, RobotWithoutADetectorIsRefusedNamingTheBuiltOnes) {
     EXPECT_NE(m.find("'lwr4_zero_pattern'"), std::string::npos) << m;
     EXPECT_NE(m.find("supported: lwr4, lwr4_identified, puma560, puma560_shaft"), std::string::npos) << m;
   }
-  std::filesystem::remove(path);
 }
 
 // detector.model (tauguard-sim --detector-model): the plant from the scene's robot, the
@@ -261,10 +261,9 @@ TEST(SceneRun, FlexibleJointsFromTheSceneFile) {
                "    stiffness_Nm_per_rad: [10000, 10000, 5000, 5000, 2000, 2000, 2000]\n"
                "    damping_Nms_per_rad: [20, 20, 10, 10, 0.05, 0.05, 0.01]\n"
                "    motor_inertia_kgm2: [1.0, 1.0, 0.4, 0.4, 0.2, 0.1, 0.1]\n");
-  const std::string path = kRoot + "/host_sim/scenes/.test_flexible.yaml";
+  const std::string path = tauguard::test::output_path("scene_run", "flexible.yaml");
   const auto write = [&](const std::string& t) {
-    std::ofstream f(path);
-    f << t;
+    tauguard::test::write_file(path, tauguard::test::scene_text_for_anywhere(t, kRoot + "/host_sim/scenes"));
   };
   const std::string one_step = "  substeps: 1\n";
   ASSERT_NE(text.find(one_step), std::string::npos);
@@ -280,7 +279,6 @@ TEST(SceneRun, FlexibleJointsFromTheSceneFile) {
   RunOptions o = quiet();
   o.record_trace = false;
   const RunResult r = run_scene(load_scene(path), o);
-  std::filesystem::remove(path);
   ASSERT_EQ(r.score.events.size(), 1u);
   EXPECT_EQ(r.score.summary[1].detected, 1);  // constant band on r_s
   EXPECT_EQ(r.score.summary[1].false_alarms, 0);
@@ -316,17 +314,16 @@ TEST(SceneRun, EveryShippedSceneLoadsAndRuns) {
 // A small campaign: its runs are drawn from the seed, scored as one, and the result does not
 // depend on how many threads ran it.
 TEST(SceneRun, CampaignIsTheSumOfItsRunsWhateverTheThreads) {
-  const std::string path = kRoot + "/host_sim/scenes/.test_campaign.yaml";
+  const std::string path = tauguard::test::output_path("scene_run", "campaign.yaml");
   {
     std::ofstream f(path);
-    f << "format: tauguard-campaign-1\nname: test-campaign\nscene: ci-short-lwr.yaml\nseed: 2\nruns: 2\n"
+    f << "format: tauguard-campaign-1\nname: test-campaign\nscene: " + kRoot + "/host_sim/scenes/ci-short-lwr.yaml\nseed: 2\nruns: 2\n"
          "run_duration_s: 6\ncollisions_per_run: 2\ncollision_free_runs: 1\n"
          "motion: {joints: [1, 2], margin_deg: 40, speed_fraction: 0.3, min_segment_s: 2}\n"
          "collisions: {kinds: [ramp, impulse], links: [2, 4], peak_N: [20, 60], length_s: [0.2, 0.4], "
          "first_s: 2, spacing_s: 1.5}\n";
   }
   const CampaignSpec c = load_campaign(path);
-  std::filesystem::remove(path);
   const auto runs = campaign_runs(c);
   ASSERT_EQ(runs.size(), 3u);
   EXPECT_EQ(runs[0].scene.collisions.size(), 2u);

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "support/test_files.hpp"
 #include "tauguard/host_sim/scene/campaign.hpp"
 #include "tauguard/host_sim/scene/scene_spec.hpp"
 #include "tauguard/host_sim/scene/sensitivity.hpp"
@@ -294,7 +295,7 @@ TEST(Sensitivity, BadOptionsRejected) {
 const std::string kRoot = TAUGUARD_SOURCE_DIR;
 
 std::string write_campaign(const std::string& name, const std::string& body) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "tauguard_test_sensitivity";
+  const std::filesystem::path dir = std::filesystem::path(tauguard::test::output_dir("scene_sensitivity"));
   std::filesystem::create_directories(dir);
   const std::string path = (dir / name).string();
   std::ofstream f(path);
@@ -337,7 +338,7 @@ TEST(SensitivityCampaign, CollisionFreeCampaignAndNothingToRun) {
 TEST(SensitivityCampaign, LogsOfTheCollisionFreeRuns) {
   const CampaignSpec c = load_campaign(write_campaign(
       "logs.yaml", "seed: 1\nruns: 1\nrun_duration_s: 3\ncollisions_per_run: 1\ncollision_free_runs: 1\n"));
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "tauguard_test_sensitivity" / "logs";
+  const std::filesystem::path dir = std::filesystem::path(tauguard::test::output_dir("scene_sensitivity")) / "logs";
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   RunOptions o;

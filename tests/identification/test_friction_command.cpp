@@ -17,6 +17,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "support/test_files.hpp"
 #include "tauguard/host_sim/scene/run_scene.hpp"
 #include "tauguard/host_sim/scene/scene_spec.hpp"
 
@@ -35,7 +36,7 @@ std::string read(const std::string& path) { return test::read_text(path); }
 // The sweep's log, written once for all tests.
 const std::string& sweep_log() {
   static const std::string path = [] {
-    const fs::path dir = fs::temp_directory_path() / ("tauguard_friction_" + std::to_string(::getpid()));
+    const fs::path dir = fs::path(tauguard::test::output_dir("friction"));
     fs::create_directories(dir);
     const std::string log = (dir / "sweep.csv").string();
     sim::RunOptions o;
@@ -84,7 +85,7 @@ TEST(FrictionCommand, SweepGivesBothTorquesFrictionAndNamesAJointNotSwept) {
 
 // The command line is checked before any log is read: no sweep needed.
 TEST(FrictionCommand, BadCommandLinesAreRefusedWithTheirReason) {
-  const fs::path dir = fs::temp_directory_path() / ("tauguard_friction_bad_" + std::to_string(::getpid()));
+  const fs::path dir = fs::path(tauguard::test::output_dir("friction_bad"));
   fs::create_directories(dir);
   const std::string text = (dir / "bad.txt").string(), log = (dir / "never-read.csv").string();
   EXPECT_EQ(run("--robot lwr4 " + log, text), 2);

@@ -18,6 +18,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include "support/test_files.hpp"
 #include "tauguard/formats/log/log_writer.hpp"
 #include "tauguard/identification/model/robot_model.hpp"
 
@@ -83,7 +84,7 @@ int run(const std::string& args, const std::string& out) { return test::run_comm
 std::string read(const std::string& path) { return test::read_text(path); }
 
 TEST(IdentifyCommand, WritesTheParameterFileAndTheReport) {
-  const fs::path dir = fs::temp_directory_path() / ("tauguard_identify_" + std::to_string(::getpid()));
+  const fs::path dir = fs::path(tauguard::test::output_dir("identify"));
   fs::create_directories(dir);
   const std::string log = (dir / "puma.csv").string(), params = (dir / "params.yaml").string(),
                     out = (dir / "out.txt").string();
@@ -154,7 +155,7 @@ int validate(const std::string& args, const std::string& out) {
 // count, and the held-out prediction error near the noise (0.1 N m) on the rows the fit
 // uses; a wrong truth (another robot's sensor bias) shows as friction outside the bounds.
 TEST(IdentifyCommand, ValidateComparesWithTheTruthAndPredictsHeldOutTorque) {
-  const fs::path dir = fs::temp_directory_path() / ("tauguard_validate_" + std::to_string(::getpid()));
+  const fs::path dir = fs::path(tauguard::test::output_dir("validate"));
   fs::create_directories(dir);
   const std::string log = (dir / "puma.csv").string(), heldout = (dir / "heldout.csv").string(),
                     params = (dir / "params.yaml").string(), out = (dir / "out.txt").string();
