@@ -3,15 +3,16 @@
 # trajectories, the MCU replay recordings. It depends on firmware/ only (for the detector's
 # Parameters a calibration applies to), and every folder above it may use it.
 
-# common/: number formatting for messages and files, Eigen vector names.
-add_library(tauguard_formats_common INTERFACE)
-target_link_libraries(tauguard_formats_common INTERFACE tauguard_include_root Eigen3::Eigen)
+# common/: number formatting for messages and files, Eigen vector names, and the YAML field
+# reader every YAML format uses, whose errors name file, line, field and value.
+add_library(tauguard_formats_common STATIC common/yaml_field.cpp)
+target_link_libraries(tauguard_formats_common PUBLIC tauguard_include_root Eigen3::Eigen yaml-cpp)
 
 # robot/: robot descriptions (tauguard YAML DH), identified parameter files, model band
-# files, and the YAML field reader whose errors name file, line and field. URDF apart
+# files. URDF apart
 # (tauguard_robot_urdf, urdfdom), so that a program reading YAML descriptions only (the FRI
 # shim) does not link urdfdom.
-add_library(tauguard_robot STATIC robot/description.cpp robot/yaml_fields.cpp robot/load_yaml.cpp robot/model_band.cpp
+add_library(tauguard_robot STATIC robot/description.cpp robot/load_yaml.cpp robot/model_band.cpp
             robot/identified_parameters.cpp)
 target_link_libraries(tauguard_robot PUBLIC tauguard_include_root tauguard_formats_common Eigen3::Eigen yaml-cpp)
 add_library(tauguard_robot_urdf STATIC robot/load_urdf.cpp robot/load.cpp)
@@ -26,7 +27,7 @@ target_link_libraries(tauguard_log PUBLIC tauguard_include_root)
 # only: firmware/detector/parameters.hpp, no model library), and the C++ header emitted from it.
 add_library(tauguard_calibration_file STATIC calibration/calibration_yaml.cpp calibration/joint_calibration.cpp
             calibration/emit_header.cpp calibration/sha256.cpp)
-target_link_libraries(tauguard_calibration_file PUBLIC tauguard_include_root tauguard_fixed yaml-cpp
+target_link_libraries(tauguard_calibration_file PUBLIC tauguard_include_root tauguard_fixed tauguard_formats_common yaml-cpp
                       PRIVATE PkgConfig::LIBCRYPTO)
 
 # trajectory/: tauguard-trajectory-1 and the trajectory kinds it builds (via points, random

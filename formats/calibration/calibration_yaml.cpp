@@ -6,10 +6,10 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
-#include <set>
 
 #include "tauguard/firmware/detector/families/all.hpp"
 #include "tauguard/firmware/detector/parameters.hpp"
+#include "tauguard/formats/common/yaml_field.hpp"
 #include "tauguard/formats/calibration/calibration.hpp"
 
 namespace tauguard::calibration {
@@ -29,127 +29,91 @@ std::string quoted(const std::string& s) {
   return out + "\"";
 }
 
-// ---- reading: every error names the file, the line and the field --------------------------
+// ---- reading: every error names the file, the line, the field and the value -------------
 
-class Reader {
- public:
-  explicit Reader(std::string file) : file_(std::move(file)) {}
-
-  [[noreturn]] void fail(const YAML::Node& n, const std::string& field, const std::string& what) const {
-    const int line = n.IsDefined() && n.Mark().line >= 0 ? n.Mark().line + 1 : 0;
-    throw CalibrationError(file_ + ":" + std::to_string(line) + ": " + field + ": " + what);
-  }
-
-  YAML::Node need(const YAML::Node& parent, const char* key, const std::string& where) const {
-    const YAML::Node n = parent[key];
-    if (!n) fail(parent, where.empty() ? key : where + "." + key, "missing");
-    return n;
-  }
-
-  double number(const YAML::Node& n, const std::string& field) const {
-    if (!n.IsScalar()) fail(n, field, "expected a number");
-    double v = 0;
-    const std::string s = n.Scalar();
-    const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
-    if (r.ec != std::errc() || r.ptr != s.data() + s.size() || !std::isfinite(v)) {
-      fail(n, field, "expected a finite number, got '" + s + "'");
-    }
-    return v;
-  }
-
-  void only_keys(const YAML::Node& map, const std::set<std::string>& keys, const std::string& field) const {
-    if (!map.IsMap()) fail(map, field, "expected a mapping");
-    for (const auto& kv : map) {
-      const std::string k = kv.first.as<std::string>();
-      if (!keys.count(k)) fail(kv.first, field.empty() ? k : field + "." + k, "unknown field");
-    }
-  }
-
- private:
-  std::string file_;
-};
+using formats::Field;
 
 namespace det = ::tauguard::detector;
 
 // A family's table: the three lists together, each a number per velocity bin (their length
 // is checked against velocity_bins once the whole file is read).
-FamilyCalibration::Table read_table(const Reader& rd, const YAML::Node& n, const std::string& f) {
+FamilyCalibration::Table read_table(const Field& n) {
   FamilyCalibration::Table t;
   const auto list = [&](const char* key, std::vector<double>& out) {
-    const YAML::Node l = rd.need(n, key, f);
-    if (!l.IsSequence()) rd.fail(l, f + "." + key, "expected a list, one value per velocity bin");
-    for (std::size_t b = 0; b < l.size(); ++b) out.push_back(rd.number(l[b], f + "." + key + "[" + std::to_string(b) + "]"));
+    const Field l = n[key];
+    if (!l.is_sequence()) l.fail("expected a list, one value per velocity bin");
+    out = l.numbers();
   };
   list("model_error", t.model_error);
   list("lower", t.lower);
   list("upper", t.upper);
   if (t.lower.size() != t.model_error.size() || t.upper.size() != t.model_error.size()) {
-    rd.fail(n, f, "model_error, lower and upper must have the same length");
+    n.fail("model_error, lower and upper must have the same length");
   }
   for (std::size_t b = 0; b < t.lower.size(); ++b) {
-    if (!(t.lower[b] <= t.upper[b])) rd.fail(n["lower"], f + ".lower[" + std::to_string(b) + "]", "above upper");
+    if (!(t.lower[b] <= t.upper[b])) n["lower"].at(b).fail("above upper");
   }
   return t;
 }
 
 // One family's section of a joint, by its description's parameters (a table's three lists
 // sit at the section's level: model_error, lower, upper).
-FamilyCalibration read_family(const Reader& rd, const YAML::Node& n, const det::FamilyInfo& fam, const std::string& f) {
-  std::set<std::string> keys;
+FamilyCalibration read_family(const Field& n, const det::FamilyInfo& fam) {
+  std::vector<std::string> keys;
   std::string names;
   for (int i = 0; i < fam.param_count; ++i) {
     const det::ParamInfo& p = fam.params[i];
     if (p.kind == det::ParamKind::kTable) {
-      keys.insert({"model_error", "lower", "upper"});
+      keys.insert(keys.end(), {"model_error", "lower", "upper"});
     } else {
-      keys.insert(p.name);
+      keys.push_back(p.name);
     }
     names += std::string(names.empty() ? "" : ", ") + (p.kind == det::ParamKind::kTable ? "model_error, lower, upper" : p.name);
   }
-  rd.only_keys(n, keys, f);
+  n.only_keys(keys);
   FamilyCalibration c;
   for (int i = 0; i < fam.param_count; ++i) {
     const det::ParamInfo& p = fam.params[i];
-    const std::string field = f + "." + p.name;
     switch (p.kind) {
       case det::ParamKind::kSignal:
       case det::ParamKind::kCoef:
-        if (const YAML::Node v = n[p.name]) {
-          const double x = rd.number(v, field);
-          if (p.non_negative && !(x >= 0)) rd.fail(v, field, "must be >= 0");
+        if (n.has(p.name)) {
+          const Field v = n[p.name];
+          const double x = v.number();
+          if (p.non_negative && !(x >= 0)) v.fail("must be >= 0, got " + v.text());
           c.numbers[p.name] = x;
         }
         break;
       case det::ParamKind::kChoice:
-        if (const YAML::Node v = n[p.name]) {
-          const std::string x = v.as<std::string>();
+        if (n.has(p.name)) {
+          const Field v = n[p.name];
+          const std::string x = v.text();
           if (x != p.choice_false && x != p.choice_true) {
-            rd.fail(v, field, std::string("expected ") + p.choice_false + " or " + p.choice_true + ", got '" + x + "'");
+            v.fail(std::string("expected ") + p.choice_false + " or " + p.choice_true + ", got '" + x + "'");
           }
           c.choices[p.name] = x == p.choice_true;
         }
         break;
       case det::ParamKind::kTable:
-        if (n["model_error"] || n["lower"] || n["upper"]) c.table = read_table(rd, n, f);
+        if (n.has("model_error") || n.has("lower") || n.has("upper")) c.table = read_table(n);
         break;
     }
   }
-  if (c.empty()) rd.fail(n, f, "missing (give at least one of " + names + ")");
+  if (c.empty()) n.fail("missing (give at least one of " + names + ")");
   return c;
 }
 
-JointCalibration read_joint(const Reader& rd, const YAML::Node& n, std::size_t index) {
-  const std::string where = "joints[" + std::to_string(index) + "]";
-  std::set<std::string> keys = {"joint"};
-  for (const det::FamilyInfo& fam : det::kFamilyInfo) keys.insert(fam.name);
-  rd.only_keys(n, keys, where);
-  const double joint = rd.number(rd.need(n, "joint", where), where + ".joint");
-  if (joint != static_cast<double>(index + 1)) {
-    rd.fail(n["joint"], where + ".joint", "expected " + std::to_string(index + 1) + " (joints in order), got " + num(joint));
+JointCalibration read_joint(const Field& n, std::size_t index) {
+  std::vector<std::string> keys = {"joint"};
+  for (const det::FamilyInfo& fam : det::kFamilyInfo) keys.push_back(fam.name);
+  n.only_keys(keys);
+  const Field joint = n["joint"];
+  if (joint.number() != static_cast<double>(index + 1)) {
+    joint.fail("expected " + std::to_string(index + 1) + " (joints in order), got " + joint.text());
   }
   JointCalibration j;
   for (const det::FamilyInfo& fam : det::kFamilyInfo) {
-    if (const YAML::Node section = n[fam.name]) j.families[fam.name] = read_family(rd, section, fam, where + "." + fam.name);
+    if (n.has(fam.name)) j.families[fam.name] = read_family(n[fam.name], fam);
   }
   return j;
 }
@@ -255,117 +219,104 @@ void save_calibration(const std::string& path, const Calibration& c) {
 }
 
 Calibration load_calibration(const std::string& path) {
-  YAML::Node doc;
-  try {
-    doc = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw CalibrationError(path + ": cannot read the calibration file");
-  } catch (const YAML::Exception& e) {
-    throw CalibrationError(path + ": not valid YAML: " + e.what());
+  const Field doc = Field::document(formats::load_yaml_file(path, "calibration file", formats::raise_as<CalibrationError>),
+                                    &path, formats::raise_as<CalibrationError>);
+  doc.only_keys({"format", "robot", "control_period_s", "observer_gain", "margin", "velocity_bins", "sources",
+                 "evaluation", "notes", "checks", "joints"});
+  const Field fmt = doc["format"];
+  if (fmt.text() != kCalibrationFormat) fmt.fail("expected '" + std::string(kCalibrationFormat) + "', got '" + fmt.text() + "'");
+  Calibration c;
+  c.robot = doc["robot"].text();
+  c.control_period_s = doc["control_period_s"].number();
+  if (!(c.control_period_s > 0)) doc["control_period_s"].fail("must be > 0, got " + doc["control_period_s"].text());
+  const Field gains = doc["observer_gain"];
+  if (!gains.is_sequence()) gains.fail("expected a list of K_I per joint");
+  c.observer_gain = gains.numbers();
+  if (doc.has("margin")) c.margin = doc["margin"].number();
+  if (doc.has("velocity_bins")) {
+    const Field vb = doc["velocity_bins"];
+    vb.only_keys({"width_rad_s", "count"});
+    VelocityBins b;
+    b.width = vb["width_rad_s"].number();
+    const double count = vb["count"].number();
+    if (!(b.width > 0)) vb["width_rad_s"].fail("must be > 0, got " + vb["width_rad_s"].text());
+    if (count != std::floor(count) || count < 1 || count > detector::kMaxVelocityBins || std::fmod(count, 2) != 1) {
+      vb["count"].fail("expected an odd whole number from 1 to " + std::to_string(detector::kMaxVelocityBins) + ", got " +
+                       vb["count"].text());
+    }
+    b.count = static_cast<int>(count);
+    c.velocity_bins = b;
   }
-  const Reader rd(path);
-  try {
-    rd.only_keys(doc, {"format", "robot", "control_period_s", "observer_gain", "margin", "velocity_bins", "sources",
-                       "evaluation", "notes", "checks", "joints"},
-                 "");
-    const YAML::Node fmt = rd.need(doc, "format", "");
-    if (fmt.as<std::string>() != kCalibrationFormat) {
-      rd.fail(fmt, "format", "expected '" + std::string(kCalibrationFormat) + "', got '" + fmt.as<std::string>() + "'");
+  const auto whole = [](const Field& f) {
+    const double v = f.number();
+    if (v < 0 || v != std::floor(v)) f.fail("expected a whole number >= 0, got " + f.text());
+    return static_cast<long>(v);
+  };
+  const auto logs = [&](const char* key, std::vector<SourceLog>& out) {
+    if (!doc.has(key)) return;
+    const Field s = doc[key];
+    if (!s.is_sequence()) s.fail("expected a list of logs");
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      const Field log = s.at(i);
+      log.only_keys({"file", "sha256", "rows"});
+      out.push_back({log["file"].text(), log["sha256"].text(), whole(log["rows"])});
     }
-    Calibration c;
-    c.robot = rd.need(doc, "robot", "").as<std::string>();
-    c.control_period_s = rd.number(rd.need(doc, "control_period_s", ""), "control_period_s");
-    if (!(c.control_period_s > 0)) rd.fail(doc["control_period_s"], "control_period_s", "must be > 0");
-    const YAML::Node gains = rd.need(doc, "observer_gain", "");
-    if (!gains.IsSequence()) rd.fail(gains, "observer_gain", "expected a list of K_I per joint");
-    for (std::size_t j = 0; j < gains.size(); ++j) c.observer_gain.push_back(rd.number(gains[j], "observer_gain"));
-    if (doc["margin"]) c.margin = rd.number(doc["margin"], "margin");
-    if (const YAML::Node vb = doc["velocity_bins"]) {
-      rd.only_keys(vb, {"width_rad_s", "count"}, "velocity_bins");
-      VelocityBins b;
-      b.width = rd.number(rd.need(vb, "width_rad_s", "velocity_bins"), "velocity_bins.width_rad_s");
-      const double count = rd.number(rd.need(vb, "count", "velocity_bins"), "velocity_bins.count");
-      if (!(b.width > 0)) rd.fail(vb["width_rad_s"], "velocity_bins.width_rad_s", "must be > 0");
-      if (count != std::floor(count) || count < 1 || count > detector::kMaxVelocityBins || std::fmod(count, 2) != 1) {
-        rd.fail(vb["count"], "velocity_bins.count",
-                "expected an odd whole number from 1 to " + std::to_string(detector::kMaxVelocityBins) + ", got " + num(count));
+  };
+  logs("sources", c.sources);
+  logs("evaluation", c.evaluation);
+  if (doc.has("checks")) {
+    const Field k = doc["checks"];
+    if (!k.is_sequence()) k.fail("expected a list of band checks");
+    for (std::size_t i = 0; i < k.size(); ++i) {
+      const Field check = k.at(i);
+      check.only_keys({"logs", "joint", "family", "peak_over_band", "cycles_outside", "cycles"});
+      BandCheckRecord r;
+      r.logs = check["logs"].text();
+      if (r.logs != "training" && r.logs != "evaluation") {
+        check["logs"].fail("expected training or evaluation, got '" + r.logs + "'");
       }
-      b.count = static_cast<int>(count);
-      c.velocity_bins = b;
+      r.joint = static_cast<int>(whole(check["joint"]));
+      r.family = check["family"].text();
+      if (det::family_index(r.family.c_str()) < 0) check["family"].fail("unknown family '" + r.family + "'");
+      // .inf: a band of zero width with the residual off its centre.
+      const Field peak = check["peak_over_band"];
+      r.peak_over_band = peak.is_scalar() && peak.text() == ".inf" ? INFINITY : peak.number();
+      if (!(r.peak_over_band >= 0)) peak.fail("must be >= 0, got " + peak.text());
+      r.cycles_outside = whole(check["cycles_outside"]);
+      r.cycles = whole(check["cycles"]);
+      if (r.cycles_outside > r.cycles) check.fail("more cycles outside than cycles");
+      c.checks.push_back(r);
     }
-    const auto logs = [&](const char* key, std::vector<SourceLog>& out) {
-      const YAML::Node s = doc[key];
-      if (!s) return;
-      if (!s.IsSequence()) rd.fail(s, key, "expected a list of logs");
-      for (std::size_t i = 0; i < s.size(); ++i) {
-        const std::string where = std::string(key) + "[" + std::to_string(i) + "]";
-        rd.only_keys(s[i], {"file", "sha256", "rows"}, where);
-        out.push_back({rd.need(s[i], "file", where).as<std::string>(), rd.need(s[i], "sha256", where).as<std::string>(),
-                       static_cast<long>(rd.number(rd.need(s[i], "rows", where), where + ".rows"))});
-      }
-    };
-    logs("sources", c.sources);
-    logs("evaluation", c.evaluation);
-    if (const YAML::Node k = doc["checks"]) {
-      if (!k.IsSequence()) rd.fail(k, "checks", "expected a list of band checks");
-      for (std::size_t i = 0; i < k.size(); ++i) {
-        const std::string where = "checks[" + std::to_string(i) + "]";
-        rd.only_keys(k[i], {"logs", "joint", "family", "peak_over_band", "cycles_outside", "cycles"}, where);
-        BandCheckRecord r;
-        r.logs = rd.need(k[i], "logs", where).as<std::string>();
-        if (r.logs != "training" && r.logs != "evaluation") {
-          rd.fail(k[i]["logs"], where + ".logs", "expected training or evaluation, got '" + r.logs + "'");
-        }
-        const auto whole = [&](const char* key) {
-          const double v = rd.number(rd.need(k[i], key, where), where + "." + key);
-          if (v < 0 || v != std::floor(v)) rd.fail(k[i][key], where + "." + key, "expected a whole number >= 0, got " + num(v));
-          return static_cast<long>(v);
-        };
-        r.joint = static_cast<int>(whole("joint"));
-        r.family = rd.need(k[i], "family", where).as<std::string>();
-        if (det::family_index(r.family.c_str()) < 0) {
-          rd.fail(k[i]["family"], where + ".family", "unknown family '" + r.family + "'");
-        }
-        // .inf: a band of zero width with the residual off its centre.
-        const YAML::Node peak = rd.need(k[i], "peak_over_band", where);
-        r.peak_over_band = peak.IsScalar() && peak.Scalar() == ".inf" ? INFINITY : rd.number(peak, where + ".peak_over_band");
-        if (!(r.peak_over_band >= 0)) rd.fail(peak, where + ".peak_over_band", "must be >= 0");
-        r.cycles_outside = whole("cycles_outside");
-        r.cycles = whole("cycles");
-        if (r.cycles_outside > r.cycles) rd.fail(k[i], where, "more cycles outside than cycles");
-        c.checks.push_back(r);
-      }
-    }
-    if (const YAML::Node n = doc["notes"]) {
-      for (std::size_t i = 0; i < n.size(); ++i) c.notes.push_back(n[i].as<std::string>());
-    }
-    const YAML::Node joints = rd.need(doc, "joints", "");
-    if (!joints.IsSequence() || joints.size() == 0) rd.fail(joints, "joints", "expected a list with one entry per joint");
-    for (std::size_t i = 0; i < joints.size(); ++i) {
-      c.joints.push_back(read_joint(rd, joints[i], i));
-      for (const auto& [family, values] : c.joints.back().families) {
-        if (!values.table) continue;
-        const std::string f = "joints[" + std::to_string(i) + "]." + family;
-        if (!c.velocity_bins) rd.fail(joints[i], f, "velocity tables need the file's velocity_bins");
-        if (static_cast<int>(values.table->model_error.size()) != c.velocity_bins->count) {
-          rd.fail(joints[i], f, std::to_string(values.table->model_error.size()) + " table entries for " +
-                                    std::to_string(c.velocity_bins->count) + " velocity bins");
-        }
-      }
-    }
-    if (c.observer_gain.size() != c.joints.size()) {
-      rd.fail(gains, "observer_gain", std::to_string(c.observer_gain.size()) + " gains for " + std::to_string(c.joints.size()) + " joints");
-    }
-    for (std::size_t i = 0; i < c.checks.size(); ++i) {
-      if (c.checks[i].joint < 1 || c.checks[i].joint > static_cast<int>(c.joints.size())) {
-        rd.fail(doc["checks"][i]["joint"], "checks[" + std::to_string(i) + "].joint",
-                "outside 1.." + std::to_string(c.joints.size()) + ", got " + std::to_string(c.checks[i].joint));
-      }
-    }
-    return c;
-  } catch (const YAML::Exception& e) {
-    throw CalibrationError(path + ": " + e.what());
   }
+  if (doc.has("notes")) {
+    const Field n = doc["notes"];
+    for (std::size_t i = 0; i < n.size(); ++i) c.notes.push_back(n.at(i).text());
+  }
+  const Field joints = doc["joints"];
+  if (!joints.is_sequence() || joints.size() == 0) joints.fail("expected a list with one entry per joint");
+  for (std::size_t i = 0; i < joints.size(); ++i) {
+    const Field joint = joints.at(i);
+    c.joints.push_back(read_joint(joint, i));
+    for (const auto& [family, values] : c.joints.back().families) {
+      if (!values.table) continue;
+      const Field section = joint[family];
+      if (!c.velocity_bins) section.fail("velocity tables need the file's velocity_bins");
+      if (static_cast<int>(values.table->model_error.size()) != c.velocity_bins->count) {
+        section.fail(std::to_string(values.table->model_error.size()) + " table entries for " +
+                     std::to_string(c.velocity_bins->count) + " velocity bins");
+      }
+    }
+  }
+  if (c.observer_gain.size() != c.joints.size()) {
+    gains.fail(std::to_string(c.observer_gain.size()) + " gains for " + std::to_string(c.joints.size()) + " joints");
+  }
+  for (std::size_t i = 0; i < c.checks.size(); ++i) {
+    if (c.checks[i].joint < 1 || c.checks[i].joint > static_cast<int>(c.joints.size())) {
+      doc["checks"].at(i)["joint"].fail("outside 1.." + std::to_string(c.joints.size()) + ", got " +
+                                        std::to_string(c.checks[i].joint));
+    }
+  }
+  return c;
 }
 
 }  // namespace tauguard::calibration

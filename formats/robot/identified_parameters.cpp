@@ -6,10 +6,12 @@
 #include <sstream>
 
 #include "tauguard/formats/robot/description.hpp"
-#include "tauguard/formats/robot/yaml_fields.hpp"
+#include "tauguard/formats/common/yaml_field.hpp"
 
 namespace tauguard::robot {
 namespace {
+
+using formats::Field;
 
 constexpr const char* kFormat = "tauguard-identification-1";
 
@@ -30,7 +32,7 @@ IdentifiedParameter estimate(const Field& f, std::string name) {
 
 IdentifiedParameters parse(const YAML::Node& node, const std::string& file) {
   if (!node.IsMap()) throw DescriptionError(file + ": not a tauguard-identification-1 file (not a YAML mapping)");
-  const Field root(node, "", &file);
+  const Field root(node, "", &file, formats::raise_as<DescriptionError>);
   // elasticity (eq. 2.12's D / K per joint) is a property of the drive, not of the rigid-body
   // model the generator emits: accepted and not used.
   root.only_keys({"format", "robot", "sources", "torque", "fit", "base_parameters", "friction", "elasticity"});

@@ -7,10 +7,12 @@
 #include <sstream>
 
 #include "tauguard/formats/robot/load.hpp"
-#include "tauguard/formats/robot/yaml_fields.hpp"
+#include "tauguard/formats/common/yaml_field.hpp"
 
 namespace tauguard::robot {
 namespace {
+
+using formats::Field;
 
 Transform to_transform(const urdf::Pose& pose) {
   Transform t;
@@ -51,7 +53,7 @@ void apply_overrides(RobotDescription& r, const std::string& path) {
   } catch (const YAML::Exception& e) {
     throw DescriptionError(path + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
   }
-  const Field root(root_node, "", &path);
+  const Field root(root_node, "", &path, formats::raise_as<DescriptionError>);
   root.only_keys({"format", "gravity", "joints"});
   if (root["format"].text() != "tauguard-urdf-overrides-1") {
     root["format"].fail("unsupported format '" + root["format"].text() + "' (expected tauguard-urdf-overrides-1)");

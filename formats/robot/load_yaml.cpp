@@ -6,10 +6,12 @@
 #include <sstream>
 
 #include "tauguard/formats/robot/load.hpp"
-#include "tauguard/formats/robot/yaml_fields.hpp"
+#include "tauguard/formats/common/yaml_field.hpp"
 
 namespace tauguard::robot {
 namespace {
+
+using formats::Field;
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
@@ -169,7 +171,7 @@ RobotDescription parse_extension(const Field& root, const std::string& file, int
 }
 
 RobotDescription parse(const YAML::Node& root_node, const std::string& file, int depth) {
-  const Field root(root_node, "", &file);
+  const Field root(root_node, "", &file, formats::raise_as<DescriptionError>);
   if (root.has("extends")) return parse_extension(root, file, depth);
   root.only_keys({"format", "name", "description", "sources", "gravity", "convention", "joints", "known_zero", "tool"});
   check_format(root);

@@ -7,10 +7,12 @@
 #include <fstream>
 #include <sstream>
 
-#include "tauguard/formats/robot/yaml_fields.hpp"
+#include "tauguard/formats/common/yaml_field.hpp"
 
 namespace tauguard::robot {
 namespace {
+
+using formats::Field;
 
 constexpr const char* kFormat = "tauguard-model-band-1";
 
@@ -44,7 +46,7 @@ bool exact_or_bound(const Field& c) {
 
 ModelBand parse(const YAML::Node& root_node, const std::string& file, const RobotDescription& robot,
                 std::size_t base_parameters) {
-  const Field root(root_node, "", &file);
+  const Field root(root_node, "", &file, formats::raise_as<DescriptionError>);
   root.only_keys({"format", "robot", "B_Q", "B_theta", "cross_term", "velocity_terms", "source"});
   const std::string format = root["format"].text();
   if (format != kFormat) root["format"].fail("unsupported format '" + format + "' (expected " + kFormat + ")");

@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
-#include <initializer_list>
 #include <numbers>
 #include <sstream>
 #include <vector>
@@ -14,6 +13,7 @@
 #include "tauguard/formats/trajectory/random_quintic.hpp"
 #include "tauguard/formats/trajectory/sweep.hpp"
 #include "tauguard/formats/common/text.hpp"
+#include "tauguard/formats/common/yaml_field.hpp"
 #include "tauguard/formats/trajectory/via_points.hpp"
 
 namespace tauguard::sim {
@@ -23,80 +23,16 @@ namespace {
 constexpr const char* kFormat = "tauguard-trajectory-1";
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-// A node with its dotted path, so that every failure reads "file:line: field: what".
-class Node {
- public:
-  Node(YAML::Node n, std::string path, const std::string& file) : n_(n), path_(std::move(path)), file_(&file) {}
+using formats::Field;
 
-  [[noreturn]] void fail(const std::string& what) const {
-    std::string where = *file_;
-    if (n_.Mark().line >= 0) where += ":" + std::to_string(n_.Mark().line + 1);
-    throw TrajectoryFileError(where + ": " + (path_.empty() ? "(document)" : path_) + ": " + what);
-  }
-  bool has(const std::string& key) const { return n_.IsMap() && n_[key].IsDefined(); }
-  Node operator[](const std::string& key) const {
-    if (!n_.IsMap()) fail("expected a mapping with the field '" + key + "'");
-    const YAML::Node c = n_[key];
-    if (!c.IsDefined() || c.IsNull()) fail("missing field '" + key + "'");
-    return Node(c, path_.empty() ? key : path_ + "." + key, *file_);
-  }
-  std::size_t size() const {
-    if (!n_.IsSequence()) fail("expected a list");
-    return n_.size();
-  }
-  Node at(std::size_t i) const { return Node(n_[i], path_ + "[" + std::to_string(i) + "]", *file_); }
-  std::string text() const {
-    if (!n_.IsScalar()) fail("expected a string");
-    return n_.Scalar();
-  }
-  double number() const {
-    if (!n_.IsScalar()) fail("expected a number");
-    double v = 0;
-    if (!YAML::convert<double>::decode(n_, v) || !std::isfinite(v))
-      fail("expected a finite number, got '" + n_.Scalar() + "'");
-    return v;
-  }
-  // An integer written as such ("3", not "3.5").
-  long integer() const {
-    const double v = number();
-    if (v != std::floor(v) || std::abs(v) > 1e15) fail("expected an integer, got '" + n_.Scalar() + "'");
-    return static_cast<long>(v);
-  }
-  std::vector<double> numbers() const {
-    std::vector<double> out;
-    for (std::size_t i = 0, n = size(); i < n; ++i) out.push_back(at(i).number());
-    return out;
-  }
-  void only_keys(std::initializer_list<const char*> allowed) const {
-    if (!n_.IsMap()) fail("expected a mapping");
-    for (const auto& kv : n_) {
-      const std::string key = kv.first.Scalar();
-      if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; })) {
-        std::string list;
-        for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-        Node(kv.first, path_.empty() ? key : path_ + "." + key, *file_)
-            .fail("unknown field '" + key + "' (valid: " + list + ")");
-      }
-    }
-  }
-  // A quantity given in degrees (`<base>_deg`) or radians (`<base>_rad`), exactly one of the
-  // two; the factor converts the chosen one to radians.
-  std::pair<Node, double> angle(const std::string& base) const {
-    const bool d = has(base + "_deg"), r = has(base + "_rad");
-    if (d == r)
-      fail(d ? "both '" + base + "_deg' and '" + base + "_rad' given (choose one)"
-             : "missing field '" + base + "_deg' or '" + base + "_rad'");
-    return d ? std::pair{(*this)[base + "_deg"], kDeg} : std::pair{(*this)[base + "_rad"], 1.0};
-  }
-  const std::string& path() const { return path_; }
+// A quantity given in degrees (`<base>_deg`) or radians (`<base>_rad`), exactly one of the
+// two; the factor converts the chosen one to radians.
+std::pair<Field, double> angle(const Field& s, const std::string& base) {
+  const std::string key = s.one_of(base + "_deg", base + "_rad");
+  return {s[key], key.ends_with("_deg") ? kDeg : 1.0};
+}
 
- private:
-  YAML::Node n_;
-  std::string path_;
-  const std::string* file_;
-};
-
-Vec joint_vector(const Node& n, double factor, int dof) {
+Vec joint_vector(const Field& n, double factor, int dof) {
   const std::vector<double> v = n.numbers();
   if (static_cast<int>(v.size()) != dof)
     n.fail("has " + std::to_string(v.size()) + " values, the robot has " + std::to_string(dof) + " joints");
@@ -106,16 +42,16 @@ Vec joint_vector(const Node& n, double factor, int dof) {
 }
 
 // A 1-based joint number in the file, 0-based index out.
-int joint_index(const Node& n, int dof) {
+int joint_index(const Field& n, int dof) {
   const long j = n.integer();
   if (j < 1 || j > dof)
     n.fail("joint " + std::to_string(j) + " does not exist (the robot's joints are 1.." + std::to_string(dof) + ")");
   return static_cast<int>(j - 1);
 }
 
-std::unique_ptr<Trajectory> via_points(const Node& s, int dof) {
+std::unique_ptr<Trajectory> via_points(const Field& s, int dof) {
   s.only_keys({"t_s", "q_deg", "q_rad"});
-  const Node t_node = s["t_s"];
+  const Field t_node = s["t_s"];
   const std::vector<double> t = t_node.numbers();
   if (t.empty()) t_node.fail("no via points");
   for (std::size_t k = 0; k < t.size(); ++k) {
@@ -124,13 +60,13 @@ std::unique_ptr<Trajectory> via_points(const Node& s, int dof) {
       t_node.at(k).fail("time " + format_number(t[k]) + " s is not after the previous time " +
                         format_number(t[k - 1]) + " s (times must increase strictly)");
   }
-  const auto [q_node, factor] = s.angle("q");
+  const auto [q_node, factor] = angle(s, "q");
   if (static_cast<int>(q_node.size()) != dof)
     q_node.fail("has " + std::to_string(q_node.size()) + " joint rows, the robot has " + std::to_string(dof) +
                 " joints (one row per joint, each with one angle per time)");
   std::vector<Vec> points(t.size(), Vec::Zero(dof));
   for (int j = 0; j < dof; ++j) {
-    const Node row = q_node.at(static_cast<std::size_t>(j));
+    const Field row = q_node.at(static_cast<std::size_t>(j));
     const std::vector<double> q = row.numbers();
     if (q.size() != t.size())
       row.fail("joint " + std::to_string(j + 1) + " has " + std::to_string(q.size()) + " angles, t_s has " +
@@ -140,7 +76,7 @@ std::unique_ptr<Trajectory> via_points(const Node& s, int dof) {
   return std::make_unique<ViaPointTrajectory>(t, std::move(points));
 }
 
-std::unique_ptr<Trajectory> random_quintic(const Node& s, const robot::RobotDescription& robot) {
+std::unique_ptr<Trajectory> random_quintic(const Field& s, const robot::RobotDescription& robot) {
   s.only_keys({"seed", "duration_s", "joints", "start_deg", "start_rad", "margin_deg", "margin_rad",
                "speed_fraction", "min_segment_s"});
   const int dof = robot.dof();
@@ -150,7 +86,7 @@ std::unique_ptr<Trajectory> random_quintic(const Node& s, const robot::RobotDesc
   o.seed = static_cast<std::uint64_t>(seed);
   o.duration = s["duration_s"].number();
   if (!(o.duration > 0)) s["duration_s"].fail("duration " + format_number(o.duration) + " s must be positive");
-  const Node joints = s["joints"];
+  const Field joints = s["joints"];
   for (std::size_t k = 0, n = joints.size(); k < n; ++k) {
     const int j = joint_index(joints.at(k), dof);
     if (std::count(o.moving_joints.begin(), o.moving_joints.end(), j))
@@ -159,10 +95,10 @@ std::unique_ptr<Trajectory> random_quintic(const Node& s, const robot::RobotDesc
   }
   if (o.moving_joints.empty()) joints.fail("no joints to move");
   if (s.has("start_deg") || s.has("start_rad")) {
-    const auto [n, f] = s.angle("start");
+    const auto [n, f] = angle(s, "start");
     o.start = joint_vector(n, f, dof);
   }
-  const auto [margin, mf] = s.angle("margin");
+  const auto [margin, mf] = angle(s, "margin");
   o.margin = margin.number() * mf;
   if (o.margin < 0) margin.fail("margin " + format_number(margin.number()) + " is negative");
   o.speed_fraction = s["speed_fraction"].number();
@@ -176,26 +112,26 @@ std::unique_ptr<Trajectory> random_quintic(const Node& s, const robot::RobotDesc
   }
 }
 
-std::unique_ptr<Trajectory> sweep(const Node& s, int dof) {
+std::unique_ptr<Trajectory> sweep(const Field& s, int dof) {
   s.only_keys({"joint", "from_deg", "from_rad", "to_deg", "to_rad", "speeds_rad_s", "speed_range_rad_s",
                "acceleration_rad_s2", "dwell_s", "hold_deg", "hold_rad"});
   SweepOptions o;
   o.joint = joint_index(s["joint"], dof);
-  const auto [from, ff] = s.angle("from");
-  const auto [to, tf] = s.angle("to");
+  const auto [from, ff] = angle(s, "from");
+  const auto [to, tf] = angle(s, "to");
   o.from = from.number() * ff;
   o.to = to.number() * tf;
   if (o.from == o.to) to.fail("the sweep goes nowhere: from and to are both " + format_number(to.number()));
   const bool list = s.has("speeds_rad_s"), range = s.has("speed_range_rad_s");
   if (list == range) s.fail("give exactly one of 'speeds_rad_s' (a list) or 'speed_range_rad_s' {first, step, last}");
   if (list) {
-    const Node sp = s["speeds_rad_s"];
+    const Field sp = s["speeds_rad_s"];
     o.speeds = sp.numbers();
     if (o.speeds.empty()) sp.fail("no speeds");
     for (std::size_t k = 0; k < o.speeds.size(); ++k)
       if (!(o.speeds[k] > 0)) sp.at(k).fail("speed " + format_number(o.speeds[k]) + " rad/s must be positive");
   } else {
-    const Node r = s["speed_range_rad_s"];
+    const Field r = s["speed_range_rad_s"];
     r.only_keys({"first", "step", "last"});
     try {
       o.speeds = sweep_speeds(r["first"].number(), r["step"].number(), r["last"].number());
@@ -210,7 +146,7 @@ std::unique_ptr<Trajectory> sweep(const Node& s, int dof) {
   if (o.dwell < 0) s["dwell_s"].fail("dwell " + format_number(o.dwell) + " s is negative");
   o.hold = Vec::Zero(dof);
   if (s.has("hold_deg") || s.has("hold_rad")) {
-    const auto [n, f] = s.angle("hold");
+    const auto [n, f] = angle(s, "hold");
     o.hold = joint_vector(n, f, dof);
   }
   try {
@@ -221,12 +157,12 @@ std::unique_ptr<Trajectory> sweep(const Node& s, int dof) {
 }
 
 // a and b: one row per joint, the same number of harmonics in each, rad/s.
-std::vector<std::vector<double>> coefficient_rows(const Node& n, int dof) {
+std::vector<std::vector<double>> coefficient_rows(const Field& n, int dof) {
   if (static_cast<int>(n.size()) != dof)
     n.fail("has " + std::to_string(n.size()) + " joint rows, the robot has " + std::to_string(dof) + " joints");
   std::vector<std::vector<double>> rows;
   for (int j = 0; j < dof; ++j) {
-    const Node row = n.at(static_cast<std::size_t>(j));
+    const Field row = n.at(static_cast<std::size_t>(j));
     rows.push_back(row.numbers());
     if (rows.back().empty()) row.fail("no harmonics");
     if (rows.back().size() != rows.front().size())
@@ -236,7 +172,7 @@ std::vector<std::vector<double>> coefficient_rows(const Node& n, int dof) {
   return rows;
 }
 
-std::unique_ptr<Trajectory> fourier(const Node& s, int dof) {
+std::unique_ptr<Trajectory> fourier(const Field& s, int dof) {
   s.only_keys({"base_frequency_hz", "periods", "q0_deg", "q0_rad", "a", "b"});
   FourierOptions o;
   o.base_frequency_hz = s["base_frequency_hz"].number();
@@ -245,7 +181,7 @@ std::unique_ptr<Trajectory> fourier(const Node& s, int dof) {
   const long periods = s["periods"].integer();
   if (periods < 1 || periods > 100000) s["periods"].fail("periods " + std::to_string(periods) + " is not in 1..100000");
   o.periods = static_cast<int>(periods);
-  const auto [q0, f] = s.angle("q0");
+  const auto [q0, f] = angle(s, "q0");
   o.q0 = joint_vector(q0, f, dof);
   o.a = coefficient_rows(s["a"], dof);
   o.b = coefficient_rows(s["b"], dof);
@@ -268,14 +204,14 @@ std::unique_ptr<Trajectory> load_trajectory_string(const std::string& text, cons
   } catch (const YAML::Exception& e) {
     throw TrajectoryFileError(name_for_errors + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
   }
-  const Node root(doc, "", name_for_errors);
+  const Field root(doc, "", &name_for_errors, formats::raise_as<TrajectoryFileError>);
   if (!doc.IsMap()) root.fail("expected a mapping with 'format: " + std::string(kFormat) + "'");
   root.only_keys({"format", "robot", "description", "kind", "via_points", "random_quintic", "sweep", "fourier"});
   const std::string format = root["format"].text();
   if (format != kFormat) root["format"].fail("unknown format '" + format + "' (expected '" + kFormat + "')");
   if (root.has("robot") && root["robot"].text() != robot.name)
     root["robot"].fail("the file is for robot '" + root["robot"].text() + "', it was loaded for '" + robot.name + "'");
-  const Node kind = root["kind"];
+  const Field kind = root["kind"];
   const std::string k = kind.text();
   for (const char* other : {"via_points", "random_quintic", "sweep", "fourier"})
     if (other != k && root.has(other))

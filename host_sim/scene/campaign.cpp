@@ -16,13 +16,12 @@
 #include "tauguard/formats/trajectory/random_quintic.hpp"
 #include "tauguard/formats/common/text.hpp"
 #include "tauguard/formats/robot/load.hpp"
-#include "tauguard/formats/robot/yaml_fields.hpp"
 #include "tauguard/host_sim/scene/yaml_file.hpp"
 
 namespace tauguard::sim {
 namespace {
 
-using robot::Field;
+using formats::Field;
 
 using yaml_file::positive;
 
@@ -39,7 +38,7 @@ std::pair<double, double> range(const Field& f) {
 }
 
 CampaignSpec parse(const YAML::Node& doc, const std::string& path) {
-  const Field root(doc, "", &path);
+  const Field root(doc, "", &path, formats::raise_as<SceneError>);
   root.only_keys({"format", "name", "description", "scene", "seed", "robot_seed", "runs", "run_duration_s", "collisions_per_run",
                   "collision_free_runs", "motion", "collisions"});
   if (root["format"].text() != "tauguard-campaign-1") {

@@ -7,13 +7,12 @@
 
 #include "tauguard/firmware/detector/families/all.hpp"
 #include "tauguard/formats/common/text.hpp"
-#include "tauguard/formats/robot/yaml_fields.hpp"
 #include "tauguard/host_sim/scene/yaml_file.hpp"
 
 namespace tauguard::sim {
 namespace {
 
-using robot::Field;
+using formats::Field;
 
 std::string resolve(const std::string& scene_file, const std::string& rel) {
   const std::filesystem::path p(rel);
@@ -277,7 +276,7 @@ SceneSpec load_scene_at_depth(const std::string& path, int depth);
 // A scene file; with `base`, the base scene's spec with this file's fields laid over it
 // (docs/host-sim.md, "Derived scenes").
 SceneSpec parse(const YAML::Node& doc, const std::string& path, int depth) {
-  const Field root(doc, "", &path);
+  const Field root(doc, "", &path, formats::raise_as<SceneError>);
   root.only_keys({"format", "base", "name", "description", "robot", "control_period_s", "duration_s", "seed",
                   "robot_seed", "model_error", "plant", "trajectory", "controller", "detector", "reaction", "grace_s",
                   "collisions", "reference"});

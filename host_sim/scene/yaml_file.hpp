@@ -3,40 +3,26 @@
 // message names the file, the line, the field and the value alike.
 #pragma once
 
-#include <yaml-cpp/yaml.h>
-
 #include <string>
 
-#include "tauguard/formats/robot/yaml_fields.hpp"
+#include "tauguard/formats/common/yaml_field.hpp"
 #include "tauguard/host_sim/scene/scene_spec.hpp"
 
 namespace tauguard::sim::yaml_file {
 
-// parse(doc, path) on the file's document; read and field errors become SceneError.
+// parse(doc, path) on the file's document; a file that cannot be read or parsed is a SceneError.
 template <class Parse>
 auto parse(const std::string& path, const char* what, Parse&& parse_document) {
-  YAML::Node doc;
-  try {
-    doc = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
-    throw SceneError(path + ": cannot read the " + what);
-  } catch (const YAML::Exception& e) {
-    throw SceneError(path + ": not valid YAML: " + e.what());
-  }
-  try {
-    return parse_document(doc, path);
-  } catch (const robot::DescriptionError& e) {
-    throw SceneError(e.what());
-  }
+  return parse_document(formats::load_yaml_file(path, what, formats::raise_as<SceneError>), path);
 }
 
-inline double positive(const robot::Field& f) {
+inline double positive(const formats::Field& f) {
   const double v = f.number();
   if (!(v > 0)) f.fail("must be > 0, got " + f.text());
   return v;
 }
 
-inline double non_negative(const robot::Field& f) {
+inline double non_negative(const formats::Field& f) {
   const double v = f.number();
   if (!(v >= 0)) f.fail("must be >= 0, got " + f.text());
   return v;

@@ -149,7 +149,7 @@ TEST(CalibrationVelocityFile, BadTablesNameTheField) {
             std::string::npos);
   EXPECT_NE(error_of(kHead + "velocity_bins: {width_rad_s: 0.06, count: 1}\njoints:\n  - joint: 1\n"
                              "    velocity: {model_error: [1]}\n  - joint: 2\n")
-                .find("joints[0].velocity.lower: missing"),
+                .find("joints[0].velocity: missing field 'lower'"),
             std::string::npos);
   EXPECT_NE(error_of(kHead + "velocity_bins: {width_rad_s: 0.06, count: 1}\njoints:\n  - joint: 1\n"
                              "    velocity: {model_error: [1], lower: [3], upper: [2]}\n  - joint: 2\n")

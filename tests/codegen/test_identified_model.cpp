@@ -193,7 +193,7 @@ TEST(IdentifiedParameterFile, BadFieldsNameTheFileAndField) {
             std::string::npos);
   EXPECT_NE(message(head + "base_parameters:\n  - {name: ZZ1R, value: 1, bound: -2}\n").find("base_parameters[0].bound: a bound must be >= 0"),
             std::string::npos);
-  EXPECT_NE(message(head + "base_parameters:\n  - {name: ZZ1R, value: .nan, bound: 2}\n").find("base_parameters[0].value: not a finite number"),
+  EXPECT_NE(message(head + "base_parameters:\n  - {name: ZZ1R, value: .nan, bound: 2}\n").find("base_parameters[0].value: expected a finite number, got '.nan'"),
             std::string::npos);
   EXPECT_NE(message(head + "base_parameters:\n  - {name: ZZ1R, bound: 2}\n").find("base_parameters[0]: missing field 'value'"),
             std::string::npos);

@@ -131,7 +131,7 @@ TEST(RobotDescription, MisspeltFieldIsRejected) {
 }
 
 TEST(RobotDescription, BadValuesNameTheirField) {
-  expect_all(error_of(with("mass: 1.5", "mass: heavy")), {"link.mass", "expected a number, got 'heavy'"});
+  expect_all(error_of(with("mass: 1.5", "mass: heavy")), {"link.mass", "expected a finite number, got 'heavy'"});
   expect_all(error_of(with("position_deg: [-120, 120]", "position_deg: [120, -120]")),
              {"joint 'elbow'", "limits.position", "is not below"});
   expect_all(error_of(with("coulomb_neg: -0.5", "coulomb_neg: 0.5")), {"joint 'shoulder'", "coulomb_neg", "<= 0"});

@@ -117,7 +117,7 @@ TEST(TrajectoryFile, ErrorsNameFileLineFieldAndValue) {
                    "    - [0, x]\n    - [0, 1]\n    - [0, 1]\n    - [0, 1]\n",
                "puma560", {"bad.yaml:8: via_points.q_rad[2][1]: expected a finite number, got 'x'"});
   expect_error(head + "kind: via_points\nvia_points: {t_s: [0], q_deg: [[0]], q_rad: [[0]]}\n", "lwr4",
-               {"via_points: both 'q_deg' and 'q_rad' given"});
+               {"via_points: give either 'q_deg' or 'q_rad', not both"});
   expect_error(head + "kind: random_quintic\nrandom_quintic:\n  seed: 1\n  duration_s: 10\n  joints: [1, 8]\n"
                       "  margin_deg: 5\n  speed_fraction: 0.5\n",
                "lwr4", {"bad.yaml:6: random_quintic.joints[1]: joint 8 does not exist (the robot's joints are 1..7)"});
