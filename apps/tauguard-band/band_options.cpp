@@ -113,13 +113,9 @@ BandOptions parse_band_options(const std::vector<std::string>& args) {
   app.add_option_function<std::string>("--tau-l-error", [&](const std::string& v) { o.tau_l_error = non_negative_list("--tau-l-error", v); });
   app.add_option_function<std::string>("--b-d", [&](const std::string& v) { o.b_d = non_negative_list("--b-d", v); });
   app.add_option("--out", o.out_path);
-  try {
-    if (!cli.parse(args)) {
-      o.help = true;
-      return o;
-    }
-  } catch (const apps::UsageError& e) {
-    throw UsageError(e.what());
+  if (!cli.parse(args)) {
+    o.help = true;
+    return o;
   }
   if (o.robot_path.empty()) throw UsageError("--robot: required");
   if (o.trajectories.empty()) throw UsageError("--trajectory: at least one is required");

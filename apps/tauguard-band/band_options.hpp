@@ -7,13 +7,12 @@
 #include <string>
 #include <vector>
 
+#include "tauguard/apps/common/command_line.hpp"
+
 namespace tauguard::calibration::band {
 
 // Bad command line or input: exit status 2; the message names the option or file and the value.
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+using UsageError = apps::UsageError;
 
 struct BandOptions {
   bool help = false;

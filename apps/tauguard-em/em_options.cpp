@@ -126,13 +126,9 @@ EmOptions parse_em_options(const std::vector<std::string>& args) {
     if (o.step <= 0) throw UsageError("--step: the step must be > 0 s, got '" + text + "'");
   });
   app.add_flag("--per-joint", o.per_joint);
-  try {
-    if (!cli.parse(args)) {
-      o.help = true;
-      return o;
-    }
-  } catch (const apps::UsageError& e) {
-    throw UsageError(e.what());
+  if (!cli.parse(args)) {
+    o.help = true;
+    return o;
   }
   if (o.robot_path.empty()) throw UsageError("--robot is required");
   if (o.trajectory_path.empty()) throw UsageError("--trajectory is required");

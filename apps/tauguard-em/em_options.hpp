@@ -8,16 +8,15 @@
 #include <string>
 #include <vector>
 
+#include "tauguard/apps/common/command_line.hpp"
+
 #include "tauguard/calibration/metric/time_weight.hpp"
 
 namespace tauguard::calibration {
 
 // A bad command line or bad input: exit status 2, the message names the option or file and
 // the value. (The command line itself goes through apps/common/command_line.hpp.)
-class UsageError : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
+using UsageError = apps::UsageError;
 
 struct EmOptions {
   bool help = false;
