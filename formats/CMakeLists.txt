@@ -25,7 +25,7 @@ target_link_libraries(tauguard_log PUBLIC tauguard_include_root)
 
 # calibration/: tauguard-calibration-1, applying it to the detector's Parameters<N> (header
 # only: firmware/detector/parameters.hpp, no model library), and the C++ header emitted from it.
-add_library(tauguard_calibration_file STATIC calibration/calibration_yaml.cpp calibration/joint_calibration.cpp
+add_library(tauguard_calibration_file STATIC calibration/calibration_yaml.cpp calibration/family_sections.cpp calibration/joint_calibration.cpp
             calibration/emit_header.cpp calibration/sha256.cpp)
 target_link_libraries(tauguard_calibration_file PUBLIC tauguard_include_root tauguard_fixed tauguard_formats_common yaml-cpp
                       PRIVATE PkgConfig::LIBCRYPTO)

@@ -3,22 +3,18 @@
 // emitted from it agree bit for bit.
 #include <yaml-cpp/yaml.h>
 
-#include <charconv>
 #include <cmath>
 #include <fstream>
 
 #include "tauguard/firmware/detector/families/all.hpp"
 #include "tauguard/firmware/detector/parameters.hpp"
+#include "tauguard/formats/common/text.hpp"
 #include "tauguard/formats/common/yaml_field.hpp"
 #include "tauguard/formats/calibration/calibration.hpp"
+#include "tauguard/formats/calibration/family_sections.hpp"
 
 namespace tauguard::calibration {
 namespace {
-
-std::string num(double v) {
-  char b[32];
-  return std::string(b, std::to_chars(b, b + sizeof b, v).ptr);
-}
 
 std::string quoted(const std::string& s) {
   std::string out = "\"";
@@ -35,152 +31,16 @@ using formats::Field;
 
 namespace det = ::tauguard::detector;
 
-// A family's table: the three lists together, each a number per velocity bin (their length
-// is checked against velocity_bins once the whole file is read).
-FamilyCalibration::Table read_table(const Field& n) {
-  FamilyCalibration::Table t;
-  const auto list = [&](const char* key, std::vector<double>& out) {
-    const Field l = n[key];
-    if (!l.is_sequence()) l.fail("expected a list, one value per velocity bin");
-    out = l.numbers();
-  };
-  list("model_error", t.model_error);
-  list("lower", t.lower);
-  list("upper", t.upper);
-  if (t.lower.size() != t.model_error.size() || t.upper.size() != t.model_error.size()) {
-    n.fail("model_error, lower and upper must have the same length");
-  }
-  for (std::size_t b = 0; b < t.lower.size(); ++b) {
-    if (!(t.lower[b] <= t.upper[b])) n["lower"].at(b).fail("above upper");
-  }
-  return t;
-}
-
-// One family's section of a joint, by its description's parameters (a table's three lists
-// sit at the section's level: model_error, lower, upper).
-FamilyCalibration read_family(const Field& n, const det::FamilyInfo& fam) {
-  std::vector<std::string> keys;
-  std::string names;
-  for (int i = 0; i < fam.param_count; ++i) {
-    const det::ParamInfo& p = fam.params[i];
-    if (p.kind == det::ParamKind::kTable) {
-      keys.insert(keys.end(), {"model_error", "lower", "upper"});
-    } else {
-      keys.push_back(p.name);
-    }
-    names += std::string(names.empty() ? "" : ", ") + (p.kind == det::ParamKind::kTable ? "model_error, lower, upper" : p.name);
-  }
-  n.only_keys(keys);
-  FamilyCalibration c;
-  for (int i = 0; i < fam.param_count; ++i) {
-    const det::ParamInfo& p = fam.params[i];
-    switch (p.kind) {
-      case det::ParamKind::kSignal:
-      case det::ParamKind::kCoef:
-        if (n.has(p.name)) {
-          const Field v = n[p.name];
-          const double x = v.number();
-          if (p.non_negative && !(x >= 0)) v.fail("must be >= 0, got " + v.text());
-          c.numbers[p.name] = x;
-        }
-        break;
-      case det::ParamKind::kChoice:
-        if (n.has(p.name)) {
-          const Field v = n[p.name];
-          const std::string x = v.text();
-          if (x != p.choice_false && x != p.choice_true) {
-            v.fail(std::string("expected ") + p.choice_false + " or " + p.choice_true + ", got '" + x + "'");
-          }
-          c.choices[p.name] = x == p.choice_true;
-        }
-        break;
-      case det::ParamKind::kTable:
-        if (n.has("model_error") || n.has("lower") || n.has("upper")) c.table = read_table(n);
-        break;
-    }
-  }
-  if (c.empty()) n.fail("missing (give at least one of " + names + ")");
-  return c;
-}
-
-JointCalibration read_joint(const Field& n, std::size_t index) {
-  std::vector<std::string> keys = {"joint"};
-  for (const det::FamilyInfo& fam : det::kFamilyInfo) keys.push_back(fam.name);
-  n.only_keys(keys);
-  const Field joint = n["joint"];
-  if (joint.number() != static_cast<double>(index + 1)) {
-    joint.fail("expected " + std::to_string(index + 1) + " (joints in order), got " + joint.text());
-  }
-  JointCalibration j;
-  for (const det::FamilyInfo& fam : det::kFamilyInfo) {
-    if (n.has(fam.name)) j.families[fam.name] = read_family(n[fam.name], fam);
-  }
-  return j;
-}
-
-bool has_table(const det::FamilyInfo& fam) {
-  for (int i = 0; i < fam.param_count; ++i) {
-    if (fam.params[i].kind == det::ParamKind::kTable) return true;
-  }
-  return false;
-}
-
-// A family's section: on one line ({beta: ...}), or, for a family with a table, one line per
-// parameter and list.
-std::string family_yaml(const det::FamilyInfo& fam, const FamilyCalibration& c) {
-  const auto list = [](const std::vector<double>& t) {
-    std::string out = "[";
-    for (std::size_t b = 0; b < t.size(); ++b) out += (b ? ", " : "") + num(t[b]);
-    return out + "]";
-  };
-  if (has_table(fam)) {
-    std::string y = "    " + std::string(fam.name) + ":\n";
-    for (int i = 0; i < fam.param_count; ++i) {
-      const det::ParamInfo& p = fam.params[i];
-      if (p.kind == det::ParamKind::kTable) {
-        if (!c.table) continue;
-        y += "      model_error: " + list(c.table->model_error) + "\n      lower: " + list(c.table->lower) +
-             "\n      upper: " + list(c.table->upper) + "\n";
-      } else if (p.kind == det::ParamKind::kChoice) {
-        if (const auto v = c.choices.find(p.name); v != c.choices.end()) {
-          y += "      " + std::string(p.name) + ": " + (v->second ? p.choice_true : p.choice_false) + "\n";
-        }
-      } else if (const auto v = c.numbers.find(p.name); v != c.numbers.end()) {
-        y += "      " + std::string(p.name) + ": " + num(v->second) + "\n";
-      }
-    }
-    return y;
-  }
-  std::string fields;
-  for (int i = 0; i < fam.param_count; ++i) {
-    const det::ParamInfo& p = fam.params[i];
-    std::string value;
-    if (p.kind == det::ParamKind::kChoice) {
-      const auto v = c.choices.find(p.name);
-      if (v == c.choices.end()) continue;
-      value = v->second ? p.choice_true : p.choice_false;
-    } else {
-      const auto v = c.numbers.find(p.name);
-      if (v == c.numbers.end()) continue;
-      value = num(v->second);
-    }
-    fields += (fields.empty() ? "" : ", ") + std::string(p.name) + ": " + value;
-  }
-  return "    " + std::string(fam.name) + ": {" + fields + "}\n";
-}
-
 }  // namespace
 
 std::string calibration_yaml(const Calibration& c) {
   std::string y = "# tauguard-calibrate's fit of the detector's thresholds to collision-free logs;\n"
                   "# docs/calibration.md describes every field. Absent values were not fitted.\n";
   y += std::string("format: ") + kCalibrationFormat + "\nrobot: " + c.robot + "\ncontrol_period_s: " +
-       num(c.control_period_s) + "\nobserver_gain: [";
-  for (std::size_t j = 0; j < c.observer_gain.size(); ++j) y += (j ? ", " : "") + num(c.observer_gain[j]);
-  y += "]\nmargin: " + num(c.margin) + "\n";
-  if (c.velocity_bins) {
-    y += "velocity_bins: {width_rad_s: " + num(c.velocity_bins->width) + ", count: " + std::to_string(c.velocity_bins->count) + "}\n";
-  }
+       formats::round_trip(c.control_period_s) + "\nobserver_gain: [";
+  for (std::size_t j = 0; j < c.observer_gain.size(); ++j) y += (j ? ", " : "") + formats::round_trip(c.observer_gain[j]);
+  y += "]\nmargin: " + formats::round_trip(c.margin) + "\n";
+  if (c.velocity_bins) y += velocity_bins_yaml(*c.velocity_bins);
   const auto logs = [&](const char* key, const std::vector<SourceLog>& list) {
     y += std::string(key) + ":" + (list.empty() ? " []" : "") + "\n";
     for (const auto& s : list) {
@@ -196,19 +56,11 @@ std::string calibration_yaml(const Calibration& c) {
     y += "checks:\n";
     for (const BandCheckRecord& k : c.checks) {
       y += "  - {logs: " + k.logs + ", joint: " + std::to_string(k.joint) + ", family: " + k.family +
-           ", peak_over_band: " + (std::isinf(k.peak_over_band) ? std::string(".inf") : num(k.peak_over_band)) + ", cycles_outside: " + std::to_string(k.cycles_outside) +
+           ", peak_over_band: " + (std::isinf(k.peak_over_band) ? std::string(".inf") : formats::round_trip(k.peak_over_band)) + ", cycles_outside: " + std::to_string(k.cycles_outside) +
            ", cycles: " + std::to_string(k.cycles) + "}\n";
     }
   }
-  y += "joints:\n";
-  for (std::size_t i = 0; i < c.joints.size(); ++i) {
-    y += "  - joint: " + std::to_string(i + 1) + "\n";
-    for (const det::FamilyInfo& fam : det::kFamilyInfo) {
-      const auto f = c.joints[i].families.find(fam.name);
-      if (f != c.joints[i].families.end() && !f->second.empty()) y += family_yaml(fam, f->second);
-    }
-  }
-  return y;
+  return y + family_sections_yaml(c.joints);
 }
 
 void save_calibration(const std::string& path, const Calibration& c) {
@@ -233,20 +85,7 @@ Calibration load_calibration(const std::string& path) {
   if (!gains.is_sequence()) gains.fail("expected a list of K_I per joint");
   c.observer_gain = gains.numbers();
   if (doc.has("margin")) c.margin = doc["margin"].number();
-  if (doc.has("velocity_bins")) {
-    const Field vb = doc["velocity_bins"];
-    vb.only_keys({"width_rad_s", "count"});
-    VelocityBins b;
-    b.width = vb["width_rad_s"].number();
-    const double count = vb["count"].number();
-    if (!(b.width > 0)) vb["width_rad_s"].fail("must be > 0, got " + vb["width_rad_s"].text());
-    if (count != std::floor(count) || count < 1 || count > detector::kMaxVelocityBins || std::fmod(count, 2) != 1) {
-      vb["count"].fail("expected an odd whole number from 1 to " + std::to_string(detector::kMaxVelocityBins) + ", got " +
-                       vb["count"].text());
-    }
-    b.count = static_cast<int>(count);
-    c.velocity_bins = b;
-  }
+  if (doc.has("velocity_bins")) c.velocity_bins = read_velocity_bins(doc["velocity_bins"]);
   const auto whole = [](const Field& f) {
     const double v = f.number();
     if (v < 0 || v != std::floor(v)) f.fail("expected a whole number >= 0, got " + f.text());
@@ -292,21 +131,7 @@ Calibration load_calibration(const std::string& path) {
     const Field n = doc["notes"];
     for (std::size_t i = 0; i < n.size(); ++i) c.notes.push_back(n.at(i).text());
   }
-  const Field joints = doc["joints"];
-  if (!joints.is_sequence() || joints.size() == 0) joints.fail("expected a list with one entry per joint");
-  for (std::size_t i = 0; i < joints.size(); ++i) {
-    const Field joint = joints.at(i);
-    c.joints.push_back(read_joint(joint, i));
-    for (const auto& [family, values] : c.joints.back().families) {
-      if (!values.table) continue;
-      const Field section = joint[family];
-      if (!c.velocity_bins) section.fail("velocity tables need the file's velocity_bins");
-      if (static_cast<int>(values.table->model_error.size()) != c.velocity_bins->count) {
-        section.fail(std::to_string(values.table->model_error.size()) + " table entries for " +
-                     std::to_string(c.velocity_bins->count) + " velocity bins");
-      }
-    }
-  }
+  c.joints = read_family_sections(doc["joints"], c.velocity_bins);
   if (c.observer_gain.size() != c.joints.size()) {
     gains.fail(std::to_string(c.observer_gain.size()) + " gains for " + std::to_string(c.joints.size()) + " joints");
   }

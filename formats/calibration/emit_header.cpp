@@ -1,23 +1,17 @@
 #include "tauguard/formats/calibration/emit_header.hpp"
 
-#include "tauguard/firmware/detector/families/all.hpp"
+#include "tauguard/formats/calibration/family_sections.hpp"
+#include "tauguard/formats/common/text.hpp"
 
 #include <cctype>
-#include <charconv>
 
 namespace tauguard::calibration {
 namespace {
 
-namespace det = ::tauguard::detector;
 
 // The shortest decimal that reads back to the same double: the compiler's literal is the
 // same value that load_calibration() applies.
-std::string num(double v) {
-  char b[32];
-  std::string s(b, std::to_chars(b, b + sizeof b, v).ptr);
-  if (s.find_first_of(".e") == std::string::npos) s += ".0";
-  return s;
-}
+std::string num(double v) { return formats::cpp_double(v); }
 
 bool is_identifier(const std::string& s) {
   if (s.empty() || !(std::isalpha(static_cast<unsigned char>(s[0])) || s[0] == '_')) return false;
@@ -44,64 +38,11 @@ std::string calibration_header(const Calibration& c, const std::string& source) 
   h += "};\n\n// The values were fitted at this sample time and these K_I only.\nconstexpr bool fitted_for(const " + params +
        "& p) {\n  if (p.sample_time != kControlPeriod) return false;\n  for (int j = 0; j < kDof; ++j) {\n"
        "    if (p.observer_gain[j] != kObserverGain[j]) return false;\n  }\n  return true;\n}\n\n";
-  // The velocity tables as arrays at namespace scope, copied by loops in apply(): one line
-  // per table rather than one assignment per entry.
-  const auto table_name = [](std::size_t joint, const char* family, const char* table) {
-    return std::string("kJoint") + std::to_string(joint + 1) + family + table;
-  };
-  const auto array = [&](const std::string& name, const std::vector<double>& t) {
-    h += "inline constexpr double " + name + "[" + std::to_string(t.size()) + "] = {";
-    for (std::size_t b = 0; b < t.size(); ++b) h += (b ? ", " : "") + num(t[b]);
-    h += "};\n";
-  };
-  bool any_table = false;
-  for (std::size_t i = 0; i < c.joints.size(); ++i) {
-    for (const det::FamilyInfo& fam : det::kFamilyInfo) {
-      const auto found = c.joints[i].families.find(fam.name);
-      if (found == c.joints[i].families.end() || !found->second.table || found->second.table->model_error.empty()) continue;
-      const FamilyCalibration::Table& t = *found->second.table;
-      if (!c.velocity_bins) throw CalibrationError("velocity tables without velocity_bins");
-      any_table = true;
-      array(table_name(i, fam.cpp_name, "ModelError"), t.model_error);
-      array(table_name(i, fam.cpp_name, "Lower"), t.lower);
-      array(table_name(i, fam.cpp_name, "Upper"), t.upper);
-    }
-  }
-  if (any_table) h += "\n";
+  const FamilyAssignmentsCpp f = family_assignments_cpp(c.joints, c.velocity_bins, "kJoint");
+  h += f.arrays;
+  if (!f.arrays.empty()) h += "\n";
   h += "// p with the calibration applied; values that were not fitted keep p's.\nconstexpr " + params + " apply(" + params +
-       " p) {\n";
-  if (c.velocity_bins) {
-    h += "  // The bins the velocity tables refer to.\n  p.velocity_bin_width = " + num(c.velocity_bins->width) +
-         ";\n  p.velocity_bins = " + std::to_string(c.velocity_bins->count) + ";\n";
-  }
-  for (std::size_t i = 0; i < c.joints.size(); ++i) {
-    const std::string at = "[" + std::to_string(i) + "] = ";
-    h += "  // joint " + std::to_string(i + 1) + "\n";
-    // Family by family, parameter by parameter, as the families' descriptions list them.
-    for (const det::FamilyInfo& fam : det::kFamilyInfo) {
-      const auto found = c.joints[i].families.find(fam.name);
-      if (found == c.joints[i].families.end()) continue;
-      const FamilyCalibration& k = found->second;
-      for (int q = 0; q < fam.param_count; ++q) {
-        const det::ParamInfo& p = fam.params[q];
-        const std::string member = "p." + std::string(p.member);
-        if (p.kind == det::ParamKind::kChoice) {
-          if (const auto v = k.choices.find(p.name); v != k.choices.end()) {
-            h += "  " + member + at + (v->second ? "true" : "false") + ";\n";
-          }
-        } else if (p.kind == det::ParamKind::kTable) {
-          if (!k.table || k.table->model_error.empty()) continue;
-          const std::string t = member + "[" + std::to_string(i) + "].";
-          h += "  for (int b = 0; b < " + std::to_string(k.table->model_error.size()) + "; ++b) {\n    " + t +
-               "model_error[b] = " + table_name(i, fam.cpp_name, "ModelError") + "[b];\n    " + t + "lower[b] = " +
-               table_name(i, fam.cpp_name, "Lower") + "[b];\n    " + t + "upper[b] = " + table_name(i, fam.cpp_name, "Upper") +
-               "[b];\n  }\n";
-        } else if (const auto v = k.numbers.find(p.name); v != k.numbers.end()) {
-          h += "  " + member + at + num(v->second) + ";\n";
-        }
-      }
-    }
-  }
+       " p) {\n" + f.body;
   h += "  return p;\n}\n\n}  // namespace tauguard::calibration::generated::" + c.robot + "\n";
   return h;
 }
