@@ -21,6 +21,7 @@ endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/toolchain/cmake)
 include(TauguardDependencies)
+include(TauguardRobots)
 
 enable_testing()
 
@@ -40,6 +41,7 @@ target_include_directories(tauguard_include_root INTERFACE ${TAUGUARD_INCLUDE_RO
 # includes only folders below it (tests/structure/ checks).
 add_subdirectory(codegen)
 add_subdirectory(firmware)
+add_subdirectory(robots)  # every robot: its description and detector file (docs/detector-file.md)
 add_subdirectory(formats)
 add_subdirectory(hal)
 add_subdirectory(host_sim)

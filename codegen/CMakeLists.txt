@@ -6,52 +6,17 @@ add_library(tauguard_codegen STATIC
   dynamics/closed_form.cpp dynamics/regressor_pieces.cpp dynamics/derived_model.cpp
   dynamics/model_band.cpp
   emit/cpp_function.cpp emit/model_files.cpp emit/summary.cpp
-  emit/fixed_function.cpp emit/fixed_model_files.cpp
+  emit/fixed_function.cpp emit/fixed_model_files.cpp emit/detector_header.cpp
   fixed/range_analysis.cpp fixed/fixed_plan.cpp fixed/fixed_eval.cpp)
 # The robot descriptions come from formats/robot/; the plan interpreter runs the firmware's
 # own fixed-point operations (tauguard_fixed).
-target_link_libraries(tauguard_codegen PUBLIC tauguard_include_root tauguard_robot_urdf tauguard_fixed Eigen3::Eigen
+target_link_libraries(tauguard_codegen PUBLIC tauguard_include_root tauguard_robot_urdf tauguard_detector_file tauguard_filters tauguard_fixed Eigen3::Eigen
                       PkgConfig::GINAC yaml-cpp)
 
-# Every shipped robot and its generated model in firmware/generated/<robot>/.
-set(TAUGUARD_ROBOTS lwr4 lwr4_identified lwr4_zero_pattern puma560 puma560_shaft
-    CACHE INTERNAL "robots with checked-in generated models")
-# Robots whose detector model comes from an identification, NAME=DESCRIPTION: the model of
-# robots/DESCRIPTION.yaml with the base parameters of robots/identified/NAME.yaml
-# (tauguard-identify's output; tauguard-gen --parameters, docs/identification.md).
-set(TAUGUARD_IDENTIFIED_ROBOTS "lwr4_identified=lwr4" CACHE INTERNAL "identified robot models and their descriptions")
-# tauguard_generator_inputs(robot args_var): the tauguard-gen arguments that name a shipped
-# robot's inputs (the regenerate target and the drift checks in tests/ use the same). A
-# robot's model band (robots/<description>_model_band.yaml), when it has one, is passed
-# explicitly; one added after configuring is still found by tauguard-gen's default (the
-# file beside the description), so the generated files never silently lack it.
-function(tauguard_generator_inputs robot args_var)
-  set(description ${robot})
-  set(identified)
-  foreach(entry IN LISTS TAUGUARD_IDENTIFIED_ROBOTS)
-    string(REPLACE "=" ";" pair "${entry}")
-    list(GET pair 0 name)
-    if(name STREQUAL robot)
-      list(GET pair 1 description)
-      set(identified --parameters robots/identified/${robot}.yaml --name ${robot})
-    endif()
-  endforeach()
-  set(args --robot robots/${description}.yaml ${identified})
-  if(EXISTS ${PROJECT_SOURCE_DIR}/robots/${description}_model_band.yaml)
-    list(APPEND args --model-band robots/${description}_model_band.yaml)
-  endif()
-  set(${args_var} ${args} PARENT_SCOPE)
-endfunction()
-set(regen_commands)
-foreach(robot IN LISTS TAUGUARD_ROBOTS)
-  tauguard_generator_inputs(${robot} inputs)
-  list(APPEND regen_commands COMMAND $<TARGET_FILE:tauguard-gen> --quiet ${inputs} --out firmware/generated
-       --source-root .)
-endforeach()
-add_custom_target(regenerate ${regen_commands}
-  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-  COMMENT "Regenerating firmware/generated from robots/*.yaml (with their *_model_band.yaml and robots/identified/)"
-  VERBATIM)
+# The robots' generated models are made by the build (toolchain/cmake/TauguardRobots.cmake,
+# robots/CMakeLists.txt); what is still checked in (the filter designs, the shipped
+# calibrations) is rewritten by the regenerate target.
+add_custom_target(regenerate)
 
 # The detector's low-pass filters (codegen/filters, docs/filters.md): no CAS, so the tool
 # and its tests do not pull in GiNaC.

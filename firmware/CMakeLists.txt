@@ -5,29 +5,27 @@ add_library(tauguard_fixed INTERFACE)
 target_include_directories(tauguard_fixed INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tauguard_fixed INTERFACE tauguard_include_root)
 
-# For now: the generated double-precision model functions of every
-# shipped robot (firmware/generated/<robot>/), checked in so that MCU builds need no CAS.
-set(model_sources)
-foreach(robot IN LISTS TAUGUARD_ROBOTS)
-  set(src ${CMAKE_CURRENT_SOURCE_DIR}/generated/${robot}/${robot}_model.cpp)
-  if(NOT EXISTS ${src} OR NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/generated/${robot}/${robot}_model_fx_aux.cpp)
-    # Only while bootstrapping a new robot: the generator must be built before its output.
-    message(WARNING "tauguard: ${src} is missing; build the 'regenerate' target, then reconfigure")
-    return()
-  endif()
-  list(APPEND model_sources ${src})
-  # _fx.cpp: the functions the detector calls (what a firmware image compiles); _fx_aux.cpp:
-  # the others, for tests and host tools.
-  list(APPEND model_fx_sources ${CMAKE_CURRENT_SOURCE_DIR}/generated/${robot}/${robot}_model_fx.cpp
-       ${CMAKE_CURRENT_SOURCE_DIR}/generated/${robot}/${robot}_model_fx_aux.cpp)
-endforeach()
-add_library(tauguard_models_double STATIC ${model_sources})
-target_include_directories(tauguard_models_double PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/generated)
+# The generated models of every robot of the build (toolchain/cmake/TauguardRobots.cmake):
+# tauguard_add_robot() adds each robot's generated sources to these two libraries and its
+# generation to tauguard_generated_robots; their headers are under
+# <build>/generated/robots/<robot>/. The double-precision model functions:
+add_custom_target(tauguard_generated_robots)
+# Their headers alone (constants, limits, the detector defaults), for code that calls no
+# model function.
+add_library(tauguard_robot_headers INTERFACE)
+target_include_directories(tauguard_robot_headers INTERFACE ${TAUGUARD_GENERATED_ROBOTS_DIR} ${CMAKE_CURRENT_SOURCE_DIR}
+                           ${CMAKE_CURRENT_SOURCE_DIR}/generated)  # generated/: the filter designs and calibrations
+add_dependencies(tauguard_robot_headers tauguard_generated_robots)
+add_library(tauguard_models_double STATIC)
+target_include_directories(tauguard_models_double PUBLIC ${TAUGUARD_GENERATED_ROBOTS_DIR} ${CMAKE_CURRENT_SOURCE_DIR}
+                           ${CMAKE_CURRENT_SOURCE_DIR}/generated)  # generated/: the filter designs and calibrations
+add_dependencies(tauguard_models_double tauguard_generated_robots)
 
-# The integer-only twins (generated/<robot>/<robot>_model_fx.*). Built with
-# -mgeneral-regs-only on x86-64, so any floating point in them fails the build.
-add_library(tauguard_models_fixed STATIC ${model_fx_sources})
-target_include_directories(tauguard_models_fixed PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/generated)
+# The integer-only twins (<robot>_model_fx*.cpp). Built with -mgeneral-regs-only on x86-64,
+# so any floating point in them fails the build.
+add_library(tauguard_models_fixed STATIC)
+target_include_directories(tauguard_models_fixed PUBLIC ${TAUGUARD_GENERATED_ROBOTS_DIR} ${CMAKE_CURRENT_SOURCE_DIR})
+add_dependencies(tauguard_models_fixed tauguard_generated_robots)
 target_link_libraries(tauguard_models_fixed PUBLIC tauguard_fixed)
 # -O2: at -O3 GCC spends twice the time on these long straight-line functions for no gain.
 target_compile_options(tauguard_models_fixed PRIVATE -O2)
@@ -46,7 +44,8 @@ if(TAUGUARD_SANITIZE)
 endif()
 
 # The detector (firmware/detector/): header-only, a template over the arithmetic (fixed or
-# double twin) and the robot's model binding (detector/models/<robot>.hpp).
+# double twin) and the robot's model binding (<robot>/<robot>_detector.hpp, generated).
 add_library(tauguard_detector INTERFACE)
+add_dependencies(tauguard_detector tauguard_generated_robots)
 target_include_directories(tauguard_detector INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tauguard_detector INTERFACE tauguard_fixed tauguard_models_double tauguard_models_fixed)

@@ -41,3 +41,9 @@ target_link_libraries(tauguard_trajectory PUBLIC tauguard_robot tauguard_formats
 # and count them; docs/mcu.md). replay_format.hpp is freestanding: the image includes it.
 add_library(tauguard_replay_file STATIC replay/replay_file.cpp replay/output_fields.cpp)
 target_link_libraries(tauguard_replay_file PUBLIC tauguard_include_root tauguard_detector)
+
+# detector/: tauguard-detector-1, a robot's detector parameters as data and its entry in the
+# build (tauguard-gen --detector turns it into the binding, the defaults and the registry
+# line). It loads the description it names (URDF too) to check every per-joint list.
+add_library(tauguard_detector_file STATIC detector/detector_file.cpp)
+target_link_libraries(tauguard_detector_file PUBLIC tauguard_calibration_file tauguard_robot_urdf)

@@ -6,9 +6,12 @@ add_library(tauguard_test_support STATIC
 target_include_directories(tauguard_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tauguard_test_support PUBLIC tauguard_codegen PkgConfig::OROCOS_KDL GTest::gtest)
 target_compile_definitions(tauguard_test_support PUBLIC TAUGUARD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                           TAUGUARD_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
+                           TAUGUARD_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output"
+                           TAUGUARD_GENERATED_ROBOTS_DIR="${TAUGUARD_GENERATED_ROBOTS_DIR}")
 
 include(GoogleTest)
+# A robot from outside robots/, first, so that the generator checks below include it.
+add_subdirectory(robots)
 function(tauguard_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE tauguard_test_support GTest::gtest_main)
@@ -63,17 +66,19 @@ if(TARGET tauguard_models_double)
     target_compile_definitions(test_fixed_models PRIVATE TAUGUARD_SANITIZED)
   endif()
 
-  # The generator's own drift check, as a user runs it.
-  foreach(robot IN LISTS TAUGUARD_ROBOTS)
-    tauguard_generator_inputs(${robot} inputs)
+  # The generator's own check, as a user runs it, on the build's generated files: they are
+  # what the robots' files give now (a stale build tree fails).
+  get_property(registered GLOBAL PROPERTY TAUGUARD_REGISTERED_ROBOTS)
+  foreach(robot IN LISTS registered)
+    get_property(detector_file GLOBAL PROPERTY TAUGUARD_ROBOT_${robot}_INPUT)
     add_test(NAME generator_check_${robot}
-             COMMAND $<TARGET_FILE:tauguard-gen> --quiet --check ${inputs} --out firmware/generated --source-root .
-             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+             COMMAND $<TARGET_FILE:tauguard-gen> --quiet --check --detector ${detector_file}
+                     --out ${TAUGUARD_GENERATED_ROBOTS_DIR} --source-root ${CMAKE_SOURCE_DIR})
   endforeach()
   # The model band is part of the checked input: without it the LWR's files are stale.
   add_test(NAME generator_check_needs_model_band
            COMMAND $<TARGET_FILE:tauguard-gen> --quiet --check --robot robots/lwr4.yaml --no-model-band
-                   --out firmware/generated --source-root .
+                   --out ${TAUGUARD_GENERATED_ROBOTS_DIR} --source-root ${CMAKE_SOURCE_DIR}
            WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
   set_tests_properties(generator_check_needs_model_band PROPERTIES
                        PASS_REGULAR_EXPRESSION "lwr4_model.hpp is out of date with robots/lwr4.yaml;")

@@ -5,7 +5,7 @@
 #      (ch5-puma-free-eval.yaml), each logged with tauguard-sim --log;
 #   2. tauguard-calibrate fits beta, alpha, gamma and eps_fr of joints 1-3 on the first,
 #      checks them on the second, and prints them beside the robot's defaults (the
-#      thesis's Table 5.3 and section 5.4.1: firmware/detector/defaults/puma560.hpp);
+#      thesis's Table 5.3 and section 5.4.1: robots/puma560_detector.yaml);
 #   3. ch5-puma, with its nine collisions, rerun with the calibration and with the defaults;
 #   4. Section 5.4.2: the PUMA holding the shaft (robot puma560_shaft) fitted on its
 #      collision-free joint-1 swing (ch5-puma-shaft-free.yaml), and ch5-puma-shaft, with the

@@ -16,6 +16,6 @@ for robot in lwr4_zero_pattern lwr4; do
   echo
   echo "==== tauguard-gen --robot robots/$robot.yaml ${band[*]} --out $out"
   ./build/release/bin/tauguard-gen --robot "robots/$robot.yaml" "${band[@]}" --out "$out"
-  ./build/release/bin/tauguard-gen --quiet --robot "robots/$robot.yaml" "${band[@]}" --out firmware/generated --check &&
-    echo "the checked-in copy in firmware/generated/$robot is up to date"
+  # The build's own copy (build/release/generated/robots/, from the detector files) is made
+  # with --detector, so its banner differs; this run's files are the ones printed above.
 done

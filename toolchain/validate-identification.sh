@@ -61,7 +61,7 @@ if cmp -s "$out/lwr-elimination.yaml" "$shipped"; then
   echo "==== this run's LWR fit ($out/lwr-elimination.yaml) equals $shipped, the detector model lwr4_identified"
 else
   echo "==== NOTE: this run's LWR fit differs from $shipped, from which lwr4_identified was generated;"
-  echo "     to ship it: cp $out/lwr-elimination.yaml $shipped and cmake --build $build --target regenerate"
+  echo "     to ship it: cp $out/lwr-elimination.yaml $shipped and cmake --build $build (the build regenerates lwr4_identified)"
 fi
 [ "${CAMPAIGN:-1}" = 0 ] && exit 0
 for model in lwr4 lwr4_identified; do

@@ -115,8 +115,8 @@ std::string velocity_defaults_table(const FitResult& fit, const RobotDefaults& d
 }
 
 std::string defaults_table(const FitResult& fit, const RobotDefaults& defaults) {
-  std::string t = "Fitted against the robot's defaults (firmware/detector/defaults/" + defaults.robot +
-                  ".hpp, which name their sources: for the shipped robots, the thesis's tables):\n\n"
+  std::string t = "Fitted against the robot's defaults (robots/" + defaults.robot +
+                  "_detector.yaml, which name their sources: for the shipped robots, the thesis's tables):\n\n"
                   "| joint | alpha fitted | alpha default | gamma fitted | gamma default | eps_fr or C fitted | "
                   "eps_fr or C default | beta fitted | beta default | alpha/beta fitted | alpha/beta default |\n"
                   "|---|---|---|---|---|---|---|---|---|---|---|\n";

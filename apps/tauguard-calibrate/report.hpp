@@ -21,7 +21,7 @@ std::vector<BandCheckRecord> check_records(const FitResult& fit, const std::vect
 
 std::string fit_table(const FitResult& fit, const std::vector<LogCheck>& training, const std::vector<LogCheck>& evaluation);
 
-// The robot's default values (detector/defaults/<robot>.hpp: Table 5.3 and section 5.4.1
+// The robot's default values (robots/<robot>_detector.yaml: Table 5.3 and section 5.4.1
 // for puma560, Table 5.7 for lwr4) beside the fitted ones, for the fitted joints.
 std::string defaults_table(const FitResult& fit, const RobotDefaults& defaults);
 

@@ -186,25 +186,8 @@ std::string emit_header(const Request& r, const detector::SosDesign& d) {
     << "#pragma once\n\n"
     << "#include \"detector/sos_filter_design.hpp\"\n\n"
     << "namespace tauguard::generated::filters {\n\n"
-    << "inline constexpr tauguard::detector::SosDesign " << camel_name(r.name) << " = {\n"
-    << "    .sections = " << d.sections << ",\n"
-    << "    .section =\n"
-    << "        {\n";
-  for (int i = 0; i < d.sections; ++i) {
-    const auto& s = d.section[i];
-    o << "            {.b0 = " << g17(s.b0) << ", .b1 = " << g17(s.b1) << ", .b2 = " << g17(s.b2)
-      << ", .a1 = " << g17(s.a1) << ", .a2 = " << g17(s.a2) << "},\n";
-  }
-  o << "        },\n"
-    << "    .section_q29 =\n"
-    << "        {\n";
-  for (int i = 0; i < d.sections; ++i) {
-    const auto& s = d.section_q29[i];
-    o << "            {.b0 = " << s.b0 << ", .b1 = " << s.b1 << ", .b2 = " << s.b2 << ", .a1 = " << s.a1
-      << ", .a2 = " << s.a2 << "},\n";
-  }
-  o << "        },\n"
-    << "};\n\n"
+    << "inline constexpr tauguard::detector::SosDesign " << camel_name(r.name) << " = "
+    << f::sos_design_initializer(d, g17, "") << ";\n\n"
     << "}  // namespace tauguard::generated::filters\n";
   return o.str();
 }

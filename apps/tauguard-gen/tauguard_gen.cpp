@@ -16,6 +16,8 @@
 #include "tauguard/codegen/emit/model_files.hpp"
 #include "tauguard/codegen/emit/summary.hpp"
 #include "tauguard/codegen/dynamics/model_band.hpp"
+#include "tauguard/codegen/emit/detector_header.hpp"
+#include "tauguard/formats/detector/detector_file.hpp"
 #include "tauguard/formats/robot/identified_parameters.hpp"
 #include "tauguard/formats/robot/load.hpp"
 #include "tauguard/formats/robot/model_band.hpp"
@@ -34,6 +36,15 @@ C++ for it: double precision, and integer-only fixed point with proven ranges, Q
 and error bounds over the description's joint limits.
 
 options:
+  --detector FILE        a robot's detector-parameters file (tauguard-detector-1,
+                         docs/detector-file.md): it names the description, its URDF
+                         overrides, model band and identified parameters, and the robot's
+                         name; writes, besides the model files, DIR/<robot>/<robot>_detector.hpp
+                         (the detector's binding, its constexpr defaults and their fixed-point
+                         Config). Instead of --robot, --urdf-overrides, --model-band,
+                         --parameters and --name.
+  --depfile FILE         with --detector and --out: write the files read, as a Makefile rule
+                         (for a build system's dependencies)
   --robot FILE           robot description: tauguard YAML (tauguard-robot-1) or URDF (.urdf)
   --urdf-overrides FILE  for URDF input: acceleration limits, friction, rotor inertia
                          (format tauguard-urdf-overrides-1)
@@ -81,6 +92,7 @@ std::string read_file(const fs::path& p) {
 // The command line as given.
 struct GenOptions {
   std::string robot_path, overrides, out_dir, source_root = ".", band_path, parameters_path, name;
+  std::string detector_path, depfile;
   bool check = false, quiet = false, no_band = false;
 };
 
@@ -88,6 +100,8 @@ struct GenOptions {
 bool parse_command_line(int argc, char** argv, GenOptions& o) {
   apps::CommandLine cli("tauguard-gen");
   CLI::App& app = cli.app();
+  app.add_option("--detector", o.detector_path);
+  app.add_option("--depfile", o.depfile);
   app.add_option("--robot", o.robot_path);
   app.add_option("--urdf-overrides", o.overrides);
   app.add_option("--model-band", o.band_path);
@@ -113,8 +127,31 @@ int main(int argc, char** argv) {
   } catch (const apps::UsageError& e) {
     return apps::usage_error("tauguard-gen", e.what());
   }
+  std::optional<detector_file::DetectorFile> detector;
+  if (!o.detector_path.empty()) {
+    if (!o.robot_path.empty() || !o.overrides.empty() || !o.band_path.empty() || !o.parameters_path.empty() ||
+        !o.name.empty() || o.no_band) {
+      std::cerr << "tauguard-gen: --detector names the description, overrides, model band, parameters and name itself; "
+                   "give none of --robot, --urdf-overrides, --model-band, --no-model-band, --parameters, --name with it\n";
+      return 2;
+    }
+    try {
+      detector = detector_file::load_detector_file(o.detector_path);
+    } catch (const detector_file::DetectorFileError& e) {
+      std::cerr << "tauguard-gen: " << e.what() << "\n";
+      return 2;
+    }
+    o.robot_path = detector->description;
+    o.overrides = detector->urdf_overrides;
+    o.band_path = detector->model_band;
+    o.parameters_path = detector->identified_parameters;
+    o.name = detector->robot;
+  } else if (!o.depfile.empty()) {
+    std::cerr << "tauguard-gen: --depfile needs --detector\n";
+    return 2;
+  }
   if (o.robot_path.empty()) {
-    std::cerr << "tauguard-gen: --robot is required\n" << kUsage;
+    std::cerr << "tauguard-gen: --robot (or --detector) is required\n" << kUsage;
     return 2;
   }
   if (o.no_band && !o.band_path.empty()) {
@@ -147,6 +184,10 @@ int main(int argc, char** argv) {
     if (!o.band_path.empty()) band = robot::load_model_band(o.band_path, robot, model.base.independent.size());
     if (!o.parameters_path.empty()) {
       if (o.name.empty()) o.name = robot.name + "_identified";
+      if (detector && detector->robot == robot.name) {
+        throw robot::DescriptionError(o.detector_path + ": robot: '" + detector->robot +
+                                      "' is the description's own name; a model from identified parameters needs its own");
+      }
       const dynamics::IdentifiedModel identified = dynamics::with_identified_parameters(
           robot, model.base, robot::load_identified_parameters(o.parameters_path), o.name);
       for (const auto& w : identified.warnings) std::cerr << "tauguard-gen: " << o.parameters_path << ": " << w << "\n";
@@ -187,14 +228,17 @@ int main(int argc, char** argv) {
       prov.parameters_label = label(o.parameters_path);
       prov.parameters_digest = emit::fnv1a64_hex(read_file(o.parameters_path));
     }
-    prov.command = emit::regenerate_command(prov.input_label, prov.band_label, label(o.out_dir), prov.parameters_label,
-                                            o.name.empty() ? "" : robot.name);
+    prov.command = detector ? "tauguard-gen --detector " + label(o.detector_path) + " --out " + label(o.out_dir)
+                            : emit::regenerate_command(prov.input_label, prov.band_label, label(o.out_dir),
+                                                       prov.parameters_label, o.name.empty() ? "" : robot.name);
     const emit::ModelFiles files = emit::emit_model_files(model, prov);
     const emit::FixedModelFiles fixed_files = emit::emit_fixed_model_files(model, prov);
     const fs::path dir = fs::path(o.out_dir) / robot.name;
     std::vector<std::pair<std::string, const std::string*>> outputs = {{files.header_name, &files.header},
                                                                       {files.source_name, &files.source}};
     for (const auto& [name, text] : fixed_files.files) outputs.emplace_back(name, &text);
+    const std::string detector_text = detector ? codegen::detector_header(*detector, robot, label(o.detector_path)) : "";
+    if (detector) outputs.emplace_back(robot.name + "_detector.hpp", &detector_text);
     if (!o.quiet) emit::print_fixed_summary(std::cout, fixed_files);
     if (o.check) {
       int stale = 0;
@@ -203,7 +247,8 @@ int main(int argc, char** argv) {
         if (!fs::exists(p) || read_file(p) != *text) {
           std::cerr << "tauguard-gen: " << p.generic_string() << " is out of date with " << o.robot_path
                     << (o.band_path.empty() ? std::string() : " and " + o.band_path)
-                    << (o.parameters_path.empty() ? std::string() : " and " + o.parameters_path) << "; regenerate with: cmake --build --preset release --target regenerate\n";
+                    << (o.parameters_path.empty() ? std::string() : " and " + o.parameters_path) << (detector ? "; the build regenerates it (cmake --build <build dir>)\n"
+                                : "; regenerate it (tauguard-gen without --check)\n");
           ++stale;
         }
       }
@@ -212,8 +257,16 @@ int main(int argc, char** argv) {
     }
     fs::create_directories(dir);
     for (const auto& [name, text] : outputs) {
+      // Unchanged files keep their time stamps, so that a build recompiles only what changed.
+      if (fs::exists(dir / name) && read_file(dir / name) == *text) continue;
       std::ofstream(dir / name, std::ios::binary) << *text;
       if (!o.quiet) std::cout << "wrote " << (dir / name).generic_string() << "\n";
+    }
+    if (!o.depfile.empty()) {
+      // One rule: the detector header (the build's stamp of this robot) depends on every file read.
+      std::string rule = (dir / (robot.name + "_detector.hpp")).generic_string() + ":";
+      for (const std::string& input : detector->inputs) rule += " \\\n  " + fs::absolute(input).lexically_normal().generic_string();
+      std::ofstream(o.depfile, std::ios::binary) << rule << "\n";
     }
   } catch (const robot::DescriptionError& e) {
     std::cerr << "tauguard-gen: " << e.what() << "\n";

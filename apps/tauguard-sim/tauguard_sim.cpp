@@ -402,7 +402,7 @@ void add_run_options(CLI::App& app, SimOptions& o) {
   app.add_flag_callback("--double", [&] { o.run.fixed_point = false; });
   app.add_option("--calibration", o.calibration);
   app.add_option_function<std::string>("--detector-model", [&](const std::string& v) {
-    if (!is_shipped_robot(v)) {
+    if (!is_built_robot(v)) {
       throw apps::UsageError("--detector-model: no detector is built for '" + v + "'; supported: " + supported_robots());
     }
     o.detector_model = v;

@@ -214,4 +214,21 @@ double group_delay_at_dc_q29(const SosDesign& d) {
   return tau;
 }
 
+std::string sos_design_initializer(const detector::SosDesign& d, std::string (*number)(double), const std::string& indent) {
+  std::string o = "{\n" + indent + "    .sections = " + std::to_string(d.sections) + ",\n" + indent + "    .section =\n" + indent +
+                  "        {\n";
+  for (int i = 0; i < d.sections; ++i) {
+    const auto& s = d.section[i];
+    o += indent + "            {.b0 = " + number(s.b0) + ", .b1 = " + number(s.b1) + ", .b2 = " + number(s.b2) +
+         ", .a1 = " + number(s.a1) + ", .a2 = " + number(s.a2) + "},\n";
+  }
+  o += indent + "        },\n" + indent + "    .section_q29 =\n" + indent + "        {\n";
+  for (int i = 0; i < d.sections; ++i) {
+    const auto& s = d.section_q29[i];
+    o += indent + "            {.b0 = " + std::to_string(s.b0) + ", .b1 = " + std::to_string(s.b1) + ", .b2 = " +
+         std::to_string(s.b2) + ", .a1 = " + std::to_string(s.a1) + ", .a2 = " + std::to_string(s.a2) + "},\n";
+  }
+  return o + indent + "        },\n" + indent + "}";
+}
+
 }  // namespace tauguard::codegen::filters

@@ -7,6 +7,7 @@
 
 #include <complex>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "tauguard/firmware/detector/sos_filter_design.hpp"
@@ -60,5 +61,11 @@ double dc_gain_q29(const detector::SosDesign& d);
 // depends.
 double group_delay_at_dc(const detector::SosDesign& d);
 double group_delay_at_dc_q29(const detector::SosDesign& d);
+
+// The design as a C++ designated initializer of detector::SosDesign ("{\n    .sections = 3, ..."),
+// each line after the first starting with `indent`, doubles written by `number` (a form
+// that reads back to the same double): what tauguard-filter's headers and tauguard-gen's
+// detector headers hold.
+std::string sos_design_initializer(const detector::SosDesign& d, std::string (*number)(double), const std::string& indent);
 
 }  // namespace tauguard::codegen::filters

@@ -1,4 +1,4 @@
-// How the detector calls a robot's generated model (firmware/generated/<robot>/): one
+// How the detector calls a robot's generated model (<build>/generated/robots/<robot>/): one
 // binding per robot and arithmetic, so that the detector template stays robot-independent.
 //
 // A binding Model<Arith> provides
@@ -50,7 +50,7 @@ constexpr void from_formats(const std::int32_t (&in)[M], FixedArith::Signal (&ou
 
 // Defines tauguard::detector::models::<robot><Arith> for a robot whose generated files are
 // <robot>/<robot>_model.hpp and <robot>/<robot>_model_fx.hpp. Used once per robot in
-// firmware/detector/models/<robot>.hpp.
+// <robot>/<robot>_detector.hpp (generated, docs/detector-file.md).
 #define TAUGUARD_DETECTOR_MODEL_BINDING(robot)                                                                  \
   namespace tauguard::detector::models::robot {                                                                 \
   namespace gen = ::tauguard::generated::robot;                                                                 \

@@ -5,7 +5,7 @@
 // This is plain data. config.hpp turns it into the detector's own number format
 // (quantize<Arith>); for the MCU that happens at compile time (an inline constexpr
 // Config), so no floating point reaches the fixed-point build. Defaults for the shipped
-// robots, with their sources, are in firmware/detector/defaults/.
+// robots, with their sources, are their detector files (robots/<robot>_detector.yaml).
 #pragma once
 
 #include <cstdint>

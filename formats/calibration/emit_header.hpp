@@ -2,12 +2,12 @@
 // a Parameters<N> (e.g. the robot's defaults) and returns it with the calibration applied,
 // so that the fitted values reach the detector's Config through quantize() at compile time:
 //
-//   #include "detector/defaults/puma560.hpp"
+//   #include "puma560/puma560_detector.hpp"
 //   #include "puma560_calibration.hpp"
 //   namespace cal = tauguard::calibration::generated::puma560;
-//   static_assert(cal::fitted_for(tauguard::detector::defaults::kPuma560Defaults));
+//   static_assert(cal::fitted_for(tauguard::detector::robots::puma560::kDefaults));
 //   inline constexpr auto kConfig = tauguard::detector::quantize<tauguard::detector::FixedArith>(
-//       cal::apply(tauguard::detector::defaults::kPuma560Defaults));
+//       cal::apply(tauguard::detector::robots::puma560::kDefaults));
 #pragma once
 
 #include <string>

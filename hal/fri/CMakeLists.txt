@@ -3,6 +3,6 @@
 # libFuzzer target compiles.
 add_library(tauguard_fri STATIC rejection.cpp measurement_codec.cpp command_codec.cpp plausibility.cpp)
 target_link_libraries(tauguard_fri PUBLIC tauguard_include_root)
-# plausibility.cpp reads the LWR's limits from the generated model header and the
-# detector's monitor margins: headers only, so no model library is linked.
-target_include_directories(tauguard_fri PRIVATE ${PROJECT_SOURCE_DIR}/firmware ${PROJECT_SOURCE_DIR}/firmware/generated)
+# plausibility.cpp reads the LWR's limits and the detector's monitor limits from the
+# generated headers: headers only, so no model library is linked.
+target_link_libraries(tauguard_fri PRIVATE tauguard_robot_headers)

@@ -1,19 +1,20 @@
 #include "tauguard/hal/fri/plausibility.hpp"
 
-#include "tauguard/firmware/detector/defaults/monitor_limits.hpp"
-#include "tauguard/firmware/generated/lwr4/lwr4_model.hpp"
+#include "lwr4/lwr4_detector.hpp"
 
 namespace tauguard::fri {
 
 PlausibleRanges lwr4_plausible_ranges() {
   namespace gen = ::tauguard::generated::lwr4;
-  namespace d = ::tauguard::detector::defaults;
+  // The detector's own monitor limits (robots/lwr4_detector.yaml, monitors:), so that the
+  // shim and the detector judge a sample alike.
+  constexpr const auto& d = ::tauguard::detector::robots::lwr4::kDefaults;
   static_assert(gen::kDof == kJoints, "the FRI carries seven joints, as the LWR has");
   PlausibleRanges r;
   for (int j = 0; j < kJoints; ++j) {
-    r.position_min[j] = static_cast<float>(gen::kPositionMin[j] - d::kPositionMargin);
-    r.position_max[j] = static_cast<float>(gen::kPositionMax[j] + d::kPositionMargin);
-    r.torque_max[j] = static_cast<float>(d::kTorqueFactor * gen::kTorqueLimit[j]);
+    r.position_min[j] = static_cast<float>(d.position_min[j]);
+    r.position_max[j] = static_cast<float>(d.position_max[j]);
+    r.torque_max[j] = static_cast<float>(d.motor_torque_max[j]);
     r.external_torque_max[j] = static_cast<float>(2.0 * gen::kTorqueLimit[j]);
   }
   r.mass_max = 50.0f;

@@ -19,9 +19,9 @@ struct PlausibleRanges {
   float sample_time_max = 0;
 };
 
-// The KUKA LWR IV+ (robots/lwr4.yaml, through the generated model header): the joint
-// limits plus the detector's own 2 degree margin, 1.5 times the torque limits (the
-// detector's monitor limits, firmware/detector/defaults/monitor_limits.hpp), 2 times the
+// The KUKA LWR IV+ (robots/lwr4.yaml, through the generated headers): the detector's own
+// monitor limits (robots/lwr4_detector.yaml: the joint limits plus 2 degrees, 1.5 times
+// the torque limits), 2 times the
 // torque limits for KUKA's external torque estimate, mass matrix elements up to 50 kg m^2
 // (the LWR's largest, joint 1 stretched, is about 5), a reach of 1.5 m (the arm is 1.18 m
 // long fully stretched), and sample times 1 ms to 100 ms with 5 % tolerance.

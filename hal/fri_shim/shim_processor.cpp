@@ -3,7 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "tauguard/firmware/detector/defaults/lwr4.hpp"
+#include "lwr4/lwr4_detector.hpp"
 #include "tauguard/formats/calibration/calibration.hpp"
 #include "tauguard/formats/calibration/calibration_apply.hpp"
 #include "tauguard/formats/log/log_writer.hpp"
@@ -13,7 +13,7 @@ namespace tauguard::fri {
 const char* commanded_torque_name(CommandedTorque c) { return c == CommandedTorque::kGravity ? "gravity" : "sensor"; }
 
 detector::Parameters<kJoints> shim_parameters(CommandedTorque source, const std::string& calibration_file) {
-  detector::Parameters<kJoints> p = detector::defaults::kLwr4Defaults;
+  detector::Parameters<kJoints> p = detector::robots::lwr4::kDefaults;
   if (!calibration_file.empty()) {
     try {
       const calibration::Calibration c = calibration::load_calibration(calibration_file);

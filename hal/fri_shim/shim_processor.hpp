@@ -21,7 +21,7 @@
 #include <string>
 
 #include "tauguard/firmware/detector/detector.hpp"
-#include "tauguard/firmware/detector/models/lwr4.hpp"
+#include "lwr4/lwr4_detector.hpp"
 #include "tauguard/firmware/detector/parameters.hpp"
 #include "tauguard/hal/fri/command_codec.hpp"
 #include "tauguard/hal/fri/measurement_codec.hpp"

@@ -18,7 +18,7 @@
 #include "tauguard/host_sim/contact/obstacle.hpp"
 #include "tauguard/host_sim/contact/recorder.hpp"
 #include "tauguard/firmware/detector/detector.hpp"
-#include "tauguard/firmware/detector/shipped_robots.hpp"
+#include "tauguard_robots.hpp"
 #include "tauguard/formats/log/log_writer.hpp"
 #include "tauguard/host_sim/motion/controller.hpp"
 #include "tauguard/host_sim/motion/gains.hpp"
@@ -566,9 +566,9 @@ RunResult run_typed(const SceneSpec& s, const RunOptions& o, const det::Paramete
 
 template <class Arith>
 RunResult dispatch(const SceneSpec& s, const RunOptions& o) {
-#define TAUGUARD_RUN(name, defaults) \
-  if (s.robot == #name) return run_typed<Arith, det::models::name::Model<Arith>>(s, o, defaults);
-  TAUGUARD_SHIPPED_ROBOTS(TAUGUARD_RUN)
+#define TAUGUARD_RUN(name) \
+  if (s.robot == #name) return run_typed<Arith, det::models::name::Model<Arith>>(s, o, det::robots::name::kDefaults);
+  TAUGUARD_ROBOTS(TAUGUARD_RUN)
 #undef TAUGUARD_RUN
   scene_fail(s, "robot: no detector is built for robot '" + s.robot + "' (from " + s.robot_file + "); supported: " +
                     supported_robots());
@@ -576,12 +576,12 @@ RunResult dispatch(const SceneSpec& s, const RunOptions& o) {
 
 }  // namespace
 
-const char* supported_robots() { return det::kShippedRobotNames; }
+const char* supported_robots() { return det::kRobotNames; }
 
-bool is_shipped_robot(const std::string& name) {
-#define TAUGUARD_IS(robot, defaults) \
+bool is_built_robot(const std::string& name) {
+#define TAUGUARD_IS(robot) \
   if (name == #robot) return true;
-  TAUGUARD_SHIPPED_ROBOTS(TAUGUARD_IS)
+  TAUGUARD_ROBOTS(TAUGUARD_IS)
 #undef TAUGUARD_IS
   return false;
 }

@@ -82,9 +82,9 @@ struct RunResult {
 // Throws SceneError (bad scene) or std::runtime_error (e.g. a robot without a detector).
 RunResult run_scene(const SceneSpec& scene, const RunOptions& options);
 
-// Robots that have a generated detector model (firmware/detector/models/).
+// Robots of the build's registry (tauguard_robots.hpp, docs/detector-file.md).
 const char* supported_robots();
 // Whether run_scene has a detector for the robot (detector model) `name`.
-bool is_shipped_robot(const std::string& name);
+bool is_built_robot(const std::string& name);
 
 }  // namespace tauguard::sim

@@ -1,6 +1,6 @@
 # The ch5-lwr experiment with the thesis's published thresholds instead of fitted ones:
-# Table 5.7's alpha, gamma, C and beta (the robot's defaults, firmware/detector/defaults/
-# lwr4.hpp), which were fitted on the real robot's residual, not on this plant's. On this
+# Table 5.7's alpha, gamma, C and beta (the robot's defaults,
+# robots/lwr4_detector.yaml), which were fitted on the real robot's residual, not on this plant's. On this
 # plant they are too narrow on joint 2 for the time-variant family (docs/host-sim.md,
 # "ch5-lwr"); ch5-lwr.yaml has the thresholds fitted to this plant.
 format: tauguard-scene-1

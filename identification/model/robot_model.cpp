@@ -2,8 +2,7 @@
 
 #include <stdexcept>
 
-#include "tauguard/firmware/generated/lwr4/lwr4_model.hpp"
-#include "tauguard/firmware/generated/puma560/puma560_model.hpp"
+#include "tauguard_robots.hpp"
 
 namespace tauguard::identification {
 
@@ -56,19 +55,21 @@ std::vector<T> to_vector(const T* p, int n) {
     return m;                                                                                            \
   }
 
-TAUGUARD_BIND_ROBOT(lwr4)
-TAUGUARD_BIND_ROBOT(puma560)
+TAUGUARD_ROBOTS(TAUGUARD_BIND_ROBOT)  // every robot of the build's registry
 #undef TAUGUARD_BIND_ROBOT
 
 }  // namespace
 
-std::string identification_robots() { return "lwr4, puma560"; }
+std::string identification_robots() { return ::tauguard::detector::kRobotNames; }
 
 const RobotModel& robot_model(const std::string& name) {
-  static const RobotModel lwr4 = bind_lwr4();
-  static const RobotModel puma560 = bind_puma560();
-  if (name == "lwr4") return lwr4;
-  if (name == "puma560") return puma560;
+#define TAUGUARD_FIND_ROBOT(ns)                  \
+  if (name == #ns) {                             \
+    static const RobotModel model = bind_##ns(); \
+    return model;                                \
+  }
+  TAUGUARD_ROBOTS(TAUGUARD_FIND_ROBOT)
+#undef TAUGUARD_FIND_ROBOT
   throw std::invalid_argument("robot '" + name + "' has no identification model (known: " + identification_robots() + ")");
 }
 

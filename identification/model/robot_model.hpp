@@ -1,5 +1,5 @@
 // The robots identification can run on, seen through their generated double-precision
-// models (firmware/generated/<robot>/<robot>_model.hpp): the base regressor Y_b(q, qd, qdd),
+// models (<build>/generated/robots/<robot>/<robot>_model.hpp): the base regressor Y_b(q, qd, qdd),
 // M(q), g(q), the base parameters' names and shipped values (the truth of simulated data),
 // the joint limits and the shipped friction. A plain struct of values and function
 // pointers, so that the estimation code is written once for every robot and dof.

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "tauguard/firmware/detector/detector.hpp"
-#include "tauguard/firmware/detector/models/lwr4.hpp"
+#include "lwr4/lwr4_detector.hpp"
 #include "tauguard/firmware/generated/filters/butterworth5_20hz_1khz.hpp"
 #include "support/detector_harness.hpp"
 #include "support/robots.hpp"

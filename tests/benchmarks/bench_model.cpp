@@ -6,8 +6,8 @@
 #include <kdl/chaindynparam.hpp>
 #include <random>
 
-#include "tauguard/firmware/generated/lwr4/lwr4_model.hpp"
-#include "tauguard/firmware/generated/lwr4/lwr4_model_fx.hpp"
+#include "lwr4/lwr4_model.hpp"
+#include "lwr4/lwr4_model_fx.hpp"
 #include <cmath>
 #include "support/kdl_reference.hpp"
 #include "support/robots.hpp"

@@ -7,15 +7,15 @@
 #include <cstring>
 #include <string>
 
-#include "tauguard/firmware/generated/lwr4/lwr4_model.hpp"
-#include "tauguard/firmware/generated/lwr4/lwr4_model_fx.hpp"
-#include "tauguard/firmware/generated/lwr4/lwr4_model_fx_bounds.hpp"
-#include "tauguard/firmware/generated/lwr4_zero_pattern/lwr4_zero_pattern_model.hpp"
-#include "tauguard/firmware/generated/lwr4_zero_pattern/lwr4_zero_pattern_model_fx.hpp"
-#include "tauguard/firmware/generated/lwr4_zero_pattern/lwr4_zero_pattern_model_fx_bounds.hpp"
-#include "tauguard/firmware/generated/puma560/puma560_model.hpp"
-#include "tauguard/firmware/generated/puma560/puma560_model_fx.hpp"
-#include "tauguard/firmware/generated/puma560/puma560_model_fx_bounds.hpp"
+#include "lwr4/lwr4_model.hpp"
+#include "lwr4/lwr4_model_fx.hpp"
+#include "lwr4/lwr4_model_fx_bounds.hpp"
+#include "lwr4_zero_pattern/lwr4_zero_pattern_model.hpp"
+#include "lwr4_zero_pattern/lwr4_zero_pattern_model_fx.hpp"
+#include "lwr4_zero_pattern/lwr4_zero_pattern_model_fx_bounds.hpp"
+#include "puma560/puma560_model.hpp"
+#include "puma560/puma560_model_fx.hpp"
+#include "puma560/puma560_model_fx_bounds.hpp"
 #include "support/fixed_models.hpp"
 #include "support/robots.hpp"
 

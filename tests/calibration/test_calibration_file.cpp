@@ -8,7 +8,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "tauguard/firmware/detector/defaults/puma560.hpp"
+#include "puma560/puma560_detector.hpp"
 #include "tauguard/formats/calibration/calibration.hpp"
 #include "tauguard/formats/calibration/calibration_apply.hpp"
 #include "tauguard/formats/calibration/sha256.hpp"
@@ -24,13 +24,13 @@ namespace gen = ::tauguard::calibration::generated::puma560;
 std::string temp_path(const std::string& name) { return tauguard::test::output_path("calibration_file", name); }
 
 // Built by the compiler: the MCU build's way of taking a calibration.
-constexpr det::Parameters<6> kCalibrated = gen::apply(det::defaults::kPuma560Defaults);
-static_assert(gen::fitted_for(det::defaults::kPuma560Defaults));
+constexpr det::Parameters<6> kCalibrated = gen::apply(det::robots::puma560::kDefaults);
+static_assert(gen::fitted_for(det::robots::puma560::kDefaults));
 static_assert(kCalibrated.tv_alpha[0] == 1.0000000000000002);
 
 TEST(CalibrationFile, EmittedHeaderAppliesTheSameValuesAsTheFile) {
   const Calibration c = load_calibration(TAUGUARD_CAL_FIXTURE);
-  auto p = std::make_unique<det::Parameters<6>>(det::defaults::kPuma560Defaults);
+  auto p = std::make_unique<det::Parameters<6>>(det::robots::puma560::kDefaults);
   apply_calibration(c, "puma560", *p);
   check_calibration_matches(c, *p);
   for (int j = 0; j < 6; ++j) {
@@ -47,12 +47,12 @@ TEST(CalibrationFile, EmittedHeaderAppliesTheSameValuesAsTheFile) {
   EXPECT_EQ(p->constant_beta[0], 4.333333333333333);
   EXPECT_EQ(p->tv_gamma[2], 3.0e-20);
   EXPECT_TRUE(p->tv_lwr_variant[2]);
-  EXPECT_EQ(p->tv_gamma[1], det::defaults::kPuma560Defaults.tv_gamma[1]);
-  EXPECT_EQ(p->tv_eps_fr[1], det::defaults::kPuma560Defaults.tv_eps_fr[1]);
+  EXPECT_EQ(p->tv_gamma[1], det::robots::puma560::kDefaults.tv_gamma[1]);
+  EXPECT_EQ(p->tv_eps_fr[1], det::robots::puma560::kDefaults.tv_eps_fr[1]);
   EXPECT_EQ(p->tv_alpha[1], 0.3653);
-  EXPECT_EQ(p->constant_beta[4], det::defaults::kPuma560Defaults.constant_beta[4]);
+  EXPECT_EQ(p->constant_beta[4], det::robots::puma560::kDefaults.constant_beta[4]);
   EXPECT_EQ(p->model_band_constant[1], 0.70000000000000007);
-  EXPECT_EQ(p->model_band_constant[0], det::defaults::kPuma560Defaults.model_band_constant[0]);
+  EXPECT_EQ(p->model_band_constant[0], det::robots::puma560::kDefaults.model_band_constant[0]);
 }
 
 TEST(CalibrationFile, YamlRoundTrip) {
@@ -164,7 +164,7 @@ TEST(CalibrationFile, BadFilesNameFileLineAndField) {
 
 TEST(CalibrationFile, ApplyRefusesAnotherRobotPeriodOrGain) {
   Calibration c = load_calibration(TAUGUARD_CAL_FIXTURE);
-  auto p = std::make_unique<det::Parameters<6>>(det::defaults::kPuma560Defaults);
+  auto p = std::make_unique<det::Parameters<6>>(det::robots::puma560::kDefaults);
   EXPECT_THROW(apply_calibration(c, "lwr4", *p), CalibrationError);
   p->sample_time = 0.003;
   EXPECT_THROW(check_calibration_matches(c, *p), CalibrationError);

@@ -9,8 +9,8 @@
 #include <fstream>
 #include <memory>
 
-#include "tauguard/firmware/detector/defaults/lwr4.hpp"
-#include "tauguard/firmware/detector/defaults/puma560.hpp"
+#include "lwr4/lwr4_detector.hpp"
+#include "puma560/puma560_detector.hpp"
 #include "tauguard/formats/calibration/calibration.hpp"
 #include "tauguard/formats/calibration/calibration_apply.hpp"
 #include "lwr4_velocity_calibration.hpp"
@@ -41,14 +41,14 @@ std::string error_of(const std::string& text) {
 }
 
 // By the compiler, as the MCU build takes it.
-constexpr det::Parameters<7> kCalibrated = gen::apply(det::defaults::kLwr4Defaults);
-static_assert(gen::fitted_for(det::defaults::kLwr4Defaults));
+constexpr det::Parameters<7> kCalibrated = gen::apply(det::robots::lwr4::kDefaults);
+static_assert(gen::fitted_for(det::robots::lwr4::kDefaults));
 static_assert(kCalibrated.velocity_bins == 9);
 static_assert(kCalibrated.velocity_table[0].model_error[4] == 0.30000000000000004);
 
 TEST(CalibrationVelocityFile, EmittedHeaderAppliesTheSameTablesAsTheFile) {
   const Calibration c = load_calibration(TAUGUARD_CAL_VELOCITY_FIXTURE);
-  auto p = std::make_unique<det::Parameters<7>>(det::defaults::kLwr4Defaults);
+  auto p = std::make_unique<det::Parameters<7>>(det::robots::lwr4::kDefaults);
   apply_calibration(c, "lwr4", *p);
   check_calibration_matches(c, *p);
   EXPECT_EQ(kCalibrated.velocity_bin_width, p->velocity_bin_width);
@@ -71,9 +71,9 @@ TEST(CalibrationVelocityFile, EmittedHeaderAppliesTheSameTablesAsTheFile) {
   EXPECT_EQ(p->velocity_sensor_table[0].upper[4], 0.75);
   EXPECT_EQ(p->velocity_gamma[1], 5.06e-4);
   EXPECT_EQ(p->velocity_table[1].upper[4], 0.0);  // gamma only: the table stays the defaults'
-  EXPECT_EQ(p->velocity_sensor_gamma[3], det::defaults::kLwr4Defaults.velocity_sensor_gamma[3]);
+  EXPECT_EQ(p->velocity_sensor_gamma[3], det::robots::lwr4::kDefaults.velocity_sensor_gamma[3]);
   EXPECT_EQ(p->velocity_sensor_table[3].model_error[8], 3.0);
-  EXPECT_EQ(p->velocity_gamma[2], det::defaults::kLwr4Defaults.velocity_gamma[2]);
+  EXPECT_EQ(p->velocity_gamma[2], det::robots::lwr4::kDefaults.velocity_gamma[2]);
   EXPECT_EQ(p->constant_beta[0], 1.25);
 }
 
@@ -125,14 +125,14 @@ TEST(CalibrationVelocityFile, AFileWithoutTheNewKeysLoadsAndLeavesTheVelocityFam
     EXPECT_FALSE(j.has("velocity"));
     EXPECT_FALSE(j.has("velocity_sensor"));
   }
-  auto p = std::make_unique<det::Parameters<6>>(det::defaults::kPuma560Defaults);
+  auto p = std::make_unique<det::Parameters<6>>(det::robots::puma560::kDefaults);
   apply_calibration(c, "puma560", *p);
   check_calibration_matches(c, *p);
-  EXPECT_EQ(p->velocity_bins, det::defaults::kPuma560Defaults.velocity_bins);
-  EXPECT_EQ(p->velocity_bin_width, det::defaults::kPuma560Defaults.velocity_bin_width);
+  EXPECT_EQ(p->velocity_bins, det::robots::puma560::kDefaults.velocity_bins);
+  EXPECT_EQ(p->velocity_bin_width, det::robots::puma560::kDefaults.velocity_bin_width);
   for (int j = 0; j < 6; ++j) {
-    EXPECT_EQ(p->velocity_gamma[j], det::defaults::kPuma560Defaults.velocity_gamma[j]);
-    EXPECT_EQ(p->velocity_table[j].upper[64], det::defaults::kPuma560Defaults.velocity_table[j].upper[64]);
+    EXPECT_EQ(p->velocity_gamma[j], det::robots::puma560::kDefaults.velocity_gamma[j]);
+    EXPECT_EQ(p->velocity_table[j].upper[64], det::robots::puma560::kDefaults.velocity_table[j].upper[64]);
   }
 }
 
@@ -165,7 +165,7 @@ TEST(CalibrationVelocityFile, BadTablesNameTheField) {
 
 TEST(CalibrationVelocityFile, AnotherBinLayoutThanTheDetectorsIsRefused) {
   Calibration c = load_calibration(TAUGUARD_CAL_VELOCITY_FIXTURE);
-  auto p = std::make_unique<det::Parameters<7>>(det::defaults::kLwr4Defaults);
+  auto p = std::make_unique<det::Parameters<7>>(det::robots::lwr4::kDefaults);
   apply_calibration(c, "lwr4", *p);
   p->velocity_bins = 129;  // changed after the calibration was applied
   try {

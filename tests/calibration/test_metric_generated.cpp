@@ -1,4 +1,4 @@
-// EM[q] of the LWR against the compiled generated model (firmware/generated/lwr4): its
+// EM[q] of the LWR against the compiled generated model (<build>/generated/robots/lwr4): its
 // base_regressor and constants, a path that shares no evaluation code with the metric's
 // interpreter; and at rest against KDL's M, C and g with the band file's bounds.
 #include <gtest/gtest.h>
@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "tauguard/codegen/dynamics/derived_model.hpp"
-#include "tauguard/firmware/generated/lwr4/lwr4_model.hpp"
+#include "lwr4/lwr4_model.hpp"
 #include "tauguard/calibration/metric/estimation_metric.hpp"
 #include "metric_reference.hpp"
 #include "tauguard/formats/trajectory/trajectory_file.hpp"

@@ -1,7 +1,8 @@
-// The checked-in generated files must be exactly what the generator makes from the robot
-// descriptions and their model band files now: a change to either or to the generator
-// without regenerating fails here (and in the generator_check_* ctest entries, which run
-// tauguard-gen --check).
+// The build generates every robot's files from its description, model band and detector
+// file (toolchain/cmake/TauguardRobots.cmake), so they cannot drift from their sources as
+// long as the generator's output depends on every input: these tests show it does (a
+// changed mass, a changed band), and the generator_check_* ctest entries run tauguard-gen
+// --check on the build's own files.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -26,33 +27,7 @@ std::string read(const std::string& path) {
   return ss.str();
 }
 
-class GeneratedDrift : public ::testing::TestWithParam<std::string> {};
-
 }  // namespace
-
-TEST_P(GeneratedDrift, CheckedInFilesEqualFreshOutput) {
-  const std::string name = GetParam();
-  const std::string input = "robots/" + name + ".yaml";
-  const std::string band = "robots/" + name + "_model_band.yaml";  // every shipped robot has one
-  const auto robot = robot::load_yaml(test::source_path(input));
-  auto model = dynamics::derive(robot);
-  dynamics::add_model_band(model, robot::load_model_band(test::source_path(band), robot, model.base.independent.size()));
-  emit::Provenance p;
-  p.input_label = input;
-  p.input_digest = emit::fnv1a64_hex(read(test::source_path(input)));
-  p.band_label = band;
-  p.band_digest = emit::fnv1a64_hex(read(test::source_path(band)));
-  p.command = emit::regenerate_command(input, band, "firmware/generated");
-  const auto files = emit::emit_model_files(model, p);
-  const std::string dir = test::source_path("firmware/generated/" + name + "/");
-  EXPECT_TRUE(read(dir + files.header_name) == files.header)
-      << dir << files.header_name << " is stale: cmake --build --preset release --target regenerate";
-  EXPECT_TRUE(read(dir + files.source_name) == files.source)
-      << dir << files.source_name << " is stale: cmake --build --preset release --target regenerate";
-  for (const auto& [file, text] : emit::emit_fixed_model_files(model, p).files) {
-    EXPECT_TRUE(read(dir + file) == text) << dir << file << " is stale: cmake --build --preset release --target regenerate";
-  }
-}
 
 TEST(GeneratedDrift, ChangedInputChangesTheOutput) {
   // The check can fail: a perturbed mass must give different code.
@@ -91,4 +66,3 @@ TEST(GeneratedDrift, ChangedModelBandChangesTheOutput) {
             std::string::npos);
 }
 
-INSTANTIATE_TEST_SUITE_P(ShippedRobots, GeneratedDrift, ::testing::Values("lwr4", "lwr4_zero_pattern", "puma560", "puma560_shaft"));

@@ -8,9 +8,9 @@
 #include <sstream>
 
 #include "tauguard/codegen/dynamics/derived_model.hpp"
-#include "tauguard/firmware/generated/lwr4/lwr4_model.hpp"
-#include "tauguard/firmware/generated/lwr4_zero_pattern/lwr4_zero_pattern_model.hpp"
-#include "tauguard/firmware/generated/puma560/puma560_model.hpp"
+#include "lwr4/lwr4_model.hpp"
+#include "lwr4_zero_pattern/lwr4_zero_pattern_model.hpp"
+#include "puma560/puma560_model.hpp"
 #include "support/kdl_reference.hpp"
 #include "support/model_eval.hpp"
 #include "support/robots.hpp"
@@ -213,7 +213,7 @@ TYPED_TEST(GeneratedModel, MatchesTheGraphItWasPrintedFrom) {
 
 TYPED_TEST(GeneratedModel, HasNoNearZeroConstants) {
   // Exact folding: a 90-degree twist must leave 0 and 1, never 6e-17, in the code.
-  std::ifstream in(test::source_path(std::string("firmware/generated/") + TypeParam::name + "/" + TypeParam::name +
+  std::ifstream in(test::generated_robot_path(std::string(TypeParam::name) + "/" + TypeParam::name +
                                      "_model.cpp"));
   std::stringstream ss;
   ss << in.rdbuf();

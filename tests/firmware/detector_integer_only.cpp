@@ -2,12 +2,16 @@
 // every shipped robot, with a configuration quantized at compile time, must build without
 // a single floating-point instruction. The heap is excluded by the link check of
 // detector_no_heap (tests/CMakeLists.txt), which links this object without an allocator.
-#include "tauguard/firmware/detector/defaults/lwr4.hpp"
-#include "tauguard/firmware/detector/defaults/puma560.hpp"
+#include "lwr4/lwr4_detector.hpp"
+#include "lwr4_zero_pattern/lwr4_zero_pattern_model.hpp"
+#include "lwr4_zero_pattern/lwr4_zero_pattern_model_fx.hpp"
+#include "puma560/puma560_detector.hpp"
 #include "tauguard/firmware/detector/detector.hpp"
-#include "tauguard/firmware/detector/models/lwr4.hpp"
-#include "tauguard/firmware/detector/models/lwr4_zero_pattern.hpp"
-#include "tauguard/firmware/detector/models/puma560.hpp"
+#include "tauguard/firmware/detector/model_binding.hpp"
+
+// lwr4_zero_pattern is a model without a detector file (robots/CMakeLists.txt): its binding
+// is made here.
+TAUGUARD_DETECTOR_MODEL_BINDING(lwr4_zero_pattern)
 
 namespace tauguard::detector {
 
@@ -29,8 +33,8 @@ const Output<FixedArith, 6>& integer_only_step_puma560(FixedDetector<models::pum
 
 // The shipped defaults, quantised by the compiler, in statically allocated detectors
 // (constant-initialised: no constructor runs, no guard variable): no floating point either.
-FixedDetector<models::lwr4::Model<FixedArith>> default_lwr4(defaults::kLwr4FixedConfig);
-FixedDetector<models::puma560::Model<FixedArith>> default_puma560(defaults::kPuma560FixedConfig);
+FixedDetector<models::lwr4::Model<FixedArith>> default_lwr4(robots::lwr4::kFixedConfig);
+FixedDetector<models::puma560::Model<FixedArith>> default_puma560(robots::puma560::kFixedConfig);
 const Output<FixedArith, 7>& integer_only_default_lwr4(const Input<FixedArith, 7>& in) { return default_lwr4.step(in); }
 const Output<FixedArith, 6>& integer_only_default_puma560(const Input<FixedArith, 6>& in) {
   return default_puma560.step(in);

@@ -7,10 +7,10 @@
 #include <cmath>
 #include <memory>
 
-#include "tauguard/firmware/detector/defaults/lwr4.hpp"
-#include "tauguard/firmware/detector/defaults/puma560.hpp"
+#include "lwr4/lwr4_detector.hpp"
+#include "puma560/puma560_detector.hpp"
 #include "tauguard/firmware/detector/detector.hpp"
-#include "tauguard/firmware/detector/models/lwr4.hpp"
+#include "lwr4/lwr4_detector.hpp"
 #include "support/detector_harness.hpp"
 #include "support/robots.hpp"
 
@@ -18,23 +18,23 @@ namespace tauguard::detector {
 namespace {
 
 // Compile-time quantisation: these are constant expressions.
-static_assert(defaults::kLwr4FixedConfig.lag_phi[0].raw != 0);
-static_assert(defaults::kPuma560FixedConfig.tv_alpha[0].raw == FixedArith::signal(0.2212).raw);
+static_assert(robots::lwr4::kFixedConfig.lag_phi[0].raw != 0);
+static_assert(robots::puma560::kFixedConfig.tv_alpha[0].raw == FixedArith::signal(0.2212).raw);
 
 TEST(DetectorDefaults, RobotFileValuesMatchTheDescriptions) {
   const auto lwr = test::shipped_robot("lwr4");
   for (int j = 0; j < 7; ++j) {
     const auto& joint = lwr.joints[j];
-    EXPECT_EQ(defaults::kLwr4Defaults.motor_friction[j].coulomb_plus, joint.friction.coulomb_pos) << j;
-    EXPECT_EQ(defaults::kLwr4Defaults.motor_friction[j].coulomb_minus, joint.friction.coulomb_neg) << j;
-    EXPECT_NEAR(defaults::kLwr4Defaults.position_max[j], joint.limits.position_max + 0.035, 1e-12) << j;
-    EXPECT_NEAR(defaults::kLwr4Defaults.velocity_max[j], joint.limits.velocity, 1e-12) << j;
-    EXPECT_NEAR(defaults::kLwr4Defaults.motor_torque_max[j], 1.5 * joint.limits.torque, 1e-12) << j;
+    EXPECT_EQ(robots::lwr4::kDefaults.motor_friction[j].coulomb_plus, joint.friction.coulomb_pos) << j;
+    EXPECT_EQ(robots::lwr4::kDefaults.motor_friction[j].coulomb_minus, joint.friction.coulomb_neg) << j;
+    EXPECT_NEAR(robots::lwr4::kDefaults.position_max[j], joint.limits.position_max + 0.035, 1e-12) << j;
+    EXPECT_NEAR(robots::lwr4::kDefaults.velocity_max[j], joint.limits.velocity, 1e-12) << j;
+    EXPECT_NEAR(robots::lwr4::kDefaults.motor_torque_max[j], 1.5 * joint.limits.torque, 1e-12) << j;
   }
   const auto puma = test::shipped_robot("puma560");
   for (int j = 0; j < 6; ++j) {
     const auto& f = puma.joints[j].friction;
-    const auto& d = defaults::kPuma560Defaults.motor_friction[j];
+    const auto& d = robots::puma560::kDefaults.motor_friction[j];
     if (f.lugre) {
       EXPECT_EQ(d.kind, FrictionKind::kLuGre) << j;
       EXPECT_EQ(d.sigma0, f.lugre->sigma0) << j;
@@ -79,7 +79,7 @@ TYPED_TEST_SUITE(DefaultsRun, Arithmetics);
 // The plant is the generated model with the Table 2.2 friction (what the defaults assume),
 // the detector differentiates Q28 angles; a 10 N m push on joint 2 from t = 10 s.
 TYPED_TEST(DefaultsRun, Lwr4NoFalseAlarmOnTable5_8AndDetectsAPush) {
-  auto cfg = std::make_unique<Config<TypeParam, 7>>(quantize<TypeParam>(defaults::kLwr4Defaults));
+  auto cfg = std::make_unique<Config<TypeParam, 7>>(quantize<TypeParam>(robots::lwr4::kDefaults));
   auto det = std::make_unique<Detector<TypeParam, models::lwr4::Model<TypeParam>>>(*cfg);
   const double t_push = 10.0;
   int detected_cycle = -1;
@@ -91,7 +91,7 @@ TYPED_TEST(DefaultsRun, Lwr4NoFalseAlarmOnTable5_8AndDetectsAPush) {
     Input<TypeParam, 7> in;
     in.sequence = static_cast<std::uint32_t>(k);
     for (int j = 0; j < 7; ++j) {
-      const auto& f = defaults::kLwr4Defaults.motor_friction[j];
+      const auto& f = robots::lwr4::kDefaults.motor_friction[j];
       const double friction = qd[j] > 1e-9 ? f.coulomb_plus : (qd[j] < -1e-9 ? f.coulomb_minus : 0.0);
       const double tau_c = (j == 1 && t >= t_push) ? 10.0 : 0.0;
       in.q[j] = TypeParam::angle(q[j]);

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "tauguard/firmware/detector/detector.hpp"
-#include "tauguard/firmware/detector/models/lwr4.hpp"
+#include "lwr4/lwr4_detector.hpp"
 #include "tauguard/codegen/dynamics/derived_model.hpp"
 #include "support/detector_harness.hpp"
 #include "support/model_eval.hpp"

@@ -10,7 +10,7 @@
 #include <memory>
 
 #include "tauguard/firmware/detector/config.hpp"
-#include "tauguard/firmware/detector/defaults/lwr4.hpp"
+#include "lwr4/lwr4_detector.hpp"
 #include "tauguard/firmware/detector/friction.hpp"
 #include "tauguard/firmware/detector/sos_filter.hpp"
 #include "tauguard/codegen/filters/butterworth.hpp"
@@ -132,8 +132,8 @@ TEST(SosFilterFixed, UncheckedSumsOnlyWhereTheyCannotOverflowAndEqualTheCheckedO
 // not for a design whose sums could leave int64 (the checked sums then run), and not in a
 // Config not made by quantize().
 TEST(SosFilterFixed, TheConfigCarriesTheUncheckedFormOfEachDesign) {
-  static_assert(defaults::kLwr4FixedConfig.velocity_sums.fit && defaults::kLwr4FixedConfig.acceleration_sums.fit);
-  Parameters<7> p = defaults::kLwr4Defaults;
+  static_assert(robots::lwr4::kFixedConfig.velocity_sums.fit && robots::lwr4::kFixedConfig.acceleration_sums.fit);
+  Parameters<7> p = robots::lwr4::kDefaults;
   p.acceleration_filter.sections = 1;
   p.acceleration_filter.section_q29[0] = {INT32_MAX, INT32_MAX, INT32_MAX, INT32_MIN, INT32_MIN};
   const auto c = std::make_unique<Config<FixedArith, 7>>(quantize<FixedArith>(p));

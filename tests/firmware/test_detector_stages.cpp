@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "tauguard/firmware/detector/detector.hpp"
-#include "tauguard/firmware/detector/models/lwr4.hpp"
+#include "lwr4/lwr4_detector.hpp"
 #include "support/detector_harness.hpp"
 #include "support/robots.hpp"
 

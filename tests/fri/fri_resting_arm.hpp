@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "fri_test_datagrams.hpp"
-#include "tauguard/firmware/generated/lwr4/lwr4_model.hpp"
+#include "lwr4/lwr4_model.hpp"
 
 namespace tauguard::fri::test {
 

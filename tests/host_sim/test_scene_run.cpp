@@ -190,10 +190,11 @@ TEST(SceneRun, ShaftSceneRunsTheModelThatHoldsTheShaft) {
   EXPECT_GT(r.score.events[1].peak_force_N, r.score.events[0].peak_force_N);
 }
 
-// A scene picks its detector by the robot's name from detector/shipped_robots.hpp; a robot
+// A scene picks its detector by the robot's name from the build's registry (tauguard_robots.hpp); a robot
 // with a description but no detector model is refused with the list that is built.
 TEST(SceneRun, RobotWithoutADetectorIsRefusedNamingTheBuiltOnes) {
-  EXPECT_STREQ(supported_robots(), "lwr4, lwr4_identified, puma560, puma560_shaft");
+  // The shipped robots and the test arm that tests/robots/ adds from the build tree.
+  EXPECT_STREQ(supported_robots(), "lwr4, lwr4_identified, puma560, puma560_shaft, test_arm2");
   std::ifstream in(kRoot + "/host_sim/scenes/ci-short-lwr.yaml");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const std::string robot = "robot: ../../robots/lwr4.yaml\n";
@@ -207,7 +208,7 @@ TEST(SceneRun, RobotWithoutADetectorIsRefusedNamingTheBuiltOnes) {
   } catch (const SceneError& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find("'lwr4_zero_pattern'"), std::string::npos) << m;
-    EXPECT_NE(m.find("supported: lwr4, lwr4_identified, puma560, puma560_shaft"), std::string::npos) << m;
+    EXPECT_NE(m.find("supported: lwr4, lwr4_identified, puma560, puma560_shaft, test_arm2"), std::string::npos) << m;
   }
 }
 

@@ -87,7 +87,8 @@ foreach(core IN LISTS mcu_cores)
     BINARY_DIR ${dir}
     CMAKE_GENERATOR Ninja
     CMAKE_ARGS -DCMAKE_TOOLCHAIN_FILE=${PROJECT_SOURCE_DIR}/toolchain/cmake/cortex-${core}.cmake
-               -DCMAKE_BUILD_TYPE=Release
+               -DCMAKE_BUILD_TYPE=Release -DTAUGUARD_GENERATED_ROBOTS_DIR=${TAUGUARD_GENERATED_ROBOTS_DIR}
+    DEPENDS tauguard_robot_lwr4_files
     BUILD_COMMAND ${CMAKE_COMMAND} --build ${dir} -- -j1
     BUILD_ALWAYS TRUE
     INSTALL_COMMAND ""

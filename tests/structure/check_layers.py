@@ -7,8 +7,11 @@
   include files of its own folder and of folders below it, never of one above (so there is
   no folder cycle either).
 
-firmware/ includes only firmware/ (its own roots: firmware/ and firmware/generated/). tests/
-may include anything. Exit status 0 when both hold, 1 with every offending include named
+firmware/ includes only firmware/ (its own roots: firmware/ and firmware/generated/). The
+robots' files the build generates (<build>/generated/robots/: "<robot>/<robot>_model.hpp",
+"<robot>/<robot>_detector.hpp", ..., and the registry "tauguard_robots.hpp";
+toolchain/cmake/TauguardRobots.cmake) are firmware-level code outside the source tree, so
+any folder may include them by those names. tests/ may include anything. Exit status 0 when both hold, 1 with every offending include named
 (file:line), 2 on a bad command line.
 """
 import argparse
@@ -17,6 +20,7 @@ import re
 import sys
 
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"')
+GENERATED_ROBOT = re.compile(r'^(tauguard_robots\.hpp|([A-Za-z_][A-Za-z0-9_]*)/\2_(model|model_fx|model_fx_bounds|detector)\.hpp)$')
 SOURCES = (".cpp", ".hpp", ".h", ".inc")
 
 
@@ -58,6 +62,8 @@ def main():
                     roots = [base, os.path.join(args.root, "firmware"), os.path.join(args.root, "firmware/generated")]
                     if not any(os.path.isfile(os.path.join(r, inc)) for r in roots):
                         problems.append(f"{where}: not a firmware/ header (firmware includes only firmware)")
+                    continue
+                if GENERATED_ROBOT.match(inc):
                     continue
                 if not inc.startswith("tauguard/"):
                     problems.append(f"{where}: a project header is included as tauguard/<path from the root>")

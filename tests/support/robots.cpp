@@ -5,6 +5,9 @@
 namespace tauguard::test {
 
 std::string source_path(const std::string& relative) { return std::string(TAUGUARD_SOURCE_DIR) + "/" + relative; }
+std::string generated_robot_path(const std::string& relative) {
+  return std::string(TAUGUARD_GENERATED_ROBOTS_DIR) + "/" + relative;
+}
 
 robot::RobotDescription shipped_robot(const std::string& name) {
   return robot::load_yaml(source_path("robots/" + name + ".yaml"));

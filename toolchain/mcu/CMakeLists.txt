@@ -1,6 +1,7 @@
 # The Cortex-M images (docs/mcu.md): a separate CMake project, configured with one of the
 # toolchain files of toolchain/cmake/ (one build directory per core):
-#   cmake -S toolchain/mcu -B build/mcu-m4f -G Ninja --toolchain toolchain/cmake/cortex-m4f.cmake
+#   cmake -S toolchain/mcu -B build/mcu-m4f -G Ninja --toolchain toolchain/cmake/cortex-m4f.cmake \
+#         -DTAUGUARD_GENERATED_ROBOTS_DIR=$PWD/build/release/generated/robots
 #   ninja -C build/mcu-m4f
 # The host build does exactly this for all three cores (tests/mcu/CMakeLists.txt, as an
 # ExternalProject), so that ctest has the images.
@@ -49,9 +50,18 @@ add_compile_options(-Wall -Wextra -Wpedantic -fstack-usage -fcallgraph-info=su)
 # observer_and_model_terms_fx) in lwr4_model_fx.cpp and the others (regressors and the
 # like, the separate inverse dynamics and band, most of the code) in lwr4_model_fx_aux.cpp,
 # which an image does not compile.
-add_library(firmware_lwr4 STATIC ${repo}/firmware/generated/lwr4/lwr4_model_fx.cpp)
-target_include_directories(firmware_lwr4 PUBLIC ${repo}/firmware ${repo}/firmware/generated ${include_root}
-                           PRIVATE ${repo}/firmware/generated/lwr4)
+# The robot's files are made by a host build (toolchain/cmake/TauguardRobots.cmake):
+# TAUGUARD_GENERATED_ROBOTS_DIR is its <build>/generated/robots (tests/mcu/CMakeLists.txt
+# passes it), or tauguard-gen's --out for the robot's detector file.
+if(NOT TAUGUARD_GENERATED_ROBOTS_DIR OR NOT EXISTS ${TAUGUARD_GENERATED_ROBOTS_DIR}/lwr4/lwr4_detector.hpp)
+  message(FATAL_ERROR "tauguard_mcu: TAUGUARD_GENERATED_ROBOTS_DIR ('${TAUGUARD_GENERATED_ROBOTS_DIR}') has no "
+                      "lwr4/lwr4_detector.hpp: give a host build's <build>/generated/robots after building it, or run "
+                      "tauguard-gen --detector robots/lwr4_detector.yaml --out DIR and give DIR")
+endif()
+set(robot_dir ${TAUGUARD_GENERATED_ROBOTS_DIR}/lwr4)
+add_library(firmware_lwr4 STATIC ${robot_dir}/lwr4_model_fx.cpp)
+target_include_directories(firmware_lwr4 PUBLIC ${repo}/firmware ${repo}/firmware/generated ${TAUGUARD_GENERATED_ROBOTS_DIR}
+                           ${include_root} PRIVATE ${robot_dir})
 # -g0: debug info's variable tracking over these long straight-line functions multiplied the
 # compile time (more than ten minutes per image); the map file still names every function.
 target_compile_options(firmware_lwr4 PRIVATE -mgeneral-regs-only -g0)

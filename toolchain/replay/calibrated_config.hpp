@@ -12,14 +12,14 @@
 
 #include "tauguard/firmware/generated/calibrations/lwr4_calibration.hpp"
 #include "tauguard/firmware/detector/config.hpp"
-#include "tauguard/firmware/detector/defaults/lwr4.hpp"
+#include "lwr4/lwr4_detector.hpp"
 #include "tauguard/formats/replay/replay_format.hpp"
 
 namespace tauguard::replay {
 
 constexpr detector::Parameters<kJoints> calibrated_parameters() {
   namespace cal = ::tauguard::calibration::generated::lwr4;
-  detector::Parameters<kJoints> p = cal::apply(detector::defaults::kLwr4Defaults);
+  detector::Parameters<kJoints> p = cal::apply(detector::robots::lwr4::kDefaults);
   using detector::Family;
   for (auto& row : p.enabled) {
     for (bool& e : row) e = false;

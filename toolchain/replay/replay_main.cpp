@@ -15,7 +15,7 @@
 #include <cstdint>
 
 #include "tauguard/firmware/detector/detector.hpp"
-#include "tauguard/firmware/detector/models/lwr4.hpp"
+#include "lwr4/lwr4_detector.hpp"
 #include "tauguard/hal/mps2/board.hpp"
 #include "tauguard/hal/mps2/cmsdk_timer.hpp"
 #include "tauguard/hal/mps2/cmsdk_uart.hpp"

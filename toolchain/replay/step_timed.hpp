@@ -7,7 +7,7 @@
 #include <cstdint>
 
 #include "tauguard/firmware/detector/detector.hpp"
-#include "tauguard/firmware/detector/models/lwr4.hpp"
+#include "lwr4/lwr4_detector.hpp"
 #include "tauguard/hal/mps2/cmsdk_timer.hpp"
 #include "tauguard/formats/replay/replay_format.hpp"
 #if TAUGUARD_REPLAY_STAGES

@@ -1,5 +1,5 @@
 // A model binding that times the generated model's functions inside the detector's step:
-// the same calls as detector/models/lwr4.hpp (it forwards to that binding), each between two
+// the same calls as the generated lwr4/lwr4_detector.hpp (it forwards to that binding), each between two
 // timer reads, the ticks added to stage_ticks; and a stage probe
 // (detector/stage_probe.hpp) that times the detector's own stages the same way. Used by the stages image
 // (tauguard-replay-stages, toolchain/mcu/CMakeLists.txt); its outputs are checked bit-exact
@@ -8,7 +8,7 @@
 
 #include <cstdint>
 
-#include "tauguard/firmware/detector/models/lwr4.hpp"
+#include "lwr4/lwr4_detector.hpp"
 #include "tauguard/firmware/detector/stage_probe.hpp"
 #include "tauguard/hal/mps2/board.hpp"
 #include "tauguard/hal/mps2/cmsdk_timer.hpp"

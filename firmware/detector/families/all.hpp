@@ -111,6 +111,13 @@ struct FamilyInfoTable {
   FamilyInfo family[kNumFamilies];
   constexpr const FamilyInfo* begin() const { return family; }
   constexpr const FamilyInfo* end() const { return family + kNumFamilies; }
+  // The family with this Family value (the table is in the list's order, not the values').
+  constexpr const FamilyInfo& of(Family id) const {
+    for (const FamilyInfo& f : family) {
+      if (f.id == id) return f;
+    }
+    return family[0];  // not reached: every Family value has its entry (static_assert above)
+  }
 };
 inline constexpr FamilyInfoTable kFamilyInfo = [] {
   FamilyInfoTable t{};

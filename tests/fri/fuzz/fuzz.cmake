@@ -1,7 +1,8 @@
 # The libFuzzer target of the FRI datagram codec, built with Debian's clang 14 (the project's
 # compiler is GCC, which has no libFuzzer). An add_custom_command that calls clang++ on the
 # fuzz target and the codec's four OS-free sources is all it takes: the codec depends on
-# nothing but headers (no project library is linked), so an ExternalProject (a second CMake
+# nothing but headers (no project library is linked; the LWR's generated headers come
+# first), so an ExternalProject (a second CMake
 # project with its own configure step, as toolchain/mcu needs for a cross toolchain) would
 # add machinery for nothing. The depfile gives Ninja the header dependencies.
 #
@@ -26,8 +27,9 @@ add_custom_command(
   OUTPUT ${fri_fuzzer}
   COMMAND ${TAUGUARD_CLANGXX} -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all
           -I${TAUGUARD_INCLUDE_ROOT} -I${PROJECT_SOURCE_DIR}/firmware -I${PROJECT_SOURCE_DIR}/firmware/generated
+          -I${TAUGUARD_GENERATED_ROBOTS_DIR}
           -MD -MF ${fri_fuzzer}.d ${fri_fuzz_sources} -o ${fri_fuzzer}
-  DEPENDS ${fri_fuzz_sources}
+  DEPENDS ${fri_fuzz_sources} tauguard_robot_lwr4_files
   DEPFILE ${fri_fuzzer}.d
   COMMENT "clang++ -fsanitize=fuzzer,address,undefined: fuzz_fri_parser"
   VERBATIM)
