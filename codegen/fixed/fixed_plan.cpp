@@ -102,12 +102,15 @@ FixedPlan plan_fixed(const expr::Graph& g, const std::vector<expr::Ex>& outputs,
         break;
       }
     }
-    if (n.op != Op::Const && R > 0 && !(p.error < R)) {
-      // Only when a node's error could reach its own size could the stored value leave
-      // the range its format was chosen for.
-      char what[160];
-      std::snprintf(what, sizeof what, " has error bound %.3g not below its range %.3g (op %d, operands %d %d)", p.error,
-                    R, static_cast<int>(n.op), n.a, n.b);
+    if (n.op != Op::Const && !(std::ldexp(up(R + p.error), p.frac) < std::ldexp(1.0, 31))) {
+      // The computed value is within R + e of zero; the store must hold that in int32. For
+      // a node of ordinary size e < R implies it (R takes at most 2^30 units). A node whose
+      // range is below the finest format (Q62, unit 2.2e-19: a product of near-zero terms,
+      // 1e-22) has an error bound above its range, yet its few units fit with room to spare.
+      char what[200];
+      std::snprintf(what, sizeof what,
+                    " has range %.3g and error bound %.3g, together beyond its format Q%d (op %d, operands %d %d)", R,
+                    p.error, p.frac, static_cast<int>(n.op), n.a, n.b);
       throw std::runtime_error("fixed plan: node " + std::to_string(id) + what);
     }
   }

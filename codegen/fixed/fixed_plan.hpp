@@ -9,8 +9,9 @@
 //   sin, cos   5e-9 (fx::sincos_q28) + 2^-29 (the angle quantised to Q28)
 //   a +- b     e_a + e_b + rho                   -a, |a|   e_a (+ rho on a format change)
 //   a * b      R_a e_b + R_b e_a + e_a e_b + rho
-// A format is 30 - ceil(log2 R) fractional bits, so the proven range uses at most half of
-// int32; the plan checks that e < R, so the computed value cannot overflow either. A
+// A format is 30 - ceil(log2 R) fractional bits (at most kMaxFrac), so the proven range
+// uses at most half of int32; the plan checks that R + e fits int32 in that format, so the
+// computed value cannot overflow either (docs/fixed-point.md, "Formats and error bounds"). A
 // product whose operands' formats add up to at most kHighWordProductBits more than 32 plus
 // that format takes Fa + Fb - 32 instead: coarser by those bits, and its store is then the
 // high word of the int64 product, no shift at all (docs/fixed-point.md, "Rounding").

@@ -59,6 +59,44 @@ class FixedPlanRandomArms : public ::testing::TestWithParam<int> {};
 
 }  // namespace
 
+// A node whose range lies below the finest format (Q62): the product of two near-zero
+// terms, as a published URDF's 2e-11 m offsets or cos(1.5708) = -3.7e-6 make them. Its error
+// bound (a unit of Q62 and more) exceeds its range, which the plan once refused (tauguard-gen
+// exited 3 on a 6-joint cobot's URDF); it must plan, fit and keep its bound.
+TEST(FixedPlan, ANodeWithARangeBelowItsErrorBoundIsPlannedAndKeepsItsBound) {
+  expr::Graph g;
+  const expr::Ex qd = g.var(1), qdd = g.var(2);
+  const expr::Ex tiny = (g.constant(2e-11) * qd) * (g.constant(3e-11) * qdd);
+  const expr::Ex sum = tiny + qd;
+  const std::vector<fixed::Interval> declared = {{-1, 1}, {-2, 2}, {-3, 3}};
+  std::map<int, fixed::Interval> inputs;
+  std::map<int, int> input_frac;
+  for (int v = 0; v < 3; ++v) inputs[v] = declared[static_cast<std::size_t>(v)];
+  for (int v = 1; v < 3; ++v) input_frac[v] = fixed::frac_for(declared[static_cast<std::size_t>(v)].magnitude());
+  const fixed::FixedPlan plan = fixed::plan_fixed(g, {tiny, sum}, inputs, input_frac);
+  const fixed::NodePlan& t = plan.nodes[static_cast<std::size_t>(tiny.id())];
+  EXPECT_NEAR(t.range.magnitude(), 2e-11 * 2 * 3e-11 * 3, 1e-30);
+  EXPECT_EQ(t.frac, fixed::kMaxFrac);
+  EXPECT_GT(t.error, t.range.magnitude());  // the case the old check (e < R) refused
+  const fixed::FixedEvaluator eval(g, plan, {tiny, sum}, declared, 1);
+  std::mt19937_64 rng(11);
+  for (int s = 0; s < 200; ++s) {
+    const double x1 = std::uniform_real_distribution<double>(-2, 2)(rng);
+    const double x2 = std::uniform_real_distribution<double>(-3, 3)(rng);
+    const std::vector<std::int32_t> raw = {0, static_cast<std::int32_t>(std::llround(std::ldexp(x1, input_frac[1]))),
+                                           static_cast<std::int32_t>(std::llround(std::ldexp(x2, input_frac[2])))};
+    fx::Status st;
+    const auto v = eval.run(raw, st);
+    ASSERT_FALSE(st.saturated);
+    const double exact[2] = {2e-11 * x1 * 3e-11 * x2, 2e-11 * x1 * 3e-11 * x2 + x1};
+    const expr::Ex outs[2] = {tiny, sum};
+    for (int k = 0; k < 2; ++k) {
+      const double got = std::ldexp(static_cast<double>(v[static_cast<std::size_t>(k)]), -eval.output_frac(static_cast<std::size_t>(k)));
+      EXPECT_LE(std::abs(got - exact[k]), plan.nodes[static_cast<std::size_t>(outs[k].id())].error) << "output " << k;
+    }
+  }
+}
+
 TEST(FixedPlan, InterpreterIsBitExactWithTheCompiledCode) {
   const auto m = dynamics::derive(test::shipped_robot("puma560"));
   const auto planned = plan_all(m);
