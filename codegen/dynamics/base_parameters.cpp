@@ -32,14 +32,17 @@ Eigen::MatrixXd select_columns(const Eigen::MatrixXd& Y, const std::vector<int>&
   return out;
 }
 
-// beta with Y1 beta = Y2; throws when the dependence is not exact (to rounding).
-Eigen::MatrixXd regrouping(const Eigen::MatrixXd& Y, const std::vector<int>& kept, const std::vector<int>& dropped) {
+// beta with Y1 beta = Y2 (least squares); throws when a dropped column is farther from the
+// span than the tolerance it was dropped with (relative to its norm), or than rounding.
+Eigen::MatrixXd regrouping(const Eigen::MatrixXd& Y, const std::vector<int>& kept, const std::vector<int>& dropped,
+                           double tolerance) {
   const Eigen::MatrixXd Y1 = select_columns(Y, kept);
   const Eigen::MatrixXd Y2 = select_columns(Y, dropped);
   Eigen::MatrixXd beta = Y1.colPivHouseholderQr().solve(Y2);
   for (Eigen::Index c = 0; c < Y2.cols(); ++c) {
     const double res = (Y1 * beta.col(c) - Y2.col(c)).norm();
-    if (res > 1e-8 * std::max(1.0, Y2.col(c).norm())) {
+    const double norm = Y2.col(c).norm();
+    if (res > tolerance * norm + 1e-8 * std::max(1.0, norm)) {
       throw std::runtime_error("base parameters: a dropped column is not a combination of the kept ones");
     }
   }
@@ -118,11 +121,27 @@ BaseParameterSet find_base_parameters(const robot::RobotDescription& robot, cons
   set.samples = opt.samples;
 
   const double max_norm = Y.colwise().norm().maxCoeff();
+  auto is_known_zero = [&robot](int c) {
+    return !robot.known_zero.empty() &&
+           robot.known_zero[static_cast<std::size_t>(c / kParamsPerLink)][static_cast<std::size_t>(c % kParamsPerLink)];
+  };
+  // The strongest column of each link and kind, not declared zero, against which a column is
+  // too weak to matter (BaseParameterOptions::tolerance). Kinds: the inertia entries XX..ZZ
+  // (slot XX), the first moments MX..MZ (slot MX); M and Ia are kinds of their own.
+  auto kind_slot = [](int c) {
+    const int p = c % kParamsPerLink;
+    return c - p + (p <= robot::ZZ ? robot::XX : p <= robot::MZ ? robot::MX : p);
+  };
+  std::vector<double> kind_max(static_cast<std::size_t>(kParamsPerLink * n), 0.0);
+  for (int c = 0; c < kParamsPerLink * n; ++c) {
+    if (is_known_zero(c)) continue;
+    double& m = kind_max[static_cast<std::size_t>(kind_slot(c))];
+    m = std::max(m, Y.col(c).norm());
+  }
   std::vector<Eigen::VectorXd> basis;
   set.smallest_kept_residual = 1.0;
   for (int c : preference_order(n)) {
-    const int link = c / kParamsPerLink, p = c % kParamsPerLink;
-    if (!robot.known_zero.empty() && robot.known_zero[static_cast<std::size_t>(link)][static_cast<std::size_t>(p)]) {
+    if (is_known_zero(c)) {
       set.known_zero.push_back(c);
       if (Y.col(c).norm() > 1e-12 * max_norm) set.known_zero_effective.push_back(c);
       continue;
@@ -130,6 +149,12 @@ BaseParameterSet find_base_parameters(const robot::RobotDescription& robot, cons
     const double norm = Y.col(c).norm();
     if (norm <= 1e-12 * max_norm) {
       set.unidentifiable.push_back(c);
+      continue;
+    }
+    const double strongest = kind_max[static_cast<std::size_t>(kind_slot(c))];
+    if (norm <= opt.tolerance * strongest) {
+      set.unidentifiable.push_back(c);
+      set.largest_weak_ratio = std::max(set.largest_weak_ratio, norm / strongest);
       continue;
     }
     Eigen::VectorXd v = Y.col(c) / norm;
@@ -150,7 +175,7 @@ BaseParameterSet find_base_parameters(const robot::RobotDescription& robot, cons
   std::sort(set.dropped.begin(), set.dropped.end());
   std::sort(set.unidentifiable.begin(), set.unidentifiable.end());
   std::sort(set.known_zero.begin(), set.known_zero.end());
-  set.beta = regrouping(Y, set.independent, set.dropped);
+  set.beta = regrouping(Y, set.independent, set.dropped, opt.tolerance);
   set.values = set.regroup(robot.classical_parameters());
 
   // Cross-check: the SVD rank of the identifiable columns, each scaled to unit norm.
@@ -193,7 +218,7 @@ BaseParameterSet find_base_parameters(const robot::RobotDescription& robot, cons
       }
       Eigen::MatrixXd beta_s;
       try {
-        beta_s = regrouping(stacked_regressor(r, opt.samples, opt.seed), set.independent, set.dropped);
+        beta_s = regrouping(stacked_regressor(r, opt.samples, opt.seed), set.independent, set.dropped, opt.tolerance);
       } catch (const std::runtime_error&) {
         exact = false;
         break;

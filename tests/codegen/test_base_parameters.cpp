@@ -2,6 +2,9 @@
 // the Table 2.5 zero pattern, determinism, and the known-zero bookkeeping.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <numbers>
+
 #include "tauguard/codegen/dynamics/base_parameters.hpp"
 #include "tauguard/codegen/dynamics/closed_form.hpp"
 #include "support/robots.hpp"
@@ -70,4 +73,45 @@ TEST(BaseParameters, SeparateKnownZeroFromUnidentifiable) {
   // Table 2.5: link 1 keeps ZZ1 only (10 zeros with IA), links 2..7 drop XY, XZ, MX, IA.
   EXPECT_EQ(b.known_zero.size(), 10u + 6u * 4u);
   EXPECT_EQ(b.independent.size() + b.dropped.size() + b.unidentifiable.size() + b.known_zero.size(), 77u);
+}
+
+// Right angles rounded as published URDFs and DH tables write them (1.5708 for pi/2 tilts a
+// frame by 3.7e-6 rad) leave the base parameters as they are: the same count and the same
+// parameters kept and regrouped. The description is perturbed after loading, past the
+// import's snapping. With the machine-precision tolerance 1e-7 that the code had instead of
+// the description's resolution 1e-4, the PUMA 560 so perturbed had 41 base parameters
+// instead of 40, and the weak YZ1 stood for its link's strong columns.
+TEST(BaseParameters, RoundedRightAnglesDoNotChangeThem) {
+  const auto exact = test::shipped_robot("puma560");
+  auto rounded = exact;
+  const double rounding = 1.5708 - std::numbers::pi / 2;  // 3.67e-6 rad
+  int tilted = 0;
+  for (auto& j : rounded.joints) {
+    // The twist of a standard-DH link is the rotation about x in its post transform.
+    if (std::abs(j.post.R(2, 2)) < 1e-12) {
+      j.post.R = j.post.R * Eigen::AngleAxisd(rounding, Eigen::Vector3d::UnitX()).toRotationMatrix();
+      ++tilted;
+    }
+  }
+  ASSERT_EQ(tilted, 4);  // alpha = +-pi/2 on joints 1, 3, 4, 5
+  const auto a = dynamics::find_base_parameters(exact);
+  const auto b = dynamics::find_base_parameters(rounded);
+  EXPECT_EQ(a.independent.size(), 40u);
+  EXPECT_EQ(b.independent, a.independent);
+  EXPECT_EQ(b.dropped, a.dropped);
+  EXPECT_EQ(b.unidentifiable.size(), a.unidentifiable.size());
+  EXPECT_EQ(b.numeric_rank, a.numeric_rank);
+  // The rounding is there and below the tolerance, not at it: link 1's inertia entries that
+  // the exact twist leaves without effect have an effect of 7e-6 of YY1's, the dependent
+  // columns leave residuals of the same order; the weakest kept column is far above it.
+  EXPECT_EQ(a.largest_weak_ratio, 0.0);
+  EXPECT_GT(b.largest_weak_ratio, 1e-6);
+  EXPECT_LT(b.largest_weak_ratio, 1e-4 / 5);
+  EXPECT_LT(b.largest_dropped_residual, 1e-4 / 5);
+  EXPECT_GT(b.smallest_kept_residual, 0.1);
+  // The failure the tolerance removes: at 1e-7 the rounded robot has more base parameters
+  // than its exact geometry.
+  dynamics::BaseParameterOptions machine_precision;
+  machine_precision.tolerance = 1e-7;
+  EXPECT_GT(dynamics::find_base_parameters(rounded, machine_precision).independent.size(), a.independent.size());
 }
