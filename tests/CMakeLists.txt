@@ -2,9 +2,12 @@
 # Debian's Python (not a user's pyenv): the browser and structure checks use its packages.
 find_program(TAUGUARD_DEBIAN_PYTHON3 python3 PATHS /usr/bin NO_DEFAULT_PATH REQUIRED)
 add_library(tauguard_test_support STATIC
-  support/kdl_reference.cpp support/random_arm.cpp support/model_eval.cpp support/robots.cpp support/test_files.cpp)
+  support/kdl_reference.cpp support/kdl_urdf.cpp support/random_arm.cpp support/model_eval.cpp support/robots.cpp
+  support/test_files.cpp)
 target_include_directories(tauguard_test_support PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(tauguard_test_support PUBLIC tauguard_codegen PkgConfig::OROCOS_KDL GTest::gtest)
+# urdfdom for support/kdl_urdf.cpp, which reads a URDF into KDL without tauguard's importer.
+target_link_libraries(tauguard_test_support PUBLIC tauguard_codegen PkgConfig::OROCOS_KDL GTest::gtest
+                      PRIVATE PkgConfig::URDFDOM)
 target_compile_definitions(tauguard_test_support PUBLIC TAUGUARD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
                            TAUGUARD_TEST_OUTPUT_DIR="${CMAKE_BINARY_DIR}/test-output")
 

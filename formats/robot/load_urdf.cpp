@@ -1,4 +1,4 @@
-// URDF serial chains of revolute joints, read with urdfdom.
+// URDF serial chains of revolute joints (a chosen chain of a tree), read with urdfdom.
 #include <urdf_parser/urdf_parser.h>
 
 #include <cmath>
@@ -44,20 +44,62 @@ std::string identifier(const std::string& s) {
   return out;
 }
 
-void apply_overrides(RobotDescription& r, const std::string& path) {
-  YAML::Node root_node;
+const char* joint_type_name(int type) {
+  static const char* names[] = {"unknown", "revolute", "continuous", "prismatic", "floating", "planar", "fixed"};
+  return type >= 0 && type <= urdf::Joint::FIXED ? names[type] : "unknown";
+}
+
+bool is_moving(const urdf::Joint& j) { return j.type != urdf::Joint::FIXED; }
+
+// The overrides file, read before the chain is walked (it may choose the chain's ends) and
+// applied after (its joints are the chain's).
+struct Overrides {
+  std::string path;
+  YAML::Node root;
+};
+
+Overrides read_overrides(const std::string& path) {
+  Overrides o{path, {}};
+  if (path.empty()) return o;
   try {
-    root_node = YAML::LoadFile(path);
+    o.root = YAML::LoadFile(path);
   } catch (const YAML::BadFile&) {
     throw DescriptionError(path + ": cannot open the URDF overrides file");
   } catch (const YAML::Exception& e) {
     throw DescriptionError(path + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
   }
-  const Field root(root_node, "", &path, formats::raise_as<DescriptionError>);
-  root.only_keys({"format", "gravity", "joints"});
+  const Field root(o.root, "", &o.path, formats::raise_as<DescriptionError>);
+  root.only_keys({"format", "gravity", "base_link", "tip_link", "joints"});
   if (root["format"].text() != "tauguard-urdf-overrides-1") {
     root["format"].fail("unsupported format '" + root["format"].text() + "' (expected tauguard-urdf-overrides-1)");
   }
+  return o;
+}
+
+// One end of the chain as chosen: the link's name and where it was written, for messages
+// ("tip_link 'tool1' (from ur5e_urdf_overrides.yaml)").
+struct ChainEnd {
+  std::string name;
+  std::string what;  // "base_link 'x'" plus where it came from; empty for the default
+};
+
+ChainEnd chain_end(const char* key, const std::string& from_caller, const Overrides& o) {
+  std::string from_file;
+  if (!o.path.empty()) {
+    const Field root(o.root, "", &o.path, formats::raise_as<DescriptionError>);
+    if (root.has(key)) from_file = root[key].text();
+    if (!from_file.empty() && !from_caller.empty() && from_file != from_caller) {
+      root[key].fail("'" + from_file + "', but the caller chose '" + from_caller + "'");
+    }
+  }
+  if (!from_caller.empty()) return {from_caller, std::string(key) + " '" + from_caller + "'"};
+  if (!from_file.empty()) return {from_file, std::string(key) + " '" + from_file + "' (from " + o.path + ")"};
+  return {};
+}
+
+void apply_overrides(RobotDescription& r, const Overrides& o) {
+  if (o.path.empty()) return;
+  const Field root(o.root, "", &o.path, formats::raise_as<DescriptionError>);
   if (root.has("gravity")) {
     const auto g = root["gravity"].numbers(3);
     r.gravity = {g[0], g[1], g[2]};
@@ -81,9 +123,156 @@ void apply_overrides(RobotDescription& r, const std::string& path) {
   }
 }
 
+// The first moving joint in the subtree below `link` (depth first), or null.
+urdf::JointConstSharedPtr moving_joint_below(const urdf::Link& link) {
+  std::vector<const urdf::Link*> todo{&link};
+  while (!todo.empty()) {
+    const urdf::Link* l = todo.back();
+    todo.pop_back();
+    for (std::size_t c = 0; c < l->child_joints.size(); ++c) {
+      if (is_moving(*l->child_joints[c])) return l->child_joints[c];
+      todo.push_back(l->child_links[c].get());
+    }
+  }
+  return nullptr;
+}
+
+// The chain: its end links and the joints from the base link to the tip link, base first.
+struct ChainPath {
+  urdf::LinkConstSharedPtr base, tip;
+  std::vector<urdf::JointConstSharedPtr> joints;
+  std::string text() const { return "from '" + base->name + "' to '" + tip->name + "'"; }
+};
+
+ChainPath chain_path(const urdf::ModelInterface& model, const std::string& file, const ChainEnd& base_end,
+                     const ChainEnd& tip_end) {
+  auto find = [&](const ChainEnd& end) {
+    urdf::LinkConstSharedPtr l = model.getLink(end.name);
+    if (!l) throw DescriptionError(file + ": " + end.what + ": no link of that name in the URDF");
+    return l;
+  };
+  ChainPath c;
+  c.base = base_end.name.empty() ? model.getRoot() : find(base_end);
+  if (!tip_end.name.empty()) {
+    c.tip = find(tip_end);
+    // Up from the tip: in a tree the way to the base is unique, when the base is above it.
+    for (urdf::LinkConstSharedPtr l = c.tip; l != c.base; l = l->getParent()) {
+      if (!l->getParent()) {
+        throw DescriptionError(file + ": " + tip_end.what + ": not below the base link '" + c.base->name +
+                               "' (the chain runs from the base link down to the tip link)");
+      }
+      c.joints.insert(c.joints.begin(), l->parent_joint);
+    }
+    return c;
+  }
+  // Down from the base along the only branch with moving joints; what hangs off it through
+  // fixed joints alone is merged, or belongs to the base.
+  for (urdf::LinkConstSharedPtr l = c.base;;) {
+    std::vector<std::size_t> moving;
+    for (std::size_t k = 0; k < l->child_joints.size(); ++k) {
+      if (is_moving(*l->child_joints[k]) || moving_joint_below(*l->child_links[k])) moving.push_back(k);
+    }
+    if (moving.empty()) {
+      c.tip = l;
+      return c;
+    }
+    if (moving.size() > 1) {
+      std::string names;
+      for (std::size_t k : moving) names += (names.empty() ? "'" : ", '") + l->child_joints[k]->name + "'";
+      throw DescriptionError(file + ": link '" + l->name + "': not a serial chain: its child joints " + names +
+                             " each lead to moving joints; choose the chain's last link with tip_link (in the "
+                             "tauguard-urdf-overrides-1 file)");
+    }
+    c.joints.push_back(l->child_joints[moving.front()]);
+    l = l->child_links[moving.front()];
+  }
+}
+
+// Merges into `target` every body rigidly attached to `link` off the chain (its children
+// other than through `next`, the chain's next joint), `link_to_target` mapping link
+// coordinates to the target's frame. A moving joint there would move a body the serial
+// model cannot carry.
+void merge_attached(const urdf::ModelInterface& model, const std::string& file, const urdf::Link& link,
+                    const urdf::Joint* next, const Transform& link_to_target, Link& target, const std::string& chain) {
+  std::vector<std::pair<const urdf::Link*, Transform>> todo{{&link, link_to_target}};
+  while (!todo.empty()) {
+    const auto [l, to_target] = todo.back();
+    todo.pop_back();
+    for (const auto& j : l->child_joints) {
+      if (j.get() == next) continue;
+      if (is_moving(*j)) {
+        throw DescriptionError(file + ": joint '" + j->name + "' (" + joint_type_name(j->type) +
+                               "): moves a body off the chain " + chain + " (it hangs from link '" + l->name +
+                               "', which link '" + target.name +
+                               "' carries); tauguard models one serial chain and would leave that body out");
+      }
+      const Transform child_to_target = to_target * to_transform(j->parent_to_joint_origin_transform);
+      const urdf::LinkConstSharedPtr child = model.getLink(j->child_link_name);
+      attach(target, moved(body_of(*child), child_to_target));
+      todo.emplace_back(child.get(), child_to_target);
+    }
+  }
+}
+
+// Appends the moving joint `uj` (`pre`: its origin from the previous moving link's frame, or
+// the base's) and the link it moves, `child`; returns the link's index.
+int append_moving_joint(RobotDescription& r, const urdf::Joint& uj, const urdf::Link& child, const Transform& pre,
+                        const std::string& file) {
+  if (uj.type != urdf::Joint::REVOLUTE && uj.type != urdf::Joint::CONTINUOUS) {
+    throw DescriptionError(file + ": joint '" + uj.name + "': unsupported joint type '" + joint_type_name(uj.type) +
+                           "' (tauguard models revolute and continuous joints; fixed joints are merged)");
+  }
+  Joint j;
+  j.name = uj.name;
+  j.pre = pre;
+  j.axis = Eigen::Vector3d(uj.axis.x, uj.axis.y, uj.axis.z);
+  if (j.axis.norm() == 0) throw DescriptionError(file + ": joint '" + uj.name + "': axis is zero");
+  j.axis.normalize();
+  for (int c = 0; c < 3; ++c) {
+    for (double exact : {-1.0, 0.0, 1.0}) {
+      if (std::abs(j.axis(c) - exact) < 1e-12) j.axis(c) = exact;
+    }
+  }
+  if (!uj.limits) {
+    throw DescriptionError(file + ": joint '" + uj.name + "': <limit> missing (velocity and effort are required)");
+  }
+  if (uj.type == urdf::Joint::CONTINUOUS) {
+    j.limits.position_min = -std::numbers::pi;
+    j.limits.position_max = std::numbers::pi;
+  } else {
+    j.limits.position_min = uj.limits->lower;
+    j.limits.position_max = uj.limits->upper;
+  }
+  j.limits.velocity = uj.limits->velocity;
+  j.limits.torque = uj.limits->effort;
+  if (uj.dynamics) {
+    j.friction.viscous = uj.dynamics->damping;
+    j.friction.coulomb_pos = uj.dynamics->friction;
+    j.friction.coulomb_neg = -uj.dynamics->friction;
+  }
+  const int index = static_cast<int>(r.joints.size());
+  const char* axis_names[] = {"x", "y", "z"};
+  for (int c = 0; c < 3; ++c) {
+    if (j.pre.p(c) != 0) r.lengths.push_back({j.name + "." + axis_names[c], index, false, c});
+  }
+  r.joints.push_back(j);
+  const RigidBodyInertia b = body_of(child);
+  Link l;
+  l.name = child.name;
+  l.mass = b.mass;
+  l.com = b.com;
+  l.inertia_com = b.inertia_com;
+  r.links.push_back(l);
+  return index;
+}
+
 }  // namespace
 
-RobotDescription load_urdf_string(const std::string& xml, const std::string& file, const std::string& overrides) {
+RobotDescription load_urdf_string(const std::string& xml, const std::string& file, const std::string& overrides_path,
+                                  const UrdfChain& choice) {
+  const Overrides overrides = read_overrides(overrides_path);
+  const ChainEnd base_end = chain_end("base_link", choice.base_link, overrides);
+  const ChainEnd tip_end = chain_end("tip_link", choice.tip_link, overrides);
   urdf::ModelInterfaceSharedPtr model = urdf::parseURDF(xml);
   if (!model) throw DescriptionError(file + ": not a valid URDF document (urdfdom could not parse it)");
   RobotDescription r;
@@ -91,82 +280,30 @@ RobotDescription load_urdf_string(const std::string& xml, const std::string& fil
   r.name = identifier(model->getName());
   r.convention = "urdf";
 
-  Transform pending;  // fixed transforms since the last moving joint (or the root)
-  urdf::LinkConstSharedPtr link = model->getRoot();
-  int moving_link = -1;  // index of the link that the fixed children merge into
-  while (true) {
-    if (link->child_joints.size() > 1) {
-      std::string names;
-      for (const auto& j : link->child_joints) names += (names.empty() ? "" : ", ") + j->name;
-      throw DescriptionError(file + ": link '" + link->name + "': not a serial chain: it has " +
-                             std::to_string(link->child_joints.size()) + " child joints (" + names + ")");
-    }
-    if (link->child_joints.empty()) break;
-    const urdf::Joint& uj = *link->child_joints.front();
+  const ChainPath found = chain_path(*model, file, base_end, tip_end);
+  const auto& path = found.joints;
+  const std::string chain = found.text();
+  Transform pending;  // fixed transforms since the last moving joint (or the base)
+  int moving_link = -1;  // index of the link that rigidly attached bodies merge into
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    const urdf::Joint& uj = *path[k];
     const urdf::LinkConstSharedPtr child = model->getLink(uj.child_link_name);
     const Transform origin = to_transform(uj.parent_to_joint_origin_transform);
     if (uj.type == urdf::Joint::FIXED) {
-      pending = pending * origin;
-      if (moving_link >= 0) {
-        Link& l = r.links[static_cast<std::size_t>(moving_link)];
-        const Transform to_moving = pending;  // child frame -> moving link frame
-        attach(l, moved(body_of(*child), to_moving));
-      }
-      link = child;
-      continue;
-    }
-    if (uj.type != urdf::Joint::REVOLUTE && uj.type != urdf::Joint::CONTINUOUS) {
-      static const char* names[] = {"unknown", "revolute", "continuous", "prismatic", "floating", "planar", "fixed"};
-      throw DescriptionError(file + ": joint '" + uj.name + "': unknown joint type '" + names[uj.type] +
-                             "' (tauguard models revolute joints only)");
-    }
-    Joint j;
-    j.name = uj.name;
-    j.pre = pending * origin;
-    j.axis = Eigen::Vector3d(uj.axis.x, uj.axis.y, uj.axis.z);
-    if (j.axis.norm() == 0) throw DescriptionError(file + ": joint '" + uj.name + "': axis is zero");
-    j.axis.normalize();
-    for (int c = 0; c < 3; ++c) {
-      for (double exact : {-1.0, 0.0, 1.0}) {
-        if (std::abs(j.axis(c) - exact) < 1e-12) j.axis(c) = exact;
-      }
-    }
-    if (!uj.limits) {
-      throw DescriptionError(file + ": joint '" + uj.name + "': <limit> missing (velocity and effort are required)");
-    }
-    if (uj.type == urdf::Joint::CONTINUOUS) {
-      j.limits.position_min = -std::numbers::pi;
-      j.limits.position_max = std::numbers::pi;
+      pending = pending * origin;  // child frame -> moving link frame (or base frame)
+      if (moving_link >= 0) attach(r.links[static_cast<std::size_t>(moving_link)], moved(body_of(*child), pending));
     } else {
-      j.limits.position_min = uj.limits->lower;
-      j.limits.position_max = uj.limits->upper;
+      moving_link = append_moving_joint(r, uj, *child, pending * origin, file);
+      pending = Transform{};
     }
-    j.limits.velocity = uj.limits->velocity;
-    j.limits.torque = uj.limits->effort;
-    if (uj.dynamics) {
-      j.friction.viscous = uj.dynamics->damping;
-      j.friction.coulomb_pos = uj.dynamics->friction;
-      j.friction.coulomb_neg = -uj.dynamics->friction;
+    // Before the first moving joint everything hangs from the fixed base and does not matter.
+    if (moving_link >= 0) {
+      const urdf::Joint* next = k + 1 < path.size() ? path[k + 1].get() : nullptr;
+      merge_attached(*model, file, *child, next, pending, r.links[static_cast<std::size_t>(moving_link)], chain);
     }
-    const int index = static_cast<int>(r.joints.size());
-    const char* axis_names[] = {"x", "y", "z"};
-    for (int c = 0; c < 3; ++c) {
-      if (j.pre.p(c) != 0) r.lengths.push_back({j.name + "." + axis_names[c], index, false, c});
-    }
-    r.joints.push_back(j);
-    const RigidBodyInertia b = body_of(*child);
-    Link l;
-    l.name = child->name;
-    l.mass = b.mass;
-    l.com = b.com;
-    l.inertia_com = b.inertia_com;
-    r.links.push_back(l);
-    moving_link = index;
-    pending = Transform{};
-    link = child;
   }
-  if (r.joints.empty()) throw DescriptionError(file + ": the URDF chain has no revolute joint");
-  if (!overrides.empty()) apply_overrides(r, overrides);
+  if (r.joints.empty()) throw DescriptionError(file + ": the URDF chain " + chain + " has no revolute joint");
+  apply_overrides(r, overrides);
   for (const Joint& j : r.joints) {
     if (!(j.limits.acceleration > 0)) {
       throw DescriptionError(file + ": joint '" + j.name +
@@ -178,12 +315,12 @@ RobotDescription load_urdf_string(const std::string& xml, const std::string& fil
   return r;
 }
 
-RobotDescription load_urdf(const std::string& path, const std::string& overrides) {
+RobotDescription load_urdf(const std::string& path, const std::string& overrides, const UrdfChain& chain) {
   std::ifstream in(path);
   if (!in) throw DescriptionError(path + ": cannot open the URDF file");
   std::stringstream ss;
   ss << in.rdbuf();
-  return load_urdf_string(ss.str(), path, overrides);
+  return load_urdf_string(ss.str(), path, overrides, chain);
 }
 
 }  // namespace tauguard::robot

@@ -1,22 +1,28 @@
-// URDF input: the LWR as URDF gives the same dynamics as its modified-DH description;
-// fixed joints merge inertia; non-serial chains and non-revolute joints are rejected.
+// URDF input: the LWR as URDF gives the same dynamics as its modified-DH description; the
+// chain is chosen in a tree (base_link, tip_link); fixed joints merge inertia as KDL sees the
+// same bodies; branched trees without a tip, bad chain ends, moving joints off the chain and
+// non-revolute joints are rejected naming the file, joint and value.
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <iostream>
+#include <numbers>
 #include <random>
 
 #include "tauguard/codegen/dynamics/derived_model.hpp"
 #include "tauguard/formats/robot/load.hpp"
+#include "support/kdl_urdf.hpp"
 #include "support/model_eval.hpp"
 #include "support/robots.hpp"
+#include "support/test_files.hpp"
 
 using namespace tauguard;
 
 namespace {
 
-std::string error_of(const std::string& xml, const std::string& overrides = "") {
+std::string error_of(const std::string& xml, const std::string& overrides = "", const robot::UrdfChain& chain = {}) {
   try {
-    robot::load_urdf_string(xml, "arm.urdf", overrides);
+    robot::load_urdf_string(xml, "arm.urdf", overrides, chain);
   } catch (const robot::DescriptionError& e) {
     return e.what();
   }
@@ -34,20 +40,84 @@ std::string link(const std::string& name, double mass, const std::string& com, c
 }
 
 std::string joint(const std::string& name, const std::string& type, const std::string& parent,
-                  const std::string& child, const std::string& xyz = "0 0 0", const std::string& rpy = "0 0 0") {
+                  const std::string& child, const std::string& xyz = "0 0 0", const std::string& rpy = "0 0 0",
+                  const std::string& axis = "0 0 1") {
   return "<joint name=\"" + name + "\" type=\"" + type + "\"><parent link=\"" + parent + "\"/><child link=\"" + child +
-         "\"/><origin xyz=\"" + xyz + "\" rpy=\"" + rpy +
-         "\"/><axis xyz=\"0 0 1\"/><limit lower=\"-1\" upper=\"1\" velocity=\"1\" effort=\"10\"/></joint>\n";
+         "\"/><origin xyz=\"" + xyz + "\" rpy=\"" + rpy + "\"/><axis xyz=\"" + axis +
+         "\"/><limit lower=\"-1\" upper=\"1\" velocity=\"1\" effort=\"10\"/></joint>\n";
+}
+
+// A link whose inertia tensor is given in axes turned by `rpy` (as URDF allows).
+std::string link_rpy(const std::string& name, double mass, const std::string& com, const std::string& rpy,
+                     const std::string& inertia) {
+  return "<link name=\"" + name + "\"><inertial><origin xyz=\"" + com + "\" rpy=\"" + rpy + "\"/><mass value=\"" +
+         std::to_string(mass) + "\"/><inertia " + inertia + "/></inertial></link>\n";
 }
 
 const std::string kDiag = "ixx=\"0.01\" iyy=\"0.01\" ixz=\"0\" ixy=\"0\" iyz=\"0\" izz=\"0.01\"";
 
-std::string write_overrides(const std::vector<std::string>& joints) {
-  const std::string path = ::testing::TempDir() + "/tauguard_urdf_overrides.yaml";
+// An overrides file with an acceleration limit for each joint and `head` (chain fields) on top.
+std::string write_overrides(const std::vector<std::string>& joints, const std::string& head = "",
+                            const std::string& file = "overrides.yaml") {
+  const std::string path = test::output_path("test_urdf", file);
   std::ofstream out(path);
-  out << "format: tauguard-urdf-overrides-1\njoints:\n";
+  out << "format: tauguard-urdf-overrides-1\n" << head << "joints:\n";
   for (const auto& j : joints) out << "  - {name: " << j << ", acceleration_rad_s2: 5}\n";
   return path;
+}
+
+// Full tensors that are physically consistent (positive-definite, triangle inequality).
+const std::string kFull = "ixx=\"0.02\" iyy=\"0.025\" izz=\"0.03\" ixy=\"0.001\" ixz=\"-0.002\" iyz=\"0.0015\"";
+const std::string kSmall = "ixx=\"0.004\" iyy=\"0.003\" izz=\"0.005\" ixy=\"-0.0002\" ixz=\"0.0001\" iyz=\"0.0003\"";
+
+// Three revolute joints (one on a slanted axis) with bodies rigidly attached every way URDF
+// allows: a bracket between two moving joints, a sensor hanging off a moving link on a side
+// branch, a tool and a massless tool frame beyond the last joint, all with turned inertia
+// axes and turned joint origins; and bodies on the fixed base (a mounted base link, a
+// camera on it) that must not count.
+std::string merge_arm(bool with_sensor = true) {
+  return "<robot name=\"merge_arm\">" + std::string("<link name=\"world\"/>") +
+         joint("mount", "fixed", "world", "base", "0.1 0 0.3", "0.3 -0.2 0.5") + link("base", 5, "0 0 0.1", kFull) +
+         joint("camera_mount", "fixed", "base", "camera", "0.2 0.1 0.4", "0 0.3 0") +
+         link("camera", 0.7, "0 0 0", kSmall) +
+         joint("j1", "revolute", "base", "l1", "0 0 0.2") +
+         link_rpy("l1", 2, "0.05 0.01 0.1", "0.4 0.1 -0.3", kFull) +
+         joint("bracket", "fixed", "l1", "b1", "0.1 0.02 0.15", "1.2 0 0.7") +
+         link_rpy("b1", 1.5, "0.02 -0.01 0.03", "-0.5 0.2 0.1", kSmall) +
+         (with_sensor ? joint("sensor_mount", "fixed", "l1", "sensor", "-0.05 0.03 0.05", "0 0.9 0") +
+                            link_rpy("sensor", 0.4, "0.01 0 0.02", "0.2 0 0", kSmall)
+                      : std::string()) +
+         joint("j2", "revolute", "b1", "l2", "0 0.05 0.1", "-1.5707963267948966 0 0", "0.6 0 0.8") +
+         link_rpy("l2", 1.2, "0.15 0 0.01", "0 0 0.25", kFull) +
+         joint("j3", "revolute", "l2", "l3", "0.3 0 0", "0 0.2 0", "1 0 0") + link("l3", 0.8, "0.05 0.01 0", kSmall) +
+         joint("flange", "fixed", "l3", "tool", "0.1 0 0", "0 1.5707963267948966 0") +
+         link_rpy("tool", 0.5, "0 0 0.05", "0.1 0.2 0.3", kSmall) +
+         joint("tcp_frame", "fixed", "tool", "tcp", "0 0 0.1") +
+         "<link name=\"tcp\"/></robot>";
+}
+
+const std::vector<std::string> kMergeJoints = {"j1", "j2", "j3"};
+
+// tau, M and g of a derived model against KDL's tree of the same URDF text.
+double worst_against_kdl(const dynamics::DerivedModel& model, const test::UrdfKdlTree& kdl, unsigned seed) {
+  test::ModelEval e(model);
+  const int n = model.robot.dof();
+  std::mt19937_64 rng(seed);
+  auto u = [&rng](double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng); };
+  double worst = 0;
+  for (int s = 0; s < 30; ++s) {
+    Eigen::VectorXd q(n), qd(n), qdd(n);
+    for (int i = 0; i < n; ++i) {
+      q(i) = u(-3, 3);
+      qd(i) = u(-2, 2);
+      qdd(i) = u(-5, 5);
+    }
+    worst = std::max(worst,
+                     test::relative_error(e("inverse_dynamics", q, qd, qdd), kdl.inverse_dynamics(q, qd, qdd), 1e-12));
+    worst = std::max(worst, test::relative_error(e.matrix("mass_matrix", n, q), kdl.mass_matrix(q), 1e-12));
+    worst = std::max(worst, test::relative_error(e("gravity", q), kdl.gravity(q), 1e-12));
+  }
+  return worst;
 }
 
 }  // namespace
@@ -113,13 +183,13 @@ TEST(Urdf, BranchingChainIsRejected) {
   const std::string xml = "<robot name=\"tree\">" + link("base", 1, "0 0 0", kDiag) +
                           joint("left", "revolute", "base", "l") + link("l", 1, "0 0 0", kDiag) +
                           joint("right", "revolute", "base", "r") + link("r", 1, "0 0 0", kDiag) + "</robot>";
-  expect_all(error_of(xml), {"arm.urdf", "link 'base'", "not a serial chain", "left", "right"});
+  expect_all(error_of(xml), {"arm.urdf", "link 'base'", "not a serial chain", "'left'", "'right'", "tip_link"});
 }
 
 TEST(Urdf, PrismaticJointIsRejected) {
   const std::string xml = "<robot name=\"slide\">" + link("base", 1, "0 0 0", kDiag) +
                           joint("slider", "prismatic", "base", "a") + link("a", 1, "0 0 0", kDiag) + "</robot>";
-  expect_all(error_of(xml), {"arm.urdf", "joint 'slider'", "unknown joint type 'prismatic'"});
+  expect_all(error_of(xml), {"arm.urdf", "joint 'slider'", "unsupported joint type 'prismatic'"});
 }
 
 TEST(Urdf, MissingAccelerationLimitNamesTheJointAndTheRemedy) {
@@ -129,3 +199,128 @@ TEST(Urdf, MissingAccelerationLimitNamesTheJointAndTheRemedy) {
 }
 
 TEST(Urdf, NotUrdfIsReported) { expect_all(error_of("<robot"), {"arm.urdf", "not a valid URDF"}); }
+
+TEST(Urdf, FixedJointsMergeAsKdlSeesTheSameBodies) {
+  // KDL keeps every URDF link a body of its own (fixed joints as fixed segments, the sensor
+  // as a branch of its tree); tauguard merges them into three links. Same dynamics.
+  const std::string xml = merge_arm();
+  const auto model = dynamics::derive(robot::load_urdf_string(xml, "merge_arm.urdf", write_overrides(kMergeJoints)));
+  ASSERT_EQ(model.robot.dof(), 3);
+  // 2 + 1.5 + 0.4 kg on the first link, the tool's 0.5 kg on the last: nothing of the base.
+  EXPECT_DOUBLE_EQ(model.robot.links[0].mass, 3.9);
+  EXPECT_DOUBLE_EQ(model.robot.links[2].mass, 1.3);
+  const test::UrdfKdlTree kdl(xml, "world", kMergeJoints, model.robot.gravity);
+  EXPECT_EQ(kdl.segments(), 9);
+  const double worst = worst_against_kdl(model, kdl, 3);
+  EXPECT_LT(worst, 1e-9);
+  std::cout << "fixed-joint merge against KDL's tree: largest relative error " << worst << "\n";
+}
+
+TEST(Urdf, KdlComparisonSeesABodyLeftOut) {
+  // The check above can fail: KDL without the sensor on its side branch disagrees.
+  const auto model =
+      dynamics::derive(robot::load_urdf_string(merge_arm(), "merge_arm.urdf", write_overrides(kMergeJoints)));
+  const test::UrdfKdlTree without_sensor(merge_arm(false), "world", kMergeJoints, model.robot.gravity);
+  EXPECT_GT(worst_against_kdl(model, without_sensor, 3), 1e-3);
+}
+
+TEST(Urdf, TheTipCanBeTheLastLinkOrAFrameBeyondIt) {
+  // Default tip: the end of the branch with moving joints (l3); tool and tcp merge into it.
+  // Naming l3, tool or tcp as the tip (by the caller or in the overrides file) is the same robot.
+  const auto by_default = robot::load_urdf_string(merge_arm(), "merge_arm.urdf", write_overrides(kMergeJoints));
+  for (const std::string tip : {"l3", "tool", "tcp"}) {
+    const auto chosen =
+        robot::load_urdf_string(merge_arm(), "merge_arm.urdf", write_overrides(kMergeJoints), {"world", tip});
+    EXPECT_EQ(chosen.classical_parameters(), by_default.classical_parameters()) << tip;
+    const auto from_file = robot::load_urdf_string(
+        merge_arm(), "merge_arm.urdf", write_overrides(kMergeJoints, "base_link: world\ntip_link: " + tip + "\n"));
+    EXPECT_EQ(from_file.classical_parameters(), by_default.classical_parameters()) << tip;
+  }
+  // Starting at 'base' instead of 'world' moves nothing but the mount's transform into j1.
+  const auto from_base =
+      robot::load_urdf_string(merge_arm(), "merge_arm.urdf", write_overrides(kMergeJoints), {"base", ""});
+  EXPECT_EQ(from_base.classical_parameters(), by_default.classical_parameters());
+  EXPECT_EQ(from_base.joints[0].pre.p, Eigen::Vector3d(0, 0, 0.2));
+  EXPECT_NE(by_default.joints[0].pre.p, Eigen::Vector3d(0, 0, 0.2));
+}
+
+namespace {
+
+// base carries two arms: left (one joint) and right (two joints, to r2, with a tool on r2).
+std::string two_arms() {
+  return "<robot name=\"two_arms\">" + link("base", 1, "0 0 0", kDiag) + joint("left", "revolute", "base", "l") +
+         link("l", 1, "0 0 0.1", kDiag) + joint("right", "revolute", "base", "r", "0 0.5 0") +
+         link("r", 2, "0 0 0.1", kDiag) + joint("right2", "revolute", "r", "r2", "0 0 0.3", "1.5707963267948966 0 0") +
+         link("r2", 3, "0.1 0 0", kDiag) + joint("r_tool", "fixed", "r2", "r_tool_link", "0.2 0 0") +
+         link("r_tool_link", 0.5, "0 0 0", kDiag) + "</robot>";
+}
+
+}  // namespace
+
+TEST(Urdf, TipLinkChoosesOneBranchOfATree) {
+  const auto r = robot::load_urdf_string(two_arms(), "two_arms.urdf", write_overrides({"right", "right2"}),
+                                         {"", "r_tool_link"});
+  ASSERT_EQ(r.dof(), 2);
+  EXPECT_EQ(r.joints[0].name, "right");
+  EXPECT_EQ(r.joints[1].name, "right2");
+  // The left arm hangs from the fixed base: nothing of it is in the right arm's links.
+  EXPECT_DOUBLE_EQ(r.links[0].mass, 2.0);
+  EXPECT_DOUBLE_EQ(r.links[1].mass, 3.5);
+  EXPECT_EQ(r.joints[0].pre.p, Eigen::Vector3d(0, 0.5, 0));
+  // The other arm, and a chain that starts part-way up the right one.
+  const auto left = robot::load_urdf_string(two_arms(), "two_arms.urdf", write_overrides({"left"}), {"", "l"});
+  ASSERT_EQ(left.dof(), 1);
+  EXPECT_EQ(left.joints[0].name, "left");
+  const auto upper = robot::load_urdf_string(two_arms(), "two_arms.urdf", write_overrides({"right2"}), {"r", "r2"});
+  ASSERT_EQ(upper.dof(), 1);
+  EXPECT_EQ(upper.joints[0].name, "right2");
+  EXPECT_DOUBLE_EQ(upper.links[0].mass, 3.5);
+}
+
+TEST(Urdf, BranchedTreeWithoutATipNamesTheBranchesAndTheRemedy) {
+  expect_all(error_of(two_arms()), {"arm.urdf", "link 'base'", "not a serial chain", "'left'", "'right'",
+                                    "tip_link", "tauguard-urdf-overrides-1"});
+}
+
+TEST(Urdf, TipOrBaseThatIsNoLinkIsNamed) {
+  expect_all(error_of(two_arms(), "", {"", "r_tol_link"}),
+             {"arm.urdf", "tip_link 'r_tol_link'", "no link of that name"});
+  expect_all(error_of(two_arms(), "", {"bse", "r2"}), {"arm.urdf", "base_link 'bse'", "no link of that name"});
+  // Written in the overrides file, the message says where.
+  const std::string file = write_overrides({"right"}, "tip_link: hand\n", "bad_tip.yaml");
+  expect_all(error_of(two_arms(), file), {"arm.urdf", "tip_link 'hand'", "bad_tip.yaml", "no link of that name"});
+}
+
+TEST(Urdf, TipNotBelowTheBaseIsRejected) {
+  expect_all(error_of(two_arms(), "", {"r", "l"}),
+             {"arm.urdf", "tip_link 'l'", "not below the base link 'r'"});
+  expect_all(error_of(two_arms(), "", {"r2", "r2"}), {"arm.urdf", "from 'r2' to 'r2'", "no revolute joint"});
+}
+
+TEST(Urdf, TipGivenTwiceMustAgree) {
+  const std::string file = write_overrides({"right", "right2"}, "tip_link: r2\n", "tip_r2.yaml");
+  expect_all(error_of(two_arms(), file, {"", "l"}), {"tip_r2.yaml", "tip_link", "'r2'", "'l'"});
+  // Agreeing is fine.
+  EXPECT_EQ(robot::load_urdf_string(two_arms(), "two_arms.urdf", file, {"", "r2"}).dof(), 2);
+}
+
+TEST(Urdf, MovingJointOffTheChosenChainIsRejected) {
+  // Choosing r as the tip would leave right2 (and r2's 3.5 kg) out of a model whose link r
+  // carries them: refused, naming the joint, its type and where it hangs.
+  expect_all(error_of(two_arms(), "", {"", "r"}),
+             {"arm.urdf", "joint 'right2' (revolute)", "off the chain from 'base' to 'r'", "link 'r'"});
+  // A prismatic joint on a side branch of a moving link: the same, with its type.
+  const std::string xml = "<robot name=\"gripper\">" + link("base", 1, "0 0 0", kDiag) +
+                          joint("j1", "revolute", "base", "a") + link("a", 1, "0 0 0.1", kDiag) +
+                          joint("finger", "prismatic", "a", "f") + link("f", 0.1, "0 0 0", kDiag) +
+                          joint("flange", "fixed", "a", "tool0") + "<link name=\"tool0\"/></robot>";
+  expect_all(error_of(xml, "", {"", "tool0"}), {"arm.urdf", "joint 'finger' (prismatic)", "off the chain"});
+}
+
+TEST(Urdf, ContinuousJointGetsOneTurnOfRange) {
+  const std::string xml = "<robot name=\"spin\">" + link("base", 1, "0 0 0", kDiag) +
+                          joint("spin", "continuous", "base", "a") + link("a", 1, "0 0 0", kDiag) + "</robot>";
+  const auto r = robot::load_urdf_string(xml, "spin.urdf", write_overrides({"spin"}));
+  EXPECT_EQ(r.joints[0].limits.position_min, -std::numbers::pi);
+  EXPECT_EQ(r.joints[0].limits.position_max, std::numbers::pi);
+}
