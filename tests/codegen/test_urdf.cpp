@@ -1,7 +1,7 @@
 // URDF input: the LWR as URDF gives the same dynamics as its modified-DH description; the
 // chain is chosen in a tree (base_link, tip_link); fixed joints merge inertia as KDL sees the
 // same bodies; branched trees without a tip, bad chain ends, moving joints off the chain and
-// non-revolute joints are rejected naming the file, joint and value.
+// non-revolute joints are rejected naming the file, joint and value; the UR5e as published.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -323,4 +323,118 @@ TEST(Urdf, ContinuousJointGetsOneTurnOfRange) {
   const auto r = robot::load_urdf_string(xml, "spin.urdf", write_overrides({"spin"}));
   EXPECT_EQ(r.joints[0].limits.position_min, -std::numbers::pi);
   EXPECT_EQ(r.joints[0].limits.position_max, std::numbers::pi);
+}
+
+namespace {
+
+std::string ur5e_text() { return test::read_file(test::source_path("robots/ur5e.urdf")); }
+std::string ur5e_overrides() { return test::source_path("robots/ur5e_urdf_overrides.yaml"); }
+const std::vector<std::string> kUr5eJoints = {"shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint",
+                                              "wrist_1_joint",      "wrist_2_joint",       "wrist_3_joint"};
+
+// Every right angle of the UR5e's joint origins and inertial frames written as 1.5708 (as a
+// hand-written URDF or DH table would), instead of the published 1.570796327,
+// 1.570796326589793 and 1.570796326794897.
+std::string ur5e_rounded() {
+  std::string xml = ur5e_text();
+  int replaced = 0;
+  for (const std::string published : {"1.570796327 ", "1.570796326589793 ", "1.570796326794897 "}) {
+    for (const std::string sign : {"", "-"}) {
+      const std::string attribute = "rpy=\"" + sign + published;
+      for (auto at = xml.find(attribute); at != std::string::npos; at = xml.find(attribute, at)) {
+        xml.replace(at, attribute.size(), "rpy=\"" + sign + "1.5708 ");
+        ++replaced;
+      }
+    }
+  }
+  // The upper arm's, wrist 2's and wrist 3's joint origins; the shoulder's, wrist 1's and
+  // wrist 2's inertial frames.
+  EXPECT_EQ(replaced, 6);
+  return xml;
+}
+
+}  // namespace
+
+TEST(UrdfUr5e, LoadsAsPublished) {
+  const auto r = robot::load_urdf(test::source_path("robots/ur5e.urdf"), ur5e_overrides());
+  ASSERT_EQ(r.dof(), 6);
+  double mass = 0;
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_EQ(r.joints[static_cast<std::size_t>(i)].name, kUr5eJoints[static_cast<std::size_t>(i)]);
+    mass += r.links[static_cast<std::size_t>(i)].mass;
+  }
+  // physical_parameters.yaml: 3.761 + 8.058 + 2.846 + 1.37 + 1.3 + 0.365 kg; the base's 4 kg
+  // sits on the fixed base, the frames beyond wrist_3_link are massless.
+  EXPECT_NEAR(mass, 17.7, 1e-12);
+  EXPECT_EQ(r.links[5].name, "wrist_3_link");
+  // The shoulder's tensor is published in axes rolled by pi/2: in the link's axes its yy and
+  // zz swap and yz changes sign.
+  const Eigen::Matrix3d& I = r.links[0].inertia_com;
+  EXPECT_NEAR(I(1, 1), 0.00657286, 1e-15);
+  EXPECT_NEAR(I(2, 2), 0.00648091, 1e-15);
+  EXPECT_NEAR(I(1, 2), -0.00049994, 1e-15);
+  EXPECT_EQ(r.links[1].com, Eigen::Vector3d(-0.2125, 0.0, 0.11336));
+  EXPECT_EQ(r.joints[2].pre.p, Eigen::Vector3d(-0.425, 0, 0));
+  EXPECT_EQ(r.joints[4].pre.p.z(), -2.044881182297852e-11);  // as published, not rounded away
+}
+
+TEST(UrdfUr5e, DefaultChainIsTheOneTheOverridesFileNames) {
+  // Without base_link/tip_link: the root 'world' and the end of the moving branch
+  // (wrist_3_link, with flange, tool0 and ft_frame merged). The file's base_link..tool0 is
+  // the same robot.
+  const auto chosen = robot::load_urdf(test::source_path("robots/ur5e.urdf"), ur5e_overrides());
+  const auto by_default =
+      robot::load_urdf_string(ur5e_text(), "ur5e.urdf", write_overrides(kUr5eJoints, "", "ur5e_no_chain.yaml"));
+  EXPECT_EQ(by_default.classical_parameters(), chosen.classical_parameters());
+  for (int i = 0; i < 6; ++i) {
+    EXPECT_EQ(by_default.joints[static_cast<std::size_t>(i)].pre.R, chosen.joints[static_cast<std::size_t>(i)].pre.R);
+    EXPECT_EQ(by_default.joints[static_cast<std::size_t>(i)].pre.p, chosen.joints[static_cast<std::size_t>(i)].pre.p);
+  }
+}
+
+TEST(UrdfUr5e, DerivedModelAgreesWithKdlFromTheUrdf) {
+  const auto model = dynamics::derive(robot::load_urdf(test::source_path("robots/ur5e.urdf"), ur5e_overrides()));
+  const test::UrdfKdlTree kdl(ur5e_text(), "base_link", kUr5eJoints, model.robot.gravity);
+  EXPECT_LT(worst_against_kdl(model, kdl, 4), 1e-9);
+}
+
+TEST(UrdfUr5e, RightAnglesWrittenAs1_5708KeepTheBaseParameters) {
+  // pi/2 written 1.5708 tilts three joint frames by 3.7e-6 rad. The base parameters are
+  // those of the published geometry: same count, same parameters kept and regrouped.
+  const std::string overrides = ur5e_overrides();
+  const auto published = dynamics::find_base_parameters(robot::load_urdf_string(ur5e_text(), "ur5e.urdf", overrides));
+  const auto rounded_robot = robot::load_urdf_string(ur5e_rounded(), "ur5e_rounded.urdf", overrides);
+  const auto rounded = dynamics::find_base_parameters(rounded_robot);
+  EXPECT_EQ(published.independent.size(), 40u);
+  EXPECT_EQ(rounded.independent, published.independent);
+  EXPECT_EQ(rounded.dropped, published.dropped);
+  EXPECT_EQ(rounded.numeric_rank, published.numeric_rank);
+  // The rounding really is there (a dependent column leaves more than the old 1e-7) and
+  // well below the tolerance; the weakest kept column is far above it.
+  EXPECT_GT(rounded.largest_dropped_residual, 1e-6);
+  EXPECT_LT(rounded.largest_dropped_residual, 1e-4 / 5);
+  EXPECT_GT(rounded.smallest_kept_residual, 0.1);
+  // The failure the tolerance removes: at the machine-precision 1e-7 it had, the rounded
+  // description has a base parameter more than the published one (41).
+  dynamics::BaseParameterOptions machine_precision;
+  machine_precision.tolerance = 1e-7;
+  EXPECT_GT(dynamics::find_base_parameters(rounded_robot, machine_precision).independent.size(),
+            published.independent.size());
+  // What the regrouping costs on the rounded robot: Y_b theta_b against its own tau.
+  const auto model = dynamics::derive(rounded_robot);
+  test::ModelEval e(model);
+  std::mt19937_64 rng(5);
+  double worst = 0;
+  for (int s = 0; s < 20; ++s) {
+    Eigen::VectorXd q(6), qd(6), qdd(6);
+    for (int i = 0; i < 6; ++i) {
+      q(i) = std::uniform_real_distribution<double>(-3, 3)(rng);
+      qd(i) = std::uniform_real_distribution<double>(-3, 3)(rng);
+      qdd(i) = std::uniform_real_distribution<double>(-3, 3)(rng);
+    }
+    const Eigen::MatrixXd Y = e.matrix("base_regressor", 6, q, qd, qdd);
+    worst = std::max(worst, test::relative_error(Y * model.base.values, e("inverse_dynamics", q, qd, qdd), 1e-12));
+  }
+  std::cout << "UR5e with 1.5708: Y_b theta_b against tau, largest relative difference " << worst << "\n";
+  EXPECT_LT(worst, 1e-4);
 }
