@@ -95,40 +95,11 @@ if(TARGET tauguard_models_double)
   add_test(NAME generator_help_describes_model_band COMMAND $<TARGET_FILE:tauguard-gen> --help)
   set_tests_properties(generator_help_describes_model_band PROPERTIES PASS_REGULAR_EXPRESSION "--model-band FILE")
 
-  # A published URDF as a user brings it (robots/ur5e.urdf, Universal Robots' UR5e), through
-  # tauguard-gen into the build tree: the UR5e is no shipped robot, so its model is neither
-  # checked in nor in the detector's registry; the test compiles it and checks it against KDL.
-  set(ur5e_gen_dir ${CMAKE_CURRENT_BINARY_DIR}/generated_urdf)
-  set(ur5e_outputs)
-  foreach(suffix model.hpp model.cpp model_fx.hpp model_fx.cpp model_fx_aux.cpp model_fx_bounds.hpp
-                 model_fx_report.json)
-    list(APPEND ur5e_outputs ${ur5e_gen_dir}/ur5e/ur5e_${suffix})
-  endforeach()
-  add_custom_command(OUTPUT ${ur5e_outputs}
-    COMMAND $<TARGET_FILE:tauguard-gen> --quiet --robot robots/ur5e.urdf
-            --urdf-overrides robots/ur5e_urdf_overrides.yaml --out ${ur5e_gen_dir} --source-root .
-    DEPENDS tauguard-gen ${PROJECT_SOURCE_DIR}/robots/ur5e.urdf ${PROJECT_SOURCE_DIR}/robots/ur5e_urdf_overrides.yaml
-    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
-    COMMENT "tauguard-gen on robots/ur5e.urdf (into the build tree, for test_generated_urdf)"
-    VERBATIM)
-  add_library(tauguard_test_ur5e_model STATIC ${ur5e_gen_dir}/ur5e/ur5e_model.cpp)
-  target_include_directories(tauguard_test_ur5e_model PUBLIC ${ur5e_gen_dir})
-  # The integer-only twin as the firmware builds it (-O2, no floating point on x86-64).
-  add_library(tauguard_test_ur5e_model_fx STATIC ${ur5e_gen_dir}/ur5e/ur5e_model_fx.cpp
-              ${ur5e_gen_dir}/ur5e/ur5e_model_fx_aux.cpp)
-  target_include_directories(tauguard_test_ur5e_model_fx PUBLIC ${ur5e_gen_dir})
-  target_link_libraries(tauguard_test_ur5e_model_fx PUBLIC tauguard_fixed)
-  target_compile_options(tauguard_test_ur5e_model_fx PRIVATE -O2)
-  if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
-    target_compile_options(tauguard_test_ur5e_model_fx PRIVATE -mgeneral-regs-only)
-  endif()
-  if(TAUGUARD_SANITIZE)
-    # As for the shipped models (firmware/CMakeLists.txt): straight-line code, minutes to instrument.
-    target_compile_options(tauguard_test_ur5e_model PRIVATE -fno-sanitize=all)
-    target_compile_options(tauguard_test_ur5e_model_fx PRIVATE -fno-sanitize=all)
-  endif()
+  # A published URDF as a user brings it (robots/ur5e.urdf, Universal Robots' UR5e): a
+  # shipped robot (robots/ur5e_detector.yaml), so the build generates it like the others;
+  # the test compiles its model and checks it against KDL.
   tauguard_test(test_generated_urdf codegen/test_generated_urdf.cpp)
-  target_link_libraries(test_generated_urdf PRIVATE tauguard_test_ur5e_model tauguard_test_ur5e_model_fx)
+  target_link_libraries(test_generated_urdf PRIVATE tauguard_models_double tauguard_models_fixed)
 
   add_executable(bench_model benchmarks/bench_model.cpp)
   target_link_libraries(bench_model PRIVATE tauguard_test_support tauguard_models_double tauguard_models_fixed

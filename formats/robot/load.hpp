@@ -33,7 +33,11 @@ RobotDescription load_urdf(const std::string& path, const std::string& overrides
 RobotDescription load_urdf_string(const std::string& xml, const std::string& name_for_errors,
                                   const std::string& overrides_yaml_path = "", const UrdfChain& chain = {});
 
-// By file extension: .urdf -> load_urdf, otherwise load_yaml. load_urdf and load are in the
+// "<dir>/<name>_urdf_overrides.yaml" for "<dir>/<name>.urdf", "" for another file.
+std::string default_urdf_overrides_path(const std::string& urdf_path);
+
+// By file extension: .urdf -> load_urdf (with the overrides file beside it, when there is
+// one: default_urdf_overrides_path), otherwise load_yaml. load_urdf and load are in the
 // tauguard_robot_urdf library (urdfdom), load_yaml in tauguard_robot.
 RobotDescription load(const std::string& path);
 

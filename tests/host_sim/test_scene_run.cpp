@@ -193,8 +193,21 @@ TEST(SceneRun, ShaftSceneRunsTheModelThatHoldsTheShaft) {
 // A scene picks its detector by the robot's name from the build's registry (tauguard_robots.hpp); a robot
 // with a description but no detector model is refused with the list that is built.
 TEST(SceneRun, RobotWithoutADetectorIsRefusedNamingTheBuiltOnes) {
-  // The shipped robots and the test arm that tests/robots/ adds from the build tree.
-  EXPECT_STREQ(supported_robots(), "lwr4, lwr4_identified, puma560, puma560_shaft, test_arm2");
+  // Every robot with a detector file in robots/, and the test arm that tests/robots/ adds
+  // from the build tree: the registry is made from the files, not kept by hand.
+  const std::string names = std::string(", ") + supported_robots() + ", ";
+  int shipped = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(kRoot + "/robots")) {
+    const std::string file = entry.path().filename().string();
+    const std::string suffix = "_detector.yaml";
+    if (file.size() <= suffix.size() || file.compare(file.size() - suffix.size(), suffix.size(), suffix) != 0) continue;
+    const std::string robot = file.substr(0, file.size() - suffix.size());
+    EXPECT_NE(names.find(", " + robot + ", "), std::string::npos) << robot << " is not in: " << supported_robots();
+    ++shipped;
+  }
+  EXPECT_GE(shipped, 4);
+  EXPECT_NE(names.find(", test_arm2, "), std::string::npos) << supported_robots();
+  EXPECT_EQ(names.find(", lwr4_zero_pattern, "), std::string::npos) << "a model without a detector file is no robot of the registry";
   std::ifstream in(kRoot + "/host_sim/scenes/ci-short-lwr.yaml");
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   const std::string robot = "robot: ../../robots/lwr4.yaml\n";
@@ -208,7 +221,7 @@ TEST(SceneRun, RobotWithoutADetectorIsRefusedNamingTheBuiltOnes) {
   } catch (const SceneError& e) {
     const std::string m = e.what();
     EXPECT_NE(m.find("'lwr4_zero_pattern'"), std::string::npos) << m;
-    EXPECT_NE(m.find("supported: lwr4, lwr4_identified, puma560, puma560_shaft, test_arm2"), std::string::npos) << m;
+    EXPECT_NE(m.find(std::string("supported: ") + supported_robots()), std::string::npos) << m;
   }
 }
 

@@ -38,3 +38,10 @@ add_test(NAME extra_robot_scene_with_its_calibration
                  --calibration ${work}/test_arm2_calibration.yaml)
 set_tests_properties(extra_robot_scene_with_its_calibration PROPERTIES FIXTURES_REQUIRED extra_robot_calibration
                      PASS_REGULAR_EXPRESSION "${detected}" FAIL_REGULAR_EXPRESSION "detector faults seen")
+
+# The UR5e, a shipped robot from its published URDF (robots/ur5e_detector.yaml): its scene
+# runs, the push is detected and nothing else raises an alarm.
+add_test(NAME shipped_ur5e_scene_detects_the_push
+         COMMAND tauguard-sim host_sim/scenes/ur5e-push.yaml --out ${work}/ur5e-push --no-plots
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(shipped_ur5e_scene_detects_the_push PROPERTIES PASS_REGULAR_EXPRESSION "${detected}")
