@@ -44,11 +44,16 @@ int main(int argc, char** argv) {
   try {
     const OutputFile expected = read_outputs(expected_path);
     const OutputFile actual = read_outputs(actual_path);
-    const std::size_t n = std::min(expected.outputs.size(), actual.outputs.size());
+    if (expected.joints != actual.joints) {
+      std::printf("DIFFERENT: %d joints expected, %d actual (%s against %s)\n", expected.joints, actual.joints,
+                  expected_path.c_str(), actual_path.c_str());
+      return 1;
+    }
+    const std::size_t n = std::min(expected.records(), actual.records());
     std::size_t fields = 0;
     for (std::size_t k = 0; k < n; ++k) {
-      const std::vector<FieldValue> e = flatten(expected.outputs[k]);
-      const std::vector<FieldValue> a = flatten(actual.outputs[k]);
+      const std::vector<FieldValue> e = expected.fields(k);
+      const std::vector<FieldValue> a = actual.fields(k);
       fields = e.size();
       for (std::size_t i = 0; i < e.size(); ++i) {
         if (e[i].value != a[i].value) {
@@ -60,9 +65,9 @@ int main(int argc, char** argv) {
         }
       }
     }
-    if (expected.outputs.size() != actual.outputs.size() || expected.header.cycles != actual.header.cycles) {
+    if (expected.records() != actual.records() || expected.header.cycles != actual.header.cycles) {
       std::printf("DIFFERENT: %zu cycles expected (header %u), %zu actual (header %u); equal up to cycle %zu\n",
-                  expected.outputs.size(), expected.header.cycles, actual.outputs.size(), actual.header.cycles, n);
+                  expected.records(), expected.header.cycles, actual.records(), actual.header.cycles, n);
       return 1;
     }
     std::printf("bit-exact: %zu cycles, %zu fields each, %s equal to %s (%s)\n", n, fields, actual_path.c_str(), expected_path.c_str(),

@@ -15,32 +15,6 @@
 
 namespace {
 
-// Flips the lowest bit of the element number `index` of `out`, through the same visitor
-// order as flatten().
-struct Flipper {
-  std::size_t index;
-  std::size_t seen = 0;
-  template <class T>
-  void flip_one(T& x) {
-    if (seen++ != index) return;
-    if constexpr (std::is_same_v<T, bool>) {
-      x = !x;
-    } else if constexpr (std::is_same_v<T, tauguard::replay::Arith::Signal>) {
-      x.raw ^= 1;
-    } else {
-      x = static_cast<T>(x ^ 1);
-    }
-  }
-  template <class T>
-  void operator()(const char*, T& field, int = -1) {
-    if constexpr (std::is_array_v<T>) {
-      for (auto& e : field) flip_one(e);
-    } else {
-      flip_one(field);
-    }
-  }
-};
-
 constexpr const char* kUsage =
     "Usage: tauguard-mcu-corrupt IN.tgout OUT.tgout CYCLE FIELD_INDEX\n\n"
     "Test support: copies a replay output file with the lowest bit of one field element of one\ncycle flipped, and prints that element's name (ctest mcu_compare_names_first_difference).\nExit status: 0 written; 1 a run-time failure; 2 a bad command line.\n";
@@ -74,12 +48,12 @@ int main(int argc, char** argv) {
     OutputFile f = read_outputs(in_path);
     const auto cycle = static_cast<std::size_t>(std::strtoul(cycle_text.c_str(), nullptr, 10));
     const auto index = static_cast<std::size_t>(std::strtoul(index_text.c_str(), nullptr, 10));
-    if (cycle >= f.outputs.size()) throw std::runtime_error("cycle beyond the file");
-    const std::vector<FieldValue> names = flatten(f.outputs[cycle]);
+    if (cycle >= f.records()) throw std::runtime_error("cycle beyond the file");
+    const std::vector<FieldValue> names = f.fields(cycle);
     if (index >= names.size()) throw std::runtime_error("field index beyond the record");
-    Flipper flip{index};
-    visit_output(f.outputs[cycle], flip);
-    write_outputs(out_path, f.header, f.outputs, f.ticks);
+    // Little-endian on the wire: the element's lowest bit is bit 0 of its first byte.
+    f.bytes[f.header_bytes + cycle * f.record_bytes + names[index].offset] ^= 1u;
+    write_output_bytes(out_path, f);
     std::printf("flipped cycle %zu field %s\n", cycle, names[index].name.c_str());
     return 0;
   } catch (const std::exception& e) {

@@ -19,6 +19,7 @@
 #include "tauguard/firmware/detector/config.hpp"
 #include "tauguard/firmware/detector/families.hpp"
 #include "tauguard/formats/replay/replay_file.hpp"
+#include "tauguard/formats/robot/load.hpp"
 #include "tauguard/host_sim/scene/run_scene.hpp"
 #include "tauguard/host_sim/scene/scene_spec.hpp"
 #include "tauguard/host_sim/scene/score.hpp"
@@ -28,21 +29,25 @@ namespace {
 namespace rp = tauguard::replay;
 namespace det = tauguard::detector;
 
-class Recorder final : public tauguard::sim::DetectorTap<rp::Arith, 7> {
+template <int N>
+class Recorder final : public tauguard::sim::DetectorTap<rp::Arith, N> {
  public:
-  void configured(const rp::ConfigT& c) override { config = std::make_unique<rp::ConfigT>(c); }
-  void cycle(const rp::InputT& in, const rp::OutputT& out) override {
+  using ConfigT = typename rp::Layout<N>::ConfigT;
+  using InputT = typename rp::Layout<N>::InputT;
+  using OutputT = typename rp::Layout<N>::OutputT;
+  void configured(const ConfigT& c) override { config = std::make_unique<ConfigT>(c); }
+  void cycle(const InputT& in, const OutputT& out) override {
     inputs.push_back(in);
     outputs.push_back(out);
   }
-  std::unique_ptr<rp::ConfigT> config;
-  std::vector<rp::InputT> inputs;
-  std::vector<rp::OutputT> outputs;
+  std::unique_ptr<ConfigT> config;
+  std::vector<InputT> inputs;
+  std::vector<OutputT> outputs;
 };
 
 constexpr const char* kUsage =
     "usage: tauguard-mcu-record SCENE.yaml INPUTS.tgin EXPECTED.tgout [--duration S] [--all-families [--without F]...]\n"
-    "  Runs an LWR scene through host_sim and records, through run_scene's detector tap, the\n"
+    "  Runs a scene through host_sim and records, through run_scene's detector tap, the\n"
     "  scene's quantised Config and every cycle's Input (INPUTS.tgin, for the firmware image)\n"
     "  and the host build's Output (EXPECTED.tgout, for tauguard-mcu-compare; docs/mcu.md).\n"
     "  --duration S     simulate S seconds instead of the scene's duration\n"
@@ -115,28 +120,33 @@ int main(int argc, char** argv) {
   }
   try {
     tauguard::sim::SceneSpec scene = tauguard::sim::load_scene(o.scene_path);
-    if (scene.robot != "lwr4") throw std::runtime_error(scene.file + ": the replay image carries the LWR's detector, not '" + scene.robot + "'");
+    // The image is built for one robot (toolchain/mcu, TAUGUARD_MCU_ROBOT); the file says
+    // how many joints, and the image refuses a file of another layout.
+    const int dof = tauguard::robot::load(scene.robot_file).dof();
     if (o.all_families) {
       scene.families.clear();
       for (int f = 0; f < det::kNumFamilies; ++f) {
         const std::string name = tauguard::sim::column_name(f);
-        if (std::find(o.without.begin(), o.without.end(), name) == o.without.end()) scene.families[name] = {1, 2, 3, 4, 5, 6, 7};
+        std::vector<int> joints;
+        for (int j = 1; j <= dof; ++j) joints.push_back(j);
+        if (std::find(o.without.begin(), o.without.end(), name) == o.without.end()) scene.families[name] = joints;
       }
     }
-    Recorder recorder;
-    tauguard::sim::RunOptions options;
-    options.record_trace = false;
-    options.progress = false;
-    options.duration_s = o.duration;
-    options.detector_tap = &recorder;
-    tauguard::sim::run_scene(scene, options);
-    const rp::ConfigT* config = recorder.config.get();
-    const std::vector<rp::InputT>& inputs = recorder.inputs;
-    const std::vector<rp::OutputT>& outputs = recorder.outputs;
-
-    rp::write_inputs(o.inputs_path, *config, inputs);
-    rp::write_outputs(o.expected_path, rp::make_header(static_cast<std::uint32_t>(outputs.size())), outputs, {});
-    std::printf("recorded %s: %zu cycles of %g s (%s families) -> %s, %s\n", scene.name.c_str(), inputs.size(),
+    const std::size_t cycles = rp::with_joints(dof, [&]<int N>() {
+      Recorder<N> recorder;
+      tauguard::sim::RunOptions options;
+      options.record_trace = false;
+      options.progress = false;
+      options.duration_s = o.duration;
+      options.detector_tap = &recorder;
+      tauguard::sim::run_scene(scene, options);
+      if (!recorder.config) throw std::runtime_error(scene.file + ": the detector tap saw no configuration");
+      rp::write_inputs<N>(o.inputs_path, *recorder.config, recorder.inputs);
+      rp::write_outputs<N>(o.expected_path, rp::make_header<N>(static_cast<std::uint32_t>(recorder.outputs.size())),
+                           recorder.outputs, {});
+      return recorder.inputs.size();
+    });
+    std::printf("recorded %s: %zu cycles of %g s (%s families) -> %s, %s\n", scene.name.c_str(), cycles,
                 scene.control_period_s, o.all_families ? (o.without.empty() ? "all" : "all but the --without") : "the scene's",
                 o.inputs_path.c_str(), o.expected_path.c_str());
     return 0;

@@ -36,7 +36,7 @@ only the image's own objects: those of another image in the same directory would
 in (functions of one name take the largest frame and all callees: still a bound, a looser one).
 For the replay image of build/release/mcu/m4f:
   tauguard-mcu-stack --elf build/release/mcu/m4f/tauguard-replay.elf \
-    --indirect tauguard_reset_handler= build/release/mcu/m4f/CMakeFiles/{tauguard-replay,board_mps2,firmware_lwr4}.dir
+    --indirect tauguard_reset_handler= build/release/mcu/m4f/CMakeFiles/{tauguard-replay,board_mps2,firmware_robot}.dir
 
 options:
   --elf IMAGE             take the frames of functions without .ci data (libgcc, newlib) from

@@ -23,43 +23,83 @@ void dump(const std::string& path, const std::vector<std::uint8_t>& bytes) {
 }  // namespace
 
 OutputFile read_outputs(const std::string& path) {
-  const std::vector<std::uint8_t> bytes = slurp(path);
   OutputFile file;
   file.path = path;
-  if (bytes.size() < kOutputHeaderBytes || !decode_header(kOutputMagic, bytes.data(), true, file.header)) {
-    throw std::runtime_error(path + ": not a replay output file of this build (magic, version or layout differ)");
+  file.bytes = slurp(path);
+  const std::uint32_t joints = peek_joints(kOutputMagic, file.bytes.data(), file.bytes.size());
+  if (joints == 0 || joints > static_cast<std::uint32_t>(kMaxJoints)) {
+    throw std::runtime_error(path + ": not a replay output file of this build (magic or version differ)");
   }
-  const std::size_t records = (bytes.size() - kOutputHeaderBytes) / kOutputRecordBytes;
-  if ((bytes.size() - kOutputHeaderBytes) % kOutputRecordBytes != 0) {
-    throw std::runtime_error(path + ": ends inside a record (" + std::to_string(records) + " whole records)");
-  }
-  file.outputs.resize(records);
-  file.ticks.resize(records);
-  for (std::size_t k = 0; k < records; ++k) {
-    decode(bytes.data() + kOutputHeaderBytes + k * kOutputRecordBytes, file.outputs[k], file.ticks[k]);
-  }
+  file.joints = static_cast<int>(joints);
+  with_joints(file.joints, [&]<int N>() {
+    using L = Layout<N>;
+    const std::vector<std::uint8_t>& bytes = file.bytes;
+    if (bytes.size() < kOutputHeaderBytes || !decode_header<N>(kOutputMagic, bytes.data(), true, file.header)) {
+      throw std::runtime_error(path + ": not a replay output file of this build (magic, version or layout differ)");
+    }
+    file.header_bytes = kOutputHeaderBytes;
+    file.record_bytes = L::kOutputRecordBytes;
+    const std::size_t records = (bytes.size() - kOutputHeaderBytes) / L::kOutputRecordBytes;
+    if ((bytes.size() - kOutputHeaderBytes) % L::kOutputRecordBytes != 0) {
+      throw std::runtime_error(path + ": ends inside a record (" + std::to_string(records) + " whole records)");
+    }
+    file.ticks.resize(records);
+    typename L::OutputT out{};
+    for (std::size_t k = 0; k < records; ++k) {
+      decode(bytes.data() + kOutputHeaderBytes + k * L::kOutputRecordBytes, out, file.ticks[k]);
+    }
+  });
   return file;
 }
 
-void write_outputs(const std::string& path, const Header& header, const std::vector<OutputT>& outputs,
+std::vector<FieldValue> OutputFile::fields(std::size_t k) const {
+  if (k >= records()) throw std::runtime_error(path + ": no record " + std::to_string(k));
+  return with_joints(joints, [&]<int N>() {
+    typename Layout<N>::OutputT out{};
+    StepTicks t;
+    decode(bytes.data() + header_bytes + k * record_bytes, out, t);
+    return flatten(out);
+  });
+}
+
+void write_output_bytes(const std::string& path, const OutputFile& f) { dump(path, f.bytes); }
+
+template <int N>
+void write_outputs(const std::string& path, const Header& header, const std::vector<detector::Output<Arith, N>>& outputs,
                    const std::vector<StepTicks>& ticks) {
-  std::vector<std::uint8_t> bytes(kOutputHeaderBytes + outputs.size() * kOutputRecordBytes);
+  using L = Layout<N>;
+  std::vector<std::uint8_t> bytes(kOutputHeaderBytes + outputs.size() * L::kOutputRecordBytes);
   encode_header(kOutputMagic, header, true, bytes.data());
   for (std::size_t k = 0; k < outputs.size(); ++k) {
-    encode(outputs[k], k < ticks.size() ? ticks[k] : StepTicks{}, bytes.data() + kOutputHeaderBytes + k * kOutputRecordBytes);
+    encode(outputs[k], k < ticks.size() ? ticks[k] : StepTicks{}, bytes.data() + kOutputHeaderBytes + k * L::kOutputRecordBytes);
   }
   dump(path, bytes);
 }
 
-void write_inputs(const std::string& path, const ConfigT& config, const std::vector<InputT>& inputs) {
-  std::vector<std::uint8_t> bytes(kInputHeaderBytes + sizeof(ConfigT) + inputs.size() * kInputBytes);
-  encode_header(kInputMagic, make_header(static_cast<std::uint32_t>(inputs.size())), false, bytes.data());
+template <int N>
+void write_inputs(const std::string& path, const detector::Config<Arith, N>& config,
+                  const std::vector<detector::Input<Arith, N>>& inputs) {
+  using L = Layout<N>;
+  using ConfigT = typename L::ConfigT;
+  std::vector<std::uint8_t> bytes(kInputHeaderBytes + sizeof(ConfigT) + inputs.size() * L::kInputBytes);
+  encode_header(kInputMagic, make_header<N>(static_cast<std::uint32_t>(inputs.size())), false, bytes.data());
   // The Config's object bytes, as the image reads them (replay_format.hpp).
   std::memcpy(bytes.data() + kInputHeaderBytes, &config, sizeof(ConfigT));
   for (std::size_t k = 0; k < inputs.size(); ++k) {
-    encode(inputs[k], bytes.data() + kInputHeaderBytes + sizeof(ConfigT) + k * kInputBytes);
+    encode(inputs[k], bytes.data() + kInputHeaderBytes + sizeof(ConfigT) + k * L::kInputBytes);
   }
   dump(path, bytes);
 }
+
+#define TAUGUARD_REPLAY_FILES(n)                                                                                   \
+  template void write_outputs<n>(const std::string&, const Header&, const std::vector<detector::Output<Arith, n>>&, \
+                                 const std::vector<StepTicks>&);                                                  \
+  template void write_inputs<n>(const std::string&, const detector::Config<Arith, n>&,                            \
+                                const std::vector<detector::Input<Arith, n>>&);
+TAUGUARD_REPLAY_FILES(1) TAUGUARD_REPLAY_FILES(2) TAUGUARD_REPLAY_FILES(3) TAUGUARD_REPLAY_FILES(4)
+TAUGUARD_REPLAY_FILES(5) TAUGUARD_REPLAY_FILES(6) TAUGUARD_REPLAY_FILES(7) TAUGUARD_REPLAY_FILES(8)
+TAUGUARD_REPLAY_FILES(9) TAUGUARD_REPLAY_FILES(10) TAUGUARD_REPLAY_FILES(11) TAUGUARD_REPLAY_FILES(12)
+TAUGUARD_REPLAY_FILES(13) TAUGUARD_REPLAY_FILES(14) TAUGUARD_REPLAY_FILES(15) TAUGUARD_REPLAY_FILES(16)
+#undef TAUGUARD_REPLAY_FILES
 
 }  // namespace tauguard::replay

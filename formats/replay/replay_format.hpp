@@ -1,7 +1,10 @@
 // The replay files between the host and the firmware image under QEMU (docs/mcu.md):
 //
-//   inputs  (.tgin)  header | Config<FixedArith, 7> bytes | cycles x encoded Input
+//   inputs  (.tgin)  header | Config<FixedArith, N> bytes | cycles x encoded Input
 //   outputs (.tgout) header | cycles x (encoded Output, StepTicks of that step)
+//
+// for a robot of N joints: the header carries N, and Layout<N> has the sizes (an image is
+// built for one robot, docs/mcu.md; the host tools read N from the file).
 //
 // The host recorder (record_scene.cpp) writes the inputs and the host build's outputs; the
 // image (replay_main.cpp) reads the inputs by semihosting, steps the same detector and
@@ -31,13 +34,9 @@
 namespace tauguard::replay {
 
 using Arith = detector::FixedArith;
-inline constexpr int kJoints = 7;  // the LWR image
-using ConfigT = detector::Config<Arith, kJoints>;
-using InputT = detector::Input<Arith, kJoints>;
-using OutputT = detector::Output<Arith, kJoints>;
-static_assert(std::is_trivially_copyable_v<ConfigT> && std::is_standard_layout_v<ConfigT>);
+inline constexpr int kMaxJoints = 16;  // the host tools read files of 1 to 16 joints
 
-inline constexpr std::uint32_t kVersion = 3;  // 3: per-stage ticks in the output records
+inline constexpr std::uint32_t kVersion = 4;  // 3: per-stage ticks in the output records; 4: the joint count
 inline constexpr char kInputMagic[8] = {'T', 'G', 'R', 'I', 'N', 0, 0, 1};
 inline constexpr char kOutputMagic[8] = {'T', 'G', 'R', 'O', 'U', 'T', 0, 1};
 
@@ -170,20 +169,6 @@ struct Counter {
   }
 };
 
-constexpr std::size_t input_bytes() {
-  InputT in{};
-  Counter c;
-  visit_input(in, c);
-  return c.bytes;
-}
-constexpr std::size_t output_bytes() {
-  OutputT out{};
-  Counter c;
-  visit_output(out, c);
-  return c.bytes;
-}
-inline constexpr std::size_t kInputBytes = input_bytes();
-inline constexpr std::size_t kOutputBytes = output_bytes();
 // Timer ticks of one step: the whole step and, in the stages image, the generated model's
 // function within it (observer_terms_fx, or observer_and_model_terms_fx with the model-based
 // family) and the detector's stages (detector/stage_probe.hpp); zero in the plain image and
@@ -192,17 +177,48 @@ struct StepTicks {
   std::uint32_t step = 0, observer_terms = 0, observer_and_model_terms = 0;
   std::uint32_t stage[detector::kNumStages] = {};
 };
-inline constexpr std::size_t kOutputRecordBytes = kOutputBytes + 4 * (3 + detector::kNumStages);
+inline constexpr std::size_t kTickBytes = 4 * (3 + detector::kNumStages);
 
-inline void encode(const InputT& in, std::uint8_t* p) { visit_input(in, Encoder{p}); }
-inline void decode(const std::uint8_t* p, InputT& in) { visit_input(in, Decoder{p}); }
-inline void encode(const OutputT& out, const StepTicks& ticks, std::uint8_t* p) {
+template <int N>
+constexpr std::size_t input_bytes() {
+  detector::Input<Arith, N> in{};
+  Counter c;
+  visit_input(in, c);
+  return c.bytes;
+}
+template <int N>
+constexpr std::size_t output_bytes() {
+  detector::Output<Arith, N> out{};
+  Counter c;
+  visit_output(out, c);
+  return c.bytes;
+}
+
+// The sizes of a robot of N joints.
+template <int N>
+struct Layout {
+  using ConfigT = detector::Config<Arith, N>;
+  using InputT = detector::Input<Arith, N>;
+  using OutputT = detector::Output<Arith, N>;
+  static_assert(std::is_trivially_copyable_v<ConfigT> && std::is_standard_layout_v<ConfigT>);
+  static constexpr std::size_t kInputBytes = input_bytes<N>();
+  static constexpr std::size_t kOutputBytes = output_bytes<N>();
+  static constexpr std::size_t kOutputRecordBytes = kOutputBytes + kTickBytes;
+};
+
+template <int N>
+void encode(const detector::Input<Arith, N>& in, std::uint8_t* p) { visit_input(in, Encoder{p}); }
+template <int N>
+void decode(const std::uint8_t* p, detector::Input<Arith, N>& in) { visit_input(in, Decoder{p}); }
+template <int N>
+void encode(const detector::Output<Arith, N>& out, const StepTicks& ticks, std::uint8_t* p) {
   Encoder e{p};
   visit_output(out, e);
   for (std::uint32_t t : {ticks.step, ticks.observer_terms, ticks.observer_and_model_terms}) put(e.p, t);
   for (std::uint32_t t : ticks.stage) put(e.p, t);
 }
-inline void decode(const std::uint8_t* p, OutputT& out, StepTicks& ticks) {
+template <int N>
+void decode(const std::uint8_t* p, detector::Output<Arith, N>& out, StepTicks& ticks) {
   Decoder d{p};
   visit_output(out, d);
   ticks.step = get<std::uint32_t>(d.p);
@@ -215,7 +231,9 @@ inline void decode(const std::uint8_t* p, OutputT& out, StepTicks& ticks) {
 
 // What both sides must agree on before the Config's bytes mean the same thing.
 inline constexpr int kLayoutWords = 10;
+template <int N>
 constexpr void layout_signature(std::uint32_t (&w)[kLayoutWords]) {
+  using ConfigT = typename Layout<N>::ConfigT;
   w[0] = sizeof(ConfigT);
   w[1] = alignof(ConfigT);
   w[2] = offsetof(ConfigT, velocity_filter);
@@ -225,27 +243,30 @@ constexpr void layout_signature(std::uint32_t (&w)[kLayoutWords]) {
   w[6] = offsetof(ConfigT, tv_alpha);
   w[7] = offsetof(ConfigT, stale_cycles);
   w[8] = offsetof(ConfigT, acceleration_max);
-  w[9] = static_cast<std::uint32_t>(kInputBytes << 16 | kOutputBytes);
+  w[9] = static_cast<std::uint32_t>(Layout<N>::kInputBytes << 16 | Layout<N>::kOutputBytes);
 }
 
-// magic[8], version, layout[kLayoutWords], cycles, then (outputs only) a 16-byte board name
-// and the timer ticks of an empty measurement (subtracted by the instruction count).
-inline constexpr std::size_t kHeaderWords = 1 + kLayoutWords + 1;
+// magic[8], version, joints, layout[kLayoutWords], cycles, then (outputs only) a 16-byte
+// board name and the timer ticks of an empty measurement (subtracted by the instruction count).
+inline constexpr std::size_t kHeaderWords = 2 + kLayoutWords + 1;
 inline constexpr std::size_t kInputHeaderBytes = 8 + 4 * kHeaderWords;
 inline constexpr std::size_t kBoardNameBytes = 16;
 inline constexpr std::size_t kOutputHeaderBytes = kInputHeaderBytes + kBoardNameBytes + 4;
 
 struct Header {
   std::uint32_t version = kVersion;
+  std::uint32_t joints = 0;
   std::uint32_t layout[kLayoutWords] = {};
   std::uint32_t cycles = 0;
   char board[kBoardNameBytes] = {};  // outputs only
   std::uint32_t timer_overhead = 0;  // outputs only
 };
 
-inline Header make_header(std::uint32_t cycles) {
+template <int N>
+Header make_header(std::uint32_t cycles) {
   Header h;
-  layout_signature(h.layout);
+  h.joints = static_cast<std::uint32_t>(N);
+  layout_signature<N>(h.layout);
   h.cycles = cycles;
   return h;
 }
@@ -255,6 +276,7 @@ inline std::size_t encode_header(const char (&magic)[8], const Header& h, bool o
   std::uint8_t* const start = p;
   for (char c : magic) *p++ = static_cast<std::uint8_t>(c);
   put(p, h.version);
+  put(p, h.joints);
   for (std::uint32_t w : h.layout) put(p, w);
   put(p, h.cycles);
   if (output) {
@@ -264,12 +286,24 @@ inline std::size_t encode_header(const char (&magic)[8], const Header& h, bool o
   return static_cast<std::size_t>(p - start);
 }
 
-// False if the magic, the version or the layout signature is not this build's.
-inline bool decode_header(const char (&magic)[8], const std::uint8_t* p, bool output, Header& h) {
+// The joint count of a file starting with this magic and this build's version, or 0.
+inline std::uint32_t peek_joints(const char (&magic)[8], const std::uint8_t* p, std::size_t size) {
+  if (size < 16) return 0;
+  for (char c : magic) {
+    if (*p++ != static_cast<std::uint8_t>(c)) return 0;
+  }
+  if (get<std::uint32_t>(p) != kVersion) return 0;
+  return get<std::uint32_t>(p);
+}
+
+// False if the magic, the version, the joint count or the layout signature is not Layout<N>'s.
+template <int N>
+bool decode_header(const char (&magic)[8], const std::uint8_t* p, bool output, Header& h) {
   for (char c : magic) {
     if (*p++ != static_cast<std::uint8_t>(c)) return false;
   }
   h.version = get<std::uint32_t>(p);
+  h.joints = get<std::uint32_t>(p);
   for (std::uint32_t& w : h.layout) w = get<std::uint32_t>(p);
   h.cycles = get<std::uint32_t>(p);
   if (output) {
@@ -278,8 +312,8 @@ inline bool decode_header(const char (&magic)[8], const std::uint8_t* p, bool ou
     h.timer_overhead = get<std::uint32_t>(p);
   }
   std::uint32_t mine[kLayoutWords] = {};
-  layout_signature(mine);
-  if (h.version != kVersion) return false;
+  layout_signature<N>(mine);
+  if (h.version != kVersion || h.joints != static_cast<std::uint32_t>(N)) return false;
   for (int i = 0; i < kLayoutWords; ++i) {
     if (h.layout[i] != mine[i]) return false;
   }

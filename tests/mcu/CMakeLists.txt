@@ -136,10 +136,42 @@ add_test(NAME mcu_record_ch4_lwr_short_all_families
 set_tests_properties(mcu_record_ch4_lwr_short_all_families PROPERTIES FIXTURES_SETUP mcu_ch4_short)
 add_test(NAME mcu_record_help COMMAND tauguard-mcu-record --help)
 set_tests_properties(mcu_record_help PROPERTIES PASS_REGULAR_EXPRESSION "detector tap")
-add_test(NAME mcu_record_rejects_other_robots
-         COMMAND tauguard-mcu-record host_sim/scenes/ch5-puma.yaml ${work}/puma.tgin ${work}/puma.tgout
+# A recording of another robot (the PUMA's six joints) is refused by the LWR's image: the
+# header's joint count and Config layout are not the image's (exit status 4).
+add_test(NAME mcu_record_puma_short
+         COMMAND tauguard-mcu-record host_sim/scenes/ch5-puma.yaml ${work}/puma.tgin ${work}/puma.tgout --duration 0.05
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
-set_tests_properties(mcu_record_rejects_other_robots PROPERTIES PASS_REGULAR_EXPRESSION "carries the LWR's detector, not 'puma560'")
+set_tests_properties(mcu_record_puma_short PROPERTIES FIXTURES_SETUP mcu_puma_short PASS_REGULAR_EXPRESSION "recorded ch5-puma: 5[01] cycles")
+add_test(NAME mcu_image_refuses_another_robots_recording
+         COMMAND sh -c "bash \"$0\" \"$@\"; echo \"exit status $?\"" ${run_qemu} ${mcu_board_m4f} ${mcu_image_m4f}
+                 ${work}/puma.tgin ${work}/puma.m4f.tgout)
+set_tests_properties(mcu_image_refuses_another_robots_recording PROPERTIES FIXTURES_REQUIRED mcu_puma_short
+                     PASS_REGULAR_EXPRESSION "not a replay input of this build.*exit status 4")
+
+# An image for a robot that exists only in the build tree (tests/robots/: the two-joint test
+# arm, added with tauguard_add_robot), on the M4F: its detector bit-exact with the host's on
+# the arm's push scene, with no file of the repository naming the robot.
+set(arm2_dir ${CMAKE_BINARY_DIR}/mcu/m4f-test_arm2)
+ExternalProject_Add(mcu_image_m4f_test_arm2
+  SOURCE_DIR ${PROJECT_SOURCE_DIR}/toolchain/mcu
+  BINARY_DIR ${arm2_dir}
+  CMAKE_GENERATOR Ninja
+  CMAKE_ARGS -DCMAKE_TOOLCHAIN_FILE=${PROJECT_SOURCE_DIR}/toolchain/cmake/cortex-m4f.cmake
+             -DCMAKE_BUILD_TYPE=Release -DTAUGUARD_GENERATED_ROBOTS_DIR=${TAUGUARD_GENERATED_ROBOTS_DIR}
+             -DTAUGUARD_MCU_ROBOT=test_arm2
+  DEPENDS tauguard_robot_test_arm2_files
+  BUILD_COMMAND ${CMAKE_COMMAND} --build ${arm2_dir} --target tauguard-replay -- -j1
+  BUILD_ALWAYS TRUE
+  INSTALL_COMMAND ""
+  BUILD_BYPRODUCTS ${arm2_dir}/tauguard-replay.elf)
+add_test(NAME mcu_record_test_arm2
+         COMMAND tauguard-mcu-record ${CMAKE_BINARY_DIR}/extra-robots/test_arm2/test_arm2_push.yaml ${work}/arm2.tgin
+                 ${work}/arm2.expected.tgout --all-families --without velocity --without velocity_sensor)
+set_tests_properties(mcu_record_test_arm2 PROPERTIES FIXTURES_SETUP mcu_arm2 PASS_REGULAR_EXPRESSION "recorded test-arm2-push: 10000 cycles")
+add_test(NAME mcu_bitexact_test_arm2_m4f
+         COMMAND bash ${replay_compare} $<TARGET_FILE:tauguard-mcu-compare> ${mcu_board_m4f} ${arm2_dir}/tauguard-replay.elf
+                 ${work}/arm2.tgin ${work}/arm2.expected.tgout ${work}/arm2.m4f.tgout)
+set_tests_properties(mcu_bitexact_test_arm2_m4f PROPERTIES FIXTURES_REQUIRED mcu_arm2 PASS_REGULAR_EXPRESSION "bit-exact: 10000 cycles")
 
 # Bit-exact: ch5-lwr whole on the M4F; the short all-family ch4-lwr on every core.
 add_test(NAME mcu_bitexact_ch5_lwr_m4f

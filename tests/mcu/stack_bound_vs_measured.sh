@@ -4,7 +4,7 @@
 # test left, "stack used N of M bytes") and fails unless bound >= measured.
 #   tests/mcu/stack_bound_vs_measured.sh TOOL IMAGE_BUILD_DIR EXCEPTION_FRAME LOG
 # IMAGE_BUILD_DIR is an image project's build directory (build/release/mcu/<core>); the
-# plain image's objects are those of tauguard-replay, board_mps2 and firmware_lwr4.
+# plain image's objects are those of tauguard-replay, board_mps2 and firmware_robot.
 # EXCEPTION_FRAME: 108 with an FPU (extended frame), 36 without.
 set -euo pipefail
 if [ $# -ne 4 ]; then
@@ -21,7 +21,7 @@ if [ "${init_array:-0}" != 0 ]; then
   exit 1
 fi
 out=$("$tool" --elf "$image" --indirect tauguard_reset_handler= --exception-frame "$frame" \
-  "$dir/CMakeFiles/tauguard-replay.dir" "$dir/CMakeFiles/board_mps2.dir" "$dir/CMakeFiles/firmware_lwr4.dir")
+  "$dir/CMakeFiles/tauguard-replay.dir" "$dir/CMakeFiles/board_mps2.dir" "$dir/CMakeFiles/firmware_robot.dir")
 echo "$out"
 bound=$(echo "$out" | sed -n 's/^from void tauguard_reset_handler(): \([0-9]*\) bytes$/\1/p')
 measured=$(sed -n 's/.*stack used \([0-9]*\) of [0-9]* bytes.*/\1/p' "$log")

@@ -43,7 +43,7 @@ file(CREATE_LINK ${repo} ${include_root}/tauguard SYMBOLIC)
 # function's callees (*.ci, VCG), which tauguard-mcu-stack sums into the worst-case stack.
 add_compile_options(-Wall -Wextra -Wpedantic -fstack-usage -fcallgraph-info=su)
 
-# The firmware: the LWR's generated integer-only model and the header-only detector.
+# The firmware: the robot's generated integer-only model and the header-only detector.
 # -mgeneral-regs-only: any floating-point type in an expression evaluated at run time is a
 # compile error (the configuration's doubles are folded by the compiler, config.hpp).
 # The generator puts the model functions the detector calls (observer_terms_fx,
@@ -53,18 +53,23 @@ add_compile_options(-Wall -Wextra -Wpedantic -fstack-usage -fcallgraph-info=su)
 # The robot's files are made by a host build (toolchain/cmake/TauguardRobots.cmake):
 # TAUGUARD_GENERATED_ROBOTS_DIR is its <build>/generated/robots (tests/mcu/CMakeLists.txt
 # passes it), or tauguard-gen's --out for the robot's detector file.
-if(NOT TAUGUARD_GENERATED_ROBOTS_DIR OR NOT EXISTS ${TAUGUARD_GENERATED_ROBOTS_DIR}/lwr4/lwr4_detector.hpp)
+# TAUGUARD_MCU_ROBOT: the robot the images are for (default lwr4), any robot of that build.
+set(TAUGUARD_MCU_ROBOT lwr4 CACHE STRING "the robot the replay images run the detector of")
+set(robot ${TAUGUARD_MCU_ROBOT})
+if(NOT TAUGUARD_GENERATED_ROBOTS_DIR OR NOT EXISTS ${TAUGUARD_GENERATED_ROBOTS_DIR}/${robot}/${robot}_detector.hpp)
   message(FATAL_ERROR "tauguard_mcu: TAUGUARD_GENERATED_ROBOTS_DIR ('${TAUGUARD_GENERATED_ROBOTS_DIR}') has no "
-                      "lwr4/lwr4_detector.hpp: give a host build's <build>/generated/robots after building it, or run "
-                      "tauguard-gen --detector robots/lwr4_detector.yaml --out DIR and give DIR")
+                      "${robot}/${robot}_detector.hpp: give a host build's <build>/generated/robots after building it, or run "
+                      "tauguard-gen --detector <robot>_detector.yaml --out DIR and give DIR")
 endif()
-set(robot_dir ${TAUGUARD_GENERATED_ROBOTS_DIR}/lwr4)
-add_library(firmware_lwr4 STATIC ${robot_dir}/lwr4_model_fx.cpp)
-target_include_directories(firmware_lwr4 PUBLIC ${repo}/firmware ${repo}/firmware/generated ${TAUGUARD_GENERATED_ROBOTS_DIR}
+set(robot_dir ${TAUGUARD_GENERATED_ROBOTS_DIR}/${robot})
+add_library(firmware_robot STATIC ${robot_dir}/${robot}_model_fx.cpp)
+target_include_directories(firmware_robot PUBLIC ${repo}/firmware ${repo}/firmware/generated ${TAUGUARD_GENERATED_ROBOTS_DIR}
                            ${include_root} PRIVATE ${robot_dir})
+target_compile_definitions(firmware_robot PUBLIC TAUGUARD_MCU_ROBOT=${robot}
+                           TAUGUARD_MCU_ROBOT_HEADER="${robot}/${robot}_detector.hpp")
 # -g0: debug info's variable tracking over these long straight-line functions multiplied the
 # compile time (more than ten minutes per image); the map file still names every function.
-target_compile_options(firmware_lwr4 PRIVATE -mgeneral-regs-only -g0)
+target_compile_options(firmware_robot PRIVATE -mgeneral-regs-only -g0)
 
 # The board: startup code and the mps2 port (UART, timer), semihosting.
 add_library(board_mps2 STATIC startup/reset.cpp startup/vectors.cpp ${repo}/hal/mps2/cmsdk_uart.cpp
@@ -89,7 +94,7 @@ endforeach()
 function(tauguard_image name)
   add_executable(${name} ${ARGN})
   set_target_properties(${name} PROPERTIES SUFFIX ".elf")
-  target_link_libraries(${name} PRIVATE firmware_lwr4 board_mps2)
+  target_link_libraries(${name} PRIVATE firmware_robot board_mps2)
   target_link_options(${name} PRIVATE -L${CMAKE_CURRENT_SOURCE_DIR}/linker
                       -T${CMAKE_CURRENT_SOURCE_DIR}/linker/${TAUGUARD_MCU_BOARD}.ld
                       -Wl,-Map=${CMAKE_CURRENT_BINARY_DIR}/${name}.map -Wl,--cref ${no_heap_flags})
@@ -111,8 +116,10 @@ tauguard_image(tauguard-replay-stages ${replay_sources})
 target_compile_definitions(tauguard-replay-stages PRIVATE TAUGUARD_REPLAY_STAGES=1)
 # The product-like image: the calibration robots/calibrations/lwr4.yaml compiled in, its
 # Config a constant in flash (toolchain/replay/calibrated_config.hpp; docs/mcu.md).
-tauguard_image(tauguard-replay-calibrated ${replay_sources})
-target_compile_definitions(tauguard-replay-calibrated PRIVATE TAUGUARD_REPLAY_CALIBRATED=1)
+if(robot STREQUAL "lwr4")  # the shipped calibration is the LWR's
+  tauguard_image(tauguard-replay-calibrated ${replay_sources})
+  target_compile_definitions(tauguard-replay-calibrated PRIVATE TAUGUARD_REPLAY_CALIBRATED=1)
+endif()
 # The image's sources cannot take -mgeneral-regs-only: on ARM it rejects every function
 # with a double in its signature, constexpr or not, and the detector's headers declare
 # DoubleArith and the constexpr quantisation. check_image.cmake finds floating point in

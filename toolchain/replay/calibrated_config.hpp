@@ -13,9 +13,11 @@
 #include "tauguard/firmware/generated/calibrations/lwr4_calibration.hpp"
 #include "tauguard/firmware/detector/config.hpp"
 #include "lwr4/lwr4_detector.hpp"
-#include "tauguard/formats/replay/replay_format.hpp"
+#include "tauguard/toolchain/replay/image_robot.hpp"
 
 namespace tauguard::replay {
+
+static_assert(kJoints == detector::robots::lwr4::kDof, "the calibrated image is the LWR's (toolchain/mcu builds it for lwr4 only)");
 
 constexpr detector::Parameters<kJoints> calibrated_parameters() {
   namespace cal = ::tauguard::calibration::generated::lwr4;

@@ -1,6 +1,7 @@
-// The replay image: the LWR's fixed-point detector (the same firmware/detector sources and
-// generated model as host_sim's) stepped over a recorded input stream that it reads from the
-// host by semihosting, writing every cycle's Output and the timer ticks of that step back.
+// The replay image: a robot's fixed-point detector (the LWR's unless toolchain/mcu is told
+// another, image_robot.hpp; the same firmware/detector sources and generated model as
+// host_sim's) stepped over a recorded input stream that it reads from the host by
+// semihosting, writing every cycle's Output and the timer ticks of that step back.
 // Run by toolchain/mcu/run-qemu.sh (and replay-compare.sh, which checks it bit-exact):
 //   qemu-system-arm -M <board> -kernel tauguard-replay.elf
 //     -semihosting-config enable=on,target=native,arg=replay,arg=IN.tgin,arg=OUT.tgout
@@ -15,11 +16,10 @@
 #include <cstdint>
 
 #include "tauguard/firmware/detector/detector.hpp"
-#include "lwr4/lwr4_detector.hpp"
 #include "tauguard/hal/mps2/board.hpp"
 #include "tauguard/hal/mps2/cmsdk_timer.hpp"
 #include "tauguard/hal/mps2/cmsdk_uart.hpp"
-#include "tauguard/formats/replay/replay_format.hpp"
+#include "tauguard/toolchain/replay/image_robot.hpp"
 #include "tauguard/toolchain/replay/step_timed.hpp"
 #if TAUGUARD_REPLAY_CALIBRATED
 #include "tauguard/toolchain/replay/calibrated_config.hpp"
@@ -48,10 +48,10 @@ enum Exit : int {
 // (constant-initialised: constinit fails the build if a constructor would have to run), and
 // the I/O batches (a semihosting call per batch, not per cycle, keeps QEMU's trap cost low).
 #if TAUGUARD_REPLAY_CALIBRATED
-constinit tauguard::replay::Lwr4Detector g_detector(rp::kCalibratedConfig);
+constinit tauguard::replay::ImageDetector g_detector(rp::kCalibratedConfig);
 #else
 rp::ConfigT g_config;
-constinit tauguard::replay::Lwr4Detector g_detector(g_config);
+constinit tauguard::replay::ImageDetector g_detector(g_config);
 #endif
 constexpr int kBatch = 64;
 std::uint8_t g_header[rp::kOutputHeaderBytes];
@@ -142,8 +142,8 @@ int main() {
   if (out < 0) fail(kOpenFailed, "cannot open the output file");
 
   rp::Header header;
-  if (!read_exact(in, g_header, rp::kInputHeaderBytes) || !rp::decode_header(rp::kInputMagic, g_header, false, header)) {
-    fail(kBadFormat, "the input file is not a replay input of this build (magic, version or Config layout differ)");
+  if (!read_exact(in, g_header, rp::kInputHeaderBytes) || !rp::decode_header<rp::kJoints>(rp::kInputMagic, g_header, false, header)) {
+    fail(kBadFormat, "the input file is not a replay input of this build (magic, version, joint count or Config layout differ)");
   }
   // The Config's object bytes (replay_format.hpp: same layout on both ABIs, checked above).
 #if TAUGUARD_REPLAY_CALIBRATED

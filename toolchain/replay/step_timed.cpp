@@ -3,7 +3,7 @@
 
 namespace tauguard::replay {
 
-[[gnu::noinline]] const OutputT& step_out_of_line(Lwr4Detector& d, const InputT& in) { return d.step(in); }
+[[gnu::noinline]] const OutputT& step_out_of_line(ImageDetector& d, const InputT& in) { return d.step(in); }
 
 [[gnu::noinline]] void empty_out_of_line() { __asm__ volatile(""); }
 

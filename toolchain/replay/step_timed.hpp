@@ -7,9 +7,8 @@
 #include <cstdint>
 
 #include "tauguard/firmware/detector/detector.hpp"
-#include "lwr4/lwr4_detector.hpp"
 #include "tauguard/hal/mps2/cmsdk_timer.hpp"
-#include "tauguard/formats/replay/replay_format.hpp"
+#include "tauguard/toolchain/replay/image_robot.hpp"
 #if TAUGUARD_REPLAY_STAGES
 #include "tauguard/toolchain/replay/timed_model.hpp"
 #endif
@@ -20,19 +19,19 @@ namespace tauguard::replay {
 // detector over the timing wrapper of that binding and with the timing stage probe
 // (timed_model.hpp).
 #if TAUGUARD_REPLAY_STAGES
-using Lwr4Detector = detector::Detector<Arith, TimedLwr4Model, TimedStages>;
+using ImageDetector = detector::Detector<Arith, TimedModel, TimedStages>;
 #else
-using Lwr4Detector = detector::Detector<Arith, detector::models::lwr4::Model<Arith>>;
+using ImageDetector = detector::Detector<Arith, ImageModel<Arith>>;
 #endif
 
 // The step, out of line (step_timed.cpp).
-const OutputT& step_out_of_line(Lwr4Detector& d, const InputT& in);
+const OutputT& step_out_of_line(ImageDetector& d, const InputT& in);
 // An empty call with the same shape, for the measurement's own cost.
 void empty_out_of_line();
 
 inline void barrier() { __asm__ volatile("" ::: "memory"); }
 
-inline const OutputT& step_timed(Lwr4Detector& d, const InputT& in, const hal::mps2::CmsdkTimer& timer,
+inline const OutputT& step_timed(ImageDetector& d, const InputT& in, const hal::mps2::CmsdkTimer& timer,
                                  std::uint32_t& ticks) {
   barrier();
   const std::uint32_t t0 = timer.now();

@@ -1,5 +1,5 @@
 // A model binding that times the generated model's functions inside the detector's step:
-// the same calls as the generated lwr4/lwr4_detector.hpp (it forwards to that binding), each between two
+// the same calls as the image robot's generated binding (it forwards to it), each between two
 // timer reads, the ticks added to stage_ticks; and a stage probe
 // (detector/stage_probe.hpp) that times the detector's own stages the same way. Used by the stages image
 // (tauguard-replay-stages, toolchain/mcu/CMakeLists.txt); its outputs are checked bit-exact
@@ -8,11 +8,10 @@
 
 #include <cstdint>
 
-#include "lwr4/lwr4_detector.hpp"
 #include "tauguard/firmware/detector/stage_probe.hpp"
 #include "tauguard/hal/mps2/board.hpp"
 #include "tauguard/hal/mps2/cmsdk_timer.hpp"
-#include "tauguard/formats/replay/replay_format.hpp"
+#include "tauguard/toolchain/replay/image_robot.hpp"
 
 namespace tauguard::replay {
 
@@ -43,8 +42,8 @@ struct TimedStages {
   }
 };
 
-struct TimedLwr4Model {
-  using Inner = detector::models::lwr4::Model<Arith>;
+struct TimedModel {
+  using Inner = ImageModel<Arith>;
   static constexpr int kDof = Inner::kDof;
   using A = std::int32_t[kDof];
   using V = Arith::Signal[kDof];
