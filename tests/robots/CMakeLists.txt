@@ -45,3 +45,10 @@ add_test(NAME shipped_ur5e_scene_detects_the_push
          COMMAND tauguard-sim host_sim/scenes/ur5e-push.yaml --out ${work}/ur5e-push --no-plots
          WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 set_tests_properties(shipped_ur5e_scene_detects_the_push PROPERTIES PASS_REGULAR_EXPRESSION "${detected}")
+
+# Two robots of one name are refused when the build is configured, naming both files.
+add_test(NAME robot_name_clash_is_an_error
+         COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/name_clash -B ${work}/name_clash
+                 -DTAUGUARD_SOURCE_DIR=${PROJECT_SOURCE_DIR})
+set_tests_properties(robot_name_clash_is_an_error PROPERTIES
+                     PASS_REGULAR_EXPRESSION "robot 'puma560' of[ \n]+[^ ]*another_puma560_detector.yaml[ \n]+clashes[ \n]+with[ \n]+the[ \n]+robot[ \n]+of[ \n]+[^ ]*robots/puma560_detector.yaml")
