@@ -184,6 +184,10 @@ void validate(const RobotDescription& r) {
         fail(jw + ".friction.lugre.stribeck_velocity", "must be positive, got " + fmt(g.stribeck_velocity));
       }
     }
+    if (f.sigmoid) {
+      if (f.lugre) fail(jw + ".friction.sigmoid", "a joint has one friction law: 'lugre' or 'sigmoid', not both");
+      if (const auto problem = sigmoid_problem(*f.sigmoid)) fail(jw + ".friction.sigmoid." + problem->field, problem->what);
+    }
 
     const std::string lw = jw + ".link";
     if (!(l.rotor_inertia >= 0)) fail(lw + ".rotor_inertia", "must be >= 0, got " + fmt(l.rotor_inertia));
@@ -205,6 +209,15 @@ void validate(const RobotDescription& r) {
            problem->what + (can_lump ? "; declare 'lumped: <reason>' if this is intended" : ""));
     }
   }
+}
+
+std::optional<BodyProblem> sigmoid_problem(const Sigmoid& s) {
+  // phi1 < 0 would make the friction push the joint along (it would feed energy in);
+  // phi2 <= 0 flips the law or flattens it to zero.
+  if (!(std::isfinite(s.phi1) && s.phi1 >= 0)) return BodyProblem{"phi1", "must be finite and >= 0, got " + fmt(s.phi1)};
+  if (!(std::isfinite(s.phi2) && s.phi2 > 0)) return BodyProblem{"phi2", "must be finite and positive, got " + fmt(s.phi2)};
+  if (!std::isfinite(s.phi3)) return BodyProblem{"phi3", "must be finite, got " + fmt(s.phi3)};
+  return std::nullopt;
 }
 
 std::optional<BodyProblem> rigid_body_problem(const RigidBodyInertia& b) {

@@ -50,13 +50,31 @@ struct LuGre {
   double stribeck_velocity = 0;  // v_s, rad/s
 };
 
+// Gaz et al. (IEEE RA-L 4(4), 2019, the friction model of their Panda identification; the
+// same formula as matlab/dyn_model_panda/get_FrictionTorque.m of their repository
+// marcocognetti/FrankaEmikaPandaDynModel): a smooth Coulomb-like law without a dead band,
+// centred at qd = -phi3 and offset so that it is zero at rest,
+//   tau_f(qd) = phi1 / (1 + exp(-phi2 (qd + phi3))) - phi1 / (1 + exp(-phi2 phi3)),
+// with the sign of the other kinds (the torque the joint needs to move at qd, added to
+// M qdd + C qd + g). It rises monotonically from -phi1 s0 (qd -> -inf) to phi1 (1 - s0)
+// (qd -> +inf), s0 = 1 / (1 + exp(-phi2 phi3)), with the slope phi1 phi2 / 4 at its centre
+// (docs/robot-description.md; the detector's evaluation: docs/detector.md, "Friction").
+struct Sigmoid {
+  double phi1 = 0;  // N m, the span between the two limits (>= 0)
+  double phi2 = 0;  // s/rad, steepness (> 0)
+  double phi3 = 0;  // rad/s, the centre sits at qd = -phi3
+};
+
 // Link-side friction. Coulomb with separate levels per direction (thesis eq. 2.7, 2.8):
 // tau_fr = coulomb_pos for qd > 0 and coulomb_neg (<= 0) for qd < 0, plus viscous * qd.
+// A joint may carry a richer law besides, LuGre or the sigmoid (not both); the Coulomb and
+// viscous values stay its plain approximation (what tools without that law read).
 struct Friction {
   double coulomb_pos = 0;
   double coulomb_neg = 0;
   double viscous = 0;
   std::optional<LuGre> lugre;
+  std::optional<Sigmoid> sigmoid;
 };
 
 // Classical inertial parameters of one link, about the link frame origin, in the order
@@ -106,6 +124,10 @@ struct BodyProblem {
   std::string field, what;
 };
 std::optional<BodyProblem> rigid_body_problem(const RigidBodyInertia& b);
+// Why `s` is not a friction law (phi1 >= 0 and phi2 > 0, every phi finite): the field
+// ("phi1", "phi2" or "phi3") and the reason; nothing if it is one. The readers report it at
+// the line of the field, validate() for descriptions made in code.
+std::optional<BodyProblem> sigmoid_problem(const Sigmoid& s);
 
 struct Joint {
   std::string name;

@@ -8,6 +8,7 @@
 
 #include "tauguard/formats/robot/load.hpp"
 #include "tauguard/formats/common/yaml_field.hpp"
+#include "tauguard/formats/robot/friction_fields.hpp"
 
 namespace tauguard::robot {
 namespace {
@@ -64,10 +65,12 @@ void apply_overrides(RobotDescription& r, const std::string& path) {
   }
   const Field joints = root["joints"];
   for (std::size_t i = 0; i < joints.size(); ++i) {
-    const Field jf = joints.at(i);
+    Field jf = joints.at(i);
     jf.only_keys({"name", "acceleration_rad_s2", "acceleration_deg_s2", "coulomb_pos", "coulomb_neg", "viscous",
-                  "rotor_inertia"});
+                  "sigmoid", "rotor_inertia"});
     const std::string name = jf["name"].text();
+    // Errors below name the joint as well as its index, as in the YAML description.
+    jf = jf.with_path(jf.path() + " '" + name + "'");
     std::size_t k = 0;
     while (k < r.joints.size() && r.joints[k].name != name) ++k;
     if (k == r.joints.size()) jf["name"].fail("no moving joint named '" + name + "' in the URDF chain");
@@ -77,6 +80,7 @@ void apply_overrides(RobotDescription& r, const std::string& path) {
     if (jf.has("coulomb_pos")) j.friction.coulomb_pos = jf["coulomb_pos"].number();
     if (jf.has("coulomb_neg")) j.friction.coulomb_neg = jf["coulomb_neg"].number();
     if (jf.has("viscous")) j.friction.viscous = jf["viscous"].number();
+    if (jf.has("sigmoid")) j.friction.sigmoid = read_sigmoid(jf["sigmoid"]);
     if (jf.has("rotor_inertia")) r.links[k].rotor_inertia = jf["rotor_inertia"].number();
   }
 }

@@ -7,6 +7,7 @@
 
 #include "tauguard/formats/robot/load.hpp"
 #include "tauguard/formats/common/yaml_field.hpp"
+#include "tauguard/formats/robot/friction_fields.hpp"
 
 namespace tauguard::robot {
 namespace {
@@ -37,7 +38,7 @@ JointLimits read_limits(const Field& f) {
 }
 
 Friction read_friction(const Field& f) {
-  f.only_keys({"coulomb_pos", "coulomb_neg", "viscous", "lugre", "source"});
+  f.only_keys({"coulomb_pos", "coulomb_neg", "viscous", "lugre", "sigmoid", "source"});
   Friction fr;
   fr.coulomb_pos = f["coulomb_pos"].number();
   fr.coulomb_neg = f["coulomb_neg"].number();
@@ -54,6 +55,7 @@ Friction read_friction(const Field& f) {
     l.stribeck_velocity = g["stribeck_velocity"].number();
     fr.lugre = l;
   }
+  if (f.has("sigmoid")) fr.sigmoid = read_sigmoid(f["sigmoid"]);
   return fr;
 }
 

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "tauguard/formats/robot/load.hpp"
@@ -152,4 +153,48 @@ TEST(RobotDescription, SyntaxErrorsAndMissingFilesAreReported) {
   } catch (const DescriptionError& e) {
     expect_all(e.what(), {"/nonexistent/robot.yaml", "cannot open"});
   }
+}
+
+TEST(RobotDescription, SigmoidFrictionIsRead) {
+  const RobotDescription r = load_yaml_string(
+      with("viscous: 0.1}", "viscous: 0.1, sigmoid: {phi1: 0.6, phi2: 9, phi3: -0.03, source: test}}"), "arm2.yaml");
+  ASSERT_TRUE(r.joints[0].friction.sigmoid.has_value());
+  EXPECT_EQ(r.joints[0].friction.sigmoid->phi1, 0.6);
+  EXPECT_EQ(r.joints[0].friction.sigmoid->phi2, 9.0);
+  EXPECT_EQ(r.joints[0].friction.sigmoid->phi3, -0.03);
+  EXPECT_FALSE(r.joints[1].friction.sigmoid.has_value());
+}
+
+// Each bad phi is named with the file and its line, the joint, the field and the value.
+TEST(RobotDescription, BadSigmoidParametersNameTheirField) {
+  const auto sigmoid = [](const std::string& fields) {
+    return with("viscous: 0.1}", "viscous: 0.1, sigmoid: {" + fields + "}}");
+  };
+  expect_all(error_of(sigmoid("phi1: -0.2, phi2: 9, phi3: 0")),
+             {"arm2.yaml:9:", "joints[0] 'shoulder'.friction.sigmoid.phi1", "must be finite and >= 0", "got -0.2"});
+  expect_all(error_of(sigmoid("phi1: 0.6, phi2: 0, phi3: 0")),
+             {"arm2.yaml:9:", "joints[0] 'shoulder'.friction.sigmoid.phi2", "positive", "got 0"});
+  expect_all(error_of(sigmoid("phi1: 0.6, phi2: -4, phi3: 0")), {"friction.sigmoid.phi2", "got -4"});
+  expect_all(error_of(sigmoid("phi1: 0.6, phi2: 9, phi3: .nan")),
+             {"arm2.yaml:9:", "sigmoid.phi3", "expected a finite number", ".nan"});
+  expect_all(error_of(sigmoid("phi1: 0.6, phi2: 9")), {"arm2.yaml:9:", "friction.sigmoid", "missing field 'phi3'"});
+  expect_all(error_of(sigmoid("phi1: 0.6, phi2: 9, phi3: 0, phi4: 1")), {"friction.sigmoid", "unknown field 'phi4'"});
+  expect_all(error_of(with("viscous: 0.1}", "viscous: 0.1, sigmoid: {phi1: 0.6, phi2: 9, phi3: 0}, lugre: {sigma0: 1e4, "
+                                            "sigma1: 1, sigma2: 0, coulomb: 0.5, stiction: 0.6, stribeck_velocity: 0.1}}")),
+             {"arm2.yaml", "joint 'shoulder'", "friction.sigmoid", "'lugre' or 'sigmoid', not both"});
+}
+
+// Values that no YAML number can carry (an infinite phi from a program's own description)
+// are refused by validate() too.
+TEST(RobotDescription, InfiniteSigmoidParametersAreRefused) {
+  RobotDescription r = load_yaml_string(kArm, "arm2.yaml");
+  r.joints[1].friction.sigmoid = Sigmoid{0.5, std::numeric_limits<double>::infinity(), 0};
+  try {
+    validate(r);
+    ADD_FAILURE() << "an infinite phi2 passed";
+  } catch (const DescriptionError& e) {
+    expect_all(e.what(), {"arm2.yaml", "joint 'elbow'", "friction.sigmoid.phi2", "inf"});
+  }
+  r.joints[1].friction.sigmoid = Sigmoid{std::numeric_limits<double>::infinity(), 5, 0};
+  EXPECT_THROW(validate(r), DescriptionError);
 }

@@ -9,6 +9,7 @@
 #include "tauguard/formats/robot/load.hpp"
 #include "support/model_eval.hpp"
 #include "support/robots.hpp"
+#include "support/test_files.hpp"
 
 using namespace tauguard;
 
@@ -129,3 +130,24 @@ TEST(Urdf, MissingAccelerationLimitNamesTheJointAndTheRemedy) {
 }
 
 TEST(Urdf, NotUrdfIsReported) { expect_all(error_of("<robot"), {"arm.urdf", "not a valid URDF"}); }
+
+// The overrides file carries a sigmoid friction like the YAML description, checked the same way.
+TEST(Urdf, OverridesCarryTheSigmoidFriction) {
+  const std::string xml = "<robot name=\"arm\">" + link("base", 1, "0 0 0", kDiag) +
+                          joint("j1", "revolute", "base", "a") + link("a", 1, "0 0 0", kDiag) + "</robot>";
+  const auto overrides = [](const std::string& sigmoid) {
+    const std::string path = test::output_path("test_urdf", "tauguard_urdf_overrides_sigmoid.yaml");
+    test::write_file(path, "format: tauguard-urdf-overrides-1\njoints:\n  - {name: j1, acceleration_rad_s2: 5, sigmoid: " +
+                               sigmoid + "}\n");
+    return path;
+  };
+  const auto r = robot::load_urdf_string(xml, "arm.urdf", overrides("{phi1: 0.5, phi2: 8, phi3: 0.02}"));
+  ASSERT_TRUE(r.joints[0].friction.sigmoid.has_value());
+  EXPECT_EQ(r.joints[0].friction.sigmoid->phi1, 0.5);
+  EXPECT_EQ(r.joints[0].friction.sigmoid->phi2, 8.0);
+  EXPECT_EQ(r.joints[0].friction.sigmoid->phi3, 0.02);
+  // A bad value is reported where it is written: the overrides file, its line, the joint.
+  expect_all(error_of(xml, overrides("{phi1: 0.5, phi2: -8, phi3: 0.02}")),
+             {"tauguard_urdf_overrides_sigmoid.yaml:3:", "joints[0] 'j1'.sigmoid.phi2", "positive", "got -8"});
+  expect_all(error_of(xml, overrides("{phi1: 0.5, phi2: 8}")), {"tauguard_urdf_overrides_sigmoid.yaml", "missing field 'phi3'"});
+}
