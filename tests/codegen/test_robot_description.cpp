@@ -75,7 +75,7 @@ TEST(RobotDescription, ValidArmLoadsWithExactRightAngles) {
 }
 
 TEST(RobotDescription, ShippedRobotsLoad) {
-  for (const char* name : {"lwr4", "lwr4_zero_pattern", "puma560", "puma560_shaft"}) {
+  for (const char* name : {"lwr4", "lwr4_zero_pattern", "puma560", "puma560_shaft", "panda"}) {
     const RobotDescription r = tauguard::test::shipped_robot(name);
     EXPECT_EQ(r.name, name);
     EXPECT_EQ(r.dof(), std::string(name).starts_with("puma560") ? 6 : 7);
@@ -197,4 +197,39 @@ TEST(RobotDescription, InfiniteSigmoidParametersAreRefused) {
   }
   r.joints[1].friction.sigmoid = Sigmoid{std::numeric_limits<double>::infinity(), 5, 0};
   EXPECT_THROW(validate(r), DescriptionError);
+}
+
+// robots/panda.yaml: every joint has Gaz et al.'s sigmoid (their Table I), and its derived
+// Coulomb levels are that sigmoid's limits phi1 (1 - s0) and -phi1 s0 (rounded to 1e-6 N m).
+TEST(RobotDescription, PandaCarriesGazSigmoidAndItsLimitsAsCoulombLevels) {
+  const RobotDescription r = tauguard::test::shipped_robot("panda");
+  ASSERT_EQ(r.dof(), 7);
+  EXPECT_EQ(r.convention, "modified_dh");
+  for (int j = 0; j < 7; ++j) {
+    const Friction& f = r.joints[static_cast<std::size_t>(j)].friction;
+    ASSERT_TRUE(f.sigmoid.has_value()) << j;
+    const Sigmoid& s = *f.sigmoid;
+    const double s0 = 1 / (1 + std::exp(-s.phi2 * s.phi3));
+    EXPECT_NEAR(f.coulomb_pos, s.phi1 * (1 - s0), 5.1e-7) << j;
+    EXPECT_NEAR(f.coulomb_neg, -s.phi1 * s0, 5.1e-7) << j;
+    EXPECT_EQ(f.viscous, 0.0) << j;
+  }
+  // Gaz et al.'s phi as their own code has them (the fp matrix of
+  // matlab/dyn_model_panda/get_FrictionTorque.m in marcocognetti/FrankaEmikaPandaDynModel: rows
+  // phi1, -, phi3, phi2), a second transcription beside the reference file's.
+  const double phi[3][7] = {{0.54615, 0.87224, 0.64068, 1.2794, 0.83904, 0.30301, 0.56489},
+                            {5.1181, 9.0657, 10.136, 5.5903, 8.3469, 17.133, 10.336},
+                            {0.039533, 0.025882, -0.04607, 0.036194, 0.026226, -0.021047, 0.0035526}};
+  for (int j = 0; j < 7; ++j) {
+    const Sigmoid& s = *r.joints[static_cast<std::size_t>(j)].friction.sigmoid;
+    EXPECT_EQ(s.phi1, phi[0][j]) << j;
+    EXPECT_EQ(s.phi2, phi[1][j]) << j;
+    EXPECT_EQ(s.phi3, phi[2][j]) << j;
+  }
+  // Spot checks of the limits: joint 6's asymmetric range, the two torque classes.
+  EXPECT_EQ(r.joints[5].limits.position_min, -0.0175);
+  EXPECT_EQ(r.joints[5].limits.position_max, 3.7525);
+  EXPECT_EQ(r.joints[5].limits.acceleration, 20.0);
+  EXPECT_EQ(r.joints[0].limits.torque, 87.0);
+  EXPECT_EQ(r.joints[6].limits.torque, 12.0);
 }
