@@ -78,6 +78,18 @@ std::string robot_constants(const dynamics::DerivedModel& m, const Provenance& p
         lugre(&robot::LuGre::stiction));
   array("double", "kLuGreStribeckVelocity", "rad/s, LuGre Stribeck velocity v_s, 0 without LuGre (friction.lugre.stribeck_velocity)",
         lugre(&robot::LuGre::stribeck_velocity));
+  array("bool", "kHasSigmoid", "true where the joint has Gaz et al.'s sigmoid friction tau = phi1 / (1 + exp(-phi2 (qd + phi3))) - "
+        "phi1 / (1 + exp(-phi2 phi3)) (joints[i].friction.sigmoid)",
+        [&](const J& j) { return std::string(j.friction.sigmoid ? "true" : "false"); });
+  auto sigmoid = [&](double robot::Sigmoid::*field) {
+    return [field, &num](const J& j) { return num(j.friction.sigmoid ? (*j.friction.sigmoid).*field : 0.0); };
+  };
+  array("double", "kSigmoidPhi1", "N m, sigmoid span phi1, 0 without a sigmoid (friction.sigmoid.phi1)",
+        sigmoid(&robot::Sigmoid::phi1));
+  array("double", "kSigmoidPhi2", "s/rad, sigmoid steepness phi2, 0 without a sigmoid (friction.sigmoid.phi2)",
+        sigmoid(&robot::Sigmoid::phi2));
+  array("double", "kSigmoidPhi3", "rad/s, sigmoid shift phi3 (its centre at qd = -phi3), 0 without a sigmoid (friction.sigmoid.phi3)",
+        sigmoid(&robot::Sigmoid::phi3));
   os << "\n";
   return os.str();
 }

@@ -59,6 +59,10 @@ namespace {
     static constexpr const auto& lugre_coulomb = generated::NS::kLuGreCoulomb;                          \
     static constexpr const auto& lugre_stiction = generated::NS::kLuGreStiction;                        \
     static constexpr const auto& lugre_stribeck = generated::NS::kLuGreStribeckVelocity;                \
+    static constexpr const auto& has_sigmoid = generated::NS::kHasSigmoid;                              \
+    static constexpr const auto& sigmoid_phi1 = generated::NS::kSigmoidPhi1;                            \
+    static constexpr const auto& sigmoid_phi2 = generated::NS::kSigmoidPhi2;                            \
+    static constexpr const auto& sigmoid_phi3 = generated::NS::kSigmoidPhi3;                            \
   };
 TAUGUARD_GENERATED_API(lwr4)
 TAUGUARD_GENERATED_API(lwr4_zero_pattern)
@@ -113,7 +117,7 @@ TYPED_TEST(GeneratedModel, LimitsAndFrictionConstantsAreTheDescriptions) {
   const auto r = TestFixture::robot();
   ASSERT_EQ(r.dof(), TypeParam::n);
   static_assert(sizeof(TypeParam::position_min) / sizeof(double) == TypeParam::n);
-  int lugre_joints = 0;
+  int lugre_joints = 0, sigmoid_joints = 0;
   for (int i = 0; i < TypeParam::n; ++i) {
     const auto& j = r.joints[static_cast<std::size_t>(i)];
     EXPECT_EQ(TypeParam::position_min[i], j.limits.position_min) << i;
@@ -133,11 +137,20 @@ TYPED_TEST(GeneratedModel, LimitsAndFrictionConstantsAreTheDescriptions) {
     EXPECT_EQ(TypeParam::lugre_coulomb[i], l.coulomb) << i;
     EXPECT_EQ(TypeParam::lugre_stiction[i], l.stiction) << i;
     EXPECT_EQ(TypeParam::lugre_stribeck[i], l.stribeck_velocity) << i;
+    EXPECT_EQ(TypeParam::has_sigmoid[i], j.friction.sigmoid.has_value()) << i;
+    const robot::Sigmoid sg = j.friction.sigmoid.value_or(robot::Sigmoid{});
+    sigmoid_joints += j.friction.sigmoid.has_value();
+    EXPECT_EQ(TypeParam::sigmoid_phi1[i], sg.phi1) << i;
+    EXPECT_EQ(TypeParam::sigmoid_phi2[i], sg.phi2) << i;
+    EXPECT_EQ(TypeParam::sigmoid_phi3[i], sg.phi3) << i;
     EXPECT_LT(TypeParam::position_min[i], TypeParam::position_max[i]) << i;
     EXPECT_GT(TypeParam::torque_limit[i], 0.0) << i;
   }
   // The PUMA's description gives LuGre on its first three joints; the LWR's none.
   EXPECT_EQ(lugre_joints, std::string(TypeParam::name) == "puma560" ? 3 : 0);
+  // No shipped robot has Gaz et al.'s sigmoid (the Panda's model is not shipped:
+  // tests/codegen/test_panda_model.cpp checks its constants).
+  EXPECT_EQ(sigmoid_joints, 0);
 }
 
 TYPED_TEST(GeneratedModel, AgreesWithKdl) {

@@ -797,6 +797,14 @@ inline constexpr double kLuGreCoulomb[kDof] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0
 inline constexpr double kLuGreStiction[kDof] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
 // rad/s, LuGre Stribeck velocity v_s, 0 without LuGre (friction.lugre.stribeck_velocity); robots/lwr4.yaml.
 inline constexpr double kLuGreStribeckVelocity[kDof] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+// true where the joint has Gaz et al.'s sigmoid friction tau = phi1 / (1 + exp(-phi2 (qd + phi3))) - phi1 / (1 + exp(-phi2 phi3)) (joints[i].friction.sigmoid); robots/lwr4.yaml.
+inline constexpr bool kHasSigmoid[kDof] = {false, false, false, false, false, false, false};
+// N m, sigmoid span phi1, 0 without a sigmoid (friction.sigmoid.phi1); robots/lwr4.yaml.
+inline constexpr double kSigmoidPhi1[kDof] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+// s/rad, sigmoid steepness phi2, 0 without a sigmoid (friction.sigmoid.phi2); robots/lwr4.yaml.
+inline constexpr double kSigmoidPhi2[kDof] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+// rad/s, sigmoid shift phi3 (its centre at qd = -phi3), 0 without a sigmoid (friction.sigmoid.phi3); robots/lwr4.yaml.
+inline constexpr double kSigmoidPhi3[kDof] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
 
 // generalized momentum p = M(q) qd.
 // Operations: 155 add, 195 mul, 0 neg, 6 sin, 6 cos.

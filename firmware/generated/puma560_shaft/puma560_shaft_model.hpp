@@ -526,6 +526,14 @@ inline constexpr double kLuGreCoulomb[kDof] = {25.9836, 10.6198, 6.3642, 0.0, 0.
 inline constexpr double kLuGreStiction[kDof] = {31.18032, 12.74376, 7.63704, 0.0, 0.0, 0.0};
 // rad/s, LuGre Stribeck velocity v_s, 0 without LuGre (friction.lugre.stribeck_velocity); robots/puma560_shaft.yaml.
 inline constexpr double kLuGreStribeckVelocity[kDof] = {0.05, 0.05, 0.05, 0.0, 0.0, 0.0};
+// true where the joint has Gaz et al.'s sigmoid friction tau = phi1 / (1 + exp(-phi2 (qd + phi3))) - phi1 / (1 + exp(-phi2 phi3)) (joints[i].friction.sigmoid); robots/puma560_shaft.yaml.
+inline constexpr bool kHasSigmoid[kDof] = {false, false, false, false, false, false};
+// N m, sigmoid span phi1, 0 without a sigmoid (friction.sigmoid.phi1); robots/puma560_shaft.yaml.
+inline constexpr double kSigmoidPhi1[kDof] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+// s/rad, sigmoid steepness phi2, 0 without a sigmoid (friction.sigmoid.phi2); robots/puma560_shaft.yaml.
+inline constexpr double kSigmoidPhi2[kDof] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+// rad/s, sigmoid shift phi3 (its centre at qd = -phi3), 0 without a sigmoid (friction.sigmoid.phi3); robots/puma560_shaft.yaml.
+inline constexpr double kSigmoidPhi3[kDof] = {0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
 
 // generalized momentum p = M(q) qd.
 // Operations: 121 add, 163 mul, 0 neg, 5 sin, 5 cos.
