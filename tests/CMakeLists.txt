@@ -96,7 +96,7 @@ endif()
 
 # The detector (firmware/detector/).
 if(TARGET tauguard_models_double)
-  foreach(suite observer families decision twin defaults signals stages)
+  foreach(suite observer families decision twin defaults signals stages sigmoid)
     tauguard_test(test_detector_${suite} firmware/test_detector_${suite}.cpp)
     target_link_libraries(test_detector_${suite} PRIVATE tauguard_detector)
   endforeach()

@@ -15,35 +15,12 @@
 #include <tuple>
 
 #include "detector/arith.hpp"
+#include "detector/constexpr_exp.hpp"
 #include "detector/families/all.hpp"
 #include "detector/parameters.hpp"
+#include "detector/sigmoid.hpp"
 
 namespace tauguard::detector {
-
-namespace config_detail {
-// exp for constant evaluation (std::exp is not constexpr in C++20): range reduction by
-// ln 2, then the Taylor series to 1 ulp for |r| <= 0.35.
-constexpr double cexp(double x) {
-  constexpr double kLn2 = 0.69314718055994530942;
-  int k = 0;
-  while (x > 0.35) {
-    x -= kLn2;
-    ++k;
-  }
-  while (x < -0.35) {
-    x += kLn2;
-    --k;
-  }
-  double term = 1, sum = 1;
-  for (int i = 1; i < 24; ++i) {
-    term *= x / i;
-    sum += term;
-  }
-  for (; k > 0; --k) sum *= 2;
-  for (; k < 0; ++k) sum /= 2;
-  return sum;
-}
-}  // namespace config_detail
 
 template <class Arith>
 struct FrictionConfig {
@@ -59,6 +36,8 @@ struct FrictionConfig {
   //   tau = damping (w+ - w) + w+ + sigma2 qd,       damping = sigma1 / (sigma0 T).
   C t_sigma0{}, damping{}, sigma2{}, inv_table_step{};
   S a_table[kLugreTableSize] = {};
+  // Gaz et al.'s sigmoid (sigmoid.hpp).
+  SigmoidConfig<Arith> sigmoid{};
 };
 
 template <class Arith>
@@ -158,6 +137,7 @@ constexpr FrictionConfig<Arith> quantize_friction(const FrictionParameters& p, d
       f.a_table[i] = Arith::signal(s > 0 ? t * p.sigma0 / s : 0.0);
     }
   }
+  if (p.kind == FrictionKind::kSigmoid && p.phi2 > 0) f.sigmoid = quantize_sigmoid<Arith>(p.phi1, p.phi2, p.phi3);
   return f;
 }
 

@@ -2,7 +2,7 @@
 // Coulomb with separate C+ and C- (thesis eq. 2.7, 2.8) plus viscous, or LuGre (eq. 5.4 to
 // 5.5) integrated per cycle by an implicit Euler step, which is stable at any bristle
 // stiffness and sample time (an explicit step diverges once T sigma0 |qd| / s(qd) > 2,
-// e.g. sigma0 = 1e4 N m/rad at 1 rad/s and 1 ms).
+// e.g. sigma0 = 1e4 N m/rad at 1 rad/s and 1 ms), or Gaz et al.'s sigmoid (sigmoid.hpp).
 #pragma once
 
 #include "detector/config.hpp"
@@ -54,6 +54,14 @@ template <class Arith>
   return A::add(A::add(damping, w_next, st), A::scale(qd, f.sigma2, st), st);
 }
 
+// Gaz et al.'s sigmoid (sigmoid.hpp: the law in the double twin, a table in fixed point);
+// out of line like lugre_step.
+template <class Arith>
+[[gnu::noinline]] constexpr typename Arith::Signal sigmoid_step(const FrictionConfig<Arith>& f, typename Arith::Signal qd,
+                                                                fx::Status& st) {
+  return sigmoid_torque<Arith>(f.sigmoid, qd, st);
+}
+
 template <class Arith>
 constexpr typename Arith::Signal friction_step(const FrictionConfig<Arith>& f, FrictionState<Arith>& s,
                                                typename Arith::Signal qd, fx::Status& st) {
@@ -65,6 +73,8 @@ constexpr typename Arith::Signal friction_step(const FrictionConfig<Arith>& f, F
       return coulomb_viscous<Arith>(f, qd, st);
     case FrictionKind::kLuGre:
       return lugre_step<Arith>(f, s, qd, st);
+    case FrictionKind::kSigmoid:
+      return sigmoid_step<Arith>(f, qd, st);
   }
   return A::zero();
 }

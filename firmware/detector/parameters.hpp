@@ -18,10 +18,10 @@ namespace tauguard::detector {
 inline constexpr int kMaxVelocityBins = 129;  // 0.06 rad/s bins: +-3.84 rad/s
 inline constexpr int kLugreTableSize = 33;
 
-enum class FrictionKind : std::uint8_t { kNone = 0, kCoulombViscous, kLuGre };
+enum class FrictionKind : std::uint8_t { kNone = 0, kCoulombViscous, kLuGre, kSigmoid };
 
 // One joint's friction model (eq. 2.7, 2.8 Coulomb with separate C+ and C-; viscous;
-// LuGre eq. 5.4 to 5.5).
+// LuGre eq. 5.4 to 5.5; Gaz et al.'s sigmoid).
 struct FrictionParameters {
   FrictionKind kind = FrictionKind::kNone;
   double coulomb_plus = 0;   // N m, for qd > deadband
@@ -36,6 +36,12 @@ struct FrictionParameters {
   double fc = 0;      // N m (Coulomb level)
   double fs = 0;      // N m (stiction level)
   double alpha = 0;   // s/rad (Stribeck decay)
+  // Sigmoid (Gaz et al., IEEE RA-L 2019; sigmoid.hpp, docs/detector.md, "Friction"):
+  // tau = phi1 / (1 + exp(-phi2 (qd + phi3))) - phi1 / (1 + exp(-phi2 phi3)), zero at rest.
+  double phi1 = 0;  // N m (>= 0)
+  double phi2 = 0;  // s/rad (> 0, at least 16/2047 for the proven fixed-point bound; 0 leaves
+                    // the joint without friction)
+  double phi3 = 0;  // rad/s (|phi3| < 2048)
 };
 
 // Velocity-indexed tables (eq. 4.35 to 4.39): bin b holds the value for qd in

@@ -36,4 +36,12 @@ const Output<FixedArith, 6>& integer_only_default_puma560(const Input<FixedArith
   return default_puma560.step(in);
 }
 
+// Gaz et al.'s sigmoid, quantised by the compiler (its table too) and stepped: the kind the
+// shipped defaults do not use, integer-only like the others.
+inline constexpr FrictionConfig<FixedArith> kSigmoidFriction =
+    quantize_friction<FixedArith>({.kind = FrictionKind::kSigmoid, .phi1 = 0.87224, .phi2 = 9.0657, .phi3 = 0.025882}, 1e-3);
+FixedArith::Signal integer_only_sigmoid_friction(FrictionState<FixedArith>& s, FixedArith::Signal qd, fx::Status& st) {
+  return friction_step(kSigmoidFriction, s, qd, st);
+}
+
 }  // namespace tauguard::detector
