@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "tauguard/firmware/detector/sigmoid.hpp"
+
 namespace tauguard::sim {
 
 double lugre_stribeck(const robot::LuGre& p, double v) {
@@ -61,6 +63,11 @@ JointFriction::JointFriction(const robot::RobotDescription& robot, const Frictio
       j.lugre = true;
       j.lugre_params = *f.lugre;
     }
+    if (f.sigmoid && options.use_sigmoid) {
+      // The description's validate() has checked phi1 >= 0, phi2 > 0 and that LuGre is absent.
+      j.sigmoid = true;
+      j.sigmoid_params = *f.sigmoid;
+    }
   }
 }
 
@@ -73,6 +80,7 @@ double JointFriction::max_slope(int joint) const {
   const Joint& j = joints_[static_cast<std::size_t>(joint)];
   if (!enabled_) return 0;
   if (j.lugre) return j.lugre_params.sigma1 + j.lugre_params.sigma2;
+  if (j.sigmoid) return j.sigmoid_params.phi1 * j.sigmoid_params.phi2 / 4;
   return std::max(j.coulomb_pos, -j.coulomb_neg) / j.eps + j.viscous;
 }
 
@@ -88,6 +96,9 @@ void JointFriction::evaluate(const Vec& qd, const Vec& z, Vec& tau, Vec& zdot) c
       const robot::LuGre& p = j.lugre_params;
       zdot(i) = v - lugre_rate(p, v) * z(i);
       tau(i) = p.sigma0 * z(i) + p.sigma1 * zdot(i) + p.sigma2 * v;
+    } else if (j.sigmoid) {
+      const robot::Sigmoid& p = j.sigmoid_params;
+      tau(i) = detector::sigmoid_friction(p.phi1, p.phi2, p.phi3, v);
     } else {
       tau(i) = coulomb_regularised(j.coulomb_pos, j.coulomb_neg, v, j.eps) + j.viscous * v;
     }

@@ -112,7 +112,9 @@ Plant::Plant(const robot::RobotDescription& truth, PlantOptions options)
   if (friction_.enabled()) {
     for (int i = 0; i < n; ++i) {
       const auto& f = truth.joints[static_cast<std::size_t>(i)].friction;
-      const double c_motor = friction_.is_lugre(i) ? 0.0 : std::max(f.coulomb_pos, -f.coulomb_neg);
+      // LuGre and the sigmoid have no tanh to regularise.
+      const bool smooth = friction_.is_lugre(i) || friction_.is_sigmoid(i);
+      const double c_motor = smooth ? 0.0 : std::max(f.coulomb_pos, -f.coulomb_neg);
       double need = 0;
       if (flexible_) {
         need = std::max(c_motor * h_ / B_(i), link_coulomb_(i) * minv(i) * h_);
@@ -154,6 +156,10 @@ void Plant::check_stability(const robot::RobotDescription& truth, const Vec& min
       if (vmax > 0) require(i, "LuGre bristle relaxation at the velocity limit", p.sigma0 * vmax / p.coulomb, 2.5);
       require(i, "LuGre bristle stiffness sqrt(sigma0 / inertia)", std::sqrt(p.sigma0 * motor_minv), 2.0);
       require(i, "LuGre bristle damping (sigma1 + sigma2) / inertia", (p.sigma1 + p.sigma2) * motor_minv, 2.5);
+    }
+    if (friction_.enabled() && friction_.is_sigmoid(i)) {
+      // Near its centre the sigmoid is a damper of slope phi1 phi2 / 4 on the joint's inertia.
+      require(i, "sigmoid friction slope phi1 phi2 / 4 / inertia", friction_.max_slope(i) * motor_minv, 2.5);
     }
   }
 }

@@ -36,6 +36,12 @@ robot::RobotDescription with_model_error(const robot::RobotDescription& nominal,
       f.lugre->stiction = std::max(f.lugre->stiction * factor(friction), f.lugre->coulomb);
       f.lugre->stribeck_velocity *= factor(friction);
     }
+    // Drawn only for joints that have a sigmoid, so the other robots' streams are unchanged.
+    if (f.sigmoid) {
+      f.sigmoid->phi1 *= factor(friction);
+      f.sigmoid->phi2 *= factor(friction);
+      f.sigmoid->phi3 *= factor(friction);
+    }
   }
   r.name = nominal.name + "_true";
   return r;

@@ -3,7 +3,8 @@
 // description to make the plant: for every link independent factors (1 + u), u uniform in
 // [-inertial, inertial], scale its mass, its centre-of-mass vector, its inertia about the
 // centre of mass and its rotor inertia (each positive, so the link stays physically
-// consistent); factors (1 + v), v in [-friction, friction], scale every friction level.
+// consistent); factors (1 + v), v in [-friction, friction], scale every friction level (and
+// a sigmoid's phi1, phi2, phi3, drawn only where a joint has one).
 // After Chapter 5 of the thesis (up to 15 % on inertial and LuGre parameters) and Chapter 3
 // (2 %).
 #pragma once

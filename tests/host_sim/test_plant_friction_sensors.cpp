@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "tauguard/firmware/detector/sigmoid.hpp"
 #include "tauguard/host_sim/plant/friction.hpp"
 #include "tauguard/host_sim/plant/plant.hpp"
 #include "tauguard/host_sim/plant/sensors.hpp"
@@ -314,6 +315,76 @@ TEST(TorqueSensorOff, NoReading) {
   Plant plant(test::shipped_robot("lwr4"), o);
   plant.step(Vec::Zero(7), nullptr);
   EXPECT_FALSE(plant.measure().tau_s.has_value());
+}
+
+
+// The Panda's joints carry Gaz et al.'s sigmoid: the plant's friction is the detector's own
+// law (bit for bit, one function), its slope bound is the law's, and use_sigmoid = false
+// falls back to the Coulomb levels written beside it.
+TEST(Sigmoid, PlantFrictionIsTheDetectorsLaw) {
+  const auto panda = test::shipped_robot("panda");
+  const JointFriction f(panda, FrictionOptions{});
+  FrictionOptions coulomb_only;
+  coulomb_only.use_sigmoid = false;
+  const JointFriction c(panda, coulomb_only);
+  for (int j = 0; j < 7; ++j) {
+    ASSERT_TRUE(f.is_sigmoid(j)) << j;
+    EXPECT_FALSE(c.is_sigmoid(j)) << j;
+    const robot::Sigmoid& p = f.sigmoid(j);
+    EXPECT_DOUBLE_EQ(f.max_slope(j), p.phi1 * p.phi2 / 4) << j;
+    for (double v : {-2.6, -0.4, -p.phi3, -0.001, 0.0, 0.003, 0.1, 1.7}) {
+      Vec qd = Vec::Zero(7), z = Vec::Zero(7), tau, zdot;
+      qd(j) = v;
+      f.evaluate(qd, z, tau, zdot);
+      EXPECT_EQ(tau(j), detector::sigmoid_friction(p.phi1, p.phi2, p.phi3, v)) << j << " " << v;
+      EXPECT_EQ(zdot(j), 0.0);
+      c.evaluate(qd, z, tau, zdot);
+      const auto& fr = panda.joints[static_cast<std::size_t>(j)].friction;
+      EXPECT_EQ(tau(j), coulomb_regularised(fr.coulomb_pos, fr.coulomb_neg, v, c.coulomb_velocity_eps(j))) << j;
+    }
+  }
+}
+
+// The Panda falling from a bent pose with no torque applied: the energy it loses is the work
+// of its sigmoid friction, integrated here from the states the plant passes through, to the
+// accuracy of that quadrature; with the Coulomb fallback it loses a different amount.
+TEST(Sigmoid, FallingPandaLosesTheSigmoidsWork) {
+  const auto panda = test::shipped_robot("panda");
+  auto run = [&](bool sigmoid, double& lost, double& work) {
+    PlantOptions o;
+    o.friction.use_sigmoid = sigmoid;
+    o.sensors.encoder.counts_per_revolution = 0;
+    Plant plant(panda, o);
+    Vec q0(7);
+    q0 << 0.0, 0.3, 0.0, -1.5, 0.0, 1.8, 0.4;
+    plant.reset(q0, Vec::Zero(7));
+    const double e0 = plant.energy();
+    const JointFriction& f = plant.friction();
+    auto power = [&](const Vec& qd) {
+      Vec tau, zdot;
+      f.evaluate(qd, Vec::Zero(7), tau, zdot);
+      return tau.dot(qd);
+    };
+    work = 0;
+    double previous = power(plant.qd());
+    for (int k = 0; k < 400; ++k) {  // 0.4 s: the arm swings, joints pass through zero velocity
+      plant.step(Vec::Zero(7), nullptr);
+      const double now = power(plant.qd());
+      work += 0.5 * (previous + now) * o.control_period_s;
+      previous = now;
+    }
+    lost = e0 - plant.energy();
+  };
+  double lost = 0, work = 0, lost_coulomb = 0, work_coulomb = 0;
+  run(true, lost, work);
+  run(false, lost_coulomb, work_coulomb);
+  std::printf("falling Panda, 0.4 s: energy lost %.6g J, sigmoid friction work %.6g J; Coulomb fallback %.6g J\n",
+              lost, work, lost_coulomb);
+  // Measured: 1.254 J both, 1e-5 apart (the trapezoidal rule at 1 ms); the Coulomb levels are
+  // the sigmoid's limits, so the fallback differs only where a joint is slow: by 0.9 %.
+  EXPECT_GT(work, 0.05);  // the friction does real work
+  EXPECT_NEAR(lost, work, 1e-4 * work);
+  EXPECT_GT(std::abs(lost - lost_coulomb), 5e-3 * lost) << "the sigmoid must be what the plant used";
 }
 
 }  // namespace

@@ -94,3 +94,23 @@ TEST(ModelError, FractionsOutsideZeroToOneAreRefused) {
   EXPECT_THROW(sim::with_model_error(nominal, 1.0, 0, 1), std::invalid_argument);
   EXPECT_THROW(sim::with_model_error(nominal, 0, 1.5, 1), std::invalid_argument);
 }
+
+// A sigmoid's three parameters are scaled like the other friction levels, and differently
+// for each joint; the law stays one (phi1 >= 0, phi2 > 0).
+TEST(ModelError, SigmoidParametersAreScaledWithinTheFraction) {
+  const auto nominal = test::shipped_robot("panda");
+  const auto r = sim::with_model_error(nominal, 0.05, 0.10, 3);
+  double moved = 0;
+  for (std::size_t j = 0; j < nominal.joints.size(); ++j) {
+    const auto& n = *nominal.joints[j].friction.sigmoid;
+    ASSERT_TRUE(r.joints[j].friction.sigmoid.has_value()) << j;
+    const auto& p = *r.joints[j].friction.sigmoid;
+    const std::string joint = "joint " + std::to_string(j + 1);
+    expect_within(p.phi1, n.phi1, 0.10, joint + " phi1");
+    expect_within(p.phi2, n.phi2, 0.10, joint + " phi2");
+    expect_within(p.phi3, n.phi3, 0.10, joint + " phi3");
+    moved = std::max(moved, std::abs(p.phi1 / n.phi1 - 1));
+  }
+  EXPECT_GT(moved, 0.01);
+  EXPECT_NO_THROW(robot::validate(r));
+}
