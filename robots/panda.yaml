@@ -10,12 +10,17 @@
 #   the same table as Franka's own documentation. Its eighth row, the flange (d = 0.107, fixed),
 #   is not part of the 7-joint chain; link 7's frame is the MDH frame of joint 7.
 # Inertia (mass, com, inertia_com): the feasible estimate p_hat of the supplementary material's
-#   Tables VIII and IX (panda_gaz2019.yaml's citation), in the MDH link frames: com in link frame
-#   i, inertia about the COM with link-frame axes, xy etc. the tensor's own entries
-#   (xy = -sum m x y), which is how tauguard reads inertia_com. Link 1's c_z does not enter the
-#   dynamics (the paper marks it '*'); 0 here. Rotor inertia is not part of Gaz's model (the
-#   Panda's torques are measured at the link): 0.
-# Gravity: base z up, 9.81 m/s^2 (the paper does not state it).
+#   Tables VIII and IX, in the MDH link frames: com in link frame i, inertia about the COM with
+#   link-frame axes, xy etc. the tensor's own entries (xy = -sum m x y), which is how tauguard
+#   reads inertia_com. The same 70 numbers are in the authors' matlab/ConvertDynPars2VREP/
+#   DynPars2VREP.m ("the values reported in tables VIII and IX"), which treats them so: it moves
+#   each tensor to the link frame by the parallel-axis theorem (utils/GeneralizedSteiner.m).
+#   Link 1's c_z does not enter the dynamics (the paper marks it '*'); 0 here, as there. Rotor
+#   inertia is not part of Gaz's model (the Panda's torques are measured at the link): 0.
+# Gravity: base z up, 9.80665 m/s^2, standard gravity, the g0 of the authors' own model code
+#   (matlab/dyn_model_panda/get_GravityVector.m); the paper does not state it, and
+#   panda_gaz2019.yaml assumed 9.81. (That code's coefficients come from an earlier parameter
+#   set, January 2019, so they cannot cross-check the inertial values below.)
 # Limits: Franka's published joint limits (position, velocity, acceleration as the authors'
 #   trajectory generator used them) and torque limits (87 N m joints 1-4, 12 N m joints 5-7, from
 #   Franka's control-parameters documentation), as collected in panda_gaz2019.yaml.
@@ -33,7 +38,7 @@
 format: tauguard-robot-1
 name: panda
 description: Franka Emika Panda (7 revolute joints), Gaz et al. 2019 feasible parameters
-gravity: [0, 0, -9.81]
+gravity: [0, 0, -9.80665]
 convention: modified_dh
 joints:
   - name: joint1

@@ -233,3 +233,34 @@ TEST(RobotDescription, PandaCarriesGazSigmoidAndItsLimitsAsCoulombLevels) {
   EXPECT_EQ(r.joints[0].limits.torque, 87.0);
   EXPECT_EQ(r.joints[6].limits.torque, 12.0);
 }
+
+// The Panda's inertial parameters as the authors' own code lists them ("the values reported in
+// tables VIII and IX of the Supplementary material": matlab/ConvertDynPars2VREP/DynPars2VREP.m of
+// marcocognetti/FrankaEmikaPandaDynModel; per link xx xy xz yy yz zz about the COM, mass, COM),
+// a second transcription beside the reference file's.
+TEST(RobotDescription, PandaInertiaIsGazTablesEightAndNine) {
+  const RobotDescription r = tauguard::test::shipped_robot("panda");
+  const double inertia[7][6] = {{7.0337e-01, -1.3900e-04, 6.7720e-03, 7.0661e-01, 1.9169e-02, 9.1170e-03},
+                                {7.9620e-03, -3.9250e-03, 1.0254e-02, 2.8110e-02, 7.0400e-04, 2.5995e-02},
+                                {3.7242e-02, -4.7610e-03, -1.1396e-02, 3.6155e-02, -1.2805e-02, 1.0830e-02},
+                                {2.5853e-02, 7.7960e-03, -1.3320e-03, 1.9552e-02, 8.6410e-03, 2.8323e-02},
+                                {3.5549e-02, -2.1170e-03, -4.0370e-03, 2.9474e-02, 2.2900e-04, 8.6270e-03},
+                                {1.9640e-03, 1.0900e-04, -1.1580e-03, 4.3540e-03, 3.4100e-04, 5.4330e-03},
+                                {1.2516e-02, -4.2800e-04, -1.1960e-03, 1.0027e-02, -7.4100e-04, 4.8150e-03}};
+  const double mass[7] = {4.970684, 0.646926, 3.228604, 3.587895, 1.225946, 1.666555, 7.35522e-01};
+  const double com[7][3] = {{3.875e-03, 2.081e-03, 0},           {-3.141e-03, -2.872e-02, 3.495e-03},
+                            {2.7518e-02, 3.9252e-02, -6.6502e-02}, {-5.317e-02, 1.04419e-01, 2.7454e-02},
+                            {-1.1953e-02, 4.1065e-02, -3.8437e-02}, {6.0149e-02, -1.4117e-02, -1.0517e-02},
+                            {1.0517e-02, -4.252e-03, 6.1597e-02}};
+  ASSERT_EQ(r.dof(), 7);
+  for (int i = 0; i < 7; ++i) {
+    const Link& l = r.links[static_cast<std::size_t>(i)];
+    EXPECT_EQ(l.mass, mass[i]) << "link " << i + 1;
+    for (int a = 0; a < 3; ++a) EXPECT_EQ(l.com(a), com[i][a]) << "link " << i + 1;
+    const Eigen::Matrix3d& I = l.inertia_com;
+    const double read[6] = {I(0, 0), I(0, 1), I(0, 2), I(1, 1), I(1, 2), I(2, 2)};
+    for (int k = 0; k < 6; ++k) EXPECT_EQ(read[k], inertia[i][k]) << "link " << i + 1 << " entry " << k;
+    EXPECT_EQ(l.rotor_inertia, 0.0);
+  }
+  EXPECT_EQ(r.gravity, Eigen::Vector3d(0, 0, -9.80665));
+}
