@@ -50,15 +50,50 @@ add_test(NAME integer_only_flag_rejects_floating_point
 set_tests_properties(integer_only_flag_rejects_floating_point PROPERTIES WILL_FAIL TRUE)
 
 if(TARGET tauguard_models_double)
+  # The Franka Emika Panda (robots/panda.yaml) is no shipped robot: no detector binding, no
+  # defaults, nothing in firmware/generated/. Its model is generated here, in the build tree,
+  # by tauguard-gen from the description (again whenever either changes), for the tests of
+  # the model and its fixed-point twin; "panda/panda_model.hpp" and the others are included
+  # from <build>/tests/generated/.
+  set(panda_out ${CMAKE_CURRENT_BINARY_DIR}/generated)
+  set(panda_dir ${panda_out}/panda)
+  set(panda_sources ${panda_dir}/panda_model.cpp ${panda_dir}/panda_model_fx.cpp ${panda_dir}/panda_model_fx_aux.cpp)
+  add_custom_command(
+    OUTPUT ${panda_sources} ${panda_dir}/panda_model.hpp ${panda_dir}/panda_model_fx.hpp
+           ${panda_dir}/panda_model_fx_bounds.hpp ${panda_dir}/panda_model_fx_report.json
+    COMMAND $<TARGET_FILE:tauguard-gen> --quiet --robot robots/panda.yaml --out ${panda_out} --source-root .
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    DEPENDS tauguard-gen ${PROJECT_SOURCE_DIR}/robots/panda.yaml
+    COMMENT "Generating the Panda's model from robots/panda.yaml (tests only)"
+    VERBATIM)
+  add_library(tauguard_test_panda_double STATIC ${panda_dir}/panda_model.cpp)
+  target_include_directories(tauguard_test_panda_double PUBLIC ${panda_out})
+  target_compile_definitions(tauguard_test_panda_double PUBLIC TAUGUARD_PANDA_GENERATED_DIR="${panda_dir}")
+  # Built like tauguard_models_fixed (firmware/CMakeLists.txt): -O2, and integer-only on x86-64.
+  add_library(tauguard_test_panda_fixed STATIC ${panda_dir}/panda_model_fx.cpp ${panda_dir}/panda_model_fx_aux.cpp)
+  target_include_directories(tauguard_test_panda_fixed PUBLIC ${panda_out})
+  target_link_libraries(tauguard_test_panda_fixed PUBLIC tauguard_fixed)
+  target_compile_options(tauguard_test_panda_fixed PRIVATE -O2)
+  if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64")
+    target_compile_options(tauguard_test_panda_fixed PRIVATE -mgeneral-regs-only)
+  endif()
+  if(TAUGUARD_SANITIZE)
+    target_compile_options(tauguard_test_panda_double PRIVATE -fno-sanitize=all)
+    target_compile_options(tauguard_test_panda_fixed PRIVATE -fno-sanitize=all)
+  endif()
+
   tauguard_test(test_generated_models codegen/test_generated_models.cpp)
-  target_link_libraries(test_generated_models PRIVATE tauguard_models_double)
+  target_link_libraries(test_generated_models PRIVATE tauguard_models_double tauguard_test_panda_double)
+  tauguard_test(test_panda_model codegen/test_panda_model.cpp)
+  target_link_libraries(test_panda_model PRIVATE tauguard_test_panda_double)
   tauguard_test(test_generated_drift codegen/test_generated_drift.cpp)
   tauguard_test(test_fixed_plan codegen/test_fixed_plan.cpp)
   target_link_libraries(test_fixed_plan PRIVATE tauguard_models_fixed)
   tauguard_test(test_generated_band codegen/test_generated_band.cpp)
   target_link_libraries(test_generated_band PRIVATE tauguard_models_double tauguard_models_fixed)
   tauguard_test(test_fixed_models codegen/test_fixed_models.cpp)
-  target_link_libraries(test_fixed_models PRIVATE tauguard_models_double tauguard_models_fixed)
+  target_link_libraries(test_fixed_models PRIVATE tauguard_models_double tauguard_models_fixed tauguard_test_panda_double
+                        tauguard_test_panda_fixed)
   if(TAUGUARD_SANITIZE)
     target_compile_definitions(test_fixed_models PRIVATE TAUGUARD_SANITIZED)
   endif()

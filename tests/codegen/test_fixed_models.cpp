@@ -22,6 +22,10 @@
 #include "tauguard/firmware/generated/puma560_shaft/puma560_shaft_model.hpp"
 #include "tauguard/firmware/generated/puma560_shaft/puma560_shaft_model_fx.hpp"
 #include "tauguard/firmware/generated/puma560_shaft/puma560_shaft_model_fx_bounds.hpp"
+// The Panda's model is generated in the build tree (tests/CMakeLists.txt), not shipped.
+#include "panda/panda_model.hpp"
+#include "panda/panda_model_fx.hpp"
+#include "panda/panda_model_fx_bounds.hpp"
 #include "support/fixed_models.hpp"
 #include "support/robots.hpp"
 
@@ -29,6 +33,7 @@ TAUGUARD_FIXED_API(lwr4)
 TAUGUARD_FIXED_API(lwr4_zero_pattern)
 TAUGUARD_FIXED_API(puma560)
 TAUGUARD_FIXED_API(puma560_shaft)
+TAUGUARD_FIXED_API_WITHOUT_BAND(panda)  // no robots/panda_model_band.yaml: Gaz et al. give no B_Q, B_theta
 
 using namespace tauguard;
 
@@ -43,8 +48,14 @@ constexpr int kScale = 1;
 template <class Api>
 class FixedModel : public ::testing::Test {};
 using Apis = ::testing::Types<test::lwr4_fx_api, test::lwr4_zero_pattern_fx_api, test::puma560_fx_api,
-                                  test::puma560_shaft_fx_api>;
+                              test::puma560_shaft_fx_api, test::panda_fx_api>;
 TYPED_TEST_SUITE(FixedModel, Apis);
+// The robots with a model band (the functions of the model-based family).
+template <class Api>
+class FixedModelBand : public ::testing::Test {};
+using BandApis = ::testing::Types<test::lwr4_fx_api, test::lwr4_zero_pattern_fx_api, test::puma560_fx_api,
+                                  test::puma560_shaft_fx_api>;
+TYPED_TEST_SUITE(FixedModelBand, BandApis);
 
 }  // namespace
 
@@ -67,7 +78,7 @@ TYPED_TEST(FixedModel, RegressorFunctionsStayWithinTheirBounds) {
   }
 }
 
-TYPED_TEST(FixedModel, ModelBandStaysWithinItsBoundAndIsNeverNegative) {
+TYPED_TEST(FixedModelBand, ModelBandStaysWithinItsBoundAndIsNeverNegative) {
   const int states = (std::string(TypeParam::name) == "lwr4" ? 20000 : 5000) / kScale;
   const auto r = test::check_fixed<TypeParam>(test::shipped_robot(TypeParam::name), states, 4, test::kBandFunctions);
   for (const auto& f : r) {
@@ -84,7 +95,7 @@ TYPED_TEST(FixedModel, ModelBandStaysWithinItsBoundAndIsNeverNegative) {
 // same graph nodes as observer_terms_fx, inverse_dynamics_fx and model_band_fx (hash-consed),
 // so the same formats and the same bits, and its double twin the same values; with that,
 // every bound check of the three holds for it.
-TYPED_TEST(FixedModel, OnePassFunctionEqualsTheThreeItStandsForBitForBit) {
+TYPED_TEST(FixedModelBand, OnePassFunctionEqualsTheThreeItStandsForBitForBit) {
   const auto robot = test::shipped_robot(TypeParam::name);
   std::mt19937_64 rng(21);
   test::State x = test::zero_state(TypeParam::n);
@@ -141,9 +152,16 @@ TYPED_TEST(FixedModel, RangeCornersStayWithinTheirBounds) {
 TYPED_TEST(FixedModel, StatesOutsideTheDeclaredRangesRaiseTheFlag) {
   const auto robot = test::shipped_robot(TypeParam::name);
   const int n = TypeParam::n;
+  // Each input moved out of its range from a state inside them all: the positions at the
+  // middle of their ranges (q = 0 is outside the Panda's joint 4 range, [-3.07, -0.07] rad).
+  test::State inside = test::zero_state(n);
+  for (int i = 0; i < n; ++i) {
+    const auto& l = robot.joints[static_cast<std::size_t>(i)].limits;
+    inside.q[static_cast<std::size_t>(i)] = 0.5 * (l.position_min + l.position_max);
+  }
   for (int i = 0; i < n; ++i) {
     for (int which = 0; which < 3; ++which) {
-      test::State x = test::zero_state(n);
+      test::State x = inside;
       const auto& l = robot.joints[static_cast<std::size_t>(i)].limits;
       if (which == 0) x.q[static_cast<std::size_t>(i)] = l.position_max + 0.01;
       if (which == 1) x.qd[static_cast<std::size_t>(i)] = -l.velocity * 1.01;
@@ -151,5 +169,5 @@ TYPED_TEST(FixedModel, StatesOutsideTheDeclaredRangesRaiseTheFlag) {
       EXPECT_TRUE(test::inverse_dynamics_flags<TypeParam>(x)) << "joint " << i << " input " << which;
     }
   }
-  EXPECT_FALSE(test::inverse_dynamics_flags<TypeParam>(test::zero_state(n)));
+  EXPECT_FALSE(test::inverse_dynamics_flags<TypeParam>(inside));
 }

@@ -1,5 +1,6 @@
-// The compiled generated code of the shipped robots (firmware/generated/) against KDL and
-// against the expression graphs it was printed from.
+// The compiled generated code of the shipped robots (firmware/generated/) and of the Panda
+// (generated in the build tree: tests/CMakeLists.txt) against KDL and against the expression
+// graphs it was printed from.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -11,6 +12,7 @@
 #include "tauguard/firmware/generated/lwr4/lwr4_model.hpp"
 #include "tauguard/firmware/generated/lwr4_zero_pattern/lwr4_zero_pattern_model.hpp"
 #include "tauguard/firmware/generated/puma560/puma560_model.hpp"
+#include "panda/panda_model.hpp"
 #include "support/kdl_reference.hpp"
 #include "support/model_eval.hpp"
 #include "support/robots.hpp"
@@ -19,10 +21,13 @@ using namespace tauguard;
 
 namespace {
 
-// One robot's generated functions behind one interface, for typed tests.
-#define TAUGUARD_GENERATED_API(NS)                                                                      \
+// One robot's generated functions behind one interface, for typed tests: SOURCE its
+// generated .cpp, BAND whether it has a model band.
+#define TAUGUARD_GENERATED_API(NS, SOURCE, BAND)                                                        \
   struct NS##_api {                                                                                     \
     static constexpr const char* name = #NS;                                                            \
+    static constexpr const char* source = SOURCE;                                                       \
+    static constexpr bool has_band = BAND;                                                              \
     static constexpr int n = generated::NS::kDof;                                                       \
     static constexpr int nb = generated::NS::kNumBaseParameters;                                        \
     static constexpr int nnz = generated::NS::kNumPieceEntries;                                         \
@@ -64,9 +69,11 @@ namespace {
     static constexpr const auto& sigmoid_phi2 = generated::NS::kSigmoidPhi2;                            \
     static constexpr const auto& sigmoid_phi3 = generated::NS::kSigmoidPhi3;                            \
   };
-TAUGUARD_GENERATED_API(lwr4)
-TAUGUARD_GENERATED_API(lwr4_zero_pattern)
-TAUGUARD_GENERATED_API(puma560)
+#define TAUGUARD_SHIPPED(NS) TAUGUARD_SOURCE_DIR "/firmware/generated/" #NS "/" #NS "_model.cpp"
+TAUGUARD_GENERATED_API(lwr4, TAUGUARD_SHIPPED(lwr4), true)
+TAUGUARD_GENERATED_API(lwr4_zero_pattern, TAUGUARD_SHIPPED(lwr4_zero_pattern), true)
+TAUGUARD_GENERATED_API(puma560, TAUGUARD_SHIPPED(puma560), true)
+TAUGUARD_GENERATED_API(panda, TAUGUARD_PANDA_GENERATED_DIR "/panda_model.cpp", false)  // no model band file
 
 template <class Api>
 class GeneratedModel : public ::testing::Test {
@@ -105,7 +112,7 @@ class GeneratedModel : public ::testing::Test {
   }
 };
 
-using Apis = ::testing::Types<lwr4_api, lwr4_zero_pattern_api, puma560_api>;
+using Apis = ::testing::Types<lwr4_api, lwr4_zero_pattern_api, puma560_api, panda_api>;
 TYPED_TEST_SUITE(GeneratedModel, Apis);
 
 constexpr double kTol = 1e-9;
@@ -148,9 +155,8 @@ TYPED_TEST(GeneratedModel, LimitsAndFrictionConstantsAreTheDescriptions) {
   }
   // The PUMA's description gives LuGre on its first three joints; the LWR's none.
   EXPECT_EQ(lugre_joints, std::string(TypeParam::name) == "puma560" ? 3 : 0);
-  // No shipped robot has Gaz et al.'s sigmoid (the Panda's model is not shipped:
-  // tests/codegen/test_panda_model.cpp checks its constants).
-  EXPECT_EQ(sigmoid_joints, 0);
+  // Gaz et al.'s sigmoid on every joint of the Panda, on no shipped robot's.
+  EXPECT_EQ(sigmoid_joints, std::string(TypeParam::name) == "panda" ? 7 : 0);
 }
 
 TYPED_TEST(GeneratedModel, AgreesWithKdl) {
@@ -226,8 +232,7 @@ TYPED_TEST(GeneratedModel, MatchesTheGraphItWasPrintedFrom) {
 
 TYPED_TEST(GeneratedModel, HasNoNearZeroConstants) {
   // Exact folding: a 90-degree twist must leave 0 and 1, never 6e-17, in the code.
-  std::ifstream in(test::source_path(std::string("firmware/generated/") + TypeParam::name + "/" + TypeParam::name +
-                                     "_model.cpp"));
+  std::ifstream in(TypeParam::source);
   std::stringstream ss;
   ss << in.rdbuf();
   // model_band (printed last) is left out: its constants are products of the band file's
@@ -236,8 +241,8 @@ TYPED_TEST(GeneratedModel, HasNoNearZeroConstants) {
   // twist and are checked against eq. 3.36 in test_generated_band.cpp.
   std::string code = ss.str();
   const auto band = code.find("void model_band(");
-  ASSERT_NE(band, std::string::npos);
-  code.resize(band);
+  ASSERT_EQ(band != std::string::npos, TypeParam::has_band);
+  if (TypeParam::has_band) code.resize(band);
   ASSERT_GT(code.size(), 1000u);
   const std::regex literal(R"(\b\d+\.\d*(e-?\d+)?\b)");
   int checked = 0;

@@ -243,7 +243,7 @@ TEST_P(ModelVsKdl, ClosedFormBaseParametersEvaluateToTheNumericOnes) {
 }
 
 INSTANTIATE_TEST_SUITE_P(ShippedAndRandomArms, ModelVsKdl,
-                         ::testing::Values("lwr4", "lwr4_zero_pattern", "puma560", "puma560_shaft", "random2_1", "random2_2",
+                         ::testing::Values("lwr4", "lwr4_zero_pattern", "puma560", "puma560_shaft", "panda", "random2_1", "random2_2",
                                            "random3_1", "random3_2", "random4_1", "random4_2", "random5_1",
                                            "random5_2", "random6_1", "random6_2", "random7_1", "random7_2",
                                            "random8_1", "random8_2"));

@@ -48,7 +48,7 @@ inline const std::vector<std::string> kObserverFunctions = {"momentum",      "co
                                                             "observer_terms", "mass_matrix",          "inverse_dynamics"};
 inline const std::vector<std::string> kRegressorFunctions = {"base_regressor", "coriolis_transpose_regressor",
                                                              "regressor_pieces"};
-// The model-based threshold of eq. 3.36 (every shipped robot has a model band file).
+// The model-based threshold of eq. 3.36 (robots with a model band file).
 inline const std::vector<std::string> kBandFunctions = {"model_band"};
 
 // The double reference is itself rounded (about 1e-15 relative); this slack keeps its
@@ -114,7 +114,7 @@ template <class Api>
 std::vector<FixedResult> check_fixed_corners(const robot::RobotDescription& robot) {
   std::vector<std::string> names = kObserverFunctions;
   names.insert(names.end(), kRegressorFunctions.begin(), kRegressorFunctions.end());
-  names.insert(names.end(), kBandFunctions.begin(), kBandFunctions.end());
+  if constexpr (Api::kHasModelBand) names.insert(names.end(), kBandFunctions.begin(), kBandFunctions.end());
   std::vector<FixedResult> results(names.size());
   const int n = robot.dof();
   State x = zero_state(n);
@@ -148,10 +148,10 @@ bool inverse_dynamics_flags(const State& x) {
 
 }  // namespace tauguard::test
 
-// One robot's table: every fixed function next to its double twin.
-#define TAUGUARD_FIXED_API(NS)                                                                                      \
-  namespace tauguard::test {                                                                                        \
-  struct NS##_fx_api {                                                                                              \
+// One robot's table: every fixed function next to its double twin. The struct's common part
+// (the functions every generated model has); TAUGUARD_FIXED_API adds the model-based band
+// (robots with a model band file), TAUGUARD_FIXED_API_WITHOUT_BAND leaves it out.
+#define TAUGUARD_FIXED_API_COMMON(NS)                                                                               \
     static constexpr const char* name = #NS;                                                                        \
     static constexpr int n = generated::NS::kDof;                                                                   \
     static constexpr int nb = generated::NS::kNumBaseParameters;                                                    \
@@ -178,36 +178,6 @@ bool inverse_dynamics_flags(const State& x) {
     static void copy(const double (&v)[N], std::vector<double>& out) {                                              \
       out.assign(v, v + N);                                                                                         \
     }                                                                                                               \
-    /* The detector's one-pass function against the three it stands for, at one state: the */                      \
-    /* outputs that differ (fixed: raw value or format; double: value), and the flags. */                           \
-    static int one_pass_differences(const State& x, double& magnitude) {                                            \
-      namespace G = generated::NS;                                                                                  \
-      const In in(x);                                                                                               \
-      fx::Status s_all, s_parts;                                                                                    \
-      std::int32_t all[5 * n], obs[3 * n], tau[n], band[n];                                                         \
-      G::observer_and_model_terms_fx(in.rq, in.rqd, in.rqdd, all, s_all);                                           \
-      G::observer_terms_fx(in.rq, in.rqd, obs, s_parts);                                                            \
-      G::inverse_dynamics_fx(in.rq, in.rqd, in.rqdd, tau, s_parts);                                                 \
-      G::model_band_fx(in.rq, in.rqd, in.rqdd, band, s_parts);                                                      \
-      double dall[5 * n], dobs[3 * n], dtau[n], dband[n];                                                           \
-      G::observer_and_model_terms(in.q, in.qd, in.qdd, dall);                                                       \
-      G::observer_terms(in.q, in.qd, dobs);                                                                         \
-      G::inverse_dynamics(in.q, in.qd, in.qdd, dtau);                                                               \
-      G::model_band(in.q, in.qd, in.qdd, dband);                                                                    \
-      const auto& f_all = G::k_observer_and_model_terms_frac;                                                       \
-      int d = s_all.saturated != s_parts.saturated;                                                                 \
-      for (int k = 0; k < 5 * n; ++k) {                                                                             \
-        const int part = k < 3 * n ? 0 : (k < 4 * n ? 1 : 2);                                                       \
-        const int i = part == 0 ? k : k - (part + 2) * n;                                                           \
-        const std::int32_t raw = part == 0 ? obs[i] : (part == 1 ? tau[i] : band[i]);                               \
-        const int frac = part == 0 ? G::k_observer_terms_frac[i]                                                    \
-                                   : (part == 1 ? G::k_inverse_dynamics_frac[i] : G::k_model_band_frac[i]);         \
-        const double v = part == 0 ? dobs[i] : (part == 1 ? dtau[i] : dband[i]);                                    \
-        d += all[k] != raw || f_all[k] != frac || dall[k] != v;                                                     \
-        magnitude += std::abs(static_cast<double>(all[k]));                                                         \
-      }                                                                                                             \
-      return d;                                                                                                     \
-    }                                                                                                               \
     /* One entry: the double function and its fixed twin on the same state. */              \
     template <std::size_t N, class D, class X>                                                                      \
     static FixedEntry entry(const char* fname, D dbl, X fix, const std::int8_t (&frac)[N], const double* bound) {   \
@@ -228,7 +198,7 @@ bool inverse_dynamics_flags(const State& x) {
               },                                                                                                    \
               bound};                                                                                               \
     }                                                                                                               \
-    static std::vector<FixedEntry> table() {                                                                        \
+    static std::vector<FixedEntry> common_table() {                                                                        \
       namespace G = generated::NS;                                                                                  \
       namespace B = generated::NS::fx_bounds;                                                                       \
       constexpr int e = G::kNumPieceEntries;                                                                        \
@@ -267,10 +237,62 @@ bool inverse_dynamics_flags(const State& x) {
           entry<e>("regressor_pieces", [](const In& i, double(&v)[e]) { G::regressor_pieces(i.q, v); },             \
                    [](const In& i, std::int32_t(&r)[e], S& s) { G::regressor_pieces_fx(i.rq, r, s); },              \
                    G::k_regressor_pieces_frac, B::k_regressor_pieces_bound),                                        \
-          entry<n>("model_band", [](const In& i, double(&v)[n]) { G::model_band(i.q, i.qd, i.qdd, v); },            \
-                   [](const In& i, std::int32_t(&r)[n], S& s) { G::model_band_fx(i.rq, i.rqd, i.rqdd, r, s); },     \
-                   G::k_model_band_frac, B::k_model_band_bound),                                                    \
       };                                                                                                            \
     }                                                                                                               \
+
+#define TAUGUARD_FIXED_API(NS)                                                                                      \
+  namespace tauguard::test {                                                                                        \
+  struct NS##_fx_api {                                                                                              \
+    TAUGUARD_FIXED_API_COMMON(NS)                                                                                   \
+    static constexpr bool kHasModelBand = true;                                                                     \
+    /* The detector's one-pass function against the three it stands for, at one state: the */                      \
+    /* outputs that differ (fixed: raw value or format; double: value), and the flags. */                           \
+    static int one_pass_differences(const State& x, double& magnitude) {                                            \
+      namespace G = generated::NS;                                                                                  \
+      const In in(x);                                                                                               \
+      fx::Status s_all, s_parts;                                                                                    \
+      std::int32_t all[5 * n], obs[3 * n], tau[n], band[n];                                                         \
+      G::observer_and_model_terms_fx(in.rq, in.rqd, in.rqdd, all, s_all);                                           \
+      G::observer_terms_fx(in.rq, in.rqd, obs, s_parts);                                                            \
+      G::inverse_dynamics_fx(in.rq, in.rqd, in.rqdd, tau, s_parts);                                                 \
+      G::model_band_fx(in.rq, in.rqd, in.rqdd, band, s_parts);                                                      \
+      double dall[5 * n], dobs[3 * n], dtau[n], dband[n];                                                           \
+      G::observer_and_model_terms(in.q, in.qd, in.qdd, dall);                                                       \
+      G::observer_terms(in.q, in.qd, dobs);                                                                         \
+      G::inverse_dynamics(in.q, in.qd, in.qdd, dtau);                                                               \
+      G::model_band(in.q, in.qd, in.qdd, dband);                                                                    \
+      const auto& f_all = G::k_observer_and_model_terms_frac;                                                       \
+      int d = s_all.saturated != s_parts.saturated;                                                                 \
+      for (int k = 0; k < 5 * n; ++k) {                                                                             \
+        const int part = k < 3 * n ? 0 : (k < 4 * n ? 1 : 2);                                                       \
+        const int i = part == 0 ? k : k - (part + 2) * n;                                                           \
+        const std::int32_t raw = part == 0 ? obs[i] : (part == 1 ? tau[i] : band[i]);                               \
+        const int frac = part == 0 ? G::k_observer_terms_frac[i]                                                    \
+                                   : (part == 1 ? G::k_inverse_dynamics_frac[i] : G::k_model_band_frac[i]);         \
+        const double v = part == 0 ? dobs[i] : (part == 1 ? dtau[i] : dband[i]);                                    \
+        d += all[k] != raw || f_all[k] != frac || dall[k] != v;                                                     \
+        magnitude += std::abs(static_cast<double>(all[k]));                                                         \
+      }                                                                                                             \
+      return d;                                                                                                     \
+    }                                                                                                               \
+    static std::vector<FixedEntry> table() {                                                                        \
+      namespace G = generated::NS;                                                                                  \
+      namespace B = generated::NS::fx_bounds;                                                                       \
+      using S = fx::Status;                                                                                         \
+      std::vector<FixedEntry> t = common_table();                                                                   \
+      t.push_back(entry<n>("model_band", [](const In& i, double(&v)[n]) { G::model_band(i.q, i.qd, i.qdd, v); },    \
+                   [](const In& i, std::int32_t(&r)[n], S& s) { G::model_band_fx(i.rq, i.rqd, i.rqdd, r, s); },     \
+                   G::k_model_band_frac, B::k_model_band_bound));                                                   \
+      return t;                                                                                                     \
+    }                                                                                                               \
+  };                                                                                                                \
+  }
+
+#define TAUGUARD_FIXED_API_WITHOUT_BAND(NS)                                                                         \
+  namespace tauguard::test {                                                                                        \
+  struct NS##_fx_api {                                                                                              \
+    TAUGUARD_FIXED_API_COMMON(NS)                                                                                   \
+    static constexpr bool kHasModelBand = false;                                                                    \
+    static std::vector<FixedEntry> table() { return common_table(); }                                               \
   };                                                                                                                \
   }
