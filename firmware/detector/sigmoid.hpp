@@ -5,11 +5,11 @@
 // g(phi2 phi3)): the halves cancel, and g is odd and the same for every joint and robot
 // (the parameters only shift and scale its argument).
 //
-// Three evaluations share this header: sigmoid_friction() is the law in double, the one the
-// double twin of the detector and host_sim's plant both call (one formula, not copies); the
+// Two evaluations live here: sigmoid_friction() is the law in double, the one the double
+// twin of the detector and host_sim's plant both call (one formula, not copies); the
 // fixed-point detector interpolates one table of g over u >= 0, made by the compiler and
-// shared by every joint, with the sign applied last, so there is no exp at run time and
-// the result is exactly odd about the centre. docs/fixed-point.md ("The sigmoid friction")
+// shared by every joint, with the sign applied last, so there is no exp at run time and its
+// g is exactly odd in qd + phi3. docs/fixed-point.md ("The sigmoid friction")
 // proves its error bound, sigmoid_error_bound() below; tests/firmware/test_detector_sigmoid.cpp
 // checks it at every Q20 velocity of the Panda's joints.
 #pragma once
