@@ -39,11 +39,10 @@ constexpr typename Arith::Signal lugre_a(const FrictionConfig<Arith>& f, typenam
   return A::add(f.a_table[i], A::mul(d, w, st), st);
 }
 
-// LuGre (eq. 5.4 to 5.5) integrated over one cycle; out of line, so that friction_step
-// stays small enough to be inlined for the common Coulomb-viscous case.
+// LuGre (eq. 5.4 to 5.5) integrated over one cycle.
 template <class Arith>
-[[gnu::noinline]] constexpr typename Arith::Signal lugre_step(const FrictionConfig<Arith>& f, FrictionState<Arith>& s,
-                                                              typename Arith::Signal qd, fx::Status& st) {
+constexpr typename Arith::Signal lugre_step(const FrictionConfig<Arith>& f, FrictionState<Arith>& s,
+                                            typename Arith::Signal qd, fx::Status& st) {
   using A = Arith;
   const typename A::Signal speed = A::abs(qd, st);
   const typename A::Signal den = A::add(A::from_int(1), A::mul(speed, lugre_a<Arith>(f, speed, st), st), st);
@@ -54,12 +53,17 @@ template <class Arith>
   return A::add(A::add(damping, w_next, st), A::scale(qd, f.sigma2, st), st);
 }
 
-// Gaz et al.'s sigmoid (sigmoid.hpp: the law in the double twin, a table in fixed point);
-// out of line like lugre_step.
+// The tabulated laws, LuGre or Gaz et al.'s sigmoid (sigmoid.hpp: the law in the double
+// twin, a table in fixed point), behind one out-of-line call, so that friction_step stays
+// small enough to be inlined for the common Coulomb-viscous case and keeps one call however
+// many laws there are. With LuGre and the sigmoid as two calls in it, the LWR's five-family
+// step on the M4F, which uses neither, took 90 instructions more (9 640 against 9 550,
+// bench-icount.sh, 2026-12-22).
 template <class Arith>
-[[gnu::noinline]] constexpr typename Arith::Signal sigmoid_step(const FrictionConfig<Arith>& f, typename Arith::Signal qd,
-                                                                fx::Status& st) {
-  return sigmoid_torque<Arith>(f.sigmoid, qd, st);
+[[gnu::noinline]] constexpr typename Arith::Signal tabulated_step(const FrictionConfig<Arith>& f, FrictionState<Arith>& s,
+                                                                  typename Arith::Signal qd, fx::Status& st) {
+  if (f.kind == FrictionKind::kSigmoid) return sigmoid_torque<Arith>(f.sigmoid, qd, st);
+  return lugre_step<Arith>(f, s, qd, st);
 }
 
 template <class Arith>
@@ -72,9 +76,8 @@ constexpr typename Arith::Signal friction_step(const FrictionConfig<Arith>& f, F
     case FrictionKind::kCoulombViscous:
       return coulomb_viscous<Arith>(f, qd, st);
     case FrictionKind::kLuGre:
-      return lugre_step<Arith>(f, s, qd, st);
     case FrictionKind::kSigmoid:
-      return sigmoid_step<Arith>(f, qd, st);
+      return tabulated_step<Arith>(f, s, qd, st);
   }
   return A::zero();
 }
