@@ -56,8 +56,12 @@ add_test(NAME integer_only_flag_rejects_floating_point
 set_tests_properties(integer_only_flag_rejects_floating_point PROPERTIES WILL_FAIL TRUE)
 
 if(TARGET tauguard_models_double)
+  # The Franka Emika Panda (robots/panda.yaml, robots/panda_detector.yaml) is a shipped robot:
+  # its model is in tauguard_models_double/fixed like every robot's.
   tauguard_test(test_generated_models codegen/test_generated_models.cpp)
   target_link_libraries(test_generated_models PRIVATE tauguard_models_double)
+  tauguard_test(test_panda_model codegen/test_panda_model.cpp)
+  target_link_libraries(test_panda_model PRIVATE tauguard_models_double)
   tauguard_test(test_generated_drift codegen/test_generated_drift.cpp)
   tauguard_test(test_fixed_plan codegen/test_fixed_plan.cpp)
   target_link_libraries(test_fixed_plan PRIVATE tauguard_models_fixed)
@@ -110,7 +114,7 @@ endif()
 
 # The detector (firmware/detector/).
 if(TARGET tauguard_models_double)
-  foreach(suite observer families decision twin defaults signals stages)
+  foreach(suite observer families decision twin defaults signals stages sigmoid)
     tauguard_test(test_detector_${suite} firmware/test_detector_${suite}.cpp)
     target_link_libraries(test_detector_${suite} PRIVATE tauguard_detector)
   endforeach()

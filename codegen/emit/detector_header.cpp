@@ -19,11 +19,17 @@ std::string family_enum(const std::string& name) {
   return std::string("Family::k") + det::kFamilyInfo.of(static_cast<det::Family>(det::family_index(name.c_str()))).cpp_name;
 }
 
-// The motor-side friction of joint j from the model's description: LuGre where it has one,
-// else Coulomb with separate levels per direction and viscous (thesis eq. 2.7, 2.8, 5.4).
-std::string motor_friction(const DetectorFile& d, const robot::Friction& f, int j) {
-  const std::string at = "  p.motor_friction[" + std::to_string(j) + "] = {";
-  if (!d.motor_friction_from_description) return "";
+// The friction of joint j from the model's description, as the detector's observer `which`
+// (motor_friction or link_friction) takes it: LuGre or the sigmoid where it has one, else
+// Coulomb with separate levels per direction and viscous (thesis eq. 2.7, 2.8, 5.4; Gaz et
+// al. 2019).
+std::string description_friction(const char* which, const robot::Friction& f, int j, double deadband) {
+  const std::string at = std::string("  p.") + which + "[" + std::to_string(j) + "] = {";
+  if (f.sigmoid) {
+    const robot::Sigmoid& g = *f.sigmoid;
+    return at + ".kind = FrictionKind::kSigmoid, .phi1 = " + num(g.phi1) + ", .phi2 = " + num(g.phi2) + ", .phi3 = " +
+           num(g.phi3) + "};\n";
+  }
   if (f.lugre) {
     const robot::LuGre& l = *f.lugre;
     return at + ".kind = FrictionKind::kLuGre, .viscous = 0.0, .sigma0 = " + num(l.sigma0) + ", .sigma1 = " +
@@ -31,8 +37,12 @@ std::string motor_friction(const DetectorFile& d, const robot::Friction& f, int 
            ", .alpha = " + num(l.stribeck_velocity > 0 ? 1.0 / l.stribeck_velocity : 0.0) + "};\n";
   }
   return at + ".kind = FrictionKind::kCoulombViscous, .coulomb_plus = " + num(f.coulomb_pos) + ", .coulomb_minus = " +
-         num(f.coulomb_neg) + ", .viscous = " + num(f.viscous) + ", .deadband = " + num(d.motor_coulomb_deadband_rad_s) +
-         "};\n";
+         num(f.coulomb_neg) + ", .viscous = " + num(f.viscous) + ", .deadband = " + num(deadband) + "};\n";
+}
+
+std::string motor_friction(const DetectorFile& d, const robot::Friction& f, int j) {
+  if (!d.motor_friction_from_description) return "";
+  return description_friction("motor_friction", f, j, d.motor_coulomb_deadband_rad_s);
 }
 
 std::string list(const std::vector<std::string>& v) {
@@ -76,7 +86,9 @@ std::string detector_header(const DetectorFile& d, const robot::RobotDescription
     const robot::Joint& joint = model.joints[J];
     h += "  // joint " + std::to_string(j + 1) + "\n  p.observer_gain" + at + num(d.observer_gain[J]) + ";\n";
     h += motor_friction(d, joint.friction, j);
-    if (d.link_friction) {
+    if (d.link_friction && d.link_friction->from_description) {
+      h += description_friction("link_friction", joint.friction, j, d.link_friction->deadband_rad_s);
+    } else if (d.link_friction) {
       const detector_file::LinkFriction& l = *d.link_friction;
       h += "  p.link_friction" + at + "{.kind = FrictionKind::kCoulombViscous, .coulomb_plus = " + num(l.coulomb_plus[J]) +
            ", .coulomb_minus = " + num(l.coulomb_minus[J]) + ", .viscous = " + num(l.viscous[J]) +

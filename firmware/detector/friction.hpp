@@ -2,7 +2,7 @@
 // Coulomb with separate C+ and C- (thesis eq. 2.7, 2.8) plus viscous, or LuGre (eq. 5.4 to
 // 5.5) integrated per cycle by an implicit Euler step, which is stable at any bristle
 // stiffness and sample time (an explicit step diverges once T sigma0 |qd| / s(qd) > 2,
-// e.g. sigma0 = 1e4 N m/rad at 1 rad/s and 1 ms).
+// e.g. sigma0 = 1e4 N m/rad at 1 rad/s and 1 ms), or Gaz et al.'s sigmoid (sigmoid.hpp).
 #pragma once
 
 #include "detector/config.hpp"
@@ -39,11 +39,10 @@ constexpr typename Arith::Signal lugre_a(const FrictionConfig<Arith>& f, typenam
   return A::add(f.a_table[i], A::mul(d, w, st), st);
 }
 
-// LuGre (eq. 5.4 to 5.5) integrated over one cycle; out of line, so that friction_step
-// stays small enough to be inlined for the common Coulomb-viscous case.
+// LuGre (eq. 5.4 to 5.5) integrated over one cycle.
 template <class Arith>
-[[gnu::noinline]] constexpr typename Arith::Signal lugre_step(const FrictionConfig<Arith>& f, FrictionState<Arith>& s,
-                                                              typename Arith::Signal qd, fx::Status& st) {
+constexpr typename Arith::Signal lugre_step(const FrictionConfig<Arith>& f, FrictionState<Arith>& s,
+                                            typename Arith::Signal qd, fx::Status& st) {
   using A = Arith;
   const typename A::Signal speed = A::abs(qd, st);
   const typename A::Signal den = A::add(A::from_int(1), A::mul(speed, lugre_a<Arith>(f, speed, st), st), st);
@@ -52,6 +51,19 @@ template <class Arith>
   const typename A::Signal damping = A::scale(A::sub(w_next, s.bristle_force, st), f.damping, st);
   s.bristle_force = w_next;
   return A::add(A::add(damping, w_next, st), A::scale(qd, f.sigma2, st), st);
+}
+
+// The tabulated laws, LuGre or Gaz et al.'s sigmoid (sigmoid.hpp: the law in the double
+// twin, a table in fixed point), behind one out-of-line call, so that friction_step stays
+// small enough to be inlined for the common Coulomb-viscous case and keeps one call however
+// many laws there are. With LuGre and the sigmoid as two calls in it, the LWR's five-family
+// step on the M4F, which uses neither, took 90 instructions more (9 640 against 9 550,
+// bench-icount.sh, 2026-12-22).
+template <class Arith>
+[[gnu::noinline]] constexpr typename Arith::Signal tabulated_step(const FrictionConfig<Arith>& f, FrictionState<Arith>& s,
+                                                                  typename Arith::Signal qd, fx::Status& st) {
+  if (f.kind == FrictionKind::kSigmoid) return sigmoid_torque<Arith>(f.sigmoid, qd, st);
+  return lugre_step<Arith>(f, s, qd, st);
 }
 
 template <class Arith>
@@ -64,7 +76,8 @@ constexpr typename Arith::Signal friction_step(const FrictionConfig<Arith>& f, F
     case FrictionKind::kCoulombViscous:
       return coulomb_viscous<Arith>(f, qd, st);
     case FrictionKind::kLuGre:
-      return lugre_step<Arith>(f, s, qd, st);
+    case FrictionKind::kSigmoid:
+      return tabulated_step<Arith>(f, s, qd, st);
   }
   return A::zero();
 }

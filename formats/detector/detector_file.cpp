@@ -123,8 +123,18 @@ void read_motor_friction(const Field& f, DetectorFile& d) {
 }
 
 void read_link_friction(const Field& f, DetectorFile& d) {
-  f.only_keys({"coulomb", "coulomb_plus", "coulomb_minus", "viscous", "coulomb_deadband_rad_s"});
+  f.only_keys({"from", "coulomb", "coulomb_plus", "coulomb_minus", "viscous", "coulomb_deadband_rad_s"});
   LinkFriction l;
+  if (f.has("from")) {
+    if (f["from"].text() != "description") f["from"].fail("expected description, got '" + f["from"].text() + "'");
+    if (f.has("coulomb") || f.has("coulomb_plus") || f.has("coulomb_minus") || f.has("viscous")) {
+      f.fail("give 'from: description' or the Coulomb levels, not both");
+    }
+    l.from_description = true;
+    if (f.has("coulomb_deadband_rad_s")) l.deadband_rad_s = non_negative(f["coulomb_deadband_rad_s"]);
+    d.link_friction = l;
+    return;
+  }
   if (f.has("coulomb")) {
     if (f.has("coulomb_plus") || f.has("coulomb_minus")) f.fail("give 'coulomb' or 'coulomb_plus' and 'coulomb_minus', not both");
     l.coulomb_plus = per_joint(f["coulomb"], d.dof);

@@ -34,8 +34,11 @@ struct FilterSpec {
 };
 
 // Coulomb (and viscous) friction of the torque-sensor observer (thesis eq. 4.9), per joint:
-// tau_fr,L = C_L+ for qd > deadband, C_L- for qd < -deadband, plus viscous * qd.
+// tau_fr,L = C_L+ for qd > deadband, C_L- for qd < -deadband, plus viscous * qd; or, with
+// from_description, the description's own friction (for a robot whose friction was
+// identified from its joint torque sensors, such as the Panda of Gaz et al. 2019).
 struct LinkFriction {
+  bool from_description = false;
   std::vector<double> coulomb_plus, coulomb_minus, viscous;
   double deadband_rad_s = 1e-3;
 };

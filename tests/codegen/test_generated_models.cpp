@@ -1,5 +1,6 @@
-// The compiled generated code of the shipped robots (firmware/generated/) against KDL and
-// against the expression graphs it was printed from.
+// The compiled generated code of the shipped robots (firmware/generated/) and of the Panda
+// (generated in the build tree: tests/CMakeLists.txt) against KDL and against the expression
+// graphs it was printed from.
 #include <gtest/gtest.h>
 
 #include <fstream>
@@ -11,6 +12,7 @@
 #include "lwr4/lwr4_model.hpp"
 #include "lwr4_zero_pattern/lwr4_zero_pattern_model.hpp"
 #include "puma560/puma560_model.hpp"
+#include "panda/panda_model.hpp"
 #include "support/kdl_reference.hpp"
 #include "support/model_eval.hpp"
 #include "support/robots.hpp"
@@ -19,10 +21,12 @@ using namespace tauguard;
 
 namespace {
 
-// One robot's generated functions behind one interface, for typed tests.
-#define TAUGUARD_GENERATED_API(NS)                                                                      \
+// One robot's generated functions behind one interface, for typed tests: BAND whether it
+// has a model band.
+#define TAUGUARD_GENERATED_API(NS, BAND)                                                        \
   struct NS##_api {                                                                                     \
     static constexpr const char* name = #NS;                                                            \
+    static constexpr bool has_band = BAND;                                                              \
     static constexpr int n = generated::NS::kDof;                                                       \
     static constexpr int nb = generated::NS::kNumBaseParameters;                                        \
     static constexpr int nnz = generated::NS::kNumPieceEntries;                                         \
@@ -59,10 +63,15 @@ namespace {
     static constexpr const auto& lugre_coulomb = generated::NS::kLuGreCoulomb;                          \
     static constexpr const auto& lugre_stiction = generated::NS::kLuGreStiction;                        \
     static constexpr const auto& lugre_stribeck = generated::NS::kLuGreStribeckVelocity;                \
+    static constexpr const auto& has_sigmoid = generated::NS::kHasSigmoid;                              \
+    static constexpr const auto& sigmoid_phi1 = generated::NS::kSigmoidPhi1;                            \
+    static constexpr const auto& sigmoid_phi2 = generated::NS::kSigmoidPhi2;                            \
+    static constexpr const auto& sigmoid_phi3 = generated::NS::kSigmoidPhi3;                            \
   };
-TAUGUARD_GENERATED_API(lwr4)
-TAUGUARD_GENERATED_API(lwr4_zero_pattern)
-TAUGUARD_GENERATED_API(puma560)
+TAUGUARD_GENERATED_API(lwr4, true)
+TAUGUARD_GENERATED_API(lwr4_zero_pattern, true)
+TAUGUARD_GENERATED_API(puma560, true)
+TAUGUARD_GENERATED_API(panda, true)
 
 template <class Api>
 class GeneratedModel : public ::testing::Test {
@@ -101,7 +110,7 @@ class GeneratedModel : public ::testing::Test {
   }
 };
 
-using Apis = ::testing::Types<lwr4_api, lwr4_zero_pattern_api, puma560_api>;
+using Apis = ::testing::Types<lwr4_api, lwr4_zero_pattern_api, puma560_api, panda_api>;
 TYPED_TEST_SUITE(GeneratedModel, Apis);
 
 constexpr double kTol = 1e-9;
@@ -113,7 +122,7 @@ TYPED_TEST(GeneratedModel, LimitsAndFrictionConstantsAreTheDescriptions) {
   const auto r = TestFixture::robot();
   ASSERT_EQ(r.dof(), TypeParam::n);
   static_assert(sizeof(TypeParam::position_min) / sizeof(double) == TypeParam::n);
-  int lugre_joints = 0;
+  int lugre_joints = 0, sigmoid_joints = 0;
   for (int i = 0; i < TypeParam::n; ++i) {
     const auto& j = r.joints[static_cast<std::size_t>(i)];
     EXPECT_EQ(TypeParam::position_min[i], j.limits.position_min) << i;
@@ -133,11 +142,19 @@ TYPED_TEST(GeneratedModel, LimitsAndFrictionConstantsAreTheDescriptions) {
     EXPECT_EQ(TypeParam::lugre_coulomb[i], l.coulomb) << i;
     EXPECT_EQ(TypeParam::lugre_stiction[i], l.stiction) << i;
     EXPECT_EQ(TypeParam::lugre_stribeck[i], l.stribeck_velocity) << i;
+    EXPECT_EQ(TypeParam::has_sigmoid[i], j.friction.sigmoid.has_value()) << i;
+    const robot::Sigmoid sg = j.friction.sigmoid.value_or(robot::Sigmoid{});
+    sigmoid_joints += j.friction.sigmoid.has_value();
+    EXPECT_EQ(TypeParam::sigmoid_phi1[i], sg.phi1) << i;
+    EXPECT_EQ(TypeParam::sigmoid_phi2[i], sg.phi2) << i;
+    EXPECT_EQ(TypeParam::sigmoid_phi3[i], sg.phi3) << i;
     EXPECT_LT(TypeParam::position_min[i], TypeParam::position_max[i]) << i;
     EXPECT_GT(TypeParam::torque_limit[i], 0.0) << i;
   }
   // The PUMA's description gives LuGre on its first three joints; the LWR's none.
   EXPECT_EQ(lugre_joints, std::string(TypeParam::name) == "puma560" ? 3 : 0);
+  // Gaz et al.'s sigmoid on every joint of the Panda, on no shipped robot's.
+  EXPECT_EQ(sigmoid_joints, std::string(TypeParam::name) == "panda" ? 7 : 0);
 }
 
 TYPED_TEST(GeneratedModel, AgreesWithKdl) {
@@ -223,8 +240,8 @@ TYPED_TEST(GeneratedModel, HasNoNearZeroConstants) {
   // twist and are checked against eq. 3.36 in test_generated_band.cpp.
   std::string code = ss.str();
   const auto band = code.find("void model_band(");
-  ASSERT_NE(band, std::string::npos);
-  code.resize(band);
+  ASSERT_EQ(band != std::string::npos, TypeParam::has_band);
+  if (TypeParam::has_band) code.resize(band);
   ASSERT_GT(code.size(), 1000u);
   const std::regex literal(R"(\b\d+\.\d*(e-?\d+)?\b)");
   int checked = 0;

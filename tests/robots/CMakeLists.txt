@@ -52,3 +52,11 @@ add_test(NAME robot_name_clash_is_an_error
                  -DTAUGUARD_SOURCE_DIR=${PROJECT_SOURCE_DIR})
 set_tests_properties(robot_name_clash_is_an_error PROPERTIES
                      PASS_REGULAR_EXPRESSION "robot 'puma560' of[ \n]+[^ ]*another_puma560_detector.yaml[ \n]+clashes[ \n]+with[ \n]+the[ \n]+robot[ \n]+of[ \n]+[^ ]*robots/puma560_detector.yaml")
+
+# The Franka Emika Panda (robots/panda_detector.yaml; Gaz et al. 2019's model and sigmoid
+# friction, in the plant and in both observers): the push is detected, nothing else alarms.
+add_test(NAME shipped_panda_scene_detects_the_push
+         COMMAND tauguard-sim host_sim/scenes/panda-push.yaml --out ${work}/panda-push --no-plots
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+set_tests_properties(shipped_panda_scene_detects_the_push PROPERTIES PASS_REGULAR_EXPRESSION "${detected}"
+                     FAIL_REGULAR_EXPRESSION "detector faults seen")
