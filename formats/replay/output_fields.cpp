@@ -36,10 +36,7 @@ std::vector<FieldValue> flatten(const detector::Output<Arith, N>& out) {
 }
 
 #define TAUGUARD_FLATTEN(n) template std::vector<FieldValue> flatten<n>(const detector::Output<Arith, n>&);
-TAUGUARD_FLATTEN(1) TAUGUARD_FLATTEN(2) TAUGUARD_FLATTEN(3) TAUGUARD_FLATTEN(4) TAUGUARD_FLATTEN(5) TAUGUARD_FLATTEN(6)
-TAUGUARD_FLATTEN(7) TAUGUARD_FLATTEN(8) TAUGUARD_FLATTEN(9) TAUGUARD_FLATTEN(10) TAUGUARD_FLATTEN(11) TAUGUARD_FLATTEN(12)
-TAUGUARD_FLATTEN(13) TAUGUARD_FLATTEN(14) TAUGUARD_FLATTEN(15) TAUGUARD_FLATTEN(16)
+TAUGUARD_JOINT_COUNTS(TAUGUARD_FLATTEN)
 #undef TAUGUARD_FLATTEN
-static_assert(kMaxJoints == 16, "one instantiation per joint count");
 
 }  // namespace tauguard::replay

@@ -96,10 +96,7 @@ void write_inputs(const std::string& path, const detector::Config<Arith, N>& con
                                  const std::vector<StepTicks>&);                                                  \
   template void write_inputs<n>(const std::string&, const detector::Config<Arith, n>&,                            \
                                 const std::vector<detector::Input<Arith, n>>&);
-TAUGUARD_REPLAY_FILES(1) TAUGUARD_REPLAY_FILES(2) TAUGUARD_REPLAY_FILES(3) TAUGUARD_REPLAY_FILES(4)
-TAUGUARD_REPLAY_FILES(5) TAUGUARD_REPLAY_FILES(6) TAUGUARD_REPLAY_FILES(7) TAUGUARD_REPLAY_FILES(8)
-TAUGUARD_REPLAY_FILES(9) TAUGUARD_REPLAY_FILES(10) TAUGUARD_REPLAY_FILES(11) TAUGUARD_REPLAY_FILES(12)
-TAUGUARD_REPLAY_FILES(13) TAUGUARD_REPLAY_FILES(14) TAUGUARD_REPLAY_FILES(15) TAUGUARD_REPLAY_FILES(16)
+TAUGUARD_JOINT_COUNTS(TAUGUARD_REPLAY_FILES)
 #undef TAUGUARD_REPLAY_FILES
 
 }  // namespace tauguard::replay

@@ -29,12 +29,13 @@
 #include "tauguard/firmware/detector/arith.hpp"
 #include "tauguard/firmware/detector/config.hpp"
 #include "tauguard/firmware/detector/io.hpp"
+#include "tauguard/firmware/detector/joint_counts.hpp"
 #include "tauguard/firmware/detector/stage_probe.hpp"
 
 namespace tauguard::replay {
 
 using Arith = detector::FixedArith;
-inline constexpr int kMaxJoints = 16;  // the host tools read files of 1 to 16 joints
+using detector::kMaxJoints;  // the host tools read files of 1 to kMaxJoints joints
 
 inline constexpr std::uint32_t kVersion = 4;  // 3: per-stage ticks in the output records; 4: the joint count
 inline constexpr char kInputMagic[8] = {'T', 'G', 'R', 'I', 'N', 0, 0, 1};

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "tauguard/firmware/detector/families/all.hpp"
+#include "tauguard/firmware/detector/joint_counts.hpp"
 #include "tauguard/firmware/detector/shipped_filters.hpp"
 #include "tauguard/formats/calibration/calibration_apply.hpp"
 #include "tauguard/host_sim/scene/score.hpp"
@@ -100,10 +101,7 @@ void apply_detector_settings(const SceneSpec& s, det::Parameters<N>& p) {
 // Every joint count a robot of the build may have (any robot is data, docs/detector-file.md),
 // not a list of today's robots.
 #define TAUGUARD_INSTANTIATE(n) template void apply_detector_settings<n>(const SceneSpec&, det::Parameters<n>&);
-TAUGUARD_INSTANTIATE(1) TAUGUARD_INSTANTIATE(2) TAUGUARD_INSTANTIATE(3) TAUGUARD_INSTANTIATE(4)
-TAUGUARD_INSTANTIATE(5) TAUGUARD_INSTANTIATE(6) TAUGUARD_INSTANTIATE(7) TAUGUARD_INSTANTIATE(8)
-TAUGUARD_INSTANTIATE(9) TAUGUARD_INSTANTIATE(10) TAUGUARD_INSTANTIATE(11) TAUGUARD_INSTANTIATE(12)
-TAUGUARD_INSTANTIATE(13) TAUGUARD_INSTANTIATE(14) TAUGUARD_INSTANTIATE(15) TAUGUARD_INSTANTIATE(16)
+TAUGUARD_JOINT_COUNTS(TAUGUARD_INSTANTIATE)
 #undef TAUGUARD_INSTANTIATE
 
 }  // namespace tauguard::sim
