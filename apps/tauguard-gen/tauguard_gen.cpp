@@ -28,6 +28,7 @@ using namespace tauguard;
 namespace {
 
 const char* kUsage = R"(usage: tauguard-gen --robot FILE [options]
+       tauguard-gen --detector FILE --out DIR [--depfile FILE] [options]
 
 Derives the rigid-body model of a serial revolute robot (forward kinematics, M(q),
 C(q,qd), C'qd, g(q), inverse dynamics, the base parameters and the base regressor with
