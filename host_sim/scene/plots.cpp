@@ -92,6 +92,9 @@ std::vector<std::string> write_plots(const PlotRequest& req, const Trace& trace,
   // noenhanced on every terminal: titles and legends are printed as written (enhanced text
   // would make the _v of time_variant a subscript).
   g << "set grid\nset key top right horizontal font ',9'\nset xlabel 'time (s)'\nset ylabel 'N m'\n";
+  // 8 % above and below the data: a constant band is often the largest value of a panel, and
+  // autoscaling alone would put it on the frame, where it cannot be seen.
+  g << "set offsets 0, 0, graph 0.08, graph 0.08\n";
   g << "set autoscale xfix\n";  // the run's time span, not rounded out to the next tic
   // The true contact intervals, shaded in every panel.
   std::string rects;
