@@ -21,6 +21,11 @@ function(tauguard_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# The rotor inertia on the motor side of the torque sensor (the two arms of robots/).
+tauguard_test(test_rotor_inertia_split robots/test_rotor_inertia_split.cpp)
+target_link_libraries(test_rotor_inertia_split PRIVATE tauguard_sim_scene tauguard_detector)
+target_compile_definitions(test_rotor_inertia_split PRIVATE TAUGUARD_EXTRA_ROBOTS_DIR="${CMAKE_BINARY_DIR}/extra-robots")
+
 tauguard_test(test_expr codegen/test_expr.cpp)
 tauguard_test(test_robot_description codegen/test_robot_description.cpp)
 tauguard_test(test_robot_tool codegen/test_robot_tool.cpp)

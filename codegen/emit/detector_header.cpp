@@ -80,6 +80,8 @@ std::string detector_header(const DetectorFile& d, const robot::RobotDescription
   if (d.module_acceleration) h += "  p.use_module_acceleration = true;\n";
   h += std::string("  p.has_torque_sensors = ") + (d.torque_sensors ? "true" : "false") + ";\n";
   if (d.model_based_uses_sensor) h += "  p.model_based_uses_sensor = true;\n";
+  h += "  // The model's rotor inertia (the torque-sensor side's M - I_r).\n  for (int j = 0; j < kDof; ++j) p.rotor_inertia[j] = "
+       "::tauguard::generated::" + r + "::kRotorInertia[j];\n";
   for (int j = 0; j < d.dof; ++j) {
     const auto J = static_cast<std::size_t>(j);
     const std::string at = "[" + std::to_string(j) + "] = ";

@@ -55,6 +55,13 @@ std::string robot_constants(const dynamics::DerivedModel& m, const Provenance& p
   array("double", "kAccelerationLimit", "rad/s^2, |qdd| limit (joints[i].limits)",
         [&](const J& j) { return num(j.limits.acceleration); });
   array("double", "kTorqueLimit", "N m, |tau| limit (joints[i].limits.torque)", [&](const J& j) { return num(j.limits.torque); });
+  // The rotor inertia as the model holds it (its IA column: for an identified model the
+  // identified value where IA is a base parameter of its own, 0 where it is regrouped).
+  os << "// kg m^2, reflected rotor inertia I_r on M's diagonal (links[i].rotor_inertia): the detector's\n"
+     << "// torque-sensor side uses M - I_r (docs/detector.md, \"Rotor inertia\"); " << src << ".\n";
+  os << "inline constexpr double kRotorInertia[kDof] = {";
+  for (int i = 0; i < n; ++i) os << (i ? ", " : "") << num(m.robot.links[static_cast<std::size_t>(i)].classical()[robot::IA]);
+  os << "};\n";
   array("double", "kCoulombPositive", "N m, Coulomb friction for qd > 0 (joints[i].friction.coulomb_pos)",
         [&](const J& j) { return num(j.friction.coulomb_pos); });
   array("double", "kCoulombNegative", "N m, Coulomb friction for qd < 0, <= 0 (joints[i].friction.coulomb_neg)",

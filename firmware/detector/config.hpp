@@ -81,6 +81,7 @@ struct Config {
   bool has_torque_sensors = false;
   bool model_based_uses_sensor = false;  // tau_L of eq. 3.16 from the torque sensors
   FrictionConfig<Arith> motor_friction[N] = {}, link_friction[N] = {};
+  C rotor_inertia[N] = {};  // kg m^2, I_r of Parameters (the sensor side's M - I_r)
 
   bool enabled[kNumFamilies][N] = {};
   std::uint8_t enabled_families = 0;  // family bits enabled on at least one joint
@@ -196,6 +197,7 @@ constexpr Config<Arith, N> quantize(const Parameters<N>& p) {
   for (int j = 0; j < N; ++j) {
     c.motor_friction[j] = quantize_friction<Arith>(p.motor_friction[j], t);
     c.link_friction[j] = quantize_friction<Arith>(p.link_friction[j], t);
+    c.rotor_inertia[j] = Arith::coef(p.rotor_inertia[j]);
     c.position_min[j] = Arith::angle(p.position_min[j]);
     c.position_max[j] = Arith::angle(p.position_max[j]);
     c.motor_torque_max[j] = Arith::signal(p.motor_torque_max[j]);

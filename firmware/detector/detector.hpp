@@ -189,10 +189,13 @@ class Detector {
       out_.tau_fr[j] = friction_step(cfg_.motor_friction[j], motor_friction_[j], out_.qd[j], st);
       const S model = A::sub(ctqd[j], g[j], st);  // C' qd - g
       const S u = A::sub(A::add(in.tau_m[j], model, st), out_.tau_fr[j], st);
-      S us = A::zero();
+      S us = A::zero(), p_link = A::zero();
       if (cfg_.has_torque_sensors) {
         out_.tau_fr_link[j] = friction_step(cfg_.link_friction[j], link_friction_[j], out_.qd[j], st);
         us = A::sub(A::add(in.tau_s[j], model, st), out_.tau_fr_link[j], st);
+        // The sensor measures behind the rotor: its observer's momentum is the link's alone,
+        // (M - I_r) qd (C and g hold no rotor term).
+        p_link = A::sub(p[j], A::scale(out_.qd[j], cfg_.rotor_inertia[j], st), st);
       }
       // The inputs of the lags of the thresholds' friction and table terms, which are
       // stepped every cycle whichever families are enabled: a lag's value is its whole
@@ -207,7 +210,10 @@ class Detector {
         momentum_difference_[j].start(p[j]);
         out_.r[j] = motor_observer_[j].start(u);
         out_.h[j] = model_observer_[j].start(model);
-        if (cfg_.has_torque_sensors) out_.r_s[j] = sensor_observer_[j].start(us);
+        if (cfg_.has_torque_sensors) {
+          link_momentum_difference_[j].start(p_link);
+          out_.r_s[j] = sensor_observer_[j].start(us);
+        }
         friction_lag_[j].start(out_.tau_fr[j]);
         sign_lag_[j].start(sign);
         fme_lag_[j].start(fme);
@@ -216,10 +222,13 @@ class Detector {
       }
       const typename Arith::Weight w = bridged ? cfg_.gap_lag_input[gap - 2][j] : cfg_.lag_input[j];
       const C kp = bridged ? cfg_.gap_obs_p_gain[gap - 2][j] : cfg_.obs_p_gain[j];
-      const S dp = momentum_difference_[j].step(kp, p[j], st);  // the same for all three
+      const S dp = momentum_difference_[j].step(kp, p[j], st);  // the same for r and h
       out_.r[j] = motor_observer_[j].step(w, dp, u, st);
       out_.h[j] = model_observer_[j].step(w, dp, model, st);
-      if (cfg_.has_torque_sensors) out_.r_s[j] = sensor_observer_[j].step(w, dp, us, st);
+      if (cfg_.has_torque_sensors) {
+        const S dp_link = link_momentum_difference_[j].step(kp, p_link, st);
+        out_.r_s[j] = sensor_observer_[j].step(w, dp_link, us, st);
+      }
       friction_lag_[j].step(w, out_.tau_fr[j], st);
       sign_lag_[j].step(w, sign, st);
       fme_lag_[j].step(w, fme, st);
@@ -232,7 +241,9 @@ class Detector {
       for (int j = 0; j < N; ++j) {
         const S tau_l = sensor ? in.tau_s[j] : in.tau_m[j];
         const S fr = sensor ? out_.tau_fr_link[j] : out_.tau_fr[j];
-        out_.tau_c[j] = A::add(A::sub(tau[j], tau_l, st), fr, st);
+        // Behind the rotor the sensor sees the link's dynamics alone: tau - I_r qdd.
+        const S model_tau = sensor ? A::sub(tau[j], A::scale(out_.qdd[j], cfg_.rotor_inertia[j], st), st) : tau[j];
+        out_.tau_c[j] = A::add(A::sub(model_tau, tau_l, st), fr, st);
         model_band_[j] = A::add(band[j], cfg_.model_band_constant[j], st);
       }
     }
@@ -395,7 +406,8 @@ class Detector {
   SosFilter<Arith, 4> velocity_filter_[N] = {};
   SosFilter<Arith, 0> acceleration_filter_[N] = {};
   FrictionState<Arith> motor_friction_[N] = {}, link_friction_[N] = {};
-  MomentumDifference<Arith> momentum_difference_[N] = {};
+  MomentumDifference<Arith> momentum_difference_[N] = {};       // of p = M qd (r and h)
+  MomentumDifference<Arith> link_momentum_difference_[N] = {};  // of (M - I_r) qd (r_s)
   MomentumObserver<Arith> motor_observer_[N] = {}, sensor_observer_[N] = {}, model_observer_[N] = {};
   Lag<Arith> friction_lag_[N] = {}, sign_lag_[N] = {}, fme_lag_[N] = {}, sfe_lag_[N] = {};
   int bin_[N] = {};

@@ -67,6 +67,12 @@ struct Parameters {
   bool has_torque_sensors = false;
   FrictionParameters motor_friction[N] = {};  // tau_fr of the motor-torque observer (4.4)
   FrictionParameters link_friction[N] = {};   // tau_fr,L of the torque-sensor observer (4.9)
+  // The reflected rotor inertia I_r,j the generated M(q) holds on its diagonal (the
+  // description's rotor_inertia, kg m^2; the detector header copies the model's
+  // kRotorInertia). The motor-torque observer needs the link inertia plus the rotors (eq.
+  // 4.4), the torque sensor measures behind the rotor: its observer (eq. 4.9) and the
+  // eq. 3.16 estimate from the sensors use M - I_r, i.e. p - I_r qd and tau - I_r qdd.
+  double rotor_inertia[N] = {};
 
   // Families: enabled per joint.
   bool enabled[kNumFamilies][N] = {};

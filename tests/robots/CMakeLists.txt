@@ -10,6 +10,9 @@ set(arm2 ${CMAKE_BINARY_DIR}/extra-robots/test_arm2)
 file(GLOB arm2_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/arm2/*.yaml)
 file(COPY ${arm2_files} DESTINATION ${arm2})
 tauguard_add_robot(DETECTOR ${arm2}/test_arm2_detector.yaml)
+# The same arm with large rotor inertias, for the test that r_s is unchanged by them
+# (test_rotor_inertia_split, added in tests/CMakeLists.txt with the other GoogleTest suites).
+tauguard_add_robot(DETECTOR ${arm2}/test_arm2_rotor_detector.yaml)
 
 set(work ${CMAKE_BINARY_DIR}/test-output/extra_robot)
 file(MAKE_DIRECTORY ${work})
