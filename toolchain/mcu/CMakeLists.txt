@@ -71,41 +71,22 @@ target_compile_definitions(firmware_robot PUBLIC TAUGUARD_MCU_ROBOT=${robot}
 # compile time (more than ten minutes per image); the map file still names every function.
 target_compile_options(firmware_robot PRIVATE -mgeneral-regs-only -g0)
 
-# The board: startup code and the mps2 port (UART, timer), semihosting.
-add_library(board_mps2 STATIC startup/reset.cpp startup/vectors.cpp ${repo}/hal/mps2/cmsdk_uart.cpp
-            ${repo}/hal/mps2/cmsdk_timer.cpp ${repo}/hal/semihosting/semihosting.cpp)
+# The board: startup code and the mps2 port (UART, timer), semihosting; the image's link
+# rules (toolchain/cmake/TauguardImage.cmake, shared with the installed package).
+include(${repo}/toolchain/cmake/TauguardImage.cmake)
+list(TRANSFORM TAUGUARD_MPS2_BOARD_SOURCES PREPEND ${repo}/ OUTPUT_VARIABLE board_sources)
+add_library(board_mps2 STATIC ${board_sources})
 target_include_directories(board_mps2 PUBLIC ${include_root})
 target_compile_definitions(board_mps2 PUBLIC TAUGUARD_MCU_BOARD_NAME="${TAUGUARD_MCU_BOARD}"
                                              TAUGUARD_MCU_CORE_NAME="${TAUGUARD_MCU_CORE}")
 target_compile_options(board_mps2 PRIVATE -mgeneral-regs-only)
 
-# The heap is not part of the firmware: every allocation entry point is wrapped to a symbol
-# that exists nowhere, so an object that allocates fails the link ("undefined reference to
-# `__wrap_malloc'"). Mangled names: operator new/delete for the 32-bit size_t of AAPCS.
-set(heap_symbols malloc calloc realloc free memalign aligned_alloc posix_memalign _malloc_r _calloc_r
-    _realloc_r _free_r _sbrk _sbrk_r _Znwj _Znaj _ZnwjRKSt9nothrow_t _ZnajRKSt9nothrow_t _ZnwjSt11align_val_t
-    _ZnajSt11align_val_t _ZdlPv _ZdaPv _ZdlPvj _ZdaPvj)
-set(no_heap_flags)
-foreach(s IN LISTS heap_symbols)
-  list(APPEND no_heap_flags "-Wl,--wrap=${s}")
-endforeach()
-
-# One image: sources, board, linker script, map file, and the symbol check after linking.
+# One image: sources, board, linker script, map file, no heap, and the symbol check after linking.
 function(tauguard_image name)
   add_executable(${name} ${ARGN})
-  set_target_properties(${name} PROPERTIES SUFFIX ".elf")
   target_link_libraries(${name} PRIVATE firmware_robot board_mps2)
-  target_link_options(${name} PRIVATE -L${CMAKE_CURRENT_SOURCE_DIR}/linker
-                      -T${CMAKE_CURRENT_SOURCE_DIR}/linker/${TAUGUARD_MCU_BOARD}.ld
-                      -Wl,-Map=${CMAKE_CURRENT_BINARY_DIR}/${name}.map -Wl,--cref ${no_heap_flags})
-  set_property(TARGET ${name} APPEND PROPERTY LINK_DEPENDS
-               ${CMAKE_CURRENT_SOURCE_DIR}/linker/${TAUGUARD_MCU_BOARD}.ld
-               ${CMAKE_CURRENT_SOURCE_DIR}/linker/cortex_m_sections.ld)
-  add_custom_command(TARGET ${name} POST_BUILD
-                     COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DOBJDUMP=${CMAKE_OBJDUMP} -DIMAGE=$<TARGET_FILE:${name}>
-                             -P ${CMAKE_CURRENT_SOURCE_DIR}/check_image.cmake
-                     COMMAND ${TAUGUARD_MCU_SIZE} $<TARGET_FILE:${name}>
-                     VERBATIM)
+  tauguard_mps2_image_link(${name} LINKER_DIR ${CMAKE_CURRENT_SOURCE_DIR}/linker
+                           CHECK_SCRIPT ${CMAKE_CURRENT_SOURCE_DIR}/check_image.cmake)
 endfunction()
 
 set(replay_sources ${repo}/toolchain/replay/replay_main.cpp ${repo}/toolchain/replay/step_timed.cpp)
