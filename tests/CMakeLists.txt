@@ -182,6 +182,7 @@ add_subdirectory(structure)
 add_subdirectory(identification)
 add_subdirectory(hal)  # CAN joint-module protocol, SocketCAN, in-process bus (docs/can-protocol.md)
 add_subdirectory(mcu)  # Cortex-M images under QEMU, bit-exact with the host (docs/mcu.md)
+add_subdirectory(package)  # cmake --install and the out-of-tree example image (docs/package.md)
 
 # Benchmarks measure the release build: the sanitizer build compiles them only when asked
 # (it is CI's longest step).

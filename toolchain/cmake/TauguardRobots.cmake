@@ -16,8 +16,14 @@
 # tauguard_add_robot(NAME <name> DESCRIPTION <file> [MODEL_BAND <file>])
 #     A generated model only (no detector, not in the registry): for tests.
 #
-# The models' sources go into tauguard_models_double and tauguard_models_fixed (firmware/),
-# which every user of a generated header links; tauguard_generated_robots builds them all.
+# In this repository the models' sources go into tauguard_models_double and
+# tauguard_models_fixed (firmware/), which every user of a generated header links;
+# tauguard_generated_robots builds them all. From the installed package (find_package(tauguard),
+# docs/package.md; its config sets TAUGUARD_PACKAGE) each robot is its own libraries:
+#   tauguard_robot_<name>         the integer-only model functions the detector calls and the
+#                                 generated headers, linking tauguard::detector (an image's)
+#   tauguard_robot_<name>_aux     the other fixed-point functions (regressors and the like)
+#   tauguard_robot_<name>_double  the double-precision model
 include_guard(GLOBAL)
 
 set(TAUGUARD_GENERATED_ROBOTS_DIR ${CMAKE_BINARY_DIR}/generated/robots
@@ -92,18 +98,44 @@ function(tauguard_add_robot)
     endif()
     set(depfile)
   endif()
+  # The generator: this build's, or the installed package's imported executable.
+  if(TAUGUARD_PACKAGE)
+    set(generator tauguard::tauguard-gen)
+    set(generator_dependency $<TARGET_FILE:tauguard::tauguard-gen>)
+  else()
+    set(generator tauguard-gen)
+    set(generator_dependency tauguard-gen)  # the target: built before it runs
+  endif()
   add_custom_command(
     OUTPUT ${outputs}
     COMMAND ${CMAKE_COMMAND} -E make_directory ${out}
-    COMMAND $<TARGET_FILE:tauguard-gen> --quiet ${args} --out ${out} --source-root ${CMAKE_SOURCE_DIR}
-    DEPENDS tauguard-gen ${input} ${band_dependency}
+    COMMAND $<TARGET_FILE:${generator}> --quiet ${args} --out ${out} --source-root ${CMAKE_SOURCE_DIR}
+    DEPENDS ${generator_dependency} ${input} ${band_dependency}
     ${depfile}
     COMMENT "tauguard-gen: robot ${name} from ${input}"
     VERBATIM)
   add_custom_target(tauguard_robot_${name}_files DEPENDS ${outputs})
-  add_dependencies(tauguard_generated_robots tauguard_robot_${name}_files)
-  target_sources(tauguard_models_double PRIVATE ${dir}/${name}_model.cpp)
-  target_sources(tauguard_models_fixed PRIVATE ${dir}/${name}_model_fx.cpp ${dir}/${name}_model_fx_aux.cpp)
+  if(NOT TAUGUARD_PACKAGE)
+    add_dependencies(tauguard_generated_robots tauguard_robot_${name}_files)
+    target_sources(tauguard_models_double PRIVATE ${dir}/${name}_model.cpp)
+    target_sources(tauguard_models_fixed PRIVATE ${dir}/${name}_model_fx.cpp ${dir}/${name}_model_fx_aux.cpp)
+    return()
+  endif()
+  add_library(tauguard_robot_${name} STATIC ${dir}/${name}_model_fx.cpp)
+  add_dependencies(tauguard_robot_${name} tauguard_robot_${name}_files)
+  target_include_directories(tauguard_robot_${name} PUBLIC ${out})
+  target_link_libraries(tauguard_robot_${name} PUBLIC tauguard::detector)
+  # Built when something links them (an image links only the first).
+  add_library(tauguard_robot_${name}_aux STATIC EXCLUDE_FROM_ALL ${dir}/${name}_model_fx_aux.cpp)
+  target_link_libraries(tauguard_robot_${name}_aux PUBLIC tauguard_robot_${name})
+  add_library(tauguard_robot_${name}_double STATIC EXCLUDE_FROM_ALL ${dir}/${name}_model.cpp)
+  target_link_libraries(tauguard_robot_${name}_double PUBLIC tauguard_robot_${name})
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    # Integer only: any floating point in the fixed-point functions fails their build; -g0:
+    # debug information over these long straight-line functions multiplies the compile time.
+    target_compile_options(tauguard_robot_${name} PRIVATE -mgeneral-regs-only -g0)
+    target_compile_options(tauguard_robot_${name}_aux PRIVATE -mgeneral-regs-only -g0)
+  endif()
 endfunction()
 
 # Writes the registry once every directory has added its robots (called deferred, at the end
