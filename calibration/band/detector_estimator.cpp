@@ -34,6 +34,13 @@ struct EstimateOnlyModel {
                                        ::tauguard::fx::Status&) {
     for (int i = 0; i < N; ++i) p[i] = ctqd[i] = g[i] = tau[i] = band[i] = 0;
   }
+  static constexpr int kPayloadOutputs = 10 * N;  // never called: the estimator's Config has no payload
+  static void payload_observer_regressor(const V&, const V&, double (&y)[3 * kPayloadOutputs], ::tauguard::fx::Status&) {
+    for (double& v : y) v = 0;
+  }
+  static void payload_regressor(const V&, const V&, const V&, double (&y)[kPayloadOutputs], ::tauguard::fx::Status&) {
+    for (double& v : y) v = 0;
+  }
 };
 
 template <int N>

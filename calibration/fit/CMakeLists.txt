@@ -12,7 +12,7 @@
 # 31, identifiability.cpp 30, streaming_lsq.cpp 24; decompositions.cpp takes 55, once.
 add_library(tauguard_cal_fit STATIC replay/replay.cpp fits/constant_fit.cpp fits/model_based_fit.cpp fits/time_variant_fit.cpp fits/velocity_fit.cpp
             fits/streaming_lsq.cpp fits/decompositions.cpp fits/fit.cpp)
-target_link_libraries(tauguard_cal_fit PUBLIC tauguard_include_root tauguard_log tauguard_calibration_file tauguard_detector
+target_link_libraries(tauguard_cal_fit PUBLIC tauguard_include_root tauguard_log tauguard_robot tauguard_calibration_file tauguard_detector
                       Eigen3::Eigen yaml-cpp)
 
 # Shipped calibrations: robots/calibrations/<robot>.yaml and their C++ headers, checked in

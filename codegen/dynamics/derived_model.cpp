@@ -42,6 +42,37 @@ DerivedModel derive(const robot::RobotDescription& robot, const BaseParameterOpt
   d.functions.push_back({"coriolis_transpose_regressor",
                          "Y_C'(q, qd), row-major n x nb: C(q, qd)' qd = Y_C' theta_b", true, false,
                          model.coriolis_transpose_regressor(d.base.independent)});
+  {
+    // A payload at the flange (the detector's Parameters::payload, a property of the run):
+    // the columns of the last link's ten rigid-body parameters XX..M (about its frame's
+    // origin), so that the detector adds Y pi for the payload's pi without the model being
+    // generated again. Row-major n x 10 blocks.
+    const int n = robot.dof();
+    std::vector<int> columns;
+    for (int k = 0; k < kPayloadParameters; ++k) columns.push_back((n - 1) * robot::kParamsPerLink + k);
+    const auto flat = [&](const std::vector<std::vector<Ex>>& by_column, std::vector<Ex>& out) {
+      for (int i = 0; i < n; ++i) {
+        for (int c = 0; c < kPayloadParameters; ++c) out.push_back(by_column[static_cast<std::size_t>(c)][static_cast<std::size_t>(i)]);
+      }
+    };
+    Motion momentum_motion = model.zero_motion(false);  // M(q) qdd with qdd := qd
+    for (int i = 0; i < n; ++i) momentum_motion.qdd[static_cast<std::size_t>(i)] = model.inputs().qd[static_cast<std::size_t>(i)];
+    std::vector<Ex> observer;
+    flat(model.regressor(momentum_motion, columns), observer);
+    const std::vector<Ex> ct = model.coriolis_transpose_regressor(columns);
+    observer.insert(observer.end(), ct.begin(), ct.end());
+    flat(model.regressor(model.zero_motion(true), columns), observer);
+    d.functions.push_back({"payload_observer_regressor",
+                           "a flange payload's [Y_p; Y_C'; Y_g], row-major n x 10 each: its [p; C' qd; g] = Y pi for pi = "
+                           "[XX XY XZ YY YZ ZZ MX MY MZ M] of the payload about the last link's origin",
+                           true, false, observer});
+    std::vector<Ex> torque;
+    flat(model.regressor(model.inputs(), columns), torque);
+    d.functions.push_back({"payload_regressor",
+                           "a flange payload's Y_tau(q, qd, qdd), row-major n x 10: its tau = Y_tau pi (pi as for "
+                           "payload_observer_regressor)",
+                           true, true, torque});
+  }
   const auto pieces = regressor_pieces(model, d.base);
   d.piece_factors = piece_factors(robot.dof());
   const int nb = static_cast<int>(d.base.independent.size());

@@ -14,6 +14,10 @@
 
 namespace tauguard::dynamics {
 
+// A payload held at the flange: the last link's rigid-body parameters XX XY XZ YY YZ ZZ MX MY
+// MZ M (robot::Param order), the inputs of payload_observer_regressor and payload_regressor.
+inline constexpr int kPayloadParameters = 10;
+
 struct ModelFunction {
   std::string name;
   std::string summary;          // one line for comments and reports

@@ -38,8 +38,10 @@ namespace {
 
 // The generated functions the detector calls (firmware/detector/model_binding.hpp): they go
 // to <robot>_model_fx.cpp, the one file a firmware image compiles; the rest to _aux.cpp.
-constexpr const char* kDetectorFunctions[] = {"observer_terms", "observer_and_model_terms"};
-constexpr const char* kDetectorFunctionList = "observer_terms_fx, observer_and_model_terms_fx";
+constexpr const char* kDetectorFunctions[] = {"observer_terms", "observer_and_model_terms", "payload_observer_regressor",
+                                              "payload_regressor"};
+constexpr const char* kDetectorFunctionList =
+    "observer_terms_fx, observer_and_model_terms_fx, payload_observer_regressor_fx, payload_regressor_fx";
 
 bool is_detector_function(const std::string& name) {
   for (const char* d : kDetectorFunctions) {

@@ -82,6 +82,8 @@ struct Config {
   bool model_based_uses_sensor = false;  // tau_L of eq. 3.16 from the torque sensors
   FrictionConfig<Arith> motor_friction[N] = {}, link_friction[N] = {};
   C rotor_inertia[N] = {};  // kg m^2, I_r of Parameters (the sensor side's M - I_r)
+  bool has_payload = false;
+  C payload[kPayloadParameters] = {};  // the payload's XX..M about the last link's origin (kg m^2, kg m, kg)
 
   bool enabled[kNumFamilies][N] = {};
   std::uint8_t enabled_families = 0;  // family bits enabled on at least one joint
@@ -180,6 +182,12 @@ constexpr Config<Arith, N> quantize(const Parameters<N>& p) {
   c.use_module_velocity = p.use_module_velocity;
   c.use_module_acceleration = p.use_module_acceleration;
   c.has_torque_sensors = p.has_torque_sensors;
+  c.has_payload = p.payload.mass > 0;
+  if (c.has_payload) {
+    double pi[kPayloadParameters] = {};
+    payload_parameters(p.payload, pi);
+    for (int k = 0; k < kPayloadParameters; ++k) c.payload[k] = Arith::coef(pi[k]);
+  }
   c.model_based_uses_sensor = p.model_based_uses_sensor && p.has_torque_sensors;
   for (int f = 0; f < kNumFamilies; ++f) {
     c.contact_ratio[f] = Arith::coef(p.contact_ratio[f]);

@@ -180,6 +180,7 @@ class Detector {
     } else {
       Model::observer_terms(in.q, out_.qd, p, ctqd, g, st);
     }
+    if (cfg_.has_payload) add_payload(in, model_based, p, ctqd, g, tau, st);
     // On the first fresh sample the observers and lags start (at zero, keeping this
     // sample's inputs); from the next one on they step. One test per joint, not one per
     // lag: the start is the detector's, the same for all of them.
@@ -246,6 +247,29 @@ class Detector {
         out_.tau_c[j] = A::add(A::sub(model_tau, tau_l, st), fr, st);
         model_band_[j] = A::add(band[j], cfg_.model_band_constant[j], st);
       }
+    }
+  }
+
+  // The run's flange payload on top of the generated model: its [p; C' qd; g] (and tau with
+  // the model-based family) are the last link's regressor columns times its parameters.
+  void add_payload(const InputT& in, bool model_based, S (&p)[N], S (&ctqd)[N], S (&g)[N], S (&tau)[N], fx::Status& st) {
+    constexpr int K = kPayloadParameters;
+    const auto dot = [&](const S* y) {
+      S sum = A::zero();
+      for (int k = 0; k < K; ++k) sum = A::add(sum, A::scale(y[k], cfg_.payload[k], st), st);
+      return sum;
+    };
+    S y[3 * N * K];
+    Model::payload_observer_regressor(in.q, out_.qd, y, st);
+    for (int j = 0; j < N; ++j) {
+      p[j] = A::add(p[j], dot(&y[j * K]), st);
+      ctqd[j] = A::add(ctqd[j], dot(&y[(N + j) * K]), st);
+      g[j] = A::add(g[j], dot(&y[(2 * N + j) * K]), st);
+    }
+    if (model_based) {
+      S yt[N * K];
+      Model::payload_regressor(in.q, out_.qd, out_.qdd, yt, st);
+      for (int j = 0; j < N; ++j) tau[j] = A::add(tau[j], dot(&yt[j * K]), st);
     }
   }
 

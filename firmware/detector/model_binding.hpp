@@ -11,6 +11,10 @@
 //                                              rotations and products), bit for bit the same
 //                                              values: what the detector calls with the
 //                                              model-based family
+//   payload_observer_regressor(q, qd, y, st)   a flange payload's [Y_p; Y_C'; Y_g], n x 10 each
+//   payload_regressor(q, qd, qdd, y, st)       its Y_tau, n x 10: the columns of the last link's
+//                                              XX..M, which the detector multiplies by the
+//                                              run's payload (Parameters::payload)
 // The fixed-point bindings convert the detector's Q20 signals to the generated functions'
 // input formats (kQdFrac, kQddFrac) and their per-output formats back to Q20, each with
 // rounding and saturation into st.
@@ -87,6 +91,15 @@ constexpr void from_formats(const std::int32_t (&in)[M], FixedArith::Signal (&ou
         band[i] = out[4 * kDof + i];                                                                            \
       }                                                                                                         \
     }                                                                                                           \
+    static constexpr int kPayloadOutputs = 10 * kDof;                                                          \
+    static void payload_observer_regressor(const V& q, const V& qd, double (&y)[3 * kPayloadOutputs],          \
+                                           fx::Status&) {                                                      \
+      gen::payload_observer_regressor(q, qd, y);                                                                \
+    }                                                                                                           \
+    static void payload_regressor(const V& q, const V& qd, const V& qdd, double (&y)[kPayloadOutputs],         \
+                                  fx::Status&) {                                                                \
+      gen::payload_regressor(q, qd, qdd, y);                                                                    \
+    }                                                                                                           \
   };                                                                                                            \
   template <>                                                                                                   \
   struct Model<FixedArith> {                                                                                    \
@@ -127,6 +140,22 @@ constexpr void from_formats(const std::int32_t (&in)[M], FixedArith::Signal (&ou
       binding_detail::from_formats<gen::k_observer_and_model_terms_frac, 2 * kDof>(out, g, st);                 \
       binding_detail::from_formats<gen::k_observer_and_model_terms_frac, 3 * kDof>(out, tau, st);               \
       binding_detail::from_formats<gen::k_observer_and_model_terms_frac, 4 * kDof>(out, band, st);              \
+    }                                                                                                           \
+    static constexpr int kPayloadOutputs = 10 * kDof;                                                          \
+    static void payload_observer_regressor(const A& q, const V& qd, S (&y)[3 * kPayloadOutputs],               \
+                                           fx::Status& st) {                                                   \
+      std::int32_t qd_in[kDof], out[3 * kPayloadOutputs];                                                       \
+      binding_detail::to_formats<gen::kQdFrac>(qd, qd_in, st);                                                  \
+      gen::payload_observer_regressor_fx(q, qd_in, out, st);                                                    \
+      binding_detail::from_formats<gen::k_payload_observer_regressor_frac, 0>(out, y, st);                      \
+    }                                                                                                           \
+    static void payload_regressor(const A& q, const V& qd, const V& qdd, S (&y)[kPayloadOutputs],              \
+                                  fx::Status& st) {                                                             \
+      std::int32_t qd_in[kDof], qdd_in[kDof], out[kPayloadOutputs];                                             \
+      binding_detail::to_formats<gen::kQdFrac>(qd, qd_in, st);                                                  \
+      binding_detail::to_formats<gen::kQddFrac>(qdd, qdd_in, st);                                               \
+      gen::payload_regressor_fx(q, qd_in, qdd_in, out, st);                                                     \
+      binding_detail::from_formats<gen::k_payload_regressor_frac, 0>(out, y, st);                               \
     }                                                                                                           \
   };                                                                                                            \
   }

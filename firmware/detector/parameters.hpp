@@ -52,6 +52,34 @@ struct VelocityTable {
   double upper[kMaxVelocityBins] = {};        // U(qd), N m
 };
 
+// A tool or payload held at the flange, a property of the run rather than of the robot: a
+// rigid body in the last link's frame. The detector adds its dynamics to the generated
+// model's through the model's payload regressors (model_binding.hpp), so the robot is not
+// generated again for it. mass = 0: none.
+struct Payload {
+  double mass = 0;             // kg, >= 0
+  double com[3] = {};          // m, centre of mass in the last link's frame
+  double inertia_com[6] = {};  // kg m^2 about the centre of mass, the last link's axes: xx xy xz yy yz zz
+};
+inline constexpr int kPayloadParameters = 10;  // XX XY XZ YY YZ ZZ MX MY MZ M
+
+// The payload's rigid-body parameters about the last link's origin (parallel axes:
+// I_O = I_c + m (c'c 1 - c c')), in the regressors' order.
+constexpr void payload_parameters(const Payload& b, double (&pi)[kPayloadParameters]) {
+  const double c2 = b.com[0] * b.com[0] + b.com[1] * b.com[1] + b.com[2] * b.com[2];
+  const double m = b.mass;
+  pi[0] = b.inertia_com[0] + m * (c2 - b.com[0] * b.com[0]);  // XX
+  pi[1] = b.inertia_com[1] - m * b.com[0] * b.com[1];         // XY
+  pi[2] = b.inertia_com[2] - m * b.com[0] * b.com[2];         // XZ
+  pi[3] = b.inertia_com[3] + m * (c2 - b.com[1] * b.com[1]);  // YY
+  pi[4] = b.inertia_com[4] - m * b.com[1] * b.com[2];         // YZ
+  pi[5] = b.inertia_com[5] + m * (c2 - b.com[2] * b.com[2]);  // ZZ
+  pi[6] = m * b.com[0];                                        // MX
+  pi[7] = m * b.com[1];                                        // MY
+  pi[8] = m * b.com[2];                                        // MZ
+  pi[9] = m;                                                   // M
+}
+
 template <int N>
 struct Parameters {
   double sample_time = 1e-3;  // s
@@ -73,6 +101,8 @@ struct Parameters {
   // 4.4), the torque sensor measures behind the rotor: its observer (eq. 4.9) and the
   // eq. 3.16 estimate from the sensors use M - I_r, i.e. p - I_r qd and tau - I_r qdd.
   double rotor_inertia[N] = {};
+  // The run's flange payload (none by default): scenes, logs and the programs set it.
+  Payload payload = {};
 
   // Families: enabled per joint.
   bool enabled[kNumFamilies][N] = {};

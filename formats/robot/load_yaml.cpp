@@ -8,6 +8,7 @@
 #include "tauguard/formats/robot/load.hpp"
 #include "tauguard/formats/common/yaml_field.hpp"
 #include "tauguard/formats/robot/friction_fields.hpp"
+#include "tauguard/formats/robot/rigid_body_fields.hpp"
 
 namespace tauguard::robot {
 namespace {
@@ -59,15 +60,6 @@ Friction read_friction(const Field& f) {
   return fr;
 }
 
-// {xx, yy, zz, xy, xz, yz}, kg m^2: a symmetric inertia matrix.
-Eigen::Matrix3d read_inertia(const Field& I) {
-  I.only_keys({"xx", "yy", "zz", "xy", "xz", "yz"});
-  const double xx = I["xx"].number(), yy = I["yy"].number(), zz = I["zz"].number();
-  const double xy = I["xy"].number(), xz = I["xz"].number(), yz = I["yz"].number();
-  Eigen::Matrix3d m;
-  m << xx, xy, xz, xy, yy, yz, xz, yz, zz;
-  return m;
-}
 
 Link read_link(const Field& f, std::size_t index) {
   f.only_keys({"name", "mass", "com", "inertia_com", "rotor_inertia", "lumped", "source"});
@@ -106,18 +98,9 @@ void read_known_zero(const Field& f, RobotDescription& r) {
 }
 
 // A tool held at the flange: a rigid body in the last link's frame, merged into that link.
-void attach_tool(const Field& f, RobotDescription& r) {
-  f.only_keys({"name", "mass", "com", "inertia_com", "source"});
-  RigidBodyInertia tool;
-  tool.mass = f["mass"].number();
-  const auto c = f["com"].numbers(3);
-  tool.com = {c[0], c[1], c[2]};
-  tool.inertia_com = read_inertia(f["inertia_com"]);
-  // A tool is a real body: it may not be lumped, so it is checked on its own before it is
-  // hidden inside the link.
-  if (const auto problem = rigid_body_problem(tool)) f[problem->field].fail(problem->what);
-  attach(r.links.back(), tool);
-}
+// A tool is a real body: it may not be lumped, so read_rigid_body checks it on its own before
+// it is hidden inside the link.
+void attach_tool(const Field& f, RobotDescription& r) { attach(r.links.back(), read_rigid_body(f)); }
 
 void read_name(const Field& root, RobotDescription& r) {
   r.name = root["name"].text();

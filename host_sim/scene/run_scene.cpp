@@ -9,6 +9,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "tauguard/formats/robot/payload.hpp"
 #include "tauguard/host_sim/can_link/can_sensor_link.hpp"
 #include "tauguard/host_sim/can_link/fault_campaign.hpp"
 #include "tauguard/formats/common/text.hpp"
@@ -50,6 +51,7 @@ std::unique_ptr<calibration::LogWriter> open_log(const SceneSpec& s, const RunOp
   h.metadata = {{"source", "tauguard-sim " + s.file}, {"scene", s.name}, {"seed", std::to_string(s.seed)},
                 {"observer_gain", gains}};
   if (!s.velocity_filter.empty()) h.metadata.emplace_back("velocity_filter", s.velocity_filter);
+  if (p.payload.mass > 0) h.metadata.emplace_back("tool", robot::payload_text(p.payload));
   if (!s.collisions.empty()) h.metadata.emplace_back("collisions", std::to_string(s.collisions.size()) + " (not collision-free)");
   return std::make_unique<calibration::LogWriter>(o.log_file, h);
 }
@@ -279,6 +281,14 @@ void log_input(calibration::LogWriter& log, double t, const detector::Input<Arit
   log.row(t, q, tau_m, sensors ? tau_s : nullptr);
 }
 
+// ---- the tool --------------------------------------------------------------------------------
+
+robot::RobotDescription with_tool(robot::RobotDescription r, const std::optional<robot::RigidBodyInertia>& tool) {
+  if (tool) robot::attach(r.links.back(), *tool);
+  return r;
+}
+
+
 // ---- the run -------------------------------------------------------------------------------
 
 template <class Arith, class Model>
@@ -287,7 +297,9 @@ RunResult run_typed(const SceneSpec& s, const RunOptions& o, const det::Paramete
   using Det = det::Detector<Arith, Model>;
   const auto wall_start = std::chrono::steady_clock::now();
 
-  const robot::RobotDescription nominal = robot::load(s.robot_file);
+  // The scene's tool (a payload of this run) is in the plant, in the controller's model (a
+  // robot controller is told its tool) and in the detector's parameters, not in a new robot.
+  const robot::RobotDescription nominal = with_tool(robot::load(s.robot_file), s.tool);
   if (nominal.dof() != N) {
     scene_fail(s, "robot " + s.robot_file + " has " + std::to_string(nominal.dof()) + " joints; the detector for '" +
                       s.robot + "' has " + std::to_string(N));
@@ -369,6 +381,7 @@ RunResult run_typed(const SceneSpec& s, const RunOptions& o, const det::Paramete
   // The detector: the robot's documented defaults, adjusted by the scene, quantised once.
   auto params = std::make_unique<det::Parameters<N>>(defaults);
   apply_detector_settings(s, *params);
+  if (s.tool) params->payload = robot::detector_payload(*s.tool);
   auto config = std::make_unique<det::Config<Arith, N>>(det::quantize<Arith>(*params));
   auto detector = std::make_unique<Det>(*config);
   DetectorTap<Arith, N>* tap = nullptr;

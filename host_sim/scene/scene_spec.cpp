@@ -7,6 +7,7 @@
 
 #include "tauguard/firmware/detector/families/all.hpp"
 #include "tauguard/formats/common/text.hpp"
+#include "tauguard/formats/robot/rigid_body_fields.hpp"
 #include "tauguard/host_sim/scene/yaml_file.hpp"
 
 namespace tauguard::sim {
@@ -278,8 +279,8 @@ SceneSpec load_scene_at_depth(const std::string& path, int depth);
 SceneSpec parse(const YAML::Node& doc, const std::string& path, int depth) {
   const Field root(doc, "", &path, formats::raise_as<SceneError>);
   root.only_keys({"format", "base", "name", "description", "robot", "control_period_s", "duration_s", "seed",
-                  "robot_seed", "model_error", "plant", "trajectory", "controller", "detector", "reaction", "grace_s",
-                  "collisions", "reference"});
+                  "robot_seed", "model_error", "tool", "plant", "trajectory", "controller", "detector", "reaction",
+                  "grace_s", "collisions", "reference"});
   if (root["format"].text() != "tauguard-scene-1") {
     root["format"].fail("expected 'tauguard-scene-1', got '" + root["format"].text() + "'");
   }
@@ -312,6 +313,7 @@ SceneSpec parse(const YAML::Node& doc, const std::string& path, int depth) {
     if (s.inertial_error >= 1) m["inertial"].fail("must be below 1 (a fraction), got " + m["inertial"].text());
     if (s.friction_error >= 1) m["friction"].fail("must be below 1 (a fraction), got " + m["friction"].text());
   }
+  if (root.has("tool")) s.tool = robot::read_rigid_body(root["tool"]);
   if (root.has("plant")) read_plant(root["plant"], s);
   if (root.has("trajectory") || !derived) s.trajectory_file = resolve(path, root["trajectory"].text());
   if (root.has("controller")) read_controller(root["controller"], s);

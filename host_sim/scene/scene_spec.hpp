@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "tauguard/formats/robot/description.hpp"
 #include "tauguard/host_sim/scene/reference.hpp"
 
 namespace tauguard::sim {
@@ -75,6 +76,10 @@ struct SceneSpec {
     bool sensor_reads_spring_only = false;  // plant.flexible.sensor: spring (eq. 2.1's tau_J)
   };
   std::optional<Flexible> flexible;
+  // The tool the robot holds in this run (`tool`): a rigid body in the last link's frame, in
+  // the plant and the controller's model, and given to the detector as its payload
+  // (Parameters::payload): known, unlike plant.payload below.
+  std::optional<robot::RigidBodyInertia> tool;
   std::optional<double> payload_kg;     // point mass at payload_point_m of the last link
   std::array<double, 3> payload_point_m{};
 

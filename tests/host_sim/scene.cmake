@@ -9,6 +9,9 @@ tauguard_test(test_scene_reference test_scene_reference.cpp)
 target_link_libraries(test_scene_reference PRIVATE tauguard_sim_scene)
 tauguard_test(test_scene_run test_scene_run.cpp)
 target_link_libraries(test_scene_run PRIVATE tauguard_sim_scene)
+# A scene's tool as the detector's payload parameters, against the robot generated with it.
+tauguard_test(test_scene_tool test_scene_tool.cpp)
+target_link_libraries(test_scene_tool PRIVATE tauguard_sim_scene tauguard_cal_fit)
 # The scene over the CAN joint-module protocol, and the fault injection in a running scene.
 tauguard_test(test_scene_can test_scene_can.cpp)
 target_link_libraries(test_scene_can PRIVATE tauguard_sim_scene)

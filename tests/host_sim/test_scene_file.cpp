@@ -150,6 +150,21 @@ TEST(SceneFile, BadDerivedScenesAndReferencesAreNamed) {
 
   m = load_error(write_scene("collisions.yaml", head + "collisions: {kind: ramp}\n"));
   EXPECT_NE(m.find("collisions: expected a list of collisions"), std::string::npos) << m;
+
+  // The run's tool: a rigid body, checked as a description's tool is, at its field's line.
+  const std::string tool = "tool: {mass: %, com: [0, 0, 0.1], inertia_com: {xx: 0.01, yy: 0.01, zz: #, xy: 0, xz: 0, yz: 0}}\n";
+  const auto with = [&](const std::string& mass, const std::string& zz) {
+    std::string t = tool;
+    t.replace(t.find('%'), 1, mass);
+    t.replace(t.find('#'), 1, zz);
+    return head + t;
+  };
+  m = load_error(write_scene("tool_mass.yaml", with("-1", "0.01")));
+  EXPECT_NE(m.find("tool_mass.yaml:4: tool.mass: negative or not finite: -1"), std::string::npos) << m;
+  m = load_error(write_scene("tool_inertia.yaml", with("1", "0.05")));
+  EXPECT_NE(m.find("tool_inertia.yaml:4: tool.inertia_com:"), std::string::npos) << m;
+  m = load_error(write_scene("tool_key.yaml", head + "tool: {mass: 1, com: [0, 0, 0], inertia_com: {xx: 1, yy: 1, zz: 1, xy: 0, xz: 0, yz: 0}, colour: red}\n"));
+  EXPECT_NE(m.find("tool_key.yaml:4: tool.colour: unknown field 'colour' (valid: name, mass, com, inertia_com, source)"), std::string::npos) << m;
 }
 
 // Writes `body` after a valid header into a scene file under the build tree (its paths made

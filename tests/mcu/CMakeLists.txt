@@ -172,6 +172,18 @@ add_test(NAME mcu_bitexact_test_arm2_m4f
          COMMAND bash ${replay_compare} $<TARGET_FILE:tauguard-mcu-compare> ${mcu_board_m4f} ${arm2_dir}/tauguard-replay.elf
                  ${work}/arm2.tgin ${work}/arm2.expected.tgout ${work}/arm2.m4f.tgout)
 set_tests_properties(mcu_bitexact_test_arm2_m4f PROPERTIES FIXTURES_REQUIRED mcu_arm2 PASS_REGULAR_EXPRESSION "bit-exact: 10000 cycles")
+# The same with a tool held for the run: the payload in the recorded Config, its regressors
+# (observer and model-based) on the image.
+add_test(NAME mcu_record_test_arm2_tool
+         COMMAND tauguard-mcu-record ${CMAKE_BINARY_DIR}/extra-robots/test_arm2/test_arm2_push_tool.yaml ${work}/arm2-tool.tgin
+                 ${work}/arm2-tool.expected.tgout --all-families --without velocity --without velocity_sensor --duration 3)
+set_tests_properties(mcu_record_test_arm2_tool PROPERTIES FIXTURES_SETUP mcu_arm2_tool
+                     PASS_REGULAR_EXPRESSION "recorded test-arm2-push-tool: 3000 cycles")
+add_test(NAME mcu_bitexact_test_arm2_tool_m4f
+         COMMAND bash ${replay_compare} $<TARGET_FILE:tauguard-mcu-compare> ${mcu_board_m4f} ${arm2_dir}/tauguard-replay.elf
+                 ${work}/arm2-tool.tgin ${work}/arm2-tool.expected.tgout ${work}/arm2-tool.m4f.tgout)
+set_tests_properties(mcu_bitexact_test_arm2_tool_m4f PROPERTIES FIXTURES_REQUIRED mcu_arm2_tool
+                     PASS_REGULAR_EXPRESSION "bit-exact: 3000 cycles")
 
 # Bit-exact: ch5-lwr whole on the M4F; the short all-family ch4-lwr on every core.
 add_test(NAME mcu_bitexact_ch5_lwr_m4f

@@ -42,6 +42,13 @@ add_test(NAME extra_robot_scene_with_its_calibration
 set_tests_properties(extra_robot_scene_with_its_calibration PROPERTIES FIXTURES_REQUIRED extra_robot_calibration
                      PASS_REGULAR_EXPRESSION "${detected}" FAIL_REGULAR_EXPRESSION "detector faults seen")
 
+# ... and with a gripper held for the run (the scene's tool, the detector's payload
+# parameters): the push is still detected and nothing else alarms.
+add_test(NAME extra_robot_scene_with_a_tool_detects_the_push
+         COMMAND tauguard-sim ${arm2}/test_arm2_push_tool.yaml --out ${work}/push-tool --no-plots)
+set_tests_properties(extra_robot_scene_with_a_tool_detects_the_push PROPERTIES PASS_REGULAR_EXPRESSION "${detected}"
+                     FAIL_REGULAR_EXPRESSION "detector faults seen")
+
 # The UR5e, a shipped robot from its published URDF (robots/ur5e_detector.yaml): its scene
 # runs, the push is detected and nothing else raises an alarm.
 add_test(NAME shipped_ur5e_scene_detects_the_push

@@ -47,7 +47,8 @@ struct FixedResult {
 inline const std::vector<std::string> kObserverFunctions = {"momentum",      "coriolis_transpose_qd", "gravity",
                                                             "observer_terms", "mass_matrix",          "inverse_dynamics"};
 inline const std::vector<std::string> kRegressorFunctions = {"base_regressor", "coriolis_transpose_regressor",
-                                                             "regressor_pieces"};
+                                                             "regressor_pieces", "payload_observer_regressor",
+                                                             "payload_regressor"};
 // The model-based threshold of eq. 3.36 (robots with a model band file).
 inline const std::vector<std::string> kBandFunctions = {"model_band"};
 
@@ -237,6 +238,18 @@ bool inverse_dynamics_flags(const State& x) {
           entry<e>("regressor_pieces", [](const In& i, double(&v)[e]) { G::regressor_pieces(i.q, v); },             \
                    [](const In& i, std::int32_t(&r)[e], S& s) { G::regressor_pieces_fx(i.rq, r, s); },              \
                    G::k_regressor_pieces_frac, B::k_regressor_pieces_bound),                                        \
+          entry<30 * n>("payload_observer_regressor",                                                               \
+                        [](const In& i, double(&v)[30 * n]) { G::payload_observer_regressor(i.q, i.qd, v); },       \
+                        [](const In& i, std::int32_t(&r)[30 * n], S& s) {                                           \
+                          G::payload_observer_regressor_fx(i.rq, i.rqd, r, s);                                      \
+                        },                                                                                          \
+                        G::k_payload_observer_regressor_frac, B::k_payload_observer_regressor_bound),               \
+          entry<10 * n>("payload_regressor",                                                                        \
+                        [](const In& i, double(&v)[10 * n]) { G::payload_regressor(i.q, i.qd, i.qdd, v); },         \
+                        [](const In& i, std::int32_t(&r)[10 * n], S& s) {                                           \
+                          G::payload_regressor_fx(i.rq, i.rqd, i.rqdd, r, s);                                       \
+                        },                                                                                          \
+                        G::k_payload_regressor_frac, B::k_payload_regressor_bound),                                 \
       };                                                                                                            \
     }                                                                                                               \
 

@@ -59,6 +59,14 @@ struct TimedModel {
     Inner::observer_and_model_terms(q, qd, qdd, p, ctqd, g, tau, band, st);
     stage_ticks.observer_and_model_terms += stage_clock() - t0;
   }
+  // A run's payload (untimed: the recordings the bench replays carry none).
+  static constexpr int kPayloadOutputs = Inner::kPayloadOutputs;
+  static void payload_observer_regressor(const A& q, const V& qd, Arith::Signal (&y)[3 * kPayloadOutputs], fx::Status& st) {
+    Inner::payload_observer_regressor(q, qd, y, st);
+  }
+  static void payload_regressor(const A& q, const V& qd, const V& qdd, Arith::Signal (&y)[kPayloadOutputs], fx::Status& st) {
+    Inner::payload_regressor(q, qd, qdd, y, st);
+  }
 };
 
 }  // namespace tauguard::replay

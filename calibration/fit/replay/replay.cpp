@@ -8,6 +8,7 @@
 #include "tauguard/formats/calibration/calibration_apply.hpp"
 #include "tauguard/firmware/detector/shipped_filters.hpp"
 #include "tauguard/calibration/fit/replay/robots.hpp"
+#include "tauguard/formats/robot/payload.hpp"
 
 namespace tauguard::calibration {
 namespace {
@@ -59,6 +60,10 @@ Series replay_typed(const Log& log, const det::Parameters<Model::kDof>& defaults
   p->sample_time = log.header.control_period_s;
   const std::string filter = !o.velocity_filter.empty() ? o.velocity_filter : log.header.meta("velocity_filter");
   if (!filter.empty()) p->velocity_filter = p->acceleration_filter = filter_named(filter);
+  // The run's tool, which the detector's model took as its payload (docs/calibration.md).
+  if (const std::string tool = log.header.meta("tool"); !tool.empty()) {
+    p->payload = robot::payload_from_text(tool, log.file + ": header 'tool'");
+  }
   std::vector<double> gains = o.observer_gain;
   if (gains.empty() && !log.header.meta("observer_gain").empty()) {
     gains = gains_from_text(log.header.meta("observer_gain"), N, log.file);
