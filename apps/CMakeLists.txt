@@ -10,9 +10,11 @@ function(tauguard_program name)
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
   target_link_libraries(${name} PRIVATE tauguard_include_root tauguard_command_line)
   # Every program answers --help with its usage and exit status 0 (a user's first command).
-  # The output ends with the exit status, so that the regular expression checks both.
+  # The output ends with the exit status, so that the regular expression checks both. The
+  # usage line starts a line, not necessarily the output: in the asan build LeakSanitizer
+  # prints its suppressions (GiNaC's CLN, toolchain/sanitizers/lsan.supp) first.
   add_test(NAME ${name}_help_exits_zero COMMAND sh -c "\"$0\" --help 2>&1; echo \"exit status $?\"" $<TARGET_FILE:${name}>)
-  set_tests_properties(${name}_help_exits_zero PROPERTIES PASS_REGULAR_EXPRESSION "^[Uu]sage: ${name} .*exit status 0\n$")
+  set_tests_properties(${name}_help_exits_zero PROPERTIES PASS_REGULAR_EXPRESSION "(^|\n)[Uu]sage: ${name} .*exit status 0\n$")
 endfunction()
 
 # codegen: the model generator and the filter designer.
