@@ -12,7 +12,7 @@ target_link_libraries(tauguard_formats_common PUBLIC tauguard_include_root Eigen
 # files. URDF apart
 # (tauguard_robot_urdf, urdfdom), so that a program reading YAML descriptions only (the FRI
 # shim) does not link urdfdom.
-add_library(tauguard_robot STATIC robot/description.cpp robot/load_yaml.cpp robot/friction_fields.cpp robot/model_band.cpp
+add_library(tauguard_robot STATIC robot/description.cpp robot/load_yaml.cpp robot/friction_fields.cpp robot/model_band.cpp robot/save_yaml.cpp
             robot/identified_parameters.cpp)
 target_link_libraries(tauguard_robot PUBLIC tauguard_include_root tauguard_formats_common Eigen3::Eigen yaml-cpp)
 add_library(tauguard_robot_urdf STATIC robot/load_urdf.cpp robot/load.cpp)

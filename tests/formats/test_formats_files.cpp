@@ -4,14 +4,17 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
+#include <random>
 #include <sstream>
 #include <string>
 
 #include "tauguard/formats/robot/identified_parameters.hpp"
 #include "tauguard/formats/robot/load.hpp"
+#include "tauguard/formats/robot/save_yaml.hpp"
 #include "tauguard/formats/trajectory/fourier.hpp"
 #include "tauguard/formats/trajectory/random_quintic.hpp"
 #include "tauguard/formats/trajectory/trajectory_file.hpp"
+#include "support/random_arm.hpp"
 
 namespace tauguard {
 namespace {
@@ -63,6 +66,74 @@ TEST(FormatsFiles, IdentifiedParametersRoundTrip) {
   EXPECT_EQ(r.friction[1].viscous->value, 0.7);
   ASSERT_EQ(r.elasticity.size(), 2u);
   EXPECT_EQ(r.elasticity[1].value, 2e-3);
+}
+
+// What the description writer writes, load_yaml reads back to the same description: every
+// number (17 digits), the frames, the friction laws, the known zeros.
+void expect_same_description(const robot::RobotDescription& a, const robot::RobotDescription& b) {
+  EXPECT_EQ(a.name, b.name);
+  EXPECT_EQ(a.convention, b.convention);
+  EXPECT_EQ(a.gravity, b.gravity);
+  ASSERT_EQ(a.dof(), b.dof());
+  EXPECT_EQ(a.classical_parameters(), b.classical_parameters());
+  EXPECT_EQ(a.known_zero, b.known_zero);
+  EXPECT_EQ(a.lengths.size(), b.lengths.size());
+  for (int i = 0; i < a.dof(); ++i) {
+    const auto& ja = a.joints[static_cast<std::size_t>(i)];
+    const auto& jb = b.joints[static_cast<std::size_t>(i)];
+    EXPECT_LE((ja.pre.R - jb.pre.R).cwiseAbs().maxCoeff(), 1e-15) << "joint " << i + 1;
+    EXPECT_LE((ja.pre.p - jb.pre.p).cwiseAbs().maxCoeff(), 1e-15) << "joint " << i + 1;
+    EXPECT_LE((ja.post.R - jb.post.R).cwiseAbs().maxCoeff(), 1e-15) << "joint " << i + 1;
+    EXPECT_LE((ja.post.p - jb.post.p).cwiseAbs().maxCoeff(), 1e-15) << "joint " << i + 1;
+    EXPECT_EQ(ja.limits.torque, jb.limits.torque);
+    EXPECT_EQ(ja.limits.position_min, jb.limits.position_min);
+    EXPECT_EQ(ja.friction.coulomb_neg, jb.friction.coulomb_neg);
+    EXPECT_EQ(ja.friction.lugre.has_value(), jb.friction.lugre.has_value());
+    EXPECT_EQ(ja.friction.sigmoid.has_value(), jb.friction.sigmoid.has_value());
+    if (ja.friction.sigmoid && jb.friction.sigmoid) {
+      EXPECT_EQ(ja.friction.sigmoid->phi3, jb.friction.sigmoid->phi3);
+    }
+    if (ja.friction.lugre && jb.friction.lugre) {
+      EXPECT_EQ(ja.friction.lugre->sigma0, jb.friction.lugre->sigma0);
+    }
+  }
+}
+
+TEST(FormatsFiles, DescriptionWriterReadsBackToTheSameDescription) {
+  for (const char* name : {"lwr4", "puma560", "panda", "lwr4_zero_pattern"}) {
+    SCOPED_TRACE(name);
+    const robot::RobotDescription r = robot::load_yaml(kRoot + "/robots/" + name + ".yaml");
+    std::ostringstream out;
+    robot::write_yaml(out, r, {"round trip"});
+    expect_same_description(r, robot::load_yaml_string(out.str(), "round-trip.yaml"));
+  }
+  std::mt19937_64 rng(5);
+  for (int dof : {1, 3, 7, 12}) {
+    SCOPED_TRACE(dof);
+    const robot::RobotDescription r = test::random_arm(dof, rng);
+    std::ostringstream out;
+    robot::write_yaml(out, r, {});
+    expect_same_description(r, robot::load_yaml_string(out.str(), "round-trip.yaml"));
+  }
+}
+
+TEST(FormatsFiles, DescriptionWriterRefusesWhatIsNoDhTable) {
+  const robot::RobotDescription ur5e = robot::load(kRoot + "/robots/ur5e.urdf");
+  std::ostringstream out;
+  try {
+    robot::write_yaml(out, ur5e, {});
+    FAIL() << "a URDF description was written";
+  } catch (const robot::DescriptionError& e) {
+    EXPECT_NE(std::string(e.what()).find("convention 'urdf'"), std::string::npos) << e.what();
+  }
+  robot::RobotDescription bent = robot::load_yaml(kRoot + "/robots/puma560.yaml");
+  bent.joints[2].post.p.y() = 0.1;  // no DH joint has an offset along y
+  try {
+    robot::write_yaml(out, bent, {});
+    FAIL() << "a frame that is not DH was written";
+  } catch (const robot::DescriptionError& e) {
+    EXPECT_NE(std::string(e.what()).find("joint 3"), std::string::npos) << e.what();
+  }
 }
 
 TEST(FormatsFiles, TrajectoryWritersReadBackToTheSameTrajectories) {
