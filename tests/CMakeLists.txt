@@ -178,6 +178,13 @@ add_subdirectory(identification)
 add_subdirectory(hal)  # CAN joint-module protocol, SocketCAN, in-process bus (docs/can-protocol.md)
 add_subdirectory(mcu)  # Cortex-M images under QEMU, bit-exact with the host (docs/mcu.md)
 
+# The scaling benchmark's random arms as files (toolchain/scaling.sh, docs/results/scaling.md):
+# a robot outside the repository of N joints, drawn from a seed.
+add_executable(make_random_arm benchmarks/make_random_arm.cpp)
+target_link_libraries(make_random_arm PRIVATE tauguard_test_support tauguard_detector_file)
+add_test(NAME make_random_arm_help_exits_zero COMMAND sh -c "\"$0\" --help 2>&1; echo \"exit status $?\"" $<TARGET_FILE:make_random_arm>)
+set_tests_properties(make_random_arm_help_exits_zero PROPERTIES PASS_REGULAR_EXPRESSION "^[Uu]sage: make_random_arm .*exit status 0\n$")
+
 # Benchmarks measure the release build: the sanitizer build compiles them only when asked
 # (it is CI's longest step).
 if(TAUGUARD_SANITIZE)
