@@ -121,6 +121,24 @@ if(TARGET tauguard_models_double)
   target_link_libraries(test_detector_signals PRIVATE tauguard_filters)
   add_executable(bench_detector benchmarks/bench_detector.cpp)
   target_link_libraries(bench_detector PRIVATE tauguard_test_support tauguard_detector benchmark::benchmark)
+  # bench_step_<robot>: the host time per step of one robot of the registry, and its MCU replay
+  # recording (toolchain/scaling.sh). Built only when asked, over that robot's generated
+  # model alone (not tauguard_models_double/fixed, which hold every robot's), so that a
+  # build with many -DTAUGUARD_EXTRA_ROBOTS compiles only the robots it measures; the fixed
+  # model with the flags of tauguard_models_fixed.
+  get_property(bench_robots GLOBAL PROPERTY TAUGUARD_REGISTERED_ROBOTS)
+  foreach(robot IN LISTS bench_robots)
+    set(dir ${TAUGUARD_GENERATED_ROBOTS_DIR}/${robot})
+    add_executable(bench_step_${robot} EXCLUDE_FROM_ALL benchmarks/bench_step.cpp ${dir}/${robot}_model.cpp
+                   ${dir}/${robot}_model_fx.cpp ${PROJECT_SOURCE_DIR}/formats/replay/replay_file.cpp
+                   ${PROJECT_SOURCE_DIR}/formats/replay/output_fields.cpp)
+    set_source_files_properties(${dir}/${robot}_model_fx.cpp TARGET_DIRECTORY bench_step_${robot} PROPERTIES
+                                COMPILE_OPTIONS "-O2;-mgeneral-regs-only")
+    target_link_libraries(bench_step_${robot} PRIVATE tauguard_robot_headers tauguard_fixed tauguard_include_root)
+    target_compile_definitions(bench_step_${robot} PRIVATE TAUGUARD_BENCH_ROBOT=${robot}
+                               TAUGUARD_BENCH_ROBOT_HEADER="${robot}/${robot}_detector.hpp")
+    add_dependencies(bench_step_${robot} tauguard_robot_${robot}_files)
+  endforeach()
 
   # The fixed-point detector of every shipped robot (and the shipped defaults): built with
   # -mgeneral-regs-only (no floating point), -fno-exceptions and -fno-rtti, and its object

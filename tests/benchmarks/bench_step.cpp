@@ -1,0 +1,172 @@
+// Host time per Detector::step() of one robot of the build (TAUGUARD_BENCH_ROBOT, a robot of
+// the registry: tests/CMakeLists.txt makes bench_step_<robot> for each), fixed point and its
+// double twin, with every family enabled on every joint; and, with --replay, the same inputs
+// as an MCU replay recording (formats/replay: the inputs with their Config, and the host's
+// fixed-point outputs), for the robot's image under QEMU (toolchain/scaling.sh,
+// docs/results/scaling.md). Compiles only that robot's generated model, not the others'.
+//
+// The configuration is the robot's own defaults (its detector file: friction, limits,
+// monitors) with the settings of bench_detector for every robot alike: 1 kHz, the angles
+// differentiated through the 5th-order 20 Hz Butterworth filters, torque sensors, every
+// family on every joint with placeholder band values. The motion: every joint a cosine of
+// 0.2 rad about its range's middle, periods 4, 2 and 1.33 s, the torques its inverse dynamics.
+// A benchmark, not a test: the time moves with the machine's load.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "tauguard/firmware/detector/detector.hpp"
+#include "tauguard/firmware/generated/filters/butterworth5_20hz_1khz.hpp"
+#include "tauguard/formats/replay/replay_file.hpp"
+
+#include TAUGUARD_BENCH_ROBOT_HEADER  // "<robot>/<robot>_detector.hpp"
+
+namespace {
+
+using namespace tauguard::detector;
+namespace robot_ns = tauguard::detector::robots::TAUGUARD_BENCH_ROBOT;
+namespace model_ns = tauguard::generated::TAUGUARD_BENCH_ROBOT;
+template <class Arith>
+using Model = tauguard::detector::models::TAUGUARD_BENCH_ROBOT::Model<Arith>;
+constexpr int kN = robot_ns::kDof;
+constexpr int kSamples = 4000;
+
+std::unique_ptr<Parameters<kN>> parameters() {
+  auto p = std::make_unique<Parameters<kN>>(robot_ns::kDefaults);
+  p->sample_time = 1e-3;
+  p->use_module_velocity = p->use_module_acceleration = false;
+  p->velocity_filter = p->acceleration_filter = tauguard::generated::filters::kButterworth5_20Hz1Khz;
+  p->has_torque_sensors = true;
+  for (int j = 0; j < kN; ++j) {
+    for (int f = 0; f < kNumFamilies; ++f) p->enabled[f][j] = true;
+    p->constant_beta[j] = p->constant_sensor_beta[j] = 1.0;
+    p->model_band_constant[j] = 0.5;
+    for (int b = 0; b < kMaxVelocityBins; ++b) {
+      p->velocity_table[j].lower[b] = p->velocity_sensor_table[j].lower[b] = -1;
+      p->velocity_table[j].upper[b] = p->velocity_sensor_table[j].upper[b] = 1;
+    }
+    p->tv_alpha[j] = 1.0;
+    p->tv_gamma[j] = 0.01;
+    p->tv_lwr_variant[j] = true;
+    p->tv_lwr_c[j] = 0.1;
+  }
+  return p;
+}
+
+template <class Arith>
+std::vector<Input<Arith, kN>> inputs(const Parameters<kN>& p) {
+  std::vector<Input<Arith, kN>> v(kSamples);
+  for (int k = 0; k < kSamples; ++k) {
+    const double t = k * 1e-3;
+    double q[kN], qd[kN], qdd[kN], tau[kN];
+    for (int j = 0; j < kN; ++j) {
+      // Periodic over the kSamples inputs, so that replaying them in a loop is a smooth motion.
+      const double w = 2 * M_PI * (1 + j % 3) / (kSamples * 1e-3);
+      const double mid = 0.5 * (p.position_min[j] + p.position_max[j]);
+      q[j] = mid + 0.2 * std::cos(w * t);  // at rest at t = 0, where the filters start
+      qd[j] = -0.2 * w * std::sin(w * t);
+      qdd[j] = -0.2 * w * w * std::cos(w * t);
+    }
+    model_ns::inverse_dynamics(q, qd, qdd, tau);
+    for (int j = 0; j < kN; ++j) {
+      v[k].sequence = static_cast<std::uint32_t>(k);
+      v[k].q[j] = Arith::angle(q[j]);
+      v[k].tau_m[j] = v[k].tau_s[j] = Arith::signal(tau[j]);
+    }
+  }
+  return v;
+}
+
+// Median over `runs` of the mean time per step of `steps` steps, ns; the detector's latched
+// fault bits after them.
+template <class Arith>
+double time_per_step(const Parameters<kN>& p, int runs, long steps, unsigned& faults) {
+  const auto cfg = std::make_unique<Config<Arith, kN>>(quantize<Arith>(p));
+  auto det = std::make_unique<Detector<Arith, Model<Arith>>>(*cfg);
+  auto in = inputs<Arith>(p);
+  std::uint32_t seq = 0;
+  std::size_t k = 0;
+  std::vector<double> ns;
+  for (int r = 0; r < runs; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    for (long s = 0; s < steps; ++s) {
+      in[k].sequence = seq++;
+      const auto& out = det->step(in[k]);
+      asm volatile("" : : "r"(&out) : "memory");
+      k = (k + 1) % in.size();
+    }
+    const auto t1 = std::chrono::steady_clock::now();
+    ns.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count() / static_cast<double>(steps));
+  }
+  faults = det->output().latched_faults;
+  std::sort(ns.begin(), ns.end());
+  return ns[ns.size() / 2];
+}
+
+void write_replay(const Parameters<kN>& p, const std::string& stem, int cycles) {
+  const auto cfg = std::make_unique<Config<FixedArith, kN>>(quantize<FixedArith>(p));
+  auto det = std::make_unique<Detector<FixedArith, Model<FixedArith>>>(*cfg);
+  auto in = inputs<FixedArith>(p);
+  in.resize(static_cast<std::size_t>(cycles));
+  std::vector<Output<FixedArith, kN>> out;
+  for (const auto& i : in) out.push_back(det->step(i));
+  namespace rp = tauguard::replay;
+  rp::write_inputs<kN>(stem + ".tgin", *cfg, in);
+  rp::write_outputs<kN>(stem + ".expected.tgout", rp::make_header<kN>(static_cast<std::uint32_t>(out.size())), out, {});
+}
+
+constexpr const char* kUsage =
+    "usage: bench_step_<robot> [--runs R] [--steps S] [--replay STEM --cycles C]\n"
+    "\n"
+    "Host time per detector step of the robot this program is built for (fixed point and\n"
+    "double, every family on every joint; the median of R runs (default 5) of S steps each\n"
+    "(default 20000)). With --replay, also writes STEM.tgin and STEM.expected.tgout: the first C\n"
+    "cycles (default 2000) as an MCU replay recording (docs/mcu.md).\n"
+    "Prints one line: robot, joints, fixed ns/step, double ns/step, fault bits.\n";
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int runs = 5, cycles = 2000;
+  long steps = 20000;
+  std::string replay;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--help" || a == "-h") {
+      std::fputs(kUsage, stdout);
+      return 0;
+    }
+    if (i + 1 >= argc || (a != "--runs" && a != "--steps" && a != "--replay" && a != "--cycles")) {
+      std::fprintf(stderr, "bench_step_%s: bad argument '%s'\n%s", robot_ns::kName, a.c_str(), kUsage);
+      return 2;
+    }
+    const std::string v = argv[++i];
+    char* end = nullptr;
+    const long n = std::strtol(v.c_str(), &end, 10);
+    if (a == "--replay") {
+      replay = v;
+    } else if (*end != 0 || n < 1) {
+      std::fprintf(stderr, "bench_step_%s: %s: not a positive integer: '%s'\n", robot_ns::kName, a.c_str(), v.c_str());
+      return 2;
+    } else if (a == "--runs") {
+      runs = static_cast<int>(n);
+    } else if (a == "--steps") {
+      steps = n;
+    } else {
+      cycles = static_cast<int>(std::min(n, static_cast<long>(kSamples)));
+    }
+  }
+  const auto p = parameters();
+  unsigned fixed_faults = 0, double_faults = 0;
+  const double fixed_ns = time_per_step<FixedArith>(*p, runs, steps, fixed_faults);
+  const double double_ns = time_per_step<DoubleArith>(*p, runs, steps, double_faults);
+  if (!replay.empty()) write_replay(*p, replay, cycles);
+  std::printf("robot %s joints %d fixed_ns %.1f double_ns %.1f faults %u %u\n", robot_ns::kName, kN, fixed_ns, double_ns,
+              fixed_faults, double_faults);
+  return 0;
+}
