@@ -126,15 +126,19 @@ if(TARGET tauguard_models_double)
   # model alone (not tauguard_models_double/fixed, which hold every robot's), so that a
   # build with many -DTAUGUARD_EXTRA_ROBOTS compiles only the robots it measures; the fixed
   # model with the flags of tauguard_models_fixed.
+  # The replay writer's sources once for all of them (tauguard_replay_file links every model).
+  add_library(bench_step_replay OBJECT EXCLUDE_FROM_ALL ${PROJECT_SOURCE_DIR}/formats/replay/replay_file.cpp
+              ${PROJECT_SOURCE_DIR}/formats/replay/output_fields.cpp)
+  target_link_libraries(bench_step_replay PRIVATE tauguard_robot_headers tauguard_fixed tauguard_include_root)
   get_property(bench_robots GLOBAL PROPERTY TAUGUARD_REGISTERED_ROBOTS)
   foreach(robot IN LISTS bench_robots)
     set(dir ${TAUGUARD_GENERATED_ROBOTS_DIR}/${robot})
     add_executable(bench_step_${robot} EXCLUDE_FROM_ALL benchmarks/bench_step.cpp ${dir}/${robot}_model.cpp
-                   ${dir}/${robot}_model_fx.cpp ${PROJECT_SOURCE_DIR}/formats/replay/replay_file.cpp
-                   ${PROJECT_SOURCE_DIR}/formats/replay/output_fields.cpp)
+                   ${dir}/${robot}_model_fx.cpp $<TARGET_OBJECTS:bench_step_replay>)
     set_source_files_properties(${dir}/${robot}_model_fx.cpp TARGET_DIRECTORY bench_step_${robot} PROPERTIES
                                 COMPILE_OPTIONS "-O2;-mgeneral-regs-only")
     target_link_libraries(bench_step_${robot} PRIVATE tauguard_robot_headers tauguard_fixed tauguard_include_root)
+    add_dependencies(bench_step_${robot} bench_step_replay)
     target_compile_definitions(bench_step_${robot} PRIVATE TAUGUARD_BENCH_ROBOT=${robot}
                                TAUGUARD_BENCH_ROBOT_HEADER="${robot}/${robot}_detector.hpp")
     add_dependencies(bench_step_${robot} tauguard_robot_${robot}_files)

@@ -9,7 +9,8 @@
 // monitors) with the settings of bench_detector for every robot alike: 1 kHz, the angles
 // differentiated through the 5th-order 20 Hz Butterworth filters, torque sensors, every
 // family on every joint with placeholder band values. The motion: every joint a cosine of
-// 0.2 rad about its range's middle, periods 4, 2 and 1.33 s, the torques its inverse dynamics.
+// 0.2 rad about its range's middle (less where half its velocity or acceleration limit
+// needs it), periods 4, 2 and 1.33 s, the torques its inverse dynamics.
 // A benchmark, not a test: the time moves with the machine's load.
 #include <algorithm>
 #include <chrono>
@@ -68,9 +69,11 @@ std::vector<Input<Arith, kN>> inputs(const Parameters<kN>& p) {
       // Periodic over the kSamples inputs, so that replaying them in a loop is a smooth motion.
       const double w = 2 * M_PI * (1 + j % 3) / (kSamples * 1e-3);
       const double mid = 0.5 * (p.position_min[j] + p.position_max[j]);
-      q[j] = mid + 0.2 * std::cos(w * t);  // at rest at t = 0, where the filters start
-      qd[j] = -0.2 * w * std::sin(w * t);
-      qdd[j] = -0.2 * w * w * std::cos(w * t);
+      // 0.2 rad, or less where half the joint's velocity or acceleration limit needs it.
+      const double amp = std::min({0.2, 0.5 * p.velocity_max[j] / w, 0.5 * p.acceleration_max[j] / (w * w)});
+      q[j] = mid + amp * std::cos(w * t);  // at rest at t = 0, where the filters start
+      qd[j] = -amp * w * std::sin(w * t);
+      qdd[j] = -amp * w * w * std::cos(w * t);
     }
     model_ns::inverse_dynamics(q, qd, qdd, tau);
     for (int j = 0; j < kN; ++j) {
@@ -127,7 +130,8 @@ constexpr const char* kUsage =
     "double, every family on every joint; the median of R runs (default 5) of S steps each\n"
     "(default 20000)). With --replay, also writes STEM.tgin and STEM.expected.tgout: the first C\n"
     "cycles (default 2000) as an MCU replay recording (docs/mcu.md).\n"
-    "Prints one line: robot, joints, fixed ns/step, double ns/step, fault bits.\n";
+    "Prints one line: robot, joints, fixed ns/step, double ns/step, the latched fault bits of\n"
+    "each (0: none).\n";
 
 }  // namespace
 
@@ -166,7 +170,7 @@ int main(int argc, char** argv) {
   const double fixed_ns = time_per_step<FixedArith>(*p, runs, steps, fixed_faults);
   const double double_ns = time_per_step<DoubleArith>(*p, runs, steps, double_faults);
   if (!replay.empty()) write_replay(*p, replay, cycles);
-  std::printf("robot %s joints %d fixed_ns %.1f double_ns %.1f faults %u %u\n", robot_ns::kName, kN, fixed_ns, double_ns,
-              fixed_faults, double_faults);
+  std::printf("robot %s joints %d fixed_ns %.1f double_ns %.1f fixed_faults %u double_faults %u\n", robot_ns::kName, kN,
+              fixed_ns, double_ns, fixed_faults, double_faults);
   return 0;
 }
