@@ -133,15 +133,27 @@ if(TARGET tauguard_models_double)
   get_property(bench_robots GLOBAL PROPERTY TAUGUARD_REGISTERED_ROBOTS)
   foreach(robot IN LISTS bench_robots)
     set(dir ${TAUGUARD_GENERATED_ROBOTS_DIR}/${robot})
-    add_executable(bench_step_${robot} EXCLUDE_FROM_ALL benchmarks/bench_step.cpp ${dir}/${robot}_model.cpp
-                   ${dir}/${robot}_model_fx.cpp $<TARGET_OBJECTS:bench_step_replay>)
-    set_source_files_properties(${dir}/${robot}_model_fx.cpp TARGET_DIRECTORY bench_step_${robot} PROPERTIES
-                                COMPILE_OPTIONS "-O2;-mgeneral-regs-only")
-    target_link_libraries(bench_step_${robot} PRIVATE tauguard_robot_headers tauguard_fixed tauguard_include_root)
-    add_dependencies(bench_step_${robot} bench_step_replay)
-    target_compile_definitions(bench_step_${robot} PRIVATE TAUGUARD_BENCH_ROBOT=${robot}
-                               TAUGUARD_BENCH_ROBOT_HEADER="${robot}/${robot}_detector.hpp")
-    add_dependencies(bench_step_${robot} tauguard_robot_${robot}_files)
+    # bench_step_<robot>: fixed point and double; bench_step_fixed_<robot>: fixed point only.
+    foreach(variant double fixed)
+      if(variant STREQUAL "double")
+        set(target bench_step_${robot})
+        set(sources ${dir}/${robot}_model.cpp ${dir}/${robot}_model_fx.cpp)
+        set(with_double 1)
+      else()
+        set(target bench_step_fixed_${robot})
+        set(sources ${dir}/${robot}_model_fx.cpp)
+        set(with_double 0)
+      endif()
+      add_executable(${target} EXCLUDE_FROM_ALL benchmarks/bench_step.cpp ${sources} $<TARGET_OBJECTS:bench_step_replay>)
+      set_source_files_properties(${dir}/${robot}_model_fx.cpp TARGET_DIRECTORY ${target} PROPERTIES
+                                  COMPILE_OPTIONS "-O2;-mgeneral-regs-only")
+      target_link_libraries(${target} PRIVATE tauguard_robot_headers tauguard_fixed tauguard_include_root
+                            tauguard_test_support tauguard_robot_urdf)
+      add_dependencies(${target} bench_step_replay)
+      target_compile_definitions(${target} PRIVATE TAUGUARD_BENCH_ROBOT=${robot} TAUGUARD_BENCH_DOUBLE=${with_double}
+                                 TAUGUARD_BENCH_ROBOT_HEADER="${robot}/${robot}_detector.hpp")
+      add_dependencies(${target} tauguard_robot_${robot}_files)
+    endforeach()
   endforeach()
 
   # The fixed-point detector of every shipped robot (and the shipped defaults): built with

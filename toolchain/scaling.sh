@@ -8,7 +8,9 @@
 #     observer_and_model_terms_fx (<robot>_model_fx_report.json);
 #   - the host time per detector step with every family on every joint, fixed point and double
 #     (bench_step_<robot>, the median of 5 runs of 20 000 steps), and the build time of that
-#     program (the robot's generated model compiled);
+#     program (the robot's generated model compiled); above TAUGUARD_SCALING_DOUBLE_MAX_N
+#     joints (default 8) the fixed point alone (bench_step_fixed_<robot>), since the double
+#     <robot>_model.cpp, with its regressors, then takes many minutes to compile;
 #   - the Cortex-M4F instructions per step under qemu-system-arm -icount (the stages image of
 #     toolchain/mcu built for the robot, on the first 2 000 cycles of bench_step's inputs,
 #     checked bit-exact against the host first);
@@ -17,7 +19,7 @@
 # rendering on stdout). A benchmark, not a test: timings vary with the machine's load.
 #   bash toolchain/scaling.sh [BUILD_DIR]      (default build/release, configured)
 # Environment: TAUGUARD_SCALING_SEED (default 1), TAUGUARD_SCALING_MAX_N (default 12),
-# TAUGUARD_SCALING_MCU=0 to skip the images.
+# TAUGUARD_SCALING_DOUBLE_MAX_N (default 8), TAUGUARD_SCALING_MCU=0 to skip the images.
 # The random arms are added to a second host build, BUILD_DIR/scaling/host, configured with
 # -DTAUGUARD_EXTRA_ROBOTS (docs/detector-file.md), so that BUILD_DIR's own programs do not
 # carry them; only the bench_step programs are built there.
@@ -27,6 +29,7 @@ build=${1:-build/release}
 seed=${TAUGUARD_SCALING_SEED:-1}
 max_n=${TAUGUARD_SCALING_MAX_N:-12}
 with_mcu=${TAUGUARD_SCALING_MCU:-1}
+double_max_n=${TAUGUARD_SCALING_DOUBLE_MAX_N:-8}
 shipped="lwr4 puma560 ur5e panda"
 jobs=2
 shift_n=3  # qemu -icount shift: 8 ns per instruction (toolchain/mcu/bench-icount.sh)
@@ -68,6 +71,11 @@ done
 detector_file() {  # robot -> its detector file
   case $1 in random*) echo "$work/arms/$1_detector.yaml" ;; *) echo "robots/$1_detector.yaml" ;; esac
 }
+description_file() {  # robot -> the description its detector file names (relative to that file)
+  local file
+  file=$(detector_file "$1")
+  echo "$(dirname "$file")/$(sed -n 's/^description:[ \t]*//p' "$file" | head -1)"
+}
 
 stage "generator: best of 3 per robot"
 # One line per robot: robot n gen_ms derivation_s base ot_d omt_d ot_fx omt_fx ot_bound omt_bound
@@ -99,11 +107,15 @@ cmake --build "$host" -j"$jobs" --target tauguard_generated_robots bench_step_re
 : >"$work/host.tsv"
 for r in "${randoms[@]}" $shipped; do
   case $r in random*) dir=$host ;; *) dir=$build ;; esac
+  bench=bench_step_$r
+  n=$(sed -n 's/^random\([0-9]*\)_.*/\1/p' <<<"$r")
+  if [ -n "$n" ] && [ "$n" -gt "$double_max_n" ]; then bench=bench_step_fixed_$r; fi
   t0=$(date +%s%N)
-  cmake --build "$dir" -j"$jobs" --target "bench_step_$r" >"$log/build-bench_step_$r.log" 2>&1 ||
-    fail "building bench_step_$r failed: $log/build-bench_step_$r.log"
+  cmake --build "$dir" -j"$jobs" --target "$bench" >"$log/build-$bench.log" 2>&1 ||
+    fail "building $bench failed: $log/build-$bench.log"
   t1=$(date +%s%N)
-  line=$("$dir/tests/bench_step_$r" --replay "$work/replay/$r" --cycles 2000)
+  line=$("$dir/tests/$bench" --description "$(description_file "$r")" --replay "$work/replay/$r" --cycles 2000) ||
+    fail "$bench failed"
   echo "  $line (build $(( (t1 - t0) / 1000000000 )) s)" >&2
   echo "$line build_s $(( (t1 - t0) / 1000000000 ))" >>"$work/host.tsv"
 done

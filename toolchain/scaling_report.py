@@ -76,7 +76,8 @@ def read_rows(work):
             if any(k not in d for k in keys) or d["robot"] not in rows:
                 die("host.tsv: bad line: " + line)
             # the fixed and double detectors' latched fault bits, 0 when clean
-            rows[d["robot"]]["host"] = {"fixed": float(d["fixed_ns"]), "double": float(d["double_ns"]),
+            double = None if d["double_ns"] == "none" else float(d["double_ns"])
+            rows[d["robot"]]["host"] = {"fixed": float(d["fixed_ns"]), "double": double,
                                        "faults": (d["fixed_faults"], d["double_faults"]), "build_s": int(d["build_s"])}
     mcu_path = os.path.join(work, "mcu.tsv")
     if os.path.exists(mcu_path):
@@ -148,8 +149,9 @@ def report(work):
     for r in rows:
         h = r["host"]
         if h:
-            host = "%s / %s ns" % (thousands(h["fixed"]), thousands(h["double"]))
-            if h["faults"] != ("0", "0"):
+            double = thousands(h["double"]) if h["double"] is not None else "not built"
+            host = "%s / %s ns" % (thousands(h["fixed"]), double)
+            if h["faults"] not in (("0", "0"), ("0", "none")):
                 host += " (fault bits %s / %s)" % h["faults"]
             # the shipped robots' models are compiled with BUILD_DIR's own programs
             build = "%d s" % h["build_s"] if r["robot"].startswith("random") else ""
