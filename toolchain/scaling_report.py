@@ -55,6 +55,33 @@ def gen_line(robot, best_ms, summary_path, report_path):
     print("\t".join(str(x) for x in fields))
 
 
+def detector_file(work, robot):
+    return os.path.join(work, "arms", robot + "_detector.yaml") if robot.startswith("random") else \
+        os.path.join("robots", robot + "_detector.yaml")
+
+
+def largest_torque_limit(work, robot):
+    """The largest joint torque limit of the robot's description (YAML 'torque:' or URDF 'effort=')."""
+    det = detector_file(work, robot)
+    m = re.search(r"^description:\s*(\S+)", open(det).read(), re.M)
+    if not m:
+        die(det + ": no description: line")
+    text = open(os.path.join(os.path.dirname(det), m.group(1))).read()
+    values = re.findall(r"\btorque:\s*([0-9.eE+]+)", text) + re.findall(r'effort="([0-9.eE+]+)"', text)
+    if not values:
+        die("%s: no torque limit found" % m.group(1))
+    return max(float(v) for v in values)
+
+
+def widest_range(work, robot, function):
+    """The widest proven |range| over the outputs of a fixed-point function (its report)."""
+    path = os.path.join(work, "gen", robot, robot + "_model_fx_report.json")
+    f = [f for f in json.load(open(path))["functions"] if f["name"] == function]
+    if not f:
+        die("%s: no function %s" % (path, function))
+    return max(max(abs(o["range"][0]), abs(o["range"][1])) for o in f[0]["outputs"])
+
+
 def read_rows(work):
     rows = {}
     order = []
@@ -64,7 +91,8 @@ def read_rows(work):
             die("gen.tsv: bad line: " + line)
         r = {"robot": f[0], "n": int(f[1]), "gen_ms": float(f[2]), "deriv_s": float(f[3]), "base": int(f[4]),
              "ot_d": int(f[5]), "omt_d": int(f[6]), "ot_fx": int(f[7]), "omt_fx": int(f[8]),
-             "ot_bound": float(f[9]), "omt_bound": float(f[10]), "host": None, "mcu": "not measured"}
+             "ot_bound": float(f[9]), "omt_bound": float(f[10]), "host": None, "mcu": "not measured",
+             "ot_range": widest_range(work, f[0], "observer_terms_fx"), "torque": largest_torque_limit(work, f[0])}
         rows[f[0]] = r
         order.append(f[0])
     host_path = os.path.join(work, "host.tsv")
@@ -131,6 +159,7 @@ def series(rows):
         ("observer_and_model_terms_fx ops", "ops", lambda r: r["omt_fx"]),
         ("observer_terms_fx bound", "N m", lambda r: r["ot_bound"]),
         ("observer_and_model_terms_fx bound", "N m", lambda r: r["omt_bound"]),
+        ("widest proven range, observer_terms_fx", "N m or N m s", lambda r: r["ot_range"]),
         ("host step, fixed point", "ns", host("fixed")),
         ("host step, double", "ns", host("double")),
         ("M4F step", "instructions", mcu("median")),
@@ -144,17 +173,19 @@ def report(work):
     print()
     print("| robot | n | base params | generator (derivation) | observer_terms ops, double / fixed | "
           "observer_and_model_terms ops, double / fixed | bound observer_terms_fx | bound observer_and_model_terms_fx | "
+          "widest proven range, observer_terms_fx | largest torque limit | "
           "host step fixed / double | M4F step median (max) | M4F model function / rest | bench build |")
-    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in rows:
         h = r["host"]
         if h:
-            double = thousands(h["double"]) if h["double"] is not None else "not built"
-            host = "%s / %s ns" % (thousands(h["fixed"]), double)
+            double = thousands(h["double"]) + " ns" if h["double"] is not None else "not built"
+            host = "%s ns / %s" % (thousands(h["fixed"]), double)
             if h["faults"] not in (("0", "0"), ("0", "none")):
                 host += " (fault bits %s / %s)" % h["faults"]
             # the shipped robots' models are compiled with BUILD_DIR's own programs
-            build = "%d s" % h["build_s"] if r["robot"].startswith("random") else ""
+            build = ("%d s" % h["build_s"] + (" (fixed only)" if h["double"] is None else "")
+                     if r["robot"].startswith("random") else "")
         else:
             host, build = "not measured", ""
         m = r["mcu"]
@@ -163,10 +194,10 @@ def report(work):
             split = "%s / %s" % (thousands(m["model"]), thousands(m["rest"]))
         else:
             mcu, split = m, ""
-        print("| %s | %d | %d | %s ms (%.3g s) | %s / %s | %s / %s | %.3g | %.3g | %s | %s | %s | %s |" % (
+        print("| %s | %d | %d | %s ms (%.3g s) | %s / %s | %s / %s | %.3g | %.3g | %.3g | %.4g | %s | %s | %s | %s |" % (
             r["robot"], r["n"], r["base"], thousands(r["gen_ms"]), r["deriv_s"], thousands(r["ot_d"]),
             thousands(r["ot_fx"]), thousands(r["omt_d"]), thousands(r["omt_fx"]), r["ot_bound"], r["omt_bound"],
-            host, mcu, split, build))
+            r["ot_range"], r["torque"], host, mcu, split, build))
     print()
     if randoms:
         lo = min(r["n"] for r in randoms)
@@ -206,9 +237,9 @@ def plot(work, rows):
     # Block 2k: series k's random arms; 2k+1: the shipped robots.
     panels = [("generator wall time, ms", [0]),
               ("operation counts", [1, 2, 3, 4]),
-              ("proven bound, worst output", [5, 6]),
-              ("host time per step, ns", [7, 8]),
-              ("M4F instructions per step", [9, 10])]
+              ("proven bound of the worst output, and the widest proven range", [5, 6, 7]),
+              ("host time per step, ns", [8, 9]),
+              ("M4F instructions per step", [10, 11])]
     gp = os.path.join(work, "scaling.gp")
     with open(gp, "w") as g:
         g.write("# Written by toolchain/scaling_report.py; rerun with: gnuplot %s\n" % gp)
@@ -232,7 +263,7 @@ def plot(work, rows):
     print("plot: %s (gnuplot script %s)" % (os.path.join(work, "scaling.png"), gp))
     # The text rendering: every cost over its own value at the smallest n, on one log-log chart.
     rel = os.path.join(work, "scaling_relative.dat")
-    picked = [0, 4, 6, 7, 9]
+    picked = [0, 4, 6, 8, 10]
     letters = "GFBHM"
     with open(rel, "w") as out:
         for k in picked:
