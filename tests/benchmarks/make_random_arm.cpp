@@ -2,10 +2,10 @@
 // repository (docs/detector-file.md): its description (tauguard-robot-1, through the format's
 // writer formats/robot/save_yaml), its model band (tauguard-model-band-1, through
 // write_model_band), a detector file (tauguard-detector-1) with the constant thresholds on
-// every joint, and a collision-free scene with random quintics of every joint, for an MCU
-// recording. The arm is tests/support/random_arm's (random DH table, physically consistent
+// every joint. The arm is tests/support/random_arm's (random DH table, physically consistent
 // inertia), drawn from the seed and N alone, so the same command writes the same files.
-// For the scaling benchmark (toolchain/scaling.sh); every file is read back by its reader.
+// For the scaling benchmark (toolchain/scaling.sh); the description and the detector file are
+// read back by their readers.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -34,8 +34,6 @@ Writes a random serial revolute arm of N joints (1 to 16) as a robot outside the
                               tests/robots/arm2, assumed)
   DIR/NAME_detector.yaml      its detector file (tauguard-detector-1): 1 kHz, torque
                               sensors, the constant thresholds on every joint
-  DIR/NAME_free.yaml          a collision-free scene (tauguard-scene-1), 4 s of random
-  DIR/NAME_trajectory.yaml    quintics of every joint (tauguard-trajectory-1)
 The DH table and the inertia are tests/support/random_arm's, drawn from (S, N) alone: the
 same command writes the same files. The torque limits are set to twice a bound on the
 arm's static gravity torque (at least 20 N m). Add the arm to a build with
@@ -68,12 +66,6 @@ unsigned long long whole(const std::string& option, const std::string& text) {
     throw std::invalid_argument(option + ": not an unsigned integer: '" + text + "'");
   }
   return v;
-}
-
-std::string num(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.6g", v);
-  return buf;
 }
 
 // Twice a bound on joint i's static gravity torque: every link k >= i, its mass times g times
@@ -172,27 +164,7 @@ int run(int dof, unsigned long long seed, const std::string& name, const std::st
                  joints_1_to(dof) + "\n  constant_sensor: " + joints_1_to(dof) + "\njoints:\n" + joints);
   detector_file::load_detector_file(stem + "_detector.yaml");
 
-  write_text(stem + "_trajectory.yaml", "# Random rest-to-rest quintics of every joint of " + name + ", " + made +
-                                            ".\nformat: tauguard-trajectory-1\nrobot: " + name +
-                                            "\ndescription: random quintics, every joint\nkind: random_quintic\n"
-                                            "random_quintic:\n  seed: 7\n  duration_s: 5\n  joints: " +
-                                            joints_1_to(dof) +
-                                            "\n  margin_deg: 40\n  speed_fraction: 0.3\n  min_segment_s: 1.5\n");
-  std::string p_gains = "[", d_gains = "[";
-  for (int j = 0; j < dof; ++j) {
-    const double torque = arm.joints[static_cast<std::size_t>(j)].limits.torque;
-    p_gains += (j ? ", " : "") + num(std::max(100.0, 4 * torque));
-    d_gains += (j ? ", " : "") + num(std::max(10.0, 0.4 * torque));
-  }
-  write_text(stem + "_free.yaml",
-             "# " + name + " collision-free, for an MCU recording; " + made +
-                 ".\nformat: tauguard-scene-1\nname: " + name + "-free\ndescription: random arm, random motion, no "
-                 "collision\nrobot: " + name + ".yaml\ncontrol_period_s: 0.001\nduration_s: 4\nseed: 3\n"
-                 "model_error: {inertial: 0.02, friction: 0.02}\nplant:\n  torque_sensor: {bias_Nm: 0.02, noise_Nm: 0.01, "
-                 "hysteresis_Nm: 0.01}\ntrajectory: " + name + "_trajectory.yaml\ncontroller: {kind: pd, P: " + p_gains +
-                 "], D: " + d_gains + "], gravity_compensation: true, friction_compensation: true}\ndetector:\n"
-                 "  families: {constant: " + joints_1_to(dof) + ", constant_sensor: " + joints_1_to(dof) + "}\n");
-  std::cout << "wrote " << stem << "{.yaml,_model_band.yaml,_detector.yaml,_free.yaml,_trajectory.yaml}: " << dof
+  std::cout << "wrote " << stem << "{.yaml,_model_band.yaml,_detector.yaml}: " << dof
             << " joints, " << arm.convention << "\n";
   return 0;
 }
