@@ -126,6 +126,40 @@ if(TARGET tauguard_models_double)
   target_link_libraries(test_detector_signals PRIVATE tauguard_filters)
   add_executable(bench_detector benchmarks/bench_detector.cpp)
   target_link_libraries(bench_detector PRIVATE tauguard_test_support tauguard_detector benchmark::benchmark)
+  # bench_step_<robot>: the host time per step of one robot of the registry, and its MCU replay
+  # recording (toolchain/scaling.sh). Built only when asked, over that robot's generated
+  # model alone (not tauguard_models_double/fixed, which hold every robot's), so that a
+  # build with many -DTAUGUARD_EXTRA_ROBOTS compiles only the robots it measures; the fixed
+  # model with the flags of tauguard_models_fixed.
+  # The replay writer's sources once for all of them (tauguard_replay_file links every model).
+  add_library(bench_step_replay OBJECT EXCLUDE_FROM_ALL ${PROJECT_SOURCE_DIR}/formats/replay/replay_file.cpp
+              ${PROJECT_SOURCE_DIR}/formats/replay/output_fields.cpp)
+  target_link_libraries(bench_step_replay PRIVATE tauguard_robot_headers tauguard_fixed tauguard_include_root)
+  get_property(bench_robots GLOBAL PROPERTY TAUGUARD_REGISTERED_ROBOTS)
+  foreach(robot IN LISTS bench_robots)
+    set(dir ${TAUGUARD_GENERATED_ROBOTS_DIR}/${robot})
+    # bench_step_<robot>: fixed point and double; bench_step_fixed_<robot>: fixed point only.
+    foreach(variant double fixed)
+      if(variant STREQUAL "double")
+        set(target bench_step_${robot})
+        set(sources ${dir}/${robot}_model.cpp ${dir}/${robot}_model_fx.cpp)
+        set(with_double 1)
+      else()
+        set(target bench_step_fixed_${robot})
+        set(sources ${dir}/${robot}_model_fx.cpp)
+        set(with_double 0)
+      endif()
+      add_executable(${target} EXCLUDE_FROM_ALL benchmarks/bench_step.cpp ${sources} $<TARGET_OBJECTS:bench_step_replay>)
+      set_source_files_properties(${dir}/${robot}_model_fx.cpp TARGET_DIRECTORY ${target} PROPERTIES
+                                  COMPILE_OPTIONS "-O2;-mgeneral-regs-only")
+      target_link_libraries(${target} PRIVATE tauguard_robot_headers tauguard_fixed tauguard_include_root
+                            tauguard_test_support tauguard_robot_urdf)
+      add_dependencies(${target} bench_step_replay)
+      target_compile_definitions(${target} PRIVATE TAUGUARD_BENCH_ROBOT=${robot} TAUGUARD_BENCH_DOUBLE=${with_double}
+                                 TAUGUARD_BENCH_ROBOT_HEADER="${robot}/${robot}_detector.hpp")
+      add_dependencies(${target} tauguard_robot_${robot}_files)
+    endforeach()
+  endforeach()
 
   # The fixed-point detector of every shipped robot (and the shipped defaults): built with
   # -mgeneral-regs-only (no floating point), -fno-exceptions and -fno-rtti, and its object
@@ -183,6 +217,13 @@ add_subdirectory(identification)
 add_subdirectory(hal)  # CAN joint-module protocol, SocketCAN, in-process bus (docs/can-protocol.md)
 add_subdirectory(mcu)  # Cortex-M images under QEMU, bit-exact with the host (docs/mcu.md)
 add_subdirectory(package)  # cmake --install and the out-of-tree example image (docs/package.md)
+
+# The scaling benchmark's random arms as files (toolchain/scaling.sh, docs/results/scaling.md):
+# a robot outside the repository of N joints, drawn from a seed.
+add_executable(make_random_arm benchmarks/make_random_arm.cpp)
+target_link_libraries(make_random_arm PRIVATE tauguard_test_support tauguard_detector_file)
+add_test(NAME make_random_arm_help_exits_zero COMMAND sh -c "\"$0\" --help 2>&1; echo \"exit status $?\"" $<TARGET_FILE:make_random_arm>)
+set_tests_properties(make_random_arm_help_exits_zero PROPERTIES PASS_REGULAR_EXPRESSION "^[Uu]sage: make_random_arm .*exit status 0\n$")
 
 # Benchmarks measure the release build: the sanitizer build compiles them only when asked
 # (it is CI's longest step).
