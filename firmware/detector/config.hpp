@@ -82,6 +82,7 @@ struct Config {
   bool model_based_uses_sensor = false;  // tau_L of eq. 3.16 from the torque sensors
   FrictionConfig<Arith> motor_friction[N] = {}, link_friction[N] = {};
   C rotor_inertia[N] = {};  // kg m^2, I_r of Parameters (the sensor side's M - I_r)
+  bool has_rotor_inertia = false;  // some I_r,j != 0: without, the sensor side is the motor side's M
   bool has_payload = false;
   C payload[kPayloadParameters] = {};  // the payload's XX..M about the last link's origin (kg m^2, kg m, kg)
 
@@ -206,6 +207,7 @@ constexpr Config<Arith, N> quantize(const Parameters<N>& p) {
     c.motor_friction[j] = quantize_friction<Arith>(p.motor_friction[j], t);
     c.link_friction[j] = quantize_friction<Arith>(p.link_friction[j], t);
     c.rotor_inertia[j] = Arith::coef(p.rotor_inertia[j]);
+    c.has_rotor_inertia = c.has_rotor_inertia || p.rotor_inertia[j] != 0;
     c.position_min[j] = Arith::angle(p.position_min[j]);
     c.position_max[j] = Arith::angle(p.position_max[j]);
     c.motor_torque_max[j] = Arith::signal(p.motor_torque_max[j]);

@@ -195,8 +195,8 @@ class Detector {
         out_.tau_fr_link[j] = friction_step(cfg_.link_friction[j], link_friction_[j], out_.qd[j], st);
         us = A::sub(A::add(in.tau_s[j], model, st), out_.tau_fr_link[j], st);
         // The sensor measures behind the rotor: its observer's momentum is the link's alone,
-        // (M - I_r) qd (C and g hold no rotor term).
-        p_link = A::sub(p[j], A::scale(out_.qd[j], cfg_.rotor_inertia[j], st), st);
+        // (M - I_r) qd (C and g hold no rotor term). Without rotors (the LWR's model) it is p.
+        p_link = cfg_.has_rotor_inertia ? A::sub(p[j], A::scale(out_.qd[j], cfg_.rotor_inertia[j], st), st) : p[j];
       }
       // The inputs of the lags of the thresholds' friction and table terms, which are
       // stepped every cycle whichever families are enabled: a lag's value is its whole
@@ -227,7 +227,7 @@ class Detector {
       out_.r[j] = motor_observer_[j].step(w, dp, u, st);
       out_.h[j] = model_observer_[j].step(w, dp, model, st);
       if (cfg_.has_torque_sensors) {
-        const S dp_link = link_momentum_difference_[j].step(kp, p_link, st);
+        const S dp_link = cfg_.has_rotor_inertia ? link_momentum_difference_[j].step(kp, p_link, st) : dp;
         out_.r_s[j] = sensor_observer_[j].step(w, dp_link, us, st);
       }
       friction_lag_[j].step(w, out_.tau_fr[j], st);
@@ -243,7 +243,9 @@ class Detector {
         const S tau_l = sensor ? in.tau_s[j] : in.tau_m[j];
         const S fr = sensor ? out_.tau_fr_link[j] : out_.tau_fr[j];
         // Behind the rotor the sensor sees the link's dynamics alone: tau - I_r qdd.
-        const S model_tau = sensor ? A::sub(tau[j], A::scale(out_.qdd[j], cfg_.rotor_inertia[j], st), st) : tau[j];
+        const S model_tau = sensor && cfg_.has_rotor_inertia
+                                ? A::sub(tau[j], A::scale(out_.qdd[j], cfg_.rotor_inertia[j], st), st)
+                                : tau[j];
         out_.tau_c[j] = A::add(A::sub(model_tau, tau_l, st), fr, st);
         model_band_[j] = A::add(band[j], cfg_.model_band_constant[j], st);
       }
