@@ -5,16 +5,21 @@
 add_library(tauguard_command_line STATIC common/command_line.cpp)
 target_link_libraries(tauguard_command_line PUBLIC tauguard_include_root CLI11::CLI11)
 
+# Every program answers --help with its usage and exit status 0 (a user's first command):
+# ctest <program>_help_exits_zero, for the programs here and the test tree's own (tests/).
+# The output ends with the exit status, so that the regular expression checks both. The
+# usage line starts a line, not necessarily the output: in the asan build LeakSanitizer
+# prints its suppressions (GiNaC's CLN, toolchain/sanitizers/lsan.supp) first.
+function(tauguard_help_test name)
+  add_test(NAME ${name}_help_exits_zero COMMAND sh -c "\"$0\" --help 2>&1; echo \"exit status $?\"" $<TARGET_FILE:${name}>)
+  set_tests_properties(${name}_help_exits_zero PROPERTIES PASS_REGULAR_EXPRESSION "(^|\n)[Uu]sage: ${name} .*exit status 0\n$")
+endfunction()
+
 function(tauguard_program name)
   add_executable(${name} ${ARGN})
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
   target_link_libraries(${name} PRIVATE tauguard_include_root tauguard_command_line)
-  # Every program answers --help with its usage and exit status 0 (a user's first command).
-  # The output ends with the exit status, so that the regular expression checks both. The
-  # usage line starts a line, not necessarily the output: in the asan build LeakSanitizer
-  # prints its suppressions (GiNaC's CLN, toolchain/sanitizers/lsan.supp) first.
-  add_test(NAME ${name}_help_exits_zero COMMAND sh -c "\"$0\" --help 2>&1; echo \"exit status $?\"" $<TARGET_FILE:${name}>)
-  set_tests_properties(${name}_help_exits_zero PROPERTIES PASS_REGULAR_EXPRESSION "(^|\n)[Uu]sage: ${name} .*exit status 0\n$")
+  tauguard_help_test(${name})
 endfunction()
 
 # codegen: the model generator and the filter designer.

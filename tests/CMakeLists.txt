@@ -222,8 +222,7 @@ add_subdirectory(package)  # cmake --install and the out-of-tree example image (
 # a robot outside the repository of N joints, drawn from a seed.
 add_executable(make_random_arm benchmarks/make_random_arm.cpp)
 target_link_libraries(make_random_arm PRIVATE tauguard_test_support tauguard_detector_file)
-add_test(NAME make_random_arm_help_exits_zero COMMAND sh -c "\"$0\" --help 2>&1; echo \"exit status $?\"" $<TARGET_FILE:make_random_arm>)
-set_tests_properties(make_random_arm_help_exits_zero PROPERTIES PASS_REGULAR_EXPRESSION "^[Uu]sage: make_random_arm .*exit status 0\n$")
+tauguard_help_test(make_random_arm)  # apps/CMakeLists.txt
 
 # Benchmarks measure the release build: the sanitizer build compiles them only when asked
 # (it is CI's longest step).

@@ -156,7 +156,8 @@ std::string file_name(const std::string& path) { return std::filesystem::path(pa
 int report_scene_run(const tauguard::sim::SceneSpec& scene, tauguard::sim::RunResult run, const std::string& out_dir,
                      const tauguard::sim::RunOptions& opt, bool plots, bool quiet) {
   using namespace tauguard::sim;
-  const ReportHeader header{scene.name, scene.file, run.robot, scene.seed, opt.fixed_point ? "fixed" : "double"};
+  const ReportHeader header{scene.name, scene.file, run.robot, scene.seed, opt.fixed_point ? "fixed" : "double",
+                            scene.tool ? scene.tool->mass : 0.0};
   const std::string md = results_markdown(header, run.score);
   std::vector<std::string> files = write_tables(out_dir, header, run.score, md);
   std::optional<ReferenceComparison> reference;
@@ -265,7 +266,7 @@ int run_campaign_command(const std::string& path, std::string out_dir, tauguard:
     };
     const CampaignResult r = run_campaign(campaign, opt, jobs, progress, log_dir);
     const ReportHeader header{campaign.name, campaign.file, campaign.base.robot, campaign.seed,
-                              opt.fixed_point ? "fixed" : "double"};
+                              opt.fixed_point ? "fixed" : "double", campaign.base.tool ? campaign.base.tool->mass : 0.0};
     const std::string md = results_markdown(header, r.score);
     std::vector<std::string> files = write_tables(out_dir, header, r.score, md);
     if (!quiet) std::fputs(md.c_str(), stdout);
@@ -310,7 +311,8 @@ int run_can_faults_command(const tauguard::sim::SceneSpec& scene, const std::str
     opt.record_trace = false;  // many runs: the tables, no plots
     opt.progress = false;
     const CanFaultRuns r = run_can_fault_campaign(scene, opt, per_kind, fault_seed);
-    const ReportHeader header{scene.name, scene.file, scene.robot, scene.seed, opt.fixed_point ? "fixed" : "double"};
+    const ReportHeader header{scene.name, scene.file, scene.robot, scene.seed, opt.fixed_point ? "fixed" : "double",
+                              scene.tool ? scene.tool->mass : 0.0};
     const std::string md = results_markdown(header, r.score);
     std::vector<std::string> files = write_tables(out_dir, header, r.score, md);
     const std::string table = format_can_fault_campaign(r.campaign);

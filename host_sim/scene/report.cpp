@@ -24,8 +24,9 @@ std::string ms(const std::optional<double>& s) { return s ? fmt("%.0f", *s * 1e3
 std::string results_markdown(const ReportHeader& h, const ScoreResult& s) {
   std::ostringstream o;
   o << "# " << h.scene << ": detection results\n\n";
-  o << "Scene `" << h.scene_file << "`, robot `" << h.robot << "`, seed " << h.seed << ", " << detector_label(h)
-    << ". " << fmt("%.1f", s.duration_s) << " s simulated, " << fmt("%.1f", s.collision_free_s)
+  o << "Scene `" << h.scene_file << "`, robot `" << h.robot << "`"
+    << (h.tool_kg > 0 ? " holding a " + fmt("%g", h.tool_kg) + " kg tool (the detector's payload)" : "") << ", seed "
+    << h.seed << ", " << detector_label(h) << ". " << fmt("%.1f", s.duration_s) << " s simulated, " << fmt("%.1f", s.collision_free_s)
     << " s of it collision-free; " << s.events.size() << " collisions.\n\n";
   o << "| family | detected | missed | missed while in alarm before the contact | false alarms | per hour | "
        "delay min (ms) | median (ms) | max (ms) | link isolated |\n";

@@ -15,6 +15,7 @@ struct ReportHeader {
   std::string robot;
   unsigned long long seed = 0;
   std::string arithmetic;   // "fixed" or "double"
+  double tool_kg = 0;       // the mass of the tool the robot holds (the scene's `tool`), 0: none
 };
 
 // "fixed-point detector" or "double-precision detector" for a header's arithmetic.

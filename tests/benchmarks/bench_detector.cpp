@@ -30,18 +30,8 @@ std::unique_ptr<Parameters<kN>> parameters(bool model_based) {
     p->motor_friction[j] = {.kind = FrictionKind::kCoulombViscous, .coulomb_plus = 0.3, .coulomb_minus = -0.3};
     p->link_friction[j] = {.kind = FrictionKind::kLuGre, .sigma0 = 2000, .sigma1 = 5, .sigma2 = 0.05, .fc = 0.4,
                            .fs = 0.5, .alpha = 20};
-    for (int f = 0; f < kNumFamilies; ++f) p->enabled[f][j] = model_based || f != int(Family::kModelBased);
-    p->constant_beta[j] = p->constant_sensor_beta[j] = 1.0;
-    p->model_band_constant[j] = 0.5;
-    for (int b = 0; b < kMaxVelocityBins; ++b) {
-      p->velocity_table[j].lower[b] = p->velocity_sensor_table[j].lower[b] = -1;
-      p->velocity_table[j].upper[b] = p->velocity_sensor_table[j].upper[b] = 1;
-    }
-    p->tv_alpha[j] = 1.0;
-    p->tv_gamma[j] = 0.01;
-    p->tv_lwr_variant[j] = true;
-    p->tv_lwr_c[j] = 0.1;
   }
+  tauguard::test::enable_every_family(*p, model_based);
   return p;
 }
 

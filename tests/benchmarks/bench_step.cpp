@@ -29,6 +29,7 @@
 #include "tauguard/firmware/generated/filters/butterworth5_20hz_1khz.hpp"
 #include "tauguard/formats/replay/replay_file.hpp"
 #include "tauguard/formats/robot/load.hpp"
+#include "support/detector_harness.hpp"
 #include "support/kdl_reference.hpp"
 
 #include TAUGUARD_BENCH_ROBOT_HEADER  // "<robot>/<robot>_detector.hpp"
@@ -48,19 +49,7 @@ std::unique_ptr<Parameters<kN>> parameters() {
   p->use_module_velocity = p->use_module_acceleration = false;
   p->velocity_filter = p->acceleration_filter = tauguard::generated::filters::kButterworth5_20Hz1Khz;
   p->has_torque_sensors = true;
-  for (int j = 0; j < kN; ++j) {
-    for (int f = 0; f < kNumFamilies; ++f) p->enabled[f][j] = true;
-    p->constant_beta[j] = p->constant_sensor_beta[j] = 1.0;
-    p->model_band_constant[j] = 0.5;
-    for (int b = 0; b < kMaxVelocityBins; ++b) {
-      p->velocity_table[j].lower[b] = p->velocity_sensor_table[j].lower[b] = -1;
-      p->velocity_table[j].upper[b] = p->velocity_sensor_table[j].upper[b] = 1;
-    }
-    p->tv_alpha[j] = 1.0;
-    p->tv_gamma[j] = 0.01;
-    p->tv_lwr_variant[j] = true;
-    p->tv_lwr_c[j] = 0.1;
-  }
+  tauguard::test::enable_every_family(*p);
   return p;
 }
 

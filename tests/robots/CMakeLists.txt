@@ -46,7 +46,8 @@ set_tests_properties(extra_robot_scene_with_its_calibration PROPERTIES FIXTURES_
 # parameters): the push is still detected and nothing else alarms.
 add_test(NAME extra_robot_scene_with_a_tool_detects_the_push
          COMMAND tauguard-sim ${arm2}/test_arm2_push_tool.yaml --out ${work}/push-tool --no-plots)
-set_tests_properties(extra_robot_scene_with_a_tool_detects_the_push PROPERTIES PASS_REGULAR_EXPRESSION "${detected}"
+set_tests_properties(extra_robot_scene_with_a_tool_detects_the_push PROPERTIES
+                     PASS_REGULAR_EXPRESSION "robot `test_arm2` holding a 1 kg tool \\(the detector's payload\\).*${detected}"
                      FAIL_REGULAR_EXPRESSION "detector faults seen")
 
 # The UR5e, a shipped robot from its published URDF (robots/ur5e_detector.yaml): its scene

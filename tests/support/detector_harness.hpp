@@ -35,6 +35,27 @@ std::unique_ptr<detector::Parameters<N>> base_parameters_for(const robot::RobotD
   return p;
 }
 
+// The benchmarks' load (tests/benchmarks/bench_detector.cpp, bench_step.cpp): every family on
+// every joint (the model-based one if asked), with bands that a benchmark's motion keeps
+// inside, so that the step does all its work every cycle.
+template <int N>
+void enable_every_family(detector::Parameters<N>& p, bool model_based = true) {
+  using detector::kNumFamilies;
+  for (int j = 0; j < N; ++j) {
+    for (int f = 0; f < kNumFamilies; ++f) p.enabled[f][j] = model_based || f != int(detector::Family::kModelBased);
+    p.constant_beta[j] = p.constant_sensor_beta[j] = 1.0;
+    p.model_band_constant[j] = 0.5;
+    for (int b = 0; b < detector::kMaxVelocityBins; ++b) {
+      p.velocity_table[j].lower[b] = p.velocity_sensor_table[j].lower[b] = -1;
+      p.velocity_table[j].upper[b] = p.velocity_sensor_table[j].upper[b] = 1;
+    }
+    p.tv_alpha[j] = 1.0;
+    p.tv_gamma[j] = 0.01;
+    p.tv_lwr_variant[j] = true;
+    p.tv_lwr_c[j] = 0.1;
+  }
+}
+
 // q_j(t) = c_j + a_j sin(w_j t + ph_j): smooth, inside the joint limits, velocity and
 // acceleration known exactly.
 struct SineTrajectory {
