@@ -237,7 +237,7 @@ def plot(work, rows):
     # Block 2k: series k's random arms; 2k+1: the shipped robots.
     panels = [("generator wall time, ms", [0]),
               ("operation counts", [1, 2, 3, 4]),
-              ("proven bound of the worst output, and the widest proven range", [5, 6, 7]),
+              ("proven bounds and widest proven range", [5, 6, 7]),
               ("host time per step, ns", [8, 9]),
               ("M4F instructions per step", [10, 11])]
     gp = os.path.join(work, "scaling.gp")
@@ -247,7 +247,9 @@ def plot(work, rows):
         g.write("set multiplot layout 2,3 title 'tauguard: costs against the number of joints "
                 "(lines: random arms; points: shipped robots)'\n")
         g.write("set logscale xy\nset xrange [1.8:13]\nset xtics (2,3,4,5,6,7,8,10,12)\nset key top left font ',8'\n"
-                "set grid\nset xlabel 'joints n'\n")
+                "set grid\nset xlabel 'joints n'\n"
+                # gnuplot's default tic format prints decades of 1e8 as 100000000.0000002
+                "set format y '%g'\n")
         for title, ks in panels:
             g.write("set title '%s'\n" % title)
             parts = []
